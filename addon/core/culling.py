@@ -1,0 +1,28 @@
+"""View-frustum culling of instances by their transformed bounding boxes (vectorised)."""
+
+import numpy as np
+
+_CORNER_BITS = np.array([[(i >> k) & 1 for k in range(3)] for i in range(8)], dtype=np.float64)
+
+
+def visible_mask(boxes_min, boxes_max, matrices, view_projection) -> np.ndarray:
+    """True for each instance whose box may touch the view volume.
+
+    boxes_*: (n, 3) object-space bounds, matrices: (n, 4, 4) object -> world. A box is culled
+    when all 8 corners lie outside the same clip plane (conservative: never culls a visible one).
+    """
+    n = len(matrices)
+    if n == 0:
+        return np.zeros(0, dtype=bool)
+    lo = np.asarray(boxes_min)[:, None, :]
+    hi = np.asarray(boxes_max)[:, None, :]
+    corners = lo + (hi - lo) * _CORNER_BITS[None]  # (n, 8, 3)
+    corners_h = np.concatenate([corners, np.ones((n, 8, 1))], axis=2)
+    mvp = view_projection[None] @ np.asarray(matrices)  # (n, 4, 4)
+    clip = np.einsum("nij,nkj->nki", mvp, corners_h)  # (n, 8, 4)
+    x, y, z, w = clip[..., 0], clip[..., 1], clip[..., 2], clip[..., 3]
+    outside = [x < -w, x > w, y < -w, y > w, z < -w, z > w]
+    culled = np.zeros(n, dtype=bool)
+    for plane in outside:
+        culled |= plane.all(axis=1)
+    return ~culled

@@ -1,0 +1,2 @@
+class LucentError(RuntimeError):
+    """A failure with a message meant for the user (shown by the engine's report)."""

@@ -1,0 +1,108 @@
+"""Which passes a frame needs, decided from the snapshot and settings before any GPU work.
+
+This is the one place where "skip what the scene does not need" is decided; the renderer
+runs exactly the passes listed and the stats report this plan.
+"""
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .culling import visible_mask
+
+
+@dataclass
+class DrawItem:
+    instance_index: int
+    mesh_key: tuple
+    material_key: str | None
+    slot: int
+    variant: tuple  # shader defines
+    triangle_count: int
+    flip_winding: bool
+
+
+@dataclass
+class FramePlan:
+    width: int
+    height: int
+    samples: int
+    passes: list = field(default_factory=list)  # ordered pass names
+    draws: list = field(default_factory=list)  # [DrawItem] for each geometry pass
+    culled_count: int = 0
+    triangle_count: int = 0
+
+    @property
+    def variants(self) -> set:
+        return {d.variant for d in self.draws}
+
+
+def _variant_for(instance, material) -> tuple:
+    if instance.holdout:
+        return ("LUCENT_HOLDOUT",)
+    if material is not None and material.base_texture is not None:
+        return ("LUCENT_BASE_TEXTURE",)
+    return ()
+
+
+def plan_frame(snapshot, camera, settings, width=None, height=None) -> FramePlan:
+    width = width or camera.width
+    height = height or camera.height
+    plan = FramePlan(width=width, height=height, samples=max(1, int(settings.aa_samples)))
+
+    instances = snapshot.instances
+    view_projection = camera.projection_matrix @ camera.view_matrix
+    if instances:
+        meshes = [snapshot.meshes[i.mesh_key] for i in instances]
+        visible = visible_mask(
+            np.array([m.bounds_min for m in meshes]),
+            np.array([m.bounds_max for m in meshes]),
+            np.array([i.matrix_world for i in instances]),
+            view_projection,
+        )
+    else:
+        meshes, visible = [], np.zeros(0, dtype=bool)
+    plan.culled_count = int((~visible).sum())
+
+    for index in np.flatnonzero(visible):
+        instance, mesh = instances[index], meshes[index]
+        flip = bool(np.linalg.det(instance.matrix_world[:3, :3]) < 0.0)
+        for slot, _first, count in mesh.material_ranges:
+            material_key = instance.materials[slot] if slot < len(instance.materials) else None
+            material = snapshot.materials.get(material_key)
+            plan.draws.append(
+                DrawItem(
+                    int(index),
+                    mesh.key,
+                    material_key,
+                    slot,
+                    _variant_for(instance, material),
+                    count,
+                    flip,
+                )
+            )
+            plan.triangle_count += count
+
+    if not plan.draws:
+        # Nothing to draw: every AA sample would be the same flat background.
+        plan.samples = 1
+        plan.passes.append("background[0]")
+        return plan
+    for s in range(plan.samples):
+        plan.passes.append(f"surface[{s}]")
+        if plan.samples > 1:
+            plan.passes.append(f"accumulate[{s}]")
+    return plan
+
+
+def describe(plan: FramePlan) -> str:
+    kinds = []
+    for name in plan.passes:
+        kind = name.split("[")[0]
+        if kind not in kinds:
+            kinds.append(kind)
+    return (
+        f"{plan.width}x{plan.height} {plan.samples} AA | "
+        + " + ".join(f"{k}×{plan.samples}" for k in kinds)
+        + f" | {len(plan.draws)} draws, {plan.triangle_count} tris, {plan.culled_count} culled"
+    )

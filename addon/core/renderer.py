@@ -1,0 +1,245 @@
+"""Runs a frame plan on the GPU: the one renderer behind F12, batch renders and the viewport."""
+
+import time
+from dataclasses import dataclass, field
+
+import gpu
+import numpy as np
+from gpu_extras.batch import batch_for_shader
+
+from . import shader_variants
+from .aa_pattern import jitter_projection, sample_offsets
+from .frame_plan import plan_frame
+from .frame_targets import BACKGROUND_DEPTH, FrameTargets
+from .gpu_meshes import GpuMeshCache
+from .gpu_textures import GpuTextureCache
+from .light_block import pack_lights
+from .shader_library import ShaderCache
+
+
+def _gl_matrix(m) -> list:
+    """Column-major flat list, as the gpu module's uniform_float expects for a mat4."""
+    return np.asarray(m, dtype=np.float32).T.ravel().tolist()
+
+
+def _frame_block(view, view_projection) -> np.ndarray:
+    """FrameBlock (std140): two column-major mat4."""
+    return np.concatenate(
+        [np.asarray(m, dtype=np.float32).T.ravel() for m in (view, view_projection)]
+    )
+
+
+def read_texture(texture, channels: int) -> np.ndarray:
+    """(height, width, channels) float32, rows bottom-up.
+
+    The gpu Buffer's multi-dimensional buffer protocol has wrong strides in Blender 5.0,
+    so it is flattened before NumPy sees it.
+    """
+    buffer = texture.read()
+    buffer.dimensions = texture.width * texture.height * channels
+    return np.asarray(buffer, dtype=np.float32).reshape(texture.height, texture.width, channels)
+
+
+@dataclass
+class FrameOutput:
+    targets: FrameTargets
+    plan: object
+    stats: dict = field(default_factory=dict)
+
+    @property
+    def color_texture(self):
+        return self.targets.accum if self.plan.samples > 1 else self.targets.sample_color
+
+    def read_color(self) -> np.ndarray:
+        return read_texture(self.color_texture, 4)
+
+    def read_depth(self) -> np.ndarray:
+        return read_texture(self.targets.depth_out, 1)[..., 0]
+
+
+class _PassTimer:
+    """Milliseconds per pass. GPU calls return before the work is done, so with `sync`
+    each pass ends with a one-pixel readback that waits for it."""
+
+    def __init__(self, sync: bool):
+        self.sync = sync
+        self.passes = []
+
+    def run(self, name, framebuffer, work):
+        start = time.perf_counter()
+        with framebuffer.bind():
+            work(framebuffer)
+            if self.sync:
+                framebuffer.read_color(0, 0, 1, 1, 4, 0, "FLOAT")
+        self.passes.append({"name": name, "ms": 1000.0 * (time.perf_counter() - start)})
+
+
+class Renderer:
+    def __init__(self):
+        self.shaders = ShaderCache()
+        self.meshes = GpuMeshCache()
+        self.textures = GpuTextureCache()
+        self._targets = None
+        self._fullscreen = None
+
+    def free(self):
+        self.shaders.clear()
+        self.meshes.clear()
+        self.textures.clear()
+        self._targets = None
+        self._fullscreen = None
+
+    def _frame_targets(self, width, height) -> FrameTargets:
+        if self._targets is None or self._targets.size != (width, height):
+            self._targets = None  # release the old ones before allocating
+            self._targets = FrameTargets(width, height)
+        return self._targets
+
+    def render(self, snapshot, camera, settings, *, progress=None, should_stop=None, sync=False):
+        """Render `snapshot` from `camera`; returns a FrameOutput (GPU textures + stats)."""
+        start = time.perf_counter()
+        compiled_before = self.shaders.compiled_count
+        plan = plan_frame(snapshot, camera, settings)
+        targets = self._frame_targets(plan.width, plan.height)
+        timer = _PassTimer(sync)
+        background = (
+            *np.asarray(snapshot.world_color, dtype=np.float32)[:3],
+            0.0 if settings.film_transparent else 1.0,
+        )
+        offsets = sample_offsets(plan.samples, settings.filter_size)
+        draws = self._prepare_draws(snapshot, plan) if plan.draws else []
+        light_ubo = gpu.types.GPUUniformBuf(pack_lights(snapshot.lights, snapshot.world_color))
+        accumulate = self._accumulate_shader() if plan.samples > 1 else None
+        if plan.samples > 1:
+            targets.accum.clear(format="FLOAT", value=(0.0, 0.0, 0.0, 0.0))
+        draw_calls = 0
+
+        for s in range(plan.samples):
+            if should_stop is not None and should_stop():
+                break
+            fb = targets.first_sample_fb if s == 0 else targets.sample_fb
+            view_projection = (
+                jitter_projection(camera.projection_matrix, offsets[s], plan.width, plan.height)
+                @ camera.view_matrix
+            )
+
+            depth_target = targets.depth_out if s == 0 else targets.sample_view_depth
+
+            frame_ubo = gpu.types.GPUUniformBuf(_frame_block(camera.view_matrix, view_projection))
+
+            def draw_sample(framebuffer, frame_ubo=frame_ubo, depth_target=depth_target):
+                framebuffer.clear(color=background, depth=1.0)
+                depth_target.clear(format="FLOAT", value=(BACKGROUND_DEPTH,))
+                self._draw_surfaces(draws, frame_ubo, light_ubo)
+
+            timer.run(f"{'surface' if draws else 'background'}[{s}]", fb, draw_sample)
+            draw_calls += len(draws)
+            if accumulate is not None:
+                timer.run(
+                    f"accumulate[{s}]",
+                    targets.accum_fb,
+                    lambda f: self._accumulate(accumulate, targets, 1.0 / plan.samples),
+                )
+                draw_calls += 1
+            if progress is not None:
+                progress((s + 1) / plan.samples)
+
+        stats = {
+            "width": plan.width,
+            "height": plan.height,
+            "samples": plan.samples,
+            "passes": timer.passes,
+            "draw_calls": draw_calls,
+            "triangles": plan.triangle_count * plan.samples,
+            "objects_culled": plan.culled_count,
+            "shader_variants_compiled": self.shaders.compiled_count - compiled_before,
+            "total_ms": 1000.0 * (time.perf_counter() - start),
+        }
+        return FrameOutput(targets=targets, plan=plan, stats=stats)
+
+    # -- geometry -------------------------------------------------------------------------
+
+    def _prepare_draws(self, snapshot, plan):
+        """Resolve each draw to GPU objects and uniforms once per frame, not per sample."""
+        used_meshes, used_textures, prepared = set(), set(), []
+        gpu_meshes = {}
+        for item in plan.draws:
+            mesh = snapshot.meshes[item.mesh_key]
+            if item.mesh_key not in gpu_meshes:
+                gpu_meshes[item.mesh_key] = self.meshes.get(mesh)
+                used_meshes.add(item.mesh_key)
+            batch = next(b for slot, b, _n in gpu_meshes[item.mesh_key].batches if slot == item.slot)
+            instance = snapshot.instances[item.instance_index]
+            material = snapshot.materials.get(item.material_key)
+            texture = None
+            if "LUCENT_BASE_TEXTURE" in item.variant:
+                texture = self.textures.get(snapshot.textures[material.base_texture])
+                used_textures.add(material.base_texture)
+            shader = self.shaders.get(
+                ("surface", item.variant), lambda v=item.variant: shader_variants.surface_info(v)
+            )
+            model = instance.matrix_world
+            try:
+                normal_matrix = np.linalg.inv(model[:3, :3]).T
+            except np.linalg.LinAlgError:
+                normal_matrix = np.zeros((3, 3))  # a zero-scale object: safe_normalize gives 0
+            color = material.base_color if material is not None else (0.8, 0.8, 0.8, 1.0)
+            shaded = "LUCENT_HOLDOUT" not in item.variant
+            textured = texture is not None
+            prepared.append(
+                (shader, batch, texture, _gl_matrix(model), _gl_matrix(normal_matrix),
+                 tuple(color) if shaded and not textured else None, shaded, item.flip_winding)
+            )
+        self.meshes.keep_only(used_meshes)
+        self.textures.keep_only(used_textures)
+        return prepared
+
+    def _draw_surfaces(self, draws, frame_ubo, light_ubo):
+        gpu.state.depth_test_set("LESS_EQUAL")
+        gpu.state.depth_mask_set(True)
+        current = None
+        try:
+            # Uniforms a variant compiles out (a holdout has no lights) must not be set.
+            for shader, batch, texture, model, normal, color, shaded, flip in draws:
+                if shader is not current:
+                    shader.bind()
+                    shader.uniform_block("frame_block", frame_ubo)
+                    if shaded:
+                        shader.uniform_block("light_block", light_ubo)
+                    current = shader
+                shader.uniform_float("model_matrix", model)
+                if shaded:
+                    shader.uniform_float("normal_matrix", normal)
+                if color is not None:
+                    shader.uniform_float("base_color", color)
+                if texture is not None:
+                    shader.uniform_sampler("base_texture", texture)
+                gpu.state.front_facing_set(flip)
+                batch.draw(shader)
+        finally:
+            gpu.state.front_facing_set(False)
+            gpu.state.depth_test_set("NONE")
+            gpu.state.depth_mask_set(False)
+
+    # -- accumulation -----------------------------------------------------------------------
+
+    def _accumulate_shader(self):
+        return self.shaders.get(("accumulate", ()), shader_variants.accumulate_info)
+
+    def _fullscreen_batch(self, shader):
+        if self._fullscreen is None:
+            corners = [(-1.0, -1.0), (3.0, -1.0), (-1.0, 3.0)]
+            self._fullscreen = batch_for_shader(shader, "TRIS", {"corner": corners})
+        return self._fullscreen
+
+    def _accumulate(self, shader, targets, weight):
+        gpu.state.blend_set("ADDITIVE_PREMULT")
+        try:
+            shader.bind()
+            shader.uniform_float("sample_weight", weight)
+            shader.uniform_sampler("sample_color", targets.sample_color)
+            self._fullscreen_batch(shader).draw(shader)
+        finally:
+            gpu.state.blend_set("NONE")
+
+

@@ -1,0 +1,97 @@
+"""The scene snapshot: everything a frame needs, as plain NumPy arrays and dataclasses.
+
+Built from Blender's depsgraph by `addon/snapshot/`, consumed by the renderer core. Keeping this
+boundary plain is what lets F12, `blender -b` and the viewport share one renderer.
+"""
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+@dataclass
+class MeshData:
+    """One evaluated mesh, expanded to corners (one GPU vertex per face corner)."""
+
+    key: tuple
+    positions: np.ndarray  # (corners, 3) float32, object space
+    normals: np.ndarray  # (corners, 3) float32, Blender's corner normals (flat/smooth/custom)
+    uvs: np.ndarray | None  # (corners, 2) float32, the render UV map
+    tangents: np.ndarray | None  # (corners, 4) float32, MikkTSpace tangent + bitangent sign
+    triangles: np.ndarray  # (tris, 3) uint32 corner indices, sorted by material slot
+    material_ranges: list  # [(slot, first_triangle, triangle_count)]
+    bounds_min: np.ndarray  # (3,) object-space box
+    bounds_max: np.ndarray
+
+    @property
+    def triangle_count(self) -> int:
+        return len(self.triangles)
+
+
+@dataclass
+class TextureData:
+    key: str
+    pixels: np.ndarray  # (height, width, 4) float32, scene-linear, rows bottom-up
+
+
+@dataclass
+class MaterialData:
+    key: str
+    base_color: tuple = (0.8, 0.8, 0.8, 1.0)
+    base_texture: str | None = None  # TextureData key
+    uv_map: str | None = None  # None: the mesh's active render UV map
+    needs_tangents: bool = False
+
+
+@dataclass
+class InstanceData:
+    mesh_key: tuple
+    matrix_world: np.ndarray  # (4, 4) float64
+    materials: tuple  # MaterialData key per slot (None: default material)
+    holdout: bool = False
+    name: str = ""
+
+
+@dataclass
+class LightData:
+    """A light in radiometric units (see core/light_units.py for the conversion)."""
+
+    kind: str  # 'POINT' | 'SUN' | 'SPOT' | 'AREA'
+    position: np.ndarray  # (3,) world
+    axis: np.ndarray  # (3,) unit direction the light shines along
+    intensity: np.ndarray  # (3,) W/sr (point, spot, area on axis) or W/m^2 (sun)
+    spot_cos_half: float = -1.0
+    spot_smooth: float = 0.0
+    radius: float = 0.0
+    casts_shadow: bool = True
+    name: str = ""
+
+
+@dataclass
+class CameraData:
+    """View and projection as Blender computes them for this camera and output size."""
+
+    view_matrix: np.ndarray  # (4, 4) world -> camera
+    projection_matrix: np.ndarray  # (4, 4) OpenGL clip space
+    width: int
+    height: int
+    is_orthographic: bool = False
+
+
+@dataclass
+class RenderSettings:
+    aa_samples: int = 8
+    filter_size: float = 1.5  # Blender's pixel filter width, in pixels
+    film_transparent: bool = False
+    use_depth_pass: bool = False
+
+
+@dataclass
+class SceneSnapshot:
+    meshes: dict = field(default_factory=dict)  # key -> MeshData
+    instances: list = field(default_factory=list)  # [InstanceData]
+    materials: dict = field(default_factory=dict)  # key -> MaterialData
+    textures: dict = field(default_factory=dict)  # key -> TextureData
+    lights: list = field(default_factory=list)  # [LightData]
+    world_color: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    warnings: list = field(default_factory=list)

@@ -1,0 +1,75 @@
+"""The LUCENT RenderEngine: Blender's entry points, each a thin call into the renderer."""
+
+import traceback
+
+import bpy
+
+from .core.errors import LucentError
+from .final_render import free_final_renderer, render_frame
+from .viewport import ViewportSession, blit
+
+
+class LucentRenderEngine(bpy.types.RenderEngine):
+    bl_idname = "LUCENT"
+    bl_label = "Lucent"
+    bl_use_gpu_context = True
+    bl_use_preview = True
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.viewport = None
+
+    def _fail(self, exc):
+        message = f"Lucent: {exc}" if isinstance(exc, LucentError) else (
+            f"Lucent: internal error: {type(exc).__name__}: {exc}"
+        )
+        if not isinstance(exc, LucentError):
+            traceback.print_exc()
+        self.error_set(message)
+        self.report({"ERROR"}, message)
+
+    def render(self, depsgraph):
+        try:
+            render_frame(self, depsgraph)
+        except Exception as exc:  # never let an exception escape into Blender's render loop
+            free_final_renderer()
+            self._fail(exc)
+
+    def update_render_passes(self, scene=None, renderlayer=None):
+        self.register_pass(scene, renderlayer, "Combined", 4, "RGBA", "COLOR")
+        if renderlayer.use_pass_z:
+            self.register_pass(scene, renderlayer, "Depth", 1, "Z", "VALUE")
+
+    def view_update(self, context, depsgraph):
+        try:
+            if self.viewport is None:
+                self.viewport = ViewportSession()
+            self.viewport.update(depsgraph)
+        except Exception as exc:
+            self._viewport_failed(exc)
+
+    def view_draw(self, context, depsgraph):
+        try:
+            if self.viewport is None:
+                self.viewport = ViewportSession()
+            output = self.viewport.render_view(depsgraph, context.region, context.region_data)
+            blit(self, depsgraph.scene, output.color_texture)
+        except Exception as exc:
+            self._viewport_failed(exc)
+
+    def _viewport_failed(self, exc):
+        if not isinstance(exc, LucentError):
+            traceback.print_exc()
+        self.update_stats("", f"Lucent error: {exc}")
+        if self.viewport is not None:
+            self.viewport.free()
+        self.viewport = None
+
+
+def register():
+    bpy.utils.register_class(LucentRenderEngine)
+
+
+def unregister():
+    # GPU objects are freed with the renderer inside a render (GPU context active), not here.
+    bpy.utils.unregister_class(LucentRenderEngine)

@@ -1,0 +1,126 @@
+"""Walks depsgraph.object_instances once and fills a SceneSnapshot."""
+
+import numpy as np
+
+from ..core.scene_data import InstanceData, RenderSettings, SceneSnapshot
+from .lights import extract_light
+from .materials import extract_material
+from .meshes import extract_mesh
+from .world import world_radiance
+
+MESH_LIKE = {"MESH", "CURVE", "SURFACE", "FONT", "META"}
+
+
+def render_settings(scene, view_layer, *, viewport=False) -> RenderSettings:
+    props = scene.lucent
+    return RenderSettings(
+        aa_samples=props.viewport_aa_samples if viewport else props.aa_samples,
+        filter_size=scene.render.filter_size,
+        film_transparent=scene.render.film_transparent,
+        use_depth_pass=bool(view_layer.use_pass_z) and not viewport,
+    )
+
+
+def _holdout(obj, view_layer) -> bool:
+    if getattr(obj, "is_holdout", False):
+        return True
+    try:
+        return bool(obj.original.holdout_get(view_layer=view_layer))
+    except (AttributeError, TypeError, RuntimeError):
+        return False
+
+
+class SnapshotBuilder:
+    """Builds snapshots; keeps extracted meshes by key until their object's geometry changes."""
+
+    def __init__(self):
+        self._meshes = {}
+        self._geometry_version = {}
+
+    def geometry_changed(self, object_name: str):
+        self._geometry_version[object_name] = self._geometry_version.get(object_name, 0) + 1
+
+    def build(self, depsgraph) -> SceneSnapshot:
+        snap = SceneSnapshot()
+        view_layer = depsgraph.view_layer_eval
+        materials = {}
+        mesh_uv_maps = {}
+        used_keys = set()
+        for inst in depsgraph.object_instances:
+            obj = inst.object
+            if obj.type == "LIGHT":
+                light = extract_light(obj.data, inst.matrix_world, obj.name)
+                if light is not None:
+                    snap.lights.append(light)
+                continue
+            if obj.type not in MESH_LIKE or not inst.show_self:
+                continue
+            if not getattr(obj, "visible_camera", True):
+                continue
+            slot_materials = []
+            for slot in obj.material_slots:
+                material = slot.material
+                if material is None:
+                    slot_materials.append(None)
+                    continue
+                if material.name_full not in materials:
+                    materials[material.name_full] = extract_material(
+                        material, snap.textures, snap.warnings
+                    )
+                slot_materials.append(material.name_full)
+            key = self._mesh_key(inst, obj)
+            if key not in snap.meshes:
+                uv_maps = {materials[m].uv_map for m in slot_materials if m} - {None}
+                needs_tangents = any(materials[m].needs_tangents for m in slot_materials if m)
+                mesh = self._extract(obj, key, next(iter(uv_maps), None), needs_tangents)
+                if mesh is None:
+                    continue
+                snap.meshes[key] = mesh
+                mesh_uv_maps[key] = uv_maps
+            used_keys.add(key)
+            if len(mesh_uv_maps[key]) > 1:
+                snap.warnings.append(f"{obj.name}: materials use several UV maps; using one")
+            snap.instances.append(
+                InstanceData(
+                    mesh_key=key,
+                    matrix_world=np.array(inst.matrix_world, dtype=np.float64),
+                    materials=tuple(slot_materials),
+                    holdout=_holdout(obj, view_layer),
+                    name=obj.name,
+                )
+            )
+        for key in set(self._meshes) - used_keys:
+            del self._meshes[key]
+        snap.materials = materials
+        snap.world_color = world_radiance(depsgraph.scene.world, snap.warnings)
+        return snap
+
+    def _mesh_key(self, inst, obj) -> tuple:
+        owner = inst.parent.original.name_full if inst.is_instance and inst.parent else ""
+        versions = (
+            self._geometry_version.get(obj.original.name_full, 0),
+            self._geometry_version.get(owner, 0),
+        )
+        if obj.type == "MESH":
+            # The evaluated mesh is shared by every instance of it in this depsgraph.
+            return ("mesh", obj.data.as_pointer(), obj.original.name_full, owner, versions)
+        return ("object", obj.original.name_full, owner, inst.random_id, versions)
+
+    def _extract(self, obj, key, uv_map, needs_tangents):
+        cached = self._meshes.get(key)
+        if cached is not None:
+            return cached
+        if obj.type == "MESH":
+            mesh = extract_mesh(obj.data, key, uv_map=uv_map, need_tangents=needs_tangents)
+        else:
+            temp = obj.to_mesh()
+            if temp is None:
+                return None
+            try:
+                mesh = extract_mesh(temp, key, uv_map=uv_map, need_tangents=needs_tangents)
+            finally:
+                obj.to_mesh_clear()
+        if mesh.triangle_count == 0:
+            return None
+        self._meshes[key] = mesh
+        return mesh

@@ -1,0 +1,73 @@
+"""Materials to MaterialData: the Principled BSDF's Base Color (a value or an Image Texture on
+a UV map), a Diffuse BSDF's Color, else the material's viewport colour."""
+
+import numpy as np
+
+from ..core.scene_data import MaterialData, TextureData
+
+MISSING_TEXTURE_COLOR = (1.0, 0.0, 1.0, 1.0)  # Blender's colour for an image it cannot load
+_COLOR_INPUTS = {"BSDF_PRINCIPLED": "Base Color", "BSDF_DIFFUSE": "Color"}
+
+
+def _surface_node(tree):
+    outputs = [n for n in tree.nodes if n.type == "OUTPUT_MATERIAL"]
+    active = [n for n in outputs if n.is_active_output] or outputs
+    if not active:
+        return None
+    surface = active[0].inputs.get("Surface")
+    if surface is None or not surface.is_linked:
+        return None
+    return surface.links[0].from_node
+
+
+def srgb_to_linear(c: np.ndarray) -> np.ndarray:
+    """IEC 61966-2-1 transfer function (what Blender's 'sRGB' colour space decodes)."""
+    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+
+
+def extract_image(image, warnings) -> TextureData | None:
+    width, height = image.size
+    if width == 0 or height == 0 or not image.has_data and not image.pixels:
+        warnings.append(f"image {image.name!r} has no pixels (missing file?)")
+        return None
+    pixels = np.empty(width * height * 4, dtype=np.float32)
+    image.pixels.foreach_get(pixels)
+    pixels = pixels.reshape(height, width, 4)
+    space = image.colorspace_settings.name
+    if not image.is_float and space == "sRGB":
+        pixels[..., :3] = srgb_to_linear(pixels[..., :3])
+    elif space not in ("sRGB", "Linear Rec.709", "Non-Color", "Linear"):
+        warnings.append(f"image {image.name!r}: colour space {space!r} read as linear")
+    return TextureData(key=image.name_full, pixels=pixels)
+
+
+def extract_material(material, textures, warnings) -> MaterialData:
+    data = MaterialData(key=material.name_full, base_color=tuple(material.diffuse_color))
+    tree = material.node_tree if getattr(material, "use_nodes", True) else None
+    node = _surface_node(tree) if tree is not None else None
+    if node is None or node.type not in _COLOR_INPUTS:
+        return data
+    socket = node.inputs[_COLOR_INPUTS[node.type]]
+    if not socket.is_linked:
+        data.base_color = tuple(socket.default_value)
+        return data
+    source = socket.links[0].from_node
+    if source.type != "TEX_IMAGE" or source.image is None:
+        warnings.append(
+            f"material {material.name!r}: {socket.name} comes from a {source.type} node, "
+            "which Lucent does not evaluate; using its unlinked value"
+        )
+        data.base_color = tuple(socket.default_value)
+        return data
+    image = source.image
+    if image.name_full not in textures:
+        texture = extract_image(image, warnings)
+        if texture is None:
+            data.base_color = MISSING_TEXTURE_COLOR
+            return data
+        textures[image.name_full] = texture
+    data.base_texture = image.name_full
+    vector = source.inputs.get("Vector")
+    if vector is not None and vector.is_linked and vector.links[0].from_node.type == "UVMAP":
+        data.uv_map = vector.links[0].from_node.uv_map or None
+    return data

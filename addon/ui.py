@@ -1,0 +1,79 @@
+"""Lucent's panels, and Blender's own panels enabled for the LUCENT engine."""
+
+import bpy
+
+ENGINE = "LUCENT"
+
+# Blender panels that show settings Lucent reads (format, output, colour management, lights,
+# materials, world), reused rather than redrawn.
+BLENDER_PANELS = (
+    "EEVEE_MATERIAL_PT_context_material",
+    "EEVEE_MATERIAL_PT_surface",
+    "EEVEE_WORLD_PT_surface",
+    "DATA_PT_context_light",
+    "DATA_PT_preview",
+    "DATA_PT_EEVEE_light",
+    "DATA_PT_spot",
+    "DATA_PT_light",
+    "MATERIAL_PT_preview",
+    "WORLD_PT_context_world",
+    "RENDER_PT_color_management",
+    "RENDER_PT_color_management_curves",
+)
+
+
+class LucentPanel:
+    bl_space_type = "PROPERTIES"
+    bl_region_type = "WINDOW"
+    bl_context = "render"
+    COMPAT_ENGINES = {ENGINE}
+
+    @classmethod
+    def poll(cls, context):
+        return context.engine in cls.COMPAT_ENGINES
+
+
+class LUCENT_PT_sampling(LucentPanel, bpy.types.Panel):
+    bl_label = "Sampling"
+
+    def draw(self, context):
+        layout = self.layout
+        layout.use_property_split = True
+        props = context.scene.lucent
+        col = layout.column(align=True)
+        col.prop(props, "aa_samples", text="Render")
+        col.prop(props, "viewport_aa_samples", text="Viewport")
+
+
+class LUCENT_PT_film(LucentPanel, bpy.types.Panel):
+    bl_label = "Film"
+
+    def draw(self, context):
+        layout = self.layout
+        layout.use_property_split = True
+        rd = context.scene.render
+        layout.prop(rd, "filter_size")
+        layout.prop(rd, "film_transparent", text="Transparent")
+
+
+CLASSES = (LUCENT_PT_sampling, LUCENT_PT_film)
+
+
+def _blender_panels():
+    panels = [getattr(bpy.types, name, None) for name in BLENDER_PANELS]
+    panels += [p for p in bpy.types.Panel.__subclasses__() if "BLENDER_RENDER" in getattr(p, "COMPAT_ENGINES", ())]
+    return [p for p in panels if p is not None and hasattr(p, "COMPAT_ENGINES")]
+
+
+def register():
+    for cls in CLASSES:
+        bpy.utils.register_class(cls)
+    for panel in _blender_panels():
+        panel.COMPAT_ENGINES.add(ENGINE)
+
+
+def unregister():
+    for panel in _blender_panels():
+        panel.COMPAT_ENGINES.discard(ENGINE)
+    for cls in reversed(CLASSES):
+        bpy.utils.unregister_class(cls)

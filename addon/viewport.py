@@ -1,0 +1,46 @@
+"""The viewport's Rendered mode: the same renderer as F12, drawn through Blender's display
+transform. Everything but the final blit is in `render_view`, which tests call with a
+stand-in region (width, height) and region data (view_matrix, window_matrix)."""
+
+import gpu
+from gpu_extras.presets import draw_texture_2d
+
+from .core.renderer import Renderer
+from .snapshot import SnapshotBuilder
+from .snapshot.builder import render_settings
+from .snapshot.camera import camera_from_view
+
+
+class ViewportSession:
+    def __init__(self):
+        self.builder = SnapshotBuilder()
+        self.renderer = Renderer()
+        self.snapshot = None
+        self.settings = None
+
+    def update(self, depsgraph):
+        for update in depsgraph.updates:
+            if update.is_updated_geometry:
+                self.builder.geometry_changed(getattr(update.id.original, "name_full", ""))
+        self.snapshot = self.builder.build(depsgraph)
+        self.settings = render_settings(depsgraph.scene, depsgraph.view_layer_eval, viewport=True)
+
+    def render_view(self, depsgraph, region, region_data):
+        if self.snapshot is None:
+            self.update(depsgraph)
+        camera = camera_from_view(
+            region_data.view_matrix, region_data.window_matrix, region.width, region.height
+        )
+        return self.renderer.render(self.snapshot, camera, self.settings)
+
+    def free(self):
+        self.renderer.free()
+
+
+def blit(engine, scene, texture):
+    """Draw the scene-linear frame with Blender's colour management (the display shader)."""
+    gpu.state.blend_set("ALPHA_PREMULT")
+    engine.bind_display_space_shader(scene)
+    draw_texture_2d(texture, (0, 0), texture.width, texture.height)
+    engine.unbind_display_space_shader()
+    gpu.state.blend_set("NONE")

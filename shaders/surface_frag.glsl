@@ -1,0 +1,32 @@
+/* Surface fragment stage: per-pixel lighting of one material by every light in the block,
+ * plus the world as constant ambient. Needs guards, lights, diffuse, texture_sampling. */
+void main()
+{
+  out_depth = v_depth;
+#ifdef LUCENT_HOLDOUT
+  out_color = vec4(0.0);
+#else
+  /* Cycles shades the side the camera sees: flip the normal on back faces. */
+  vec3 N = safe_normalize(v_normal);
+  N = gl_FrontFacing ? N : -N;
+#  ifdef LUCENT_BASE_TEXTURE
+  vec3 albedo = texture_linear_repeat(base_texture, v_uv).rgb;
+#  else
+  vec3 albedo = base_color.rgb;
+#  endif
+  /* Uniform environment of radiance A over the hemisphere: integral of A * (albedo/pi) * cos
+   * gives albedo * A. */
+  vec3 radiance = albedo * light_block.ambient_count.rgb;
+  int count = int(light_block.ambient_count.w);
+  for (int i = 0; i < count; i++) {
+    LightSample s = light_sample(int(light_block.position_kind[i].w),
+                                 light_block.position_kind[i].xyz,
+                                 light_block.axis[i].xyz,
+                                 light_block.intensity[i].rgb,
+                                 light_block.shape[i],
+                                 v_world_position);
+    radiance += albedo * diffuse_lambert(dot(N, s.L)) * s.irradiance;
+  }
+  out_color = vec4(radiance, 1.0);
+#endif
+}
