@@ -80,11 +80,13 @@ def build_demo_scene(scene=None):
         bmesh.ops.create_cube(bm, size=1.4, calc_uvs=True)
 
     def cone(bm):
-        bmesh.ops.create_cone(bm, cap_ends=True, segments=40, radius1=0.8, radius2=0.0,
-                              depth=1.8, calc_uvs=True)
+        bmesh.ops.create_cone(
+            bm, cap_ends=True, segments=40, radius1=0.8, radius2=0.0, depth=1.8, calc_uvs=True
+        )
 
-    _mesh_object("Ground", plane, _principled("Checker", (0.8, 0.8, 0.8), _checker_image()),
-                 (0, 0, 0))
+    _mesh_object(
+        "Ground", plane, _principled("Checker", (0.8, 0.8, 0.8), _checker_image()), (0, 0, 0)
+    )
     _mesh_object("Sphere", sphere, _principled("Red", (0.8, 0.1, 0.08)), (0, 0, 1.0), True)
     cube_obj = _mesh_object("Cube", cube, _principled("Blue", (0.1, 0.25, 0.8)), (2.2, 0.6, 0.7))
     cube_obj.rotation_euler.z = math.radians(25)
@@ -92,8 +94,15 @@ def build_demo_scene(scene=None):
 
     _light("Sun", "SUN", 2.0, (0, 0, 6), (math.radians(40), 0, math.radians(30)))
     _light("Point", "POINT", 300.0, (-3.0, -2.5, 3.5), shadow_soft_size=0.1)
-    _light("Spot", "SPOT", 500.0, (3.0, -3.0, 4.0), (math.radians(45), 0, math.radians(45)),
-           spot_size=math.radians(50), spot_blend=0.3)
+    _light(
+        "Spot",
+        "SPOT",
+        500.0,
+        (3.0, -3.0, 4.0),
+        (math.radians(45), 0, math.radians(45)),
+        spot_size=math.radians(50),
+        spot_blend=0.3,
+    )
 
     cam_data = bpy.data.cameras.new("Camera")
     cam_data.lens = 35

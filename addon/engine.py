@@ -20,8 +20,10 @@ class LucentRenderEngine(bpy.types.RenderEngine):
         self.viewport = None
 
     def _fail(self, exc):
-        message = f"Lucent: {exc}" if isinstance(exc, LucentError) else (
-            f"Lucent: internal error: {type(exc).__name__}: {exc}"
+        message = (
+            f"Lucent: {exc}"
+            if isinstance(exc, LucentError)
+            else (f"Lucent: internal error: {type(exc).__name__}: {exc}")
         )
         if not isinstance(exc, LucentError):
             traceback.print_exc()

@@ -61,7 +61,11 @@ CLASSES = (LUCENT_PT_sampling, LUCENT_PT_film)
 
 def _blender_panels():
     panels = [getattr(bpy.types, name, None) for name in BLENDER_PANELS]
-    panels += [p for p in bpy.types.Panel.__subclasses__() if "BLENDER_RENDER" in getattr(p, "COMPAT_ENGINES", ())]
+    panels += [
+        p
+        for p in bpy.types.Panel.__subclasses__()
+        if "BLENDER_RENDER" in getattr(p, "COMPAT_ENGINES", ())
+    ]
     return [p for p in panels if p is not None and hasattr(p, "COMPAT_ENGINES")]
 
 

@@ -13,7 +13,9 @@ def load_lucent(register=True):
     module = sys.modules.get(PACKAGE)
     if module is None:
         spec = importlib.util.spec_from_file_location(
-            PACKAGE, ROOT / "addon" / "__init__.py", submodule_search_locations=[str(ROOT / "addon")]
+            PACKAGE,
+            ROOT / "addon" / "__init__.py",
+            submodule_search_locations=[str(ROOT / "addon")],
         )
         module = importlib.util.module_from_spec(spec)
         sys.modules[PACKAGE] = module

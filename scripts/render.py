@@ -74,8 +74,7 @@ def main(argv=None):
             print(f"frame {frame} ({i}/{len(frames)}): FAILED: {exc}", flush=True)
             return 1
         print(
-            f"frame {frame} ({i}/{len(frames)}): {target} "
-            f"{time.perf_counter() - start:.2f} s",
+            f"frame {frame} ({i}/{len(frames)}): {target} " f"{time.perf_counter() - start:.2f} s",
             flush=True,
         )
     return 0

@@ -10,10 +10,12 @@
 #define LIGHT_AREA 3
 
 /* Blender/Cycles spot cone: zero outside the cone, a smoothstep over the blend region measured
- * in cos(angle) from the cone edge. `spot_smooth` = (1 - cos_half) * spot_blend. */
-float spot_attenuation(vec3 axis, vec3 to_point, float cos_half, float spot_smooth)
+ * in cos(angle) from the cone edge. `spot_smooth` = (1 - cos_half) * spot_blend. The angle is
+ * taken in the light's scaled local frame (`local` = R^T (P - light) / scale), so a spot with a
+ * non-uniform object scale has an elliptic cone, as in Cycles. */
+float spot_attenuation(vec3 local, float cos_half, float spot_smooth)
 {
-  float cos_angle = dot(axis, to_point);
+  float cos_angle = -local.z * inversesqrt(max(dot(local, local), LUCENT_MIN_LEN_SQ));
   if (cos_angle <= cos_half) {
     return 0.0;
   }
@@ -32,7 +34,17 @@ struct LightSample {
   vec3 irradiance;
 };
 
-LightSample light_sample(int kind, vec3 light_pos, vec3 axis, vec3 intensity, vec4 shape, vec3 P)
+/* `soft_radius_sq` is radius^2 for point/spot lights with Blender's soft falloff (Cycles then
+ * lights like a disc of that radius facing the point: 1 / (d^2 + r^2)), else 0.
+ * `spot_frame` rows turn P - light into the spot's scaled local frame. */
+LightSample light_sample(int kind,
+                         vec3 light_pos,
+                         vec3 axis,
+                         float soft_radius_sq,
+                         vec3 intensity,
+                         vec4 shape,
+                         mat3 spot_frame,
+                         vec3 P)
 {
   LightSample s;
   if (kind == LIGHT_SUN) {
@@ -41,11 +53,11 @@ LightSample light_sample(int kind, vec3 light_pos, vec3 axis, vec3 intensity, ve
     return s;
   }
   vec3 d = light_pos - P;
-  float dist_sq = max(dot(d, d), LUCENT_MIN_DIST_SQ);
+  float dist_sq = max(dot(d, d) + soft_radius_sq, LUCENT_MIN_DIST_SQ);
   s.L = safe_normalize(d);
   float falloff = 1.0 / dist_sq;
   if (kind == LIGHT_SPOT) {
-    falloff *= spot_attenuation(axis, -s.L, shape.x, shape.y);
+    falloff *= spot_attenuation(spot_frame * (-d), shape.x, shape.y);
   }
   else if (kind == LIGHT_AREA) {
     /* One-sided Lambertian emitter approximated as a point: I(theta) = I_axis * cos(theta). */

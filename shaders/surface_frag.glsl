@@ -19,11 +19,17 @@ void main()
   vec3 radiance = albedo * light_block.ambient_count.rgb;
   int count = int(light_block.ambient_count.w);
   for (int i = 0; i < count; i++) {
+    /* mat3 from rows: GLSL constructs by columns, so transpose. */
+    mat3 spot_frame = transpose(mat3(light_block.spot_x[i].xyz,
+                                     light_block.spot_y[i].xyz,
+                                     light_block.spot_z[i].xyz));
     LightSample s = light_sample(int(light_block.position_kind[i].w),
                                  light_block.position_kind[i].xyz,
                                  light_block.axis[i].xyz,
+                                 light_block.axis[i].w,
                                  light_block.intensity[i].rgb,
                                  light_block.shape[i],
+                                 spot_frame,
                                  v_world_position);
     radiance += albedo * diffuse_lambert(dot(N, s.L)) * s.irradiance;
   }

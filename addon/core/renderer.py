@@ -168,7 +168,9 @@ class Renderer:
             if item.mesh_key not in gpu_meshes:
                 gpu_meshes[item.mesh_key] = self.meshes.get(mesh)
                 used_meshes.add(item.mesh_key)
-            batch = next(b for slot, b, _n in gpu_meshes[item.mesh_key].batches if slot == item.slot)
+            batch = next(
+                b for slot, b, _n in gpu_meshes[item.mesh_key].batches if slot == item.slot
+            )
             instance = snapshot.instances[item.instance_index]
             material = snapshot.materials.get(item.material_key)
             texture = None
@@ -187,8 +189,16 @@ class Renderer:
             shaded = "LUCENT_HOLDOUT" not in item.variant
             textured = texture is not None
             prepared.append(
-                (shader, batch, texture, _gl_matrix(model), _gl_matrix(normal_matrix),
-                 tuple(color) if shaded and not textured else None, shaded, item.flip_winding)
+                (
+                    shader,
+                    batch,
+                    texture,
+                    _gl_matrix(model),
+                    _gl_matrix(normal_matrix),
+                    tuple(color) if shaded and not textured else None,
+                    shaded,
+                    item.flip_winding,
+                )
             )
         self.meshes.keep_only(used_meshes)
         self.textures.keep_only(used_textures)
@@ -241,5 +251,3 @@ class Renderer:
             self._fullscreen_batch(shader).draw(shader)
         finally:
             gpu.state.blend_set("NONE")
-
-

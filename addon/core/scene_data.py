@@ -62,7 +62,10 @@ class LightData:
     intensity: np.ndarray  # (3,) W/sr (point, spot, area on axis) or W/m^2 (sun)
     spot_cos_half: float = -1.0
     spot_smooth: float = 0.0
+    # Rows map (P - position) into the spot's local frame divided by the object scale.
+    spot_frame: np.ndarray = field(default_factory=lambda: np.eye(3))
     radius: float = 0.0
+    soft_radius_sq: float = 0.0  # radius^2 when Blender's soft falloff applies, else 0
     casts_shadow: bool = True
     name: str = ""
 

@@ -1,27 +1,45 @@
 """Blender lights to LightData in radiometric units."""
 
+import math
+
 import numpy as np
 
 from ..core.light_units import radiometric_intensity, spot_cone
 from ..core.scene_data import LightData
 
 
+def _area(light, scale) -> float:
+    sx = light.size * scale[0]
+    sy = (light.size_y if light.shape in ("RECTANGLE", "ELLIPSE") else light.size) * scale[1]
+    return sx * sy * (math.pi / 4.0 if light.shape in ("DISK", "ELLIPSE") else 1.0)
+
+
 def extract_light(light, matrix_world, name="") -> LightData | None:
     m = np.array(matrix_world, dtype=np.float64)
-    axis = -m[:3, 2]
-    length = np.linalg.norm(axis)
-    if length == 0.0 or light.type not in ("POINT", "SUN", "SPOT", "AREA"):
+    frame = m[:3, :3]
+    scale = np.linalg.norm(frame, axis=0)
+    if light.type not in ("POINT", "SUN", "SPOT", "AREA") or np.any(scale == 0.0):
         return None
+    rotation = frame / scale
     exposure = float(getattr(light, "exposure", 0.0))
+    unnormalized = 1.0
+    if light.type == "AREA" and not getattr(light, "normalize", True):
+        unnormalized = _area(light, scale)
+    radius = float(getattr(light, "shadow_soft_size", 0.0))
+    soft = light.type in ("POINT", "SPOT") and getattr(light, "use_soft_falloff", True)
     data = LightData(
         kind=light.type,
         position=m[:3, 3].copy(),
-        axis=axis / length,
-        intensity=radiometric_intensity(light.type, light.color, light.energy, exposure),
-        radius=float(getattr(light, "shadow_soft_size", 0.0)),
+        axis=-rotation[:, 2],
+        intensity=radiometric_intensity(
+            light.type, light.color, light.energy, exposure, unnormalized
+        ),
+        radius=radius,
+        soft_radius_sq=radius * radius if soft else 0.0,
         casts_shadow=bool(light.use_shadow),
         name=name,
     )
     if light.type == "SPOT":
         data.spot_cos_half, data.spot_smooth = spot_cone(light.spot_size, light.spot_blend)
+        data.spot_frame = rotation.T / scale[:, None]
     return data

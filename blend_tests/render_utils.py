@@ -1,0 +1,55 @@
+"""Render the current scene and read every pass back as float32 arrays (top row first)."""
+
+from pathlib import Path
+
+import bpy
+import numpy as np
+import OpenEXR
+
+
+def render_passes(scene, folder, name="render") -> dict:
+    """Render `scene` to a 32-bit multilayer EXR in `folder`; returns {pass: array}.
+
+    Combined is (height, width, 4); one-channel passes (Depth) are (height, width).
+    """
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    settings = scene.render.image_settings
+    settings.media_type = "MULTI_LAYER_IMAGE"  # Blender 5.0: multilayer EXR
+    settings.file_format = "OPEN_EXR_MULTILAYER"
+    settings.color_depth = "32"
+    settings.exr_codec = "NONE"
+    for old in folder.glob(f"{name}*.exr"):
+        old.unlink()
+    scene.render.filepath = str(folder / name)
+    bpy.ops.render.render(write_still=True)
+    files = sorted(folder.glob(f"{name}*.exr"))
+    if not files:
+        raise AssertionError("the render wrote no file")
+    return read_multilayer_exr(files[-1])
+
+
+def read_multilayer_exr(path) -> dict:
+    # Blender 5.0 writes each pass as its own part of a multi-part EXR.
+    exr = OpenEXR.File(str(path), separate_channels=True)
+    channels = {name: ch for part in exr.parts for name, ch in part.channels.items()}
+    passes = {}
+    for full_name, channel in channels.items():
+        parts = full_name.split(".")
+        pass_name, component = (parts[-2], parts[-1]) if len(parts) >= 2 else (parts[0], "V")
+        passes.setdefault(pass_name, {})[component] = np.asarray(channel.pixels, np.float32)
+    out = {}
+    for pass_name, comps in passes.items():
+        if set(comps) >= {"R", "G", "B", "A"}:
+            out[pass_name] = np.stack([comps[c] for c in "RGBA"], axis=-1)
+        elif set(comps) >= {"R", "G", "B"}:
+            out[pass_name] = np.stack([comps[c] for c in "RGB"], axis=-1)
+        elif len(comps) == 1:
+            out[pass_name] = next(iter(comps.values()))
+        else:
+            out[pass_name] = comps
+    return out
+
+
+def render_combined(scene, folder, name="render") -> np.ndarray:
+    return render_passes(scene, folder, name)["Combined"]

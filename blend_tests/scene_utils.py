@@ -1,0 +1,153 @@
+"""Small scene builders for tests (the renderer never sees these, only Blender data)."""
+
+import math
+
+import bmesh
+import bpy
+import numpy as np
+
+
+def empty_scene(width=64, height=64, engine="LUCENT"):
+    bpy.ops.wm.read_homefile(use_empty=True)
+    scene = bpy.context.scene
+    scene.render.engine = engine
+    scene.render.resolution_x, scene.render.resolution_y = width, height
+    scene.render.resolution_percentage = 100
+    scene.view_settings.view_transform = "Standard"
+    scene.view_settings.look = "None"
+    scene.view_settings.exposure = 0.0
+    scene.view_settings.gamma = 1.0
+    world = bpy.data.worlds.new("World")
+    world.use_nodes = True
+    world.node_tree.nodes["Background"].inputs["Color"].default_value = (0, 0, 0, 1)
+    scene.world = world
+    return scene
+
+
+def diffuse_material(name="Diffuse", color=(0.8, 0.8, 0.8), principled=False):
+    mat = bpy.data.materials.new(name)
+    mat.use_nodes = True
+    nodes = mat.node_tree.nodes
+    bsdf = nodes["Principled BSDF"]
+    if principled:
+        bsdf.inputs["Base Color"].default_value = (*color, 1.0)
+        bsdf.inputs["Specular IOR Level"].default_value = 0.0
+        bsdf.inputs["Roughness"].default_value = 1.0
+        return mat
+    nodes.remove(bsdf)
+    diffuse = nodes.new("ShaderNodeBsdfDiffuse")
+    diffuse.inputs["Color"].default_value = (*color, 1.0)
+    diffuse.inputs["Roughness"].default_value = 0.0
+    mat.node_tree.links.new(diffuse.outputs["BSDF"], nodes["Material Output"].inputs["Surface"])
+    return mat
+
+
+def mesh_object(
+    name,
+    build,
+    material=None,
+    location=(0, 0, 0),
+    rotation=(0, 0, 0),
+    scale=(1, 1, 1),
+    smooth=False,
+    scene=None,
+):
+    scene = scene or bpy.context.scene
+    mesh = bpy.data.meshes.new(name)
+    bm = bmesh.new()
+    bm.loops.layers.uv.new("UVMap")
+    build(bm)
+    for face in bm.faces:
+        face.smooth = smooth
+    bm.to_mesh(mesh)
+    bm.free()
+    if material is not None:
+        mesh.materials.append(material)
+    obj = bpy.data.objects.new(name, mesh)
+    obj.location, obj.rotation_euler, obj.scale = location, rotation, scale
+    scene.collection.objects.link(obj)
+    return obj
+
+
+def add_plane(size=2.0, **kw):
+    return mesh_object(
+        kw.pop("name", "Plane"),
+        lambda bm: bmesh.ops.create_grid(
+            bm, x_segments=1, y_segments=1, size=size / 2, calc_uvs=True
+        ),
+        **kw,
+    )
+
+
+def add_cube(size=1.0, **kw):
+    return mesh_object(
+        kw.pop("name", "Cube"), lambda bm: bmesh.ops.create_cube(bm, size=size, calc_uvs=True), **kw
+    )
+
+
+def add_sphere(radius=1.0, segments=32, rings=16, **kw):
+    return mesh_object(
+        kw.pop("name", "Sphere"),
+        lambda bm: bmesh.ops.create_uvsphere(
+            bm, u_segments=segments, v_segments=rings, radius=radius, calc_uvs=True
+        ),
+        **kw,
+    )
+
+
+def add_light(
+    kind="POINT",
+    energy=100.0,
+    location=(0, 0, 3),
+    rotation=(0, 0, 0),
+    color=(1, 1, 1),
+    name=None,
+    **settings,
+):
+    light = bpy.data.lights.new(name or kind.title(), kind)
+    light.energy = energy
+    light.color = color
+    for key, value in settings.items():
+        setattr(light, key, value)
+    obj = bpy.data.objects.new(light.name, light)
+    obj.location, obj.rotation_euler = location, rotation
+    bpy.context.scene.collection.objects.link(obj)
+    return obj
+
+
+def add_camera(location=(0, 0, 5), rotation=(0, 0, 0), ortho_scale=None, lens=50.0, **settings):
+    data = bpy.data.cameras.new("Camera")
+    if ortho_scale is not None:
+        data.type = "ORTHO"
+        data.ortho_scale = ortho_scale
+    data.lens = lens
+    for key, value in settings.items():
+        setattr(data, key, value)
+    cam = bpy.data.objects.new("Camera", data)
+    cam.location, cam.rotation_euler = location, rotation
+    bpy.context.scene.collection.objects.link(cam)
+    bpy.context.scene.camera = cam
+    return cam
+
+
+def look_at_rotation(location, target=(0, 0, 0)):
+    """Euler rotation pointing an object's -Z at target (Blender camera/light convention)."""
+    from mathutils import Vector
+
+    direction = Vector(target) - Vector(location)
+    return direction.to_track_quat("-Z", "Y").to_euler()
+
+
+def degrees(*angles):
+    return tuple(math.radians(a) for a in angles)
+
+
+def set_world_color(scene, color, strength=1.0):
+    bg = scene.world.node_tree.nodes["Background"]
+    bg.inputs["Color"].default_value = (*color, 1.0)
+    bg.inputs["Strength"].default_value = strength
+
+
+def checker_pixels(size, squares):
+    ij = np.indices((size, size)) * squares // size
+    return ((ij[0] + ij[1]) % 2).astype(np.float32)
