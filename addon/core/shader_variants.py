@@ -3,10 +3,10 @@
 import gpu
 
 from .light_block import TYPEDEF as LIGHT_TYPEDEF
+from .shader_library import join_sources
 
 # Per AA sample: the camera, jittered.
 FRAME_TYPEDEF = "struct FrameBlock {\n  mat4 view_matrix;\n  mat4 view_projection_matrix;\n};\n"
-from .shader_library import join_sources
 
 SURFACE_FRAGMENT_LIBRARY = ("guards.glsl", "lights.glsl", "diffuse.glsl", "texture_sampling.glsl")
 
