@@ -7,11 +7,8 @@ import numpy as np
 import OpenEXR
 
 
-def render_passes(scene, folder, name="render") -> dict:
-    """Render `scene` to a 32-bit multilayer EXR in `folder`; returns {pass: array}.
-
-    Combined is (height, width, 4); one-channel passes (Depth) are (height, width).
-    """
+def prepare_output(scene, folder, name="render") -> Path:
+    """Point the scene's output at a 32-bit multilayer EXR `folder/name`."""
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     settings = scene.render.image_settings
@@ -22,11 +19,24 @@ def render_passes(scene, folder, name="render") -> dict:
     for old in folder.glob(f"{name}*.exr"):
         old.unlink()
     scene.render.filepath = str(folder / name)
-    bpy.ops.render.render(write_still=True)
-    files = sorted(folder.glob(f"{name}*.exr"))
+    return folder
+
+
+def read_output(folder, name="render") -> dict:
+    files = sorted(Path(folder).glob(f"{name}*.exr"))
     if not files:
         raise AssertionError("the render wrote no file")
     return read_multilayer_exr(files[-1])
+
+
+def render_passes(scene, folder, name="render") -> dict:
+    """Render `scene` to a 32-bit multilayer EXR in `folder`; returns {pass: array}.
+
+    Combined is (height, width, 4); one-channel passes (Depth) are (height, width).
+    """
+    prepare_output(scene, folder, name)
+    bpy.ops.render.render(write_still=True)
+    return read_output(folder, name)
 
 
 def read_multilayer_exr(path) -> dict:

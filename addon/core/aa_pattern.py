@@ -40,8 +40,10 @@ def sample_offsets(count: int, filter_size: float) -> np.ndarray:
 
 
 def jitter_projection(projection: np.ndarray, offset_px, width: int, height: int) -> np.ndarray:
-    """Shift a projection by a sub-pixel offset (works for perspective and orthographic)."""
+    """Move the sample point by `offset_px` from the pixel centre (perspective or ortho).
+
+    Sampling at centre + offset means shifting the image by -offset in clip space."""
     shift = np.eye(4)
-    shift[0, 3] = 2.0 * offset_px[0] / width
-    shift[1, 3] = 2.0 * offset_px[1] / height
+    shift[0, 3] = -2.0 * offset_px[0] / width
+    shift[1, 3] = -2.0 * offset_px[1] / height
     return shift @ projection

@@ -102,9 +102,11 @@ class Renderer:
         plan = plan_frame(snapshot, camera, settings)
         targets = self._frame_targets(plan.width, plan.height)
         timer = _PassTimer(sync)
+        # Premultiplied alpha: a transparent film shows nothing, not the world colour.
         background = (
-            *np.asarray(snapshot.world_color, dtype=np.float32)[:3],
-            0.0 if settings.film_transparent else 1.0,
+            (0.0, 0.0, 0.0, 0.0)
+            if settings.film_transparent
+            else (*np.asarray(snapshot.world_color, dtype=np.float32)[:3], 1.0)
         )
         offsets = sample_offsets(plan.samples, settings.filter_size)
         draws = self._prepare_draws(snapshot, plan) if plan.draws else []

@@ -96,15 +96,15 @@ class SnapshotBuilder:
         return snap
 
     def _mesh_key(self, inst, obj) -> tuple:
-        owner = inst.parent.original.name_full if inst.is_instance and inst.parent else ""
-        versions = (
-            self._geometry_version.get(obj.original.name_full, 0),
-            self._geometry_version.get(owner, 0),
-        )
+        name = obj.original.name_full
+        version = self._geometry_version.get(name, 0)
         if obj.type == "MESH":
-            # The evaluated mesh is shared by every instance of it in this depsgraph.
-            return ("mesh", obj.data.as_pointer(), obj.original.name_full, owner, versions)
-        return ("object", obj.original.name_full, owner, inst.random_id, versions)
+            # The evaluated mesh is shared by every instance of it in this depsgraph; the
+            # version moves on when the viewport reports a geometry change, so a pointer that
+            # Blender reuses for new geometry never hits a stale entry.
+            return ("mesh", obj.data.as_pointer(), name, version)
+        owner = inst.parent.original.name_full if inst.is_instance and inst.parent else ""
+        return ("object", name, owner, inst.random_id, version)
 
     def _extract(self, obj, key, uv_map, needs_tangents):
         cached = self._meshes.get(key)
