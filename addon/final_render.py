@@ -47,6 +47,9 @@ def render_frame(engine, depsgraph):
         engine.report({"WARNING"}, f"Lucent: {warning}")
 
     renderer = final_renderer()
+    # Mesh keys hold evaluated-data pointers, valid within one depsgraph only: a later render
+    # may reuse an address for other geometry, so final renders upload afresh (shaders stay).
+    renderer.meshes.clear()
     engine.update_stats("", "Lucent | rendering")
     output = renderer.render(
         snapshot,
@@ -56,7 +59,7 @@ def render_frame(engine, depsgraph):
         should_stop=engine.test_break,
         sync=stats_path() is not None,
     )
-    if engine.test_break():
+    if output.cancelled:
         return
 
     t = time.perf_counter()

@@ -13,8 +13,9 @@ SCRIPT = ROOT / "scripts" / "render.py"
 
 
 def _run(*args):
-    result = subprocess.run([sys.executable, str(SCRIPT), *map(str, args)],
-                            capture_output=True, text=True, timeout=300)
+    result = subprocess.run(
+        [sys.executable, str(SCRIPT), *map(str, args)], capture_output=True, text=True, timeout=300
+    )
     return result.returncode, result.stdout, result.stderr
 
 

@@ -108,8 +108,9 @@ def test_antialiasing_follows_the_pixel_filter(scene, tmp_path, filter_size):
     scene.lucent.aa_samples = 256
     alpha = render_passes(scene, tmp_path, "aa256")["Combined"][..., 3]
     for column, distance in ((31, edge), (32, edge - 1.0)):
-        np.testing.assert_allclose(alpha[10:54, column], _filter_cdf(distance, filter_size),
-                                   atol=0.01)
+        np.testing.assert_allclose(
+            alpha[10:54, column], _filter_cdf(distance, filter_size), atol=0.01
+        )
     assert alpha[32, 20] == 1.0 and alpha[32, 45] == 0.0
 
 
@@ -157,8 +158,52 @@ def test_empty_scene_plan_skips_geometry(scene, tmp_path, monkeypatch):
     set_world_color(scene, (0.1, 0.2, 0.3))
     add_camera()
     combined = render_passes(scene, tmp_path)["Combined"]
-    np.testing.assert_allclose(combined, np.broadcast_to((0.1, 0.2, 0.3, 1.0), (64, 64, 4)),
-                               rtol=1e-6)
+    np.testing.assert_allclose(
+        combined, np.broadcast_to((0.1, 0.2, 0.3, 1.0), (64, 64, 4)), rtol=1e-6
+    )
     stats = json.loads(stats_file.read_text().splitlines()[-1])
     gpu_passes = [p["name"] for p in stats["passes"]][1:-2]
     assert gpu_passes == ["background[0]"] and stats["samples"] == 1
+
+
+def test_progress_and_cancellation_between_samples(scene, tmp_path, monkeypatch):
+    """The renderer reports progress after each sample and asks for a break before each; the
+    engine's own update_progress/test_break are wrapped to watch and to press Esc."""
+    from lucent.core.renderer import Renderer
+
+    stats_file = tmp_path / "stats.jsonl"
+    monkeypatch.setenv("LUCENT_STATS", str(stats_file))
+    lit_plane(scene)
+    add_camera(location=(0, 0, 5), ortho_scale=2.0)
+    scene.lucent.aa_samples = 8
+    progress, checks, cancel_after = [], [], [None]
+    original = Renderer.render
+
+    def watched(self, snapshot, camera, settings, *, progress=None, should_stop=None, **kw):
+        def on_progress(value):
+            progress_log.append(value)
+            progress(value)  # the engine's update_progress still runs
+
+        def on_break():
+            checks.append(len(progress_log))
+            return should_stop() or (
+                cancel_after[0] is not None and len(progress_log) >= cancel_after[0]
+            )
+
+        return original(
+            self, snapshot, camera, settings, progress=on_progress, should_stop=on_break, **kw
+        )
+
+    progress_log = progress
+    monkeypatch.setattr(Renderer, "render", watched)
+    render_passes(scene, tmp_path, "full")
+    assert progress == [pytest.approx((i + 1) / 8) for i in range(8)]
+    assert checks == list(range(8))
+    assert stats_file.read_text().count("\n") == 1
+
+    progress.clear()
+    checks.clear()
+    cancel_after[0] = 3  # the user presses Esc during the third sample
+    bpy.ops.render.render()
+    assert len(progress) == 3 and checks == [0, 1, 2, 3]  # no fourth sample was drawn
+    assert stats_file.read_text().count("\n") == 1  # a cancelled frame writes no stats

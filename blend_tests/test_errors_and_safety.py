@@ -49,8 +49,18 @@ def _struct_digest(struct, h, depth=0):
 def data_digest() -> str:
     """Hash of every datablock's properties, mesh geometry and node trees."""
     h = hashlib.sha256()
-    for attr in ("objects", "meshes", "materials", "lights", "cameras", "worlds", "scenes",
-                 "images", "collections", "node_groups"):
+    for attr in (
+        "objects",
+        "meshes",
+        "materials",
+        "lights",
+        "cameras",
+        "worlds",
+        "scenes",
+        "images",
+        "collections",
+        "node_groups",
+    ):
         for block in getattr(bpy.data, attr):
             if getattr(block, "type", None) in ("RENDER_RESULT", "COMPOSITING"):
                 continue  # Blender's own "Render Result" image, made by any render
@@ -109,8 +119,9 @@ def test_shader_compile_failure_is_reported_and_recovered(scene, tmp_path, monke
     add_camera(ortho_scale=2.0)
     free_final_renderer()
     original = shader_library.read_source("surface_frag.glsl")
-    monkeypatch.setitem(shader_library._source_cache, "surface_frag.glsl",
-                        original + "\nthis is not glsl;\n")
+    monkeypatch.setitem(
+        shader_library._source_cache, "surface_frag.glsl", original + "\nthis is not glsl;\n"
+    )
     message = _render_error(scene, tmp_path)
     assert "failed to compile" in message and "surface" in message
     monkeypatch.setitem(shader_library._source_cache, "surface_frag.glsl", original)

@@ -28,18 +28,26 @@ def test_build_gives_one_valid_zip():
 
 
 def test_installed_zip_renders(tmp_path):
-    subprocess.run([sys.executable, str(ROOT / "scripts" / "build.py")], check=True,
-                   capture_output=True)
+    subprocess.run(
+        [sys.executable, str(ROOT / "scripts" / "build.py")], check=True, capture_output=True
+    )
     zip_path = next((ROOT / "dist").glob("*.zip"))
     env = dict(os.environ, BLENDER_USER_RESOURCES=str(tmp_path / "profile"))
     result = subprocess.run(
-        [sys.executable, str(ROOT / "blend_tests" / "install_and_render.py"), str(zip_path),
-         str(tmp_path)],
-        capture_output=True, text=True, env=env, timeout=300,
+        [
+            sys.executable,
+            str(ROOT / "blend_tests" / "install_and_render.py"),
+            str(zip_path),
+            str(tmp_path),
+        ],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=300,
     )
     lines = [ln for ln in result.stdout.splitlines() if ln.startswith("RESULT ")]
     assert lines, result.stdout[-3000:] + result.stderr[-3000:]
-    data = json.loads(lines[-1][len("RESULT "):])
+    data = json.loads(lines[-1][len("RESULT ") :])
     assert data["enabled"]
     # The installed copy, not the source tree, did the rendering.
     assert str(tmp_path / "profile") in data["module_file"]

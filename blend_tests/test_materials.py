@@ -42,10 +42,12 @@ def _render_plane(scene, tmp_path, material, name="r"):
 
 
 def test_principled_base_color_value(scene, tmp_path):
-    combined = _render_plane(scene, tmp_path, diffuse_material(color=(0.2, 0.4, 0.6),
-                                                               principled=True))
-    np.testing.assert_allclose(combined[32, 32, :3], np.array([0.2, 0.4, 0.6]) * SUN / math.pi,
-                               rtol=1e-5)
+    combined = _render_plane(
+        scene, tmp_path, diffuse_material(color=(0.2, 0.4, 0.6), principled=True)
+    )
+    np.testing.assert_allclose(
+        combined[32, 32, :3], np.array([0.2, 0.4, 0.6]) * SUN / math.pi, rtol=1e-5
+    )
 
 
 def test_viewport_colour_without_nodes_shader(scene, tmp_path):
@@ -53,18 +55,24 @@ def test_viewport_colour_without_nodes_shader(scene, tmp_path):
     mat.diffuse_color = (0.3, 0.5, 0.1, 1.0)
     mat.node_tree.nodes.remove(mat.node_tree.nodes["Principled BSDF"])
     combined = _render_plane(scene, tmp_path, mat)
-    np.testing.assert_allclose(combined[32, 32, :3], np.array([0.3, 0.5, 0.1]) * SUN / math.pi,
-                               rtol=1e-5)
+    np.testing.assert_allclose(
+        combined[32, 32, :3], np.array([0.3, 0.5, 0.1]) * SUN / math.pi, rtol=1e-5
+    )
 
 
 def test_image_texture_float_and_srgb(scene, tmp_path):
     values = ((0.1, 0.2, 0.3), (0.9, 0.1, 0.1), (0.1, 0.9, 0.1), (0.5, 0.5, 0.5))
-    linear = _render_plane(scene, tmp_path,
-                           _textured_material(_quadrant_image("F", values, True)), "float")
+    linear = _render_plane(
+        scene, tmp_path, _textured_material(_quadrant_image("F", values, True)), "float"
+    )
     # Texel blocks are 8 px on screen: quadrant centres are bilinear-exact.
     for (row, col), value in zip(((48, 16), (48, 48), (16, 16), (16, 48)), values, strict=True):
-        np.testing.assert_allclose(linear[row, col, :3], np.array(value) * SUN / math.pi,
-                                   rtol=1e-5, err_msg=f"quadrant at {row},{col}")
+        np.testing.assert_allclose(
+            linear[row, col, :3],
+            np.array(value) * SUN / math.pi,
+            rtol=1e-5,
+            err_msg=f"quadrant at {row},{col}",
+        )
     scene = empty_scene()
     byte_image = _quadrant_image("B", values, False)
     assert byte_image.colorspace_settings.name == "sRGB"
@@ -89,5 +97,4 @@ def test_texture_reads_the_named_uv_map(scene, tmp_path):
     scene.lucent.aa_samples = 1
     combined = render_passes(scene, tmp_path)["Combined"]
     # Mirrored: the screen's bottom-left shows the texture's bottom-right block.
-    np.testing.assert_allclose(combined[48, 16, :3], np.array(values[1]) * SUN / math.pi,
-                               rtol=1e-5)
+    np.testing.assert_allclose(combined[48, 16, :3], np.array(values[1]) * SUN / math.pi, rtol=1e-5)

@@ -50,7 +50,10 @@ def test_flat_and_smooth_normals(scene):
         np.testing.assert_allclose(corners, np.broadcast_to(corners[0], corners.shape), atol=1e-6)
     unit = smooth.positions / np.linalg.norm(smooth.positions, axis=1, keepdims=True)
     assert np.sum(smooth.normals * unit, axis=1).min() > 0.99
-    assert np.sum(flat.normals[flat.triangles[:, 0]] * unit[smooth.triangles[:, 0]], axis=1).min() < 0.99
+    assert (
+        np.sum(flat.normals[flat.triangles[:, 0]] * unit[smooth.triangles[:, 0]], axis=1).min()
+        < 0.99
+    )
 
 
 def _instances_with_meshes(snap):

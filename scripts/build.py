@@ -20,7 +20,9 @@ def blender_ext_tool() -> Path:
     spec = importlib.util.find_spec("bpy")
     if spec is None or spec.origin is None:
         raise SystemExit("the bpy module is not installed in this Python")
-    matches = sorted(Path(spec.origin).parent.glob("*/scripts/addons_core/bl_pkg/cli/blender_ext.py"))
+    matches = sorted(
+        Path(spec.origin).parent.glob("*/scripts/addons_core/bl_pkg/cli/blender_ext.py")
+    )
     if not matches:
         raise SystemExit("blender_ext.py not found inside the bpy package")
     return matches[-1]
@@ -48,8 +50,15 @@ def build() -> Path:
         source.mkdir()
         stage(source)
         subprocess.run(
-            [sys.executable, str(tool), "build", "--source-dir", str(source),
-             "--output-dir", str(DIST)],
+            [
+                sys.executable,
+                str(tool),
+                "build",
+                "--source-dir",
+                str(source),
+                "--output-dir",
+                str(DIST),
+            ],
             check=True,
         )
     zips = list(DIST.glob("*.zip"))

@@ -45,6 +45,7 @@ class FrameOutput:
     targets: FrameTargets
     plan: object
     stats: dict = field(default_factory=dict)
+    cancelled: bool = False  # should_stop() said so before every sample was drawn
 
     @property
     def color_texture(self):
@@ -115,9 +116,11 @@ class Renderer:
         if plan.samples > 1:
             targets.accum.clear(format="FLOAT", value=(0.0, 0.0, 0.0, 0.0))
         draw_calls = 0
+        cancelled = False
 
         for s in range(plan.samples):
             if should_stop is not None and should_stop():
+                cancelled = True
                 break
             fb = targets.first_sample_fb if s == 0 else targets.sample_fb
             view_projection = (
@@ -157,7 +160,7 @@ class Renderer:
             "shader_variants_compiled": self.shaders.compiled_count - compiled_before,
             "total_ms": 1000.0 * (time.perf_counter() - start),
         }
-        return FrameOutput(targets=targets, plan=plan, stats=stats)
+        return FrameOutput(targets=targets, plan=plan, stats=stats, cancelled=cancelled)
 
     # -- geometry -------------------------------------------------------------------------
 

@@ -1,6 +1,8 @@
 """Materials to MaterialData: the Principled BSDF's Base Color (a value or an Image Texture on
 a UV map), a Diffuse BSDF's Color, else the material's viewport colour."""
 
+import zlib
+
 import numpy as np
 
 from ..core.scene_data import MaterialData, TextureData
@@ -38,7 +40,8 @@ def extract_image(image, warnings) -> TextureData | None:
         pixels[..., :3] = srgb_to_linear(pixels[..., :3])
     elif space not in ("sRGB", "Linear Rec.709", "Non-Color", "Linear"):
         warnings.append(f"image {image.name!r}: colour space {space!r} read as linear")
-    return TextureData(key=image.name_full, pixels=pixels)
+    # The key follows the pixels, so a painted or reloaded image is never drawn stale.
+    return TextureData(key=f"{image.name_full}:{zlib.adler32(pixels.tobytes()):08x}", pixels=pixels)
 
 
 def extract_material(material, textures, warnings) -> MaterialData:
@@ -59,14 +62,12 @@ def extract_material(material, textures, warnings) -> MaterialData:
         )
         data.base_color = tuple(socket.default_value)
         return data
-    image = source.image
-    if image.name_full not in textures:
-        texture = extract_image(image, warnings)
-        if texture is None:
-            data.base_color = MISSING_TEXTURE_COLOR
-            return data
-        textures[image.name_full] = texture
-    data.base_texture = image.name_full
+    texture = extract_image(source.image, warnings)
+    if texture is None:
+        data.base_color = MISSING_TEXTURE_COLOR
+        return data
+    textures[texture.key] = texture
+    data.base_texture = texture.key
     vector = source.inputs.get("Vector")
     if vector is not None and vector.is_linked and vector.links[0].from_node.type == "UVMAP":
         data.uv_map = vector.links[0].from_node.uv_map or None
