@@ -193,9 +193,7 @@ def probe(library_files, body, inputs, *, textures=None, defines=None) -> np.nda
     if len(used) + len(used_textures) > _MAX_SAMPLERS:
         raise ValueError(f"at most {_MAX_SAMPLERS} inputs and textures per probe")
     return run_on_gpu(
-        lambda: _probe_in_context(
-            library_files, body, used, used_textures, dict(defines or {}), n
-        )
+        lambda: _probe_in_context(library_files, body, used, used_textures, dict(defines or {}), n)
     )
 
 

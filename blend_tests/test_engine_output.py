@@ -86,7 +86,7 @@ def _edge_scene(scene, edge_px):
 
 
 def _filter_cdf(x, width):
-    xs = np.linspace(-width / 2, width / 2, 20001)
+    xs = np.linspace(-width, width, 20001)  # Blender's filter_size is the window's radius
     w = blackman_harris(xs, width)
     return float(np.trapz(w[xs <= x], xs[xs <= x]) / np.trapz(w, xs))
 

@@ -1,15 +1,30 @@
 /* Image lookups that reproduce Blender's Image Texture node with Linear interpolation and
  * Repeat extension, as Cycles evaluates it: bilinear over texel centres, no mipmaps, UV wrapped
- * per texel so there is no seam at the tile border. */
+ * per texel so there is no seam at the tile border. Float64 twin:
+ * addon/reference/texture_sampling.py. */
+
+/* Texel index i wrapped into [0, size). Not `((i % size) + size) % size`: GLSL leaves `%`
+ * undefined for negative operands, and Mesa's llvmpipe computes it as unsigned (-1 % 37 = 6),
+ * which fetched a wrong texel for every uv < 0.5 texel. The float floor is exact for
+ * |i| < 2^24; the two corrections catch a rounded quotient beyond that. */
+ivec2 texel_wrap(vec2 i, ivec2 size)
+{
+  vec2 fsize = vec2(size);
+  ivec2 w = ivec2(i - fsize * floor(i / fsize));
+  w += size * ivec2(lessThan(w, ivec2(0)));
+  w -= size * ivec2(greaterThanEqual(w, size));
+  return w;
+}
+
 vec4 texture_linear_repeat(sampler2D tex, vec2 uv)
 {
   ivec2 size = textureSize(tex, 0);
   vec2 st = uv * vec2(size) - 0.5;
   vec2 base = floor(st);
   vec2 f = st - base;
-  ivec2 i0 = ivec2(base);
-  ivec2 a = ((i0 % size) + size) % size;
-  ivec2 b = (((i0 + 1) % size) + size) % size;
+  ivec2 a = texel_wrap(base, size);
+  ivec2 b = a + 1;
+  b -= size * ivec2(greaterThanEqual(b, size));
   vec4 c00 = texelFetch(tex, ivec2(a.x, a.y), 0);
   vec4 c10 = texelFetch(tex, ivec2(b.x, a.y), 0);
   vec4 c01 = texelFetch(tex, ivec2(a.x, b.y), 0);

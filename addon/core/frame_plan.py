@@ -88,6 +88,10 @@ def plan_frame(snapshot, camera, settings, width=None, height=None) -> FramePlan
         plan.samples = 1
         plan.passes.append("background[0]")
         return plan
+    if settings.use_depth_pass:
+        # The Z pass is sampled at pixel centres, which the antithetic AA pattern skips for
+        # even counts: one cheap depth-only pass (the holdout shader) when Z is asked for.
+        plan.passes.append("depth")
     for s in range(plan.samples):
         plan.passes.append(f"surface[{s}]")
         if plan.samples > 1:

@@ -26,9 +26,9 @@ class FrameTargets:
             raise LucentError(
                 f"could not allocate GPU buffers for a {width}x{height} render: {exc}"
             ) from exc
-        # Sample 0 sits at the pixel centre; its camera depth is the Z pass, so it writes
-        # straight into depth_out and later samples into a scratch target.
-        self.first_sample_fb = gpu.types.GPUFrameBuffer(
+        # The depth pass (at pixel centres) writes camera depth into depth_out; the AA samples
+        # write theirs into a scratch target.
+        self.depth_fb = gpu.types.GPUFrameBuffer(
             depth_slot=self.depth, color_slots=(self.sample_color, self.depth_out)
         )
         self.sample_fb = gpu.types.GPUFrameBuffer(

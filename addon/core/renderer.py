@@ -118,26 +118,30 @@ class Renderer:
         draw_calls = 0
         cancelled = False
 
+        targets.depth_out.clear(format="FLOAT", value=(BACKGROUND_DEPTH,))
+        if "depth" in plan.passes:
+            timer.run(
+                "depth", targets.depth_fb, lambda f: self._draw_depth(draws, camera, f, light_ubo)
+            )
+            draw_calls += len(draws)
+
         for s in range(plan.samples):
             if should_stop is not None and should_stop():
                 cancelled = True
                 break
-            fb = targets.first_sample_fb if s == 0 else targets.sample_fb
             view_projection = (
                 jitter_projection(camera.projection_matrix, offsets[s], plan.width, plan.height)
                 @ camera.view_matrix
             )
-
-            depth_target = targets.depth_out if s == 0 else targets.sample_view_depth
-
             frame_ubo = gpu.types.GPUUniformBuf(_frame_block(camera.view_matrix, view_projection))
 
-            def draw_sample(framebuffer, frame_ubo=frame_ubo, depth_target=depth_target):
+            def draw_sample(framebuffer, frame_ubo=frame_ubo):
                 framebuffer.clear(color=background, depth=1.0)
-                depth_target.clear(format="FLOAT", value=(BACKGROUND_DEPTH,))
                 self._draw_surfaces(draws, frame_ubo, light_ubo)
 
-            timer.run(f"{'surface' if draws else 'background'}[{s}]", fb, draw_sample)
+            timer.run(
+                f"{'surface' if draws else 'background'}[{s}]", targets.sample_fb, draw_sample
+            )
             draw_calls += len(draws)
             if accumulate is not None:
                 timer.run(
@@ -235,6 +239,20 @@ class Renderer:
             gpu.state.front_facing_set(False)
             gpu.state.depth_test_set("NONE")
             gpu.state.depth_mask_set(False)
+
+    def _draw_depth(self, draws, camera, framebuffer, light_ubo):
+        """Camera depth at pixel centres into depth_out, with the cheap holdout shader."""
+        holdout = self.shaders.get(
+            ("surface", ("LUCENT_HOLDOUT",)),
+            lambda: shader_variants.surface_info(("LUCENT_HOLDOUT",)),
+        )
+        framebuffer.clear(depth=1.0)
+        frame_ubo = gpu.types.GPUUniformBuf(
+            _frame_block(camera.view_matrix, camera.projection_matrix @ camera.view_matrix)
+        )
+        # The holdout also writes zero colour into sample_color; every sample clears it.
+        depth_draws = [(holdout, d[1], None, d[3], d[4], None, False, d[7]) for d in draws]
+        self._draw_surfaces(depth_draws, frame_ubo, light_ubo)
 
     # -- accumulation -----------------------------------------------------------------------
 

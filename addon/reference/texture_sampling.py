@@ -3,6 +3,11 @@
 import numpy as np
 
 
+def texel_wrap(i, size) -> np.ndarray:
+    """Twin of texel_wrap(vec2 i, ivec2 size): integer texel index wrapped into [0, size)."""
+    return np.mod(np.asarray(i, dtype=np.float64).astype(np.int64), size)
+
+
 def texture_linear_repeat(pixels, uv) -> np.ndarray:
     """Twin of texture_linear_repeat(sampler2D, vec2 uv) -> (..., channels).
 
@@ -15,10 +20,9 @@ def texture_linear_repeat(pixels, uv) -> np.ndarray:
     st = uv * size - 0.5
     base = np.floor(st)
     f = st - base
-    i0 = base.astype(np.int64)
-    # np.mod by a positive size is the GLSL ((i % size) + size) % size: non-negative.
-    a = np.mod(i0, size)
-    b = np.mod(i0 + 1, size)
+    a = texel_wrap(base, size)
+    b = a + 1
+    b = np.where(b >= size, b - size, b)
     c00 = pixels[a[..., 1], a[..., 0]]
     c10 = pixels[a[..., 1], b[..., 0]]
     c01 = pixels[b[..., 1], a[..., 0]]

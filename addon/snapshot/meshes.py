@@ -1,4 +1,11 @@
-"""Evaluated meshes to corner-expanded NumPy arrays, with foreach_get only (no Python loops)."""
+"""Evaluated meshes to corner-expanded NumPy arrays, with foreach_get only (no Python loops).
+
+foreach_get is a single memcpy only where RNA can expose the storage as a raw array:
+attribute arrays (`position`, `.corner_vert`, `material_index`), corner normals, loop
+triangles, loop_triangle_polygons and UV layers. `MeshVertex.co`, `MeshLoop.vertex_index` and
+`MeshLoopTriangle.material_index` go through a getter per element, 10-100x slower on a
+million-triangle mesh, so they are only the fallbacks.
+"""
 
 import numpy as np
 
@@ -10,6 +17,63 @@ def _get(collection, attribute, count, width, dtype):
     if count:
         collection.foreach_get(attribute, out)
     return out.reshape(count, width) if width > 1 else out
+
+
+def _attribute(mesh, name, domain, data_type, count):
+    attribute = mesh.attributes.get(name)
+    if (
+        attribute is None
+        or attribute.domain != domain
+        or attribute.data_type != data_type
+        or len(attribute.data) != count
+    ):
+        return None
+    return attribute.data
+
+
+def _positions(mesh, n_vertices):
+    data = _attribute(mesh, "position", "POINT", "FLOAT_VECTOR", n_vertices)
+    if data is not None:
+        return _get(data, "vector", n_vertices, 3, np.float32)
+    return _get(mesh.vertices, "co", n_vertices, 3, np.float32)
+
+
+def _corner_vertices(mesh, n_corners):
+    data = _attribute(mesh, ".corner_vert", "CORNER", "INT", n_corners)
+    if data is not None:
+        return _get(data, "value", n_corners, 1, np.int32)
+    return _get(mesh.loops, "vertex_index", n_corners, 1, np.int32)
+
+
+def _triangle_materials(mesh, n_triangles):
+    """Material index per loop triangle, or None where every face uses slot 0."""
+    n_faces = len(mesh.polygons)
+    data = _attribute(mesh, "material_index", "FACE", "INT", n_faces)
+    if data is None:
+        if "material_index" in mesh.attributes:  # stored in an unexpected way: ask RNA
+            return _get(mesh.loop_triangles, "material_index", n_triangles, 1, np.int32)
+        return None  # no attribute: every face is slot 0
+    face_material = _get(data, "value", n_faces, 1, np.int32)
+    triangle_face = _get(mesh.loop_triangle_polygons, "value", n_triangles, 1, np.int32)
+    return np.take(face_material, triangle_face)
+
+
+def _material_ranges(triangles, material_index):
+    """Triangles sorted by material slot (stable) and [(slot, first, count)] per slot."""
+    n = len(triangles)
+    if n == 0:
+        return triangles, []
+    if material_index is None:
+        return triangles, [(0, 0, n)]
+    if np.any(material_index[1:] < material_index[:-1]):
+        order = np.argsort(material_index, kind="stable")
+        triangles = triangles[order]
+        material_index = material_index[order]
+    first = np.flatnonzero(material_index[1:] != material_index[:-1]) + 1
+    first = np.concatenate(([0], first))
+    counts = np.diff(np.append(first, n))
+    ranges = [(int(material_index[f]), int(f), int(c)) for f, c in zip(first, counts, strict=True)]
+    return triangles, ranges
 
 
 def _uv_layer(mesh, uv_map):
@@ -25,18 +89,13 @@ def _uv_layer(mesh, uv_map):
 def extract_mesh(mesh, key, *, uv_map=None, need_tangents=False) -> MeshData:
     n_vertices, n_corners = len(mesh.vertices), len(mesh.loops)
     n_triangles = len(mesh.loop_triangles)
-    co = _get(mesh.vertices, "co", n_vertices, 3, np.float32)
-    vertex_index = _get(mesh.loops, "vertex_index", n_corners, 1, np.int32)
-    positions = co[vertex_index]
+    co = _positions(mesh, n_vertices)
+    vertex_index = _corner_vertices(mesh, n_corners)
+    positions = np.take(co, vertex_index, axis=0)
     # Corner normals already follow flat/smooth faces, sharp edges and custom normals.
     normals = _get(mesh.corner_normals, "vector", n_corners, 3, np.float32)
     triangles = _get(mesh.loop_triangles, "loops", n_triangles, 3, np.uint32)
-    material_index = _get(mesh.loop_triangles, "material_index", n_triangles, 1, np.int32)
-
-    order = np.argsort(material_index, kind="stable")
-    triangles = triangles[order]
-    slots, first, counts = np.unique(material_index[order], return_index=True, return_counts=True)
-    ranges = [(int(s), int(f), int(c)) for s, f, c in zip(slots, first, counts, strict=True)]
+    triangles, ranges = _material_ranges(triangles, _triangle_materials(mesh, n_triangles))
 
     uvs = tangents = None
     layer = _uv_layer(mesh, uv_map) if len(mesh.uv_layers) else None
@@ -49,7 +108,9 @@ def extract_mesh(mesh, key, *, uv_map=None, need_tangents=False) -> MeshData:
             tangents[:, 3] = _get(mesh.loops, "bitangent_sign", n_corners, 1, np.float32)
 
     if n_vertices:
-        lo, hi = co.min(axis=0), co.max(axis=0)
+        # Column by column: a reduction over axis 0 of an (n, 3) array is ~10x slower.
+        lo = np.array([co[:, k].min() for k in range(3)], dtype=np.float32)
+        hi = np.array([co[:, k].max() for k in range(3)], dtype=np.float32)
     else:
         lo = hi = np.zeros(3, np.float32)
     return MeshData(
