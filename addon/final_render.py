@@ -68,8 +68,9 @@ def render_frame(engine, depsgraph):
     readback_ms = 1000.0 * (time.perf_counter() - t)
 
     t = time.perf_counter()
-    x, y, w, h = rect
-    result = engine.begin_result(x, y, w, h, layer=view_layer.name)
+    # Blender's result is already the border rectangle: its coordinates start at the border.
+    _x, _y, w, h = rect
+    result = engine.begin_result(0, 0, w, h, layer=view_layer.name)
     try:
         layer = result.layers[0]
         layer.passes["Combined"].rect.foreach_set(np.ascontiguousarray(color).ravel())

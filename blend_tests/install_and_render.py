@@ -14,7 +14,13 @@ bpy.ops.extensions.package_install_files(
 import addon_utils  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from scene_utils import add_camera, add_light, add_plane, diffuse_material, empty_scene  # noqa: E402
+from scene_utils import (  # noqa: E402
+    add_camera,
+    add_light,
+    add_plane,
+    diffuse_material,
+    empty_scene,
+)
 
 scene = empty_scene(32, 32)
 add_plane(size=4.0, material=diffuse_material(color=(0.5, 0.5, 0.5)))

@@ -17,7 +17,7 @@ scene (960x540, 1 AA sample) is rendered with LUCENT_STATS as a cross-check: its
 pass and its first surface pass (upload plus drawing every triangle once).
 
     python scripts/bench_snapshot.py [--triangles 1000000] [--objects 1] [--reps 3]
-                                     [--no-lucent-frame] [--json out.json]
+                                     [--no-lucent-frame] [--json out.json] [--lucent-root DIR]
 """
 
 import argparse
@@ -101,6 +101,7 @@ def _upload_shader():
 
 def register_helper_engine():
     import gpu
+
     from lucent.core.gpu_meshes import GpuMeshCache
     from lucent.snapshot import SnapshotBuilder
 
@@ -175,11 +176,17 @@ def main(argv=None):
     parser.add_argument("--reps", type=int, default=3, help="helper renders (3)")
     parser.add_argument("--no-lucent-frame", dest="lucent_frame", action="store_false")
     parser.add_argument("--json", help="write the results to this JSON file")
+    parser.add_argument("--lucent-root", help="load Lucent from this source tree instead")
     args = parser.parse_args(argv)
     if args.triangles < 2 or args.objects < 1 or args.reps < 1:
         parser.error("--triangles >= 2, --objects >= 1 and --reps >= 1")
 
-    load_lucent()
+    if args.lucent_root:
+        from benchmark import load_lucent_from
+
+        load_lucent_from(args.lucent_root)
+    else:
+        load_lucent()
     start = time.perf_counter()
     scene, count, quads = build_scene(args.triangles, args.objects)
     print(
@@ -244,6 +251,7 @@ def main(argv=None):
             "verdict": verdict,
             "cpus": os.cpu_count(),
             "blender": bpy.app.version_string,
+            "lucent_root": args.lucent_root,
         }
         Path(args.json).write_text(json.dumps(record, indent=2) + "\n", encoding="utf-8")
         print(f"wrote {args.json}")

@@ -1,25 +1,38 @@
 """Render one scene with Lucent, Workbench and EEVEE in one process; print medians and ratios.
 
 Every engine renders the same scene at the same resolution with the same number of AA
-samples; each render is one `bpy.ops.render.render()` call timed by wall clock. The first
-render of an engine in the process is its *cold* time (shader compiles, first allocations;
-the first engine of the process also creates Blender's render GPU context), the median of
-the following `--runs` renders is its *warm* time.
+samples; each render is one `bpy.ops.render.render()` call timed by wall clock.
 
-    python scripts/benchmark.py [--size 960x540] [--samples 8] [--runs 7]
+- cold: the first render of each engine in this process (shader compiles, first
+  allocations), engines in `--engines` order; the first one also creates Blender's render
+  GPU context.
+- warm: then `--runs` rounds, each rendering every engine once (round-robin, so a change
+  in machine load during the benchmark hits every engine alike); the median per engine.
+  `--no-interleave` renders each engine's warm runs back to back instead.
+
+    python scripts/benchmark.py [--size 960x540] [--samples 8] [--runs 5]
                                 [--engines lucent,workbench,eevee] [--scene plain|demo]
-                                [--json out.json] [--save DIR]
+                                [--no-interleave] [--no-shader-cache] [--json out.json]
+                                [--save DIR] [--lucent-root DIR]
 
 Scenes: `plain` (default) is the demo scene (lucent.demo_scene.build_demo_scene) with every
-material turned into a plain-colour Lambert surface (a Diffuse BSDF, roughness 0, of the
-material's base colour; the ground's checker texture is dropped and each material's viewport
-colour set to the same colour, which is what Workbench shows). `demo` is the demo scene as
-built, textured ground and Principled BSDFs included.
+material turned into a plain-colour Lambert surface: a Diffuse BSDF (roughness 0) of the
+material's base colour, the ground's checker texture dropped, and the viewport colour set to
+the same colour, which is what Workbench shows. `demo` is the demo scene as built (textured
+ground, Principled BSDFs). Lights, camera and world are the demo scene's. Workbench and EEVEE
+keep their default settings apart from the sample count.
 
-Leave LUCENT_STATS unset for timing runs: with it set, Lucent synchronises every pass.
+Cold times depend on Mesa's on-disk shader cache (~/.cache/mesa_shader_cache), which keeps
+compiled shaders between processes: `--no-shader-cache` turns it off for this run, so the
+cold renders compile everything as on a fresh machine.
+
+Other processes on the machine distort the timings: the benchmark reports how much CPU they
+used while it ran. Leave LUCENT_STATS unset for timing runs: with it, Lucent synchronises
+every pass.
 """
 
 import argparse
+import importlib.util
 import json
 import os
 import platform
@@ -35,6 +48,8 @@ from lucent_dev import load_lucent  # noqa: E402
 
 ENGINES = {"lucent": "LUCENT", "workbench": "BLENDER_WORKBENCH", "eevee": "BLENDER_EEVEE"}
 LABELS = {"lucent": "Lucent", "workbench": "Workbench", "eevee": "EEVEE"}
+WORKBENCH_SAMPLES = {1, 5, 8, 11, 16, 32}
+TARGET_VS_WORKBENCH = 0.25
 
 
 def parse_size(text):
@@ -57,11 +72,28 @@ def parse_engines(text):
     return list(dict.fromkeys(names))
 
 
+def load_lucent_from(root):
+    """Like lucent_dev.load_lucent, from another source tree (e.g. a scratch copy)."""
+    root = Path(root).resolve()
+    init = root / "addon" / "__init__.py"
+    if not init.is_file():
+        raise SystemExit(f"--lucent-root {root}: no addon/__init__.py there")
+    spec = importlib.util.spec_from_file_location(
+        "lucent", init, submodule_search_locations=[str(root / "addon")]
+    )
+    module = importlib.util.module_from_spec(spec)
+    sys.modules["lucent"] = module
+    spec.loader.exec_module(module)
+    module.register()
+    module._lucent_registered = True
+    return module
+
+
 def plain_lambert(scene):
-    """Every material to a Diffuse BSDF of its base colour (no textures)."""
+    """Every Principled material to a Diffuse BSDF of its base colour (no textures)."""
     for material in bpy.data.materials:
         tree = material.node_tree
-        principled = tree.nodes.get("Principled BSDF")
+        principled = tree.nodes.get("Principled BSDF") if tree is not None else None
         if principled is None:
             continue
         color = tuple(principled.inputs["Base Color"].default_value)
@@ -71,8 +103,7 @@ def plain_lambert(scene):
         diffuse = tree.nodes.new("ShaderNodeBsdfDiffuse")
         diffuse.inputs["Color"].default_value = color
         diffuse.inputs["Roughness"].default_value = 0.0
-        output = tree.nodes["Material Output"]
-        tree.links.new(diffuse.outputs["BSDF"], output.inputs["Surface"])
+        tree.links.new(diffuse.outputs["BSDF"], tree.nodes["Material Output"].inputs["Surface"])
         material.diffuse_color = color
     for image in list(bpy.data.images):
         if image.users == 0:
@@ -97,23 +128,44 @@ def build_scene(kind, width, height, samples):
     return scene
 
 
-def render_once(scene):
+class CpuMonitor:
+    """CPU time used by other processes while the benchmark runs (Linux /proc/stat)."""
+
+    def __init__(self):
+        self.start = self._sample()
+
+    @staticmethod
+    def _sample():
+        try:
+            with open("/proc/stat", encoding="ascii") as f:
+                fields = [int(v) for v in f.readline().split()[1:]]
+        except (OSError, ValueError):
+            return None
+        tick = os.sysconf("SC_CLK_TCK")
+        busy = sum(fields[:3]) + sum(fields[5:8])  # user nice system irq softirq steal
+        own = os.times()
+        return busy / tick, own.user + own.system, time.perf_counter()
+
+    def other_load(self):
+        """Average number of CPUs kept busy by other processes, or None."""
+        end = self._sample()
+        if self.start is None or end is None:
+            return None
+        busy, own, wall = (e - s for e, s in zip(end, self.start, strict=True))
+        return max(0.0, busy - own) / wall if wall > 0 else None
+
+
+def render_once(scene, name):
+    scene.render.engine = ENGINES[name]
     start = time.perf_counter()
-    bpy.ops.render.render()
+    try:
+        bpy.ops.render.render()
+    except RuntimeError as exc:
+        raise SystemExit(f"{LABELS[name]} render failed: {exc}") from exc
     return time.perf_counter() - start
 
 
-def bench_engine(scene, name, runs, save_dir=None):
-    scene.render.engine = ENGINES[name]
-    try:
-        cold = render_once(scene)
-        warm = [render_once(scene) for _ in range(runs)]
-    except RuntimeError as exc:
-        raise SystemExit(f"{LABELS[name]} render failed: {exc}") from exc
-    if save_dir is not None:
-        save_dir.mkdir(parents=True, exist_ok=True)
-        path = save_dir / f"bench_{name}.png"
-        bpy.data.images["Render Result"].save_render(str(path), scene=scene)
+def summarise(name, cold, warm):
     result = {
         "engine": ENGINES[name],
         "cold_s": cold,
@@ -124,7 +176,7 @@ def bench_engine(scene, name, runs, save_dir=None):
     }
     warm_text = (
         f"warm median {result['warm_median_s']:.3f} s "
-        f"(min {result['warm_min_s']:.3f}, max {result['warm_max_s']:.3f}, n={runs})"
+        f"(min {result['warm_min_s']:.3f}, max {result['warm_max_s']:.3f}, n={len(warm)})"
         if warm
         else "no warm runs"
     )
@@ -153,7 +205,7 @@ def main(argv=None):
     parser.add_argument("--size", type=parse_size, default=(960, 540), help="WxH (960x540)")
     parser.add_argument("--samples", type=int, default=8, help="AA samples per engine (8)")
     parser.add_argument(
-        "--runs", type=int, default=7, help="warm renders per engine after the cold one (7)"
+        "--runs", type=int, default=5, help="warm renders per engine after the cold one (5)"
     )
     parser.add_argument(
         "--engines",
@@ -162,43 +214,87 @@ def main(argv=None):
         help="comma-separated, in render order (lucent,workbench,eevee)",
     )
     parser.add_argument("--scene", choices=["plain", "demo"], default="plain")
+    parser.add_argument(
+        "--no-interleave",
+        dest="interleave",
+        action="store_false",
+        help="render each engine's warm runs back to back, not round-robin",
+    )
     parser.add_argument("--json", help="write the results to this JSON file")
     parser.add_argument("--save", help="save each engine's last render as DIR/bench_ENGINE.png")
+    parser.add_argument("--lucent-root", help="load Lucent from this source tree instead")
+    parser.add_argument(
+        "--no-shader-cache",
+        action="store_true",
+        help="disable Mesa's on-disk shader cache (MESA_SHADER_CACHE_DISABLE), so cold "
+        "renders compile every shader from scratch",
+    )
     args = parser.parse_args(argv)
     if args.samples < 1:
         parser.error("--samples must be at least 1")
-    if str(args.samples) not in {"1", "5", "8", "11", "16", "32"} and "workbench" in args.engines:
-        parser.error("Workbench renders 1, 5, 8, 11, 16 or 32 AA samples only")
+    if "workbench" in args.engines and args.samples not in WORKBENCH_SAMPLES:
+        parser.error(f"Workbench renders {sorted(WORKBENCH_SAMPLES)} AA samples only")
     if args.runs < 0:
         parser.error("--runs must be 0 or more")
     if os.environ.get("LUCENT_STATS"):
         print("note: LUCENT_STATS is set, so Lucent synchronises every pass (slower)")
+    if args.no_shader_cache:
+        # Read by Mesa when the first render creates the GPU context, i.e. after this line.
+        os.environ["MESA_SHADER_CACHE_DISABLE"] = "true"
 
-    load_lucent()
+    if args.lucent_root:
+        load_lucent_from(args.lucent_root)
+    else:
+        load_lucent()
     width, height = args.size
     scene = build_scene(args.scene, width, height, args.samples)
     print(
-        f"scene {args.scene!r} {width}x{height}, {args.samples} AA samples, "
-        f"1 cold + {args.runs} warm renders per engine, order {','.join(args.engines)}; "
-        f"Blender {bpy.app.version_string}, {os.cpu_count()} CPUs",
+        f"scene {args.scene!r} {width}x{height}, {args.samples} AA samples, 1 cold + "
+        f"{args.runs} warm renders per engine "
+        f"({'round-robin' if args.interleave else 'back to back'}), "
+        f"order {','.join(args.engines)}; Blender {bpy.app.version_string}, "
+        f"{os.cpu_count()} CPUs; Mesa shader cache "
+        f"{'off' if os.environ.get('MESA_SHADER_CACHE_DISABLE') else 'on'}",
         flush=True,
     )
-    save_dir = Path(args.save) if args.save else None
-    results = {}
+    monitor = CpuMonitor()
     started = time.perf_counter()
-    for name in args.engines:
-        results[name] = bench_engine(scene, name, args.runs, save_dir)
+    cold = {name: render_once(scene, name) for name in args.engines}
+    warm = {name: [] for name in args.engines}
+    if args.interleave:
+        for _ in range(args.runs):
+            for name in args.engines:
+                warm[name].append(render_once(scene, name))
+    else:
+        for name in args.engines:
+            warm[name] = [render_once(scene, name) for _ in range(args.runs)]
     total = time.perf_counter() - started
+    other_load = monitor.other_load()
 
+    results = {name: summarise(name, cold[name], warm[name]) for name in args.engines}
     table = ratios(results)
     for key, value in table.items():
-        parts = [f"{k} {v:.3f}x" for k, v in value.items()]
-        print(f"{key:>17}: " + ", ".join(parts))
+        print(f"{key:>17}: " + ", ".join(f"{k} {v:.3f}x" for k, v in value.items()))
+    verdict = None
     if "lucent/workbench" in table and "warm" in table["lucent/workbench"]:
-        warm = table["lucent/workbench"]["warm"]
-        verdict = "PASS" if warm <= 0.25 else "FAIL"
-        print(f"target Lucent warm <= 0.25x Workbench warm: {warm:.3f}x {verdict}")
-    print(f"benchmark took {total:.1f} s", flush=True)
+        ratio = table["lucent/workbench"]["warm"]
+        verdict = "PASS" if ratio <= TARGET_VS_WORKBENCH else "FAIL"
+        print(
+            f"target Lucent warm <= {TARGET_VS_WORKBENCH}x Workbench warm: {ratio:.3f}x {verdict}"
+        )
+    load_text = f"{other_load:.2f} CPUs" if other_load is not None else "unknown"
+    print(f"benchmark took {total:.1f} s; other processes kept {load_text} busy meanwhile")
+    if other_load is not None and other_load > 0.2:
+        print("warning: the machine was not idle, the timings are inflated", flush=True)
+
+    if args.save:
+        folder = Path(args.save)
+        folder.mkdir(parents=True, exist_ok=True)
+        for name in args.engines:
+            render_once(scene, name)
+            path = folder / f"bench_{name}.png"
+            bpy.data.images["Render Result"].save_render(str(path), scene=scene)
+            print(f"saved {path}")
 
     if args.json:
         record = {
@@ -206,12 +302,18 @@ def main(argv=None):
             "size": [width, height],
             "samples": args.samples,
             "runs": args.runs,
+            "interleave": args.interleave,
             "order": args.engines,
+            "lucent_root": args.lucent_root,
+            "mesa_shader_cache": not os.environ.get("MESA_SHADER_CACHE_DISABLE"),
             "blender": bpy.app.version_string,
             "cpus": os.cpu_count(),
             "platform": platform.platform(),
+            "other_processes_cpus": other_load,
             "results": results,
             "ratios": table,
+            "target_vs_workbench": TARGET_VS_WORKBENCH,
+            "verdict": verdict,
             "benchmark_s": total,
         }
         Path(args.json).write_text(json.dumps(record, indent=2) + "\n", encoding="utf-8")
