@@ -32,7 +32,7 @@ from scene_utils import (
 
 MAX_CENTROID_SHIFT_PX = 0.25
 MAX_MEAN_DISPLACEMENT_PX = 0.25
-EEVEE_SAMPLES = 8
+EEVEE_SAMPLES = 32
 
 # The camera looks along +Y from 6 m: screen x is world x and screen y world z, roughly.
 CAMERA_LOCATION = (0.0, -6.0, 0.0)
@@ -148,9 +148,10 @@ def silhouette_metrics(test_alpha, reference_alpha, threshold=0.5) -> dict:
 
     outside_band: differing pixels with no opposite-class reference pixel in their 3x3
     neighbourhood, i.e. boundary displacements over 1 px. Then for each reference shape
-    (connected component at least 5 px across that keeps 2 px off the frame's edge) and the
-    test pixels within 2 px of it: the centroid shift and the mean
-    boundary displacement (area difference / boundary length), both in px; the worst is kept.
+    (connected component with a 3x3 interior after a 2 px erosion, so about 7 px across, that
+    keeps 2 px off the frame's edge) and the test pixels within 2 px of it: the centroid shift
+    and the mean boundary displacement (area difference / boundary length), both in px; the
+    worst is kept.
     """
     test, ref = test_alpha > threshold, reference_alpha > threshold
     assert ref.any() and (~ref).any(), "the reference silhouette is empty or fills the frame"
@@ -248,6 +249,7 @@ def _border_scene(width=96, height=64):
         pytest.param((0.0, 0.55, 0.0, 0.7), False, id="origin-full-frame"),
         pytest.param((0.23, 0.71, 0.12, 0.83), True, id="offset-crop"),
         pytest.param((0.23, 0.71, 0.12, 0.83), False, id="offset-full-frame"),
+        pytest.param((0.5, 1.0, 0.6, 1.0), True, id="top-right-crop"),
     ],
 )
 def test_render_border_matches_full_render(border, crop, tmp_path):

@@ -9,11 +9,14 @@ prints Markdown tables:
    max bounces 0), relative error on lit pixels away from edges, per light type and world;
 2. the same with the default 8 AA samples vs Cycles' Blackman-Harris filter, and EEVEE vs
    Cycles on the same scene and pixels for reference;
-3. known approximations: a spot with a radius, and an area light on its axis;
+3. other light settings (hard falloff, sun angle) and known approximations: a spot with a
+   radius, and an area light on its axis;
 4. silhouettes: Lucent vs EEVEE for every camera case, at twice the tests' size.
 """
 
 import argparse
+import math
+import os
 import sys
 import tempfile
 import time
@@ -58,16 +61,25 @@ QUICK = {
 }
 
 
+# Blender logs every render to stdout; the report goes to the original stdout, the log to
+# /dev/null (see main).
+REPORT = sys.stdout
+
+
+def say(text=""):
+    print(text, file=REPORT, flush=True)
+
+
 def percent(stats) -> str:
     return " | ".join(f"{100.0 * stats[k]:.3f}" for k in ("mean", "p95", "max"))
 
 
 def table(title, header, rows):
-    print(f"\n### {title}\n")
-    print("| " + " | ".join(header) + " |")
-    print("|" + "---|" * len(header))
+    say(f"\n### {title}\n")
+    say("| " + " | ".join(header) + " |")
+    say("|" + "---|" * len(header))
     for row in rows:
-        print("| " + " | ".join(str(c) for c in row) + " |")
+        say("| " + " | ".join(str(c) for c in row) + " |")
 
 
 def cycles_point_samples(case, config):
@@ -133,6 +145,28 @@ def spot_radius_rows(folder, config):
         lucent = agreement.render_lucent(folder, aa_samples=1, light=light, size=size)
         stats = agreement.relative_error_stats(lucent["Combined"], cycles["Combined"], mask)
         rows.append((f"spot, radius {radius} m", percent(stats)))
+    return rows
+
+
+def other_light_rows(folder, config):
+    """Light settings the tests leave out: a hard-falloff sphere light, suns with an angle."""
+    size = config["size"]
+    point = agreement.LIGHT_CASES["point_soft"][0]
+    sun = agreement.LIGHT_CASES["sun"][0]
+    cases = {
+        "point, radius 0.25 m, soft falloff off": {**point, "use_soft_falloff": False},
+        "sun, default angle (0.526 deg)": {k: v for k, v in sun.items() if k != "angle"},
+        "sun, angle 10 deg": {**sun, "angle": math.radians(10.0)},
+    }
+    rows = []
+    for name, light in cases.items():
+        cycles = agreement.render_cycles(folder, config["world_samples"], light=light, size=size)
+        mask = agreement.comparison_mask(
+            cycles["Combined"], cycles["Depth"], agreement.normal_pass(cycles)
+        )
+        lucent = agreement.render_lucent(folder, aa_samples=1, light=light, size=size)
+        stats = agreement.relative_error_stats(lucent["Combined"], cycles["Combined"], mask)
+        rows.append((name, percent(stats)))
     return rows
 
 
@@ -206,13 +240,28 @@ def framing_rows(folder, config):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="the tests' sizes and samples")
+    parser.add_argument("--log", action="store_true", help="keep Blender's render log")
     args = parser.parse_args()
+    global REPORT
+    if not args.log:
+        sys.stdout.flush()
+        REPORT = os.fdopen(os.dup(1), "w")
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, 1)
+        os.close(devnull)
     config = QUICK if args.quick else FULL
     start = time.perf_counter()
-    print(f"# Lucent accuracy report (Blender {bpy.app.version_string})")
+    mode = "--quick" if args.quick else "full"
+    say(f"# Lucent accuracy report (Blender {bpy.app.version_string}, {mode})")
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
         lighting_tables(folder, config)
+        table(
+            f"Other light settings, {config['size'][0]}x{config['size'][1]}: Lucent vs Cycles "
+            f"({config['world_samples']} spp at pixel centres); relative error in %",
+            ["case", "mean", "p95", "max"],
+            other_light_rows(folder, config),
+        )
         table(
             f"Known approximations, {config['size'][0]}x{config['size'][1]}: spot with a "
             f"radius vs Cycles ({config['world_samples']} spp at pixel centres); relative "
@@ -241,7 +290,7 @@ def main():
             ],
             framing_rows(folder, config),
         )
-    print(f"\n({time.perf_counter() - start:.0f} s)")
+    say(f"\n({time.perf_counter() - start:.0f} s)")
 
 
 if __name__ == "__main__":

@@ -7,10 +7,11 @@ samples; each render is one `bpy.ops.render.render()` call timed by wall clock.
   allocations), engines in `--engines` order; the first one also creates Blender's render
   GPU context.
 - warm: then `--runs` rounds, each rendering every engine once (round-robin, so a change
-  in machine load during the benchmark hits every engine alike); the median per engine.
+  in machine load during the benchmark hits every engine alike; EEVEE, seconds per render,
+  takes part in the first `--eevee-runs` rounds only); the median per engine.
   `--no-interleave` renders each engine's warm runs back to back instead.
 
-    python scripts/benchmark.py [--size 960x540] [--samples 8] [--runs 5]
+    python scripts/benchmark.py [--size 960x540] [--samples 8] [--runs 9] [--eevee-runs 3]
                                 [--engines lucent,workbench,eevee] [--scene plain|demo]
                                 [--no-interleave] [--no-shader-cache] [--json out.json]
                                 [--save DIR] [--lucent-root DIR]
@@ -123,7 +124,8 @@ def build_scene(kind, width, height, samples):
     scene.render.use_border = False
     scene.render.film_transparent = False
     scene.lucent.aa_samples = samples
-    scene.display.render_aa = str(samples)
+    if samples in WORKBENCH_SAMPLES:
+        scene.display.render_aa = "OFF" if samples == 1 else str(samples)
     scene.eevee.taa_render_samples = samples
     return scene
 
@@ -205,7 +207,13 @@ def main(argv=None):
     parser.add_argument("--size", type=parse_size, default=(960, 540), help="WxH (960x540)")
     parser.add_argument("--samples", type=int, default=8, help="AA samples per engine (8)")
     parser.add_argument(
-        "--runs", type=int, default=5, help="warm renders per engine after the cold one (5)"
+        "--runs", type=int, default=9, help="warm renders per engine after the cold one (9)"
+    )
+    parser.add_argument(
+        "--eevee-runs",
+        type=int,
+        default=3,
+        help="warm renders for EEVEE, which takes seconds each (3; at most --runs)",
     )
     parser.add_argument(
         "--engines",
@@ -234,8 +242,8 @@ def main(argv=None):
         parser.error("--samples must be at least 1")
     if "workbench" in args.engines and args.samples not in WORKBENCH_SAMPLES:
         parser.error(f"Workbench renders {sorted(WORKBENCH_SAMPLES)} AA samples only")
-    if args.runs < 0:
-        parser.error("--runs must be 0 or more")
+    if args.runs < 0 or args.eevee_runs < 0:
+        parser.error("--runs and --eevee-runs must be 0 or more")
     if os.environ.get("LUCENT_STATS"):
         print("note: LUCENT_STATS is set, so Lucent synchronises every pass (slower)")
     if args.no_shader_cache:
@@ -248,9 +256,12 @@ def main(argv=None):
         load_lucent()
     width, height = args.size
     scene = build_scene(args.scene, width, height, args.samples)
+    eevee_text = (
+        f" ({min(args.runs, args.eevee_runs)} for EEVEE)" if "eevee" in args.engines else ""
+    )
     print(
         f"scene {args.scene!r} {width}x{height}, {args.samples} AA samples, 1 cold + "
-        f"{args.runs} warm renders per engine "
+        f"{args.runs} warm renders per engine{eevee_text} "
         f"({'round-robin' if args.interleave else 'back to back'}), "
         f"order {','.join(args.engines)}; Blender {bpy.app.version_string}, "
         f"{os.cpu_count()} CPUs; Mesa shader cache "
@@ -259,15 +270,17 @@ def main(argv=None):
     )
     monitor = CpuMonitor()
     started = time.perf_counter()
+    runs = {n: min(args.runs, args.eevee_runs) if n == "eevee" else args.runs for n in args.engines}
     cold = {name: render_once(scene, name) for name in args.engines}
     warm = {name: [] for name in args.engines}
     if args.interleave:
-        for _ in range(args.runs):
+        for r in range(args.runs):
             for name in args.engines:
-                warm[name].append(render_once(scene, name))
+                if r < runs[name]:
+                    warm[name].append(render_once(scene, name))
     else:
         for name in args.engines:
-            warm[name] = [render_once(scene, name) for _ in range(args.runs)]
+            warm[name] = [render_once(scene, name) for _ in range(runs[name])]
     total = time.perf_counter() - started
     other_load = monitor.other_load()
 
@@ -302,6 +315,7 @@ def main(argv=None):
             "size": [width, height],
             "samples": args.samples,
             "runs": args.runs,
+            "eevee_runs": min(args.runs, args.eevee_runs),
             "interleave": args.interleave,
             "order": args.engines,
             "lucent_root": args.lucent_root,
