@@ -10,6 +10,9 @@ import numpy as np
 
 from .culling import visible_mask
 
+# AA samples summed by one accumulate pass (at most 8 samplers in accumulate_frag.glsl).
+ACCUMULATE_BATCH = 8
+
 
 @dataclass
 class DrawItem:
@@ -45,6 +48,23 @@ def _variant_for(instance, material) -> tuple:
     return ()
 
 
+def _front_to_back(indices, instances, meshes, view_matrix):
+    """Nearest instances first, so the early depth test skips the shading of what they hide
+    (thesis 8; measured 3-5 % of a demo frame on llvmpipe). Stable, so equal depths keep the
+    scene's order and a frame is reproducible."""
+    if len(indices) < 2:
+        return indices
+    centres = np.array(
+        [
+            instances[i].matrix_world
+            @ np.append(0.5 * (meshes[i].bounds_min + meshes[i].bounds_max), 1.0)
+            for i in indices
+        ]
+    )
+    depth = -(centres @ np.asarray(view_matrix).T)[:, 2]
+    return indices[np.argsort(depth, kind="stable")]
+
+
 def plan_frame(snapshot, camera, settings, width=None, height=None) -> FramePlan:
     width = width or camera.width
     height = height or camera.height
@@ -64,7 +84,7 @@ def plan_frame(snapshot, camera, settings, width=None, height=None) -> FramePlan
         meshes, visible = [], np.zeros(0, dtype=bool)
     plan.culled_count = int((~visible).sum())
 
-    for index in np.flatnonzero(visible):
+    for index in _front_to_back(np.flatnonzero(visible), instances, meshes, camera.view_matrix):
         instance, mesh = instances[index], meshes[index]
         flip = bool(np.linalg.det(instance.matrix_world[:3, :3]) < 0.0)
         for slot, _first, count in mesh.material_ranges:
@@ -92,21 +112,21 @@ def plan_frame(snapshot, camera, settings, width=None, height=None) -> FramePlan
         # The Z pass is sampled at pixel centres, which the antithetic AA pattern skips for
         # even counts: one cheap depth-only pass (the holdout shader) when Z is asked for.
         plan.passes.append("depth")
+    batch = min(plan.samples, ACCUMULATE_BATCH)
     for s in range(plan.samples):
         plan.passes.append(f"surface[{s}]")
-        if plan.samples > 1:
-            plan.passes.append(f"accumulate[{s}]")
+        if plan.samples > 1 and (s % batch == batch - 1 or s == plan.samples - 1):
+            plan.passes.append(f"accumulate[{s // batch}]")
     return plan
 
 
 def describe(plan: FramePlan) -> str:
-    kinds = []
+    counts = {}
     for name in plan.passes:
         kind = name.split("[")[0]
-        if kind not in kinds:
-            kinds.append(kind)
+        counts[kind] = counts.get(kind, 0) + 1
     return (
         f"{plan.width}x{plan.height} {plan.samples} AA | "
-        + " + ".join(f"{k}×{plan.samples}" for k in kinds)
+        + " + ".join(f"{kind}×{n}" for kind, n in counts.items())
         + f" | {len(plan.draws)} draws, {plan.triangle_count} tris, {plan.culled_count} culled"
     )

@@ -9,17 +9,21 @@ from gpu_extras.batch import batch_for_shader
 
 from . import shader_variants
 from .aa_pattern import jitter_projection, sample_offsets
-from .frame_plan import plan_frame
+from .frame_plan import ACCUMULATE_BATCH, plan_frame
 from .frame_targets import BACKGROUND_DEPTH, FrameTargets
 from .gpu_meshes import GpuMeshCache
 from .gpu_textures import GpuTextureCache
-from .light_block import pack_lights
+from .light_block import KIND_CODES, pack_lights
 from .shader_library import ShaderCache
 
 
 def _gl_matrix(m) -> list:
     """Column-major flat list, as the gpu module's uniform_float expects for a mat4."""
     return np.asarray(m, dtype=np.float32).T.ravel().tolist()
+
+
+# The depth pass draws everything with the cheapest shader, writing camera depth only.
+DEPTH_PASS_VARIANT = ("LUCENT_HOLDOUT", "LUCENT_CAMERA_DEPTH")
 
 
 def _frame_block(view, view_projection) -> np.ndarray:
@@ -49,7 +53,7 @@ class FrameOutput:
 
     @property
     def color_texture(self):
-        return self.targets.accum if self.plan.samples > 1 else self.targets.sample_color
+        return self.targets.accum if self.plan.samples > 1 else self.targets.sample_colors[0]
 
     def read_color(self) -> np.ndarray:
         return read_texture(self.color_texture, 4)
@@ -90,10 +94,11 @@ class Renderer:
         self._targets = None
         self._fullscreen = None
 
-    def _frame_targets(self, width, height) -> FrameTargets:
-        if self._targets is None or self._targets.size != (width, height):
+    def _frame_targets(self, width, height, batch) -> FrameTargets:
+        t = self._targets
+        if t is None or t.size != (width, height) or t.batch != batch:
             self._targets = None  # release the old ones before allocating
-            self._targets = FrameTargets(width, height)
+            self._targets = FrameTargets(width, height, batch)
         return self._targets
 
     def render(self, snapshot, camera, settings, *, progress=None, should_stop=None, sync=False):
@@ -101,7 +106,8 @@ class Renderer:
         start = time.perf_counter()
         compiled_before = self.shaders.compiled_count
         plan = plan_frame(snapshot, camera, settings)
-        targets = self._frame_targets(plan.width, plan.height)
+        batch = min(plan.samples, ACCUMULATE_BATCH)
+        targets = self._frame_targets(plan.width, plan.height, batch)
         timer = _PassTimer(sync)
         # Premultiplied alpha: a transparent film shows nothing, not the world colour.
         background = (
@@ -112,9 +118,6 @@ class Renderer:
         offsets = sample_offsets(plan.samples, settings.filter_size)
         draws = self._prepare_draws(snapshot, plan) if plan.draws else []
         light_ubo = gpu.types.GPUUniformBuf(pack_lights(snapshot.lights, snapshot.world_color))
-        accumulate = self._accumulate_shader() if plan.samples > 1 else None
-        if plan.samples > 1:
-            targets.accum.clear(format="FLOAT", value=(0.0, 0.0, 0.0, 0.0))
         draw_calls = 0
         cancelled = False
 
@@ -139,15 +142,20 @@ class Renderer:
                 framebuffer.clear(color=background, depth=1.0)
                 self._draw_surfaces(draws, frame_ubo, light_ubo)
 
+            slot = s % batch
             timer.run(
-                f"{'surface' if draws else 'background'}[{s}]", targets.sample_fb, draw_sample
+                f"{'surface' if draws else 'background'}[{s}]",
+                targets.sample_fbs[slot],
+                draw_sample,
             )
             draw_calls += len(draws)
-            if accumulate is not None:
+            if plan.samples > 1 and (slot == batch - 1 or s == plan.samples - 1):
                 timer.run(
-                    f"accumulate[{s}]",
+                    f"accumulate[{s // batch}]",
                     targets.accum_fb,
-                    lambda f: self._accumulate(accumulate, targets, 1.0 / plan.samples),
+                    lambda f, n=slot + 1, first=s < batch: self._accumulate(
+                        targets, n, 1.0 / plan.samples, first
+                    ),
                 )
                 draw_calls += 1
             if progress is not None:
@@ -172,6 +180,11 @@ class Renderer:
         """Resolve each draw to GPU objects and uniforms once per frame, not per sample."""
         used_meshes, used_textures, prepared = set(), set(), []
         gpu_meshes = {}
+        # Unrolled light list, except with no lights (the shader would then drop normal_matrix,
+        # which _draw_surfaces sets) or more than STATIC_LIGHTS_MAX: a loop over the block.
+        light_kinds = None
+        if 0 < len(snapshot.lights) <= shader_variants.STATIC_LIGHTS_MAX:
+            light_kinds = tuple(KIND_CODES[light.kind] for light in snapshot.lights)
         for item in plan.draws:
             mesh = snapshot.meshes[item.mesh_key]
             if item.mesh_key not in gpu_meshes:
@@ -186,8 +199,10 @@ class Renderer:
             if "LUCENT_BASE_TEXTURE" in item.variant:
                 texture = self.textures.get(snapshot.textures[material.base_texture])
                 used_textures.add(material.base_texture)
+            kinds = None if "LUCENT_HOLDOUT" in item.variant else light_kinds
             shader = self.shaders.get(
-                ("surface", item.variant), lambda v=item.variant: shader_variants.surface_info(v)
+                ("surface", item.variant, kinds),
+                lambda v=item.variant, k=kinds: shader_variants.surface_info(v, k),
             )
             model = instance.matrix_world
             try:
@@ -243,21 +258,18 @@ class Renderer:
     def _draw_depth(self, draws, camera, framebuffer, light_ubo):
         """Camera depth at pixel centres into depth_out, with the cheap holdout shader."""
         holdout = self.shaders.get(
-            ("surface", ("LUCENT_HOLDOUT",)),
-            lambda: shader_variants.surface_info(("LUCENT_HOLDOUT",)),
+            ("surface", DEPTH_PASS_VARIANT, None),
+            lambda: shader_variants.surface_info(DEPTH_PASS_VARIANT),
         )
         framebuffer.clear(depth=1.0)
         frame_ubo = gpu.types.GPUUniformBuf(
             _frame_block(camera.view_matrix, camera.projection_matrix @ camera.view_matrix)
         )
-        # The holdout also writes zero colour into sample_color; every sample clears it.
+        # The holdout also writes zero colour into sample_colors[0]; every sample clears it.
         depth_draws = [(holdout, d[1], None, d[3], d[4], None, False, d[7]) for d in draws]
         self._draw_surfaces(depth_draws, frame_ubo, light_ubo)
 
     # -- accumulation -----------------------------------------------------------------------
-
-    def _accumulate_shader(self):
-        return self.shaders.get(("accumulate", ()), shader_variants.accumulate_info)
 
     def _fullscreen_batch(self, shader):
         if self._fullscreen is None:
@@ -265,12 +277,18 @@ class Renderer:
             self._fullscreen = batch_for_shader(shader, "TRIS", {"corner": corners})
         return self._fullscreen
 
-    def _accumulate(self, shader, targets, weight):
-        gpu.state.blend_set("ADDITIVE_PREMULT")
+    def _accumulate(self, targets, count, weight, first):
+        """Add the first `count` sample targets, times `weight`, into the accumulation; the
+        first batch overwrites it, which saves clearing it and blending onto zeros."""
+        shader = self.shaders.get(
+            ("accumulate", count), lambda: shader_variants.accumulate_info(count)
+        )
+        gpu.state.blend_set("NONE" if first else "ADDITIVE_PREMULT")
         try:
             shader.bind()
             shader.uniform_float("sample_weight", weight)
-            shader.uniform_sampler("sample_color", targets.sample_color)
+            for i in range(count):
+                shader.uniform_sampler(f"sample_{i}", targets.sample_colors[i])
             self._fullscreen_batch(shader).draw(shader)
         finally:
             gpu.state.blend_set("NONE")
