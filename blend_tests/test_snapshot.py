@@ -153,3 +153,24 @@ def test_visibility_hide_render_camera_ray_and_holdout(scene, tmp_path):
     np.testing.assert_allclose(combined[32, column["Hidden"]], ground, rtol=1e-6)
     np.testing.assert_allclose(combined[32, column["NoCam"]], ground, rtol=1e-6)
     np.testing.assert_array_equal(combined[32, column["Holdout"]], 0.0)  # a hole in the film
+
+
+def test_particle_instances(scene, tmp_path):
+    emitter = add_plane(size=2.0, name="Emitter")
+    cube = add_cube(size=0.2, material=diffuse_material(), name="Particle")
+    cube.location = (0, 0, -50)  # the original sits far away; only its instances are seen
+    system = emitter.modifiers.new("Particles", "PARTICLE_SYSTEM").particle_system
+    settings = system.settings
+    settings.count = 12
+    settings.frame_start = settings.frame_end = 1
+    settings.physics_type = "NO"
+    settings.render_type = "OBJECT"
+    settings.instance_object = cube
+    settings.particle_size = 1.0
+    emitter.show_instancer_for_render = emitter.show_instancer_for_viewport = False
+    bpy.context.view_layer.update()
+    snap = SnapshotBuilder().build(bpy.context.evaluated_depsgraph_get())
+    particles = [i for i in snap.instances if i.name == "Particle"]
+    assert len(particles) == 12 + 1  # the instances and the original cube
+    assert "Emitter" not in {i.name for i in snap.instances}  # "Show Emitter" off
+    assert len({i.mesh_key for i in particles}) == 1
