@@ -56,7 +56,59 @@ class LUCENT_PT_film(LucentPanel, bpy.types.Panel):
         layout.prop(rd, "film_transparent", text="Transparent")
 
 
-CLASSES = (LUCENT_PT_sampling, LUCENT_PT_film)
+# The parameters each model reads: the panel shows only those of the chosen models.
+DIFFUSE_PARAMETERS = {"LAMBERT": (), "OREN_NAYAR": ("roughness",), "MINNAERT": ("minnaert_m",)}
+SPECULAR_PARAMETERS = {
+    "NONE": (),
+    "PHONG": ("exponent", "energy_normalized"),
+    "BLINN_PHONG": ("exponent", "energy_normalized"),
+    "SCHLICK": ("exponent",),
+    "WARD_ISO": ("ward_sigma",),
+    "WARD_ANISO": ("ward_sigma_x", "ward_sigma_y", "anisotropy_direction", "ward_exact"),
+}
+
+
+def visible_material_parameters(settings) -> list:
+    """The settings the Lucent material panel draws, in order (tested without a UI)."""
+    names = [
+        "diffuse_model",
+        *DIFFUSE_PARAMETERS[settings.diffuse_model],
+        "diffuse_weight",
+        "specular_model",
+    ]
+    if settings.specular_model != "NONE":
+        names += [
+            "specular_color",
+            "specular_weight",
+            *SPECULAR_PARAMETERS[settings.specular_model],
+        ]
+    return [*names, "shading_method"]
+
+
+class LUCENT_PT_material_models(LucentPanel, bpy.types.Panel):
+    bl_label = "Lucent Lighting Models"
+    bl_context = "material"
+
+    @classmethod
+    def poll(cls, context):
+        return super().poll(context) and context.material is not None
+
+    def draw_header(self, context):
+        self.layout.prop(context.material.lucent, "use_lucent_settings", text="")
+
+    def draw(self, context):
+        layout = self.layout
+        layout.use_property_split = True
+        settings = context.material.lucent
+        if not settings.use_lucent_settings:
+            layout.label(text="From the Principled BSDF: Lambert + Blinn-Phong", icon="INFO")
+        column = layout.column()
+        column.active = settings.use_lucent_settings
+        for name in visible_material_parameters(settings):
+            column.prop(settings, name)
+
+
+CLASSES = (LUCENT_PT_sampling, LUCENT_PT_film, LUCENT_PT_material_models)
 
 
 def _blender_panels():

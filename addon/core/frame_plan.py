@@ -9,6 +9,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .culling import visible_mask
+from .scene_data import MaterialData
+
+# What an object without a material renders with (Blender's default grey, Lambert).
+DEFAULT_MATERIAL = MaterialData(key="")
 
 # AA samples summed by one accumulate pass (at most 8 samplers in accumulate_frag.glsl).
 ACCUMULATE_BATCH = 8
@@ -41,11 +45,20 @@ class FramePlan:
 
 
 def _variant_for(instance, material) -> tuple:
+    """The shader defines of a draw: exactly the models and inputs its material uses."""
     if instance.holdout:
         return ("LUCENT_HOLDOUT",)
-    if material is not None and material.base_texture is not None:
-        return ("LUCENT_BASE_TEXTURE",)
-    return ()
+    m = material if material is not None else DEFAULT_MATERIAL
+    defines = [f"LUCENT_DIFFUSE_{m.diffuse_model}", f"LUCENT_SHADING_{m.shading_method}"]
+    if m.specular_model != "NONE":
+        defines.append(f"LUCENT_SPECULAR_{m.specular_model}")
+        if m.specular_model == "WARD_ANISO" and not m.ward_exact:
+            defines.append("LUCENT_WARD_FAST")
+        if m.energy_normalized and m.specular_model in ("PHONG", "BLINN_PHONG"):
+            defines.append("LUCENT_ENERGY_NORMALIZED")
+    if m.base_texture is not None:
+        defines.append("LUCENT_BASE_TEXTURE")
+    return tuple(sorted(defines))
 
 
 def _front_to_back(indices, instances, meshes, view_matrix):

@@ -10,7 +10,7 @@ Kept between frames and redraws by mesh key, so an unchanged mesh is uploaded on
 import gpu
 import numpy as np
 
-_ATTRIBUTES = (("position", 3), ("normal", 3), ("uv", 2))
+_ATTRIBUTES = (("position", 3), ("normal", 3), ("uv", 2), ("face_normal", 3))
 _FORMATS = {}
 
 
@@ -27,9 +27,16 @@ class GpuMesh:
     def __init__(self, mesh):
         corners = len(mesh.positions)
         uvs = mesh.uvs if mesh.uvs is not None else np.zeros((corners, 2), np.float32)
-        data = {"position": mesh.positions, "normal": mesh.normals, "uv": uvs}
+        data = {
+            "position": mesh.positions,
+            "normal": mesh.normals,
+            "uv": uvs,
+            "face_normal": mesh.face_normals,
+        }
         self.vbos = []
         for name, length in _ATTRIBUTES:
+            if data[name] is None:
+                continue  # face normals only where a material shades flat
             vbo = gpu.types.GPUVertBuf(_vertex_format(name, length), corners)
             vbo.attr_fill(name, data[name])
             self.vbos.append(vbo)

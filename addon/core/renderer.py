@@ -9,11 +9,12 @@ from gpu_extras.batch import batch_for_shader
 
 from . import shader_variants
 from .aa_pattern import jitter_projection, sample_offsets
-from .frame_plan import ACCUMULATE_BATCH, plan_frame
+from .frame_plan import ACCUMULATE_BATCH, DEFAULT_MATERIAL, plan_frame
 from .frame_targets import BACKGROUND_DEPTH, FrameTargets
 from .gpu_meshes import GpuMeshCache
 from .gpu_textures import GpuTextureCache
 from .light_block import KIND_CODES, pack_lights
+from .material_block import pack_material
 from .shader_library import ShaderCache
 
 
@@ -26,11 +27,28 @@ def _gl_matrix(m) -> list:
 DEPTH_PASS_VARIANT = ("LUCENT_HOLDOUT", "LUCENT_CAMERA_DEPTH")
 
 
-def _frame_block(view, view_projection) -> np.ndarray:
-    """FrameBlock (std140): two column-major mat4."""
+def _frame_block(camera, view_projection) -> np.ndarray:
+    """FrameBlock (std140): two column-major mat4, the eye position and the view axis."""
+    camera_to_world = np.linalg.inv(np.asarray(camera.view_matrix, dtype=np.float64))
+    position = np.append(camera_to_world[:3, 3], 0.0 if camera.is_orthographic else 1.0)
+    forward = np.append(-camera_to_world[:3, 2] / np.linalg.norm(camera_to_world[:3, 2]), 0.0)
     return np.concatenate(
-        [np.asarray(m, dtype=np.float32).T.ravel() for m in (view, view_projection)]
+        [np.asarray(m, dtype=np.float32).T.ravel() for m in (camera.view_matrix, view_projection)]
+        + [position.astype(np.float32), forward.astype(np.float32)]
     )
+
+
+@dataclass
+class PreparedDraw:
+    """One draw resolved to GPU objects and uniforms, once per frame."""
+
+    shader: object
+    batch: object
+    model: list
+    normal: list
+    material_ubo: object = None  # None: a holdout (no lighting, no material)
+    texture: object = None
+    flip_winding: bool = False
 
 
 def read_texture(texture, channels: int) -> np.ndarray:
@@ -136,7 +154,7 @@ class Renderer:
                 jitter_projection(camera.projection_matrix, offsets[s], plan.width, plan.height)
                 @ camera.view_matrix
             )
-            frame_ubo = gpu.types.GPUUniformBuf(_frame_block(camera.view_matrix, view_projection))
+            frame_ubo = gpu.types.GPUUniformBuf(_frame_block(camera, view_projection))
 
             def draw_sample(framebuffer, frame_ubo=frame_ubo):
                 framebuffer.clear(color=background, depth=1.0)
@@ -179,7 +197,7 @@ class Renderer:
     def _prepare_draws(self, snapshot, plan):
         """Resolve each draw to GPU objects and uniforms once per frame, not per sample."""
         used_meshes, used_textures, prepared = set(), set(), []
-        gpu_meshes = {}
+        gpu_meshes, material_ubos = {}, {}
         # Unrolled light list, except with no lights (the shader would then drop normal_matrix,
         # which _draw_surfaces sets) or more than STATIC_LIGHTS_MAX: a loop over the block.
         light_kinds = None
@@ -194,34 +212,33 @@ class Renderer:
                 b for slot, b, _n in gpu_meshes[item.mesh_key].batches if slot == item.slot
             )
             instance = snapshot.instances[item.instance_index]
-            material = snapshot.materials.get(item.material_key)
+            material = snapshot.materials.get(item.material_key) or DEFAULT_MATERIAL
+            shaded = "LUCENT_HOLDOUT" not in item.variant
             texture = None
             if "LUCENT_BASE_TEXTURE" in item.variant:
                 texture = self.textures.get(snapshot.textures[material.base_texture])
                 used_textures.add(material.base_texture)
-            kinds = None if "LUCENT_HOLDOUT" in item.variant else light_kinds
+            kinds = light_kinds if shaded else None
             shader = self.shaders.get(
                 ("surface", item.variant, kinds),
                 lambda v=item.variant, k=kinds: shader_variants.surface_info(v, k),
             )
+            if shaded and material.key not in material_ubos:
+                material_ubos[material.key] = gpu.types.GPUUniformBuf(pack_material(material))
             model = instance.matrix_world
             try:
                 normal_matrix = np.linalg.inv(model[:3, :3]).T
             except np.linalg.LinAlgError:
                 normal_matrix = np.zeros((3, 3))  # a zero-scale object: safe_normalize gives 0
-            color = material.base_color if material is not None else (0.8, 0.8, 0.8, 1.0)
-            shaded = "LUCENT_HOLDOUT" not in item.variant
-            textured = texture is not None
             prepared.append(
-                (
-                    shader,
-                    batch,
-                    texture,
-                    _gl_matrix(model),
-                    _gl_matrix(normal_matrix),
-                    tuple(color) if shaded and not textured else None,
-                    shaded,
-                    item.flip_winding,
+                PreparedDraw(
+                    shader=shader,
+                    batch=batch,
+                    model=_gl_matrix(model),
+                    normal=_gl_matrix(normal_matrix),
+                    material_ubo=material_ubos[material.key] if shaded else None,
+                    texture=texture,
+                    flip_winding=item.flip_winding,
                 )
             )
         self.meshes.keep_only(used_meshes)
@@ -234,22 +251,23 @@ class Renderer:
         current = None
         try:
             # Uniforms a variant compiles out (a holdout has no lights) must not be set.
-            for shader, batch, texture, model, normal, color, shaded, flip in draws:
+            for draw in draws:
+                shader = draw.shader
+                shaded = draw.material_ubo is not None
                 if shader is not current:
                     shader.bind()
                     shader.uniform_block("frame_block", frame_ubo)
                     if shaded:
                         shader.uniform_block("light_block", light_ubo)
                     current = shader
-                shader.uniform_float("model_matrix", model)
+                shader.uniform_float("model_matrix", draw.model)
                 if shaded:
-                    shader.uniform_float("normal_matrix", normal)
-                if color is not None:
-                    shader.uniform_float("base_color", color)
-                if texture is not None:
-                    shader.uniform_sampler("base_texture", texture)
-                gpu.state.front_facing_set(flip)
-                batch.draw(shader)
+                    shader.uniform_float("normal_matrix", draw.normal)
+                    shader.uniform_block("material_block", draw.material_ubo)
+                if draw.texture is not None:
+                    shader.uniform_sampler("base_texture", draw.texture)
+                gpu.state.front_facing_set(draw.flip_winding)
+                draw.batch.draw(shader)
         finally:
             gpu.state.front_facing_set(False)
             gpu.state.depth_test_set("NONE")
@@ -263,10 +281,13 @@ class Renderer:
         )
         framebuffer.clear(depth=1.0)
         frame_ubo = gpu.types.GPUUniformBuf(
-            _frame_block(camera.view_matrix, camera.projection_matrix @ camera.view_matrix)
+            _frame_block(camera, camera.projection_matrix @ camera.view_matrix)
         )
         # The holdout also writes zero colour into sample_colors[0]; every sample clears it.
-        depth_draws = [(holdout, d[1], None, d[3], d[4], None, False, d[7]) for d in draws]
+        depth_draws = [
+            PreparedDraw(holdout, d.batch, d.model, d.normal, flip_winding=d.flip_winding)
+            for d in draws
+        ]
         self._draw_surfaces(depth_draws, frame_ubo, light_ubo)
 
     # -- accumulation -----------------------------------------------------------------------

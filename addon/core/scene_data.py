@@ -18,6 +18,7 @@ class MeshData:
     normals: np.ndarray  # (corners, 3) float32, Blender's corner normals (flat/smooth/custom)
     uvs: np.ndarray | None  # (corners, 2) float32, the render UV map
     tangents: np.ndarray | None  # (corners, 4) float32, MikkTSpace tangent + bitangent sign
+    face_normals: np.ndarray | None  # (corners, 3) float32, the polygon's normal (flat shading)
     triangles: np.ndarray  # (tris, 3) uint32 corner indices, sorted by material slot
     material_ranges: list  # [(slot, first_triangle, triangle_count)]
     bounds_min: np.ndarray  # (3,) object-space box
@@ -36,11 +37,32 @@ class TextureData:
 
 @dataclass
 class MaterialData:
+    """One diffuse and one specular model with their colours and weights (thesis 6.5-6.6)."""
+
     key: str
     base_color: tuple = (0.8, 0.8, 0.8, 1.0)
     base_texture: str | None = None  # TextureData key
     uv_map: str | None = None  # None: the mesh's active render UV map
     needs_tangents: bool = False
+    diffuse_model: str = "LAMBERT"  # LAMBERT | OREN_NAYAR | MINNAERT
+    specular_model: str = "NONE"  # NONE | PHONG | BLINN_PHONG | SCHLICK | WARD_ISO | WARD_ANISO
+    shading_method: str = "PER_PIXEL"  # FLAT | GOURAUD | PER_PIXEL | HYBRID
+    diffuse_weight: float = 1.0
+    specular_color: tuple = (1.0, 1.0, 1.0)
+    specular_weight: float = 0.0
+    roughness: float = 0.0  # Oren-Nayar sigma, radians
+    minnaert_m: float = 1.0
+    exponent: float = 50.0  # Phong, Blinn-Phong, Schlick
+    ward_sigma: float = 0.2
+    ward_sigma_x: float = 0.1
+    ward_sigma_y: float = 0.3
+    anisotropy_direction: tuple = (0.0, 0.0, 1.0)
+    ward_exact: bool = True  # False: the thesis's cheaper anisotropic exponent
+    energy_normalized: bool = False
+
+    @property
+    def needs_face_normals(self) -> bool:
+        return self.shading_method == "FLAT"
 
 
 @dataclass

@@ -3,16 +3,36 @@
 import gpu
 
 from .light_block import TYPEDEF as LIGHT_TYPEDEF
+from .material_block import TYPEDEF as MATERIAL_TYPEDEF
 from .shader_library import join_sources
 
-# Per AA sample: the camera, jittered.
-FRAME_TYPEDEF = "struct FrameBlock {\n  mat4 view_matrix;\n  mat4 view_projection_matrix;\n};\n"
-
-SURFACE_FRAGMENT_LIBRARY = ("guards.glsl", "lights.glsl", "diffuse.glsl", "texture_sampling.glsl")
-
+# Per AA sample: the camera, jittered; the eye for view-dependent models.
+FRAME_TYPEDEF = """struct FrameBlock {
+  mat4 view_matrix;
+  mat4 view_projection_matrix;
+  vec4 camera_position; /* w: 1 perspective, 0 orthographic */
+  vec4 camera_forward;
+};
+"""
 
 # Frames with at most this many lights get a surface shader with the light loop unrolled.
 STATIC_LIGHTS_MAX = 16
+
+PER_VERTEX_SHADING = ("LUCENT_SHADING_GOURAUD", "LUCENT_SHADING_HYBRID", "LUCENT_SHADING_FLAT")
+
+
+# The function files the surface shader builds on (the probe tests compile exactly these).
+SURFACE_FRAGMENT_LIBRARY = ("guards.glsl", "lights.glsl", "diffuse.glsl", "texture_sampling.glsl")
+
+
+def _library(defines) -> list:
+    """The shaders/ files a surface variant needs, in dependency order."""
+    if "LUCENT_HOLDOUT" in defines:
+        return ["guards.glsl"]
+    files = list(SURFACE_FRAGMENT_LIBRARY)
+    if any(d.startswith("LUCENT_SPECULAR_") for d in defines):
+        files.append("specular.glsl")
+    return [*files, "shading.glsl"]
 
 
 def surface_info(defines: tuple, light_kinds: tuple | None = None) -> gpu.types.GPUShaderCreateInfo:
@@ -26,6 +46,12 @@ def surface_info(defines: tuple, light_kinds: tuple | None = None) -> gpu.types.
     camera_depth = "LUCENT_CAMERA_DEPTH" in defines  # the depth pass's second output
     if camera_depth:
         iface.smooth("FLOAT", "v_depth")
+    # Lighting from the vertex stage: interpolated (Gouraud, hybrid) or one per triangle.
+    interpolate = iface.flat if "LUCENT_SHADING_FLAT" in defines else iface.smooth
+    if any(d in defines for d in PER_VERTEX_SHADING):
+        interpolate("VEC3", "v_diffuse_light")
+        if "LUCENT_SHADING_HYBRID" not in defines:
+            interpolate("VEC3", "v_specular_light")
     info = gpu.types.GPUShaderCreateInfo()
     for name in defines:
         info.define(name, "1")
@@ -36,21 +62,25 @@ def surface_info(defines: tuple, light_kinds: tuple | None = None) -> gpu.types.
     info.vertex_in(0, "VEC3", "position")
     info.vertex_in(1, "VEC3", "normal")
     info.vertex_in(2, "VEC2", "uv")
+    if "LUCENT_SHADING_FLAT" in defines:
+        info.vertex_in(3, "VEC3", "face_normal")
     info.vertex_out(iface)
-    # Per draw: 128 bytes of push constants, the portable minimum (Vulkan).
+    # Per draw: model and normal matrices (112 bytes, within the portable 128 of Vulkan).
     info.push_constant("MAT4", "model_matrix")
     info.push_constant("MAT3", "normal_matrix")
-    info.push_constant("VEC4", "base_color")
-    info.typedef_source(FRAME_TYPEDEF + LIGHT_TYPEDEF)
+    info.typedef_source(FRAME_TYPEDEF + LIGHT_TYPEDEF + MATERIAL_TYPEDEF)
     info.uniform_buf(0, "FrameBlock", "frame_block")
-    info.uniform_buf(1, "LightBlock", "light_block")
+    if "LUCENT_HOLDOUT" not in defines:
+        info.uniform_buf(1, "LightBlock", "light_block")
+        info.uniform_buf(2, "MaterialBlock", "material_block")
     if "LUCENT_BASE_TEXTURE" in defines:
         info.sampler(0, "FLOAT_2D", "base_texture")
     info.fragment_out(0, "VEC4", "out_color")
     if camera_depth:
         info.fragment_out(1, "FLOAT", "out_depth")
-    info.vertex_source(join_sources(["surface_vert.glsl"]))
-    info.fragment_source(join_sources([*SURFACE_FRAGMENT_LIBRARY, "surface_frag.glsl"]))
+    library = _library(defines)
+    info.vertex_source(join_sources([*library, "surface_vert.glsl"]))
+    info.fragment_source(join_sources([*library, "surface_frag.glsl"]))
     return info
 
 

@@ -68,11 +68,20 @@ class SnapshotBuilder:
                         material, snap.textures, snap.warnings
                     )
                 slot_materials.append(material.name_full)
-            key = self._mesh_key(inst, obj)
+            used = [materials[m] for m in slot_materials if m]
+            uv_maps = {m.uv_map for m in used} - {None}
+            needs = (
+                next(iter(uv_maps), None),
+                any(m.needs_tangents for m in used),
+                any(m.needs_face_normals for m in used),
+            )
+            # What the materials need from the mesh is part of its key: a material switched
+            # to flat shading gets a mesh (and GPU buffers) with face normals.
+            key = (*self._mesh_key(inst, obj), needs)
             if key not in snap.meshes:
-                uv_maps = {materials[m].uv_map for m in slot_materials if m} - {None}
-                needs_tangents = any(materials[m].needs_tangents for m in slot_materials if m)
-                mesh = self._extract(obj, key, next(iter(uv_maps), None), needs_tangents)
+                mesh = self._extract(
+                    obj, key, needs[0], needs_tangents=needs[1], needs_face_normals=needs[2]
+                )
                 if mesh is None:
                     continue
                 snap.meshes[key] = mesh
@@ -106,18 +115,30 @@ class SnapshotBuilder:
         owner = inst.parent.original.name_full if inst.is_instance and inst.parent else ""
         return ("object", name, owner, inst.random_id, version)
 
-    def _extract(self, obj, key, uv_map, needs_tangents):
+    def _extract(self, obj, key, uv_map, *, needs_tangents, needs_face_normals):
         cached = self._meshes.get(key)
         if cached is not None:
             return cached
         if obj.type == "MESH":
-            mesh = extract_mesh(obj.data, key, uv_map=uv_map, need_tangents=needs_tangents)
+            mesh = extract_mesh(
+                obj.data,
+                key,
+                uv_map=uv_map,
+                need_tangents=needs_tangents,
+                need_face_normals=needs_face_normals,
+            )
         else:
             temp = obj.to_mesh()
             if temp is None:
                 return None
             try:
-                mesh = extract_mesh(temp, key, uv_map=uv_map, need_tangents=needs_tangents)
+                mesh = extract_mesh(
+                    temp,
+                    key,
+                    uv_map=uv_map,
+                    need_tangents=needs_tangents,
+                    need_face_normals=needs_face_normals,
+                )
             finally:
                 obj.to_mesh_clear()
         if mesh.triangle_count == 0:

@@ -44,10 +44,73 @@ def extract_image(image, warnings) -> TextureData | None:
     return TextureData(key=f"{image.name_full}:{zlib.adler32(pixels.tobytes()):08x}", pixels=pixels)
 
 
+_MODEL_SETTINGS = (
+    "diffuse_model",
+    "specular_model",
+    "shading_method",
+    "diffuse_weight",
+    "specular_weight",
+    "roughness",
+    "minnaert_m",
+    "exponent",
+    "ward_sigma",
+    "ward_sigma_x",
+    "ward_sigma_y",
+    "ward_exact",
+    "energy_normalized",
+)
+MAX_EXPONENT = 1.0e4  # the Blinn-Phong exponent of Principled roughness 0 is capped here
+
+
+def blinn_phong_exponent(roughness: float) -> float:
+    """Principled roughness r to a Blinn-Phong exponent: alpha = r^2 (Disney/Burley 2012),
+    n = 2 / alpha^2 - 2, the exponent whose lobe matches a Beckmann distribution of slope
+    alpha (Walter et al. 2007, eq. 30)."""
+    alpha = max(roughness, 0.0) ** 2
+    if alpha <= 0.0:
+        return MAX_EXPONENT
+    return float(min(max(2.0 / alpha**2 - 2.0, 0.0), MAX_EXPONENT))
+
+
+def dielectric_f0(ior: float, level: float) -> float:
+    """Principled's normal-incidence reflectance: ((ior - 1) / (ior + 1))^2 scaled by
+    2 * Specular IOR Level (0.5 keeps the IOR's own value, 0 removes the highlight)."""
+    return ((ior - 1.0) / (ior + 1.0)) ** 2 * 2.0 * max(level, 0.0)
+
+
+def _principled_models(data, node):
+    """An untouched material's models, from its Principled BSDF (documented mapping)."""
+    level = node.inputs.get("Specular IOR Level")
+    ior = node.inputs.get("IOR")
+    f0 = dielectric_f0(ior.default_value if ior else 1.5, level.default_value if level else 0.5)
+    if f0 <= 0.0:
+        return
+    roughness = node.inputs.get("Roughness")
+    tint = node.inputs.get("Specular Tint")
+    data.specular_model = "BLINN_PHONG"
+    data.energy_normalized = True
+    data.exponent = blinn_phong_exponent(roughness.default_value if roughness else 0.5)
+    data.specular_weight = f0
+    if tint is not None and not tint.is_linked:
+        data.specular_color = tuple(tint.default_value[:3])
+
+
+def _lucent_models(data, settings):
+    for name in _MODEL_SETTINGS:
+        setattr(data, name, getattr(settings, name))
+    data.specular_color = tuple(settings.specular_color)
+    data.anisotropy_direction = tuple(settings.anisotropy_direction)
+
+
 def extract_material(material, textures, warnings) -> MaterialData:
     data = MaterialData(key=material.name_full, base_color=tuple(material.diffuse_color))
     tree = material.node_tree if getattr(material, "use_nodes", True) else None
     node = _surface_node(tree) if tree is not None else None
+    settings = getattr(material, "lucent", None)
+    if settings is not None and settings.use_lucent_settings:
+        _lucent_models(data, settings)
+    elif node is not None and node.type == "BSDF_PRINCIPLED":
+        _principled_models(data, node)
     if node is None or node.type not in _COLOR_INPUTS:
         return data
     socket = node.inputs[_COLOR_INPUTS[node.type]]

@@ -86,7 +86,20 @@ def _uv_layer(mesh, uv_map):
     return layers.active
 
 
-def extract_mesh(mesh, key, *, uv_map=None, need_tangents=False) -> MeshData:
+def _corner_face_normals(mesh, n_corners):
+    """Each corner's polygon normal (flat shading evaluates lighting with it)."""
+    n_faces = len(mesh.polygons)
+    face_normals = _get(mesh.polygon_normals, "vector", n_faces, 3, np.float32)
+    loop_totals = _get(mesh.polygons, "loop_total", n_faces, 1, np.int32)
+    corner_face = np.repeat(np.arange(n_faces), loop_totals)
+    if len(corner_face) != n_corners:
+        raise ValueError("mesh polygons do not cover its corners")
+    return np.take(face_normals, corner_face, axis=0)
+
+
+def extract_mesh(
+    mesh, key, *, uv_map=None, need_tangents=False, need_face_normals=False
+) -> MeshData:
     n_vertices, n_corners = len(mesh.vertices), len(mesh.loops)
     n_triangles = len(mesh.loop_triangles)
     co = _positions(mesh, n_vertices)
@@ -107,6 +120,8 @@ def extract_mesh(mesh, key, *, uv_map=None, need_tangents=False) -> MeshData:
             tangents[:, :3] = _get(mesh.loops, "tangent", n_corners, 3, np.float32)
             tangents[:, 3] = _get(mesh.loops, "bitangent_sign", n_corners, 1, np.float32)
 
+    face_normals = _corner_face_normals(mesh, n_corners) if need_face_normals else None
+
     if n_vertices:
         # Column by column: a reduction over axis 0 of an (n, 3) array is ~10x slower.
         lo = np.array([co[:, k].min() for k in range(3)], dtype=np.float32)
@@ -119,6 +134,7 @@ def extract_mesh(mesh, key, *, uv_map=None, need_tangents=False) -> MeshData:
         normals=normals,
         uvs=uvs,
         tangents=tangents,
+        face_normals=face_normals,
         triangles=triangles,
         material_ranges=ranges,
         bounds_min=lo.astype(np.float64),

@@ -1,0 +1,433 @@
+"""The lighting models of shaders/diffuse.glsl and shaders/specular.glsl against their float64
+twins (lucent.reference.diffuse / .specular), under stress, and against invariants.
+
+(a) Sweep: a grid over (N.L, N.V, azimuth, parameter set), grazing angles and N.L = 0
+    included, axis-aligned (so N.L and N.V are exact in float32 and the discontinuities at
+    N.L = 0 and N.V = 0 fall on the same side on the GPU and in the twin) plus a randomly
+    rotated copy of the rows with |cos| >= 1e-3. max |GPU - twin| <= 1e-4 * peak per
+    (model, parameter set), as in test_shader_twins.py.
+(b) Stress: >= 10^4 degenerate configurations per model (zero-length and back-facing vectors,
+    N.L = 0 exactly, L = -V, H perpendicular to N, extreme parameters), on the GPU and in the
+    twin: finite, >= 0, and the documented limit where the formula is undefined.
+(c) Invariants: Oren-Nayar sigma = 0 and Minnaert m = 1 are Lambert exactly (GPU too), Ward
+    anisotropic with sx = sy is Ward isotropic, Schlick tracks pow, the normalised lobes
+    conserve energy (float64 quadrature).
+
+All GPU work runs in one run_on_gpu call (module fixture), which keeps the file at ~10 s.
+"""
+
+import math
+
+import numpy as np
+import pytest
+from gpu_probe import probe, run_on_gpu
+
+from lucent.reference import diffuse as dif
+from lucent.reference import specular as spe
+from lucent.reference.guards import safe_normalize
+
+LIB = ("guards.glsl", "diffuse.glsl", "specular.glsl")
+TOL = 1e-4  # of the (model, parameter set) peak; see test_shader_twins.py for the reasoning
+MEASURED = {}  # label -> worst max|GPU - twin| / peak (printed with -s)
+
+# Parameter sets of the sweep, index k = 0..3.
+PHONG_N = (0.5, 5.0, 50.0, 500.0)  # Phong, Blinn-Phong, Schlick, normalised lobes
+WARD_SIGMA = (0.05, 0.15, 0.3, 0.6)
+WARD_SXY = ((0.05, 0.2), (0.3, 0.1), (0.2, 0.2), (0.5, 0.8))
+ON_SIGMA = (0.0, 0.25, 0.5, 1.0)
+MINNAERT_M = (0.0, 0.5, 1.7, 4.0)
+
+# GLSL bodies: inputs N, L, V, T, B (vec4, xyz used), p = (n, sigma, A, B_on), q = (sx, sy, m).
+PROLOGUE = "  vec3 n_ = N.xyz, l_ = L.xyz, v_ = V.xyz;\n"
+BODIES = {
+    "diffuse": PROLOGUE
+    + "  result = vec4(diffuse_lambert(dot(n_, l_)), diffuse_oren_nayar(n_, l_, v_, p.z, p.w),"
+    "\n    diffuse_minnaert(dot(n_, l_), dot(n_, v_), q.z), diffuse_oren_nayar(n_, l_, v_, 1.0, 0.0));",
+    "lobes": PROLOGUE + "  result = vec4(specular_phong(n_, l_, v_, p.x),"
+    "\n    specular_blinn_phong(n_, half_vector(l_, v_), p.x), specular_schlick(n_, l_, v_, p.x),"
+    "\n    specular_blinn_phong(n_, 0.37 * (l_ + v_), p.x));",
+    "ward": PROLOGUE + "  result = vec4(specular_ward_iso(n_, l_, v_, p.y),"
+    "\n    specular_ward_aniso(n_, l_, v_, T.xyz, B.xyz, q.x, q.y),"
+    "\n    specular_ward_aniso_fast(n_, l_, v_, T.xyz, B.xyz, q.x, q.y),"
+    "\n    specular_ward_aniso(n_, l_, v_, T.xyz, B.xyz, p.y, p.y));",
+    "normalized": PROLOGUE + "  vec3 t_, b_;\n  anisotropy_frame(n_, T.xyz, t_, b_);\n"
+    "  result = vec4(specular_phong_normalized(n_, l_, v_, p.x),"
+    "\n    specular_blinn_phong_normalized(n_, half_vector(l_, v_), l_, p.x),"
+    "\n    dot(t_, B.xyz), length(b_));",
+}
+
+
+def f32(a) -> np.ndarray:
+    return np.asarray(a, dtype=np.float32).astype(np.float64)
+
+
+def unit(v):
+    return v / np.linalg.norm(v, axis=-1, keepdims=True)
+
+
+def rotations(rng, n):
+    q, r = np.linalg.qr(rng.normal(size=(n, 3, 3)))
+    q = q * np.sign(np.diagonal(r, axis1=1, axis2=2))[:, None, :]
+    q[np.linalg.det(q) < 0, :, 0] *= -1.0
+    return q
+
+
+def twins(inp):
+    """{body name: (points, 4)} from the float64 twins, channel for channel like BODIES."""
+    N, L, V, T, B, p, q = (inp[k][:, :3] for k in "NLVTB") + (inp["p"], inp["q"])
+    NoL, NoV = np.sum(N * L, axis=1), np.sum(N * V, axis=1)
+    t, b = spe.anisotropy_frame(N, T)
+    return {
+        "diffuse": np.stack(
+            [
+                dif.diffuse_lambert(NoL),
+                dif.diffuse_oren_nayar(N, L, V, p[:, 2], p[:, 3]),
+                dif.diffuse_minnaert(NoL, NoV, q[:, 2]),
+                dif.diffuse_oren_nayar(N, L, V, 1.0, 0.0),
+            ],
+            axis=1,
+        ),
+        "lobes": np.stack(
+            [
+                spe.specular_phong(N, L, V, p[:, 0]),
+                spe.specular_blinn_phong(N, spe.half_vector(L, V), p[:, 0]),
+                spe.specular_schlick(N, L, V, p[:, 0]),
+                spe.specular_blinn_phong(N, 0.37 * (L + V), p[:, 0]),
+            ],
+            axis=1,
+        ),
+        "ward": np.stack(
+            [
+                spe.specular_ward_iso(N, L, V, p[:, 1]),
+                spe.specular_ward_aniso(N, L, V, T, B, q[:, 0], q[:, 1]),
+                spe.specular_ward_aniso_fast(N, L, V, T, B, q[:, 0], q[:, 1]),
+                spe.specular_ward_aniso(N, L, V, T, B, p[:, 1], p[:, 1]),
+            ],
+            axis=1,
+        ),
+        "normalized": np.stack(
+            [
+                spe.specular_phong_normalized(N, L, V, p[:, 0]),
+                spe.specular_blinn_phong_normalized(N, spe.half_vector(L, V), L, p[:, 0]),
+                np.sum(t * B, axis=1),
+                np.linalg.norm(b, axis=1),
+            ],
+            axis=1,
+        ),
+    }
+
+
+CHANNELS = {
+    "diffuse": ("lambert", "oren_nayar", "minnaert", "oren_nayar sigma=0"),
+    "lobes": ("phong", "blinn_phong", "schlick", "blinn_phong (short H)"),
+    "ward": ("ward_iso", "ward_aniso", "ward_aniso_fast", "ward_aniso sx=sy"),
+    "normalized": ("phong_normalized", "blinn_phong_normalized", "frame T.B", "frame |B|"),
+}
+
+
+def _pack(N, L, V, T, B, p, q):
+    n = len(N)
+    pad = lambda a: np.concatenate([a, np.zeros((n, 1))], axis=1)  # noqa: E731
+    return {
+        "N": f32(pad(N)),
+        "L": f32(pad(L)),
+        "V": f32(pad(V)),
+        "T": f32(pad(T)),
+        "B": f32(pad(B)),
+        "p": f32(p),
+        "q": f32(q),
+    }
+
+
+def _params(k):
+    """(points, 4) p and q for parameter-set indices k."""
+    A, Bo = dif.oren_nayar_ab(np.array(ON_SIGMA))
+    p = np.stack([np.take(PHONG_N, k), np.take(WARD_SIGMA, k), A[k], Bo[k]], axis=1)
+    sxy = np.array(WARD_SXY)[k]
+    q = np.stack([sxy[:, 0], sxy[:, 1], np.take(MINNAERT_M, k), np.zeros(len(k))], axis=1)
+    return p, q
+
+
+COSINES = np.array(
+    [-0.3, -1e-6, 0.0, 1e-7, 1e-5, 1e-3, 0.01, 0.05, 0.1, 0.2, 0.3]
+    + [0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 0.99, 0.999, 1.0]
+)
+
+
+def sweep_inputs():
+    """Grid over (N.L, N.V, azimuth, k); returns (inputs, k)."""
+    rng = np.random.default_rng(20)
+    phi = np.linspace(0.0, 2 * np.pi, 13)[:-1]
+    ci, cr, ph, k = (a.ravel() for a in np.meshgrid(COSINES, COSINES, phi, np.arange(4)))
+    si, sr = np.sqrt(1 - ci**2), np.sqrt(1 - cr**2)
+    N = np.tile([0.0, 0.0, 1.0], (len(ci), 1))
+    L = np.stack([si, np.zeros_like(si), ci], axis=1)
+    V = np.stack([sr * np.cos(ph), sr * np.sin(ph), cr], axis=1)
+    # Rotated copy away from the N.L = 0 and N.V = 0 discontinuities.
+    sel = (np.abs(ci) >= 1e-3) & (np.abs(cr) >= 1e-3)
+    rot = rotations(rng, sel.sum())
+    turn = lambda a: np.einsum("nij,nj->ni", rot, a[sel])  # noqa: E731
+    N, L, V = (np.concatenate([a, turn(a)]) for a in (N, L, V))
+    k = np.concatenate([k, k[sel]])
+    direction = unit(rng.normal(size=(len(k), 3)))
+    T, B = spe.anisotropy_frame(N, direction)
+    p, q = _params(k)
+    inp = _pack(N, L, V, T, B, p, q)
+    # `T` doubles as the anisotropy direction for the frame channel of "normalized".
+    return inp, k
+
+
+def stress_inputs():
+    """Degenerate (N, L, V) configurations x extreme parameters; returns (inputs, zero_mask).
+
+    zero_mask marks the configurations whose documented limit is 0 for every L,V model:
+    a zero-length vector, N.L <= 0 or N.V <= 0 (exactly representable), L = -V."""
+    rng = np.random.default_rng(21)
+    m = 400
+    rand = lambda: unit(rng.normal(size=(m, 3)))  # noqa: E731
+    z = np.zeros((m, 3))
+    up = np.tile([0.0, 0.0, 1.0], (m, 1))
+    a = rng.uniform(0, 2 * np.pi, m)
+    flat = np.stack([np.cos(a), np.sin(a), np.zeros(m)], axis=1)  # N.L = 0 exactly with `up`
+    g = rng.choice([1e-7, 1e-20, 1e-30], m)
+    graze = np.stack([np.sqrt(1 - g**2) * np.cos(a), np.sqrt(1 - g**2) * np.sin(a), g], axis=1)
+    up_rand = unit(rand() * [1, 1, 0.2] + [0, 0, 1])  # in front of `up`
+    mirror = up_rand * [-1, -1, 1]  # R.V = 1: the lobe's peak
+    down = up_rand * [1, 1, -1]
+    # (N, L, V, limit is 0)
+    cases = [
+        (rand(), rand(), rand(), None),  # generic, half back-facing
+        (z, rand(), rand(), True),
+        (up, z, up_rand, True),
+        (up, up_rand, z, True),
+        (z, z, z, True),
+        (up, flat, up_rand, True),
+        (up, up_rand, flat, True),
+        (up, flat, -flat, True),  # L = -V in the tangent plane: H = 0 and N.L = 0
+        (up, up_rand, -up_rand, True),  # L = -V
+        (up, down, up_rand, True),
+        (up, up_rand, down, True),
+        (up, graze, up_rand, False),
+        (up, up_rand, graze, False),
+        (up, graze, graze * [-1, -1, 1], False),  # both grazing, mirror
+        (up, up, up, False),
+        (up, up_rand, mirror, False),
+        (up, up_rand, up, False),
+        (up, flat, flat, True),  # H = L = V in the tangent plane: H perpendicular to N
+    ]
+    N, L, V = (np.concatenate([c[i] for c in cases]) for i in range(3))
+    limit = np.concatenate([np.full(m, bool(c[3])) for c in cases])
+    T, B = spe.anisotropy_frame(N, rand().repeat(len(cases), axis=0)[: len(N)])
+    exps = np.array([0.0, 1e-3, 0.5, 1.0, 2.0, 10.0, 100.0, 1e3, 1e4, -1.0])
+    rough = np.array([0.0, 1e-5, 1e-4, 1e-3, 0.01, 0.1, 0.5, 1.0, 3.0, 10.0])
+    aniso = np.array([1e-4, 1e-3, 1e-2, 0.1, 1.0, 1e-4, 1.0, 0.3, 1e-4, 0.05])
+    aniso_y = np.array([1e-4, 1.0, 1e-2, 1e-4, 1.0, 0.3, 1e-4, 0.3, 0.5, 1e-3])
+    mm = np.array([0.0, 0.1, 0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0, -0.5])
+    A, Bo = dif.oren_nayar_ab(rough)
+    P = len(exps)
+    rep = lambda x: np.repeat(x, P, axis=0)  # noqa: E731
+    til = lambda x: np.tile(x, len(N))  # noqa: E731
+    p = np.stack([til(exps), til(rough), til(A), til(Bo)], axis=1)
+    q = np.stack([til(aniso), til(aniso_y), til(mm), np.zeros(P * len(N))], axis=1)
+    return _pack(rep(N), rep(L), rep(V), rep(T), rep(B), p, q), rep(limit)
+
+
+@pytest.fixture(scope="module")
+def gpu_results():
+    sweep, k = sweep_inputs()
+    stress, limit = stress_inputs()
+    out = run_on_gpu(
+        lambda: {
+            which: {name: probe(LIB, body, inputs) for name, body in BODIES.items()}
+            for which, inputs in (("sweep", sweep), ("stress", stress))
+        }
+    )
+    return {"sweep": (sweep, k, out["sweep"]), "stress": (stress, limit, out["stress"])}
+
+
+# -- (a) GPU vs twin ------------------------------------------------------------------------
+
+
+def test_sweep_covers_what_it_claims(gpu_results):
+    inp, k, _ = gpu_results["sweep"]
+    assert len(k) >= 10**4
+    NoL = np.sum(inp["N"] * inp["L"], axis=1)
+    assert (NoL == 0).sum() > 100 and ((NoL > 0) & (NoL <= 1e-5)).sum() > 100
+
+
+@pytest.mark.parametrize("body", list(BODIES))
+def test_gpu_matches_twin(gpu_results, body):
+    inp, k, out = gpu_results["sweep"]
+    gpu_out, twin = out[body].astype(np.float64), twins(inp)[body]
+    assert np.isfinite(twin).all() and np.isfinite(gpu_out).all()
+    for c, label in enumerate(CHANNELS[body]):
+        worst = 0.0
+        for g in range(4):
+            m = k == g
+            peak = np.abs(twin[m, c]).max()
+            err = np.abs(gpu_out[m, c] - twin[m, c]).max()
+            assert err <= TOL * peak + 1e-30, f"{label} [{g}]: {err:.3g} > {TOL} * {peak:.3g}"
+            worst = max(worst, err / peak) if peak > 0 else worst
+        MEASURED[label] = worst
+        print(f"\n{label}: {m.size} points, worst max|GPU - twin| / peak = {worst:.3g}")
+
+
+# -- (b) stress -----------------------------------------------------------------------------
+
+
+def test_stress_finite_nonnegative_and_limits(gpu_results):
+    inp, limit, out = gpu_results["stress"]
+    assert len(limit) >= 10**4
+    twin = twins(inp)
+    for body, labels in CHANNELS.items():
+        for c, label in enumerate(labels[:2] if body == "normalized" else labels):
+            for side, values in (("GPU", out[body][:, c]), ("twin", twin[body][:, c])):
+                assert np.isfinite(values).all(), f"{label} {side}: not finite"
+                assert (values >= 0).all(), f"{label} {side}: negative"
+                if label != "lambert" and not label.startswith("blinn_phong"):
+                    bad = values[limit] != 0
+                    assert not bad.any(), f"{label} {side}: {bad.sum()} limit points not 0"
+    # The thesis lobes are in [0, 1].
+    for c in range(4):
+        assert out["lobes"][:, c].max() <= 1.0 and twin["lobes"][:, c].max() <= 1.0
+
+
+def test_stress_documented_limits_of_the_lobes(gpu_results):
+    """H = 0 or N.H <= 0: 0; exponent 0 with N.H > 0 (or R.V > 0): exactly 1; n < 0 is 0."""
+    up = np.array([[0.0, 0.0, 1.0]] * 6)
+    H = np.array([[0, 0, 0], [1, 0, 0], [0.6, 0, -0.8], [0, 0, 3.0], [0, 0, 1e-15], [0.6, 0, 0.8]])
+    for n in (0.0, -2.0):
+        got = spe.specular_blinn_phong(up, H, n)
+        np.testing.assert_array_equal(got, [0, 0, 0, 1, 1, 1])
+    np.testing.assert_array_equal(spe.half_vector([[1.0, 0, 0]], [[-1.0, 0, 0]]), 0.0)
+    # On the GPU: the stress rows with exponent 0 and the lobe's peak (up, up, up) give 1.
+    inp, _, out = gpu_results["stress"]
+    peak = (
+        (inp["L"][:, 2] == 1) & (inp["V"][:, 2] == 1) & (inp["N"][:, 2] == 1) & (inp["p"][:, 0] <= 0)
+    )
+    assert peak.sum() >= 2
+    np.testing.assert_array_equal(out["lobes"][peak, :3], 1.0)
+
+
+def test_oren_nayar_ab():
+    assert dif.oren_nayar_ab(0.0) == (1.0, 0.0)
+    A, B = dif.oren_nayar_ab(0.3)
+    assert A == pytest.approx(1 - 0.5 * 0.09 / 0.42) and B == pytest.approx(0.45 * 0.09 / 0.18)
+    A, B = dif.oren_nayar_ab(np.array([0.0, 1e3]))
+    np.testing.assert_allclose(A, [1.0, 0.5], atol=1e-6)
+    np.testing.assert_allclose(B, [0.0, 0.45], atol=1e-6)
+
+
+# -- (c) invariants -------------------------------------------------------------------------
+
+
+def test_oren_nayar_sigma0_and_minnaert_m1_are_lambert_exactly(gpu_results):
+    for which in ("sweep", "stress"):
+        inp, _, out = gpu_results[which]
+        N, L, V = (inp[c][:, :3] for c in "NLV")
+        lit = np.sum(N * V, axis=1) > 0  # V-dependent terms are 0 for a back-facing viewer
+        d = out["diffuse"]
+        np.testing.assert_array_equal(d[lit, 3], d[lit, 0])  # GPU, float32, exactly
+        t = twins(inp)["diffuse"]
+        np.testing.assert_array_equal(t[lit, 3], t[lit, 0])
+        if which == "sweep":
+            m1 = inp["q"][:, 2] == 1.0
+        else:
+            m1 = inp["q"][:, 2] == 1.0
+        assert m1.sum() > 0 or which == "sweep"
+        NoL, NoV = np.sum(N * L, axis=1), np.sum(N * V, axis=1)
+        np.testing.assert_array_equal(
+            dif.diffuse_minnaert(NoL, NoV, 1.0)[lit], dif.diffuse_lambert(NoL)[lit]
+        )
+        if m1.any():
+            np.testing.assert_array_equal(d[m1 & lit, 2], d[m1 & lit, 0])
+
+
+def test_ward_aniso_equal_roughness_is_iso(gpu_results):
+    inp, k, out = gpu_results["sweep"]
+    w = out["ward"].astype(np.float64)
+    t = twins(inp)["ward"]
+    np.testing.assert_allclose(t[:, 3], t[:, 0], rtol=1e-9, atol=1e-12)
+    for g in range(4):
+        m = k == g
+        assert np.abs(w[m, 3] - w[m, 0]).max() <= TOL * np.abs(t[m, 0]).max()
+
+
+def test_ward_fast_exponent_ratio():
+    """exponent_fast / exponent_exact = 2 cos^2 / (1 + cos) of theta_h (0.98, 0.80, 0.33)."""
+    th = np.radians([10.0, 30.0, 60.0])
+    H = np.stack([np.sin(th), np.zeros(3), np.cos(th)], axis=1)
+    V = np.array([[0.0, 0.0, 1.0]] * 3)
+    L = 2 * np.sum(H * V, axis=1)[:, None] * H - V
+    N, T, B = V, np.array([[1.0, 0, 0]] * 3), np.array([[0.0, 1, 0]] * 3)
+    s = 0.5
+    exact = -np.log(spe.specular_ward_aniso(N, L, V, T, B, s, s) / spe.ward_normalization(
+        L[:, 2], 1.0, s, s))
+    fast = -np.log(spe.specular_ward_aniso_fast(N, L, V, T, B, s, s) / spe.ward_normalization(
+        L[:, 2], 1.0, s, s))
+    np.testing.assert_allclose(fast / exact, 2 * np.cos(th) ** 2 / (1 + np.cos(th)), rtol=1e-9)
+    np.testing.assert_allclose(fast / exact, [0.977, 0.804, 0.333], atol=2e-3)
+
+
+def test_schlick_tracks_pow():
+    """Schlick 1994's rational matches t^n at t = 0 and 1, is monotone, and stays within 0.21
+    of it for 2 <= n <= 1000 (measured: 0.09 at n = 2, 0.18 at 10, 0.20 at 100); its
+    half-maximum angle is 7-20 % wider."""
+    t = np.linspace(0.0, 1.0, 20001)
+    th = np.arccos(t)
+    V = np.stack([np.sin(th), np.zeros_like(t), t], axis=1)
+    up = np.array([0.0, 0.0, 1.0])
+    for n in (2.0, 5.0, 10.0, 50.0, 100.0, 1000.0):
+        s = spe.specular_schlick(up, up, V, n)
+        p = spe.specular_phong(up, up, V, n)
+        np.testing.assert_allclose(p, np.where(t > 0, t**n, 0.0), rtol=1e-12, atol=1e-300)
+        assert np.abs(s - p).max() <= 0.21
+        assert s[-1] == 1.0 and s[0] == 0.0 and np.all(np.diff(s) >= 0)
+        width = th[np.argmin(np.abs(s - 0.5))] / th[np.argmin(np.abs(p - 0.5))]
+        assert 1.0 <= width <= 1.25
+
+
+def _lobe_integral(kind, theta_v, n, m_theta=3000, m_phi=720):
+    """Integral over L of the normalised lobe's output (BRDF cos theta_i) for a fixed V at
+    theta_v from N, in float64, in polar coordinates around the lobe's axis (the mirror
+    direction for Phong; N, via H, for Blinn-Phong: d omega_L = 4 (V.H) d omega_H)."""
+    N = np.array([0.0, 0.0, 1.0])
+    V = np.array([math.sin(theta_v), 0.0, math.cos(theta_v)])
+    width = min(math.pi, math.sqrt(80.0 / max(n, 1.0)))  # cos^n < e^-40 beyond
+    u = (np.arange(m_theta) + 0.5) / m_theta
+    a = width * u**2  # dense near the lobe's axis
+    da = width * 2 * u / m_theta
+    ph = (np.arange(m_phi) + 0.5) * (2 * math.pi / m_phi)
+    a, ph = np.meshgrid(a, ph, indexing="ij")
+    da = da[:, None]
+    axis = np.array([-V[0], 0.0, V[2]]) if kind == "phong" else N
+    e1 = np.array([axis[2], 0.0, -axis[0]])
+    e2 = np.cross(axis, e1)
+    D = (
+        np.sin(a)[..., None] * (np.cos(ph)[..., None] * e1 + np.sin(ph)[..., None] * e2)
+        + np.cos(a)[..., None] * axis
+    )
+    dw = np.sin(a) * da * (2 * math.pi / m_phi)
+    if kind == "phong":
+        f = spe.specular_phong_normalized(N, D, V, n)
+    else:
+        VoH = D @ V
+        L = 2 * VoH[..., None] * D - V
+        f = np.where(VoH > 0, spe.specular_blinn_phong_normalized(N, D, L, n), 0.0)
+        dw = dw * 4 * np.maximum(VoH, 0.0)
+    return float(np.sum(f * dw))
+
+
+def test_normalised_lobes_conserve_energy():
+    """Directional albedo <= 1 for every view angle; Phong's is 1 at normal incidence."""
+    results = {}
+    for kind in ("phong", "blinn"):
+        for n in (0.0, 1.0, 10.0, 100.0, 1e3, 1e4):
+            for deg in (0.0, 30.0, 60.0, 85.0, 89.9):
+                albedo = _lobe_integral(kind, math.radians(deg), n)
+                results[(kind, n, deg)] = albedo
+                assert albedo <= 1.0 + 1e-4, f"{kind} n={n} theta_v={deg}: {albedo}"
+    for n in (0.0, 1.0, 10.0, 100.0, 1e3, 1e4):
+        assert results[("phong", n, 0.0)] == pytest.approx(1.0, abs=1e-4)
+    assert results[("blinn", 0.0, 0.0)] == pytest.approx(1.0, abs=1e-4)  # f = 1/pi at n = 0
+    MEASURED["energy"] = results

@@ -1,0 +1,115 @@
+/* A material's lighting: one diffuse and one specular model, chosen by defines so a shader
+ * holds only the models its material uses (thesis 6.5/6.6), summed over the frame's lights.
+ * Used by the vertex stage (flat, Gouraud, hybrid) and the fragment stage (per pixel, hybrid).
+ * Needs guards, lights, diffuse, specular (when a specular model is set), the light, frame and
+ * material blocks. */
+
+/* Per unit albedo: BRDF * cos, see diffuse.glsl. */
+float material_diffuse(vec3 N, vec3 L, vec3 V)
+{
+#if defined(LUCENT_DIFFUSE_OREN_NAYAR)
+  return diffuse_oren_nayar(N, L, V, material_block.roughness.x, material_block.roughness.y);
+#elif defined(LUCENT_DIFFUSE_MINNAERT)
+  return diffuse_minnaert(dot(N, L), dot(N, V), material_block.weights.w);
+#else
+  return diffuse_lambert(dot(N, L));
+#endif
+}
+
+/* Per unit specular weight and colour: see specular.glsl for what each model returns. */
+float material_specular(vec3 N, vec3 L, vec3 V, vec3 T, vec3 B)
+{
+  float n = material_block.weights.z;
+#if defined(LUCENT_SPECULAR_PHONG)
+#  ifdef LUCENT_ENERGY_NORMALIZED
+  return specular_phong_normalized(N, L, V, n);
+#  else
+  return specular_phong(N, L, V, n);
+#  endif
+#elif defined(LUCENT_SPECULAR_BLINN_PHONG)
+#  ifdef LUCENT_ENERGY_NORMALIZED
+  return specular_blinn_phong_normalized(N, half_vector(L, V), L, n);
+#  else
+  /* specular_blinn_phong sees only N and H: light and eye must be in front here. */
+  return (dot(N, L) > 0.0 && dot(N, V) > 0.0) ? specular_blinn_phong(N, half_vector(L, V), n) :
+                                               0.0;
+#  endif
+#elif defined(LUCENT_SPECULAR_SCHLICK)
+  return specular_schlick(N, L, V, n);
+#elif defined(LUCENT_SPECULAR_WARD_ISO)
+  return specular_ward_iso(N, L, V, material_block.roughness.z);
+#elif defined(LUCENT_SPECULAR_WARD_ANISO)
+#  ifdef LUCENT_WARD_FAST
+  return specular_ward_aniso_fast(
+      N, L, V, T, B, material_block.anisotropy.x, material_block.anisotropy.y);
+#  else
+  return specular_ward_aniso(
+      N, L, V, T, B, material_block.anisotropy.x, material_block.anisotropy.y);
+#  endif
+#else
+  return 0.0;
+#endif
+}
+
+/* Direction to the eye: towards the camera, or against the view axis for orthographic. */
+vec3 view_direction(vec3 P)
+{
+  return (frame_block.camera_position.w > 0.5) ?
+             safe_normalize(frame_block.camera_position.xyz - P) :
+             -frame_block.camera_forward.xyz;
+}
+
+/* The tangent frame only anisotropic Ward reads (specular.glsl's anisotropy_frame). */
+void material_tangent_frame(vec3 N, out vec3 T, out vec3 B)
+{
+#ifdef LUCENT_SPECULAR_WARD_ANISO
+  anisotropy_frame(N, mat3(model_matrix) * material_block.anisotropy_direction.xyz, T, B);
+#else
+  T = vec3(0.0);
+  B = vec3(0.0);
+#endif
+}
+
+struct LightSum {
+  vec3 diffuse;  /* sum of material_diffuse * irradiance */
+  vec3 specular; /* sum of material_specular * irradiance */
+};
+
+/* Light i of the block; `kind` is a constant where the list is unrolled. */
+#define LUCENT_LIGHT(i, kind) \
+  { \
+    /* mat3 from rows: GLSL constructs by columns, so transpose. */ \
+    mat3 spot_frame = transpose( \
+        mat3(light_block.spot_x[i].xyz, light_block.spot_y[i].xyz, light_block.spot_z[i].xyz)); \
+    LightSample s = light_sample(kind, \
+                                 light_block.position_kind[i].xyz, \
+                                 light_block.axis[i].xyz, \
+                                 light_block.axis[i].w, \
+                                 light_block.intensity[i].rgb, \
+                                 light_block.shape[i], \
+                                 spot_frame, \
+                                 P); \
+    if (want_diffuse) { \
+      sum.diffuse += material_diffuse(N, s.L, V) * s.irradiance; \
+    } \
+    if (want_specular) { \
+      sum.specular += material_specular(N, s.L, V, T, B) * s.irradiance; \
+    } \
+  }
+
+/* `want_*` are literal constants at every call, so the compiler drops the unused half. */
+LightSum sum_lights(vec3 P, vec3 N, vec3 V, vec3 T, vec3 B, bool want_diffuse, bool want_specular)
+{
+  LightSum sum;
+  sum.diffuse = vec3(0.0);
+  sum.specular = vec3(0.0);
+#ifdef LUCENT_STATIC_LIGHTS
+  LUCENT_LIGHT_LIST
+#else
+  int count = int(light_block.ambient_count.w);
+  for (int i = 0; i < count; i++) {
+    LUCENT_LIGHT(i, int(light_block.position_kind[i].w))
+  }
+#endif
+  return sum;
+}
