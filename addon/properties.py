@@ -145,6 +145,13 @@ class LucentMaterialSettings(bpy.types.PropertyGroup):
         default=True,
         update=_configured,
     )
+    per_vertex_half_vector: BoolProperty(
+        name="Half Vector per Vertex",
+        description="Blinn-Phong's H computed per vertex and interpolated (the thesis's cheaper "
+        "form, first 4 lights); off: exact per pixel",
+        default=False,
+        update=_configured,
+    )
     energy_normalized: BoolProperty(
         name="Energy Normalized",
         description="Scale Phong/Blinn-Phong so the lobe conserves energy ((n+2)/2pi, (n+8)/8pi)",

@@ -61,7 +61,7 @@ DIFFUSE_PARAMETERS = {"LAMBERT": (), "OREN_NAYAR": ("roughness",), "MINNAERT": (
 SPECULAR_PARAMETERS = {
     "NONE": (),
     "PHONG": ("exponent", "energy_normalized"),
-    "BLINN_PHONG": ("exponent", "energy_normalized"),
+    "BLINN_PHONG": ("exponent", "energy_normalized", "per_vertex_half_vector"),
     "SCHLICK": ("exponent",),
     "WARD_ISO": ("ward_sigma",),
     "WARD_ANISO": ("ward_sigma_x", "ward_sigma_y", "anisotropy_direction", "ward_exact"),

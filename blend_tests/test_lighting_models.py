@@ -35,7 +35,7 @@ PHONG_N = (0.5, 5.0, 50.0, 500.0)  # Phong, Blinn-Phong, Schlick, normalised lob
 WARD_SIGMA = (0.05, 0.15, 0.3, 0.6)
 WARD_SXY = ((0.05, 0.2), (0.3, 0.1), (0.2, 0.2), (0.5, 0.8))
 ON_SIGMA = (0.0, 0.25, 0.5, 1.0)
-MINNAERT_M = (0.0, 0.5, 1.7, 4.0)
+MINNAERT_M = (0.0, 0.5, 1.0, 2.7)
 
 # GLSL bodies: inputs N, L, V, T, B (vec4, xyz used), p = (n, sigma, A, B_on), q = (sx, sy, m).
 PROLOGUE = "  vec3 n_ = N.xyz, l_ = L.xyz, v_ = V.xyz;\n"
@@ -74,7 +74,8 @@ def rotations(rng, n):
 
 def twins(inp):
     """{body name: (points, 4)} from the float64 twins, channel for channel like BODIES."""
-    N, L, V, T, B, p, q = (inp[k][:, :3] for k in "NLVTB") + (inp["p"], inp["q"])
+    N, L, V, T, B = (inp[c][:, :3] for c in "NLVTB")
+    p, q = inp["p"], inp["q"]
     NoL, NoV = np.sum(N * L, axis=1), np.sum(N * V, axis=1)
     t, b = spe.anisotropy_frame(N, T)
     return {
@@ -303,7 +304,10 @@ def test_stress_documented_limits_of_the_lobes(gpu_results):
     # On the GPU: the stress rows with exponent 0 and the lobe's peak (up, up, up) give 1.
     inp, _, out = gpu_results["stress"]
     peak = (
-        (inp["L"][:, 2] == 1) & (inp["V"][:, 2] == 1) & (inp["N"][:, 2] == 1) & (inp["p"][:, 0] <= 0)
+        (inp["L"][:, 2] == 1)
+        & (inp["V"][:, 2] == 1)
+        & (inp["N"][:, 2] == 1)
+        & (inp["p"][:, 0] <= 0)
     )
     assert peak.sum() >= 2
     np.testing.assert_array_equal(out["lobes"][peak, :3], 1.0)
@@ -330,17 +334,14 @@ def test_oren_nayar_sigma0_and_minnaert_m1_are_lambert_exactly(gpu_results):
         np.testing.assert_array_equal(d[lit, 3], d[lit, 0])  # GPU, float32, exactly
         t = twins(inp)["diffuse"]
         np.testing.assert_array_equal(t[lit, 3], t[lit, 0])
-        if which == "sweep":
-            m1 = inp["q"][:, 2] == 1.0
-        else:
-            m1 = inp["q"][:, 2] == 1.0
-        assert m1.sum() > 0 or which == "sweep"
         NoL, NoV = np.sum(N * L, axis=1), np.sum(N * V, axis=1)
         np.testing.assert_array_equal(
             dif.diffuse_minnaert(NoL, NoV, 1.0)[lit], dif.diffuse_lambert(NoL)[lit]
         )
-        if m1.any():
-            np.testing.assert_array_equal(d[m1 & lit, 2], d[m1 & lit, 0])
+        m1 = lit & (inp["q"][:, 2] == 1.0)
+        assert m1.sum() > 1000
+        np.testing.assert_array_equal(d[m1, 2], d[m1, 0])
+        np.testing.assert_array_equal(t[m1, 2], t[m1, 0])
 
 
 def test_ward_aniso_equal_roughness_is_iso(gpu_results):
@@ -361,10 +362,13 @@ def test_ward_fast_exponent_ratio():
     L = 2 * np.sum(H * V, axis=1)[:, None] * H - V
     N, T, B = V, np.array([[1.0, 0, 0]] * 3), np.array([[0.0, 1, 0]] * 3)
     s = 0.5
-    exact = -np.log(spe.specular_ward_aniso(N, L, V, T, B, s, s) / spe.ward_normalization(
-        L[:, 2], 1.0, s, s))
-    fast = -np.log(spe.specular_ward_aniso_fast(N, L, V, T, B, s, s) / spe.ward_normalization(
-        L[:, 2], 1.0, s, s))
+    exact = -np.log(
+        spe.specular_ward_aniso(N, L, V, T, B, s, s) / spe.ward_normalization(L[:, 2], 1.0, s, s)
+    )
+    fast = -np.log(
+        spe.specular_ward_aniso_fast(N, L, V, T, B, s, s)
+        / spe.ward_normalization(L[:, 2], 1.0, s, s)
+    )
     np.testing.assert_allclose(fast / exact, 2 * np.cos(th) ** 2 / (1 + np.cos(th)), rtol=1e-9)
     np.testing.assert_allclose(fast / exact, [0.977, 0.804, 0.333], atol=2e-3)
 

@@ -220,3 +220,59 @@ def test_phong_highlight_sits_at_the_mirror_point(scene, tmp_path):
     half_width = 3.0 * 18.0 / 20.0
     col_expected = (x_mirror + 1.0) / half_width * 64 + 64 - 0.5
     assert abs(col - col_expected) <= 1.0 and abs(row - 63.5) <= 1.0
+
+
+def test_every_model_with_every_light_type(scene, tmp_path):
+    """3 diffuse x 6 specular models x 4 light types x 2 shading methods: each renders finite,
+    non-negative, lit pixels (every variant compiles and reads its light)."""
+    from itertools import product
+
+    sphere_mat = _material("Any")
+    add_sphere(segments=16, rings=8, material=sphere_mat, smooth=True)
+    add_camera(location=(0, -4, 0), rotation=(math.pi / 2, 0, 0), lens=50.0)
+    scene.render.resolution_x = scene.render.resolution_y = 24
+    scene.lucent.aa_samples = 1
+    lights = {
+        "POINT": dict(location=(1, -3, 1)),
+        "SUN": dict(rotation=(math.pi / 2 - 0.4, 0, 0.3)),
+        "SPOT": dict(location=(0, -4, 0), rotation=(math.pi / 2, 0, 0)),
+        "AREA": dict(location=(0.5, -3, 0.5), rotation=(math.pi / 2, 0, 0)),
+    }
+    diffuse = ("LAMBERT", "OREN_NAYAR", "MINNAERT")
+    specular = ("NONE", "PHONG", "BLINN_PHONG", "SCHLICK", "WARD_ISO", "WARD_ANISO")
+    for kind, placement in lights.items():
+        light = add_light(kind, energy=200.0 if kind != "SUN" else 3.0, **placement)
+        for d, s, method in product(diffuse, specular, ("PER_PIXEL", "GOURAUD")):
+            sphere_mat.lucent.diffuse_model, sphere_mat.lucent.specular_model = d, s
+            sphere_mat.lucent.shading_method = method
+            rgb = render_passes(scene, tmp_path, "any")["Combined"][..., :3]
+            assert np.isfinite(rgb).all() and (rgb >= 0).all(), (kind, d, s, method)
+            assert rgb.max() > 0.01, (kind, d, s, method)
+        bpy.data.objects.remove(light)
+
+
+def test_per_vertex_half_vector(scene, tmp_path):
+    """The thesis's interpolated H: exact where H is constant (sun, orthographic eye), and an
+    approximation that differs from the exact per-pixel H under a near point light."""
+    base = dict(specular_model="BLINN_PHONG", exponent=60.0, specular_weight=1.0)
+    exact = _plane_render(scene, tmp_path, _material("E", **base), "exact")
+    for obj in list(bpy.data.objects):
+        bpy.data.objects.remove(obj)
+    vertex = _plane_render(
+        scene, tmp_path, _material("V", per_vertex_half_vector=True, **base), "vertex"
+    )
+    np.testing.assert_allclose(vertex, exact, rtol=1e-5)
+
+    for obj in list(bpy.data.objects):
+        if obj.type == "LIGHT":
+            bpy.data.objects.remove(obj)
+    add_light("POINT", energy=100.0, location=(0.3, 0.2, 0.6))
+    near_exact = _material("NE", **base)
+    near_vertex = _material("NV", per_vertex_half_vector=True, **base)
+    plane = next(o for o in bpy.data.objects if o.type == "MESH")
+    plane.data.materials[0] = near_exact
+    a = render_passes(scene, tmp_path, "near_exact")["Combined"][..., 0]
+    plane.data.materials[0] = near_vertex
+    b = render_passes(scene, tmp_path, "near_vertex")["Combined"][..., 0]
+    assert np.isfinite(b).all() and b.max() > 0.1
+    assert np.abs(a - b).max() > 0.05 * a.max()  # a 2-triangle plane: H interpolates badly

@@ -16,8 +16,32 @@ float material_diffuse(vec3 N, vec3 L, vec3 V)
 #endif
 }
 
+/* The half vector of light i: interpolated from the vertices for the first
+ * LUCENT_VERTEX_HALF_MAX lights where the material asks for the thesis's cheaper per-vertex H
+ * (6.6.2), else exact per pixel. */
+#ifdef LUCENT_SPECULAR_BLINN_PHONG
+vec3 light_half_vector(vec3 L, vec3 V, int i)
+{
+#  if defined(LUCENT_VERTEX_HALF_VECTOR) && defined(GPU_FRAGMENT_SHADER)
+  if (i == 0) {
+    return v_half_0;
+  }
+  if (i == 1) {
+    return v_half_1;
+  }
+  if (i == 2) {
+    return v_half_2;
+  }
+  if (i == 3) {
+    return v_half_3;
+  }
+#  endif
+  return half_vector(L, V);
+}
+#endif
+
 /* Per unit specular weight and colour: see specular.glsl for what each model returns. */
-float material_specular(vec3 N, vec3 L, vec3 V, vec3 T, vec3 B)
+float material_specular(vec3 N, vec3 L, vec3 V, vec3 T, vec3 B, int i)
 {
   float n = material_block.weights.z;
 #if defined(LUCENT_SPECULAR_PHONG)
@@ -28,11 +52,12 @@ float material_specular(vec3 N, vec3 L, vec3 V, vec3 T, vec3 B)
 #  endif
 #elif defined(LUCENT_SPECULAR_BLINN_PHONG)
 #  ifdef LUCENT_ENERGY_NORMALIZED
-  return specular_blinn_phong_normalized(N, half_vector(L, V), L, n);
+  return specular_blinn_phong_normalized(N, light_half_vector(L, V, i), L, n);
 #  else
   /* specular_blinn_phong sees only N and H: light and eye must be in front here. */
-  return (dot(N, L) > 0.0 && dot(N, V) > 0.0) ? specular_blinn_phong(N, half_vector(L, V), n) :
-                                               0.0;
+  return (dot(N, L) > 0.0 && dot(N, V) > 0.0) ?
+             specular_blinn_phong(N, light_half_vector(L, V, i), n) :
+             0.0;
 #  endif
 #elif defined(LUCENT_SPECULAR_SCHLICK)
   return specular_schlick(N, L, V, n);
@@ -93,9 +118,24 @@ struct LightSum {
       sum.diffuse += material_diffuse(N, s.L, V) * s.irradiance; \
     } \
     if (want_specular) { \
-      sum.specular += material_specular(N, s.L, V, T, B) * s.irradiance; \
+      sum.specular += material_specular(N, s.L, V, T, B, i) * s.irradiance; \
     } \
   }
+
+/* Light i's direction at P (the vertex stage's per-vertex half vectors). */
+vec3 light_direction(int i, vec3 P)
+{
+  mat3 unused = mat3(1.0);
+  return light_sample(int(light_block.position_kind[i].w),
+                      light_block.position_kind[i].xyz,
+                      light_block.axis[i].xyz,
+                      light_block.axis[i].w,
+                      light_block.intensity[i].rgb,
+                      light_block.shape[i],
+                      unused,
+                      P)
+      .L;
+}
 
 /* `want_*` are literal constants at every call, so the compiler drops the unused half. */
 LightSum sum_lights(vec3 P, vec3 N, vec3 V, vec3 T, vec3 B, bool want_diffuse, bool want_specular)

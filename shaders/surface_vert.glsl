@@ -31,5 +31,14 @@ void main()
   v_specular_light = sum.specular;
 #  endif
 #endif
+#ifdef LUCENT_VERTEX_HALF_VECTOR
+  /* Thesis 6.6.2: H per vertex, interpolated (normalised again per pixel). */
+  vec3 V_vertex = view_direction(world.xyz);
+  int count = int(light_block.ambient_count.w);
+  v_half_0 = (count > 0) ? half_vector(light_direction(0, world.xyz), V_vertex) : vec3(0.0);
+  v_half_1 = (count > 1) ? half_vector(light_direction(1, world.xyz), V_vertex) : vec3(0.0);
+  v_half_2 = (count > 2) ? half_vector(light_direction(2, world.xyz), V_vertex) : vec3(0.0);
+  v_half_3 = (count > 3) ? half_vector(light_direction(3, world.xyz), V_vertex) : vec3(0.0);
+#endif
   gl_Position = frame_block.view_projection_matrix * world;
 }

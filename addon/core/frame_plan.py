@@ -56,6 +56,9 @@ def _variant_for(instance, material) -> tuple:
             defines.append("LUCENT_WARD_FAST")
         if m.energy_normalized and m.specular_model in ("PHONG", "BLINN_PHONG"):
             defines.append("LUCENT_ENERGY_NORMALIZED")
+        per_pixel = m.shading_method in ("PER_PIXEL", "HYBRID")
+        if m.specular_model == "BLINN_PHONG" and m.per_vertex_half_vector and per_pixel:
+            defines.append("LUCENT_VERTEX_HALF_VECTOR")
     if m.base_texture is not None:
         defines.append("LUCENT_BASE_TEXTURE")
     return tuple(sorted(defines))

@@ -59,6 +59,7 @@ class MaterialData:
     anisotropy_direction: tuple = (0.0, 0.0, 1.0)
     ward_exact: bool = True  # False: the thesis's cheaper anisotropic exponent
     energy_normalized: bool = False
+    per_vertex_half_vector: bool = False  # True: the thesis's interpolated Blinn-Phong H
 
     @property
     def needs_face_normals(self) -> bool:

@@ -18,6 +18,10 @@ FRAME_TYPEDEF = """struct FrameBlock {
 # Frames with at most this many lights get a surface shader with the light loop unrolled.
 STATIC_LIGHTS_MAX = 16
 
+# Lights whose Blinn-Phong half vector can be interpolated from the vertices (one varying
+# each); further lights use the exact per-pixel H.
+VERTEX_HALF_MAX = 4
+
 PER_VERTEX_SHADING = ("LUCENT_SHADING_GOURAUD", "LUCENT_SHADING_HYBRID", "LUCENT_SHADING_FLAT")
 
 
@@ -52,6 +56,9 @@ def surface_info(defines: tuple, light_kinds: tuple | None = None) -> gpu.types.
         interpolate("VEC3", "v_diffuse_light")
         if "LUCENT_SHADING_HYBRID" not in defines:
             interpolate("VEC3", "v_specular_light")
+    if "LUCENT_VERTEX_HALF_VECTOR" in defines:
+        for i in range(VERTEX_HALF_MAX):
+            iface.smooth("VEC3", f"v_half_{i}")
     info = gpu.types.GPUShaderCreateInfo()
     for name in defines:
         info.define(name, "1")

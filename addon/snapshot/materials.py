@@ -58,6 +58,7 @@ _MODEL_SETTINGS = (
     "ward_sigma_y",
     "ward_exact",
     "energy_normalized",
+    "per_vertex_half_vector",
 )
 MAX_EXPONENT = 1.0e4  # the Blinn-Phong exponent of Principled roughness 0 is capped here
 
