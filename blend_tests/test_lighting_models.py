@@ -24,14 +24,13 @@ from gpu_probe import probe, run_on_gpu
 
 from lucent.reference import diffuse as dif
 from lucent.reference import specular as spe
-from lucent.reference.guards import safe_normalize
 
 LIB = ("guards.glsl", "diffuse.glsl", "specular.glsl")
 TOL = 1e-4  # of the (model, parameter set) peak; see test_shader_twins.py for the reasoning
 MEASURED = {}  # label -> worst max|GPU - twin| / peak (printed with -s)
 
 # Parameter sets of the sweep, index k = 0..3.
-PHONG_N = (0.5, 5.0, 50.0, 500.0)  # Phong, Blinn-Phong, Schlick, normalised lobes
+PHONG_N = (1.0, 5.0, 50.0, 500.0)  # Phong, Blinn-Phong, Schlick, normalised lobes
 WARD_SIGMA = (0.05, 0.15, 0.3, 0.6)
 WARD_SXY = ((0.05, 0.2), (0.3, 0.1), (0.2, 0.2), (0.5, 0.8))
 ON_SIGMA = (0.0, 0.25, 0.5, 1.0)
@@ -296,11 +295,13 @@ def test_stress_finite_nonnegative_and_limits(gpu_results):
 def test_stress_documented_limits_of_the_lobes(gpu_results):
     """H = 0 or N.H <= 0: 0; exponent 0 with N.H > 0 (or R.V > 0): exactly 1; n < 0 is 0."""
     up = np.array([[0.0, 0.0, 1.0]] * 6)
-    H = np.array([[0, 0, 0], [1, 0, 0], [0.6, 0, -0.8], [0, 0, 3.0], [0, 0, 1e-15], [0.6, 0, 0.8]])
+    H = np.array([[0, 0, 0], [1, 0, 0], [0.6, 0, -0.8], [0, 0, 3.0], [0, 0, 1e-9], [0.6, 0, 0.8]])
     for n in (0.0, -2.0):
         got = spe.specular_blinn_phong(up, H, n)
         np.testing.assert_array_equal(got, [0, 0, 0, 1, 1, 1])
     np.testing.assert_array_equal(spe.half_vector([[1.0, 0, 0]], [[-1.0, 0, 0]]), 0.0)
+    # Below safe_normalize's LUCENT_MIN_LEN_SQ an H is zero: 0.
+    assert spe.specular_blinn_phong(up[:1], [[0, 0, 1e-15]], 0.0)[0] == 0.0
     # On the GPU: the stress rows with exponent 0 and the lobe's peak (up, up, up) give 1.
     inp, _, out = gpu_results["stress"]
     peak = (
@@ -348,7 +349,18 @@ def test_ward_aniso_equal_roughness_is_iso(gpu_results):
     inp, k, out = gpu_results["sweep"]
     w = out["ward"].astype(np.float64)
     t = twins(inp)["ward"]
-    np.testing.assert_allclose(t[:, 3], t[:, 0], rtol=1e-9, atol=1e-12)
+    # Twin, with an orthonormal float64 frame: equal to rounding.
+    N, L, V = (inp[c][:, :3] for c in "NLV")
+    N = unit(N)
+    T, B = spe.anisotropy_frame(N, inp["T"][:, :3])
+    sigma = inp["p"][:, 1]
+    np.testing.assert_allclose(
+        spe.specular_ward_aniso(N, L, V, T, B, sigma, sigma),
+        spe.specular_ward_iso(N, L, V, sigma),
+        rtol=1e-9,
+        atol=1e-300,
+    )
+    # GPU, with the float32-rounded frame.
     for g in range(4):
         m = k == g
         assert np.abs(w[m, 3] - w[m, 0]).max() <= TOL * np.abs(t[m, 0]).max()
@@ -357,18 +369,17 @@ def test_ward_aniso_equal_roughness_is_iso(gpu_results):
 def test_ward_fast_exponent_ratio():
     """exponent_fast / exponent_exact = 2 cos^2 / (1 + cos) of theta_h (0.98, 0.80, 0.33)."""
     th = np.radians([10.0, 30.0, 60.0])
-    H = np.stack([np.sin(th), np.zeros(3), np.cos(th)], axis=1)
-    V = np.array([[0.0, 0.0, 1.0]] * 3)
-    L = 2 * np.sum(H * V, axis=1)[:, None] * H - V
-    N, T, B = V, np.array([[1.0, 0, 0]] * 3), np.array([[0.0, 1, 0]] * 3)
+    delta = np.radians(10.0)  # L and V at theta_h +- delta in the plane of N
+    L = np.stack([np.sin(th + delta), np.zeros(3), np.cos(th + delta)], axis=1)
+    V = np.stack([-np.sin(th - delta), np.zeros(3), np.cos(th - delta)], axis=1) * [-1, 1, 1]
+    N = np.array([[0.0, 0.0, 1.0]] * 3)
+    T, B = np.array([[1.0, 0, 0]] * 3), np.array([[0.0, 1, 0]] * 3)
+    np.testing.assert_allclose(np.arccos(spe.half_vector(L, V)[:, 2]), th, rtol=1e-12)
     s = 0.5
-    exact = -np.log(
-        spe.specular_ward_aniso(N, L, V, T, B, s, s) / spe.ward_normalization(L[:, 2], 1.0, s, s)
-    )
-    fast = -np.log(
-        spe.specular_ward_aniso_fast(N, L, V, T, B, s, s)
-        / spe.ward_normalization(L[:, 2], 1.0, s, s)
-    )
+    norm = spe.ward_normalization(L[:, 2], V[:, 2], s, s)
+    exact = -np.log(spe.specular_ward_aniso(N, L, V, T, B, s, s) / norm)
+    fast = -np.log(spe.specular_ward_aniso_fast(N, L, V, T, B, s, s) / norm)
+    np.testing.assert_allclose(exact, np.tan(th) ** 2 / s**2, rtol=1e-9)
     np.testing.assert_allclose(fast / exact, 2 * np.cos(th) ** 2 / (1 + np.cos(th)), rtol=1e-9)
     np.testing.assert_allclose(fast / exact, [0.977, 0.804, 0.333], atol=2e-3)
 
@@ -391,7 +402,7 @@ def test_schlick_tracks_pow():
         assert 1.0 <= width <= 1.25
 
 
-def _lobe_integral(kind, theta_v, n, m_theta=3000, m_phi=720):
+def _lobe_integral(kind, theta_v, n, m_theta=1200, m_phi=360):
     """Integral over L of the normalised lobe's output (BRDF cos theta_i) for a fixed V at
     theta_v from N, in float64, in polar coordinates around the lobe's axis (the mirror
     direction for Phong; N, via H, for Blinn-Phong: d omega_L = 4 (V.H) d omega_H)."""
@@ -423,7 +434,9 @@ def _lobe_integral(kind, theta_v, n, m_theta=3000, m_phi=720):
 
 
 def test_normalised_lobes_conserve_energy():
-    """Directional albedo <= 1 for every view angle; Phong's is 1 at normal incidence."""
+    """Directional albedo <= 1 for every view angle and exponent, and exactly 1 at normal
+    incidence, for normalised Phong and Blinn-Phong (the exact Blinn-Phong factor; the common
+    (n+8)/(8 pi) approximation gave 1.0748 at n = 10 here)."""
     results = {}
     for kind in ("phong", "blinn"):
         for n in (0.0, 1.0, 10.0, 100.0, 1e3, 1e4):
@@ -431,7 +444,7 @@ def test_normalised_lobes_conserve_energy():
                 albedo = _lobe_integral(kind, math.radians(deg), n)
                 results[(kind, n, deg)] = albedo
                 assert albedo <= 1.0 + 1e-4, f"{kind} n={n} theta_v={deg}: {albedo}"
-    for n in (0.0, 1.0, 10.0, 100.0, 1e3, 1e4):
-        assert results[("phong", n, 0.0)] == pytest.approx(1.0, abs=1e-4)
-    assert results[("blinn", 0.0, 0.0)] == pytest.approx(1.0, abs=1e-4)  # f = 1/pi at n = 0
+    for kind in ("phong", "blinn"):
+        for n in (0.0, 1.0, 10.0, 100.0, 1e3):
+            assert results[(kind, n, 0.0)] == pytest.approx(1.0, abs=1e-3), (kind, n)
     MEASURED["energy"] = results

@@ -180,7 +180,7 @@ def test_gouraud_converges_to_per_pixel_with_tessellation(scene, tmp_path):
         (dict(specular_model="PHONG", exponent=80.0, energy_normalized=True), 82 / (2 * math.pi)),
         (
             dict(specular_model="BLINN_PHONG", exponent=80.0, energy_normalized=True),
-            88 / (8 * math.pi),
+            82 * 84 / (8 * math.pi * (2**-40 + 80)),
         ),
         (dict(specular_model="WARD_ISO", ward_sigma=0.3), 1 / (4 * math.pi * 0.09)),
         (

@@ -160,8 +160,11 @@ float specular_phong_normalized(vec3 N, vec3 L, vec3 V, float n)
   return specular_phong(N, L, V, e) * ((e + 2.0) / (2.0 * LUCENT_PI)) * max(dot(N, L), 0.0);
 }
 
-/* Blinn 1977 with the (n+8)/(8 pi) normalisation (Akenine-Moller et al., Real-Time
- * Rendering): (n+8)/(8 pi) (N.H)^n max(N.L, 0); the caller gates N.V > 0. */
+/* Blinn 1977, energy-normalised with the exact factor of the (N.H)^n cos lobe at normal
+ * incidence, (n+2)(n+4) / (8 pi (2^(-n/2) + n)) (Akenine-Moller et al., Real-Time Rendering,
+ * 3rd ed., 7.6): the usual (n+8)/(8 pi) approximation reflects up to 7.5 % more than it
+ * receives (measured: 1.0748 at n = 10), this one exactly 1 at normal incidence and less
+ * elsewhere. The caller gates N.V > 0. */
 float specular_blinn_phong_normalized(vec3 N, vec3 H, vec3 L, float n)
 {
   float NoL = dot(N, L);
@@ -169,5 +172,6 @@ float specular_blinn_phong_normalized(vec3 N, vec3 H, vec3 L, float n)
     return 0.0;
   }
   float e = max(n, 0.0);
-  return specular_blinn_phong(N, H, e) * ((e + 8.0) / (8.0 * LUCENT_PI)) * NoL;
+  float norm = (e + 2.0) * (e + 4.0) / (8.0 * LUCENT_PI * (exp2(-0.5 * e) + e));
+  return specular_blinn_phong(N, H, e) * norm * NoL;
 }

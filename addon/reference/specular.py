@@ -138,9 +138,11 @@ def specular_phong_normalized(N, L, V, n) -> np.ndarray:
 
 
 def specular_blinn_phong_normalized(N, H, L, n) -> np.ndarray:
-    """Twin of specular_blinn_phong_normalized: (n+8)/(8 pi) (N.H)^n max(N.L, 0)."""
+    """Twin of specular_blinn_phong_normalized:
+    (n+2)(n+4) / (8 pi (2^(-n/2) + n)) (N.H)^n max(N.L, 0)."""
     N, H, L, n = _f64(N, H, L, n)
     NoL = _dot(N, L)
     e = np.maximum(n, 0.0)
-    out = specular_blinn_phong(N, H, e) * ((e + 8.0) / (8.0 * PI)) * NoL
+    norm = (e + 2.0) * (e + 4.0) / (8.0 * PI * (np.exp2(-0.5 * e) + e))
+    out = specular_blinn_phong(N, H, e) * norm * NoL
     return np.where(NoL > 0.0, out, 0.0)
