@@ -21,6 +21,7 @@ import math
 import numpy as np
 import pytest
 from gpu_probe import probe, run_on_gpu
+from sweep_utils import rotations, unit
 
 from lucent.reference import diffuse as dif
 from lucent.reference import specular as spe
@@ -58,17 +59,6 @@ BODIES = {
 
 def f32(a) -> np.ndarray:
     return np.asarray(a, dtype=np.float32).astype(np.float64)
-
-
-def unit(v):
-    return v / np.linalg.norm(v, axis=-1, keepdims=True)
-
-
-def rotations(rng, n):
-    q, r = np.linalg.qr(rng.normal(size=(n, 3, 3)))
-    q = q * np.sign(np.diagonal(r, axis1=1, axis2=2))[:, None, :]
-    q[np.linalg.det(q) < 0, :, 0] *= -1.0
-    return q
 
 
 def twins(inp):

@@ -21,6 +21,7 @@ import math
 import numpy as np
 import pytest
 from gpu_probe import probe, run_on_gpu
+from sweep_utils import rotations, unit
 
 from lucent.core.light_block import KIND_CODES
 from lucent.core.light_units import radiometric_intensity, spot_cone
@@ -73,17 +74,6 @@ def assert_matches(label, gpu_out, twin, groups=None, either=None):
     MEASURED[label] = worst
     print(f"\n{label}: {len(twin)} points, worst max|GPU - twin| / peak = {worst:.3g}")
     return worst
-
-
-def unit(v):
-    return v / np.linalg.norm(v, axis=-1, keepdims=True)
-
-
-def rotations(rng, n):
-    q, r = np.linalg.qr(rng.normal(size=(n, 3, 3)))
-    q = q * np.sign(np.diagonal(r, axis1=1, axis2=2))[:, None, :]
-    q[np.linalg.det(q) < 0, :, 0] *= -1.0
-    return q
 
 
 def cone_direction(theta, phi):

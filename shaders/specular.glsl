@@ -107,25 +107,52 @@ float specular_ward_iso(vec3 N, vec3 L, vec3 V, float sigma)
   return exp(-tan2 / (s * s)) * ward_normalization(NoL, NoV, s, s);
 }
 
+/* What both anisotropic Ward forms share: false (the result is 0) when the light, the eye or
+ * H is behind the surface; else N.L, N.V, N.H, the guarded roughnesses and
+ * (H.T / ax)^2 + (H.B / ay)^2. */
+bool ward_aniso_terms(vec3 N,
+                      vec3 L,
+                      vec3 V,
+                      vec3 T,
+                      vec3 B,
+                      float sx,
+                      float sy,
+                      out float NoL,
+                      out float NoV,
+                      out float NoH,
+                      out float ax,
+                      out float ay,
+                      out float slope_sq)
+{
+  NoL = dot(N, L);
+  NoV = dot(N, V);
+  NoH = 0.0;
+  ax = max(sx, LUCENT_MIN_ROUGHNESS);
+  ay = max(sy, LUCENT_MIN_ROUGHNESS);
+  slope_sq = 0.0;
+  if (NoL <= 0.0 || NoV <= 0.0) {
+    return false;
+  }
+  vec3 H = half_vector(L, V);
+  NoH = dot(N, H);
+  if (NoH <= 0.0) {
+    return false;
+  }
+  float hx = dot(H, T) / ax;
+  float hy = dot(H, B) / ay;
+  slope_sq = hx * hx + hy * hy;
+  return true;
+}
+
 /* Ward 1992, anisotropic, exact exponent -tan^2(theta_h)(cos^2 phi / sx^2 + sin^2 phi / sy^2)
  * = -((H.T / sx)^2 + (H.B / sy)^2) / (H.N)^2; normalisation 1 / (4 pi sx sy sqrt(N.L N.V)). */
 float specular_ward_aniso(vec3 N, vec3 L, vec3 V, vec3 T, vec3 B, float sx, float sy)
 {
-  float NoL = dot(N, L);
-  float NoV = dot(N, V);
-  if (NoL <= 0.0 || NoV <= 0.0) {
+  float NoL, NoV, NoH, ax, ay, slope_sq;
+  if (!ward_aniso_terms(N, L, V, T, B, sx, sy, NoL, NoV, NoH, ax, ay, slope_sq)) {
     return 0.0;
   }
-  vec3 H = half_vector(L, V);
-  float NoH = dot(N, H);
-  if (NoH <= 0.0) {
-    return 0.0;
-  }
-  float ax = max(sx, LUCENT_MIN_ROUGHNESS);
-  float ay = max(sy, LUCENT_MIN_ROUGHNESS);
-  float hx = dot(H, T) / ax;
-  float hy = dot(H, B) / ay;
-  float exponent = (hx * hx + hy * hy) / max(NoH * NoH, LUCENT_WARD_MIN_NOH_SQ);
+  float exponent = slope_sq / max(NoH * NoH, LUCENT_WARD_MIN_NOH_SQ);
   return exp(-exponent) * ward_normalization(NoL, NoV, ax, ay);
 }
 
@@ -134,21 +161,11 @@ float specular_ward_aniso(vec3 N, vec3 L, vec3 V, vec3 T, vec3 B, float sx, floa
  * 0.80 at 30, 0.33 at 60); same normalisation and guards as specular_ward_aniso. */
 float specular_ward_aniso_fast(vec3 N, vec3 L, vec3 V, vec3 T, vec3 B, float sx, float sy)
 {
-  float NoL = dot(N, L);
-  float NoV = dot(N, V);
-  if (NoL <= 0.0 || NoV <= 0.0) {
+  float NoL, NoV, NoH, ax, ay, slope_sq;
+  if (!ward_aniso_terms(N, L, V, T, B, sx, sy, NoL, NoV, NoH, ax, ay, slope_sq)) {
     return 0.0;
   }
-  vec3 H = half_vector(L, V);
-  float NoH = dot(N, H);
-  if (NoH <= 0.0) {
-    return 0.0;
-  }
-  float ax = max(sx, LUCENT_MIN_ROUGHNESS);
-  float ay = max(sy, LUCENT_MIN_ROUGHNESS);
-  float hx = dot(H, T) / ax;
-  float hy = dot(H, B) / ay;
-  float exponent = 2.0 * (hx * hx + hy * hy) / (1.0 + NoH);
+  float exponent = 2.0 * slope_sq / (1.0 + NoH);
   return exp(-exponent) * ward_normalization(NoL, NoV, ax, ay);
 }
 

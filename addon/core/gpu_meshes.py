@@ -10,6 +10,8 @@ Kept between frames and redraws by mesh key, so an unchanged mesh is uploaded on
 import gpu
 import numpy as np
 
+from .gpu_cache import KeyedGpuCache
+
 _ATTRIBUTES = (("position", 3), ("normal", 3), ("uv", 2), ("face_normal", 3))
 _FORMATS = {}
 
@@ -49,22 +51,6 @@ class GpuMesh:
             self.batches.append((slot, batch, count))
 
 
-class GpuMeshCache:
+class GpuMeshCache(KeyedGpuCache):
     def __init__(self):
-        self._meshes = {}
-        self.uploaded_count = 0
-
-    def get(self, mesh) -> GpuMesh:
-        gpu_mesh = self._meshes.get(mesh.key)
-        if gpu_mesh is None:
-            gpu_mesh = GpuMesh(mesh)
-            self._meshes[mesh.key] = gpu_mesh
-            self.uploaded_count += 1
-        return gpu_mesh
-
-    def keep_only(self, keys):
-        for key in set(self._meshes) - set(keys):
-            del self._meshes[key]
-
-    def clear(self):
-        self._meshes.clear()
+        super().__init__(GpuMesh)

@@ -2,24 +2,16 @@
 
 import gpu
 
+from .gpu_cache import KeyedGpuCache
 
-class GpuTextureCache:
+
+def make_texture(texture_data):
+    pixels = texture_data.pixels
+    height, width = pixels.shape[:2]
+    buffer = gpu.types.Buffer("FLOAT", pixels.size, pixels.ravel())
+    return gpu.types.GPUTexture((width, height), format="RGBA32F", data=buffer)
+
+
+class GpuTextureCache(KeyedGpuCache):
     def __init__(self):
-        self._textures = {}
-
-    def get(self, texture_data):
-        tex = self._textures.get(texture_data.key)
-        if tex is None:
-            pixels = texture_data.pixels
-            height, width = pixels.shape[:2]
-            buffer = gpu.types.Buffer("FLOAT", pixels.size, pixels.ravel())
-            tex = gpu.types.GPUTexture((width, height), format="RGBA32F", data=buffer)
-            self._textures[texture_data.key] = tex
-        return tex
-
-    def keep_only(self, keys):
-        for key in set(self._textures) - set(keys):
-            del self._textures[key]
-
-    def clear(self):
-        self._textures.clear()
+        super().__init__(make_texture)
