@@ -50,6 +50,7 @@ def render_frame(engine, depsgraph):
     # Mesh keys hold evaluated-data pointers, valid within one depsgraph only: a later render
     # may reuse an address for other geometry, so final renders upload afresh (shaders stay).
     renderer.meshes.clear()
+    renderer.shadow_maps.invalidate()
     engine.update_stats("", "Lucent | rendering")
     output = renderer.render(
         snapshot,

@@ -20,6 +20,57 @@ class LucentSceneSettings(bpy.types.PropertyGroup):
         soft_max=64,
         max=1024,
     )
+    shadow_method: EnumProperty(
+        name="Shadows",
+        items=(("MAP", "Shadow Maps", "Depth maps rendered from each light (thesis 7.2.3)"),),
+        default="MAP",
+    )
+    shadow_filter: EnumProperty(
+        name="Filter",
+        items=(
+            ("NONE", "None", "One comparison per pixel: hard, aliased edges"),
+            ("PCF", "PCF", "Percentage-closer filtering over a square kernel"),
+            ("POISSON", "Poisson", "16 Poisson-disc comparisons"),
+            ("PCSS", "PCSS", "Penumbra from the light's radius (radius 0: hard shadows)"),
+        ),
+        default="PCF",
+    )
+    shadow_map_size: EnumProperty(
+        name="Map Size",
+        items=[(str(s), str(s), f"{s} x {s} texels per map") for s in (512, 1024, 2048, 4096)],
+        default="2048",
+    )
+    shadow_kernel_radius: IntProperty(
+        name="Kernel Radius",
+        description="PCF: (2r+1)x(2r+1) texels; Poisson: the disc's radius in texels",
+        default=1,
+        min=0,
+        max=8,
+    )
+    shadow_bias_constant: FloatProperty(
+        name="Constant Bias",
+        description="Depth bias in texels at the receiver",
+        default=1.0,
+        min=0.0,
+        soft_max=4.0,
+        max=32.0,
+    )
+    shadow_bias_slope: FloatProperty(
+        name="Slope Bias",
+        description="Extra bias in texels times tan(light angle)",
+        default=1.0,
+        min=0.0,
+        soft_max=4.0,
+        max=32.0,
+    )
+    shadow_normal_offset: FloatProperty(
+        name="Normal Offset",
+        description="Lookup moved along the normal, in texels",
+        default=1.5,
+        min=0.0,
+        soft_max=4.0,
+        max=32.0,
+    )
     viewport_aa_samples: IntProperty(
         name="Viewport Samples",
         description="Jittered sub-pixel samples per viewport redraw",

@@ -151,7 +151,9 @@ def test_visibility_hide_render_camera_ray_and_holdout(scene, tmp_path):
     assert ground[3] == 1.0 and ground[0] > 0.3
     column = {"Hidden": 16, "NoCam": 32, "Holdout": 48}
     np.testing.assert_allclose(combined[32, column["Hidden"]], ground, rtol=1e-6)
-    np.testing.assert_allclose(combined[32, column["NoCam"]], ground, rtol=1e-6)
+    # Camera ray visibility off: not seen, but (as in Cycles) it still casts its shadow on
+    # the ground below it, where the black world leaves nothing.
+    np.testing.assert_array_equal(combined[32, column["NoCam"]], (0.0, 0.0, 0.0, 1.0))
     np.testing.assert_array_equal(combined[32, column["Holdout"]], 0.0)  # a hole in the film
 
 

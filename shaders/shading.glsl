@@ -95,6 +95,16 @@ void material_tangent_frame(vec3 N, out vec3 T, out vec3 B)
 #endif
 }
 
+/* Fraction of light i reaching P: shadows.glsl's lookup where the frame has shadow maps. */
+float shadow_factor(int i, vec3 P, vec3 N, vec3 L)
+{
+#ifdef LUCENT_SHADOWS
+  return light_shadow(i, P, N, L);
+#else
+  return 1.0;
+#endif
+}
+
 struct LightSum {
   vec3 diffuse;  /* sum of material_diffuse * irradiance */
   vec3 specular; /* sum of material_specular * irradiance */
@@ -114,6 +124,7 @@ struct LightSum {
                                  light_block.shape[i], \
                                  spot_frame, \
                                  P); \
+    s.irradiance *= shadow_factor(i, P, N, s.L); \
     if (want_diffuse) { \
       sum.diffuse += material_diffuse(N, s.L, V) * s.irradiance; \
     } \

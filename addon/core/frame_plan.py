@@ -10,6 +10,7 @@ import numpy as np
 
 from .culling import visible_mask
 from .scene_data import MaterialData
+from .shadow_layout import ShadowLayout, plan_shadows
 
 # What an object without a material renders with (Blender's default grey, Lambert).
 DEFAULT_MATERIAL = MaterialData(key="")
@@ -38,6 +39,7 @@ class FramePlan:
     draws: list = field(default_factory=list)  # [DrawItem] for each geometry pass
     culled_count: int = 0
     triangle_count: int = 0
+    shadows: ShadowLayout = None
 
     @property
     def variants(self) -> set:
@@ -62,6 +64,12 @@ def _variant_for(instance, material) -> tuple:
     if m.base_texture is not None:
         defines.append("LUCENT_BASE_TEXTURE")
     return tuple(sorted(defines))
+
+
+def _with_shadows(variant, shadow_defines):
+    if not shadow_defines or "LUCENT_HOLDOUT" in variant:
+        return variant
+    return tuple(sorted((*variant, *shadow_defines)))
 
 
 def _front_to_back(indices, instances, meshes, view_matrix):
@@ -99,8 +107,15 @@ def plan_frame(snapshot, camera, settings, width=None, height=None) -> FramePlan
     else:
         meshes, visible = [], np.zeros(0, dtype=bool)
     plan.culled_count = int((~visible).sum())
+    seen = np.array([i.visible_camera for i in instances], dtype=bool) & visible
+    plan.shadows = plan_shadows(
+        snapshot, view_projection, np.flatnonzero(seen), settings.shadow_map_size
+    )
+    shadow_defines = ()
+    if plan.shadows.layers:
+        shadow_defines = ("LUCENT_SHADOWS", f"LUCENT_SHADOW_FILTER_{settings.shadow_filter}")
 
-    for index in _front_to_back(np.flatnonzero(visible), instances, meshes, camera.view_matrix):
+    for index in _front_to_back(np.flatnonzero(seen), instances, meshes, camera.view_matrix):
         instance, mesh = instances[index], meshes[index]
         flip = bool(np.linalg.det(instance.matrix_world[:3, :3]) < 0.0)
         for slot, _first, count in mesh.material_ranges:
@@ -112,7 +127,7 @@ def plan_frame(snapshot, camera, settings, width=None, height=None) -> FramePlan
                     mesh.key,
                     material_key,
                     slot,
-                    _variant_for(instance, material),
+                    _with_shadows(_variant_for(instance, material), shadow_defines),
                     count,
                     flip,
                 )
@@ -124,6 +139,7 @@ def plan_frame(snapshot, camera, settings, width=None, height=None) -> FramePlan
         plan.samples = 1
         plan.passes.append("background[0]")
         return plan
+    plan.passes[:0] = [f"shadow[{i}]" for i in range(len(plan.shadows.layers))]
     if settings.use_depth_pass:
         # The Z pass is sampled at pixel centres, which the antithetic AA pattern skips for
         # even counts: one cheap depth-only pass (the holdout shader) when Z is asked for.

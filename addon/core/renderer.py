@@ -16,6 +16,7 @@ from .gpu_textures import GpuTextureCache
 from .light_block import KIND_CODES, pack_lights
 from .material_block import pack_material
 from .shader_library import ShaderCache
+from .shadow_maps import ShadowMaps, pack_shadow_block
 
 
 def _gl_matrix(m) -> list:
@@ -49,6 +50,7 @@ class PreparedDraw:
     material_ubo: object = None  # None: a holdout (no lighting, no material)
     texture: object = None
     flip_winding: bool = False
+    shadowed: bool = False  # the variant reads the shadow atlas
 
 
 def read_texture(texture, channels: int) -> np.ndarray:
@@ -102,6 +104,7 @@ class Renderer:
         self.shaders = ShaderCache()
         self.meshes = GpuMeshCache()
         self.textures = GpuTextureCache()
+        self.shadow_maps = ShadowMaps()
         self._targets = None
         self._fullscreen = None
 
@@ -109,6 +112,7 @@ class Renderer:
         self.shaders.clear()
         self.meshes.clear()
         self.textures.clear()
+        self.shadow_maps.free()
         self._targets = None
         self._fullscreen = None
 
@@ -136,6 +140,18 @@ class Renderer:
         offsets = sample_offsets(plan.samples, settings.filter_size)
         draws = self._prepare_draws(snapshot, plan) if plan.draws else []
         light_ubo = gpu.types.GPUUniformBuf(pack_lights(snapshot.lights, snapshot.world_color))
+        shadows = None
+        if plan.draws and plan.shadows.layers:
+            self.shadow_maps.update(self, snapshot, plan.shadows, timer)
+            shadows = (
+                gpu.types.GPUUniformBuf(pack_shadow_block(plan.shadows, snapshot.lights, settings)),
+                self.shadow_maps.atlas,
+            )
+        # Keep the meshes this frame drew or cast shadows with.
+        self.meshes.keep_only(
+            {d.mesh_key for d in plan.draws}
+            | {i.mesh_key for i in snapshot.instances if i.casts_shadow}
+        )
         draw_calls = 0
         cancelled = False
 
@@ -158,7 +174,7 @@ class Renderer:
 
             def draw_sample(framebuffer, frame_ubo=frame_ubo):
                 framebuffer.clear(color=background, depth=1.0)
-                self._draw_surfaces(draws, frame_ubo, light_ubo)
+                self._draw_surfaces(draws, frame_ubo, light_ubo, shadows)
 
             slot = s % batch
             timer.run(
@@ -196,7 +212,7 @@ class Renderer:
 
     def _prepare_draws(self, snapshot, plan):
         """Resolve each draw to GPU objects and uniforms once per frame, not per sample."""
-        used_meshes, used_textures, prepared = set(), set(), []
+        used_textures, prepared = set(), []
         gpu_meshes, material_ubos = {}, {}
         # Unrolled light list, except with no lights (the shader would then drop normal_matrix,
         # which _draw_surfaces sets) or more than STATIC_LIGHTS_MAX: a loop over the block.
@@ -207,7 +223,6 @@ class Renderer:
             mesh = snapshot.meshes[item.mesh_key]
             if item.mesh_key not in gpu_meshes:
                 gpu_meshes[item.mesh_key] = self.meshes.get(mesh)
-                used_meshes.add(item.mesh_key)
             batch = next(
                 b for slot, b, _n in gpu_meshes[item.mesh_key].batches if slot == item.slot
             )
@@ -239,13 +254,13 @@ class Renderer:
                     material_ubo=material_ubos[material.key] if shaded else None,
                     texture=texture,
                     flip_winding=item.flip_winding,
+                    shadowed="LUCENT_SHADOWS" in item.variant,
                 )
             )
-        self.meshes.keep_only(used_meshes)
         self.textures.keep_only(used_textures)
         return prepared
 
-    def _draw_surfaces(self, draws, frame_ubo, light_ubo):
+    def _draw_surfaces(self, draws, frame_ubo, light_ubo, shadows=None):
         gpu.state.depth_test_set("LESS_EQUAL")
         gpu.state.depth_mask_set(True)
         current = None
@@ -259,6 +274,9 @@ class Renderer:
                     shader.uniform_block("frame_block", frame_ubo)
                     if shaded:
                         shader.uniform_block("light_block", light_ubo)
+                    if draw.shadowed:
+                        shader.uniform_block("shadow_block", shadows[0])
+                        shader.uniform_sampler("shadow_atlas", shadows[1])
                     current = shader
                 shader.uniform_float("model_matrix", draw.model)
                 if shaded:

@@ -73,6 +73,8 @@ class InstanceData:
     materials: tuple  # MaterialData key per slot (None: default material)
     holdout: bool = False
     name: str = ""
+    casts_shadow: bool = True  # Blender's object shadow visibility
+    visible_camera: bool = True  # False: only in shadows (camera ray visibility off)
 
 
 @dataclass
@@ -89,6 +91,7 @@ class LightData:
     spot_frame: np.ndarray = field(default_factory=lambda: np.eye(3))
     radius: float = 0.0
     soft_radius_sq: float = 0.0  # radius^2 when Blender's soft falloff applies, else 0
+    angular_radius: float = 0.0  # sun: tan(angle / 2), the PCSS penumbra per unit distance
     casts_shadow: bool = True
     name: str = ""
 
@@ -110,6 +113,14 @@ class RenderSettings:
     filter_size: float = 1.5  # Blender's pixel filter width, in pixels
     film_transparent: bool = False
     use_depth_pass: bool = False
+    shadow_method: str = "MAP"
+    shadow_filter: str = "PCF"  # NONE | PCF | POISSON | PCSS
+    shadow_map_size: int = 2048
+    shadow_kernel_radius: float = 1.0  # PCF: (2r+1)^2 texels; Poisson: disc radius in texels
+    # Bias in texels at the receiver (shadows.glsl); defaults measured in docs/SHADOWS.md.
+    shadow_bias_constant: float = 1.0
+    shadow_bias_slope: float = 1.0
+    shadow_normal_offset: float = 1.5
 
 
 @dataclass

@@ -5,6 +5,7 @@ import gpu
 from .light_block import TYPEDEF as LIGHT_TYPEDEF
 from .material_block import TYPEDEF as MATERIAL_TYPEDEF
 from .shader_library import join_sources
+from .shadow_maps import SHADOW_TYPEDEF
 
 # Per AA sample: the camera, jittered; the eye for view-dependent models.
 FRAME_TYPEDEF = """struct FrameBlock {
@@ -36,6 +37,8 @@ def _library(defines) -> list:
     files = list(SURFACE_FRAGMENT_LIBRARY)
     if any(d.startswith("LUCENT_SPECULAR_") for d in defines):
         files.append("specular.glsl")
+    if "LUCENT_SHADOWS" in defines:
+        files.append("shadows.glsl")
     return [*files, "shading.glsl"]
 
 
@@ -75,13 +78,18 @@ def surface_info(defines: tuple, light_kinds: tuple | None = None) -> gpu.types.
     # Per draw: model and normal matrices (112 bytes, within the portable 128 of Vulkan).
     info.push_constant("MAT4", "model_matrix")
     info.push_constant("MAT3", "normal_matrix")
-    info.typedef_source(FRAME_TYPEDEF + LIGHT_TYPEDEF + MATERIAL_TYPEDEF)
+    # One typedef_source call: a second one replaces the first.
+    shadow_typedef = SHADOW_TYPEDEF if "LUCENT_SHADOWS" in defines else ""
+    info.typedef_source(FRAME_TYPEDEF + LIGHT_TYPEDEF + MATERIAL_TYPEDEF + shadow_typedef)
     info.uniform_buf(0, "FrameBlock", "frame_block")
     if "LUCENT_HOLDOUT" not in defines:
         info.uniform_buf(1, "LightBlock", "light_block")
         info.uniform_buf(2, "MaterialBlock", "material_block")
     if "LUCENT_BASE_TEXTURE" in defines:
         info.sampler(0, "FLOAT_2D", "base_texture")
+    if "LUCENT_SHADOWS" in defines:
+        info.uniform_buf(3, "ShadowBlock", "shadow_block")
+        info.sampler(1, "FLOAT_2D_ARRAY", "shadow_atlas")
     info.fragment_out(0, "VEC4", "out_color")
     if camera_depth:
         info.fragment_out(1, "FLOAT", "out_depth")

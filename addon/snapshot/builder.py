@@ -18,6 +18,13 @@ def render_settings(scene, view_layer, *, viewport=False) -> RenderSettings:
         filter_size=scene.render.filter_size,
         film_transparent=scene.render.film_transparent,
         use_depth_pass=bool(view_layer.use_pass_z) and not viewport,
+        shadow_method=props.shadow_method,
+        shadow_filter=props.shadow_filter,
+        shadow_map_size=int(props.shadow_map_size),
+        shadow_kernel_radius=float(props.shadow_kernel_radius),
+        shadow_bias_constant=props.shadow_bias_constant,
+        shadow_bias_slope=props.shadow_bias_slope,
+        shadow_normal_offset=props.shadow_normal_offset,
     )
 
 
@@ -54,8 +61,6 @@ class SnapshotBuilder:
                     snap.lights.append(light)
                 continue
             if obj.type not in MESH_LIKE or not inst.show_self:
-                continue
-            if not getattr(obj, "visible_camera", True):
                 continue
             slot_materials = []
             for slot in obj.material_slots:
@@ -96,6 +101,8 @@ class SnapshotBuilder:
                     materials=tuple(slot_materials),
                     holdout=_holdout(obj, view_layer),
                     name=obj.name,
+                    casts_shadow=bool(getattr(obj, "visible_shadow", True)),
+                    visible_camera=bool(getattr(obj, "visible_camera", True)),
                 )
             )
         for key in set(self._meshes) - used_keys:

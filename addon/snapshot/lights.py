@@ -39,6 +39,8 @@ def extract_light(light, matrix_world, name="") -> LightData | None:
         casts_shadow=bool(light.use_shadow),
         name=name,
     )
+    if light.type == "SUN":
+        data.angular_radius = math.tan(0.5 * float(getattr(light, "angle", 0.0)))
     if light.type == "SPOT":
         data.spot_cos_half, data.spot_smooth = spot_cone(light.spot_size, light.spot_blend)
         data.spot_frame = rotation.T / scale[:, None]

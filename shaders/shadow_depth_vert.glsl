@@ -1,0 +1,7 @@
+/* Shadow pass: casters seen from the light, into one layer of the shadow atlas. */
+void main()
+{
+  vec4 world = model_matrix * vec4(position, 1.0);
+  v_shadow_world = world.xyz;
+  gl_Position = shadow_pass.view_projection * world;
+}

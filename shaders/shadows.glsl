@@ -1,0 +1,151 @@
+/* Shadow-map lookups (thesis 7.2.3) with bias and filtering; needs guards.glsl, the shadow
+ * block and the `shadow_atlas` sampler (an R32F array of linear distances, see
+ * addon/core/shadow_layout.py). One filter is compiled in: LUCENT_SHADOW_FILTER_NONE, _PCF
+ * (a (2r+1)^2 texel box, Reeves et al. 1987), _POISSON (16 Poisson-disc taps) or _PCSS
+ * (Fernando 2005: blocker search, penumbra from the light's radius, then Poisson). */
+
+#define LUCENT_SHADOW_CLEAR 1e30 /* what an empty layer holds: no caster, lit */
+/* tan(theta) of the slope bias is capped: at grazing light the lit side is < 1/100 of the
+ * irradiance anyway, and an unbounded bias would detach contact shadows. */
+#define LUCENT_SHADOW_MAX_TAN 10.0
+/* PCSS kernels are capped (texels) so a huge light cannot make a frame arbitrarily slow. */
+#define LUCENT_SHADOW_MAX_KERNEL 24.0
+
+const vec2 poisson_disc[16] = vec2[16](vec2(-0.94201624, -0.39906216),
+                                       vec2(0.94558609, -0.76890725),
+                                       vec2(-0.09418410, -0.92938870),
+                                       vec2(0.34495938, 0.29387760),
+                                       vec2(-0.91588581, 0.45771432),
+                                       vec2(-0.81544232, -0.87912464),
+                                       vec2(-0.38277543, 0.27676845),
+                                       vec2(0.97484398, 0.75648379),
+                                       vec2(0.44323325, -0.97511554),
+                                       vec2(0.53742981, -0.47373420),
+                                       vec2(-0.26496911, -0.41893023),
+                                       vec2(0.79197514, 0.19090188),
+                                       vec2(-0.24188840, 0.99706507),
+                                       vec2(-0.81409955, 0.91437590),
+                                       vec2(0.19984126, 0.78641367),
+                                       vec2(0.14383161, -0.14100790));
+
+float shadow_distance(int layer, vec3 P)
+{
+  vec4 origin = shadow_block.layer_origin[layer];
+  vec3 d = P - origin.xyz;
+  return (origin.w > 0.5) ? length(d) : dot(d, shadow_block.layer_axis[layer].xyz);
+}
+
+/* World size of one texel at the receiver (perspective layers grow with distance). */
+float shadow_texel(int layer, float distance)
+{
+  float scale = shadow_block.layer_axis[layer].w;
+  return (shadow_block.layer_origin[layer].w > 0.5) ? scale * distance : scale;
+}
+
+/* The layer that sees P: a point light's cube face by the major axis of P - light. */
+int shadow_layer(int light, vec3 P)
+{
+  vec4 layers = shadow_block.light_layers[light];
+  int first = int(layers.x);
+  if (first < 0 || int(layers.y) != 6) {
+    return first;
+  }
+  vec3 d = P - shadow_block.layer_origin[first].xyz;
+  vec3 a = abs(d);
+  int face = (a.x >= a.y && a.x >= a.z) ? (d.x > 0.0 ? 0 : 1) :
+             (a.y >= a.z)               ? (d.y > 0.0 ? 2 : 3) :
+                                          (d.z > 0.0 ? 4 : 5);
+  return first + face;
+}
+
+float shadow_compare(vec2 texel, int layer, float receiver)
+{
+  ivec2 size = textureSize(shadow_atlas, 0).xy;
+  ivec2 t = clamp(ivec2(floor(texel)), ivec2(0), size - 1);
+  return (texelFetch(shadow_atlas, ivec3(t, layer), 0).r < receiver) ? 0.0 : 1.0;
+}
+
+float shadow_poisson(vec2 texel, int layer, float receiver, float radius)
+{
+  float lit = 0.0;
+  for (int k = 0; k < 16; k++) {
+    lit += shadow_compare(texel + poisson_disc[k] * radius, layer, receiver);
+  }
+  return lit / 16.0;
+}
+
+float shadow_filter(vec2 texel, int layer, float receiver, float texel_world, float light_radius)
+{
+#if defined(LUCENT_SHADOW_FILTER_PCF)
+  int r = int(shadow_block.filter_params.x);
+  float lit = 0.0;
+  for (int j = -r; j <= r; j++) {
+    for (int i = -r; i <= r; i++) {
+      lit += shadow_compare(texel + vec2(i, j), layer, receiver);
+    }
+  }
+  return lit / float((2 * r + 1) * (2 * r + 1));
+#elif defined(LUCENT_SHADOW_FILTER_POISSON)
+  return shadow_poisson(texel, layer, receiver, shadow_block.filter_params.x);
+#elif defined(LUCENT_SHADOW_FILTER_PCSS)
+  if (light_radius <= 0.0) {
+    return shadow_compare(texel, layer, receiver); /* a point light: hard shadows */
+  }
+  /* Blocker search over the light's footprint, in texels at the receiver. */
+  float search = min(light_radius / texel_world, LUCENT_SHADOW_MAX_KERNEL);
+  float blockers = 0.0, blocker_sum = 0.0;
+  ivec2 size = textureSize(shadow_atlas, 0).xy;
+  for (int k = 0; k < 16; k++) {
+    ivec2 t = clamp(ivec2(floor(texel + poisson_disc[k] * search)), ivec2(0), size - 1);
+    float d = texelFetch(shadow_atlas, ivec3(t, layer), 0).r;
+    if (d < receiver) {
+      blockers += 1.0;
+      blocker_sum += d;
+    }
+  }
+  if (blockers == 0.0) {
+    return 1.0;
+  }
+  float blocker = blocker_sum / blockers;
+  bool perspective = shadow_block.layer_origin[layer].w > 0.5;
+  /* Similar triangles: penumbra = (receiver - blocker) * radius / blocker for a light of
+   * radius r; for a sun `light_radius` is tan(angle / 2). */
+  float penumbra = perspective ? (receiver - blocker) * light_radius / max(blocker, 1e-6) :
+                                 (receiver - blocker) * light_radius;
+  return shadow_poisson(texel, layer, receiver,
+                        clamp(penumbra / texel_world, 0.5, LUCENT_SHADOW_MAX_KERNEL));
+#else
+  return shadow_compare(texel, layer, receiver);
+#endif
+}
+
+/* Fraction of light `light` reaching P (1 lit, 0 shadowed). N is the shading normal, L the
+ * direction to the light. Bias (in texels at the receiver, params of the shadow block):
+ * normal offset, scaled by sin(theta) so it vanishes facing the light, then constant plus
+ * slope-scaled tan(theta). */
+float light_shadow(int light, vec3 P, vec3 N, vec3 L)
+{
+  int layer = shadow_layer(light, P);
+  if (layer < 0) {
+    return 1.0;
+  }
+  float texel = shadow_texel(layer, shadow_distance(layer, P));
+  float NoL = clamp(abs(dot(N, L)), 0.0, 1.0);
+  float sin_theta = sqrt(max(1.0 - NoL * NoL, 0.0));
+  float tan_theta = min(sin_theta / max(NoL, LUCENT_MIN_LEN_SQ), LUCENT_SHADOW_MAX_TAN);
+  /* Offset along the normal, towards the light's side of the surface. */
+  vec3 offset_normal = (dot(N, L) >= 0.0) ? N : -N;
+  vec3 Po = P + offset_normal * (shadow_block.bias.z * texel * sin_theta);
+  vec4 clip = shadow_block.layer_matrix[layer] * vec4(Po, 1.0);
+  if (clip.w <= 0.0) {
+    return 1.0;
+  }
+  vec2 ndc = clip.xy / clip.w;
+  if (any(greaterThan(abs(ndc), vec2(1.0)))) {
+    return 1.0; /* outside the map: nothing was rendered there, so no caster */
+  }
+  float receiver = shadow_distance(layer, Po) -
+                   texel * (shadow_block.bias.x + shadow_block.bias.y * tan_theta);
+  vec2 texel_pos = (ndc * 0.5 + 0.5) * shadow_block.bias.w;
+  return shadow_filter(texel_pos, layer, receiver, texel, shadow_block.light_layers[light].z);
+}
