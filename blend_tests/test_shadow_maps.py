@@ -1,0 +1,241 @@
+"""Shadow maps: no acne at grazing light, no gap at contact, agreement with the exact hard
+shadow, filters, skipped and reused passes, Blender's shadow switches."""
+
+import json
+import math
+
+import bpy
+import numpy as np
+import pytest
+from render_utils import render_passes
+from scene_utils import add_camera, add_cube, add_light, add_plane, diffuse_material
+
+SUN = 3.0
+ALBEDO = 0.8
+LIT = ALBEDO * SUN / math.pi
+
+
+def _top_view(scene, size=128, extent=4.0):
+    add_camera(location=(0, 0, 10), ortho_scale=extent)
+    scene.render.resolution_x = scene.render.resolution_y = size
+    scene.lucent.aa_samples = 1
+
+
+def _stats(tmp_path):
+    return [json.loads(line) for line in (tmp_path / "stats.jsonl").read_text().splitlines()]
+
+
+@pytest.mark.parametrize("elevation_deg", [10.0, 5.0, 1.0])  # light at 80, 85, 89 degrees
+def test_no_acne_at_grazing_light(scene, tmp_path, elevation_deg):
+    """A plane lit at a grazing angle with nothing above it: not one pixel shadowed."""
+    add_plane(size=6.0, material=diffuse_material(color=(ALBEDO,) * 3))
+    zenith = math.radians(90.0 - elevation_deg)
+    add_light("SUN", energy=SUN, rotation=(zenith, 0.0, 0.3))
+    _top_view(scene)
+    for method in ("NONE", "PCF", "POISSON", "PCSS"):
+        scene.lucent.shadow_filter = method
+        rgb = render_passes(scene, tmp_path, method)["Combined"][..., 0]
+        expected = LIT * math.cos(zenith)
+        np.testing.assert_allclose(rgb, expected, rtol=1e-4, err_msg=method)
+
+
+def _analytic_sun_shadow(vertices, direction, size, extent):
+    """Pixel-centre mask of the shadow a convex caster throws on z = 0 along `direction`."""
+    from matplotlib.path import Path as PolyPath
+
+    t = -vertices[:, 2] / direction[2]
+    ground = vertices[:, :2] + t[:, None] * direction[None, :2]
+    hull = _convex_hull(ground)
+    centres = (np.arange(size) + 0.5) / size * extent - extent / 2
+    x, y = np.meshgrid(centres, -centres)  # image rows go down, world y up
+    inside = PolyPath(hull).contains_points(np.stack([x.ravel(), y.ravel()], axis=1))
+    distance = _distance_to_polygon(np.stack([x, y], axis=-1), hull)
+    return inside.reshape(size, size), distance * size / extent
+
+
+def _convex_hull(points):
+    pts = sorted(map(tuple, np.round(points, 12)))
+
+    def half(seq):
+        out = []
+        for p in seq:
+            while (
+                len(out) >= 2
+                and np.cross(np.subtract(out[-1], out[-2]), np.subtract(p, out[-2])) <= 0
+            ):
+                out.pop()
+            out.append(p)
+        return out
+
+    lower, upper = half(pts), half(reversed(pts))
+    return np.array(lower[:-1] + upper[:-1])
+
+
+def _distance_to_polygon(points, polygon):
+    d = np.full(points.shape[:2], np.inf)
+    for a, b in zip(polygon, np.roll(polygon, -1, axis=0), strict=True):
+        ab = b - a
+        t = np.clip(((points - a) @ ab) / (ab @ ab), 0.0, 1.0)
+        d = np.minimum(d, np.linalg.norm(points - (a + t[..., None] * ab), axis=-1))
+    return d
+
+
+@pytest.mark.parametrize("method", ["NONE", "PCF"])
+def test_hard_shadow_matches_the_exact_shadow(scene, tmp_path, method):
+    """A cube floating over a plane under a sun: lit/shadow disagreement <= 0.05 % of the
+    pixels farther than 1.5 px from the exact shadow's edge, at the default map size."""
+    size, extent = 256, 6.0
+    add_plane(size=8.0, material=diffuse_material(color=(ALBEDO,) * 3))
+    cube = add_cube(
+        size=1.0,
+        material=diffuse_material("C"),
+        location=(0.3, -0.2, 1.2),
+        rotation=(0.3, 0.2, 0.5),
+    )
+    sun = add_light("SUN", energy=SUN, rotation=(math.radians(35), 0.0, math.radians(20)))
+    _top_view(scene, size, extent)
+    scene.render.film_transparent = True
+    scene.lucent.shadow_filter = method
+    bpy.context.view_layer.update()
+    image = render_passes(scene, tmp_path, method)["Combined"]
+    direction = np.array(sun.matrix_world)[:3, :3] @ np.array([0.0, 0.0, -1.0])  # travel
+    vertices = np.array([cube.matrix_world @ v.co for v in cube.data.vertices])
+    shadow, edge_distance = _analytic_sun_shadow(vertices, direction, size, extent)
+    # Ground pixels only (not the cube itself, seen from above).
+    cube_mask = np.zeros_like(shadow)
+    top, _ = _analytic_sun_shadow(vertices, np.array([0.0, 0.0, -1.0]), size, extent)
+    cube_mask |= top
+    ground = ~cube_mask & (image[..., 3] == 1.0)
+    far = ground & (edge_distance > 1.5)
+    rendered_shadow = image[..., 0] < 0.5 * LIT * math.cos(math.radians(35))
+    disagreement = (rendered_shadow != shadow) & far
+    assert shadow[far].sum() > 500  # a real shadow is being compared
+    assert disagreement.sum() <= 0.0005 * far.sum(), disagreement.sum()
+
+
+def test_contact_has_no_gap(scene, tmp_path):
+    """A cube resting on a plane, sun at 45 degrees: the shadow starts at the cube's foot."""
+    size, extent = 256, 4.0
+    add_plane(size=8.0, material=diffuse_material(color=(ALBEDO,) * 3))
+    add_cube(size=1.0, material=diffuse_material("C"), location=(0.0, 0.0, 0.5))
+    add_light("SUN", energy=SUN, rotation=(math.radians(45), 0.0, 0.0))  # shadow towards +y
+    _top_view(scene, size, extent)
+    image = render_passes(scene, tmp_path)["Combined"][..., 0]
+    px = size / extent
+    row_edge = int(round(size / 2 - 0.5 * px))  # image row of the cube's +y face (y = 0.5)
+    column = size // 2
+    lit = LIT * math.cos(math.radians(45))
+    # Just beyond the cube's footprint (rows above row_edge) the ground must be in shadow.
+    beyond = image[row_edge - 2 : row_edge, column]
+    assert (beyond < 0.5 * lit).all(), beyond
+    top_face = image[row_edge + int(px * 0.5), column]  # the cube's top, lit at 45 degrees
+    assert top_face > 0.9 * lit
+
+
+def test_pcss_radius_zero_is_hard_and_radius_gives_penumbra(scene, tmp_path):
+    add_plane(size=8.0, material=diffuse_material(color=(ALBEDO,) * 3))
+    add_cube(size=1.0, material=diffuse_material("C"), location=(0.0, 0.0, 1.5))
+    spot = add_light(
+        "SPOT",
+        energy=2000.0,
+        location=(0.0, 0.0, 4.0),
+        spot_size=math.radians(120),
+        shadow_soft_size=0.0,
+    )
+    _top_view(scene, 128, 6.0)
+    scene.lucent.shadow_filter = "NONE"
+    hard = render_passes(scene, tmp_path, "none")["Combined"][..., 0]
+    scene.lucent.shadow_filter = "PCSS"
+    pcss0 = render_passes(scene, tmp_path, "pcss0")["Combined"][..., 0]
+    np.testing.assert_allclose(pcss0, hard, rtol=1e-6)
+    spot.data.shadow_soft_size = 0.5
+    soft = render_passes(scene, tmp_path, "pcss")["Combined"][..., 0]
+    row = soft[64]
+    partial = (row > 0.05 * row.max()) & (row < 0.95 * row.max())
+    hard_partial = (hard[64] > 0.05 * row.max()) & (hard[64] < 0.95 * row.max())
+    assert partial.sum() >= hard_partial.sum() + 4  # a wider penumbra
+
+
+def test_shadow_switches_and_skipped_passes(scene, tmp_path, monkeypatch):
+    monkeypatch.setenv("LUCENT_STATS", str(tmp_path / "stats.jsonl"))
+    add_plane(size=6.0, material=diffuse_material(color=(ALBEDO,) * 3))
+    cube = add_cube(size=1.0, material=diffuse_material("C"), location=(0.0, 0.0, 1.0))
+    point = add_light("POINT", energy=500.0, location=(1.5, 0.0, 3.0))
+    _top_view(scene)
+    below = render_passes(scene, tmp_path, "on")["Combined"][..., 0]
+    shadow_pixel = (64, 16)  # ground at x = -1.5: behind the cube as seen from the light
+    passes = [p["name"] for p in _stats(tmp_path)[-1]["passes"] if p["name"].startswith("shadow")]
+    # A point light over the scene: faces that see no caster and no receiver are skipped.
+    assert 1 <= len(passes) < 6
+    point.data.use_shadow = False
+    off = render_passes(scene, tmp_path, "off")["Combined"][..., 0]
+    assert off[shadow_pixel] > 2 * below[shadow_pixel]  # the cube's shadow is gone
+    assert not [p for p in _stats(tmp_path)[-1]["passes"] if p["name"].startswith("shadow")]
+    point.data.use_shadow = True
+    cube.visible_shadow = False
+    no_cast = render_passes(scene, tmp_path, "nocast")["Combined"][..., 0]
+    np.testing.assert_allclose(no_cast, off, rtol=1e-6)
+
+
+def test_light_casting_nothing_into_view_has_no_pass(scene, tmp_path, monkeypatch):
+    monkeypatch.setenv("LUCENT_STATS", str(tmp_path / "stats.jsonl"))
+    add_plane(size=6.0, material=diffuse_material(color=(ALBEDO,) * 3))
+    add_cube(size=1.0, material=diffuse_material("C"), location=(0.0, 0.0, 1.0))
+    # A spot far away pointing away from everything.
+    add_light("SPOT", energy=500.0, location=(20.0, 0.0, 3.0), rotation=(0.0, -1.2, 0.0))
+    _top_view(scene)
+    render_passes(scene, tmp_path)
+    assert not [p for p in _stats(tmp_path)[-1]["passes"] if p["name"].startswith("shadow")]
+
+
+class _ReuseProbeEngine(bpy.types.RenderEngine):
+    """Renders twice through the viewport's session, changing only a material in between,
+    and records the shadow passes of each frame."""
+
+    bl_idname = "LUCENT_SHADOW_REUSE_TEST"
+    bl_label = "Lucent shadow reuse (test)"
+    bl_use_gpu_context = True
+    frames = []
+
+    def render(self, depsgraph):
+        from types import SimpleNamespace
+
+        from lucent.viewport import ViewportSession
+
+        camera = depsgraph.scene.camera.evaluated_get(depsgraph)
+        region = SimpleNamespace(width=32, height=32)
+        region_data = SimpleNamespace(
+            view_matrix=camera.matrix_world.normalized().inverted(),
+            window_matrix=camera.calc_matrix_camera(depsgraph, x=32, y=32),
+        )
+        session = ViewportSession()
+        session.update(depsgraph)
+        for step in range(3):
+            if step == 1:  # a material-only edit
+                for material in session.snapshot.materials.values():
+                    material.base_color = (0.1, 0.9, 0.1, 1.0)
+            if step == 2:  # a caster moved
+                session.snapshot.instances[-1].matrix_world[0, 3] += 0.25
+            out = session.render_view(depsgraph, region, region_data)
+            shadow = [p for p in out.stats["passes"] if p["name"].startswith("shadow")]
+            type(self).frames.append((len(shadow), out.read_color()[16, 16].copy()))
+        session.free()
+        result = self.begin_result(0, 0, self.resolution_x, self.resolution_y)
+        self.end_result(result)
+
+
+def test_shadow_maps_are_reused_for_a_material_only_change(scene):
+    add_plane(size=6.0, material=diffuse_material(color=(ALBEDO,) * 3))
+    add_cube(size=1.0, material=diffuse_material("C"), location=(0.0, 0.0, 1.0))
+    add_light("SUN", energy=SUN, rotation=(0.4, 0.0, 0.0))
+    _top_view(scene, 32)
+    bpy.utils.register_class(_ReuseProbeEngine)
+    try:
+        _ReuseProbeEngine.frames = []
+        scene.render.engine = _ReuseProbeEngine.bl_idname
+        bpy.ops.render.render()
+    finally:
+        bpy.utils.unregister_class(_ReuseProbeEngine)
+    (first, c0), (material_edit, c1), (moved, _c2) = _ReuseProbeEngine.frames
+    assert first == 1 and material_edit == 0 and moved == 1
+    assert not np.allclose(c0, c1)  # the material change did reach the image
