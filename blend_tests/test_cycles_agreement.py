@@ -93,7 +93,7 @@ LIGHT_CASES = {
 # -- scenes ----------------------------------------------------------------------------------
 
 
-def build_scene(engine, light=None, world=None, size=SIZE, objects="all"):
+def build_scene(engine, light=None, world=None, size=SIZE, objects="all", shadows=False):
     """The comparison scene for `engine`; `light` is a LIGHT_CASES settings dict.
 
     objects="all": ground plane, smooth sphere and a flat cube with a Principled material
@@ -131,8 +131,8 @@ def build_scene(engine, light=None, world=None, size=SIZE, objects="all"):
             obj.rotation_euler = look_at_rotation(obj.location, target)
         if scale is not None:
             obj.scale = scale
-        # Lucent draws no shadows yet; this compares shading, not visibility.
-        obj.data.use_shadow = False
+        # Shading alone unless `shadows`: then visibility is compared too.
+        obj.data.use_shadow = shadows
     if world is not None:
         set_world_color(scene, *world)
     scene.view_layers[0].use_pass_z = True
@@ -332,3 +332,28 @@ def test_spot_with_radius_matches_cycles(tmp_path):
     mask = comparison_mask(cycles["Combined"], cycles["Depth"], normal_pass(cycles))
     stats = relative_error_stats(lucent["Combined"], cycles["Combined"], mask)
     assert_targets(stats, "spot with radius 0.2")
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("case", ["point", "sun", "spot"])
+def test_direct_light_with_shadows_matches_cycles(case, tmp_path):
+    """The same agreement with shadows on (hard: radius 0 lights, Lucent's default shadow map
+    size and PCF): lit pixels away from edges meet the targets, and pixels Cycles leaves in
+    shadow, away from its shadow edges, are dark in Lucent too."""
+    light, samples = LIGHT_CASES[case]
+    if case == "sun":  # lower, from the side, so its shadows fall where the camera sees them
+        light = {**light, "rotation": degrees(55, 0, -50)}
+    cycles = render_cycles(tmp_path, samples, light=light, shadows=True)
+    lucent = render_lucent(tmp_path, aa_samples=1, light=light, shadows=True)
+    reference = cycles["Combined"]
+    mask = comparison_mask(reference, cycles["Depth"], normal_pass(cycles))
+    assert_targets(relative_error_stats(lucent["Combined"], reference, mask), f"{case} shadowed")
+    brightness = reference[..., :3].sum(axis=-1)
+    hit = cycles["Depth"] < 1.0e9
+    bright = np.percentile(brightness[hit], 99.0)
+    dark = hit & (brightness <= 1e-4 * bright)
+    dark_core = dark & ~dilate(~dark, 2)
+    assert dark_core.sum() > 100, f"{case}: no shadow to compare"
+    lucent_brightness = lucent["Combined"][..., :3].sum(axis=-1)
+    wrong = dark_core & (lucent_brightness > 0.01 * bright)
+    assert wrong.sum() <= 0.0005 * hit.sum(), f"{case}: {wrong.sum()} shadow pixels lit"
