@@ -56,6 +56,56 @@ class LUCENT_PT_film(LucentPanel, bpy.types.Panel):
         layout.prop(rd, "film_transparent", text="Transparent")
 
 
+SHADOW_FILTER_PARAMETERS = {
+    "NONE": (),
+    "PCF": ("shadow_kernel_radius",),
+    "POISSON": ("shadow_kernel_radius",),
+    "PCSS": (),
+}
+
+
+class LUCENT_PT_shadows(LucentPanel, bpy.types.Panel):
+    bl_label = "Shadows"
+
+    def draw(self, context):
+        layout = self.layout
+        layout.use_property_split = True
+        props = context.scene.lucent
+        layout.prop(props, "shadow_method")
+        layout.prop(props, "shadow_map_size")
+        layout.prop(props, "shadow_filter")
+        for name in SHADOW_FILTER_PARAMETERS[props.shadow_filter]:
+            layout.prop(props, name)
+        column = layout.column(align=True, heading="Bias")
+        column.prop(props, "shadow_bias_constant", text="Constant")
+        column.prop(props, "shadow_bias_slope", text="Slope")
+        column.prop(props, "shadow_normal_offset", text="Normal Offset")
+
+
+class LUCENT_PT_light_shadow(LucentPanel, bpy.types.Panel):
+    bl_label = "Shadow"
+    bl_context = "data"
+
+    @classmethod
+    def poll(cls, context):
+        return super().poll(context) and context.light is not None
+
+    def draw_header(self, context):
+        self.layout.prop(context.light, "use_shadow", text="")
+
+    def draw(self, context):
+        layout = self.layout
+        layout.use_property_split = True
+        light = context.light
+        layout.active = light.use_shadow
+        if light.type == "SUN":
+            layout.prop(light, "angle", text="Angle (PCSS penumbra)")
+        else:
+            layout.prop(light, "shadow_soft_size", text="Radius (PCSS penumbra)")
+        if context.scene.lucent.shadow_filter != "PCSS":
+            layout.label(text="The radius softens shadows with the PCSS filter", icon="INFO")
+
+
 # The parameters each model reads: the panel shows only those of the chosen models.
 DIFFUSE_PARAMETERS = {"LAMBERT": (), "OREN_NAYAR": ("roughness",), "MINNAERT": ("minnaert_m",)}
 SPECULAR_PARAMETERS = {
@@ -108,7 +158,13 @@ class LUCENT_PT_material_models(LucentPanel, bpy.types.Panel):
             column.prop(settings, name)
 
 
-CLASSES = (LUCENT_PT_sampling, LUCENT_PT_film, LUCENT_PT_material_models)
+CLASSES = (
+    LUCENT_PT_sampling,
+    LUCENT_PT_film,
+    LUCENT_PT_shadows,
+    LUCENT_PT_light_shadow,
+    LUCENT_PT_material_models,
+)
 
 
 def _blender_panels():

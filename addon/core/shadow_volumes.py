@@ -91,8 +91,10 @@ def weld(positions, triangles, tolerance: float = DEFAULT_WELD_TOLERANCE):
     triangles = np.asarray(triangles, dtype=np.int64).reshape(-1, 3)
     if len(positions) == 0:
         return np.zeros((0, 3)), np.zeros((0, 3), dtype=np.int64)
-    cells = np.round(positions / float(tolerance)).astype(np.int64)
-    _, first, inverse = np.unique(cells, axis=0, return_index=True, return_inverse=True)
+    cells = np.ascontiguousarray(np.round(positions / float(tolerance)).astype(np.int64))
+    # One 24-byte key per corner: 1-D np.unique is several times faster than axis=0.
+    keys = cells.view(np.dtype((np.void, cells.dtype.itemsize * 3))).reshape(-1)
+    _, first, inverse = np.unique(keys, return_index=True, return_inverse=True)
     vertices = positions[first]
     tris = inverse.reshape(-1)[triangles]
     keep = (tris[:, 0] != tris[:, 1]) & (tris[:, 1] != tris[:, 2]) & (tris[:, 2] != tris[:, 0])
