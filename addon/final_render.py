@@ -62,6 +62,8 @@ def render_frame(engine, depsgraph):
     )
     if output.cancelled:
         return
+    for warning in output.plan.warnings:
+        engine.report({"WARNING"}, f"Lucent: {warning}")
 
     t = time.perf_counter()
     color = output.read_color()

@@ -22,7 +22,15 @@ class LucentSceneSettings(bpy.types.PropertyGroup):
     )
     shadow_method: EnumProperty(
         name="Shadows",
-        items=(("MAP", "Shadow Maps", "Depth maps rendered from each light (thesis 7.2.3)"),),
+        items=(
+            ("MAP", "Shadow Maps", "Depth maps rendered from each light (thesis 7.2.3)"),
+            (
+                "VOLUME",
+                "Shadow Volumes",
+                "Exact hard shadows of closed casters, counted per pixel (thesis 7.2.2); open "
+                "casters and lights past the 4th use shadow maps",
+            ),
+        ),
         default="MAP",
     )
     shadow_filter: EnumProperty(

@@ -239,3 +239,63 @@ def test_shadow_maps_are_reused_for_a_material_only_change(scene):
     (first, c0), (material_edit, c1), (moved, _c2) = _ReuseProbeEngine.frames
     assert first == 1 and material_edit == 0 and moved == 1
     assert not np.allclose(c0, c1)  # the material change did reach the image
+
+
+def test_shadow_volumes_are_exact_to_the_pixel(scene, tmp_path):
+    """Shadow volumes of a closed caster under a sun match the exact shadow everywhere but on
+    pixels whose centre lies within 0.5 px of its outline (a hard, exact edge)."""
+    size, extent = 256, 6.0
+    add_plane(size=8.0, material=diffuse_material(color=(ALBEDO,) * 3))
+    cube = add_cube(
+        size=1.0,
+        material=diffuse_material("C"),
+        location=(0.3, -0.2, 1.2),
+        rotation=(0.3, 0.2, 0.5),
+    )
+    sun = add_light("SUN", energy=SUN, rotation=(math.radians(35), 0.0, math.radians(20)))
+    _top_view(scene, size, extent)
+    scene.lucent.shadow_method = "VOLUME"
+    bpy.context.view_layer.update()
+    image = render_passes(scene, tmp_path)["Combined"]
+    direction = np.array(sun.matrix_world)[:3, :3] @ np.array([0.0, 0.0, -1.0])
+    vertices = np.array([cube.matrix_world @ v.co for v in cube.data.vertices])
+    shadow, edge_distance = _analytic_sun_shadow(vertices, direction, size, extent)
+    top, _ = _analytic_sun_shadow(vertices, np.array([0.0, 0.0, -1.0]), size, extent)
+    ground = ~top
+    rendered = image[..., 0] < 0.5 * LIT * math.cos(math.radians(35))
+    wrong = (rendered != shadow) & ground & (edge_distance > 0.5)
+    assert shadow[ground].sum() > 500 and wrong.sum() == 0, wrong.sum()
+
+
+def test_shadow_volumes_with_the_camera_inside_a_volume(scene, tmp_path):
+    """The eye inside the cube's shadow (looking up the ground under it): z-fail is chosen and
+    the ground around the eye stays shadowed, as the shadow map says."""
+    add_plane(size=20.0, material=diffuse_material(color=(ALBEDO,) * 3))
+    add_cube(size=4.0, material=diffuse_material("C"), location=(0.0, 0.0, 4.0))
+    add_light("SUN", energy=SUN)  # straight down: the shadow is the 4 m square below
+    add_camera(location=(0.0, 0.0, 0.5), rotation=(math.radians(60), 0.0, 0.0), lens=35.0)
+    scene.render.resolution_x = scene.render.resolution_y = 64
+    scene.lucent.aa_samples = 1
+    scene.lucent.shadow_method = "MAP"
+    mapped = render_passes(scene, tmp_path, "map")["Combined"][..., 0]
+    scene.lucent.shadow_method = "VOLUME"
+    volume = render_passes(scene, tmp_path, "volume")["Combined"][..., 0]
+    near_ground = slice(48, 64)  # bottom rows: the ground just in front of the eye
+    assert (mapped[near_ground] < 0.01).all()  # in the shadow
+    np.testing.assert_allclose(volume[near_ground], mapped[near_ground], atol=1e-6)
+
+
+def test_open_casters_fall_back_to_maps_with_a_warning(scene, tmp_path, capfd):
+    add_plane(size=8.0, material=diffuse_material(color=(ALBEDO,) * 3))
+    blade = add_plane(size=1.0, material=diffuse_material("Blade"), name="Blade")
+    blade.location = (0.0, 0.0, 1.0)  # an open caster: a single quad
+    add_light("SUN", energy=SUN, rotation=(0.6, 0.0, 0.0))
+    _top_view(scene, 64)
+    scene.lucent.shadow_method = "VOLUME"
+    with_blade = render_passes(scene, tmp_path, "a")["Combined"][..., 0]
+    captured = capfd.readouterr()
+    assert "shadow volumes need closed casters; Blade" in captured.out + captured.err
+    blade.visible_shadow = False
+    without = render_passes(scene, tmp_path, "b")["Combined"][..., 0]
+    # The blade's shadow is there all the same, through the map: a patch of ground darker.
+    assert ((without - with_blade) > 0.5 * without.max()).sum() > 50

@@ -10,7 +10,8 @@ import numpy as np
 
 from .culling import visible_mask
 from .scene_data import MaterialData
-from .shadow_layout import ShadowLayout, plan_shadows
+from .shadow_layout import ShadowLayout, plan_shadows, world_boxes
+from .shadow_volume_plan import VolumePlan, plan_volumes
 
 # What an object without a material renders with (Blender's default grey, Lambert).
 DEFAULT_MATERIAL = MaterialData(key="")
@@ -40,6 +41,8 @@ class FramePlan:
     culled_count: int = 0
     triangle_count: int = 0
     shadows: ShadowLayout = None
+    volumes: VolumePlan = None  # shadow_method VOLUME only
+    warnings: list = field(default_factory=list)
 
     @property
     def variants(self) -> set:
@@ -108,12 +111,25 @@ def plan_frame(snapshot, camera, settings, width=None, height=None) -> FramePlan
         meshes, visible = [], np.zeros(0, dtype=bool)
     plan.culled_count = int((~visible).sum())
     seen = np.array([i.visible_camera for i in instances], dtype=bool) & visible
+    casters_for = None
+    if settings.shadow_method == "VOLUME" and instances:
+        boxes = world_boxes(snapshot, range(len(instances))).reshape(-1, 3)
+        radius = float(np.linalg.norm(boxes.max(axis=0) - boxes.min(axis=0))) + 1.0
+        plan.volumes = plan_volumes(snapshot, camera.is_orthographic, radius)
+        plan.warnings.extend(plan.volumes.warnings)
+        casters_for = plan.volumes.map_casters
     plan.shadows = plan_shadows(
-        snapshot, view_projection, np.flatnonzero(seen), settings.shadow_map_size
+        snapshot, view_projection, np.flatnonzero(seen), settings.shadow_map_size, casters_for
     )
     shadow_defines = ()
     if plan.shadows.layers:
         shadow_defines = ("LUCENT_SHADOWS", f"LUCENT_SHADOW_FILTER_{settings.shadow_filter}")
+    if plan.volumes is not None and plan.volumes.volumes:
+        # Which light each screen-space volume mask belongs to, as compile-time constants.
+        shadow_defines += ("LUCENT_SHADOW_VOLUMES",) + tuple(
+            f"LUCENT_VOLUME_LIGHT_{slot}={light}"
+            for slot, light in enumerate(sorted(plan.volumes.volumes))
+        )
 
     for index in _front_to_back(np.flatnonzero(seen), instances, meshes, camera.view_matrix):
         instance, mesh = instances[index], meshes[index]
@@ -140,6 +156,9 @@ def plan_frame(snapshot, camera, settings, width=None, height=None) -> FramePlan
         plan.passes.append("background[0]")
         return plan
     plan.passes[:0] = [f"shadow[{i}]" for i in range(len(plan.shadows.layers))]
+    if plan.volumes is not None and plan.volumes.volumes:
+        for s in range(plan.samples):
+            plan.passes.append(f"shadow_volumes[{s}]")
     if settings.use_depth_pass:
         # The Z pass is sampled at pixel centres, which the antithetic AA pattern skips for
         # even counts: one cheap depth-only pass (the holdout shader) when Z is asked for.

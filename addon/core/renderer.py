@@ -17,6 +17,8 @@ from .light_block import KIND_CODES, pack_lights
 from .material_block import pack_material
 from .shader_library import ShaderCache
 from .shadow_maps import ShadowMaps, pack_shadow_block
+from .shadow_volume_pass import count_shadow_volume, volume_projection
+from .shadow_volume_plan import VOLUME_LIGHTS_MAX
 
 
 def _gl_matrix(m) -> list:
@@ -51,6 +53,7 @@ class PreparedDraw:
     texture: object = None
     flip_winding: bool = False
     shadowed: bool = False  # the variant reads the shadow atlas
+    volume_masks: bool = False  # the variant reads the shadow-volume masks
 
 
 def read_texture(texture, channels: int) -> np.ndarray:
@@ -105,6 +108,7 @@ class Renderer:
         self.meshes = GpuMeshCache()
         self.textures = GpuTextureCache()
         self.shadow_maps = ShadowMaps()
+        self._volume_targets = None
         self._targets = None
         self._fullscreen = None
 
@@ -113,6 +117,7 @@ class Renderer:
         self.meshes.clear()
         self.textures.clear()
         self.shadow_maps.free()
+        self._volume_targets = None
         self._targets = None
         self._fullscreen = None
 
@@ -171,10 +176,14 @@ class Renderer:
                 @ camera.view_matrix
             )
             frame_ubo = gpu.types.GPUUniformBuf(_frame_block(camera, view_projection))
+            masks = None
+            if plan.volumes is not None and plan.volumes.volumes:
+                masks = self._count_volumes(plan, draws, camera, offsets[s], s, timer)
+                draw_calls += len(draws) + sum(len(v) for v in plan.volumes.volumes.values())
 
-            def draw_sample(framebuffer, frame_ubo=frame_ubo):
+            def draw_sample(framebuffer, frame_ubo=frame_ubo, masks=masks):
                 framebuffer.clear(color=background, depth=1.0)
-                self._draw_surfaces(draws, frame_ubo, light_ubo, shadows)
+                self._draw_surfaces(draws, frame_ubo, light_ubo, shadows, masks)
 
             slot = s % batch
             timer.run(
@@ -255,12 +264,13 @@ class Renderer:
                     texture=texture,
                     flip_winding=item.flip_winding,
                     shadowed="LUCENT_SHADOWS" in item.variant,
+                    volume_masks="LUCENT_SHADOW_VOLUMES" in item.variant,
                 )
             )
         self.textures.keep_only(used_textures)
         return prepared
 
-    def _draw_surfaces(self, draws, frame_ubo, light_ubo, shadows=None):
+    def _draw_surfaces(self, draws, frame_ubo, light_ubo, shadows=None, masks=None):
         gpu.state.depth_test_set("LESS_EQUAL")
         gpu.state.depth_mask_set(True)
         current = None
@@ -277,6 +287,9 @@ class Renderer:
                     if draw.shadowed:
                         shader.uniform_block("shadow_block", shadows[0])
                         shader.uniform_sampler("shadow_atlas", shadows[1])
+                    if draw.volume_masks:
+                        for slot, mask in enumerate(masks):
+                            shader.uniform_sampler(f"volume_mask_{slot}", mask)
                     current = shader
                 shader.uniform_float("model_matrix", draw.model)
                 if shaded:
@@ -290,6 +303,51 @@ class Renderer:
             gpu.state.front_facing_set(False)
             gpu.state.depth_test_set("NONE")
             gpu.state.depth_mask_set(False)
+
+    def _count_volumes(self, plan, draws, camera, offset, sample, timer):
+        """This sample's shadow-volume count per light (Heidmann 1991, z-fail where the camera
+        may be inside): the scene's depth through the jittered, infinite-far projection, then
+        +-1 per volume face into an R32F mask; a pixel is shadowed where the count is > 0."""
+        width, height = plan.width, plan.height
+        if (
+            self._volume_targets is None
+            or self._volume_targets[0].width != width
+            or (self._volume_targets[0].height != height)
+        ):
+            depth = gpu.types.GPUTexture((width, height), format="DEPTH_COMPONENT32F")
+            masks = [
+                gpu.types.GPUTexture((width, height), format="R32F")
+                for _ in range(VOLUME_LIGHTS_MAX)
+            ]
+            self._volume_targets = (depth, masks, gpu.types.GPUFrameBuffer(depth_slot=depth))
+        depth, masks, depth_fb = self._volume_targets
+        projection = jitter_projection(camera.projection_matrix, offset, width, height)
+        view_projection = volume_projection(projection, camera.is_orthographic) @ camera.view_matrix
+        holdout = self.shaders.get(
+            ("surface", DEPTH_PASS_VARIANT, None),
+            lambda: shader_variants.surface_info(DEPTH_PASS_VARIANT),
+        )
+        depth_draws = [
+            PreparedDraw(holdout, d.batch, d.model, d.normal, flip_winding=d.flip_winding)
+            for d in draws
+        ]
+        frame_ubo = gpu.types.GPUUniformBuf(_frame_block(camera, view_projection))
+
+        def count(framebuffer):
+            framebuffer.clear(depth=1.0)
+            self._draw_surfaces(depth_draws, frame_ubo, None)
+            for slot, light in enumerate(sorted(plan.volumes.volumes)):
+                count_shadow_volume(
+                    depth,
+                    view_projection,
+                    plan.volumes.volumes[light],
+                    "AUTO",
+                    target=masks[slot],
+                    shaders=self.shaders,
+                )
+
+        timer.run(f"shadow_volumes[{sample}]", depth_fb, count)
+        return masks[: len(plan.volumes.volumes)]
 
     def _draw_depth(self, draws, camera, framebuffer, light_ubo):
         """Camera depth at pixel centres into depth_out, with the cheap holdout shader."""

@@ -63,8 +63,9 @@ def surface_info(defines: tuple, light_kinds: tuple | None = None) -> gpu.types.
         for i in range(VERTEX_HALF_MAX):
             iface.smooth("VEC3", f"v_half_{i}")
     info = gpu.types.GPUShaderCreateInfo()
-    for name in defines:
-        info.define(name, "1")
+    for define in defines:
+        name, _, value = define.partition("=")
+        info.define(name, value or "1")
     if light_kinds is not None:
         info.define("LUCENT_STATIC_LIGHTS", "1")
         lights = " ".join(f"LUCENT_LIGHT({i}, {kind})" for i, kind in enumerate(light_kinds))
@@ -90,6 +91,8 @@ def surface_info(defines: tuple, light_kinds: tuple | None = None) -> gpu.types.
     if "LUCENT_SHADOWS" in defines:
         info.uniform_buf(3, "ShadowBlock", "shadow_block")
         info.sampler(1, "FLOAT_2D_ARRAY", "shadow_atlas")
+    for slot, _ in enumerate(d for d in defines if d.startswith("LUCENT_VOLUME_LIGHT_")):
+        info.sampler(2 + slot, "FLOAT_2D", f"volume_mask_{slot}")
     info.fragment_out(0, "VEC4", "out_color")
     if camera_depth:
         info.fragment_out(1, "FLOAT", "out_depth")

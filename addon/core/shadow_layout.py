@@ -36,6 +36,7 @@ class ShadowLayer:
     axis: np.ndarray  # the direction distances are measured along (ortho) / face forward
     perspective: bool
     texel_scale: float  # world size of one texel at distance 1 (perspective) or everywhere
+    casters: tuple = ()  # instance indices drawn into this layer
 
 
 @dataclass
@@ -111,16 +112,21 @@ def _distance_range(origin, boxes):
     return max(far * 1e-4, 1e-4), far
 
 
-def plan_shadows(snapshot, camera_view_projection, visible, size) -> ShadowLayout:
-    """`visible`: indices of instances the camera sees (the receivers)."""
+def plan_shadows(snapshot, camera_view_projection, visible, size, casters_for=None) -> ShadowLayout:
+    """`visible`: indices of instances the camera sees (the receivers). `casters_for`: light
+    index -> the instance indices it maps (only those lights get maps); default every light
+    with every caster."""
     layout = ShadowLayout(size=size)
-    casters = [i for i, inst in enumerate(snapshot.instances) if inst.casts_shadow]
-    caster_boxes = world_boxes(snapshot, casters)
+    all_casters = [i for i, inst in enumerate(snapshot.instances) if inst.casts_shadow]
     receiver_boxes = world_boxes(snapshot, list(visible))
-    if not len(caster_boxes) or not len(receiver_boxes):
+    if not all_casters or not len(receiver_boxes):
         return layout
     for index, light in enumerate(snapshot.lights):
         if not light.casts_shadow:
+            continue
+        casters = all_casters if casters_for is None else casters_for.get(index, [])
+        caster_boxes = world_boxes(snapshot, casters)
+        if not len(caster_boxes):
             continue
         if light.kind == "SUN":
             layers = _sun_layers(
@@ -132,6 +138,8 @@ def plan_shadows(snapshot, camera_view_projection, visible, size) -> ShadowLayou
             layers = _spot_layers(index, light, caster_boxes, receiver_boxes, size)
         if not layers or len(layout.layers) + len(layers) > MAX_SHADOW_LAYERS:
             continue
+        for layer in layers:
+            layer.casters = tuple(casters)
         layout.first_layer[index] = len(layout.layers)
         layout.layer_count[index] = len(layers)
         layout.layers.extend(layers)

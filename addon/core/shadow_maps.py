@@ -113,11 +113,12 @@ class ShadowMaps:
     def update(self, renderer, snapshot, layout, timer) -> int:
         """Render the layout's layers unless the atlas already holds them; returns the number
         of shadow passes run (0 when reused)."""
-        casters = [i for i, inst in enumerate(snapshot.instances) if inst.casts_shadow]
+        casters = sorted({c for layer in layout.layers for c in layer.casters})
         signature = (
             layout.size,
             tuple(layer.view_projection.tobytes() for layer in layout.layers),
             tuple(sorted(layout.skipped_faces.items())),
+            tuple(layer.casters for layer in layout.layers),
             tuple(
                 (snapshot.instances[i].mesh_key, snapshot.instances[i].matrix_world.tobytes())
                 for i in casters
@@ -142,7 +143,7 @@ class ShadowMaps:
                 f"shadow[{index}]",
                 fb,
                 lambda f, layer=layer: self._draw_layer(
-                    renderer, shader, snapshot, casters, layer, f
+                    renderer, shader, snapshot, layer.casters, layer, f
                 ),
             )
             passes += 1
