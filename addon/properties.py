@@ -30,6 +30,12 @@ class LucentSceneSettings(bpy.types.PropertyGroup):
                 "Exact hard shadows of closed casters, counted per pixel (thesis 7.2.2); open "
                 "casters and lights past the 4th use shadow maps",
             ),
+            (
+                "PLANAR",
+                "Planar",
+                "Casters projected onto the objects marked as shadow receivers (thesis "
+                "7.2.1); no other object receives shadows",
+            ),
         ),
         default="MAP",
     )
@@ -219,7 +225,15 @@ class LucentMaterialSettings(bpy.types.PropertyGroup):
     )
 
 
-CLASSES = (LucentSceneSettings, LucentMaterialSettings)
+class LucentObjectSettings(bpy.types.PropertyGroup):
+    shadow_receiver: BoolProperty(
+        name="Planar Shadow Receiver",
+        description="With planar shadows, casters are projected onto this object's plane",
+        default=False,
+    )
+
+
+CLASSES = (LucentSceneSettings, LucentMaterialSettings, LucentObjectSettings)
 
 
 def register():
@@ -227,9 +241,11 @@ def register():
         bpy.utils.register_class(cls)
     bpy.types.Scene.lucent = PointerProperty(type=LucentSceneSettings)
     bpy.types.Material.lucent = PointerProperty(type=LucentMaterialSettings)
+    bpy.types.Object.lucent = PointerProperty(type=LucentObjectSettings)
 
 
 def unregister():
+    del bpy.types.Object.lucent
     del bpy.types.Material.lucent
     del bpy.types.Scene.lucent
     for cls in reversed(CLASSES):

@@ -106,6 +106,23 @@ class LUCENT_PT_light_shadow(LucentPanel, bpy.types.Panel):
             layout.label(text="The radius softens shadows with the PCSS filter", icon="INFO")
 
 
+class LUCENT_PT_object_shadows(LucentPanel, bpy.types.Panel):
+    bl_label = "Lucent Shadows"
+    bl_context = "object"
+
+    @classmethod
+    def poll(cls, context):
+        return (
+            super().poll(context)
+            and context.object is not None
+            and context.scene.lucent.shadow_method == "PLANAR"
+        )
+
+    def draw(self, context):
+        self.layout.use_property_split = True
+        self.layout.prop(context.object.lucent, "shadow_receiver")
+
+
 # The parameters each model reads: the panel shows only those of the chosen models.
 DIFFUSE_PARAMETERS = {"LAMBERT": (), "OREN_NAYAR": ("roughness",), "MINNAERT": ("minnaert_m",)}
 SPECULAR_PARAMETERS = {
@@ -163,6 +180,7 @@ CLASSES = (
     LUCENT_PT_film,
     LUCENT_PT_shadows,
     LUCENT_PT_light_shadow,
+    LUCENT_PT_object_shadows,
     LUCENT_PT_material_models,
 )
 

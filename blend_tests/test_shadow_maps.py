@@ -299,3 +299,47 @@ def test_open_casters_fall_back_to_maps_with_a_warning(scene, tmp_path, capfd):
     without = render_passes(scene, tmp_path, "b")["Combined"][..., 0]
     # The blade's shadow is there all the same, through the map: a patch of ground darker.
     assert ((without - with_blade) > 0.5 * without.max()).sum() > 50
+
+
+def test_planar_shadows_on_marked_receivers(scene, tmp_path):
+    """Blinn's projection onto a marked ground plane: the exact shadow (to 0.5 px) under a
+    sun; nothing on unmarked objects."""
+    size, extent = 256, 6.0
+    ground = add_plane(size=8.0, material=diffuse_material(color=(ALBEDO,) * 3))
+    ground.lucent.shadow_receiver = True
+    cube = add_cube(
+        size=1.0,
+        material=diffuse_material("C"),
+        location=(0.3, -0.2, 1.2),
+        rotation=(0.3, 0.2, 0.5),
+    )
+    sun = add_light("SUN", energy=SUN, rotation=(math.radians(35), 0.0, math.radians(20)))
+    _top_view(scene, size, extent)
+    scene.lucent.shadow_method = "PLANAR"
+    bpy.context.view_layer.update()
+    image = render_passes(scene, tmp_path)["Combined"]
+    direction = np.array(sun.matrix_world)[:3, :3] @ np.array([0.0, 0.0, -1.0])
+    vertices = np.array([cube.matrix_world @ v.co for v in cube.data.vertices])
+    shadow, edge_distance = _analytic_sun_shadow(vertices, direction, size, extent)
+    top, _ = _analytic_sun_shadow(vertices, np.array([0.0, 0.0, -1.0]), size, extent)
+    rendered = image[..., 0] < 0.5 * LIT * math.cos(math.radians(35))
+    wrong = (rendered != shadow) & ~top & (edge_distance > 0.5)
+    assert shadow[~top].sum() > 500 and wrong.sum() == 0, wrong.sum()
+
+
+def test_planar_shadows_reject_anti_shadows(scene, tmp_path, capfd):
+    ground = add_plane(size=8.0, material=diffuse_material(color=(ALBEDO,) * 3))
+    add_cube(size=1.0, material=diffuse_material("C"), location=(0.0, 0.0, 3.0))
+    add_light("POINT", energy=500.0, location=(0.5, 0.0, 1.0))  # between the cube and plane
+    _top_view(scene, 64, 3.0)
+    scene.camera.location.z = 2.0  # below the cube: the camera sees only the ground
+    scene.lucent.shadow_method = "PLANAR"
+    unmarked = render_passes(scene, tmp_path, "unmarked")["Combined"][..., 0]
+    captured = capfd.readouterr()
+    assert "no object is marked as a shadow receiver" in captured.out + captured.err
+    ground.lucent.shadow_receiver = True
+    marked = render_passes(scene, tmp_path, "marked")["Combined"][..., 0]
+    # Blinn's matrix maps the cube (beyond the light) to an anti-shadow on the ground; it is
+    # rejected (here by clipping at w < 0 and the shader's side test), so nothing changes.
+    np.testing.assert_allclose(marked, unmarked, rtol=1e-6)
+    assert marked.min() > 0.0

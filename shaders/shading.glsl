@@ -96,7 +96,7 @@ void material_tangent_frame(vec3 N, out vec3 T, out vec3 B)
 }
 
 /* Fraction of light i reaching P: shadows.glsl's lookup where the frame has shadow maps. */
-float volume_mask_lit(sampler2D mask)
+float shadow_mask_lit(sampler2D mask)
 {
 #ifdef GPU_FRAGMENT_SHADER
   return (texelFetch(mask, ivec2(gl_FragCoord.xy), 0).r > 0.5) ? 0.0 : 1.0;
@@ -112,17 +112,17 @@ float shadow_factor(int i, vec3 P, vec3 N, vec3 L)
   lit = light_shadow(i, P, N, L);
 #endif
   /* Shadow volumes: this sample's count, one screen-space mask per light. */
-#ifdef LUCENT_VOLUME_LIGHT_0
-  lit *= (i == LUCENT_VOLUME_LIGHT_0) ? volume_mask_lit(volume_mask_0) : 1.0;
+#ifdef LUCENT_MASK_LIGHT_0
+  lit *= (i == LUCENT_MASK_LIGHT_0) ? shadow_mask_lit(shadow_mask_0) : 1.0;
 #endif
-#ifdef LUCENT_VOLUME_LIGHT_1
-  lit *= (i == LUCENT_VOLUME_LIGHT_1) ? volume_mask_lit(volume_mask_1) : 1.0;
+#ifdef LUCENT_MASK_LIGHT_1
+  lit *= (i == LUCENT_MASK_LIGHT_1) ? shadow_mask_lit(shadow_mask_1) : 1.0;
 #endif
-#ifdef LUCENT_VOLUME_LIGHT_2
-  lit *= (i == LUCENT_VOLUME_LIGHT_2) ? volume_mask_lit(volume_mask_2) : 1.0;
+#ifdef LUCENT_MASK_LIGHT_2
+  lit *= (i == LUCENT_MASK_LIGHT_2) ? shadow_mask_lit(shadow_mask_2) : 1.0;
 #endif
-#ifdef LUCENT_VOLUME_LIGHT_3
-  lit *= (i == LUCENT_VOLUME_LIGHT_3) ? volume_mask_lit(volume_mask_3) : 1.0;
+#ifdef LUCENT_MASK_LIGHT_3
+  lit *= (i == LUCENT_MASK_LIGHT_3) ? shadow_mask_lit(shadow_mask_3) : 1.0;
 #endif
   return lit;
 }

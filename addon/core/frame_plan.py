@@ -9,6 +9,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .culling import visible_mask
+from .planar_plan import PlanarPlan, plan_planar
 from .scene_data import MaterialData
 from .shadow_layout import ShadowLayout, plan_shadows, world_boxes
 from .shadow_volume_plan import VolumePlan, plan_volumes
@@ -42,7 +43,17 @@ class FramePlan:
     triangle_count: int = 0
     shadows: ShadowLayout = None
     volumes: VolumePlan = None  # shadow_method VOLUME only
+    planar: PlanarPlan = None  # shadow_method PLANAR only
     warnings: list = field(default_factory=list)
+
+    @property
+    def mask_lights(self) -> list:
+        """Lights shadowed through screen-space masks (volumes or planar), in mask order."""
+        if self.volumes is not None:
+            return sorted(self.volumes.volumes)
+        if self.planar is not None:
+            return list(self.planar.lights)
+        return []
 
     @property
     def variants(self) -> set:
@@ -118,17 +129,21 @@ def plan_frame(snapshot, camera, settings, width=None, height=None) -> FramePlan
         plan.volumes = plan_volumes(snapshot, camera.is_orthographic, radius)
         plan.warnings.extend(plan.volumes.warnings)
         casters_for = plan.volumes.map_casters
+    if settings.shadow_method == "PLANAR":
+        plan.planar = plan_planar(snapshot, np.flatnonzero(seen))
+        plan.warnings.extend(plan.planar.warnings)
+        casters_for = {}  # planar shadows replace the maps
     plan.shadows = plan_shadows(
         snapshot, view_projection, np.flatnonzero(seen), settings.shadow_map_size, casters_for
     )
     shadow_defines = ()
     if plan.shadows.layers:
         shadow_defines = ("LUCENT_SHADOWS", f"LUCENT_SHADOW_FILTER_{settings.shadow_filter}")
-    if plan.volumes is not None and plan.volumes.volumes:
-        # Which light each screen-space volume mask belongs to, as compile-time constants.
-        shadow_defines += ("LUCENT_SHADOW_VOLUMES",) + tuple(
-            f"LUCENT_VOLUME_LIGHT_{slot}={light}"
-            for slot, light in enumerate(sorted(plan.volumes.volumes))
+    mask_lights = plan.mask_lights
+    if mask_lights:
+        # Which light each screen-space shadow mask belongs to, as compile-time constants.
+        shadow_defines += ("LUCENT_SHADOW_MASKS",) + tuple(
+            f"LUCENT_MASK_LIGHT_{slot}={light}" for slot, light in enumerate(mask_lights)
         )
 
     for index in _front_to_back(np.flatnonzero(seen), instances, meshes, camera.view_matrix):
@@ -143,7 +158,12 @@ def plan_frame(snapshot, camera, settings, width=None, height=None) -> FramePlan
                     mesh.key,
                     material_key,
                     slot,
-                    _with_shadows(_variant_for(instance, material), shadow_defines),
+                    _with_shadows(
+                        _variant_for(instance, material),
+                        shadow_defines
+                        if plan.planar is None or index in plan.planar.receivers
+                        else (),
+                    ),
                     count,
                     flip,
                 )
@@ -156,9 +176,10 @@ def plan_frame(snapshot, camera, settings, width=None, height=None) -> FramePlan
         plan.passes.append("background[0]")
         return plan
     plan.passes[:0] = [f"shadow[{i}]" for i in range(len(plan.shadows.layers))]
-    if plan.volumes is not None and plan.volumes.volumes:
+    if mask_lights:
+        kind = "shadow_volumes" if plan.volumes is not None else "planar_shadows"
         for s in range(plan.samples):
-            plan.passes.append(f"shadow_volumes[{s}]")
+            plan.passes.append(f"{kind}[{s}]")
     if settings.use_depth_pass:
         # The Z pass is sampled at pixel centres, which the antithetic AA pattern skips for
         # even counts: one cheap depth-only pass (the holdout shader) when Z is asked for.

@@ -15,6 +15,7 @@ from .gpu_meshes import GpuMeshCache
 from .gpu_textures import GpuTextureCache
 from .light_block import KIND_CODES, pack_lights
 from .material_block import pack_material
+from .planar_shadows import planar_block, planar_pass_info
 from .shader_library import ShaderCache
 from .shadow_maps import ShadowMaps, pack_shadow_block
 from .shadow_volume_pass import count_shadow_volume, volume_projection
@@ -53,7 +54,8 @@ class PreparedDraw:
     texture: object = None
     flip_winding: bool = False
     shadowed: bool = False  # the variant reads the shadow atlas
-    volume_masks: bool = False  # the variant reads the shadow-volume masks
+    volume_masks: bool = False  # the variant reads the screen-space shadow masks
+    instance_index: int = -1
 
 
 def read_texture(texture, channels: int) -> np.ndarray:
@@ -180,6 +182,8 @@ class Renderer:
             if plan.volumes is not None and plan.volumes.volumes:
                 masks = self._count_volumes(plan, draws, camera, offsets[s], s, timer)
                 draw_calls += len(draws) + sum(len(v) for v in plan.volumes.volumes.values())
+            elif plan.planar is not None and plan.planar.lights:
+                masks = self._planar_masks(plan, snapshot, draws, camera, offsets[s], s, timer)
 
             def draw_sample(framebuffer, frame_ubo=frame_ubo, masks=masks):
                 framebuffer.clear(color=background, depth=1.0)
@@ -264,7 +268,8 @@ class Renderer:
                     texture=texture,
                     flip_winding=item.flip_winding,
                     shadowed="LUCENT_SHADOWS" in item.variant,
-                    volume_masks="LUCENT_SHADOW_VOLUMES" in item.variant,
+                    volume_masks="LUCENT_SHADOW_MASKS" in item.variant,
+                    instance_index=item.instance_index,
                 )
             )
         self.textures.keep_only(used_textures)
@@ -289,7 +294,7 @@ class Renderer:
                         shader.uniform_sampler("shadow_atlas", shadows[1])
                     if draw.volume_masks:
                         for slot, mask in enumerate(masks):
-                            shader.uniform_sampler(f"volume_mask_{slot}", mask)
+                            shader.uniform_sampler(f"shadow_mask_{slot}", mask)
                     current = shader
                 shader.uniform_float("model_matrix", draw.model)
                 if shaded:
@@ -304,33 +309,94 @@ class Renderer:
             gpu.state.depth_test_set("NONE")
             gpu.state.depth_mask_set(False)
 
-    def _count_volumes(self, plan, draws, camera, offset, sample, timer):
-        """This sample's shadow-volume count per light (Heidmann 1991, z-fail where the camera
-        may be inside): the scene's depth through the jittered, infinite-far projection, then
-        +-1 per volume face into an R32F mask; a pixel is shadowed where the count is > 0."""
-        width, height = plan.width, plan.height
-        if (
-            self._volume_targets is None
-            or self._volume_targets[0].width != width
-            or (self._volume_targets[0].height != height)
-        ):
+    def _mask_targets(self, width, height):
+        """Scene depth and one R32F screen-space shadow mask per mask light, reused."""
+        t = self._volume_targets
+        if t is None or t[0].width != width or t[0].height != height:
             depth = gpu.types.GPUTexture((width, height), format="DEPTH_COMPONENT32F")
             masks = [
                 gpu.types.GPUTexture((width, height), format="R32F")
                 for _ in range(VOLUME_LIGHTS_MAX)
             ]
             self._volume_targets = (depth, masks, gpu.types.GPUFrameBuffer(depth_slot=depth))
-        depth, masks, depth_fb = self._volume_targets
-        projection = jitter_projection(camera.projection_matrix, offset, width, height)
-        view_projection = volume_projection(projection, camera.is_orthographic) @ camera.view_matrix
+        return self._volume_targets
+
+    def _depth_draws(self, draws):
         holdout = self.shaders.get(
             ("surface", DEPTH_PASS_VARIANT, None),
             lambda: shader_variants.surface_info(DEPTH_PASS_VARIANT),
         )
-        depth_draws = [
-            PreparedDraw(holdout, d.batch, d.model, d.normal, flip_winding=d.flip_winding)
+        return [
+            PreparedDraw(
+                holdout,
+                d.batch,
+                d.model,
+                d.normal,
+                flip_winding=d.flip_winding,
+                instance_index=d.instance_index,
+            )
             for d in draws
         ]
+
+    def _planar_masks(self, plan, snapshot, draws, camera, offset, sample, timer):
+        """This sample's planar shadows (Blinn 1988) per light: the receivers' depth, then
+        every caster flattened onto every receiver plane into the light's mask."""
+        depth, masks, depth_fb = self._mask_targets(plan.width, plan.height)
+        projection = jitter_projection(camera.projection_matrix, offset, plan.width, plan.height)
+        view_projection = projection @ camera.view_matrix
+        receivers = [
+            d for d in self._depth_draws(draws) if d.instance_index in plan.planar.receivers
+        ]
+        frame_ubo = gpu.types.GPUUniformBuf(_frame_block(camera, view_projection))
+        shader = self.shaders.get(("planar_shadow", ()), planar_pass_info)
+        casters = [
+            (
+                snapshot.instances[i],
+                self.meshes.get(snapshot.meshes[snapshot.instances[i].mesh_key]),
+            )
+            for i in plan.planar.casters
+        ]
+
+        def draw(framebuffer):
+            framebuffer.clear(depth=1.0)
+            self._draw_surfaces(receivers, frame_ubo, None)
+            for slot, light_index in enumerate(plan.planar.lights):
+                light = snapshot.lights[light_index]
+                mask_fb = gpu.types.GPUFrameBuffer(color_slots=(masks[slot],))
+                with mask_fb.bind():
+                    mask_fb.clear(color=(0.0, 0.0, 0.0, 0.0))
+                    gpu.state.blend_set("ADDITIVE_PREMULT")
+                    try:
+                        shader.bind()
+                        shader.uniform_sampler("receiver_depth", depth)
+                        for plane in plan.planar.receivers.values():
+                            block = planar_block(view_projection, plane, light)
+                            if abs(float(block[16:20] @ block[20:24])) < 1e-9:
+                                continue  # the light lies in the plane: no shadow on it
+                            # Keep the buffer alive until the draws below have used it.
+                            ubo = gpu.types.GPUUniformBuf(block)
+                            shader.uniform_block("planar_pass", ubo)
+                            for instance, gpu_mesh in casters:
+                                shader.uniform_float(
+                                    "model_matrix", _gl_matrix(instance.matrix_world)
+                                )
+                                for _slot, batch, _count in gpu_mesh.batches:
+                                    batch.draw(shader)
+                    finally:
+                        gpu.state.blend_set("NONE")
+
+        timer.run(f"planar_shadows[{sample}]", depth_fb, draw)
+        return masks[: len(plan.planar.lights)]
+
+    def _count_volumes(self, plan, draws, camera, offset, sample, timer):
+        """This sample's shadow-volume count per light (Heidmann 1991, z-fail where the camera
+        may be inside): the scene's depth through the jittered, infinite-far projection, then
+        +-1 per volume face into an R32F mask; a pixel is shadowed where the count is > 0."""
+        width, height = plan.width, plan.height
+        depth, masks, depth_fb = self._mask_targets(width, height)
+        projection = jitter_projection(camera.projection_matrix, offset, width, height)
+        view_projection = volume_projection(projection, camera.is_orthographic) @ camera.view_matrix
+        depth_draws = self._depth_draws(draws)
         frame_ubo = gpu.types.GPUUniformBuf(_frame_block(camera, view_projection))
 
         def count(framebuffer):

@@ -75,6 +75,7 @@ class InstanceData:
     name: str = ""
     casts_shadow: bool = True  # Blender's object shadow visibility
     visible_camera: bool = True  # False: only in shadows (camera ray visibility off)
+    shadow_receiver: bool = False  # object.lucent.shadow_receiver: gets planar shadows
 
 
 @dataclass

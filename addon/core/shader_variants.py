@@ -91,8 +91,8 @@ def surface_info(defines: tuple, light_kinds: tuple | None = None) -> gpu.types.
     if "LUCENT_SHADOWS" in defines:
         info.uniform_buf(3, "ShadowBlock", "shadow_block")
         info.sampler(1, "FLOAT_2D_ARRAY", "shadow_atlas")
-    for slot, _ in enumerate(d for d in defines if d.startswith("LUCENT_VOLUME_LIGHT_")):
-        info.sampler(2 + slot, "FLOAT_2D", f"volume_mask_{slot}")
+    for slot, _ in enumerate(d for d in defines if d.startswith("LUCENT_MASK_LIGHT_")):
+        info.sampler(2 + slot, "FLOAT_2D", f"shadow_mask_{slot}")
     info.fragment_out(0, "VEC4", "out_color")
     if camera_depth:
         info.fragment_out(1, "FLOAT", "out_depth")

@@ -37,6 +37,11 @@ def _holdout(obj, view_layer) -> bool:
         return False
 
 
+def _planar_receiver(obj) -> bool:
+    settings = getattr(obj.original, "lucent", None)
+    return bool(settings is not None and settings.shadow_receiver)
+
+
 class SnapshotBuilder:
     """Builds snapshots; keeps extracted meshes by key until their object's geometry changes."""
 
@@ -103,6 +108,7 @@ class SnapshotBuilder:
                     name=obj.name,
                     casts_shadow=bool(getattr(obj, "visible_shadow", True)),
                     visible_camera=bool(getattr(obj, "visible_camera", True)),
+                    shadow_receiver=_planar_receiver(obj),
                 )
             )
         for key in set(self._meshes) - used_keys:
