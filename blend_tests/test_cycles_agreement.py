@@ -22,6 +22,7 @@ import math
 
 import numpy as np
 import pytest
+from image_masks import dilate, shift
 from render_utils import render_passes
 from scene_utils import (
     add_camera,
@@ -175,25 +176,6 @@ def render_lucent(folder, aa_samples=1, **scene_kw):
 # -- masks and statistics --------------------------------------------------------------------
 
 
-def _shift(a, dy, dx, fill):
-    """a moved so that out[y, x] = a[y + dy, x + dx]; `fill` where that falls outside."""
-    out = np.full_like(a, fill)
-    h, w = a.shape[:2]
-    out[max(-dy, 0) : h - max(dy, 0), max(-dx, 0) : w - max(dx, 0)] = a[
-        max(dy, 0) : h - max(-dy, 0), max(dx, 0) : w - max(-dx, 0)
-    ]
-    return out
-
-
-def dilate(mask, radius):
-    """Grow a boolean mask by `radius` px (square neighbourhood)."""
-    out = mask.copy()
-    for dy in range(-radius, radius + 1):
-        for dx in range(-radius, radius + 1):
-            out |= _shift(mask, dy, dx, False)
-    return out
-
-
 def normal_pass(passes):
     normal = passes["Normal"]
     if isinstance(normal, dict):  # read_multilayer_exr keeps X/Y/Z passes as components
@@ -223,11 +205,11 @@ def comparison_mask(
     hit = depth < 1.0e9
     edges = ~hit
     for dy, dx in ((0, 1), (1, 0)):
-        second = _shift(depth, dy, dx, np.inf) + _shift(depth, -dy, -dx, np.inf) - 2.0 * depth
+        second = shift(depth, dy, dx, np.inf) + shift(depth, -dy, -dx, np.inf) - 2.0 * depth
         edges |= ~(np.abs(second) <= depth_tolerance * depth)
     cos_crease = math.cos(math.radians(crease_degrees))
     for dy, dx in ((0, 1), (1, 0), (0, -1), (-1, 0)):
-        edges |= np.sum(normal * _shift(normal, dy, dx, 0.0), axis=-1) < cos_crease
+        edges |= np.sum(normal * shift(normal, dy, dx, 0.0), axis=-1) < cos_crease
     brightness = reference[..., :3].sum(axis=-1)
     bright = np.percentile(brightness[hit], 99.0) if hit.any() else 0.0
     lit = hit & (brightness > lit_fraction * bright)

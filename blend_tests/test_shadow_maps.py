@@ -343,3 +343,40 @@ def test_planar_shadows_reject_anti_shadows(scene, tmp_path, capfd):
     # rejected (here by clipping at w < 0 and the shader's side test), so nothing changes.
     np.testing.assert_allclose(marked, unmarked, rtol=1e-6)
     assert marked.min() > 0.0
+
+
+@pytest.mark.parametrize("kind", ["POINT", "SPOT", "SUN"])
+def test_hard_shadow_maps_agree_with_shadow_volumes(scene, tmp_path, kind):
+    """Perspective view, several casters: the default map (2048, PCF) classifies lit/shadow
+    like the exact volumes on all but <= 0.05 % of the pixels away from shadow edges."""
+    from image_masks import dilate
+
+    add_plane(size=12.0, material=diffuse_material(color=(ALBEDO,) * 3))
+    for i, (x, y, z) in enumerate(((-1.5, 0.5, 0.8), (0.8, -0.4, 1.4), (1.6, 1.4, 0.5))):
+        add_cube(
+            size=0.8,
+            material=diffuse_material(f"C{i}"),
+            location=(x, y, z),
+            rotation=(0.4 * i, 0.3, 0.7 * i),
+        )
+    settings = {
+        "POINT": dict(energy=800.0, location=(0.5, -1.0, 4.0)),
+        "SPOT": dict(energy=1500.0, location=(0.5, -1.0, 4.5), spot_size=math.radians(110)),
+        "SUN": dict(energy=SUN, rotation=(math.radians(30), 0.0, math.radians(40))),
+    }[kind]
+    add_light(kind, **settings)
+    add_camera(location=(0.0, -7.0, 5.0), rotation=(math.radians(55), 0.0, 0.0), lens=30.0)
+    scene.render.resolution_x, scene.render.resolution_y = 192, 128
+    scene.lucent.aa_samples = 1
+    scene.lucent.shadow_method = "VOLUME"
+    exact = render_passes(scene, tmp_path, "volume")["Combined"][..., 0]
+    scene.lucent.shadow_method = "MAP"
+    mapped = render_passes(scene, tmp_path, "map")["Combined"][..., 0]
+    lit_level = np.percentile(exact[exact > 0], 50)
+    exact_dark = exact < 0.02 * lit_level
+    mapped_dark = mapped < 0.02 * lit_level
+    edges = dilate(exact_dark ^ dilate(exact_dark, 1), 2)
+    away = ~edges
+    assert exact_dark[away].sum() > 200  # shadows are in view
+    wrong = (exact_dark != mapped_dark) & away
+    assert wrong.sum() <= 0.0005 * away.sum(), wrong.sum()

@@ -9,13 +9,18 @@ VOLUME_LIGHTS_MAX lights use them (one sampler each); further lights use maps on
 
 from dataclasses import dataclass, field
 
+import zlib
+
 import numpy as np
 
 from .shadow_volumes import edge_adjacency, flip_winding, silhouette_volume, transform_points, weld
 
 VOLUME_LIGHTS_MAX = 4
 
-_welded = {}  # mesh key -> (vertices, tris, edges): topology does not change with transforms
+# (mesh key, content checksum) -> (vertices, tris, edges): topology does not change with
+# transforms. Mesh keys hold evaluated-data pointers that a later depsgraph may reuse for other
+# geometry, so the checksum of the arrays is part of the key.
+_welded = {}
 
 
 @dataclass
@@ -26,13 +31,18 @@ class VolumePlan:
 
 
 def _mesh_topology(mesh):
-    topology = _welded.get(mesh.key)
+    key = (
+        mesh.key,
+        zlib.adler32(mesh.positions.tobytes()),
+        zlib.adler32(mesh.triangles.tobytes()),
+    )
+    topology = _welded.get(key)
     if topology is None:
         vertices, tris = weld(mesh.positions, mesh.triangles)
         topology = (vertices, tris, edge_adjacency(tris))
         if len(_welded) > 256:  # meshes of earlier frames
             _welded.clear()
-        _welded[mesh.key] = topology
+        _welded[key] = topology
     return topology
 
 
