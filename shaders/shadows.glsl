@@ -65,11 +65,22 @@ float shadow_compare(vec2 texel, int layer, float receiver)
   return (texelFetch(shadow_atlas, ivec3(t, layer), 0).r < receiver) ? 0.0 : 1.0;
 }
 
+/* A rotation of the disc per map texel (a hash of its position), so neighbouring texels use
+ * different taps: 16 fixed taps alone quantise a penumbra into 17 repeating bands (measured in
+ * docs/SHADOWS.md); rotated, the banding becomes fine noise that AA samples average. */
+mat2 shadow_disc_rotation(vec2 texel)
+{
+  float angle = 6.28318530718 * fract(52.9829189 * fract(dot(floor(texel), vec2(0.06711056, 0.00583715))));
+  float c = cos(angle), s = sin(angle);
+  return mat2(c, s, -s, c);
+}
+
 float shadow_poisson(vec2 texel, int layer, float receiver, float radius)
 {
+  mat2 rotation = shadow_disc_rotation(texel);
   float lit = 0.0;
   for (int k = 0; k < 16; k++) {
-    lit += shadow_compare(texel + poisson_disc[k] * radius, layer, receiver);
+    lit += shadow_compare(texel + rotation * poisson_disc[k] * radius, layer, receiver);
   }
   return lit / 16.0;
 }

@@ -11,7 +11,7 @@ import numpy as np
 from .culling import visible_mask
 from .planar_plan import PlanarPlan, plan_planar
 from .scene_data import MaterialData
-from .shadow_layout import ShadowLayout, plan_shadows, world_boxes
+from .shadow_layout import MAX_SHADOW_LAYERS, ShadowLayout, plan_shadows, world_boxes
 from .shadow_volume_plan import VolumePlan, plan_volumes
 
 # What an object without a material renders with (Blender's default grey, Lambert).
@@ -136,6 +136,11 @@ def plan_frame(snapshot, camera, settings, width=None, height=None) -> FramePlan
     plan.shadows = plan_shadows(
         snapshot, view_projection, np.flatnonzero(seen), settings.shadow_map_size, casters_for
     )
+    if plan.shadows.dropped:
+        plan.warnings.append(
+            f"the shadow atlas holds {MAX_SHADOW_LAYERS} maps; these lights cast no shadows: "
+            + ", ".join(plan.shadows.dropped)
+        )
     shadow_defines = ()
     if plan.shadows.layers:
         shadow_defines = ("LUCENT_SHADOWS", f"LUCENT_SHADOW_FILTER_{settings.shadow_filter}")

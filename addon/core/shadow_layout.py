@@ -46,6 +46,7 @@ class ShadowLayout:
     first_layer: dict = field(default_factory=dict)  # light index -> first layer
     layer_count: dict = field(default_factory=dict)  # light index -> layers (6 for a point)
     skipped_faces: dict = field(default_factory=dict)  # light index -> [cube faces skipped]
+    dropped: list = field(default_factory=list)  # lights past MAX_SHADOW_LAYERS: no shadows
 
 
 def look_at(eye, forward, up) -> np.ndarray:
@@ -136,7 +137,10 @@ def plan_shadows(snapshot, camera_view_projection, visible, size, casters_for=No
             layers = _cube_layers(index, light, caster_boxes, receiver_boxes, size, layout)
         else:  # spot, and area lights approximated as a spot of 160 degrees along their axis
             layers = _spot_layers(index, light, caster_boxes, receiver_boxes, size)
-        if not layers or len(layout.layers) + len(layers) > MAX_SHADOW_LAYERS:
+        if not layers:
+            continue
+        if len(layout.layers) + len(layers) > MAX_SHADOW_LAYERS:
+            layout.dropped.append(light.name or f"light {index}")
             continue
         for layer in layers:
             layer.casters = tuple(casters)

@@ -7,9 +7,8 @@ counted per AA sample into one screen-space mask per light (shadow_volume_pass.p
 VOLUME_LIGHTS_MAX lights use them (one sampler each); further lights use maps only.
 """
 
-from dataclasses import dataclass, field
-
 import zlib
+from dataclasses import dataclass, field
 
 import numpy as np
 
