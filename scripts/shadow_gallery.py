@@ -24,11 +24,18 @@ import bpy  # noqa: E402
 import numpy as np  # noqa: E402
 from lucent_dev import load_lucent  # noqa: E402
 
-PANELS = (  # label, shadow_filter, kernel radius, light radius used
-    ("NONE", "NONE", 1, False),
-    ("PCF r=1", "PCF", 1, False),
-    ("POISSON r=2", "POISSON", 2, False),
-    ("PCSS", "PCSS", 1, True),
+PANELS = (  # label, shadow_filter, kernel radius, light radius used, shadow method
+    ("NONE", "NONE", 1, False, "MAP"),
+    ("PCF r=1", "PCF", 1, False, "MAP"),
+    ("POISSON r=2", "POISSON", 2, False, "MAP"),
+    ("PCSS", "PCSS", 1, True, "MAP"),
+)
+# --methods: the three shadow methods on the same scene (the ground marked as the planar
+# receiver; planar shadows fall on it only).
+METHOD_PANELS = (
+    ("Shadow map, PCF r=1", "PCF", 1, False, "MAP"),
+    ("Shadow volumes", "NONE", 1, False, "VOLUME"),
+    ("Planar (ground only)", "NONE", 1, False, "PLANAR"),
 )
 
 
@@ -97,8 +104,12 @@ def main(argv):
     parser.add_argument("--map", type=int, default=1024, help="shadow map size")
     parser.add_argument("--radius", type=float, default=0.25, help="spot radius for PCSS")
     parser.add_argument("--zoom", default="270,205,110,60", help="zoomed crop x,y,w,h (px)")
-    parser.add_argument("--png", default=str(ROOT / "docs" / "shadow_filters.png"))
+    parser.add_argument("--png", default=None)
+    parser.add_argument("--methods", action="store_true", help="compare the shadow methods")
     args = parser.parse_args(argv)
+    panel_set = METHOD_PANELS if args.methods else PANELS
+    default_png = "shadow_methods.png" if args.methods else "shadow_filters.png"
+    args.png = args.png or str(ROOT / "docs" / default_png)
     width, height = (int(v) for v in args.size.split("x"))
     zx, zy, zw, zh = (int(v) for v in args.zoom.split(","))
 
@@ -109,7 +120,9 @@ def main(argv):
     scene, spot = build_scene(width, height, args.map, args.radius)
     panels = []
     with tempfile.TemporaryDirectory() as tmp:
-        for label, method, kernel, soft in PANELS:
+        bpy.data.objects["Plane"].lucent.shadow_receiver = True
+        for label, method, kernel, soft, shadow_method in panel_set:
+            scene.lucent.shadow_method = shadow_method
             scene.lucent.shadow_filter = method
             scene.lucent.shadow_kernel_radius = kernel
             spot.data.shadow_soft_size = args.radius if soft else 0.0
@@ -152,7 +165,7 @@ def main(argv):
     fig = plt.figure(figsize=(image.shape[1] / dpi, image.shape[0] / dpi), dpi=dpi)
     fig.figimage(image, 0, 0)
     for k, (label, _) in enumerate(panels):
-        text = label + (f" (radius {args.radius:g})" if PANELS[k][3] else "")
+        text = label + (f" (radius {args.radius:g})" if panel_set[k][3] else "")
         fig.text(
             (k * (width + gap) + width / 2) / image.shape[1],
             1.0 - (label_h / 2) / image.shape[0],
