@@ -49,8 +49,7 @@ def render_frame(engine, depsgraph):
     renderer = final_renderer()
     # Mesh keys hold evaluated-data pointers, valid within one depsgraph only: a later render
     # may reuse an address for other geometry, so final renders upload afresh (shaders stay).
-    renderer.meshes.clear()
-    renderer.shadow_maps.invalidate()
+    renderer.meshes.clear()  # (shadow maps are kept: they compare geometry by checksum)
     engine.update_stats("", "Lucent | rendering")
     output = renderer.render(
         snapshot,

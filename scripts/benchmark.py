@@ -21,7 +21,9 @@ material turned into a plain-colour Lambert surface: a Diffuse BSDF (roughness 0
 material's base colour, the ground's checker texture dropped, and the viewport colour set to
 the same colour, which is what Workbench shows. `demo` is the demo scene as built (textured
 ground, Principled BSDFs). Lights, camera and world are the demo scene's. Workbench and EEVEE
-keep their default settings apart from the sample count.
+keep their default settings apart from the sample count. The lights cast no shadows unless
+`--shadows` is given: a plain Lambert frame, as Workbench draws by default (its shadows are
+off); with `--shadows` Lucent draws its default shadow maps (2048, PCF) for all three lights.
 
 Cold times depend on Mesa's on-disk shader cache (~/.cache/mesa_shader_cache), which keeps
 compiled shaders between processes: `--no-shader-cache` turns it off for this run, so the
@@ -113,12 +115,14 @@ def plain_lambert(scene):
     return scene
 
 
-def build_scene(kind, width, height, samples):
+def build_scene(kind, width, height, samples, shadows=False):
     from lucent.demo_scene import build_demo_scene
 
     scene = build_demo_scene()
     if kind == "plain":
         plain_lambert(scene)
+    for light in bpy.data.lights:
+        light.use_shadow = shadows
     scene.render.resolution_x, scene.render.resolution_y = width, height
     scene.render.resolution_percentage = 100
     scene.render.use_border = False
@@ -222,6 +226,7 @@ def main(argv=None):
         help="comma-separated, in render order (lucent,workbench,eevee)",
     )
     parser.add_argument("--scene", choices=["plain", "demo"], default="plain")
+    parser.add_argument("--shadows", action="store_true", help="lights cast shadows")
     parser.add_argument(
         "--no-interleave",
         dest="interleave",
@@ -255,7 +260,7 @@ def main(argv=None):
     else:
         load_lucent()
     width, height = args.size
-    scene = build_scene(args.scene, width, height, args.samples)
+    scene = build_scene(args.scene, width, height, args.samples, args.shadows)
     eevee_text = (
         f" ({min(args.runs, args.eevee_runs)} for EEVEE)" if "eevee" in args.engines else ""
     )

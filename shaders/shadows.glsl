@@ -60,8 +60,8 @@ int shadow_layer(int light, vec3 P)
 
 float shadow_compare(vec2 texel, int layer, float receiver)
 {
-  ivec2 size = textureSize(shadow_atlas, 0).xy;
-  ivec2 t = clamp(ivec2(floor(texel)), ivec2(0), size - 1);
+  int last = int(shadow_block.bias.w) - 1; /* the map size, from the block (no query) */
+  ivec2 t = clamp(ivec2(floor(texel)), ivec2(0), ivec2(last));
   return (texelFetch(shadow_atlas, ivec3(t, layer), 0).r < receiver) ? 0.0 : 1.0;
 }
 
@@ -88,7 +88,8 @@ float shadow_poisson(vec2 texel, int layer, float receiver, float radius)
 float shadow_filter(vec2 texel, int layer, float receiver, float texel_world, float light_radius)
 {
 #if defined(LUCENT_SHADOW_FILTER_PCF)
-  int r = int(shadow_block.filter_params.x);
+  /* The kernel radius is a compile-time constant, so the loops unroll. */
+  const int r = LUCENT_SHADOW_PCF_RADIUS;
   float lit = 0.0;
   for (int j = -r; j <= r; j++) {
     for (int i = -r; i <= r; i++) {
@@ -105,9 +106,9 @@ float shadow_filter(vec2 texel, int layer, float receiver, float texel_world, fl
   /* Blocker search over the light's footprint, in texels at the receiver. */
   float search = min(light_radius / texel_world, LUCENT_SHADOW_MAX_KERNEL);
   float blockers = 0.0, blocker_sum = 0.0;
-  ivec2 size = textureSize(shadow_atlas, 0).xy;
+  ivec2 last = ivec2(int(shadow_block.bias.w) - 1);
   for (int k = 0; k < 16; k++) {
-    ivec2 t = clamp(ivec2(floor(texel + poisson_disc[k] * search)), ivec2(0), size - 1);
+    ivec2 t = clamp(ivec2(floor(texel + poisson_disc[k] * search)), ivec2(0), last);
     float d = texelFetch(shadow_atlas, ivec3(t, layer), 0).r;
     if (d < receiver) {
       blockers += 1.0;

@@ -144,6 +144,9 @@ def plan_frame(snapshot, camera, settings, width=None, height=None) -> FramePlan
     shadow_defines = ()
     if plan.shadows.layers:
         shadow_defines = ("LUCENT_SHADOWS", f"LUCENT_SHADOW_FILTER_{settings.shadow_filter}")
+        if settings.shadow_filter == "PCF":
+            radius = int(settings.shadow_kernel_radius)
+            shadow_defines += (f"LUCENT_SHADOW_PCF_RADIUS={radius}",)
     mask_lights = plan.mask_lights
     if mask_lights:
         # Which light each screen-space shadow mask belongs to, as compile-time constants.

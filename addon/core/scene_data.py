@@ -4,7 +4,9 @@ Built from Blender's depsgraph by `addon/snapshot/`, consumed by the renderer co
 boundary plain is what lets F12, `blender -b` and the viewport share one renderer.
 """
 
+import zlib
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
@@ -27,6 +29,16 @@ class MeshData:
     @property
     def triangle_count(self) -> int:
         return len(self.triangles)
+
+    @cached_property
+    def checksum(self) -> tuple:
+        """What the geometry is, independent of the key's pointers (valid across depsgraphs):
+        reused GPU results (shadow maps) compare this."""
+        return (
+            len(self.positions),
+            zlib.adler32(np.ascontiguousarray(self.positions).tobytes()),
+            zlib.adler32(np.ascontiguousarray(self.triangles).tobytes()),
+        )
 
 
 @dataclass

@@ -1,8 +1,9 @@
 """Shadow-map passes: render the layers a ShadowLayout asks for into one R32F array texture,
 and pack the block the surface shaders read (shaders/shadows.glsl).
 
-The atlas is kept between frames and redraws: when neither the layers' matrices nor any
-caster (mesh or transform) changed, no shadow pass runs (a material-only edit costs nothing).
+The atlas is kept between frames, redraws and final renders: when neither the layers'
+matrices nor any caster (geometry checksum or transform) changed, no shadow pass runs (a
+material-only edit, or re-rendering a still, costs nothing).
 """
 
 import gpu
@@ -90,10 +91,6 @@ class ShadowMaps:
         self._shape = None
         self._signature = None
 
-    def invalidate(self):
-        """Forget what the atlas holds (its caster keys are only valid in one depsgraph)."""
-        self._signature = None
-
     def free(self):
         self.atlas = self._depth = self._shape = self._signature = None
 
@@ -120,7 +117,10 @@ class ShadowMaps:
             tuple(sorted(layout.skipped_faces.items())),
             tuple(layer.casters for layer in layout.layers),
             tuple(
-                (snapshot.instances[i].mesh_key, snapshot.instances[i].matrix_world.tobytes())
+                (
+                    snapshot.meshes[snapshot.instances[i].mesh_key].checksum,
+                    snapshot.instances[i].matrix_world.tobytes(),
+                )
                 for i in casters
             ),
         )
