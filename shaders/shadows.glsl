@@ -1,13 +1,11 @@
-/* Shadow-map lookups (thesis 7.2.3) with bias and filtering; needs guards.glsl, the shadow
+/* Shadow-map lookups (thesis 7.2.3) with bias and filtering; needs guards.glsl,
+ * shadow_math.glsl, the shadow
  * block and the `shadow_atlas` sampler (an R32F array of linear distances, see
  * addon/core/shadow_layout.py). One filter is compiled in: LUCENT_SHADOW_FILTER_NONE, _PCF
  * (a (2r+1)^2 texel box, Reeves et al. 1987), _POISSON (16 Poisson-disc taps) or _PCSS
  * (Fernando 2005: blocker search, penumbra from the light's radius, then Poisson). */
 
 #define LUCENT_SHADOW_CLEAR 1e30 /* what an empty layer holds: no caster, lit */
-/* tan(theta) of the slope bias is capped: at grazing light the lit side is < 1/100 of the
- * irradiance anyway, and an unbounded bias would detach contact shadows. */
-#define LUCENT_SHADOW_MAX_TAN 10.0
 /* PCSS kernels are capped (texels) so a huge light cannot make a frame arbitrarily slow. */
 #define LUCENT_SHADOW_MAX_KERNEL 24.0
 
@@ -50,12 +48,7 @@ int shadow_layer(int light, vec3 P)
   if (first < 0 || int(layers.y) != 6) {
     return first;
   }
-  vec3 d = P - shadow_block.layer_origin[first].xyz;
-  vec3 a = abs(d);
-  int face = (a.x >= a.y && a.x >= a.z) ? (d.x > 0.0 ? 0 : 1) :
-             (a.y >= a.z)               ? (d.y > 0.0 ? 2 : 3) :
-                                          (d.z > 0.0 ? 4 : 5);
-  return first + face;
+  return first + cube_face(P - shadow_block.layer_origin[first].xyz);
 }
 
 float shadow_compare(vec2 texel, int layer, float receiver)
@@ -120,10 +113,7 @@ float shadow_filter(vec2 texel, int layer, float receiver, float texel_world, fl
   }
   float blocker = blocker_sum / blockers;
   bool perspective = shadow_block.layer_origin[layer].w > 0.5;
-  /* Similar triangles: penumbra = (receiver - blocker) * radius / blocker for a light of
-   * radius r; for a sun `light_radius` is tan(angle / 2). */
-  float penumbra = perspective ? (receiver - blocker) * light_radius / max(blocker, 1e-6) :
-                                 (receiver - blocker) * light_radius;
+  float penumbra = pcss_penumbra(receiver, blocker, light_radius, perspective);
   return shadow_poisson(texel, layer, receiver,
                         clamp(penumbra / texel_world, 0.5, LUCENT_SHADOW_MAX_KERNEL));
 #else
@@ -142,12 +132,7 @@ float light_shadow(int light, vec3 P, vec3 N, vec3 L)
     return 1.0;
   }
   float texel = shadow_texel(layer, shadow_distance(layer, P));
-  float NoL = clamp(abs(dot(N, L)), 0.0, 1.0);
-  float sin_theta = sqrt(max(1.0 - NoL * NoL, 0.0));
-  float tan_theta = min(sin_theta / max(NoL, LUCENT_MIN_LEN_SQ), LUCENT_SHADOW_MAX_TAN);
-  /* Offset along the normal, towards the light's side of the surface. */
-  vec3 offset_normal = (dot(N, L) >= 0.0) ? N : -N;
-  vec3 Po = P + offset_normal * (shadow_block.bias.z * texel * sin_theta);
+  vec3 Po = shadow_offset_point(P, N, L, texel, shadow_block.bias.z);
   vec4 clip = shadow_block.layer_matrix[layer] * vec4(Po, 1.0);
   if (clip.w <= 0.0) {
     return 1.0;
@@ -157,7 +142,7 @@ float light_shadow(int light, vec3 P, vec3 N, vec3 L)
     return 1.0; /* outside the map: nothing was rendered there, so no caster */
   }
   float receiver = shadow_distance(layer, Po) -
-                   texel * (shadow_block.bias.x + shadow_block.bias.y * tan_theta);
+                   shadow_depth_bias(N, L, texel, shadow_block.bias.x, shadow_block.bias.y);
   vec2 texel_pos = (ndc * 0.5 + 0.5) * shadow_block.bias.w;
   return shadow_filter(texel_pos, layer, receiver, texel, shadow_block.light_layers[light].z);
 }

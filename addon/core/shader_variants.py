@@ -38,7 +38,7 @@ def _library(defines) -> list:
     if any(d.startswith("LUCENT_SPECULAR_") for d in defines):
         files.append("specular.glsl")
     if "LUCENT_SHADOWS" in defines:
-        files.append("shadows.glsl")
+        files += ["shadow_math.glsl", "shadows.glsl"]
     return [*files, "shading.glsl"]
 
 

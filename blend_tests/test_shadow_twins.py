@@ -1,0 +1,101 @@
+"""The shadow lookup's maths on the GPU against its float64 twin (addon/reference/shadows.py),
+on >= 10^4 points including N.L = 0 exactly, N = +-L, back-facing light and zero texels."""
+
+import numpy as np
+from gpu_probe import probe, run_on_gpu
+from sweep_utils import unit
+
+from lucent.reference import shadows as twin
+
+LIB = ("guards.glsl", "shadow_math.glsl")
+# float32 on the GPU: 1e-4 of each sweep's peak, the project's twin tolerance. Near grazing
+# light tan(theta) amplifies float32 rounding of N.L by 1/(N.L)^2 (measured: 2e-5 of the peak);
+# formula errors show up at 1e-3 or more.
+TOLERANCE = 1e-4
+
+
+def _inputs(n=12000, seed=7):
+    rng = np.random.default_rng(seed)
+    N = unit(rng.normal(size=(n, 3)))
+    L = unit(rng.normal(size=(n, 3)))
+    L[:500] = N[:500]  # facing the light: no offset, bias = constant
+    L[500:1000] = -N[500:1000]  # light from behind
+    perp = unit(np.cross(N[1000:1500], rng.normal(size=(500, 3))))
+    L[1000:1500] = perp  # N.L = 0 (to rounding): tan capped
+    P = rng.normal(size=(n, 3)) * 5.0
+    texel = np.abs(rng.normal(size=n)) * 0.01
+    texel[1500:1600] = 0.0
+    params = np.stack(
+        [
+            np.abs(rng.normal(size=n)) * 2,
+            np.abs(rng.normal(size=n)) * 2,
+            np.abs(rng.normal(size=n)) * 3,
+            rng.integers(0, 2, n),
+        ],
+        axis=1,
+    )
+    d = rng.normal(size=(n, 3))
+    d[:100] = [[1.0, 1.0, 1.0]] * 100  # exact ties between axes
+    f32 = lambda a: np.asarray(a, np.float32).astype(np.float64)  # noqa: E731
+    return {k: f32(v) for k, v in dict(N=N, L=L, P=P, texel=texel, params=params, d=d).items()}
+
+
+def test_shadow_math_matches_its_twin():
+    x = _inputs()
+    bodies = {
+        "offset": "result = vec4(shadow_offset_point(P.xyz, N.xyz, L.xyz, texel.x, params.z), 0.0);",
+        "bias": "result = vec4(shadow_depth_bias(N.xyz, L.xyz, texel.x, params.x, params.y));",
+        "face": "result = vec4(float(cube_face(d.xyz)));",
+        "pcss": "result = vec4(pcss_penumbra(P.x * P.x + 1.0, P.y * P.y, params.z, "
+        "params.w > 0.5));",
+    }
+    out = run_on_gpu(lambda: {k: probe(LIB, b, x) for k, b in bodies.items()})
+    expected = {
+        "offset": twin.shadow_offset_point(x["P"], x["N"], x["L"], x["texel"], x["params"][:, 2]),
+        "bias": twin.shadow_depth_bias(
+            x["N"], x["L"], x["texel"], x["params"][:, 0], x["params"][:, 1]
+        ),
+        "face": twin.cube_face(x["d"]),
+        "pcss": twin.pcss_penumbra(
+            x["P"][:, 0] ** 2 + 1.0, x["P"][:, 1] ** 2, x["params"][:, 2], x["params"][:, 3] > 0.5
+        ),
+    }
+    # At N.L = 0 the side the offset takes is a coin flip of rounding (both are right: the
+    # light grazes the surface); there only the offset's length is compared.
+    NoL = np.abs(np.sum(x["N"] * x["L"], axis=1))
+    sided = NoL > 1e-5
+    atol = TOLERANCE * np.abs(expected["offset"]).max()
+    np.testing.assert_allclose(out["offset"][sided, :3], expected["offset"][sided], atol=atol)
+    np.testing.assert_allclose(
+        np.linalg.norm(out["offset"][~sided, :3] - x["P"][~sided], axis=1),
+        np.linalg.norm(expected["offset"][~sided] - x["P"][~sided], axis=1),
+        atol=atol,
+    )
+    np.testing.assert_allclose(
+        out["bias"][:, 0], expected["bias"], atol=TOLERANCE * expected["bias"].max()
+    )
+    np.testing.assert_array_equal(out["face"][:, 0], expected["face"])
+    big = np.abs(expected["pcss"]) < 1e6  # blocker ~0 makes the perspective form huge
+    np.testing.assert_allclose(
+        out["pcss"][big, 0],
+        expected["pcss"][big],
+        rtol=1e-5,
+        atol=TOLERANCE * expected["pcss"][big].max(),
+    )
+    for name, values in out.items():
+        assert np.isfinite(values).all(), name
+
+
+def test_twin_limits():
+    """Facing the light: no normal offset and only the constant bias; grazing: tan capped."""
+    n = np.array([[0.0, 0.0, 1.0]])
+    p = np.array([[1.0, 2.0, 3.0]])
+    np.testing.assert_allclose(twin.shadow_offset_point(p, n, n, 0.1, 1.5), p)
+    np.testing.assert_allclose(twin.shadow_depth_bias(n, n, 0.1, 1.0, 1.0), 0.1)
+    grazing = np.array([[1.0, 0.0, 0.0]])
+    np.testing.assert_allclose(
+        twin.shadow_depth_bias(n, grazing, 0.1, 1.0, 1.0), 0.1 * (1.0 + twin.MAX_TAN)
+    )
+    assert twin.cube_face(np.array([[0.0, -2.0, 1.0]]))[0] == 3
+    assert twin.pcss_penumbra(2.0, 1.0, 0.5, True) == 0.5
+    assert twin.pcss_penumbra(1.0, 2.0, 0.5, True) == 0.0  # blocker behind: no penumbra
