@@ -380,3 +380,35 @@ def test_hard_shadow_maps_agree_with_shadow_volumes(scene, tmp_path, kind):
     assert exact_dark[away].sum() > 200  # shadows are in view
     wrong = (exact_dark != mapped_dark) & away
     assert wrong.sum() <= 0.0005 * away.sum(), wrong.sum()
+
+
+def test_sun_cascades_for_a_deep_view(scene, tmp_path, monkeypatch):
+    """A long ground seen at a low angle: the sun's map splits into cascades (more than one
+    shadow pass), and the result still agrees with the exact volumes near and far."""
+    from image_masks import dilate
+
+    monkeypatch.setenv("LUCENT_STATS", str(tmp_path / "stats.jsonl"))
+    add_plane(size=80.0, material=diffuse_material(color=(ALBEDO,) * 3))
+    for i, y in enumerate((-2.0, 4.0, 12.0, 28.0)):
+        add_cube(
+            size=1.0 + 0.3 * i,
+            material=diffuse_material(f"C{i}"),
+            location=(0.5, y, 1.5),
+            rotation=(0.3, 0.2 * i, 0.4),
+        )
+    add_light("SUN", energy=SUN, rotation=(math.radians(40), 0.0, math.radians(30)))
+    add_camera(location=(0.0, -8.0, 2.0), rotation=(math.radians(82), 0.0, 0.0), lens=28.0)
+    scene.render.resolution_x, scene.render.resolution_y = 192, 112
+    scene.lucent.aa_samples = 1
+    scene.lucent.shadow_method = "VOLUME"
+    exact = render_passes(scene, tmp_path, "volume")["Combined"][..., 0]
+    scene.lucent.shadow_method = "MAP"
+    mapped = render_passes(scene, tmp_path, "map")["Combined"][..., 0]
+    passes = [p["name"] for p in _stats(tmp_path)[-1]["passes"] if p["name"].startswith("shadow")]
+    assert len(passes) >= 2  # cascades
+    lit_level = np.percentile(exact[exact > 0], 50)
+    exact_dark, mapped_dark = exact < 0.02 * lit_level, mapped < 0.02 * lit_level
+    away = ~dilate(exact_dark ^ dilate(exact_dark, 1), 2)
+    assert exact_dark[away].sum() > 100
+    wrong = (exact_dark != mapped_dark) & away
+    assert wrong.sum() <= 0.0005 * away.sum(), wrong.sum()

@@ -45,10 +45,18 @@ int shadow_layer(int light, vec3 P)
 {
   vec4 layers = shadow_block.light_layers[light];
   int first = int(layers.x);
-  if (first < 0 || int(layers.y) != 6) {
+  int count = int(layers.y);
+  if (first < 0 || count == 1) {
     return first;
   }
-  return first + cube_face(P - shadow_block.layer_origin[first].xyz);
+  if (shadow_block.layer_origin[first].w > 0.5) { /* perspective: a point light's cube */
+    return first + cube_face(P - shadow_block.layer_origin[first].xyz);
+  }
+  /* A sun's cascades: the first whose far depth is beyond P's view depth. */
+  float depth = -(frame_block.view_matrix * vec4(P, 1.0)).z;
+  vec4 far = shadow_block.cascade_far[light];
+  int cascade = int(depth > far.x) + int(depth > far.y) + int(depth > far.z);
+  return first + min(cascade, count - 1);
 }
 
 float shadow_compare(vec2 texel, int layer, float receiver)

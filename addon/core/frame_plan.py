@@ -134,7 +134,12 @@ def plan_frame(snapshot, camera, settings, width=None, height=None) -> FramePlan
         plan.warnings.extend(plan.planar.warnings)
         casters_for = {}  # planar shadows replace the maps
     plan.shadows = plan_shadows(
-        snapshot, view_projection, np.flatnonzero(seen), settings.shadow_map_size, casters_for
+        snapshot,
+        view_projection,
+        np.flatnonzero(seen),
+        settings.shadow_map_size,
+        casters_for,
+        camera.view_matrix,
     )
     if plan.shadows.dropped:
         plan.warnings.append(

@@ -47,6 +47,7 @@ class ShadowLayout:
     layer_count: dict = field(default_factory=dict)  # light index -> layers (6 for a point)
     skipped_faces: dict = field(default_factory=dict)  # light index -> [cube faces skipped]
     dropped: list = field(default_factory=list)  # lights past MAX_SHADOW_LAYERS: no shadows
+    cascade_far: dict = field(default_factory=dict)  # sun light index -> far depth per cascade
 
 
 def look_at(eye, forward, up) -> np.ndarray:
@@ -113,7 +114,9 @@ def _distance_range(origin, boxes):
     return max(far * 1e-4, 1e-4), far
 
 
-def plan_shadows(snapshot, camera_view_projection, visible, size, casters_for=None) -> ShadowLayout:
+def plan_shadows(
+    snapshot, camera_view_projection, visible, size, casters_for=None, camera_view=None
+) -> ShadowLayout:
     """`visible`: indices of instances the camera sees (the receivers). `casters_for`: light
     index -> the instance indices it maps (only those lights get maps); default every light
     with every caster."""
@@ -131,7 +134,14 @@ def plan_shadows(snapshot, camera_view_projection, visible, size, casters_for=No
             continue
         if light.kind == "SUN":
             layers = _sun_layers(
-                index, light, camera_view_projection, caster_boxes, receiver_boxes, size
+                index,
+                light,
+                camera_view_projection,
+                caster_boxes,
+                receiver_boxes,
+                size,
+                camera_view,
+                layout.cascade_far,
             )
         elif light.kind == "POINT" or (light.kind == "SPOT" and light.spot_cos_half < 0.2):
             layers = _cube_layers(index, light, caster_boxes, receiver_boxes, size, layout)
@@ -142,6 +152,8 @@ def plan_shadows(snapshot, camera_view_projection, visible, size, casters_for=No
         if len(layout.layers) + len(layers) > MAX_SHADOW_LAYERS:
             layout.dropped.append(light.name or f"light {index}")
             continue
+        if index in layout.cascade_far:
+            layout.skipped_faces[index] = layout.cascade_far[index][1]
         for layer in layers:
             layer.casters = tuple(casters)
         layout.first_layer[index] = len(layout.layers)
@@ -192,13 +204,78 @@ def _cube_layers(index, light, caster_boxes, receiver_boxes, size, layout):
     return layers
 
 
-def _sun_layers(index, light, camera_view_projection, caster_boxes, receiver_boxes, size):
-    view = look_at(np.zeros(3), light.axis, (0, 0, 1))
-    # The region to cover: visible receivers, clipped to the camera's view volume.
+# Sun cascades (Engel 2006; splits after Zhang et al. 2006, "practical" scheme): when the
+# visible receivers span more than CASCADE_RATIO in view depth, the view is cut into up to
+# MAX_CASCADES slices, each with its own fitted map, so texels near the eye stay small.
+CASCADE_RATIO = 4.0
+MAX_CASCADES = 4
+CASCADE_LAMBDA = 0.75  # blend of logarithmic (1) and uniform (0) splits
+
+
+def cascade_splits(near, far, count, blend=CASCADE_LAMBDA) -> np.ndarray:
+    """count + 1 view depths from near to far."""
+    i = np.arange(count + 1) / count
+    return blend * near * (far / near) ** i + (1.0 - blend) * (near + (far - near) * i)
+
+
+def _frustum_edges(camera_view_projection):
+    """The camera frustum's 4 edges as (near corners, far corners), world space."""
     inv = np.linalg.inv(camera_view_projection)
-    ndc = np.array([[x, y, z, 1.0] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)])
-    frustum = ndc @ inv.T
-    frustum = frustum[:, :3] / frustum[:, 3:4]
+    corners = []
+    for z in (-1.0, 1.0):
+        ndc = np.array([[x, y, z, 1.0] for x in (-1, 1) for y in (-1, 1)])
+        world = ndc @ inv.T
+        corners.append(world[:, :3] / world[:, 3:4])
+    return corners[0], corners[1]
+
+
+def _sun_layers(
+    index,
+    light,
+    camera_view_projection,
+    caster_boxes,
+    receiver_boxes,
+    size,
+    camera_view=None,
+    cascades_out=None,
+):
+    near_c, far_c = _frustum_edges(camera_view_projection)
+    if camera_view is None:
+        return _sun_layer(
+            index, light, np.concatenate([near_c, far_c]), caster_boxes, receiver_boxes, size
+        )
+    view = np.asarray(camera_view, dtype=np.float64)
+    depth_of = lambda p: -(p @ view[:3, :3].T + view[:3, 3])[:, 2]  # noqa: E731
+    d_near, d_far = float(depth_of(near_c).mean()), float(depth_of(far_c).mean())
+    rec_depth = depth_of(receiver_boxes.reshape(-1, 3))
+    lo = max(d_near, float(rec_depth.min()), 1e-4)
+    hi = min(d_far, float(rec_depth.max()))
+    edges = far_c - near_c
+    perspective = not np.allclose(edges, edges[0], rtol=1e-6, atol=1e-9)  # ortho: parallel
+    count = 1
+    if perspective and hi > lo * CASCADE_RATIO:
+        count = int(min(MAX_CASCADES, math.ceil(math.log(hi / lo) / math.log(CASCADE_RATIO))))
+    splits = cascade_splits(lo, hi, count) if count > 1 else np.array([d_near, d_far])
+    layers, empty = [], []
+    for k in range(len(splits) - 1):
+        t0 = (splits[k] - d_near) / (d_far - d_near)
+        t1 = (splits[k + 1] - d_near) / (d_far - d_near)
+        corners = np.concatenate([near_c + (far_c - near_c) * t0, near_c + (far_c - near_c) * t1])
+        layer = _sun_layer(index, light, corners, caster_boxes, receiver_boxes, size)
+        if not layer:
+            if count == 1:
+                return []
+            # An empty cascade (nothing to shadow in that slice): a cleared layer, reads lit.
+            layer = [ShadowLayer(index, np.eye(4), np.zeros(3), light.axis.copy(), False, 0.0)]
+            empty.append(k)
+        layers.extend(layer)
+    if cascades_out is not None and count > 1:
+        cascades_out[index] = ([float(v) for v in splits[1:]], empty)
+    return layers
+
+
+def _sun_layer(index, light, frustum, caster_boxes, receiver_boxes, size):
+    view = look_at(np.zeros(3), light.axis, (0, 0, 1))
     rec = receiver_boxes.reshape(-1, 3)
     frustum = np.clip(frustum, rec.min(axis=0), rec.max(axis=0))  # no farther than receivers
 

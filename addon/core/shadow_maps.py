@@ -22,6 +22,7 @@ SHADOW_TYPEDEF = f"""struct ShadowBlock {{
   vec4 layer_origin[{MAX_SHADOW_LAYERS}]; /* w: 1 perspective, 0 orthographic */
   vec4 layer_axis[{MAX_SHADOW_LAYERS}];   /* w: texel world size (at distance 1 if perspective) */
   vec4 light_layers[{MAX_LIGHTS}];        /* x first layer (-1 none), y count, z light radius */
+  vec4 cascade_far[{MAX_LIGHTS}];         /* sun cascades: each one's far view depth */
   vec4 bias;                              /* x constant, y slope, z normal offset (texels), w size */
   vec4 filter_params;                     /* x kernel radius (texels) */
 }};
@@ -69,6 +70,9 @@ def pack_shadow_block(layout, lights, settings) -> np.ndarray:
         light = lights[light_index]
         radius = light.angular_radius if light.kind == "SUN" else light.radius
         light_layers[light_index, :3] = (first, layout.layer_count[light_index], radius)
+    cascade_far = np.full((MAX_LIGHTS, 4), 1.0e30, np.float32)
+    for light_index, (far, _empty) in layout.cascade_far.items():
+        cascade_far[light_index, : len(far)] = far
     bias = np.array(
         [
             settings.shadow_bias_constant,
@@ -80,7 +84,15 @@ def pack_shadow_block(layout, lights, settings) -> np.ndarray:
     )
     filter_params = np.array([settings.shadow_kernel_radius, 0, 0, 0], np.float32)
     return np.concatenate(
-        [matrices.ravel(), origins.ravel(), axes.ravel(), light_layers.ravel(), bias, filter_params]
+        [
+            matrices.ravel(),
+            origins.ravel(),
+            axes.ravel(),
+            light_layers.ravel(),
+            cascade_far.ravel(),
+            bias,
+            filter_params,
+        ]
     )
 
 
