@@ -241,11 +241,14 @@ def test_shadow_maps_are_reused_for_a_material_only_change(scene):
     assert not np.allclose(c0, c1)  # the material change did reach the image
 
 
-def test_shadow_volumes_are_exact_to_the_pixel(scene, tmp_path):
-    """Shadow volumes of a closed caster under a sun match the exact shadow everywhere but on
-    pixels whose centre lies within 0.5 px of its outline (a hard, exact edge)."""
+@pytest.mark.parametrize("method", ["VOLUME", "PLANAR"])
+def test_exact_methods_match_the_exact_shadow_to_the_pixel(scene, tmp_path, method):
+    """Shadow volumes of a closed caster, and Blinn's projection onto the marked ground, under
+    a sun: the exact shadow everywhere but on pixels whose centre lies within 0.5 px of its
+    outline (a hard, exact edge)."""
     size, extent = 256, 6.0
-    add_plane(size=8.0, material=diffuse_material(color=(ALBEDO,) * 3))
+    ground = add_plane(size=8.0, material=diffuse_material(color=(ALBEDO,) * 3))
+    ground.lucent.shadow_receiver = method == "PLANAR"
     cube = add_cube(
         size=1.0,
         material=diffuse_material("C"),
@@ -254,17 +257,16 @@ def test_shadow_volumes_are_exact_to_the_pixel(scene, tmp_path):
     )
     sun = add_light("SUN", energy=SUN, rotation=(math.radians(35), 0.0, math.radians(20)))
     _top_view(scene, size, extent)
-    scene.lucent.shadow_method = "VOLUME"
+    scene.lucent.shadow_method = method
     bpy.context.view_layer.update()
     image = render_passes(scene, tmp_path)["Combined"]
     direction = np.array(sun.matrix_world)[:3, :3] @ np.array([0.0, 0.0, -1.0])
     vertices = np.array([cube.matrix_world @ v.co for v in cube.data.vertices])
     shadow, edge_distance = _analytic_sun_shadow(vertices, direction, size, extent)
     top, _ = _analytic_sun_shadow(vertices, np.array([0.0, 0.0, -1.0]), size, extent)
-    ground = ~top
     rendered = image[..., 0] < 0.5 * LIT * math.cos(math.radians(35))
-    wrong = (rendered != shadow) & ground & (edge_distance > 0.5)
-    assert shadow[ground].sum() > 500 and wrong.sum() == 0, wrong.sum()
+    wrong = (rendered != shadow) & ~top & (edge_distance > 0.5)
+    assert shadow[~top].sum() > 500 and wrong.sum() == 0, wrong.sum()
 
 
 def test_shadow_volumes_with_the_camera_inside_a_volume(scene, tmp_path):
@@ -299,32 +301,6 @@ def test_open_casters_fall_back_to_maps_with_a_warning(scene, tmp_path, capfd):
     without = render_passes(scene, tmp_path, "b")["Combined"][..., 0]
     # The blade's shadow is there all the same, through the map: a patch of ground darker.
     assert ((without - with_blade) > 0.5 * without.max()).sum() > 50
-
-
-def test_planar_shadows_on_marked_receivers(scene, tmp_path):
-    """Blinn's projection onto a marked ground plane: the exact shadow (to 0.5 px) under a
-    sun; nothing on unmarked objects."""
-    size, extent = 256, 6.0
-    ground = add_plane(size=8.0, material=diffuse_material(color=(ALBEDO,) * 3))
-    ground.lucent.shadow_receiver = True
-    cube = add_cube(
-        size=1.0,
-        material=diffuse_material("C"),
-        location=(0.3, -0.2, 1.2),
-        rotation=(0.3, 0.2, 0.5),
-    )
-    sun = add_light("SUN", energy=SUN, rotation=(math.radians(35), 0.0, math.radians(20)))
-    _top_view(scene, size, extent)
-    scene.lucent.shadow_method = "PLANAR"
-    bpy.context.view_layer.update()
-    image = render_passes(scene, tmp_path)["Combined"]
-    direction = np.array(sun.matrix_world)[:3, :3] @ np.array([0.0, 0.0, -1.0])
-    vertices = np.array([cube.matrix_world @ v.co for v in cube.data.vertices])
-    shadow, edge_distance = _analytic_sun_shadow(vertices, direction, size, extent)
-    top, _ = _analytic_sun_shadow(vertices, np.array([0.0, 0.0, -1.0]), size, extent)
-    rendered = image[..., 0] < 0.5 * LIT * math.cos(math.radians(35))
-    wrong = (rendered != shadow) & ~top & (edge_distance > 0.5)
-    assert shadow[~top].sum() > 500 and wrong.sum() == 0, wrong.sum()
 
 
 def test_planar_shadows_reject_anti_shadows(scene, tmp_path, capfd):
