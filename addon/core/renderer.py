@@ -54,7 +54,7 @@ class PreparedDraw:
     texture: object = None
     flip_winding: bool = False
     shadowed: bool = False  # the variant reads the shadow atlas
-    volume_masks: bool = False  # the variant reads the screen-space shadow masks
+    shadow_masks: bool = False  # the variant reads the screen-space shadow masks
     instance_index: int = -1
 
 
@@ -268,7 +268,7 @@ class Renderer:
                     texture=texture,
                     flip_winding=item.flip_winding,
                     shadowed="LUCENT_SHADOWS" in item.variant,
-                    volume_masks="LUCENT_SHADOW_MASKS" in item.variant,
+                    shadow_masks="LUCENT_SHADOW_MASKS" in item.variant,
                     instance_index=item.instance_index,
                 )
             )
@@ -292,7 +292,7 @@ class Renderer:
                     if draw.shadowed:
                         shader.uniform_block("shadow_block", shadows[0])
                         shader.uniform_sampler("shadow_atlas", shadows[1])
-                    if draw.volume_masks:
+                    if draw.shadow_masks:
                         for slot, mask in enumerate(masks):
                             shader.uniform_sampler(f"shadow_mask_{slot}", mask)
                     current = shader
@@ -417,20 +417,12 @@ class Renderer:
 
     def _draw_depth(self, draws, camera, framebuffer, light_ubo):
         """Camera depth at pixel centres into depth_out, with the cheap holdout shader."""
-        holdout = self.shaders.get(
-            ("surface", DEPTH_PASS_VARIANT, None),
-            lambda: shader_variants.surface_info(DEPTH_PASS_VARIANT),
-        )
         framebuffer.clear(depth=1.0)
         frame_ubo = gpu.types.GPUUniformBuf(
             _frame_block(camera, camera.projection_matrix @ camera.view_matrix)
         )
         # The holdout also writes zero colour into sample_colors[0]; every sample clears it.
-        depth_draws = [
-            PreparedDraw(holdout, d.batch, d.model, d.normal, flip_winding=d.flip_winding)
-            for d in draws
-        ]
-        self._draw_surfaces(depth_draws, frame_ubo, light_ubo)
+        self._draw_surfaces(self._depth_draws(draws), frame_ubo, light_ubo)
 
     # -- accumulation -----------------------------------------------------------------------
 
