@@ -55,10 +55,6 @@ class FramePlan:
             return list(self.planar.lights)
         return []
 
-    @property
-    def variants(self) -> set:
-        return {d.variant for d in self.draws}
-
 
 def _variant_for(instance, material) -> tuple:
     """The shader defines of a draw: exactly the models and inputs its material uses."""

@@ -8,14 +8,12 @@ class KeyedGpuCache:
     def __init__(self, make):
         self._make = make
         self._items = {}
-        self.created_count = 0
 
     def get(self, item):
         made = self._items.get(item.key)
         if made is None:
             made = self._make(item)
             self._items[item.key] = made
-            self.created_count += 1
         return made
 
     def keep_only(self, keys):

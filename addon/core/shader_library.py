@@ -4,7 +4,6 @@ Blender's GPUShaderCreateInfo has no #include, so a variant lists its library fi
 order; defines select the code a material uses, so a shader holds nothing it does not run.
 """
 
-import time
 from pathlib import Path
 
 import gpu
@@ -43,17 +42,14 @@ class ShaderCache:
     def __init__(self):
         self._shaders = {}
         self.compiled_count = 0
-        self.compile_ms = 0.0
 
     def get(self, key, build_info):
         shader = self._shaders.get(key)
         if shader is None:
-            start = time.perf_counter()
             try:
                 shader = gpu.shader.create_from_info(build_info())
             except Exception as exc:
                 raise LucentError(f"shader {key[0]!r} failed to compile: {exc}") from exc
-            self.compile_ms += 1000.0 * (time.perf_counter() - start)
             self.compiled_count += 1
             self._shaders[key] = shader
         return shader
