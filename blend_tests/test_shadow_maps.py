@@ -7,6 +7,7 @@ import math
 import bpy
 import numpy as np
 import pytest
+from polygons import convex_hull, inside_and_distance
 from render_utils import render_passes
 from scene_utils import add_camera, add_cube, add_light, add_plane, diffuse_material
 
@@ -40,52 +41,24 @@ def test_no_acne_at_grazing_light(scene, tmp_path, elevation_deg):
 
 
 def _analytic_sun_shadow(vertices, direction, size, extent):
-    """Pixel-centre mask of the shadow a convex caster throws on z = 0 along `direction`."""
-    from matplotlib.path import Path as PolyPath
-
+    """Pixel-centre mask of the shadow a convex caster throws on z = 0 along `direction`, and
+    each pixel's distance to its outline in px (orthographic top view of `extent` m)."""
     t = -vertices[:, 2] / direction[2]
     ground = vertices[:, :2] + t[:, None] * direction[None, :2]
-    hull = _convex_hull(ground)
+    hull = convex_hull(ground)
     centres = (np.arange(size) + 0.5) / size * extent - extent / 2
     x, y = np.meshgrid(centres, -centres)  # image rows go down, world y up
-    inside = PolyPath(hull).contains_points(np.stack([x.ravel(), y.ravel()], axis=1))
-    distance = _distance_to_polygon(np.stack([x, y], axis=-1), hull)
-    return inside.reshape(size, size), distance * size / extent
+    inside, distance = inside_and_distance(hull, np.stack([x.ravel(), y.ravel()], axis=1))
+    return inside.reshape(size, size), distance.reshape(size, size) * size / extent
 
 
-def _convex_hull(points):
-    pts = sorted(map(tuple, np.round(points, 12)))
-
-    def half(seq):
-        out = []
-        for p in seq:
-            while (
-                len(out) >= 2
-                and np.cross(np.subtract(out[-1], out[-2]), np.subtract(p, out[-2])) <= 0
-            ):
-                out.pop()
-            out.append(p)
-        return out
-
-    lower, upper = half(pts), half(reversed(pts))
-    return np.array(lower[:-1] + upper[:-1])
-
-
-def _distance_to_polygon(points, polygon):
-    d = np.full(points.shape[:2], np.inf)
-    for a, b in zip(polygon, np.roll(polygon, -1, axis=0), strict=True):
-        ab = b - a
-        t = np.clip(((points - a) @ ab) / (ab @ ab), 0.0, 1.0)
-        d = np.minimum(d, np.linalg.norm(points - (a + t[..., None] * ab), axis=-1))
-    return d
-
-
-@pytest.mark.parametrize("method", ["NONE", "PCF"])
-def test_hard_shadow_matches_the_exact_shadow(scene, tmp_path, method):
-    """A cube floating over a plane under a sun: lit/shadow disagreement <= 0.05 % of the
-    pixels farther than 1.5 px from the exact shadow's edge, at the default map size."""
-    size, extent = 256, 6.0
-    add_plane(size=8.0, material=diffuse_material(color=(ALBEDO,) * 3))
+def _floating_cube_under_sun(scene, tmp_path, name, size=256, extent=6.0, receiver=False):
+    """A rotated cube floating over a plane under a sun, seen from above; returns the render,
+    the exact shadow on z = 0, each pixel's distance to its outline (px) and the cube's own
+    footprint (the pixels where the cube, not the ground, is seen). `receiver` marks the
+    ground for planar shadows."""
+    ground = add_plane(size=8.0, material=diffuse_material(color=(ALBEDO,) * 3))
+    ground.lucent.shadow_receiver = receiver
     cube = add_cube(
         size=1.0,
         material=diffuse_material("C"),
@@ -95,19 +68,26 @@ def test_hard_shadow_matches_the_exact_shadow(scene, tmp_path, method):
     sun = add_light("SUN", energy=SUN, rotation=(math.radians(35), 0.0, math.radians(20)))
     _top_view(scene, size, extent)
     scene.render.film_transparent = True
-    scene.lucent.shadow_filter = method
     bpy.context.view_layer.update()
-    image = render_passes(scene, tmp_path, method)["Combined"]
+    image = render_passes(scene, tmp_path, name)["Combined"]
     direction = np.array(sun.matrix_world)[:3, :3] @ np.array([0.0, 0.0, -1.0])  # travel
     vertices = np.array([cube.matrix_world @ v.co for v in cube.data.vertices])
     shadow, edge_distance = _analytic_sun_shadow(vertices, direction, size, extent)
-    # Ground pixels only (not the cube itself, seen from above).
-    cube_mask = np.zeros_like(shadow)
     top, _ = _analytic_sun_shadow(vertices, np.array([0.0, 0.0, -1.0]), size, extent)
-    cube_mask |= top
-    ground = ~cube_mask & (image[..., 3] == 1.0)
-    far = ground & (edge_distance > 1.5)
     rendered_shadow = image[..., 0] < 0.5 * LIT * math.cos(math.radians(35))
+    return image, rendered_shadow, shadow, edge_distance, top
+
+
+@pytest.mark.parametrize("method", ["NONE", "PCF"])
+def test_hard_shadow_matches_the_exact_shadow(scene, tmp_path, method):
+    """A cube floating over a plane under a sun: lit/shadow disagreement <= 0.05 % of the
+    pixels farther than 1.5 px from the exact shadow's edge, at the default map size."""
+    scene.lucent.shadow_filter = method
+    image, rendered_shadow, shadow, edge_distance, top = _floating_cube_under_sun(
+        scene, tmp_path, method
+    )
+    ground = ~top & (image[..., 3] == 1.0)  # ground pixels only, not the cube seen from above
+    far = ground & (edge_distance > 1.5)
     disagreement = (rendered_shadow != shadow) & far
     assert shadow[far].sum() > 500  # a real shadow is being compared
     assert disagreement.sum() <= 0.0005 * far.sum(), disagreement.sum()
@@ -246,25 +226,10 @@ def test_exact_methods_match_the_exact_shadow_to_the_pixel(scene, tmp_path, meth
     """Shadow volumes of a closed caster, and Blinn's projection onto the marked ground, under
     a sun: the exact shadow everywhere but on pixels whose centre lies within 0.5 px of its
     outline (a hard, exact edge)."""
-    size, extent = 256, 6.0
-    ground = add_plane(size=8.0, material=diffuse_material(color=(ALBEDO,) * 3))
-    ground.lucent.shadow_receiver = method == "PLANAR"
-    cube = add_cube(
-        size=1.0,
-        material=diffuse_material("C"),
-        location=(0.3, -0.2, 1.2),
-        rotation=(0.3, 0.2, 0.5),
-    )
-    sun = add_light("SUN", energy=SUN, rotation=(math.radians(35), 0.0, math.radians(20)))
-    _top_view(scene, size, extent)
     scene.lucent.shadow_method = method
-    bpy.context.view_layer.update()
-    image = render_passes(scene, tmp_path)["Combined"]
-    direction = np.array(sun.matrix_world)[:3, :3] @ np.array([0.0, 0.0, -1.0])
-    vertices = np.array([cube.matrix_world @ v.co for v in cube.data.vertices])
-    shadow, edge_distance = _analytic_sun_shadow(vertices, direction, size, extent)
-    top, _ = _analytic_sun_shadow(vertices, np.array([0.0, 0.0, -1.0]), size, extent)
-    rendered = image[..., 0] < 0.5 * LIT * math.cos(math.radians(35))
+    image, rendered, shadow, edge_distance, top = _floating_cube_under_sun(
+        scene, tmp_path, method, receiver=method == "PLANAR"
+    )
     wrong = (rendered != shadow) & ~top & (edge_distance > 0.5)
     assert shadow[~top].sum() > 500 and wrong.sum() == 0, wrong.sum()
 

@@ -6,7 +6,9 @@ import math
 import numpy as np
 import pytest
 from gpu_probe import run_on_gpu
+from polygons import convex_hull, inside_and_distance
 
+from lucent.core import shadow_layout
 from lucent.core import shadow_volumes as sv
 from lucent.core.scene_data import LightData
 
@@ -199,56 +201,17 @@ def look_down(eye):
 
 
 def orthographic(half, near, far):
-    p = np.diag([1.0 / half, 1.0 / half, -2.0 / (far - near), 1.0])
-    p[2, 3] = -(far + near) / (far - near)
-    return p
+    return shadow_layout.orthographic(-half, half, -half, half, near, far)
 
 
 def perspective(fov_deg, near, far):
-    f = 1.0 / math.tan(math.radians(fov_deg) / 2.0)
-    p = np.zeros((4, 4))
-    p[0, 0] = p[1, 1] = f
-    p[2, 2] = -(far + near) / (far - near)
-    p[2, 3] = -2.0 * far * near / (far - near)
-    p[3, 2] = -1.0
-    return p
+    return shadow_layout.perspective(math.radians(fov_deg), near, far)
 
 
 def to_pixels(view_projection, points):
     h = np.concatenate([points, np.ones((len(points), 1))], 1) @ np.asarray(view_projection).T
     ndc = h[:, :2] / h[:, 3:4]
     return (ndc + 1.0) * 0.5 * SIZE
-
-
-def hull_2d(points):
-    pts = sorted(map(tuple, np.asarray(points, float)))
-    if len(pts) < 3:
-        return np.array(pts)
-
-    def cross(o, a, b):
-        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
-
-    lower, upper = [], []
-    for p in pts:
-        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= 0:
-            lower.pop()
-        lower.append(p)
-    for p in reversed(pts):
-        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= 0:
-            upper.pop()
-        upper.append(p)
-    return np.array(lower[:-1] + upper[:-1])  # counter-clockwise
-
-
-def polygon_inside_and_distance(polygon, xy):
-    """Inside a convex CCW polygon, and the distance to its boundary, for (P, 2) points."""
-    a, b = polygon, np.roll(polygon, -1, axis=0)
-    e = b - a
-    rel = xy[:, None, :] - a[None]
-    inside = np.all(e[None, :, 0] * rel[..., 1] - e[None, :, 1] * rel[..., 0] >= 0, axis=1)
-    t = np.clip(np.einsum("pej,ej->pe", rel, e) / np.einsum("ej,ej->e", e, e), 0.0, 1.0)
-    closest = a[None] + t[..., None] * e[None]
-    return inside, np.linalg.norm(xy[:, None, :] - closest, axis=2).min(axis=1)
 
 
 def expected_shadow(view_projection, camera_sees_cube, light=LIGHT):
@@ -267,14 +230,14 @@ def expected_shadow(view_projection, camera_sees_cube, light=LIGHT):
         p = np.asarray(light[:3], float)
         scale = p[2] / (p[2] - cube_vertices[:, 2])
         on_plane = p + (cube_vertices - p) * scale[:, None]
-    shadow_px = hull_2d(to_pixels(view_projection, on_plane))
+    shadow_px = convex_hull(to_pixels(view_projection, on_plane))
     ys, xs = np.mgrid[0:SIZE, 0:SIZE]
     centres = np.stack([xs.ravel() + 0.5, ys.ravel() + 0.5], 1)
-    in_shadow, d_shadow = polygon_inside_and_distance(shadow_px, centres)
+    in_shadow, d_shadow = inside_and_distance(shadow_px, centres)
     judged = d_shadow > 1.0
     if camera_sees_cube:
-        cube_px = hull_2d(to_pixels(view_projection, cube_vertices))
-        on_cube, d_cube = polygon_inside_and_distance(cube_px, centres)
+        cube_px = convex_hull(to_pixels(view_projection, cube_vertices))
+        on_cube, d_cube = inside_and_distance(cube_px, centres)
         in_shadow &= ~on_cube
         judged &= d_cube > 1.0
     return in_shadow.reshape(SIZE, SIZE), judged.reshape(SIZE, SIZE)
