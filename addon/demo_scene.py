@@ -7,6 +7,19 @@ import bpy
 import numpy as np
 
 
+def canonical_order(bm):
+    """Sort a BMesh's vertices and faces by position: bmesh.ops builds them in an order that
+    changes between processes (its loops' order with it), and corner order changes the float
+    rounding of interpolation, so without this two runs of one script differ by ~1e-6."""
+    for seq, key in (
+        (bm.verts, lambda v: tuple(v.co)),
+        (bm.faces, lambda f: tuple(f.calc_center_median())),
+    ):
+        seq.index_update()
+        rank = {e.index: r for r, e in enumerate(sorted(seq, key=key))}
+        seq.sort(key=lambda e, rank=rank: rank[e.index])
+
+
 def _mesh_object(name, build, material, location, smooth=False):
     mesh = bpy.data.meshes.new(name)
     bm = bmesh.new()
@@ -15,6 +28,7 @@ def _mesh_object(name, build, material, location, smooth=False):
     if smooth:
         for face in bm.faces:
             face.smooth = True
+    canonical_order(bm)
     bm.to_mesh(mesh)
     bm.free()
     mesh.materials.append(material)

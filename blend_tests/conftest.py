@@ -6,11 +6,11 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "scripts"))
-sys.path.insert(0, str(Path(__file__).resolve().parent))
+sys.path.insert(0, str(ROOT))
 
 import bpy  # noqa: E402
-from lucent_dev import load_lucent  # noqa: E402
+
+from devkit.load import load_lucent  # noqa: E402
 
 load_lucent()
 
@@ -18,7 +18,7 @@ load_lucent()
 @pytest.fixture
 def scene():
     """An empty scene set up for numeric checks: Lucent, Standard view, 64x64 px."""
-    from scene_utils import empty_scene
+    from devkit.builders import empty_scene
 
     return empty_scene()
 

@@ -13,8 +13,8 @@ bpy.ops.extensions.package_install_files(
 )
 import addon_utils  # noqa: E402
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from scene_utils import (  # noqa: E402
+sys.path[:0] = [str(Path(__file__).resolve().parent.parent), str(Path(__file__).resolve().parent)]
+from devkit.builders import (  # noqa: E402
     add_camera,
     add_light,
     add_plane,

@@ -6,7 +6,8 @@ from pathlib import Path
 
 import bpy
 import numpy as np
-from scene_utils import add_camera, add_cube, add_light, add_plane, diffuse_material
+
+from devkit.builders import add_camera, add_cube, add_light, add_plane, diffuse_material
 
 ROOT = Path(__file__).resolve().parent.parent
 SCRIPT = ROOT / "scripts" / "render.py"

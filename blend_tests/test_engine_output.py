@@ -6,9 +6,9 @@ import math
 import bpy
 import numpy as np
 import pytest
-from render_utils import render_passes
-from scene_utils import add_camera, add_cube, add_light, add_plane, diffuse_material
 
+from devkit.builders import add_camera, add_cube, add_light, add_plane, diffuse_material
+from devkit.render_io import render_passes
 from lucent.core.aa_pattern import blackman_harris, sample_offsets
 
 SUN = 3.0
@@ -51,7 +51,7 @@ def test_depth_pass_is_camera_plane_distance(scene, tmp_path):
 def test_film_transparent_gives_alpha(scene, tmp_path):
     add_cube(size=1.0, material=diffuse_material())
     add_light("SUN")
-    from scene_utils import set_world_color
+    from devkit.builders import set_world_color
 
     set_world_color(scene, (0.2, 0.3, 0.4))
     add_camera(location=(0, 0, 5), ortho_scale=2.0)
@@ -153,7 +153,7 @@ def test_stats_lines(scene, tmp_path, monkeypatch):
 def test_empty_scene_plan_skips_geometry(scene, tmp_path, monkeypatch):
     stats_file = tmp_path / "stats.jsonl"
     monkeypatch.setenv("LUCENT_STATS", str(stats_file))
-    from scene_utils import set_world_color
+    from devkit.builders import set_world_color
 
     set_world_color(scene, (0.1, 0.2, 0.3))
     add_camera()

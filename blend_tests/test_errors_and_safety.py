@@ -5,8 +5,8 @@ import hashlib
 import bpy
 import numpy as np
 import pytest
-from render_utils import prepare_output, read_output, render_passes
-from scene_utils import (
+
+from devkit.builders import (
     add_camera,
     add_cube,
     add_light,
@@ -14,7 +14,7 @@ from scene_utils import (
     add_sphere,
     diffuse_material,
 )
-
+from devkit.render_io import prepare_output, read_output, render_passes
 from lucent.core import shader_library
 from lucent.final_render import free_final_renderer
 

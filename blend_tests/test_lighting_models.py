@@ -20,9 +20,9 @@ import math
 
 import numpy as np
 import pytest
-from gpu_probe import probe, run_on_gpu
-from sweep_utils import rotations, unit
 
+from devkit.gpu_probe import probe, run_on_gpu
+from devkit.sweeps import rotations, unit
 from lucent.reference import diffuse as dif
 from lucent.reference import specular as spe
 

@@ -6,9 +6,9 @@ import math
 import bpy
 import numpy as np
 import pytest
-from render_utils import render_passes
-from scene_utils import add_camera, add_light, add_plane, add_sphere, diffuse_material
 
+from devkit.builders import add_camera, add_light, add_plane, add_sphere, diffuse_material
+from devkit.render_io import render_passes
 from lucent.core.frame_plan import _variant_for
 from lucent.core.scene_data import InstanceData, MaterialData
 from lucent.core.shader_variants import _library

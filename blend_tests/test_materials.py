@@ -4,8 +4,9 @@ import math
 
 import bpy
 import numpy as np
-from render_utils import render_passes
-from scene_utils import add_camera, add_light, add_plane, diffuse_material, empty_scene
+
+from devkit.builders import add_camera, add_light, add_plane, diffuse_material, empty_scene
+from devkit.render_io import render_passes
 
 SUN = 2.0
 

@@ -20,9 +20,9 @@ import math
 
 import numpy as np
 import pytest
-from gpu_probe import probe, run_on_gpu
-from sweep_utils import rotations, unit
 
+from devkit.gpu_probe import probe, run_on_gpu
+from devkit.sweeps import rotations, unit
 from lucent.core.light_block import KIND_CODES
 from lucent.core.light_units import radiometric_intensity, spot_cone
 from lucent.core.shader_library import shader_dir

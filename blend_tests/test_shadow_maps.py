@@ -7,9 +7,10 @@ import math
 import bpy
 import numpy as np
 import pytest
-from polygons import convex_hull, inside_and_distance
-from render_utils import render_passes
-from scene_utils import add_camera, add_cube, add_light, add_plane, diffuse_material
+
+from devkit.builders import add_camera, add_cube, add_light, add_plane, diffuse_material
+from devkit.polygons import analytic_sun_shadow
+from devkit.render_io import render_passes
 
 SUN = 3.0
 ALBEDO = 0.8
@@ -40,18 +41,6 @@ def test_no_acne_at_grazing_light(scene, tmp_path, elevation_deg):
         np.testing.assert_allclose(rgb, expected, rtol=1e-4, err_msg=method)
 
 
-def _analytic_sun_shadow(vertices, direction, size, extent):
-    """Pixel-centre mask of the shadow a convex caster throws on z = 0 along `direction`, and
-    each pixel's distance to its outline in px (orthographic top view of `extent` m)."""
-    t = -vertices[:, 2] / direction[2]
-    ground = vertices[:, :2] + t[:, None] * direction[None, :2]
-    hull = convex_hull(ground)
-    centres = (np.arange(size) + 0.5) / size * extent - extent / 2
-    x, y = np.meshgrid(centres, -centres)  # image rows go down, world y up
-    inside, distance = inside_and_distance(hull, np.stack([x.ravel(), y.ravel()], axis=1))
-    return inside.reshape(size, size), distance.reshape(size, size) * size / extent
-
-
 def _floating_cube_under_sun(scene, tmp_path, name, size=256, extent=6.0, receiver=False):
     """A rotated cube floating over a plane under a sun, seen from above; returns the render,
     the exact shadow on z = 0, each pixel's distance to its outline (px) and the cube's own
@@ -72,8 +61,8 @@ def _floating_cube_under_sun(scene, tmp_path, name, size=256, extent=6.0, receiv
     image = render_passes(scene, tmp_path, name)["Combined"]
     direction = np.array(sun.matrix_world)[:3, :3] @ np.array([0.0, 0.0, -1.0])  # travel
     vertices = np.array([cube.matrix_world @ v.co for v in cube.data.vertices])
-    shadow, edge_distance = _analytic_sun_shadow(vertices, direction, size, extent)
-    top, _ = _analytic_sun_shadow(vertices, np.array([0.0, 0.0, -1.0]), size, extent)
+    shadow, edge_distance = analytic_sun_shadow(vertices, direction, size, extent)
+    top, _ = analytic_sun_shadow(vertices, np.array([0.0, 0.0, -1.0]), size, extent)
     rendered_shadow = image[..., 0] < 0.5 * LIT * math.cos(math.radians(35))
     return image, rendered_shadow, shadow, edge_distance, top
 
@@ -290,7 +279,7 @@ def test_planar_shadows_reject_anti_shadows(scene, tmp_path, capfd):
 def test_hard_shadow_maps_agree_with_shadow_volumes(scene, tmp_path, kind):
     """Perspective view, several casters: the default map (2048, PCF) classifies lit/shadow
     like the exact volumes on all but <= 0.05 % of the pixels away from shadow edges."""
-    from image_masks import dilate
+    from devkit.image_masks import dilate
 
     add_plane(size=12.0, material=diffuse_material(color=(ALBEDO,) * 3))
     for i, (x, y, z) in enumerate(((-1.5, 0.5, 0.8), (0.8, -0.4, 1.4), (1.6, 1.4, 0.5))):
@@ -326,7 +315,7 @@ def test_hard_shadow_maps_agree_with_shadow_volumes(scene, tmp_path, kind):
 def test_sun_cascades_for_a_deep_view(scene, tmp_path, monkeypatch):
     """A long ground seen at a low angle: the sun's map splits into cascades (more than one
     shadow pass), and the result still agrees with the exact volumes near and far."""
-    from image_masks import dilate
+    from devkit.image_masks import dilate
 
     monkeypatch.setenv("LUCENT_STATS", str(tmp_path / "stats.jsonl"))
     add_plane(size=80.0, material=diffuse_material(color=(ALBEDO,) * 3))

@@ -2,9 +2,9 @@
 on >= 10^4 points including N.L = 0 exactly, N = +-L, back-facing light and zero texels."""
 
 import numpy as np
-from gpu_probe import probe, run_on_gpu
-from sweep_utils import unit
 
+from devkit.gpu_probe import probe, run_on_gpu
+from devkit.sweeps import unit
 from lucent.reference import shadows as twin
 
 LIB = ("guards.glsl", "shadow_math.glsl")

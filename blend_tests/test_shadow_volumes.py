@@ -5,9 +5,9 @@ import math
 
 import numpy as np
 import pytest
-from gpu_probe import run_on_gpu
-from polygons import convex_hull, inside_and_distance
 
+from devkit.gpu_probe import run_on_gpu
+from devkit.polygons import convex_hull, inside_and_distance
 from lucent.core import shadow_layout
 from lucent.core import shadow_volumes as sv
 from lucent.core.scene_data import LightData
@@ -293,7 +293,7 @@ def _render_all():
 
 @pytest.fixture(scope="module")
 def gpu_counts():
-    from scene_utils import empty_scene
+    from devkit.builders import empty_scene
 
     empty_scene(8, 8)
     return run_on_gpu(_render_all)

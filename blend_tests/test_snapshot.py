@@ -5,8 +5,8 @@ import math
 
 import bpy
 import numpy as np
-from render_utils import render_passes
-from scene_utils import (
+
+from devkit.builders import (
     add_camera,
     add_cube,
     add_light,
@@ -14,7 +14,7 @@ from scene_utils import (
     add_sphere,
     diffuse_material,
 )
-
+from devkit.render_io import render_passes
 from lucent.snapshot import SnapshotBuilder
 from lucent.snapshot.meshes import extract_mesh
 

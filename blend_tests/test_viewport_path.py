@@ -8,9 +8,9 @@ from types import SimpleNamespace
 import bpy
 import numpy as np
 import pytest
-from render_utils import render_passes
-from scene_utils import add_camera, add_cube, add_light, add_plane, add_sphere, diffuse_material
 
+from devkit.builders import add_camera, add_cube, add_light, add_plane, add_sphere, diffuse_material
+from devkit.render_io import render_passes
 from lucent.viewport import ViewportSession
 
 

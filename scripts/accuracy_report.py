@@ -23,24 +23,25 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path[:0] = [str(ROOT / "scripts"), str(ROOT / "blend_tests")]
+sys.path[:0] = [str(ROOT), str(ROOT / "scripts")]
 
 import bpy  # noqa: E402
 import numpy as np  # noqa: E402
-from lucent_dev import load_lucent  # noqa: E402
+
+from devkit.load import load_lucent  # noqa: E402
 
 load_lucent()
 
-import test_camera_framing as framing  # noqa: E402
-import test_cycles_agreement as agreement  # noqa: E402
-from render_utils import render_passes  # noqa: E402
-from scene_utils import (  # noqa: E402
+from devkit import comparison_scene as agreement  # noqa: E402
+from devkit import framing_scene as framing  # noqa: E402
+from devkit.builders import (  # noqa: E402
     add_camera,
     add_light,
     add_plane,
     diffuse_material,
     empty_scene,
 )
+from devkit.render_io import render_passes  # noqa: E402
 
 FULL = {
     "size": (320, 180),

@@ -30,11 +30,12 @@ import tempfile
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
+sys.path[:0] = [str(Path(__file__).resolve().parent.parent), str(Path(__file__).resolve().parent)]
 
 import bpy  # noqa: E402
 import numpy as np  # noqa: E402
-from lucent_dev import load_lucent  # noqa: E402
+
+from devkit.load import load_lucent  # noqa: E402
 
 TARGET_S = 1.0
 _TIMINGS = []  # one dict per helper render

@@ -44,10 +44,11 @@ import sys
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
+sys.path[:0] = [str(Path(__file__).resolve().parent.parent), str(Path(__file__).resolve().parent)]
 
 import bpy  # noqa: E402
-from lucent_dev import load_lucent  # noqa: E402
+
+from devkit.load import load_lucent  # noqa: E402
 
 ENGINES = {"lucent": "LUCENT", "workbench": "BLENDER_WORKBENCH", "eevee": "BLENDER_EEVEE"}
 LABELS = {"lucent": "Lucent", "workbench": "Workbench", "eevee": "EEVEE"}

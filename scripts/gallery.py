@@ -12,11 +12,13 @@ import math
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
+sys.path[:0] = [str(Path(__file__).resolve().parent), str(Path(__file__).resolve().parent.parent)]
 
 import bmesh  # noqa: E402
 import bpy  # noqa: E402
-from lucent_dev import load_lucent  # noqa: E402
+
+from devkit.builders import canonical_order  # noqa: E402
+from devkit.load import load_lucent  # noqa: E402
 
 MODELS = [
     ("Lambert", dict(diffuse_model="LAMBERT")),
@@ -44,6 +46,7 @@ def _sphere(name, x, material):
     bmesh.ops.create_uvsphere(bm, u_segments=96, v_segments=48, radius=1.0)
     for face in bm.faces:
         face.smooth = True
+    canonical_order(bm)
     bm.to_mesh(mesh)
     bm.free()
     mesh.materials.append(material)

@@ -25,12 +25,12 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "scripts"))
-sys.path.insert(0, str(ROOT / "blend_tests"))
+sys.path[:0] = [str(ROOT), str(ROOT / "scripts")]
 
 import bpy  # noqa: E402,F401  (the gpu module and the render context come with it)
 import numpy as np  # noqa: E402
-from lucent_dev import load_lucent  # noqa: E402
+
+from devkit.load import load_lucent  # noqa: E402
 
 LIB = ("guards.glsl", "diffuse.glsl", "specular.glsl")
 
@@ -180,7 +180,7 @@ def main(argv=None):
     width, height = (int(v) for v in args.size.lower().split("x"))
 
     load_lucent()
-    from gpu_probe import run_on_gpu
+    from devkit.gpu_probe import run_on_gpu
 
     times = run_on_gpu(lambda: time_models(width, height, args.evals, args.draws, args.repeats))
     megapixels = width * height / 1e6

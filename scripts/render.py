@@ -11,10 +11,11 @@ import sys
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
+sys.path[:0] = [str(Path(__file__).resolve().parent.parent), str(Path(__file__).resolve().parent)]
 
 import bpy  # noqa: E402
-from lucent_dev import load_lucent  # noqa: E402
+
+from devkit.load import load_lucent  # noqa: E402
 
 
 def parse_frames(text, scene):

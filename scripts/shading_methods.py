@@ -19,19 +19,19 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "scripts"))
-sys.path.insert(0, str(ROOT / "blend_tests"))
+sys.path[:0] = [str(ROOT), str(ROOT / "scripts")]
 
 import bpy  # noqa: E402
 import numpy as np  # noqa: E402
-from lucent_dev import load_lucent  # noqa: E402
+
+from devkit.load import load_lucent  # noqa: E402
 
 TESSELLATIONS = ((8, 4), (16, 8), (32, 16), (64, 32), (128, 64))
 METHODS = ("FLAT", "GOURAUD", "HYBRID", "PER_PIXEL", "PER_PIXEL+VERTEX_H")
 
 
 def _scene(size):
-    from scene_utils import add_camera, add_light, diffuse_material, empty_scene
+    from devkit.builders import add_camera, add_light, diffuse_material, empty_scene
 
     scene = empty_scene(size, size)
     mat = diffuse_material("Plastic", color=(0.6, 0.15, 0.05), principled=True)
@@ -44,7 +44,7 @@ def _scene(size):
 
 
 def _set_sphere(mat, segments, rings):
-    from scene_utils import add_sphere
+    from devkit.builders import add_sphere
 
     for obj in [o for o in bpy.data.objects if o.type == "MESH"]:
         bpy.data.objects.remove(obj)
@@ -57,7 +57,7 @@ def _set_method(mat, method):
 
 
 def _render(scene, folder, runs):
-    from render_utils import render_passes
+    from devkit.render_io import render_passes
 
     times = []
     image = None

@@ -38,12 +38,12 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "scripts"))
-sys.path.insert(0, str(ROOT / "blend_tests"))
+sys.path[:0] = [str(ROOT), str(ROOT / "scripts")]
 
 import bpy  # noqa: E402
 import numpy as np  # noqa: E402
-from lucent_dev import load_lucent  # noqa: E402
+
+from devkit.load import load_lucent  # noqa: E402
 
 SUN = 3.0
 ALBEDO = 0.8
@@ -84,7 +84,7 @@ def _sun_rotation(zenith_deg, azimuth_deg=SUN_AZIMUTH):
 
 def build_scene(size, acne=None):
     """The caster scene, or with `acne` (a zenith angle in degrees) a lone plane."""
-    from scene_utils import (
+    from devkit.builders import (
         add_camera,
         add_cube,
         add_light,
@@ -119,7 +119,7 @@ def build_scene(size, acne=None):
 def build_sphere(size):
     """A lone smooth sphere (radius SPHERE_RADIUS, 96 x 48 segments) under a sun SPHERE_ZENITH
     deg from the zenith; returns (scene, lit mask to test, expected value per pixel)."""
-    from scene_utils import add_camera, add_light, add_sphere, diffuse_material, empty_scene
+    from devkit.builders import add_camera, add_light, add_sphere, diffuse_material, empty_scene
 
     scene = empty_scene(size, size)
     scene.lucent.aa_samples = 1
@@ -147,7 +147,7 @@ def build_sphere(size):
 
 def exact_masks(sun, casters, size):
     """(shadow, edge distance in px, ground mask) for the scene of build_scene."""
-    from test_shadow_maps import _analytic_sun_shadow
+    from devkit.polygons import analytic_sun_shadow
 
     direction = np.array(sun.matrix_world)[:3, :3] @ np.array([0.0, 0.0, -1.0])
     shadow = np.zeros((size, size), bool)
@@ -157,13 +157,13 @@ def exact_masks(sun, casters, size):
     foot_dist = np.full((size, size), np.inf)
     for obj in casters:
         v = np.array([obj.matrix_world @ p.co for p in obj.data.vertices])
-        inside, dist = _analytic_sun_shadow(v, direction, size, EXTENT)
+        inside, dist = analytic_sun_shadow(v, direction, size, EXTENT)
         shadow |= inside
         # Outside every hull the union's outline is the nearest hull's; inside, the largest
         # distance to a containing hull's outline (exact while the hulls do not overlap).
         edge = np.minimum(edge, np.where(inside, np.inf, dist))
         interior = np.maximum(interior, np.where(inside, dist, 0.0))
-        top, tdist = _analytic_sun_shadow(v, np.array([0.0, 0.0, -1.0]), size, EXTENT)
+        top, tdist = analytic_sun_shadow(v, np.array([0.0, 0.0, -1.0]), size, EXTENT)
         footprint |= top
         foot_dist = np.minimum(foot_dist, tdist)
     edge = np.where(shadow, interior, edge)
@@ -199,7 +199,7 @@ class Stats:
 
 
 def render(scene, folder, name="r"):
-    from render_utils import render_passes
+    from devkit.render_io import render_passes
 
     return render_passes(scene, folder, name)["Combined"]
 
@@ -298,7 +298,7 @@ def shadowed_lights(scene):
 
 
 def light_scaling(counts, width, map_size, folder, stats, repeats=3):
-    from scene_utils import add_light, look_at_rotation
+    from devkit.builders import add_light, look_at_rotation
 
     rows = []
     for n in counts:

@@ -17,12 +17,12 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "scripts"))
-sys.path.insert(0, str(ROOT / "blend_tests"))
+sys.path[:0] = [str(ROOT), str(ROOT / "scripts")]
 
 import bpy  # noqa: E402
 import numpy as np  # noqa: E402
-from lucent_dev import load_lucent  # noqa: E402
+
+from devkit.load import load_lucent  # noqa: E402
 
 PANELS = (  # label, shadow_filter, kernel radius, light radius used, shadow method
     ("NONE", "NONE", 1, False, "MAP"),
@@ -40,7 +40,7 @@ METHOD_PANELS = (
 
 
 def build_scene(width, height, map_size, radius):
-    from scene_utils import (
+    from devkit.builders import (
         add_camera,
         add_cube,
         add_light,
@@ -114,7 +114,7 @@ def main(argv):
     zx, zy, zw, zh = (int(v) for v in args.zoom.split(","))
 
     load_lucent()
-    from render_utils import render_passes
+    from devkit.render_io import render_passes
 
     start = time.perf_counter()
     scene, spot = build_scene(width, height, args.map, args.radius)

@@ -7,6 +7,19 @@ import bpy
 import numpy as np
 
 
+def canonical_order(bm):
+    """Sort a BMesh's vertices and faces by position: bmesh.ops builds them in an order that
+    changes between processes (its loops' order with it), and corner order changes the float
+    rounding of interpolation, so without this two runs of one script differ by ~1e-6."""
+    for seq, key in (
+        (bm.verts, lambda v: tuple(v.co)),
+        (bm.faces, lambda f: tuple(f.calc_center_median())),
+    ):
+        seq.index_update()
+        rank = {e.index: r for r, e in enumerate(sorted(seq, key=key))}
+        seq.sort(key=lambda e, rank=rank: rank[e.index])
+
+
 def empty_scene(width=64, height=64, engine="LUCENT"):
     bpy.ops.wm.read_homefile(use_empty=True)
     scene = bpy.context.scene
@@ -59,6 +72,7 @@ def mesh_object(
     build(bm)
     for face in bm.faces:
         face.smooth = smooth
+    canonical_order(bm)
     bm.to_mesh(mesh)
     bm.free()
     if material is not None:

@@ -34,3 +34,15 @@ def inside_and_distance(polygon, xy):
     t = np.clip(np.einsum("pej,ej->pe", rel, e) / np.einsum("ej,ej->e", e, e), 0.0, 1.0)
     closest = a[None] + t[..., None] * e[None]
     return inside, np.linalg.norm(xy[:, None, :] - closest, axis=2).min(axis=1)
+
+
+def analytic_sun_shadow(vertices, direction, size, extent):
+    """Pixel-centre mask of the shadow a convex caster throws on z = 0 along `direction`, and
+    each pixel's distance to its outline in px (orthographic top view of `extent` m)."""
+    t = -vertices[:, 2] / direction[2]
+    ground = vertices[:, :2] + t[:, None] * direction[None, :2]
+    hull = convex_hull(ground)
+    centres = (np.arange(size) + 0.5) / size * extent - extent / 2
+    x, y = np.meshgrid(centres, -centres)  # image rows go down, world y up
+    inside, distance = inside_and_distance(hull, np.stack([x.ravel(), y.ravel()], axis=1))
+    return inside.reshape(size, size), distance.reshape(size, size) * size / extent
