@@ -73,5 +73,10 @@ def register():
 
 
 def unregister():
-    # GPU objects are freed with the renderer inside a render (GPU context active), not here.
+    # Free the final renderer's GPU objects here, while Blender's GPU backend still exists.
+    # At exit Blender disables enabled add-ons (the bpy module from an atexit hook) before it
+    # shuts the GPU down; a GPU object still referenced after that is freed by Python's
+    # shutdown garbage collection once the backend is gone, which segfaults (exit status 139;
+    # backtrace: GLShader::~GLShader appending to a freed orphan list).
+    free_final_renderer()
     bpy.utils.unregister_class(LucentRenderEngine)

@@ -4,7 +4,6 @@ import time
 
 import numpy as np
 
-from .core.frame_plan import describe
 from .core.renderer import Renderer
 from .snapshot import SnapshotBuilder
 from .snapshot.builder import render_settings
@@ -91,6 +90,6 @@ def render_frame(engine, depsgraph):
     ]
     stats["total_ms"] = 1000.0 * (time.perf_counter() - start)
     stats["frame"] = scene.frame_current
-    stats["plan"] = describe(output.plan)
+    stats["plan"] = output.graph.describe()
     engine.update_stats("", f"Lucent | {stats['plan']} | {stats['total_ms']:.0f} ms")
     append_stats(stats)

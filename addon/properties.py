@@ -10,6 +10,8 @@ from bpy.props import (
     PointerProperty,
 )
 
+from .core import models
+
 
 class LucentSceneSettings(bpy.types.PropertyGroup):
     aa_samples: IntProperty(
@@ -102,127 +104,58 @@ def _configured(self, _context):
         self.use_lucent_settings = True
 
 
-DIFFUSE_MODELS = (
-    ("LAMBERT", "Lambert", "Ideal diffuse: albedo / pi (Lambert 1760)"),
-    ("OREN_NAYAR", "Oren-Nayar", "Rough diffuse surfaces (Oren & Nayar 1994)"),
-    ("MINNAERT", "Minnaert", "Darkened limb, e.g. velvet or the Moon (Minnaert 1941)"),
-)
-SPECULAR_MODELS = (
-    ("NONE", "None", "No highlight"),
-    ("PHONG", "Phong", "(R.V)^n (Phong 1975)"),
-    ("BLINN_PHONG", "Blinn-Phong", "(N.H)^n (Blinn 1977)"),
-    ("SCHLICK", "Schlick", "Rational approximation of (R.V)^n (Schlick 1994)"),
-    ("WARD_ISO", "Ward Isotropic", "Gaussian lobe of width sigma (Ward 1992)"),
-    ("WARD_ANISO", "Ward Anisotropic", "Elliptic lobe, sigma x and y (Ward 1992)"),
-)
-SHADING_METHODS = (
-    ("FLAT", "Flat", "One lighting evaluation per triangle, with its face normal"),
-    ("GOURAUD", "Gouraud", "Lighting per vertex, colours interpolated"),
-    ("PER_PIXEL", "Per Pixel", "Normals interpolated, lighting per pixel (Phong shading)"),
-    ("HYBRID", "Hybrid", "Diffuse per vertex, specular per pixel"),
-)
+def _model_property(parameter):
+    """The Blender property of a models.Parameter."""
+    common = {"name": parameter.label, "update": _configured, **parameter.limits}
+    if parameter.description:
+        common["description"] = parameter.description
+    if parameter.kind == "FLOAT":
+        return FloatProperty(default=parameter.default, **common)
+    if parameter.kind == "BOOL":
+        return BoolProperty(default=parameter.default, **common)
+    subtype = "COLOR" if parameter.kind == "COLOR" else "DIRECTION"
+    return FloatVectorProperty(size=3, default=parameter.default, subtype=subtype, **common)
 
 
-class LucentMaterialSettings(bpy.types.PropertyGroup):
-    use_lucent_settings: BoolProperty(
-        name="Lucent Models",
-        description="Use these models and parameters; off: mapped from the Principled BSDF "
-        "(Lambert diffuse, energy-normalised Blinn-Phong from Roughness and Specular IOR Level)",
-        default=False,
+def _material_settings_class():
+    """material.lucent: the choice of models and every parameter, all from core/models.py."""
+    annotations = {
+        "use_lucent_settings": BoolProperty(
+            name="Lucent Models",
+            description="Use these models and parameters; off: mapped from the Principled BSDF "
+            "(Lambert diffuse, energy-normalised Blinn-Phong from Roughness and Specular IOR "
+            "Level)",
+            default=False,
+        ),
+        "diffuse_model": EnumProperty(
+            name="Diffuse",
+            items=models.enum_items(models.DIFFUSE_MODELS),
+            default="LAMBERT",
+            update=_configured,
+        ),
+        "specular_model": EnumProperty(
+            name="Specular",
+            items=models.enum_items(models.SPECULAR_MODELS),
+            default="NONE",
+            update=_configured,
+        ),
+        "shading_method": EnumProperty(
+            name="Shading",
+            items=models.enum_items(models.SHADING_METHODS),
+            default="PER_PIXEL",
+            update=_configured,
+        ),
+    }
+    for parameter in models.PARAMETERS.values():
+        annotations[parameter.name] = _model_property(parameter)
+    return type(
+        "LucentMaterialSettings",
+        (bpy.types.PropertyGroup,),
+        {"__annotations__": annotations, "__doc__": "Lucent's lighting models of a material"},
     )
-    diffuse_model: EnumProperty(
-        name="Diffuse", items=DIFFUSE_MODELS, default="LAMBERT", update=_configured
-    )
-    specular_model: EnumProperty(
-        name="Specular", items=SPECULAR_MODELS, default="NONE", update=_configured
-    )
-    shading_method: EnumProperty(
-        name="Shading", items=SHADING_METHODS, default="PER_PIXEL", update=_configured
-    )
-    diffuse_weight: FloatProperty(
-        name="Diffuse Weight", default=1.0, min=0.0, soft_max=1.0, max=10.0, update=_configured
-    )
-    specular_weight: FloatProperty(
-        name="Specular Weight", default=0.5, min=0.0, soft_max=1.0, max=10.0, update=_configured
-    )
-    specular_color: FloatVectorProperty(
-        name="Specular Color",
-        subtype="COLOR",
-        size=3,
-        default=(1.0, 1.0, 1.0),
-        min=0.0,
-        soft_max=1.0,
-        update=_configured,
-    )
-    roughness: FloatProperty(
-        name="Roughness",
-        description="Oren-Nayar sigma (radians)",
-        default=0.3,
-        min=0.0,
-        soft_max=1.0,
-        max=10.0,
-        update=_configured,
-    )
-    minnaert_m: FloatProperty(
-        name="Darkening",
-        description="Minnaert exponent m (1: Lambert)",
-        default=1.0,
-        min=0.0,
-        soft_max=2.0,
-        max=4.0,
-        update=_configured,
-    )
-    exponent: FloatProperty(
-        name="Exponent",
-        description="Specular exponent n",
-        default=50.0,
-        min=0.0,
-        soft_max=1000.0,
-        max=10000.0,
-        update=_configured,
-    )
-    ward_sigma: FloatProperty(
-        name="Sigma",
-        description="Ward lobe width (RMS slope)",
-        default=0.2,
-        min=1e-4,
-        soft_max=1.0,
-        max=10.0,
-        update=_configured,
-    )
-    ward_sigma_x: FloatProperty(
-        name="Sigma X", default=0.1, min=1e-4, soft_max=1.0, max=10.0, update=_configured
-    )
-    ward_sigma_y: FloatProperty(
-        name="Sigma Y", default=0.3, min=1e-4, soft_max=1.0, max=10.0, update=_configured
-    )
-    anisotropy_direction: FloatVectorProperty(
-        name="Direction",
-        description="Object-space direction; the tangent is N x direction",
-        size=3,
-        default=(0.0, 0.0, 1.0),
-        subtype="DIRECTION",
-        update=_configured,
-    )
-    ward_exact: BoolProperty(
-        name="Exact Exponent",
-        description="Ward's exact exponent; off: the thesis's cheaper approximation",
-        default=True,
-        update=_configured,
-    )
-    per_vertex_half_vector: BoolProperty(
-        name="Half Vector per Vertex",
-        description="Blinn-Phong's H computed per vertex and interpolated (the thesis's cheaper "
-        "form, first 4 lights); off: exact per pixel",
-        default=False,
-        update=_configured,
-    )
-    energy_normalized: BoolProperty(
-        name="Energy Normalized",
-        description="Scale Phong/Blinn-Phong so the lobe conserves energy ((n+2)/2pi, (n+8)/8pi)",
-        default=False,
-        update=_configured,
-    )
+
+
+LucentMaterialSettings = _material_settings_class()
 
 
 class LucentObjectSettings(bpy.types.PropertyGroup):

@@ -2,6 +2,8 @@
 
 import bpy
 
+from .core import models
+
 ENGINE = "LUCENT"
 
 # Blender panels that show settings Lucent reads (format, output, colour management, lights,
@@ -123,33 +125,10 @@ class LUCENT_PT_object_shadows(LucentPanel, bpy.types.Panel):
         self.layout.prop(context.object.lucent, "shadow_receiver")
 
 
-# The parameters each model reads: the panel shows only those of the chosen models.
-DIFFUSE_PARAMETERS = {"LAMBERT": (), "OREN_NAYAR": ("roughness",), "MINNAERT": ("minnaert_m",)}
-SPECULAR_PARAMETERS = {
-    "NONE": (),
-    "PHONG": ("exponent", "energy_normalized"),
-    "BLINN_PHONG": ("exponent", "energy_normalized", "per_vertex_half_vector"),
-    "SCHLICK": ("exponent",),
-    "WARD_ISO": ("ward_sigma",),
-    "WARD_ANISO": ("ward_sigma_x", "ward_sigma_y", "anisotropy_direction", "ward_exact"),
-}
-
-
 def visible_material_parameters(settings) -> list:
-    """The settings the Lucent material panel draws, in order (tested without a UI)."""
-    names = [
-        "diffuse_model",
-        *DIFFUSE_PARAMETERS[settings.diffuse_model],
-        "diffuse_weight",
-        "specular_model",
-    ]
-    if settings.specular_model != "NONE":
-        names += [
-            "specular_color",
-            "specular_weight",
-            *SPECULAR_PARAMETERS[settings.specular_model],
-        ]
-    return [*names, "shading_method"]
+    """The settings the Lucent material panel draws, in order (tested without a UI): the
+    chosen models' parameters only (core/models.py)."""
+    return models.visible_parameters(settings.diffuse_model, settings.specular_model)
 
 
 class LUCENT_PT_material_models(LucentPanel, bpy.types.Panel):

@@ -7,7 +7,7 @@ with bl_use_gpu_context, and the gpu module raises SystemError outside it. So:
   fn's result is returned and its exception re-raised here. Calls nest: inside fn, another
   run_on_gpu (or probe) just runs in the context already current.
 - `probe(library_files, body, inputs)` compiles the same shaders/ files the renderer uses
-  (lucent.core.shader_library.join_sources) plus a fragment main that texelFetches each named
+  (lucent.core.shader_sources.join_sources) plus a fragment main that texelFetches each named
   input (one RGBA32F texture per input, one point per texel), runs `body` (GLSL that assigns
   `vec4 result`), and returns the (points, 4) float32 results. Several probes in one render:
   `run_on_gpu(lambda: (probe(...), probe(...)))`.
@@ -143,7 +143,7 @@ def _upload(gpu, pixels):
 
 
 def _fragment_source(library_files, body, inputs, sampler_names) -> str:
-    from lucent.core.shader_library import join_sources
+    from lucent.core.shader_sources import join_sources
 
     fetches = "".join(
         f"  vec4 {name} = texelFetch({sampler_names[name]}, lucent_probe_px, 0);\n"
@@ -201,7 +201,7 @@ def _probe_in_context(library_files, body, inputs, textures, defines, n):
     import gpu
     from gpu_extras.batch import batch_for_shader
 
-    from lucent.core.shader_library import join_sources
+    from lucent.core.shader_sources import join_sources
 
     width = min(n, _ROW)
     height = math.ceil(n / width)

@@ -1,5 +1,6 @@
 """Load Lucent from this source tree into the running bpy module (no installation needed)."""
 
+import atexit
 import importlib.util
 import sys
 from pathlib import Path
@@ -22,6 +23,21 @@ def load_lucent(register=True):
         spec.loader.exec_module(module)
         module._lucent_registered = False
     if register and not module._lucent_registered:
-        module.register()
-        module._lucent_registered = True
+        register_until_exit(module)
     return module
+
+
+def register_until_exit(module):
+    """Register `module` and unregister it at exit, as Blender does for enabled add-ons
+    (addon_utils.disable_all, an atexit hook): before the bpy module shuts the GPU down, so
+    Lucent frees its GPU objects while that is still possible (no leaked blocks at exit).
+    atexit runs the last registered hook first, so this runs before Blender's own."""
+    module.register()
+    module._lucent_registered = True
+    atexit.register(_unregister_at_exit, module)
+
+
+def _unregister_at_exit(module):
+    if module._lucent_registered:
+        module._lucent_registered = False
+        module.unregister()

@@ -103,7 +103,7 @@ def _upload_shader():
 def register_helper_engine():
     import gpu
 
-    from lucent.core.gpu_meshes import GpuMeshCache
+    from lucent.core.gpu.meshes import GpuMeshCache
     from lucent.snapshot import SnapshotBuilder
 
     class SnapshotBenchEngine(bpy.types.RenderEngine):

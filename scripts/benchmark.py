@@ -48,7 +48,7 @@ sys.path[:0] = [str(Path(__file__).resolve().parent.parent), str(Path(__file__).
 
 import bpy  # noqa: E402
 
-from devkit.load import load_lucent  # noqa: E402
+from devkit.load import load_lucent, register_until_exit  # noqa: E402
 
 ENGINES = {"lucent": "LUCENT", "workbench": "BLENDER_WORKBENCH", "eevee": "BLENDER_EEVEE"}
 LABELS = {"lucent": "Lucent", "workbench": "Workbench", "eevee": "EEVEE"}
@@ -77,7 +77,7 @@ def parse_engines(text):
 
 
 def load_lucent_from(root):
-    """Like lucent_dev.load_lucent, from another source tree (e.g. a scratch copy)."""
+    """Like devkit.load.load_lucent, from another source tree (e.g. a scratch copy)."""
     root = Path(root).resolve()
     init = root / "addon" / "__init__.py"
     if not init.is_file():
@@ -88,8 +88,7 @@ def load_lucent_from(root):
     module = importlib.util.module_from_spec(spec)
     sys.modules["lucent"] = module
     spec.loader.exec_module(module)
-    module.register()
-    module._lucent_registered = True
+    register_until_exit(module)
     return module
 
 

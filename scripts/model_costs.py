@@ -53,7 +53,7 @@ MODELS = {
 
 
 def fragment_source(expression, evals):
-    from lucent.core.shader_library import join_sources
+    from lucent.core.shader_sources import join_sources
 
     main = f"""
 void main()
@@ -80,7 +80,7 @@ def time_models(width, height, evals, draws, repeats):
     import gpu
     from gpu_extras.batch import batch_for_shader
 
-    from lucent.core.shader_library import join_sources
+    from lucent.core.shader_sources import join_sources
 
     target = gpu.types.GPUTexture((width, height), format="RGBA32F")
     framebuffer = gpu.types.GPUFrameBuffer(color_slots=(target,))

@@ -6,7 +6,7 @@
    standing on the ground, for contact) over a ground plane under a sun 40 degrees from the
    zenith, seen by an orthographic top camera (WIDTH x WIDTH px, 1 AA sample, so each pixel
    is one sample at its centre). The exact hard shadow is the union of the casters' convex
-   hulls projected along the sun onto z = 0 (blend_tests/test_shadow_maps.py helpers).
+   hulls projected along the sun onto z = 0 (devkit/polygons.py).
    Ground pixels are those outside every caster's top-view footprint (and >= 1 px from it);
    a ground pixel is "rendered shadowed" when its red channel is below half the lit value.
    Reported: misclassified ground pixels farther than 1.5 px from the exact outline ("far"),
@@ -280,7 +280,7 @@ def sweep(sizes, filters, biases, width, folder, stats, repeats=2):
 
 def shadowed_lights(scene):
     """(lights given shadow layers, lights asking for shadows) in the frame plan of `scene`."""
-    from lucent.core.frame_plan import plan_frame
+    from lucent.core.plan import plan_frame
     from lucent.snapshot import SnapshotBuilder
     from lucent.snapshot.builder import render_settings
     from lucent.snapshot.camera import border_rect, camera_from_object, render_size

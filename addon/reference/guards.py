@@ -10,6 +10,9 @@ from pathlib import Path
 
 import numpy as np
 
+from ..core.shader_sources import shader_dir as _shader_dir
+from ..core.shader_sources import shader_path
+
 # `#define NAME NUMBER`, optionally parenthesised, with a GLSL float suffix and a trailing
 # comment. Anything else (function-like macros, expressions) is not a constant and is skipped.
 _DEFINE = re.compile(
@@ -21,15 +24,8 @@ _DEFINE = re.compile(
 
 
 def shader_dir() -> Path:
-    """The `shaders/` folder, found as addon/core/shader_library.shader_dir finds it.
-
-    Not imported from there: shader_library imports `gpu`, and the twins must load without it.
-    """
-    here = Path(__file__).resolve().parent.parent
-    for candidate in (here / "shaders", here.parent / "shaders"):
-        if candidate.is_dir():
-            return candidate
-    raise FileNotFoundError(f"Lucent shader folder not found next to {here}")
+    """The `shaders/` folder (core/shader_sources.py, which imports no gpu)."""
+    return _shader_dir()
 
 
 def parse_defines(text: str, prefix: str = "LUCENT_") -> dict:
@@ -51,7 +47,7 @@ def parse_defines(text: str, prefix: str = "LUCENT_") -> dict:
 
 
 def load_defines(file_name: str, prefix: str = "LUCENT_") -> dict:
-    return parse_defines((shader_dir() / file_name).read_text(), prefix)
+    return parse_defines(shader_path(file_name).read_text(), prefix)
 
 
 def _require(defines: dict, name: str, file_name: str):

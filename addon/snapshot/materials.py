@@ -5,6 +5,7 @@ import zlib
 
 import numpy as np
 
+from ..core.models import model_setting_names
 from ..core.scene_data import MaterialData, TextureData
 
 MISSING_TEXTURE_COLOR = (1.0, 0.0, 1.0, 1.0)  # Blender's colour for an image it cannot load
@@ -44,22 +45,6 @@ def extract_image(image, warnings) -> TextureData | None:
     return TextureData(key=f"{image.name_full}:{zlib.adler32(pixels.tobytes()):08x}", pixels=pixels)
 
 
-_MODEL_SETTINGS = (
-    "diffuse_model",
-    "specular_model",
-    "shading_method",
-    "diffuse_weight",
-    "specular_weight",
-    "roughness",
-    "minnaert_m",
-    "exponent",
-    "ward_sigma",
-    "ward_sigma_x",
-    "ward_sigma_y",
-    "ward_exact",
-    "energy_normalized",
-    "per_vertex_half_vector",
-)
 MAX_EXPONENT = 1.0e4  # the Blinn-Phong exponent of Principled roughness 0 is capped here
 
 
@@ -97,10 +82,13 @@ def _principled_models(data, node):
 
 
 def _lucent_models(data, settings):
-    for name in _MODEL_SETTINGS:
-        setattr(data, name, getattr(settings, name))
-    data.specular_color = tuple(settings.specular_color)
-    data.anisotropy_direction = tuple(settings.anisotropy_direction)
+    for name in model_setting_names():
+        value = getattr(settings, name)
+        setattr(
+            data,
+            name,
+            tuple(value) if hasattr(value, "__len__") and not isinstance(value, str) else value,
+        )
 
 
 def extract_material(material, textures, warnings) -> MaterialData:

@@ -1,0 +1,249 @@
+"""Every std140 uniform block the shaders read: its GLSL struct and its packer, from one
+description, with the array sizes taken from limits.py. Pure NumPy.
+
+Members are vec4 or mat4 only, so std140 adds no padding and a block is its members' floats
+in order; `Std140Block.pack` fills them by name (column-major matrices, as GLSL reads them).
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import models
+from .limits import MAX_LIGHTS, MAX_SHADOW_LAYERS
+
+_WIDTH = {"vec4": 4, "mat4": 16}
+
+
+@dataclass(frozen=True)
+class Member:
+    glsl_type: str  # vec4 | mat4
+    name: str
+    count: int = 0  # array length; 0: a single value
+    comment: str = ""
+
+    @property
+    def shape(self) -> tuple:
+        width = _WIDTH[self.glsl_type]
+        return (self.count, width) if self.count else (width,)
+
+
+@dataclass(frozen=True)
+class Std140Block:
+    name: str
+    members: tuple
+
+    def typedef(self) -> str:
+        lines = []
+        for m in self.members:
+            array = f"[{m.count}]" if m.count else ""
+            comment = f" /* {m.comment} */" if m.comment else ""
+            lines.append(f"  {m.glsl_type} {m.name}{array};{comment}\n")
+        return f"struct {self.name} {{\n" + "".join(lines) + "};\n"
+
+    def zeros(self) -> dict:
+        return {m.name: np.zeros(m.shape, np.float32) for m in self.members}
+
+    def pack(self, values: dict) -> np.ndarray:
+        """float32 block from {member: array of its shape}; missing members are zero."""
+        unknown = set(values) - {m.name for m in self.members}
+        if unknown:
+            raise KeyError(f"{self.name} has no member {sorted(unknown)}")
+        parts = []
+        for m in self.members:
+            value = values.get(m.name)
+            part = np.zeros(m.shape, np.float32) if value is None else np.asarray(value, np.float32)
+            if part.shape != m.shape:
+                raise ValueError(f"{self.name}.{m.name}: shape {part.shape}, expected {m.shape}")
+            parts.append(part.ravel())
+        return np.concatenate(parts)
+
+
+def gl_matrix(m) -> np.ndarray:
+    """Column-major float32, as GLSL reads a mat4 (and uniform_float expects)."""
+    return np.asarray(m, dtype=np.float32).T.ravel()
+
+
+# -- per AA sample: the camera, jittered, and the eye for view-dependent models ---------------
+
+FRAME = Std140Block(
+    "FrameBlock",
+    (
+        Member("mat4", "view_matrix"),
+        Member("mat4", "view_projection_matrix"),
+        Member("vec4", "camera_position", comment="w: 1 perspective, 0 orthographic"),
+        Member("vec4", "camera_forward"),
+    ),
+)
+
+
+def pack_frame(camera, view_projection) -> np.ndarray:
+    camera_to_world = np.linalg.inv(np.asarray(camera.view_matrix, dtype=np.float64))
+    position = np.append(camera_to_world[:3, 3], 0.0 if camera.is_orthographic else 1.0)
+    forward = np.append(-camera_to_world[:3, 2] / np.linalg.norm(camera_to_world[:3, 2]), 0.0)
+    return FRAME.pack(
+        {
+            "view_matrix": gl_matrix(camera.view_matrix),
+            "view_projection_matrix": gl_matrix(view_projection),
+            "camera_position": position.astype(np.float32),
+            "camera_forward": forward.astype(np.float32),
+        }
+    )
+
+
+# -- the frame's lights (shaders/lighting/lights.glsl) ---------------------------------------
+
+KIND_CODES = {"POINT": 0, "SUN": 1, "SPOT": 2, "AREA": 3}
+_LIGHT_ARRAYS = ("position_kind", "axis", "intensity", "shape", "spot_x", "spot_y", "spot_z")
+LIGHTS = Std140Block(
+    "LightBlock",
+    tuple(Member("vec4", name, MAX_LIGHTS) for name in _LIGHT_ARRAYS)
+    + (Member("vec4", "ambient_count", comment="rgb: world radiance, w: light count"),),
+)
+
+
+def pack_lights(lights, ambient) -> np.ndarray:
+    if len(lights) > MAX_LIGHTS:
+        raise ValueError(f"{len(lights)} lights, at most {MAX_LIGHTS} per frame")
+    v = LIGHTS.zeros()
+    for i, light in enumerate(lights):
+        v["position_kind"][i, :3] = light.position
+        v["position_kind"][i, 3] = KIND_CODES[light.kind]
+        v["axis"][i, :3] = light.axis
+        v["axis"][i, 3] = light.soft_radius_sq
+        v["intensity"][i, :3] = light.intensity
+        v["shape"][i, :2] = (light.spot_cos_half, light.spot_smooth)
+        v["spot_x"][i, :3], v["spot_y"][i, :3], v["spot_z"][i, :3] = light.spot_frame
+    v["ambient_count"][:3] = ambient
+    v["ambient_count"][3] = len(lights)
+    return LIGHTS.pack(v)
+
+
+# -- one material's parameters (shaders/lighting/shading.glsl, generated in variant.py) ------
+
+MATERIAL = Std140Block(
+    "MaterialBlock",
+    (
+        Member("vec4", "base_color", comment="rgb: diffuse colour where no texture is linked"),
+        Member("vec4", "specular_color", comment="rgb"),
+        Member("vec4", "weights", comment="x kd, y ks, z exponent n, w Minnaert m"),
+        Member("vec4", "roughness", comment="x Oren-Nayar A, y Oren-Nayar B, z Ward sigma"),
+        Member("vec4", "anisotropy", comment="x Ward sigma_x, y Ward sigma_y"),
+        Member("vec4", "anisotropy_direction", comment="xyz object space: T = N x direction"),
+    ),
+)
+
+
+def pack_material(material) -> np.ndarray:
+    """Base colour, then every model parameter into the slot models.PARAMETERS gives it."""
+    v = MATERIAL.zeros()
+    v["base_color"][:3] = material.base_color[:3]
+    for parameter in models.PARAMETERS.values():
+        if parameter.slot is None:
+            continue
+        member, first = parameter.slot
+        values = parameter.components(getattr(material, parameter.name))
+        v[member][first : first + len(values)] = values
+    return MATERIAL.pack(v)
+
+
+# -- shadow maps (shaders/shadows/shadows.glsl) ------------------------------------------------
+
+SHADOW = Std140Block(
+    "ShadowBlock",
+    (
+        Member("mat4", "layer_matrix", MAX_SHADOW_LAYERS),
+        Member("vec4", "layer_origin", MAX_SHADOW_LAYERS, "w: 1 perspective, 0 orthographic"),
+        Member(
+            "vec4",
+            "layer_axis",
+            MAX_SHADOW_LAYERS,
+            "w: texel world size (at distance 1 if perspective)",
+        ),
+        Member(
+            "vec4", "light_layers", MAX_LIGHTS, "x first layer (-1 none), y count, z light radius"
+        ),
+        Member("vec4", "cascade_far", MAX_LIGHTS, "sun cascades: each one's far view depth"),
+        Member("vec4", "bias", comment="x constant, y slope, z normal offset (texels), w size"),
+        Member("vec4", "filter_params", comment="x kernel radius (texels)"),
+    ),
+)
+# What a cleared shadow-map texel holds: no caster, lit (shadows.glsl LUCENT_SHADOW_CLEAR).
+SHADOW_CLEAR = 1.0e30
+
+
+def pack_shadow(layout, lights, settings) -> np.ndarray:
+    v = SHADOW.zeros()
+    for i, layer in enumerate(layout.layers):
+        v["layer_matrix"][i] = gl_matrix(layer.view_projection)
+        v["layer_origin"][i] = (*layer.origin, 1.0 if layer.perspective else 0.0)
+        v["layer_axis"][i] = (*layer.axis, layer.texel_scale)
+    v["light_layers"][:, 0] = -1.0
+    for light_index, first in layout.first_layer.items():
+        light = lights[light_index]
+        radius = light.angular_radius if light.kind == "SUN" else light.radius
+        v["light_layers"][light_index, :3] = (first, layout.layer_count[light_index], radius)
+    v["cascade_far"][:] = SHADOW_CLEAR
+    for light_index, (far, _empty) in layout.cascade_far.items():
+        v["cascade_far"][light_index, : len(far)] = far
+    v["bias"][:] = (
+        settings.shadow_bias_constant,
+        settings.shadow_bias_slope,
+        settings.shadow_normal_offset,
+        layout.size,
+    )
+    v["filter_params"][0] = settings.shadow_kernel_radius
+    return SHADOW.pack(v)
+
+
+SHADOW_PASS = Std140Block(
+    "ShadowPassBlock",
+    (
+        Member("mat4", "view_projection"),
+        Member("vec4", "origin", comment="w: 1 perspective, 0 orthographic"),
+        Member("vec4", "axis"),
+    ),
+)
+
+
+def pack_shadow_pass(layer) -> np.ndarray:
+    return SHADOW_PASS.pack(
+        {
+            "view_projection": gl_matrix(layer.view_projection),
+            "origin": (*layer.origin, 1.0 if layer.perspective else 0.0),
+            "axis": (*layer.axis, 0.0),
+        }
+    )
+
+
+# -- planar projected shadows (shaders/shadows/planar_shadow_*.glsl) --------------------------
+
+PLANAR_PASS = Std140Block(
+    "PlanarPassBlock",
+    (
+        Member("mat4", "view_projection"),
+        Member("vec4", "plane", comment="n.x + d = 0, n unit"),
+        Member("vec4", "light", comment="(position, 1) or (-direction, 0)"),
+    ),
+)
+
+
+def homogeneous_light(light) -> np.ndarray:
+    if light.kind == "SUN":
+        return np.append(-np.asarray(light.axis, dtype=np.float64), 0.0)
+    return np.append(np.asarray(light.position, dtype=np.float64), 1.0)
+
+
+def pack_planar_pass(view_projection, plane, light) -> np.ndarray:
+    """The plane is flipped to face the light, so P.L > 0."""
+    light_h = homogeneous_light(light)
+    plane = np.asarray(plane, dtype=np.float64)
+    if plane @ light_h < 0.0:
+        plane = -plane
+    return PLANAR_PASS.pack(
+        {
+            "view_projection": gl_matrix(view_projection),
+            "plane": plane.astype(np.float32),
+            "light": light_h.astype(np.float32),
+        }
+    )

@@ -1,0 +1,91 @@
+"""Runs a frame graph: each node by the GPU pass of its kind, in order, with per-pass timing,
+skipping, cancellation between AA samples, progress after each, and the stats."""
+
+import time
+from functools import cached_property
+
+import gpu
+import numpy as np
+
+from ..blocks import pack_lights, pack_shadow
+from ..surface.draws import prepare_draws
+
+
+class FrameContext:
+    """What the passes of one frame share. GPU objects several passes need (the prepared
+    draws, the light and shadow blocks) are made on first use, so a frame whose graph has no
+    pass that needs them never makes them."""
+
+    def __init__(self, renderer, graph, snapshot, camera, settings):
+        self.renderer = renderer
+        self.graph = graph
+        self.frame = graph.frame
+        self.snapshot = snapshot
+        self.camera = camera
+        self.settings = settings
+        self.draw_calls = 0
+        self.skipped = []  # [{"name", "reason"}]
+        self._provided = {}  # persistent targets, given by the passes that keep them
+
+    def provide(self, name, texture):
+        self._provided[name] = texture
+
+    def texture(self, name):
+        provided = self._provided.get(name)
+        return provided if provided is not None else self.renderer.targets.texture(name)
+
+    def framebuffer(self, depth=None, colors=()):
+        return self.renderer.targets.framebuffer(depth, colors)
+
+    def skip(self, node, reason):
+        self.skipped.append({"name": node.name, "reason": reason})
+        return None
+
+    @cached_property
+    def draws(self) -> list:
+        return prepare_draws(self.renderer, self.snapshot, self.frame.draws)
+
+    @cached_property
+    def light_ubo(self):
+        return gpu.types.GPUUniformBuf(pack_lights(self.snapshot.lights, self.snapshot.world_color))
+
+    @cached_property
+    def shadows(self):
+        """(ShadowBlock ubo, atlas) where the frame has shadow maps, else None."""
+        layout = self.frame.shadows
+        if not layout.layers:
+            return None
+        block = pack_shadow(layout, self.snapshot.lights, self.settings)
+        return gpu.types.GPUUniformBuf(block), self.texture("shadow_atlas")
+
+    @cached_property
+    def background(self) -> tuple:
+        # Premultiplied alpha: a transparent film shows nothing, not the world colour.
+        if self.settings.film_transparent:
+            return (0.0, 0.0, 0.0, 0.0)
+        return (*np.asarray(self.snapshot.world_color, dtype=np.float32)[:3], 1.0)
+
+
+def execute(graph, ctx, pass_for, *, progress=None, should_stop=None, sync=False):
+    """Run `graph`; returns (cancelled, [{"name", "ms"}] of the passes that ran).
+
+    GPU calls return before the work is done, so with `sync` each pass ends with a
+    one-pixel readback of what it drew, which waits for it (real per-pass times)."""
+    timings, current = [], None
+    nodes = graph.nodes
+    for i, node in enumerate(nodes):
+        if node.sample is not None and node.sample != current:
+            if should_stop is not None and should_stop():
+                return True, timings
+            current = node.sample
+        start = time.perf_counter()
+        framebuffer = pass_for(node.kind).execute(node, ctx)
+        if framebuffer is not None:
+            if sync:
+                with framebuffer.bind():
+                    framebuffer.read_color(0, 0, 1, 1, 4, 0, "FLOAT")
+            timings.append({"name": node.name, "ms": 1000.0 * (time.perf_counter() - start)})
+        ends_sample = i + 1 == len(nodes) or nodes[i + 1].sample != node.sample
+        if node.sample is not None and ends_sample and progress is not None:
+            progress((node.sample + 1) / graph.samples)
+    return False, timings

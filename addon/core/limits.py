@@ -1,0 +1,30 @@
+"""Every fixed limit of the renderer, in one place. The uniform blocks (blocks.py), the GLSL
+unrolled per slot (variant.py) and the planning rules all read these names, so raising one
+changes every place that depends on it; test_limits.py checks what the GPU allows."""
+
+# Lights in the LightBlock arrays (one frame).
+MAX_LIGHTS = 64
+# Frames with at most this many lights get a surface shader with the light loop unrolled and
+# each light's kind a constant (llvmpipe has no real branching: a loop runs every kind).
+STATIC_LIGHTS_MAX = 16
+# Lights whose Blinn-Phong half vector can be interpolated from the vertices (one varying each,
+# thesis 6.6.2); further lights use the exact per-pixel H.
+VERTEX_HALF_MAX = 4
+
+# Layers of the shadow atlas (one R32F array texture): a spot or a sun cascade takes one,
+# a point light six.
+MAX_SHADOW_LAYERS = 48
+# Sun cascades per light (ShadowBlock.cascade_far holds one vec4 of far depths per light).
+MAX_CASCADES = 4
+# Lights shadowed through screen-space masks (shadow volumes, planar shadows): one sampler each.
+MASK_LIGHTS_MAX = 4
+
+# AA samples summed by one accumulate pass: one sampler each.
+ACCUMULATE_BATCH = 8
+
+# The sampler units of the surface shader: base texture, shadow atlas, then the masks.
+SURFACE_SAMPLER_BASE_TEXTURE = 0
+SURFACE_SAMPLER_SHADOW_ATLAS = 1
+SURFACE_SAMPLER_FIRST_MASK = 2
+# The GL minimum of fragment texture units; every shader must stay within it.
+MIN_FRAGMENT_SAMPLERS = 16

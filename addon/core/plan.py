@@ -1,0 +1,152 @@
+"""Planning: the snapshot and the settings become the frame graph, before any GPU work.
+
+This is the one place where "skip what the scene does not need" is decided. It works in two
+steps, both pure NumPy:
+1. the frame's data (FramePlan): visible instances, the shadow methods' plans, the shadow-map
+   layout and the draws with their shader variants;
+2. the graph: each planning rule adds the nodes of its passes. FRAME_RULES run once, before
+   the samples; SAMPLE_RULES once per AA sample, in order (a sample's masks, then its
+   surfaces); POST_RULES once after the last sample (post-processing plugs in there).
+A rule sees the graph, the FramePlan and the settings; a pass nobody needs is a node no rule
+adds, so it costs nothing and allocates nothing. Planning never imports a pass module.
+"""
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .aa_pattern import sample_offsets
+from .blocks import KIND_CODES
+from .culling import visible_mask
+from .graph.frame_graph import FrameGraph
+from .limits import MAX_SHADOW_LAYERS
+from .shadows.map_plan import (
+    SHADOW_ATLAS,
+    ShadowLayout,
+    plan_shadow_maps,
+    plan_shadows,
+    world_boxes,
+)
+from .shadows.planar_plan import PlanarPlan, plan_planar, plan_planar_masks
+from .shadows.volume_plan import VolumePlan, plan_volume_masks, plan_volumes
+from .surface.surface_plan import plan_camera_depth, plan_draws, plan_sample
+from .variant import SurfaceVariant
+
+
+@dataclass
+class FramePlan:
+    """What the passes of one frame share: decided once, read by the nodes' passes."""
+
+    draws: list = field(default_factory=list)  # [DrawItem], nearest first
+    sample_offsets: np.ndarray = None  # (samples, 2) sub-pixel offsets in pixels
+    culled_count: int = 0
+    triangle_count: int = 0
+    shadows: ShadowLayout = None
+    volumes: VolumePlan = None  # shadow_method VOLUME only
+    planar: PlanarPlan = None  # shadow_method PLANAR only
+    warnings: list = field(default_factory=list)
+
+    @property
+    def mask_lights(self) -> list:
+        """Lights shadowed through screen-space masks (volumes or planar), in mask order."""
+        if self.volumes is not None:
+            return sorted(self.volumes.volumes)
+        if self.planar is not None:
+            return list(self.planar.lights)
+        return []
+
+
+def _visible(snapshot, camera):
+    instances = snapshot.instances
+    if not instances:
+        return np.zeros(0, dtype=bool), np.zeros(0, dtype=bool)
+    meshes = [snapshot.meshes[i.mesh_key] for i in instances]
+    visible = visible_mask(
+        np.array([m.bounds_min for m in meshes]),
+        np.array([m.bounds_max for m in meshes]),
+        np.array([i.matrix_world for i in instances]),
+        camera.projection_matrix @ camera.view_matrix,
+    )
+    seen = np.array([i.visible_camera for i in instances], dtype=bool) & visible
+    return visible, seen
+
+
+def _shadow_plans(frame, snapshot, camera, settings, seen):
+    """The shadow methods' plans, then the map layout (which lights and casters get maps)."""
+    casters_for = None
+    if settings.shadow_method == "VOLUME" and snapshot.instances:
+        boxes = world_boxes(snapshot, range(len(snapshot.instances))).reshape(-1, 3)
+        radius = float(np.linalg.norm(boxes.max(axis=0) - boxes.min(axis=0))) + 1.0
+        frame.volumes = plan_volumes(snapshot, camera.is_orthographic, radius)
+        frame.warnings.extend(frame.volumes.warnings)
+        casters_for = frame.volumes.map_casters
+    if settings.shadow_method == "PLANAR":
+        frame.planar = plan_planar(snapshot, np.flatnonzero(seen))
+        frame.warnings.extend(frame.planar.warnings)
+        casters_for = {}  # planar shadows replace the maps
+    frame.shadows = plan_shadows(
+        snapshot,
+        camera.projection_matrix @ camera.view_matrix,
+        np.flatnonzero(seen),
+        settings.shadow_map_size,
+        casters_for,
+        camera.view_matrix,
+    )
+    if frame.shadows.dropped:
+        frame.warnings.append(
+            f"the shadow atlas holds {MAX_SHADOW_LAYERS} maps; these lights cast no shadows: "
+            + ", ".join(frame.shadows.dropped)
+        )
+
+
+def plan_frame_data(snapshot, camera, settings) -> FramePlan:
+    frame = FramePlan()
+    visible, seen = _visible(snapshot, camera)
+    frame.culled_count = int((~visible).sum())
+    _shadow_plans(frame, snapshot, camera, settings, seen)
+    mapped = bool(frame.shadows.layers)
+    light_kinds = tuple(KIND_CODES[light.kind] for light in snapshot.lights)
+    mask_lights = frame.mask_lights
+
+    def variant_for(index, material):
+        variant = SurfaceVariant.for_material(material)
+        # Planar shadows fall on marked receivers only.
+        if frame.planar is None or index in frame.planar.receivers:
+            variant = variant.with_shadows(
+                settings.shadow_filter if mapped else None,
+                settings.shadow_kernel_radius,
+                mask_lights,
+            )
+        return variant.with_lights(light_kinds)
+
+    frame.draws = plan_draws(snapshot, seen, camera, variant_for)
+    frame.triangle_count = sum(d.triangle_count for d in frame.draws)
+    # Nothing to draw: every AA sample would be the same flat background, so one.
+    samples = max(1, int(settings.aa_samples)) if frame.draws else 1
+    frame.sample_offsets = sample_offsets(samples, settings.filter_size)
+    return frame
+
+
+# Planning rules, in the order their passes run. Each is `rule(graph, frame, settings)`
+# (SAMPLE_RULES also get the sample index; a mask rule returns the masks it writes).
+FRAME_RULES = (plan_shadow_maps, plan_camera_depth)
+MASK_RULES = (plan_volume_masks, plan_planar_masks)
+POST_RULES = ()
+
+
+def plan_frame(snapshot, camera, settings) -> FrameGraph:
+    frame = plan_frame_data(snapshot, camera, settings)
+    samples = len(frame.sample_offsets)
+    graph = FrameGraph(width=camera.width, height=camera.height, samples=samples, frame=frame)
+    for rule in FRAME_RULES:
+        rule(graph, frame, settings)
+    atlas = (SHADOW_ATLAS,) if SHADOW_ATLAS in graph.targets else ()
+    for sample in range(samples):
+        masks = ()
+        for rule in MASK_RULES:
+            masks += rule(graph, frame, settings, sample)
+        plan_sample(graph, frame, settings, sample, reads=(*atlas, *masks))
+    for rule in POST_RULES:
+        rule(graph, frame, settings)
+    graph.validate()
+    return graph

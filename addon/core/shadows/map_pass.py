@@ -1,0 +1,129 @@
+"""The shadow-map pass: renders the layers a ShadowLayout asks for into one R32F array texture
+(the shadow atlas, which this pass owns) that the surface shaders read (shadows/shadows.glsl).
+
+The atlas is kept between frames, redraws and final renders: when neither the layers'
+matrices nor any caster (geometry checksum or transform) changed, every layer's pass is
+skipped (a material-only edit, or re-rendering a still, costs nothing).
+"""
+
+import gpu
+import numpy as np
+
+from ..blocks import SHADOW_CLEAR, SHADOW_PASS, pack_shadow_pass
+from ..culling import visible_mask
+from ..errors import LucentError
+from ..graph.gpu_pass import GpuPass
+from ..shader_sources import join_sources
+from .map_plan import SHADOW_ATLAS
+
+
+def shadow_pass_info() -> gpu.types.GPUShaderCreateInfo:
+    iface = gpu.types.GPUStageInterfaceInfo("lucent_shadow_iface")
+    iface.smooth("VEC3", "v_shadow_world")
+    info = gpu.types.GPUShaderCreateInfo()
+    info.vertex_in(0, "VEC3", "position")
+    info.vertex_out(iface)
+    info.push_constant("MAT4", "model_matrix")
+    info.typedef_source(SHADOW_PASS.typedef())
+    info.uniform_buf(0, "ShadowPassBlock", "shadow_pass")
+    info.fragment_out(0, "FLOAT", "out_distance")
+    info.vertex_source(join_sources(["shadows/shadow_depth_vert.glsl"]))
+    info.fragment_source(join_sources(["shadows/shadow_depth_frag.glsl"]))
+    return info
+
+
+def layout_signature(snapshot, layout) -> tuple:
+    """What the atlas holds: the layers' matrices and empty faces, and every caster's geometry
+    and transform."""
+    casters = sorted({c for layer in layout.layers for c in layer.casters})
+    return (
+        layout.size,
+        tuple(layer.view_projection.tobytes() for layer in layout.layers),
+        tuple(sorted((k, tuple(v)) for k, v in layout.skipped_faces.items())),
+        tuple(layer.casters for layer in layout.layers),
+        tuple(
+            (
+                snapshot.meshes[snapshot.instances[i].mesh_key].checksum,
+                snapshot.instances[i].matrix_world.tobytes(),
+            )
+            for i in casters
+        ),
+    )
+
+
+class ShadowMapPass(GpuPass):
+    kind = "shadow_map"
+
+    def __init__(self, renderer):
+        super().__init__(renderer)
+        self.atlas = None
+        self._depth = None
+        self._shape = None
+        self._signature = None
+        self._reused = False
+
+    def free(self):
+        self.atlas = self._depth = self._shape = self._signature = None
+
+    def _ensure(self, size, layers):
+        if self._shape != (size, layers):
+            self.atlas = self._depth = None
+            try:
+                self.atlas = gpu.types.GPUTexture((size, size), layers=layers, format="R32F")
+                self._depth = gpu.types.GPUTexture((size, size), format="DEPTH_COMPONENT32F")
+            except Exception as exc:
+                raise LucentError(
+                    f"could not allocate {layers} shadow maps of {size}x{size}: {exc}"
+                ) from exc
+            self._shape = (size, layers)
+            self._signature = None
+
+    def execute(self, node, ctx):
+        layout = ctx.frame.shadows
+        if node.layer == 0:
+            self._ensure(layout.size, max(len(layout.layers), 1))
+            signature = layout_signature(ctx.snapshot, layout)
+            self._reused = signature == self._signature
+            self._signature = signature
+        ctx.provide(SHADOW_ATLAS, self.atlas)
+        if self._reused:
+            return ctx.skip(node, "the atlas already holds these maps")
+        fb = gpu.types.GPUFrameBuffer(
+            depth_slot=self._depth, color_slots=({"texture": self.atlas, "layer": node.layer},)
+        )
+        with fb.bind():
+            fb.clear(color=(SHADOW_CLEAR, 0, 0, 0), depth=1.0)
+            if node.empty_face:
+                return ctx.skip(node, "no caster in this face: cleared")
+            self._draw_layer(ctx, layout.layers[node.layer])
+        return fb
+
+    def _draw_layer(self, ctx, layer):
+        snapshot = ctx.snapshot
+        shader = self.renderer.shaders.get(("shadow_pass",), shadow_pass_info)
+        casters = layer.casters
+        meshes = [snapshot.meshes[snapshot.instances[i].mesh_key] for i in casters]
+        seen = visible_mask(
+            np.array([m.bounds_min for m in meshes]),
+            np.array([m.bounds_max for m in meshes]),
+            np.array([snapshot.instances[i].matrix_world for i in casters]),
+            layer.view_projection,
+        )
+        ubo = gpu.types.GPUUniformBuf(pack_shadow_pass(layer))
+        gpu.state.depth_test_set("LESS_EQUAL")
+        gpu.state.depth_mask_set(True)
+        try:
+            shader.bind()
+            shader.uniform_block("shadow_pass", ubo)
+            for caster, mesh, visible in zip(casters, meshes, seen, strict=True):
+                if not visible:
+                    continue
+                gpu_mesh = self.renderer.meshes.get(mesh)
+                model = np.asarray(snapshot.instances[caster].matrix_world, np.float32)
+                shader.uniform_float("model_matrix", model.T.ravel().tolist())
+                for _slot, batch, _count in gpu_mesh.batches:
+                    batch.draw(shader)
+                    ctx.draw_calls += 1
+        finally:
+            gpu.state.depth_test_set("NONE")
+            gpu.state.depth_mask_set(False)

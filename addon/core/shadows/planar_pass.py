@@ -1,0 +1,93 @@
+"""The planar-shadow pass (Blinn 1988, thesis 7.2.1; planned in planar_plan.py): per AA
+sample, the receivers' depth, then every caster flattened onto each receiver's plane into the
+light's screen-space shadow mask. Anti-shadows (casters behind the plane or beyond a point
+light) are rejected in the shader."""
+
+import gpu
+
+from ..aa_pattern import jitter_projection
+from ..blocks import PLANAR_PASS, gl_matrix, pack_frame, pack_planar_pass
+from ..graph.gpu_pass import GpuPass
+from ..shader_sources import join_sources
+from ..surface.draws import depth_only, draw_surfaces
+from ..variant import DEPTH_ONLY
+from .screen_masks import MASK_DEPTH, shadow_mask
+
+# Window-depth tolerance between the flattened caster and the receiver it lies on: both are
+# the same plane, so they differ by rounding (~1e-7); 1e-5 still rejects anything 0.1 mm off
+# the plane at 10 m with a 0.1 m near clip.
+PLANAR_DEPTH_EPSILON = 1.0e-5
+
+
+def planar_pass_info() -> gpu.types.GPUShaderCreateInfo:
+    iface = gpu.types.GPUStageInterfaceInfo("lucent_planar_iface")
+    iface.smooth("FLOAT", "v_side")
+    info = gpu.types.GPUShaderCreateInfo()
+    info.define("LUCENT_PLANAR_DEPTH_EPSILON", repr(PLANAR_DEPTH_EPSILON))
+    info.vertex_in(0, "VEC3", "position")
+    info.vertex_out(iface)
+    info.push_constant("MAT4", "model_matrix")
+    info.typedef_source(PLANAR_PASS.typedef())
+    info.uniform_buf(0, "PlanarPassBlock", "planar_pass")
+    info.sampler(0, "DEPTH_2D", "receiver_depth")
+    info.fragment_out(0, "FLOAT", "out_mask")
+    info.vertex_source(join_sources(["shadows/planar_shadow_vert.glsl"]))
+    info.fragment_source(join_sources(["shadows/planar_shadow_frag.glsl"]))
+    return info
+
+
+class PlanarMaskPass(GpuPass):
+    kind = "planar_shadow_mask"
+
+    def execute(self, node, ctx):
+        camera, graph, planar, snapshot = ctx.camera, ctx.graph, ctx.frame.planar, ctx.snapshot
+        projection = jitter_projection(
+            camera.projection_matrix, node.offset, graph.width, graph.height
+        )
+        view_projection = projection @ camera.view_matrix
+        receivers = [
+            d
+            for d in depth_only(self.renderer, ctx.draws, DEPTH_ONLY)
+            if d.instance_index in planar.receivers
+        ]
+        frame_ubo = gpu.types.GPUUniformBuf(pack_frame(camera, view_projection))
+        shader = self.renderer.shaders.get(("planar_shadow",), planar_pass_info)
+        casters = [
+            (
+                snapshot.instances[i],
+                self.renderer.meshes.get(snapshot.meshes[snapshot.instances[i].mesh_key]),
+            )
+            for i in planar.casters
+        ]
+        depth = ctx.texture(MASK_DEPTH)
+        depth_fb = ctx.framebuffer(depth=MASK_DEPTH)
+        with depth_fb.bind():
+            depth_fb.clear(depth=1.0)
+            draw_surfaces(ctx, receivers, frame_ubo)
+        mask_fb = None
+        for slot, light_index in enumerate(planar.lights):
+            light = snapshot.lights[light_index]
+            mask_fb = ctx.framebuffer(colors=(shadow_mask(slot),))
+            with mask_fb.bind():
+                mask_fb.clear(color=(0.0, 0.0, 0.0, 0.0))
+                gpu.state.blend_set("ADDITIVE_PREMULT")
+                try:
+                    shader.bind()
+                    shader.uniform_sampler("receiver_depth", depth)
+                    for plane in planar.receivers.values():
+                        block = pack_planar_pass(view_projection, plane, light)
+                        if abs(float(block[16:20] @ block[20:24])) < 1e-9:
+                            continue  # the light lies in the plane: no shadow on it
+                        # Keep the buffer alive until the draws below have used it.
+                        ubo = gpu.types.GPUUniformBuf(block)
+                        shader.uniform_block("planar_pass", ubo)
+                        for instance, gpu_mesh in casters:
+                            shader.uniform_float(
+                                "model_matrix", gl_matrix(instance.matrix_world).tolist()
+                            )
+                            for _slot, batch, _count in gpu_mesh.batches:
+                                batch.draw(shader)
+                                ctx.draw_calls += 1
+                finally:
+                    gpu.state.blend_set("NONE")
+        return mask_fb

@@ -1,0 +1,118 @@
+"""The frame's draws resolved to GPU objects once per frame (not per sample), and drawing them.
+
+Every pass that draws the scene's surfaces (the Z pass, the AA samples, the depth under
+shadow volumes and planar shadows) draws these, with its own variant where it needs only depth.
+"""
+
+from dataclasses import dataclass, replace
+
+import gpu
+import numpy as np
+
+from ..blocks import gl_matrix, pack_material
+from ..variant import SurfaceVariant, mask_sampler
+from .surface_plan import DEFAULT_MATERIAL
+from .surface_shader import surface_info
+
+
+@dataclass(frozen=True)
+class PreparedDraw:
+    shader: object
+    variant: SurfaceVariant
+    batch: object
+    model: list
+    normal: list
+    material_ubo: object = None  # None: a holdout (no lighting, no material)
+    texture: object = None
+    flip_winding: bool = False
+    instance_index: int = -1
+
+
+def surface_shader(renderer, variant: SurfaceVariant):
+    return renderer.shaders.get(variant, lambda: surface_info(variant))
+
+
+def prepare_draws(renderer, snapshot, draw_items) -> list:
+    used_textures, prepared = set(), []
+    gpu_meshes, material_ubos = {}, {}
+    for item in draw_items:
+        mesh = snapshot.meshes[item.mesh_key]
+        if item.mesh_key not in gpu_meshes:
+            gpu_meshes[item.mesh_key] = renderer.meshes.get(mesh)
+        batch = next(b for slot, b, _n in gpu_meshes[item.mesh_key].batches if slot == item.slot)
+        instance = snapshot.instances[item.instance_index]
+        material = snapshot.materials.get(item.material_key) or DEFAULT_MATERIAL
+        variant = item.variant
+        texture = None
+        if variant.base_texture:
+            texture = renderer.textures.get(snapshot.textures[material.base_texture])
+            used_textures.add(material.base_texture)
+        ubo = None
+        if not variant.holdout:
+            if material.key not in material_ubos:
+                material_ubos[material.key] = gpu.types.GPUUniformBuf(pack_material(material))
+            ubo = material_ubos[material.key]
+        model = instance.matrix_world
+        try:
+            normal_matrix = np.linalg.inv(model[:3, :3]).T
+        except np.linalg.LinAlgError:
+            normal_matrix = np.zeros((3, 3))  # a zero-scale object: safe_normalize gives 0
+        prepared.append(
+            PreparedDraw(
+                shader=surface_shader(renderer, variant),
+                variant=variant,
+                batch=batch,
+                model=gl_matrix(model).tolist(),
+                normal=gl_matrix(normal_matrix).tolist(),
+                material_ubo=ubo,
+                texture=texture,
+                flip_winding=item.flip_winding,
+                instance_index=item.instance_index,
+            )
+        )
+    renderer.textures.keep_only(used_textures)
+    return prepared
+
+
+def depth_only(renderer, draws, variant: SurfaceVariant) -> list:
+    """The same draws with a depth-writing holdout variant (DEPTH_ONLY or CAMERA_DEPTH)."""
+    shader = surface_shader(renderer, variant)
+    return [
+        replace(d, shader=shader, variant=variant, material_ubo=None, texture=None) for d in draws
+    ]
+
+
+def draw_surfaces(ctx, draws, frame_ubo, *, shadows=None, masks=()):
+    """Draw `draws` with depth test and writes. `shadows`: (ShadowBlock ubo, atlas) for
+    variants that read shadow maps; `masks`: the screen-space shadow masks, in slot order."""
+    gpu.state.depth_test_set("LESS_EQUAL")
+    gpu.state.depth_mask_set(True)
+    current = None
+    try:
+        # Uniforms a variant compiles out (a holdout has no lights) must not be set.
+        for draw in draws:
+            shader, variant = draw.shader, draw.variant
+            if shader is not current:
+                shader.bind()
+                shader.uniform_block("frame_block", frame_ubo)
+                if not variant.holdout:
+                    shader.uniform_block("light_block", ctx.light_ubo)
+                if variant.shadowed:
+                    shader.uniform_block("shadow_block", shadows[0])
+                    shader.uniform_sampler("shadow_atlas", shadows[1])
+                for slot in range(len(variant.mask_lights)):
+                    shader.uniform_sampler(mask_sampler(slot), masks[slot])
+                current = shader
+            shader.uniform_float("model_matrix", draw.model)
+            if draw.material_ubo is not None:
+                shader.uniform_float("normal_matrix", draw.normal)
+                shader.uniform_block("material_block", draw.material_ubo)
+            if draw.texture is not None:
+                shader.uniform_sampler("base_texture", draw.texture)
+            gpu.state.front_facing_set(draw.flip_winding)
+            draw.batch.draw(shader)
+            ctx.draw_calls += 1
+    finally:
+        gpu.state.front_facing_set(False)
+        gpu.state.depth_test_set("NONE")
+        gpu.state.depth_mask_set(False)

@@ -1,0 +1,51 @@
+"""The passes that shade surfaces: one AA sample of every draw (SurfacePass) and the Z pass
+(CameraDepthPass, camera depth at pixel centres)."""
+
+import gpu
+import numpy as np
+
+from ..aa_pattern import jitter_projection
+from ..blocks import pack_frame
+from ..graph.gpu_pass import GpuPass
+from ..variant import CAMERA_DEPTH
+from .draws import depth_only, draw_surfaces
+from .surface_plan import SCENE_DEPTH, Z_PASS, sample_color
+
+BACKGROUND_DEPTH = 1.0e10  # what Cycles writes to the Z pass where no surface is hit
+
+
+class SurfacePass(GpuPass):
+    kind = "surface"
+
+    def execute(self, node, ctx):
+        camera, graph = ctx.camera, ctx.graph
+        view_projection = (
+            jitter_projection(camera.projection_matrix, node.offset, graph.width, graph.height)
+            @ camera.view_matrix
+        )
+        frame_ubo = gpu.types.GPUUniformBuf(pack_frame(camera, view_projection))
+        fb = ctx.framebuffer(depth=SCENE_DEPTH, colors=(sample_color(node.slot),))
+        masks = [ctx.texture(name) for name in node.reads if name.startswith("shadow_mask")]
+        with fb.bind():
+            fb.clear(color=ctx.background, depth=1.0)
+            if ctx.draws:
+                draw_surfaces(ctx, ctx.draws, frame_ubo, shadows=ctx.shadows, masks=masks)
+        return fb
+
+
+class CameraDepthPass(GpuPass):
+    kind = "camera_depth"
+
+    def execute(self, node, ctx):
+        z = ctx.texture(Z_PASS)
+        z.clear(format="FLOAT", value=(BACKGROUND_DEPTH,))
+        fb = ctx.framebuffer(depth=SCENE_DEPTH, colors=(Z_PASS,))
+        camera = ctx.camera
+        frame_ubo = gpu.types.GPUUniformBuf(
+            pack_frame(camera, np.asarray(camera.projection_matrix) @ camera.view_matrix)
+        )
+        with fb.bind():
+            fb.clear(depth=1.0)
+            if ctx.draws:
+                draw_surfaces(ctx, depth_only(self.renderer, ctx.draws, CAMERA_DEPTH), frame_ubo)
+        return fb

@@ -1,0 +1,159 @@
+"""What the surface passes draw and which passes a frame's surfaces need (pure NumPy).
+
+The draws: every visible instance's material ranges, nearest first, each with the
+SurfaceVariant of its material. The nodes: the Z pass (when the view layer asks for Depth),
+one surface pass per AA sample (a background pass when nothing is drawn) and one accumulate
+pass per batch of up to ACCUMULATE_BATCH samples.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..graph.frame_graph import PassNode, TargetSpec
+from ..limits import ACCUMULATE_BATCH
+from ..scene_data import MaterialData
+from ..variant import SurfaceVariant
+
+# What an object without a material renders with (Blender's default grey, Lambert).
+DEFAULT_MATERIAL = MaterialData(key="")
+
+SCENE_DEPTH = "scene_depth"  # the depth buffer of the surface passes
+ACCUMULATION = "accumulation"
+Z_PASS = "z_pass"  # camera depth at pixel centres (the Depth pass)
+
+
+def sample_color(slot: int) -> str:
+    return f"sample_color[{slot}]"
+
+
+@dataclass(frozen=True)
+class DrawItem:
+    instance_index: int
+    mesh_key: tuple
+    material_key: str | None
+    slot: int
+    variant: SurfaceVariant
+    triangle_count: int
+    flip_winding: bool
+
+
+@dataclass(frozen=True, kw_only=True)
+class CameraDepthNode(PassNode):
+    """Camera depth at pixel centres (sample 0 of the AA pattern is not always the centre)."""
+
+    kind = "camera_depth"
+
+
+@dataclass(frozen=True, kw_only=True)
+class SurfaceNode(PassNode):
+    """One AA sample of every draw (or the background alone), into a sample colour target."""
+
+    kind = "surface"
+    slot: int  # which sample_color target
+    offset: tuple  # sub-pixel offset of this sample, in pixels
+
+
+@dataclass(frozen=True, kw_only=True)
+class AccumulateNode(PassNode):
+    """The weighted sum of a batch of sample colours into the accumulation target."""
+
+    kind = "accumulate"
+    count: int
+    weight: float
+    first: bool  # the first batch overwrites the target instead of adding
+
+
+def material_of(snapshot, instance, slot):
+    key = instance.materials[slot] if slot < len(instance.materials) else None
+    return key, snapshot.materials.get(key)
+
+
+def front_to_back(indices, instances, meshes, view_matrix):
+    """Nearest instances first, so the early depth test skips the shading of what they hide
+    (thesis 8; measured 3-5 % of a demo frame on llvmpipe). Stable, so equal depths keep the
+    scene's order and a frame is reproducible."""
+    if len(indices) < 2:
+        return indices
+    centres = np.array(
+        [
+            instances[i].matrix_world
+            @ np.append(0.5 * (meshes[i].bounds_min + meshes[i].bounds_max), 1.0)
+            for i in indices
+        ]
+    )
+    depth = -(centres @ np.asarray(view_matrix).T)[:, 2]
+    return indices[np.argsort(depth, kind="stable")]
+
+
+def plan_draws(snapshot, seen, camera, variant_for):
+    """[DrawItem] of the seen instances, nearest first. `variant_for(index, material)`: the
+    draw's SurfaceVariant (shadows and lights included)."""
+    instances = snapshot.instances
+    meshes = [snapshot.meshes[i.mesh_key] for i in instances]
+    draws = []
+    for index in front_to_back(np.flatnonzero(seen), instances, meshes, camera.view_matrix):
+        instance, mesh = instances[index], meshes[index]
+        flip = bool(np.linalg.det(instance.matrix_world[:3, :3]) < 0.0)
+        for slot, _first, count in mesh.material_ranges:
+            material_key, material = material_of(snapshot, instance, slot)
+            variant = (
+                SurfaceVariant(holdout=True)
+                if instance.holdout
+                else variant_for(int(index), material or DEFAULT_MATERIAL)
+            )
+            draws.append(DrawItem(int(index), mesh.key, material_key, slot, variant, count, flip))
+    return draws
+
+
+# -- planning rules ---------------------------------------------------------------------------
+
+
+def plan_camera_depth(graph, frame, settings):
+    """The Z pass, when the view layer asks for Depth: one cheap depth-only pass at pixel
+    centres, which the antithetic AA pattern skips for even sample counts."""
+    if not settings.use_depth_pass:
+        return
+    graph.declare(Z_PASS, TargetSpec("R32F"))
+    graph.declare(SCENE_DEPTH, TargetSpec("DEPTH_COMPONENT32F"))
+    graph.add(CameraDepthNode(name="depth", writes=(Z_PASS, SCENE_DEPTH)))
+    graph.depth_output = Z_PASS
+
+
+def plan_sample(graph, frame, settings, sample, reads=()):
+    """Sample `sample`'s surface pass, and the accumulate pass that closes its batch.
+    `reads`: what this sample's surfaces read besides the shadow atlas (its shadow masks)."""
+    batch = min(graph.samples, ACCUMULATE_BATCH)
+    slot = sample % batch
+    graph.declare(sample_color(slot), TargetSpec("RGBA32F"))
+    graph.declare(SCENE_DEPTH, TargetSpec("DEPTH_COMPONENT32F"))
+    name = f"{'surface' if frame.draws else 'background'}[{sample}]"
+    graph.add(
+        SurfaceNode(
+            name=name,
+            reads=tuple(reads),
+            writes=(sample_color(slot), SCENE_DEPTH),
+            sample=sample,
+            slot=slot,
+            offset=tuple(float(v) for v in frame.sample_offsets[sample]),
+        )
+    )
+    if graph.samples == 1:
+        graph.color_output = sample_color(0)
+        return
+    if slot == batch - 1 or sample == graph.samples - 1:
+        graph.declare(ACCUMULATION, TargetSpec("RGBA32F"))
+        graph.add(
+            AccumulateNode(
+                name=f"accumulate[{sample // batch}]",
+                # Later batches add to what the earlier ones accumulated.
+                reads=tuple(sample_color(k) for k in range(slot + 1))
+                + (() if sample < batch else (ACCUMULATION,)),
+                writes=(ACCUMULATION,),
+                sample=sample,
+                count=slot + 1,
+                weight=1.0 / graph.samples,
+                first=sample < batch,
+            )
+        )
+        graph.color_output = ACCUMULATION

@@ -1,0 +1,62 @@
+"""GPUShaderCreateInfo of a SurfaceVariant (every binding, varying and source from the
+variant, nothing decided here) and of the accumulate pass."""
+
+import gpu
+
+from ..blocks import FRAME, LIGHTS, MATERIAL, SHADOW
+from ..shader_sources import join_sources
+from ..variant import SurfaceVariant, accumulate_glsl
+
+_TYPEDEFS = {
+    "FrameBlock": FRAME,
+    "LightBlock": LIGHTS,
+    "MaterialBlock": MATERIAL,
+    "ShadowBlock": SHADOW,
+}
+
+
+def surface_info(variant: SurfaceVariant) -> gpu.types.GPUShaderCreateInfo:
+    iface = gpu.types.GPUStageInterfaceInfo("lucent_surface_iface")
+    for interpolation, glsl_type, name in variant.varyings():
+        getattr(iface, interpolation)(glsl_type, name)
+    info = gpu.types.GPUShaderCreateInfo()
+    for name, value in variant.defines().items():
+        info.define(name, value)
+    for location, (glsl_type, name) in enumerate(variant.vertex_inputs()):
+        info.vertex_in(location, glsl_type, name)
+    info.vertex_out(iface)
+    # Per draw: model and normal matrices (112 bytes, within the portable 128 of Vulkan).
+    info.push_constant("MAT4", "model_matrix")
+    info.push_constant("MAT3", "normal_matrix")
+    blocks = variant.uniform_blocks()
+    # One typedef_source call: a second one replaces the first.
+    info.typedef_source("".join(_TYPEDEFS[struct].typedef() for _b, struct, _n in blocks))
+    for binding, struct, name in blocks:
+        info.uniform_buf(binding, struct, name)
+    for unit, sampler_type, name in variant.samplers():
+        info.sampler(unit, sampler_type, name)
+    for location, (glsl_type, name) in enumerate(variant.fragment_outputs()):
+        info.fragment_out(location, glsl_type, name)
+    library, after = variant.library(), variant.after_generated()
+    generated, generated_after = variant.generated_glsl(), variant.generated_after_glsl()
+    for stage, main in (
+        (info.vertex_source, "surface_vert"),
+        (info.fragment_source, "surface_frag"),
+    ):
+        stage(
+            join_sources(library, generated, [*after], generated_after)
+            + join_sources([f"surface/{main}.glsl"])
+        )
+    return info
+
+
+def accumulate_info(count: int) -> gpu.types.GPUShaderCreateInfo:
+    info = gpu.types.GPUShaderCreateInfo()
+    info.vertex_in(0, "VEC2", "corner")
+    info.push_constant("FLOAT", "sample_weight")
+    for i in range(count):
+        info.sampler(i, "FLOAT_2D", f"sample_{i}")
+    info.fragment_out(0, "VEC4", "out_color")
+    info.vertex_source(join_sources(["common/fullscreen_vert.glsl"]))
+    info.fragment_source(join_sources([], accumulate_glsl(count), ["surface/accumulate_frag.glsl"]))
+    return info

@@ -1,0 +1,274 @@
+"""SurfaceVariant: the one description of a surface shader, turned into defines, bindings,
+library files and the GLSL that is generated per slot. Pure Python (the create-info is built
+from it in surface/surface_shader.py), hashable, so it is the shader cache's key.
+
+Generated, not written by hand, so no limit has to be matched between Python and GLSL:
+- the material's model dispatch (material_diffuse / material_specular / tangent frame) from
+  models.py: a shader holds only the models its material uses (thesis 6.5-6.6);
+- one screen-space shadow mask sampler per mask light, and the factor that reads them;
+- one interpolated half vector per light up to limits.VERTEX_HALF_MAX;
+- the accumulate pass's sum over one sampler per AA sample of a batch.
+"""
+
+from dataclasses import dataclass, replace
+
+from . import models
+from .limits import (
+    MASK_LIGHTS_MAX,
+    STATIC_LIGHTS_MAX,
+    SURFACE_SAMPLER_BASE_TEXTURE,
+    SURFACE_SAMPLER_FIRST_MASK,
+    SURFACE_SAMPLER_SHADOW_ATLAS,
+    VERTEX_HALF_MAX,
+)
+
+# The shaders/ files the per-pixel surface shader builds on (the probe tests compile these).
+SURFACE_FRAGMENT_LIBRARY = (
+    "common/guards.glsl",
+    "lighting/lights.glsl",
+    "lighting/diffuse.glsl",
+    "common/texture_sampling.glsl",
+)
+SHADOW_FILTERS = ("NONE", "PCF", "POISSON", "PCSS")
+
+
+@dataclass(frozen=True)
+class SurfaceVariant:
+    holdout: bool = False  # no lighting: zero colour (holdouts, depth-only draws)
+    camera_depth: bool = False  # writes camera depth (the Z pass) instead of colour
+    diffuse: str = "LAMBERT"
+    specular: str = "NONE"
+    shading: str = "PER_PIXEL"
+    options: frozenset = frozenset()  # the specular model's boolean options that are on
+    base_texture: bool = False
+    shadow_filter: str | None = None  # None: no shadow maps
+    pcf_radius: int = 0
+    mask_lights: tuple = ()  # light index of each screen-space shadow mask, in sampler order
+    light_kinds: tuple | None = None  # unrolled light list: each light's kind code
+
+    def __post_init__(self):
+        if len(self.mask_lights) > MASK_LIGHTS_MAX:
+            raise ValueError(f"{len(self.mask_lights)} mask lights, at most {MASK_LIGHTS_MAX}")
+        if self.light_kinds is not None and len(self.light_kinds) > STATIC_LIGHTS_MAX:
+            raise ValueError(
+                f"{len(self.light_kinds)} unrolled lights, at most {STATIC_LIGHTS_MAX}"
+            )
+        if self.shadow_filter is not None and self.shadow_filter not in SHADOW_FILTERS:
+            raise ValueError(f"unknown shadow filter {self.shadow_filter!r}")
+
+    # -- construction ---------------------------------------------------------------------
+
+    @classmethod
+    def for_material(cls, material) -> "SurfaceVariant":
+        """Exactly the models and inputs `material` (a MaterialData) uses."""
+        return cls(
+            diffuse=material.diffuse_model,
+            specular=material.specular_model,
+            shading=material.shading_method,
+            options=models.active_options(material),
+            base_texture=material.base_texture is not None,
+        )
+
+    def with_shadows(self, shadow_filter, pcf_radius, mask_lights) -> "SurfaceVariant":
+        if self.holdout:
+            return self
+        return replace(
+            self,
+            shadow_filter=shadow_filter,
+            pcf_radius=int(pcf_radius) if shadow_filter == "PCF" else 0,
+            mask_lights=tuple(mask_lights),
+        )
+
+    def with_lights(self, light_kinds) -> "SurfaceVariant":
+        """Lights unrolled (kind codes in light-block order), except for a holdout, with no
+        lights (the shader would drop normal_matrix, which every draw sets) or too many."""
+        if self.holdout or not 0 < len(light_kinds) <= STATIC_LIGHTS_MAX:
+            return self
+        return replace(self, light_kinds=tuple(light_kinds))
+
+    # -- what the shader is made of -------------------------------------------------------
+
+    @property
+    def method(self) -> models.ShadingMethod:
+        return models.SHADING_METHODS[self.shading]
+
+    @property
+    def shadowed(self) -> bool:
+        return self.shadow_filter is not None
+
+    @property
+    def vertex_half_vectors(self) -> bool:
+        return self.specular == "BLINN_PHONG" and "per_vertex_half_vector" in self.options
+
+    def defines(self) -> dict:
+        if self.holdout:
+            return {
+                "LUCENT_HOLDOUT": "1",
+                **({"LUCENT_CAMERA_DEPTH": "1"} if self.camera_depth else {}),
+            }
+        d = {f"LUCENT_SHADING_{self.shading}": "1"}
+        if self.base_texture:
+            d["LUCENT_BASE_TEXTURE"] = "1"
+        if self.vertex_half_vectors:
+            d["LUCENT_VERTEX_HALF_VECTOR"] = "1"
+        if self.shadowed:
+            d["LUCENT_SHADOWS"] = "1"
+            d[f"LUCENT_SHADOW_FILTER_{self.shadow_filter}"] = "1"
+            if self.shadow_filter == "PCF":
+                d["LUCENT_SHADOW_PCF_RADIUS"] = str(self.pcf_radius)
+        if self.light_kinds is not None:
+            d["LUCENT_STATIC_LIGHTS"] = "1"
+            d["LUCENT_LIGHT_LIST"] = " ".join(
+                f"LUCENT_LIGHT({i}, {kind})" for i, kind in enumerate(self.light_kinds)
+            )
+        return d
+
+    def library(self) -> list:
+        """The shaders/ files before the generated code, in dependency order."""
+        if self.holdout:
+            return ["common/guards.glsl"]
+        files = list(SURFACE_FRAGMENT_LIBRARY)
+        if self.specular != "NONE":
+            files.append("lighting/specular.glsl")
+        if self.shadowed:
+            files += ["shadows/shadow_math.glsl", "shadows/shadows.glsl"]
+        return files
+
+    def after_generated(self) -> list:
+        """The shaders/ files between generated_glsl and generated_after_glsl."""
+        return [] if self.holdout else ["lighting/shading.glsl"]
+
+    def uniform_blocks(self) -> list:
+        """(binding, struct, name)."""
+        blocks = [(0, "FrameBlock", "frame_block")]
+        if not self.holdout:
+            blocks += [(1, "LightBlock", "light_block"), (2, "MaterialBlock", "material_block")]
+        if self.shadowed:
+            blocks.append((3, "ShadowBlock", "shadow_block"))
+        return blocks
+
+    def samplers(self) -> list:
+        """(unit, type, name)."""
+        out = []
+        if self.base_texture:
+            out.append((SURFACE_SAMPLER_BASE_TEXTURE, "FLOAT_2D", "base_texture"))
+        if self.shadowed:
+            out.append((SURFACE_SAMPLER_SHADOW_ATLAS, "FLOAT_2D_ARRAY", "shadow_atlas"))
+        for slot in range(len(self.mask_lights)):
+            out.append((SURFACE_SAMPLER_FIRST_MASK + slot, "FLOAT_2D", mask_sampler(slot)))
+        return out
+
+    def varyings(self) -> list:
+        """(interpolation, type, name) from the vertex to the fragment stage."""
+        out = [("smooth", "VEC3", "v_world_position"), ("smooth", "VEC3", "v_normal")]
+        out.append(("smooth", "VEC2", "v_uv"))
+        if self.camera_depth:
+            out.append(("smooth", "FLOAT", "v_depth"))
+        method = self.method
+        if not self.holdout and method.vertex_diffuse:
+            interpolation = "flat" if method.flat else "smooth"
+            out.append((interpolation, "VEC3", "v_diffuse_light"))
+            if method.vertex_specular:
+                out.append((interpolation, "VEC3", "v_specular_light"))
+        if self.vertex_half_vectors:
+            out += [("smooth", "VEC3", f"v_half_{i}") for i in range(VERTEX_HALF_MAX)]
+        return out
+
+    def vertex_inputs(self) -> list:
+        inputs = [("VEC3", "position"), ("VEC3", "normal"), ("VEC2", "uv")]
+        if self.shading == "FLAT" and not self.holdout:
+            inputs.append(("VEC3", "face_normal"))
+        return inputs
+
+    def fragment_outputs(self) -> list:
+        return [("FLOAT", "out_depth")] if self.camera_depth else [("VEC4", "out_color")]
+
+    def generated_glsl(self) -> str:
+        if self.holdout:
+            return ""
+        diffuse = models.DIFFUSE_MODELS[self.diffuse]
+        specular = models.SPECULAR_MODELS[self.specular]
+        parts = [
+            "/* Per unit albedo: BRDF * cos, see diffuse.glsl. */\n"
+            "float material_diffuse(vec3 N, vec3 L, vec3 V)\n{\n"
+            f"  return {diffuse.glsl(self.options)};\n}}\n"
+        ]
+        if self.specular == "BLINN_PHONG":
+            parts.append(_half_vector_lookup(self.vertex_half_vectors))
+        parts.append(
+            "/* Per unit specular weight and colour: see specular.glsl. */\n"
+            "float material_specular(vec3 N, vec3 L, vec3 V, vec3 T, vec3 B, int i)\n{\n"
+            "  float n = material_block.weights.z;\n"
+            f"  return {specular.glsl(self.options)};\n}}\n"
+        )
+        tangent = diffuse.tangent_frame or specular.tangent_frame
+        parts.append(
+            "/* The tangent frame only anisotropic models read (specular.glsl). */\n"
+            "void material_tangent_frame(vec3 N, out vec3 T, out vec3 B)\n{\n"
+            + (
+                "  anisotropy_frame(N, mat3(model_matrix) * "
+                "material_block.anisotropy_direction.xyz, T, B);\n"
+                if tangent
+                else "  T = vec3(0.0);\n  B = vec3(0.0);\n"
+            )
+            + "}\n"
+        )
+        parts.append(_screen_mask_factor(self.mask_lights))
+        return "".join(parts)
+
+    def generated_after_glsl(self) -> str:
+        """Generated code that needs shading.glsl (placed after it)."""
+        return _write_vertex_half_vectors() if self.vertex_half_vectors else ""
+
+
+DEPTH_ONLY = SurfaceVariant(holdout=True)  # depth for shadow volumes and planar receivers
+CAMERA_DEPTH = SurfaceVariant(holdout=True, camera_depth=True)  # the Z pass
+
+
+def mask_sampler(slot: int) -> str:
+    return f"shadow_mask_{slot}"
+
+
+def _half_vector_lookup(interpolated: bool) -> str:
+    """Light i's half vector: interpolated from the vertices for the first VERTEX_HALF_MAX
+    lights where the material asks for the thesis's cheaper per-vertex H (6.6.2)."""
+    body = ""
+    if interpolated:
+        body = "#ifdef GPU_FRAGMENT_SHADER\n" + "".join(
+            f"  if (i == {k}) {{\n    return v_half_{k};\n  }}\n" for k in range(VERTEX_HALF_MAX)
+        )
+        body += "#endif\n"
+    return f"vec3 light_half_vector(vec3 L, vec3 V, int i)\n{{\n{body}  return half_vector(L, V);\n}}\n"
+
+
+def _write_vertex_half_vectors() -> str:
+    lines = "".join(
+        f"  v_half_{k} = (count > {k}) ? half_vector(light_direction({k}, P), V) : vec3(0.0);\n"
+        for k in range(VERTEX_HALF_MAX)
+    )
+    return (
+        "#ifdef GPU_VERTEX_SHADER\n"
+        "/* Thesis 6.6.2: H per vertex, interpolated (normalised again per pixel). */\n"
+        "void write_vertex_half_vectors(vec3 P, vec3 V)\n{\n"
+        "  int count = int(light_block.ambient_count.w);\n"
+        f"{lines}}}\n#endif\n"
+    )
+
+
+def _screen_mask_factor(mask_lights) -> str:
+    """Fraction of light i reaching this pixel through the screen-space shadow masks (shadow
+    volumes or planar shadows: this sample's count, one mask per light). The vertex stage has
+    no pixel: per-vertex lighting ignores them."""
+    lines = "".join(
+        f"  lit *= (i == {light}) ? "
+        f"((texelFetch({mask_sampler(slot)}, ivec2(gl_FragCoord.xy), 0).r > 0.5) ? 0.0 : 1.0) : 1.0;\n"
+        for slot, light in enumerate(mask_lights)
+    )
+    body = f"#ifdef GPU_FRAGMENT_SHADER\n{lines}#endif\n" if lines else ""
+    return f"float screen_mask_factor(int i)\n{{\n  float lit = 1.0;\n{body}  return lit;\n}}\n"
+
+
+def accumulate_glsl(count: int) -> str:
+    """The sum of `count` sample textures at one pixel, in sample order."""
+    lines = "".join(f"  sum += texelFetch(sample_{k}, p, 0);\n" for k in range(1, count))
+    return f"vec4 sum_samples(ivec2 p)\n{{\n  vec4 sum = texelFetch(sample_0, p, 0);\n{lines}  return sum;\n}}\n"

@@ -1,0 +1,86 @@
+/* A material's lighting summed over the frame's lights: material_diffuse, material_specular,
+ * material_tangent_frame and screen_mask_factor come before this file, generated for the
+ * variant from addon/core/models.py (addon/core/variant.py), so a shader holds only the models
+ * its material uses (thesis 6.5/6.6). Used by the vertex stage (flat, Gouraud, hybrid) and the
+ * fragment stage (per pixel, hybrid). Needs guards, lights, diffuse, specular (when a specular
+ * model is set), the light, frame and material blocks. */
+
+/* Direction to the eye: towards the camera, or against the view axis for orthographic. */
+vec3 view_direction(vec3 P)
+{
+  return (frame_block.camera_position.w > 0.5) ?
+             safe_normalize(frame_block.camera_position.xyz - P) :
+             -frame_block.camera_forward.xyz;
+}
+
+/* Fraction of light i reaching P: shadows.glsl's lookup where the frame has shadow maps, times
+ * the screen-space masks of shadow volumes and planar shadows (generated per variant). */
+float shadow_factor(int i, vec3 P, vec3 N, vec3 L)
+{
+  float lit = 1.0;
+#ifdef LUCENT_SHADOWS
+  lit = light_shadow(i, P, N, L);
+#endif
+  lit *= screen_mask_factor(i);
+  return lit;
+}
+
+struct LightSum {
+  vec3 diffuse;  /* sum of material_diffuse * irradiance */
+  vec3 specular; /* sum of material_specular * irradiance */
+};
+
+/* Light i of the block; `kind` is a constant where the list is unrolled. */
+#define LUCENT_LIGHT(i, kind) \
+  { \
+    /* mat3 from rows: GLSL constructs by columns, so transpose. */ \
+    mat3 spot_frame = transpose( \
+        mat3(light_block.spot_x[i].xyz, light_block.spot_y[i].xyz, light_block.spot_z[i].xyz)); \
+    LightSample s = light_sample(kind, \
+                                 light_block.position_kind[i].xyz, \
+                                 light_block.axis[i].xyz, \
+                                 light_block.axis[i].w, \
+                                 light_block.intensity[i].rgb, \
+                                 light_block.shape[i], \
+                                 spot_frame, \
+                                 P); \
+    s.irradiance *= shadow_factor(i, P, N, s.L); \
+    if (want_diffuse) { \
+      sum.diffuse += material_diffuse(N, s.L, V) * s.irradiance; \
+    } \
+    if (want_specular) { \
+      sum.specular += material_specular(N, s.L, V, T, B, i) * s.irradiance; \
+    } \
+  }
+
+/* Light i's direction at P (the vertex stage's per-vertex half vectors). */
+vec3 light_direction(int i, vec3 P)
+{
+  mat3 unused = mat3(1.0);
+  return light_sample(int(light_block.position_kind[i].w),
+                      light_block.position_kind[i].xyz,
+                      light_block.axis[i].xyz,
+                      light_block.axis[i].w,
+                      light_block.intensity[i].rgb,
+                      light_block.shape[i],
+                      unused,
+                      P)
+      .L;
+}
+
+/* `want_*` are literal constants at every call, so the compiler drops the unused half. */
+LightSum sum_lights(vec3 P, vec3 N, vec3 V, vec3 T, vec3 B, bool want_diffuse, bool want_specular)
+{
+  LightSum sum;
+  sum.diffuse = vec3(0.0);
+  sum.specular = vec3(0.0);
+#ifdef LUCENT_STATIC_LIGHTS
+  LUCENT_LIGHT_LIST
+#else
+  int count = int(light_block.ambient_count.w);
+  for (int i = 0; i < count; i++) {
+    LUCENT_LIGHT(i, int(light_block.position_kind[i].w))
+  }
+#endif
+  return sum;
+}

@@ -1,0 +1,45 @@
+/* The pure maths of the shadow-map lookup (no textures, no blocks), so the probe tests can
+ * hold it to its float64 twin, addon/reference/shadow_math.py. Needs guards.glsl. */
+
+/* tan(theta) of the slope bias is capped: at grazing light the lit side is < 1/100 of the
+ * irradiance anyway, and an unbounded bias would detach contact shadows. */
+#define LUCENT_SHADOW_MAX_TAN 10.0
+
+/* The cube face (+X, -X, +Y, -Y, +Z, -Z: 0..5) that sees direction d: its major axis. */
+int cube_face(vec3 d)
+{
+  vec3 a = abs(d);
+  return (a.x >= a.y && a.x >= a.z) ? (d.x > 0.0 ? 0 : 1) :
+         (a.y >= a.z)               ? (d.y > 0.0 ? 2 : 3) :
+                                      (d.z > 0.0 ? 4 : 5);
+}
+
+/* The pure part of the bias (float64 twin: addon/reference/shadow_math.py). With NoL = |N.L|:
+ * the lookup point moves along the normal, towards the light's side, by
+ * normal_offset * texel * sin(theta) (none when facing the light), and the receiver's distance
+ * shrinks by texel * (bias_constant + bias_slope * tan(theta)), tan capped at LUCENT_SHADOW_MAX_TAN. */
+vec3 shadow_offset_point(vec3 P, vec3 N, vec3 L, float texel, float normal_offset)
+{
+  float NoL = clamp(abs(dot(N, L)), 0.0, 1.0);
+  float sin_theta = sqrt(max(1.0 - NoL * NoL, 0.0));
+  vec3 towards_light = (dot(N, L) >= 0.0) ? N : -N;
+  return P + towards_light * (normal_offset * texel * sin_theta);
+}
+
+float shadow_depth_bias(vec3 N, vec3 L, float texel, float bias_constant, float bias_slope)
+{
+  float NoL = clamp(abs(dot(N, L)), 0.0, 1.0);
+  float sin_theta = sqrt(max(1.0 - NoL * NoL, 0.0));
+  float tan_theta = min(sin_theta / max(NoL, LUCENT_MIN_LEN_SQ), LUCENT_SHADOW_MAX_TAN);
+  return texel * (bias_constant + bias_slope * tan_theta);
+}
+
+/* PCSS (Fernando 2005), similar triangles: the penumbra width in world units behind a blocker
+ * at `blocker` for a receiver at `receiver` (distances from the light); a sun's
+ * `light_radius` is tan(angle / 2). */
+float pcss_penumbra(float receiver, float blocker, float light_radius, bool perspective)
+{
+  float gap = max(receiver - blocker, 0.0);
+  return perspective ? gap * light_radius / max(blocker, LUCENT_MIN_DIST_SQ) : gap * light_radius;
+}
+

@@ -1,0 +1,156 @@
+/* Shadow-map lookups (thesis 7.2.3) with bias and filtering; needs guards.glsl,
+ * shadow_math.glsl, the shadow
+ * block and the `shadow_atlas` sampler (an R32F array of linear distances, see
+ * addon/core/shadows/map_plan.py). One filter is compiled in: LUCENT_SHADOW_FILTER_NONE, _PCF
+ * (a (2r+1)^2 texel box, Reeves et al. 1987), _POISSON (16 Poisson-disc taps) or _PCSS
+ * (Fernando 2005: blocker search, penumbra from the light's radius, then Poisson). */
+
+#define LUCENT_SHADOW_CLEAR 1e30 /* what an empty layer holds: no caster, lit */
+/* PCSS kernels are capped (texels) so a huge light cannot make a frame arbitrarily slow. */
+#define LUCENT_SHADOW_MAX_KERNEL 24.0
+
+const vec2 poisson_disc[16] = vec2[16](vec2(-0.94201624, -0.39906216),
+                                       vec2(0.94558609, -0.76890725),
+                                       vec2(-0.09418410, -0.92938870),
+                                       vec2(0.34495938, 0.29387760),
+                                       vec2(-0.91588581, 0.45771432),
+                                       vec2(-0.81544232, -0.87912464),
+                                       vec2(-0.38277543, 0.27676845),
+                                       vec2(0.97484398, 0.75648379),
+                                       vec2(0.44323325, -0.97511554),
+                                       vec2(0.53742981, -0.47373420),
+                                       vec2(-0.26496911, -0.41893023),
+                                       vec2(0.79197514, 0.19090188),
+                                       vec2(-0.24188840, 0.99706507),
+                                       vec2(-0.81409955, 0.91437590),
+                                       vec2(0.19984126, 0.78641367),
+                                       vec2(0.14383161, -0.14100790));
+
+float shadow_distance(int layer, vec3 P)
+{
+  vec4 origin = shadow_block.layer_origin[layer];
+  vec3 d = P - origin.xyz;
+  return (origin.w > 0.5) ? length(d) : dot(d, shadow_block.layer_axis[layer].xyz);
+}
+
+/* World size of one texel at the receiver (perspective layers grow with distance). */
+float shadow_texel(int layer, float distance)
+{
+  float scale = shadow_block.layer_axis[layer].w;
+  return (shadow_block.layer_origin[layer].w > 0.5) ? scale * distance : scale;
+}
+
+/* The layer that sees P: a point light's cube face by the major axis of P - light. */
+int shadow_layer(int light, vec3 P)
+{
+  vec4 layers = shadow_block.light_layers[light];
+  int first = int(layers.x);
+  int count = int(layers.y);
+  if (first < 0 || count == 1) {
+    return first;
+  }
+  if (shadow_block.layer_origin[first].w > 0.5) { /* perspective: a point light's cube */
+    return first + cube_face(P - shadow_block.layer_origin[first].xyz);
+  }
+  /* A sun's cascades: the first whose far depth is beyond P's view depth. */
+  float depth = -(frame_block.view_matrix * vec4(P, 1.0)).z;
+  vec4 far = shadow_block.cascade_far[light];
+  int cascade = int(depth > far.x) + int(depth > far.y) + int(depth > far.z);
+  return first + min(cascade, count - 1);
+}
+
+float shadow_compare(vec2 texel, int layer, float receiver)
+{
+  int last = int(shadow_block.bias.w) - 1; /* the map size, from the block (no query) */
+  ivec2 t = clamp(ivec2(floor(texel)), ivec2(0), ivec2(last));
+  return (texelFetch(shadow_atlas, ivec3(t, layer), 0).r < receiver) ? 0.0 : 1.0;
+}
+
+/* A rotation of the disc per map texel (a hash of its position), so neighbouring texels use
+ * different taps: 16 fixed taps alone quantise a penumbra into 17 repeating bands (measured in
+ * docs/SHADOWS.md); rotated, the banding becomes fine noise that AA samples average. */
+mat2 shadow_disc_rotation(vec2 texel)
+{
+  float angle = 6.28318530718 * fract(52.9829189 * fract(dot(floor(texel), vec2(0.06711056, 0.00583715))));
+  float c = cos(angle), s = sin(angle);
+  return mat2(c, s, -s, c);
+}
+
+float shadow_poisson(vec2 texel, int layer, float receiver, float radius)
+{
+  mat2 rotation = shadow_disc_rotation(texel);
+  float lit = 0.0;
+  for (int k = 0; k < 16; k++) {
+    lit += shadow_compare(texel + rotation * poisson_disc[k] * radius, layer, receiver);
+  }
+  return lit / 16.0;
+}
+
+float shadow_filter(vec2 texel, int layer, float receiver, float texel_world, float light_radius)
+{
+#if defined(LUCENT_SHADOW_FILTER_PCF)
+  /* The kernel radius is a compile-time constant, so the loops unroll. */
+  const int r = LUCENT_SHADOW_PCF_RADIUS;
+  float lit = 0.0;
+  for (int j = -r; j <= r; j++) {
+    for (int i = -r; i <= r; i++) {
+      lit += shadow_compare(texel + vec2(i, j), layer, receiver);
+    }
+  }
+  return lit / float((2 * r + 1) * (2 * r + 1));
+#elif defined(LUCENT_SHADOW_FILTER_POISSON)
+  return shadow_poisson(texel, layer, receiver, shadow_block.filter_params.x);
+#elif defined(LUCENT_SHADOW_FILTER_PCSS)
+  if (light_radius <= 0.0) {
+    return shadow_compare(texel, layer, receiver); /* a point light: hard shadows */
+  }
+  /* Blocker search over the light's footprint, in texels at the receiver. */
+  float search = min(light_radius / texel_world, LUCENT_SHADOW_MAX_KERNEL);
+  float blockers = 0.0, blocker_sum = 0.0;
+  ivec2 last = ivec2(int(shadow_block.bias.w) - 1);
+  for (int k = 0; k < 16; k++) {
+    ivec2 t = clamp(ivec2(floor(texel + poisson_disc[k] * search)), ivec2(0), last);
+    float d = texelFetch(shadow_atlas, ivec3(t, layer), 0).r;
+    if (d < receiver) {
+      blockers += 1.0;
+      blocker_sum += d;
+    }
+  }
+  if (blockers == 0.0) {
+    return 1.0;
+  }
+  float blocker = blocker_sum / blockers;
+  bool perspective = shadow_block.layer_origin[layer].w > 0.5;
+  float penumbra = pcss_penumbra(receiver, blocker, light_radius, perspective);
+  return shadow_poisson(texel, layer, receiver,
+                        clamp(penumbra / texel_world, 0.5, LUCENT_SHADOW_MAX_KERNEL));
+#else
+  return shadow_compare(texel, layer, receiver);
+#endif
+}
+
+/* Fraction of light `light` reaching P (1 lit, 0 shadowed). N is the shading normal, L the
+ * direction to the light. Bias (in texels at the receiver, params of the shadow block):
+ * normal offset, scaled by sin(theta) so it vanishes facing the light, then constant plus
+ * slope-scaled tan(theta). */
+float light_shadow(int light, vec3 P, vec3 N, vec3 L)
+{
+  int layer = shadow_layer(light, P);
+  if (layer < 0) {
+    return 1.0;
+  }
+  float texel = shadow_texel(layer, shadow_distance(layer, P));
+  vec3 Po = shadow_offset_point(P, N, L, texel, shadow_block.bias.z);
+  vec4 clip = shadow_block.layer_matrix[layer] * vec4(Po, 1.0);
+  if (clip.w <= 0.0) {
+    return 1.0;
+  }
+  vec2 ndc = clip.xy / clip.w;
+  if (any(greaterThan(abs(ndc), vec2(1.0)))) {
+    return 1.0; /* outside the map: nothing was rendered there, so no caster */
+  }
+  float receiver = shadow_distance(layer, Po) -
+                   shadow_depth_bias(N, L, texel, shadow_block.bias.x, shadow_block.bias.y);
+  vec2 texel_pos = (ndc * 0.5 + 0.5) * shadow_block.bias.w;
+  return shadow_filter(texel_pos, layer, receiver, texel, shadow_block.light_layers[light].z);
+}

@@ -1,0 +1,41 @@
+/* Surface fragment stage: the material's lighting by every light in the block (per pixel, or
+ * interpolated from the vertex stage), plus the world as constant ambient. */
+void main()
+{
+#if defined(LUCENT_CAMERA_DEPTH)
+  out_depth = v_depth; /* the Z pass: camera depth at pixel centres, no colour */
+#elif defined(LUCENT_HOLDOUT)
+  out_color = vec4(0.0);
+#else
+#  ifdef LUCENT_BASE_TEXTURE
+  vec3 albedo = texture_linear_repeat(base_texture, v_uv).rgb;
+#  else
+  vec3 albedo = material_block.base_color.rgb;
+#  endif
+#  if defined(LUCENT_SHADING_GOURAUD) || defined(LUCENT_SHADING_FLAT)
+  vec3 diffuse_light = v_diffuse_light;
+  vec3 specular_light = v_specular_light;
+#  else
+  /* Cycles shades the side the camera sees: flip the normal on back faces. */
+  vec3 N = safe_normalize(v_normal);
+  N = gl_FrontFacing ? N : -N;
+  vec3 V = view_direction(v_world_position);
+  vec3 T, B;
+  material_tangent_frame(N, T, B);
+#    ifdef LUCENT_SHADING_HYBRID
+  vec3 diffuse_light = v_diffuse_light;
+  vec3 specular_light = sum_lights(v_world_position, N, V, T, B, false, true).specular;
+#    else
+  LightSum sum = sum_lights(v_world_position, N, V, T, B, true, true);
+  vec3 diffuse_light = sum.diffuse;
+  vec3 specular_light = sum.specular;
+#    endif
+#  endif
+  /* Uniform environment of radiance A over the hemisphere: integral of A * (albedo/pi) * cos
+   * gives albedo * A (the world as ambient, diffuse only). */
+  vec3 diffuse = albedo * material_block.weights.x *
+                 (diffuse_light + light_block.ambient_count.rgb);
+  vec3 specular = material_block.weights.y * material_block.specular_color.rgb * specular_light;
+  out_color = vec4(diffuse + specular, 1.0);
+#endif
+}

@@ -1,0 +1,38 @@
+/* Surface vertex stage: world-space position and normal for per-pixel lighting; lighting per
+ * vertex for Gouraud and hybrid (thesis 6.4), per triangle for flat (evaluated at the
+ * triangle's provoking vertex with the face normal); the camera depth for the depth pass.
+ * Corner normals from Blender already encode flat vs smooth faces. */
+void main()
+{
+  vec4 world = model_matrix * vec4(position, 1.0);
+  v_world_position = world.xyz;
+  v_normal = normal_matrix * normal;
+  v_uv = uv;
+#ifdef LUCENT_CAMERA_DEPTH
+  v_depth = -(frame_block.view_matrix * world).z;
+#endif
+#if defined(LUCENT_SHADING_GOURAUD) || defined(LUCENT_SHADING_HYBRID) || \
+    defined(LUCENT_SHADING_FLAT)
+#  ifdef LUCENT_SHADING_FLAT
+  vec3 N = safe_normalize(normal_matrix * face_normal);
+#  else
+  vec3 N = safe_normalize(v_normal);
+#  endif
+  vec3 V = view_direction(world.xyz);
+  /* No gl_FrontFacing here: light the side that faces the camera, as Cycles does. */
+  N = (dot(N, V) < 0.0) ? -N : N;
+  vec3 T, B;
+  material_tangent_frame(N, T, B);
+#  ifdef LUCENT_SHADING_HYBRID
+  v_diffuse_light = sum_lights(world.xyz, N, V, T, B, true, false).diffuse;
+#  else
+  LightSum sum = sum_lights(world.xyz, N, V, T, B, true, true);
+  v_diffuse_light = sum.diffuse;
+  v_specular_light = sum.specular;
+#  endif
+#endif
+#ifdef LUCENT_VERTEX_HALF_VECTOR
+  write_vertex_half_vectors(world.xyz, view_direction(world.xyz));
+#endif
+  gl_Position = frame_block.view_projection_matrix * world;
+}
