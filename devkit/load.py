@@ -9,15 +9,34 @@ ROOT = Path(__file__).resolve().parent.parent
 PACKAGE = "lucent"
 
 
+def _package_spec():
+    return importlib.util.spec_from_file_location(
+        PACKAGE,
+        ROOT / "addon" / "__init__.py",
+        submodule_search_locations=[str(ROOT / "addon")],
+    )
+
+
+def load_lucent_core():
+    """The package `lucent` without running its __init__ (which registers Blender classes), so
+    `lucent.core` and `lucent.reference` import without bpy: the unit tests' loader."""
+    module = sys.modules.get(PACKAGE)
+    if module is None:
+        module = importlib.util.module_from_spec(_package_spec())
+        module._lucent_registered = False
+        module._lucent_stub = True
+        sys.modules[PACKAGE] = module
+    return module
+
+
 def load_lucent(register=True):
     """Import `addon/` as the package `lucent` and register it once; returns the module."""
     module = sys.modules.get(PACKAGE)
+    if module is not None and getattr(module, "_lucent_stub", False):
+        _package_spec().loader.exec_module(module)  # the rest of the package, in place
+        module._lucent_stub = False
     if module is None:
-        spec = importlib.util.spec_from_file_location(
-            PACKAGE,
-            ROOT / "addon" / "__init__.py",
-            submodule_search_locations=[str(ROOT / "addon")],
-        )
+        spec = _package_spec()
         module = importlib.util.module_from_spec(spec)
         sys.modules[PACKAGE] = module
         spec.loader.exec_module(module)

@@ -14,7 +14,7 @@ from .gpu.readback import read_texture
 from .gpu.shader_cache import ShaderCache
 from .gpu.textures import GpuTextureCache
 from .graph.executor import FrameContext, execute
-from .graph.registry import load_passes
+from .graph.gpu_passes import load_passes
 from .graph.targets import TargetPool
 from .plan import plan_frame
 

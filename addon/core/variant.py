@@ -89,6 +89,11 @@ class SurfaceVariant:
     # -- what the shader is made of -------------------------------------------------------
 
     @property
+    def shader_name(self) -> str:
+        """How errors name this shader."""
+        return "surface depth" if self.holdout else f"surface ({self.diffuse}, {self.specular})"
+
+    @property
     def method(self) -> models.ShadingMethod:
         return models.SHADING_METHODS[self.shading]
 

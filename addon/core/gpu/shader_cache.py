@@ -20,7 +20,7 @@ class ShaderCache:
             try:
                 shader = gpu.shader.create_from_info(build_info())
             except Exception as exc:
-                name = key[0] if isinstance(key, tuple) else type(key).__name__
+                name = key[0] if isinstance(key, tuple) else getattr(key, "shader_name", str(key))
                 raise LucentError(f"shader {name!r} failed to compile: {exc}") from exc
             self.compiled_count += 1
             self._shaders[key] = shader

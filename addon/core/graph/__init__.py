@@ -1,2 +1,2 @@
 """The frame graph: typed pass nodes and targets (frame_graph.py, pure), the GPU pass base
-class and its registry (gpu_pass.py, registry.py), the target pool and the executor."""
+class and its registry (gpu_passes.py), the target pool and the executor."""

@@ -3,7 +3,7 @@ named targets, in execution order. Planning (core/plan.py) builds it from the sn
 settings; the executor (graph/executor.py) runs it. Pure Python: no bpy, no gpu.
 
 A node is a frozen dataclass deriving from PassNode; its class attribute `kind` names the GPU
-pass that executes it (a GpuPass subclass with the same `kind`, found by graph/registry.py).
+pass that executes it (a GpuPass subclass with the same `kind`, found by graph/gpu_passes.py).
 A target is a texture the graph allocates for the frame (TargetSpec) or one a pass keeps
 across frames (`persistent`, e.g. the shadow atlas); a target nobody writes is never made.
 """
@@ -100,15 +100,25 @@ class FrameGraph:
 
     def diagram(self) -> str:
         """The graph as Mermaid flowchart text (docs/ARCHITECTURE.md): passes in order, an
-        edge from each target's last writer to each reader."""
+        edge from each pass that wrote a target to each pass that reads it, and the outputs."""
         lines = ["flowchart LR"]
-        last_writer = {}
+        writers, read_since = {}, set()
+
+        def edges(target, reader):
+            for source in writers.get(target, []):
+                lines.append(f"  n{source} -- {target} --> {reader}")
+            read_since.add(target)
+
         for i, node in enumerate(self.nodes):
             lines.append(f'  n{i}["{node.name}"]')
             for target in node.reads:
-                source = last_writer.get(target)
-                if source is not None:
-                    lines.append(f"  n{source} -- {target} --> n{i}")
+                edges(target, f"n{i}")
             for target in node.writes:
-                last_writer[target] = i
+                if target in read_since:
+                    writers[target], _ = [], read_since.discard(target)
+                writers.setdefault(target, []).append(i)
+        for label, target in (("Combined", self.color_output), ("Depth", self.depth_output)):
+            if target:
+                lines.append(f'  {label}(["{label} pass"])')
+                edges(target, label)
         return "\n".join(lines)

@@ -12,7 +12,7 @@ import numpy as np
 from ..blocks import SHADOW_CLEAR, SHADOW_PASS, pack_shadow_pass
 from ..culling import visible_mask
 from ..errors import LucentError
-from ..graph.gpu_pass import GpuPass
+from ..graph.gpu_passes import GpuPass
 from ..shader_sources import join_sources
 from .map_plan import SHADOW_ATLAS
 

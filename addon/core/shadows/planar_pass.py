@@ -7,7 +7,7 @@ import gpu
 
 from ..aa_pattern import jitter_projection
 from ..blocks import PLANAR_PASS, gl_matrix, pack_frame, pack_planar_pass
-from ..graph.gpu_pass import GpuPass
+from ..graph.gpu_passes import GpuPass
 from ..shader_sources import join_sources
 from ..surface.draws import depth_only, draw_surfaces
 from ..variant import DEPTH_ONLY

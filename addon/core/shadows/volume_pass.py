@@ -40,7 +40,7 @@ import numpy as np
 
 from ..aa_pattern import jitter_projection
 from ..blocks import pack_frame
-from ..graph.gpu_pass import GpuPass
+from ..graph.gpu_passes import GpuPass
 from ..shader_sources import join_sources
 from ..surface.draws import depth_only, draw_surfaces
 from ..variant import DEPTH_ONLY

@@ -4,7 +4,7 @@ the first batch overwrites it, which saves clearing it and blending onto zeros."
 import gpu
 from gpu_extras.batch import batch_for_shader
 
-from ..graph.gpu_pass import GpuPass
+from ..graph.gpu_passes import GpuPass
 from .surface_plan import ACCUMULATION, sample_color
 from .surface_shader import accumulate_info
 

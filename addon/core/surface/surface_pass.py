@@ -6,7 +6,7 @@ import numpy as np
 
 from ..aa_pattern import jitter_projection
 from ..blocks import pack_frame
-from ..graph.gpu_pass import GpuPass
+from ..graph.gpu_passes import GpuPass
 from ..variant import CAMERA_DEPTH
 from .draws import depth_only, draw_surfaces
 from .surface_plan import SCENE_DEPTH, Z_PASS, sample_color

@@ -8,9 +8,9 @@ import pytest
 
 from devkit.gpu_probe import run_on_gpu
 from devkit.polygons import convex_hull, inside_and_distance
-from lucent.core import shadow_layout
-from lucent.core import shadow_volumes as sv
 from lucent.core.scene_data import LightData
+from lucent.core.shadows import map_plan as shadow_layout
+from lucent.core.shadows import volume_geometry as sv
 
 # -- meshes -------------------------------------------------------------------------------------
 
@@ -259,8 +259,8 @@ SCENARIOS = {
 
 
 def _render_all():
-    from lucent.core import shadow_volume_pass as svp
-    from lucent.core.shader_library import ShaderCache
+    from lucent.core.gpu.shader_cache import ShaderCache
+    from lucent.core.shadows import volume_pass as svp
 
     shaders = ShaderCache()
     cube_vertices, cube_tris = welded(*box(*CUBE))
@@ -332,7 +332,7 @@ def test_camera_inside_volume_needs_zfail(gpu_counts, name):
 
 
 def test_camera_inside_volume_cpu():
-    from lucent.core.shadow_volume_pass import infinite_far_projection
+    from lucent.core.shadows.volume_pass import infinite_far_projection
 
     vertices, tris = welded(*box(*CUBE))
     for name, (projection, eye, _, _, inside, light) in SCENARIOS.items():

@@ -1,11 +1,13 @@
-"""The shadow lookup's maths on the GPU against its float64 twin (addon/reference/shadows.py),
-on >= 10^4 points including N.L = 0 exactly, N = +-L, back-facing light and zero texels."""
+"""The shadow lookup's maths (shaders/shadows/shadow_math.glsl) on the GPU against its float64
+twin (addon/reference/shadow_math.py), on >= 10^4 points including N.L = 0 exactly, N = +-L,
+back-facing light and zero texels. The twin's limits:
+blend_tests/unit/test_reference_shadow_math.py."""
 
 import numpy as np
 
 from devkit.gpu_probe import probe, run_on_gpu
-from devkit.sweeps import unit
-from lucent.reference import shadows as twin
+from devkit.twin_checks import f32, unit
+from lucent.reference import shadow_math as twin
 
 LIB = ("guards.glsl", "shadow_math.glsl")
 # float32 on the GPU: 1e-4 of each sweep's peak, the project's twin tolerance. Near grazing
@@ -36,7 +38,6 @@ def _inputs(n=12000, seed=7):
     )
     d = rng.normal(size=(n, 3))
     d[:100] = [[1.0, 1.0, 1.0]] * 100  # exact ties between axes
-    f32 = lambda a: np.asarray(a, np.float32).astype(np.float64)  # noqa: E731
     return {k: f32(v) for k, v in dict(N=N, L=L, P=P, texel=texel, params=params, d=d).items()}
 
 
@@ -84,18 +85,3 @@ def test_shadow_math_matches_its_twin():
     )
     for name, values in out.items():
         assert np.isfinite(values).all(), name
-
-
-def test_twin_limits():
-    """Facing the light: no normal offset and only the constant bias; grazing: tan capped."""
-    n = np.array([[0.0, 0.0, 1.0]])
-    p = np.array([[1.0, 2.0, 3.0]])
-    np.testing.assert_allclose(twin.shadow_offset_point(p, n, n, 0.1, 1.5), p)
-    np.testing.assert_allclose(twin.shadow_depth_bias(n, n, 0.1, 1.0, 1.0), 0.1)
-    grazing = np.array([[1.0, 0.0, 0.0]])
-    np.testing.assert_allclose(
-        twin.shadow_depth_bias(n, grazing, 0.1, 1.0, 1.0), 0.1 * (1.0 + twin.MAX_TAN)
-    )
-    assert twin.cube_face(np.array([[0.0, -2.0, 1.0]]))[0] == 3
-    assert twin.pcss_penumbra(2.0, 1.0, 0.5, True) == 0.5
-    assert twin.pcss_penumbra(1.0, 2.0, 0.5, True) == 0.0  # blocker behind: no penumbra

@@ -9,9 +9,6 @@ import pytest
 
 from devkit.builders import add_camera, add_light, add_plane, add_sphere, diffuse_material
 from devkit.render_io import render_passes
-from lucent.core.frame_plan import _variant_for
-from lucent.core.scene_data import InstanceData, MaterialData
-from lucent.core.shader_variants import _library
 from lucent.snapshot.materials import blinn_phong_exponent, extract_material
 from lucent.ui import visible_material_parameters
 
@@ -70,18 +67,6 @@ def test_untouched_principled_mapping(scene):
     bsdf.inputs["Specular IOR Level"].default_value = 0.0
     assert _extract(mat).specular_model == "NONE"  # 0 means no highlight
     assert blinn_phong_exponent(0.0) == 1.0e4 and blinn_phong_exponent(1.0) == 0.0
-
-
-def test_variant_holds_only_the_code_it_uses():
-    lambert = _variant_for(InstanceData((), np.eye(4), ()), MaterialData("a"))
-    assert lambert == ("LUCENT_DIFFUSE_LAMBERT", "LUCENT_SHADING_PER_PIXEL")
-    assert "specular.glsl" not in _library(lambert)
-    ward = _variant_for(
-        InstanceData((), np.eye(4), ()),
-        MaterialData("b", specular_model="WARD_ANISO", ward_exact=False, shading_method="HYBRID"),
-    )
-    assert {"LUCENT_SPECULAR_WARD_ANISO", "LUCENT_WARD_FAST", "LUCENT_SHADING_HYBRID"} <= set(ward)
-    assert "specular.glsl" in _library(ward)
 
 
 def _plane_render(scene, tmp_path, mat, name, samples=1):

@@ -13,7 +13,7 @@ bpy.ops.extensions.package_install_files(
 )
 import addon_utils  # noqa: E402
 
-sys.path[:0] = [str(Path(__file__).resolve().parent.parent), str(Path(__file__).resolve().parent)]
+sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 from devkit.builders import (  # noqa: E402
     add_camera,
     add_light,

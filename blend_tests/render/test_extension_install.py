@@ -9,7 +9,7 @@ import sys
 import zipfile
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def test_build_gives_one_valid_zip():
@@ -21,7 +21,7 @@ def test_build_gives_one_valid_zip():
     assert len(zips) == 1
     names = zipfile.ZipFile(zips[0]).namelist()
     assert "blender_manifest.toml" in names and "__init__.py" in names
-    assert "shaders/surface_frag.glsl" in names
+    assert "shaders/surface/surface_frag.glsl" in names
     assert not any("__pycache__" in n for n in names)
     manifest = zipfile.ZipFile(zips[0]).read("blender_manifest.toml").decode()
     assert 'blender_version_min = "4.2.0"' in manifest
@@ -36,7 +36,7 @@ def test_installed_zip_renders(tmp_path):
     result = subprocess.run(
         [
             sys.executable,
-            str(ROOT / "blend_tests" / "install_and_render.py"),
+            str(ROOT / "blend_tests" / "render" / "install_and_render.py"),
             str(zip_path),
             str(tmp_path),
         ],
@@ -47,6 +47,10 @@ def test_installed_zip_renders(tmp_path):
     )
     lines = [ln for ln in result.stdout.splitlines() if ln.startswith("RESULT ")]
     assert lines, result.stdout[-3000:] + result.stderr[-3000:]
+    # A farm marks a job whose process crashes at exit as failed (this was a segfault, 139),
+    # and Lucent frees every GPU object it made before Blender shuts down.
+    assert result.returncode == 0, result.stderr[-3000:]
+    assert "Not freed memory blocks" not in result.stdout + result.stderr
     data = json.loads(lines[-1][len("RESULT ") :])
     assert data["enabled"]
     # The installed copy, not the source tree, did the rendering.

@@ -1,11 +1,13 @@
-"""The lighting models of shaders/diffuse.glsl and shaders/specular.glsl against their float64
-twins (lucent.reference.diffuse / .specular), under stress, and against invariants.
+"""The sweep machinery of the lighting-model tests: the diffuse.glsl / specular.glsl bodies
+evaluated on the GPU, their float64 twins (lucent.reference.diffuse / .specular) channel for
+channel, and the inputs. Used by blend_tests/render/test_twin_diffuse.py and
+test_twin_specular.py; everything but `gpu_results` imports without bpy.
 
 (a) Sweep: a grid over (N.L, N.V, azimuth, parameter set), grazing angles and N.L = 0
     included, axis-aligned (so N.L and N.V are exact in float32 and the discontinuities at
     N.L = 0 and N.V = 0 fall on the same side on the GPU and in the twin) plus a randomly
     rotated copy of the rows with |cos| >= 1e-3. max |GPU - twin| <= 1e-4 * peak per
-    (model, parameter set), as in test_shader_twins.py.
+    (model, parameter set), as in devkit/twin_checks.py.
 (b) Stress: >= 10^4 degenerate configurations per model (zero-length and back-facing vectors,
     N.L = 0 exactly, L = -V, H perpendicular to N, extreme parameters), on the GPU and in the
     twin: finite, >= 0, and the documented limit where the formula is undefined.
@@ -13,22 +15,19 @@ twins (lucent.reference.diffuse / .specular), under stress, and against invarian
     anisotropic with sx = sy is Ward isotropic, Schlick tracks pow, the normalised lobes
     conserve energy (float64 quadrature).
 
-All GPU work runs in one run_on_gpu call (module fixture), which keeps the file at ~10 s.
+All GPU work of a test file runs in one run_on_gpu call (`gpu_results`, from a module-scoped
+fixture), which keeps each file at a few seconds.
 """
 
-import math
-
 import numpy as np
-import pytest
 
-from devkit.gpu_probe import probe, run_on_gpu
-from devkit.sweeps import rotations, unit
+from devkit.twin_checks import MEASURED, TOL, f32, rotations, unit
 from lucent.reference import diffuse as dif
 from lucent.reference import specular as spe
 
 LIB = ("guards.glsl", "diffuse.glsl", "specular.glsl")
-TOL = 1e-4  # of the (model, parameter set) peak; see test_shader_twins.py for the reasoning
-MEASURED = {}  # label -> worst max|GPU - twin| / peak (printed with -s)
+DIFFUSE_BODIES = ("diffuse",)
+SPECULAR_BODIES = ("lobes", "ward", "normalized")
 
 # Parameter sets of the sweep, index k = 0..3.
 PHONG_N = (1.0, 5.0, 50.0, 500.0)  # Phong, Blinn-Phong, Schlick, normalised lobes
@@ -55,10 +54,6 @@ BODIES = {
     "\n    specular_blinn_phong_normalized(n_, half_vector(l_, v_), l_, p.x),"
     "\n    dot(t_, B.xyz), length(b_));",
 }
-
-
-def f32(a) -> np.ndarray:
-    return np.asarray(a, dtype=np.float32).astype(np.float64)
 
 
 def twins(inp):
@@ -222,32 +217,32 @@ def stress_inputs():
     return _pack(rep(N), rep(L), rep(V), rep(T), rep(B), p, q), rep(limit)
 
 
-@pytest.fixture(scope="module")
-def gpu_results():
+def gpu_results(bodies):
+    """The `bodies` (names of BODIES) on the GPU over the sweep and the stress inputs, in one
+    run_on_gpu call: {"sweep": (inputs, k, {body: out}), "stress": (inputs, limit, {...})}."""
+    from devkit.gpu_probe import probe, run_on_gpu
+
     sweep, k = sweep_inputs()
     stress, limit = stress_inputs()
     out = run_on_gpu(
         lambda: {
-            which: {name: probe(LIB, body, inputs) for name, body in BODIES.items()}
+            which: {name: probe(LIB, BODIES[name], inputs) for name in bodies}
             for which, inputs in (("sweep", sweep), ("stress", stress))
         }
     )
     return {"sweep": (sweep, k, out["sweep"]), "stress": (stress, limit, out["stress"])}
 
 
-# -- (a) GPU vs twin ------------------------------------------------------------------------
-
-
-def test_sweep_covers_what_it_claims(gpu_results):
-    inp, k, _ = gpu_results["sweep"]
+def assert_sweep_covers_what_it_claims(results):
+    inp, k, _ = results["sweep"]
     assert len(k) >= 10**4
     NoL = np.sum(inp["N"] * inp["L"], axis=1)
     assert (NoL == 0).sum() > 100 and ((NoL > 0) & (NoL <= 1e-5)).sum() > 100
 
 
-@pytest.mark.parametrize("body", list(BODIES))
-def test_gpu_matches_twin(gpu_results, body):
-    inp, k, out = gpu_results["sweep"]
+def assert_gpu_matches_twin(results, body):
+    """(a): max |GPU - twin| <= TOL * peak per (channel, parameter set) of `body`."""
+    inp, k, out = results["sweep"]
     gpu_out, twin = out[body].astype(np.float64), twins(inp)[body]
     assert np.isfinite(twin).all() and np.isfinite(gpu_out).all()
     for c, label in enumerate(CHANNELS[body]):
@@ -262,14 +257,13 @@ def test_gpu_matches_twin(gpu_results, body):
         print(f"\n{label}: {m.size} points, worst max|GPU - twin| / peak = {worst:.3g}")
 
 
-# -- (b) stress -----------------------------------------------------------------------------
-
-
-def test_stress_finite_nonnegative_and_limits(gpu_results):
-    inp, limit, out = gpu_results["stress"]
+def assert_stress_finite_nonnegative_and_limits(results, bodies):
+    """(b) for `bodies`: GPU and twin finite, >= 0, and 0 at the documented limit points."""
+    inp, limit, out = results["stress"]
     assert len(limit) >= 10**4
     twin = twins(inp)
-    for body, labels in CHANNELS.items():
+    for body in bodies:
+        labels = CHANNELS[body]
         for c, label in enumerate(labels[:2] if body == "normalized" else labels):
             for side, values in (("GPU", out[body][:, c]), ("twin", twin[body][:, c])):
                 assert np.isfinite(values).all(), f"{label} {side}: not finite"
@@ -277,164 +271,4 @@ def test_stress_finite_nonnegative_and_limits(gpu_results):
                 if label != "lambert" and not label.startswith("blinn_phong"):
                     bad = values[limit] != 0
                     assert not bad.any(), f"{label} {side}: {bad.sum()} limit points not 0"
-    # The thesis lobes are in [0, 1].
-    for c in range(4):
-        assert out["lobes"][:, c].max() <= 1.0 and twin["lobes"][:, c].max() <= 1.0
-
-
-def test_stress_documented_limits_of_the_lobes(gpu_results):
-    """H = 0 or N.H <= 0: 0; exponent 0 with N.H > 0 (or R.V > 0): exactly 1; n < 0 is 0."""
-    up = np.array([[0.0, 0.0, 1.0]] * 6)
-    H = np.array([[0, 0, 0], [1, 0, 0], [0.6, 0, -0.8], [0, 0, 3.0], [0, 0, 1e-9], [0.6, 0, 0.8]])
-    for n in (0.0, -2.0):
-        got = spe.specular_blinn_phong(up, H, n)
-        np.testing.assert_array_equal(got, [0, 0, 0, 1, 1, 1])
-    np.testing.assert_array_equal(spe.half_vector([[1.0, 0, 0]], [[-1.0, 0, 0]]), 0.0)
-    # Below safe_normalize's LUCENT_MIN_LEN_SQ an H is zero: 0.
-    assert spe.specular_blinn_phong(up[:1], [[0, 0, 1e-15]], 0.0)[0] == 0.0
-    # On the GPU: the stress rows with exponent 0 and the lobe's peak (up, up, up) give 1.
-    inp, _, out = gpu_results["stress"]
-    peak = (
-        (inp["L"][:, 2] == 1)
-        & (inp["V"][:, 2] == 1)
-        & (inp["N"][:, 2] == 1)
-        & (inp["p"][:, 0] <= 0)
-    )
-    assert peak.sum() >= 2
-    np.testing.assert_array_equal(out["lobes"][peak, :3], 1.0)
-
-
-def test_oren_nayar_ab():
-    assert dif.oren_nayar_ab(0.0) == (1.0, 0.0)
-    A, B = dif.oren_nayar_ab(0.3)
-    assert A == pytest.approx(1 - 0.5 * 0.09 / 0.42) and B == pytest.approx(0.45 * 0.09 / 0.18)
-    A, B = dif.oren_nayar_ab(np.array([0.0, 1e3]))
-    np.testing.assert_allclose(A, [1.0, 0.5], atol=1e-6)
-    np.testing.assert_allclose(B, [0.0, 0.45], atol=1e-6)
-
-
-# -- (c) invariants -------------------------------------------------------------------------
-
-
-def test_oren_nayar_sigma0_and_minnaert_m1_are_lambert_exactly(gpu_results):
-    for which in ("sweep", "stress"):
-        inp, _, out = gpu_results[which]
-        N, L, V = (inp[c][:, :3] for c in "NLV")
-        lit = np.sum(N * V, axis=1) > 0  # V-dependent terms are 0 for a back-facing viewer
-        d = out["diffuse"]
-        np.testing.assert_array_equal(d[lit, 3], d[lit, 0])  # GPU, float32, exactly
-        t = twins(inp)["diffuse"]
-        np.testing.assert_array_equal(t[lit, 3], t[lit, 0])
-        NoL, NoV = np.sum(N * L, axis=1), np.sum(N * V, axis=1)
-        np.testing.assert_array_equal(
-            dif.diffuse_minnaert(NoL, NoV, 1.0)[lit], dif.diffuse_lambert(NoL)[lit]
-        )
-        m1 = lit & (inp["q"][:, 2] == 1.0)
-        assert m1.sum() > 1000
-        np.testing.assert_array_equal(d[m1, 2], d[m1, 0])
-        np.testing.assert_array_equal(t[m1, 2], t[m1, 0])
-
-
-def test_ward_aniso_equal_roughness_is_iso(gpu_results):
-    inp, k, out = gpu_results["sweep"]
-    w = out["ward"].astype(np.float64)
-    t = twins(inp)["ward"]
-    # Twin, with an orthonormal float64 frame: equal to rounding.
-    N, L, V = (inp[c][:, :3] for c in "NLV")
-    N = unit(N)
-    T, B = spe.anisotropy_frame(N, inp["T"][:, :3])
-    sigma = inp["p"][:, 1]
-    np.testing.assert_allclose(
-        spe.specular_ward_aniso(N, L, V, T, B, sigma, sigma),
-        spe.specular_ward_iso(N, L, V, sigma),
-        rtol=1e-9,
-        atol=1e-300,
-    )
-    # GPU, with the float32-rounded frame.
-    for g in range(4):
-        m = k == g
-        assert np.abs(w[m, 3] - w[m, 0]).max() <= TOL * np.abs(t[m, 0]).max()
-
-
-def test_ward_fast_exponent_ratio():
-    """exponent_fast / exponent_exact = 2 cos^2 / (1 + cos) of theta_h (0.98, 0.80, 0.33)."""
-    th = np.radians([10.0, 30.0, 60.0])
-    delta = np.radians(10.0)  # L and V at theta_h +- delta in the plane of N
-    L = np.stack([np.sin(th + delta), np.zeros(3), np.cos(th + delta)], axis=1)
-    V = np.stack([-np.sin(th - delta), np.zeros(3), np.cos(th - delta)], axis=1) * [-1, 1, 1]
-    N = np.array([[0.0, 0.0, 1.0]] * 3)
-    T, B = np.array([[1.0, 0, 0]] * 3), np.array([[0.0, 1, 0]] * 3)
-    np.testing.assert_allclose(np.arccos(spe.half_vector(L, V)[:, 2]), th, rtol=1e-12)
-    s = 0.5
-    norm = spe.ward_normalization(L[:, 2], V[:, 2], s, s)
-    exact = -np.log(spe.specular_ward_aniso(N, L, V, T, B, s, s) / norm)
-    fast = -np.log(spe.specular_ward_aniso_fast(N, L, V, T, B, s, s) / norm)
-    np.testing.assert_allclose(exact, np.tan(th) ** 2 / s**2, rtol=1e-9)
-    np.testing.assert_allclose(fast / exact, 2 * np.cos(th) ** 2 / (1 + np.cos(th)), rtol=1e-9)
-    np.testing.assert_allclose(fast / exact, [0.977, 0.804, 0.333], atol=2e-3)
-
-
-def test_schlick_tracks_pow():
-    """Schlick 1994's rational matches t^n at t = 0 and 1, is monotone, and stays within 0.21
-    of it for 2 <= n <= 1000 (measured: 0.09 at n = 2, 0.18 at 10, 0.20 at 100); its
-    half-maximum angle is 7-20 % wider."""
-    t = np.linspace(0.0, 1.0, 20001)
-    th = np.arccos(t)
-    V = np.stack([np.sin(th), np.zeros_like(t), t], axis=1)
-    up = np.array([0.0, 0.0, 1.0])
-    for n in (2.0, 5.0, 10.0, 50.0, 100.0, 1000.0):
-        s = spe.specular_schlick(up, up, V, n)
-        p = spe.specular_phong(up, up, V, n)
-        np.testing.assert_allclose(p, np.where(t > 0, t**n, 0.0), rtol=1e-12, atol=1e-300)
-        assert np.abs(s - p).max() <= 0.21
-        assert s[-1] == 1.0 and s[0] == 0.0 and np.all(np.diff(s) >= 0)
-        width = th[np.argmin(np.abs(s - 0.5))] / th[np.argmin(np.abs(p - 0.5))]
-        assert 1.0 <= width <= 1.25
-
-
-def _lobe_integral(kind, theta_v, n, m_theta=1200, m_phi=360):
-    """Integral over L of the normalised lobe's output (BRDF cos theta_i) for a fixed V at
-    theta_v from N, in float64, in polar coordinates around the lobe's axis (the mirror
-    direction for Phong; N, via H, for Blinn-Phong: d omega_L = 4 (V.H) d omega_H)."""
-    N = np.array([0.0, 0.0, 1.0])
-    V = np.array([math.sin(theta_v), 0.0, math.cos(theta_v)])
-    width = min(math.pi, math.sqrt(80.0 / max(n, 1.0)))  # cos^n < e^-40 beyond
-    u = (np.arange(m_theta) + 0.5) / m_theta
-    a = width * u**2  # dense near the lobe's axis
-    da = width * 2 * u / m_theta
-    ph = (np.arange(m_phi) + 0.5) * (2 * math.pi / m_phi)
-    a, ph = np.meshgrid(a, ph, indexing="ij")
-    da = da[:, None]
-    axis = np.array([-V[0], 0.0, V[2]]) if kind == "phong" else N
-    e1 = np.array([axis[2], 0.0, -axis[0]])
-    e2 = np.cross(axis, e1)
-    D = (
-        np.sin(a)[..., None] * (np.cos(ph)[..., None] * e1 + np.sin(ph)[..., None] * e2)
-        + np.cos(a)[..., None] * axis
-    )
-    dw = np.sin(a) * da * (2 * math.pi / m_phi)
-    if kind == "phong":
-        f = spe.specular_phong_normalized(N, D, V, n)
-    else:
-        VoH = D @ V
-        L = 2 * VoH[..., None] * D - V
-        f = np.where(VoH > 0, spe.specular_blinn_phong_normalized(N, D, L, n), 0.0)
-        dw = dw * 4 * np.maximum(VoH, 0.0)
-    return float(np.sum(f * dw))
-
-
-def test_normalised_lobes_conserve_energy():
-    """Directional albedo <= 1 for every view angle and exponent, and exactly 1 at normal
-    incidence, for normalised Phong and Blinn-Phong (the exact Blinn-Phong factor; the common
-    (n+8)/(8 pi) approximation gave 1.0748 at n = 10 here)."""
-    results = {}
-    for kind in ("phong", "blinn"):
-        for n in (0.0, 1.0, 10.0, 100.0, 1e3, 1e4):
-            for deg in (0.0, 30.0, 60.0, 85.0, 89.9):
-                albedo = _lobe_integral(kind, math.radians(deg), n)
-                results[(kind, n, deg)] = albedo
-                assert albedo <= 1.0 + 1e-4, f"{kind} n={n} theta_v={deg}: {albedo}"
-    for kind in ("phong", "blinn"):
-        for n in (0.0, 1.0, 10.0, 100.0, 1e3):
-            assert results[(kind, n, 0.0)] == pytest.approx(1.0, abs=1e-3), (kind, n)
-    MEASURED["energy"] = results
+    return inp, limit, out, twin

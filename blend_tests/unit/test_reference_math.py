@@ -2,14 +2,15 @@
 the light block layout. No render, no GPU context."""
 
 import math
-import re
 
 import numpy as np
 import pytest
 
-from lucent.core import aa_pattern, culling, light_block
-from lucent.core.light_block import KIND_CODES, MAX_LIGHTS, TYPEDEF, pack_lights
+from devkit.std140 import std140_layout
+from lucent.core import aa_pattern, blocks, culling
+from lucent.core.blocks import KIND_CODES, pack_lights
 from lucent.core.light_units import radiometric_intensity, spot_cone
+from lucent.core.limits import MAX_LIGHTS
 from lucent.core.scene_data import LightData
 
 # -- light units ----------------------------------------------------------------------------
@@ -239,20 +240,6 @@ def test_box_around_the_camera_is_visible():
 # -- light block ----------------------------------------------------------------------------
 
 
-def _std140_layout(typedef):
-    """{member: (byte offset, array length)} of a struct of vec4 and vec4[N] members (std140:
-    base alignment and array stride 16 bytes). Any other member type fails loudly."""
-    body = re.search(r"struct\s+LightBlock\s*\{(.*?)\};", typedef, re.S).group(1)
-    layout, offset = {}, 0
-    for member in filter(None, (m.strip() for m in body.split(";"))):
-        m = re.fullmatch(r"vec4\s+(\w+)(?:\s*\[(\d+)\])?", member)
-        assert m, f"layout check only knows vec4 members, not {member!r}"
-        count = int(m.group(2) or 1)
-        layout[m.group(1)] = (offset, count)
-        offset += 16 * count
-    return layout, offset
-
-
 def _light(kind, i):
     rotation = np.linalg.qr(np.random.default_rng(i).normal(size=(3, 3)))[0]
     return LightData(
@@ -271,9 +258,9 @@ def test_pack_lights_matches_the_std140_typedef():
     lights = [_light(kind, i) for i, kind in enumerate(["POINT", "SUN", "SPOT", "AREA", "SPOT"])]
     ambient = (0.05, 0.1, 0.2)
     block = pack_lights(lights, ambient)
-    layout, size = _std140_layout(TYPEDEF)
+    layout, size = std140_layout(blocks.LIGHTS.typedef())
     assert block.dtype == np.float32 and block.nbytes == size
-    assert list(layout) == [*light_block._FIELDS, "ambient_count"]
+    assert list(layout) == [m.name for m in blocks.LIGHTS.members]
     vec4 = block.reshape(-1, 4)
 
     def member(name, i=0):
@@ -294,7 +281,7 @@ def test_pack_lights_matches_the_std140_typedef():
         for row, name in enumerate(("spot_x", "spot_y", "spot_z")):
             np.testing.assert_array_equal(member(name, i)[:3], light.spot_frame[row].astype(f32))
     # Unused slots are zero, so a stale light can never be read.
-    for name in light_block._FIELDS:
+    for name in [m.name for m in blocks.LIGHTS.members if m.count]:
         for i in range(len(lights), MAX_LIGHTS):
             np.testing.assert_array_equal(member(name, i), 0.0)
     np.testing.assert_array_equal(member("ambient_count"), np.array([*ambient, len(lights)], f32))

@@ -9,7 +9,7 @@ import numpy as np
 
 from devkit.builders import add_camera, add_cube, add_light, add_plane, diffuse_material
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 SCRIPT = ROOT / "scripts" / "render.py"
 
 
@@ -56,6 +56,8 @@ def test_blend_file_frame_range(scene, tmp_path):
 def test_demo_scene_renders(tmp_path):
     code, out, err = _run("--demo", "--out", tmp_path)
     assert code == 0, out + err
+    # Lucent unregisters at exit and frees every GPU object while Blender still can.
+    assert "Not freed memory blocks" not in out + err
     image = _load_pixels(tmp_path / "demo_0001.png")
     assert image.shape == (540, 960, 4)
     assert image[..., :3].std() > 0.1  # objects, ground and sky, not a flat frame

@@ -15,7 +15,7 @@ from devkit.builders import (
     diffuse_material,
 )
 from devkit.render_io import prepare_output, read_output, render_passes
-from lucent.core import shader_library
+from lucent.core import shader_sources
 from lucent.final_render import free_final_renderer
 
 
@@ -118,13 +118,15 @@ def test_shader_compile_failure_is_reported_and_recovered(scene, tmp_path, monke
     add_light("SUN")
     add_camera(ortho_scale=2.0)
     free_final_renderer()
-    original = shader_library.read_source("surface_frag.glsl")
+    original = shader_sources.read_source("surface/surface_frag.glsl")
     monkeypatch.setitem(
-        shader_library._source_cache, "surface_frag.glsl", original + "\nthis is not glsl;\n"
+        shader_sources._source_cache,
+        "surface/surface_frag.glsl",
+        original + "\nthis is not glsl;\n",
     )
     message = _render_error(scene, tmp_path)
     assert "failed to compile" in message and "surface" in message
-    monkeypatch.setitem(shader_library._source_cache, "surface_frag.glsl", original)
+    monkeypatch.setitem(shader_sources._source_cache, "surface/surface_frag.glsl", original)
     combined = render_passes(scene, tmp_path, "after")["Combined"]
     assert np.isfinite(combined).all() and combined[32, 32, 0] > 0.0
 

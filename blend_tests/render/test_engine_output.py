@@ -144,7 +144,11 @@ def test_stats_lines(scene, tmp_path, monkeypatch):
     assert names.count("accumulate[0]") == 1 and "surface[3]" in names
     assert all(p["ms"] >= 0 for p in first["passes"])
     assert first["triangles"] == 2 * 4  # the plane's 2 triangles in each of 4 samples
-    assert first["draw_calls"] == 4 + 1  # one surface draw per sample, one accumulate pass
+    # One surface draw per sample, one accumulate pass, and the sun's shadow map draws both
+    # casters (the cube behind the camera still shades the plane below it); the second frame
+    # reuses the map.
+    assert first["draw_calls"] == 4 + 1 + 2 and second["draw_calls"] == 4 + 1
+    assert [s["name"] for s in second["skipped"]] == ["shadow[0]"]
     assert first["objects_culled"] == 1
     assert first["shader_variants_compiled"] >= 2 and second["shader_variants_compiled"] == 0
     assert first["total_ms"] >= sum(p["ms"] for p in first["passes"]) * 0.99

@@ -1,0 +1,60 @@
+"""shaders/common/texture_sampling.glsl on the GPU against its float64 twin
+(lucent.reference.texture_sampling): texture_linear_repeat over several textures, texel
+centres and edges, tile borders and negative uv.
+
+Tolerance and method: see devkit/twin_checks.py. The twin against closed forms:
+blend_tests/unit/test_reference_texture_sampling.py.
+"""
+
+import numpy as np
+
+from devkit.gpu_probe import probe, run_on_gpu
+from devkit.twin_checks import assert_matches, f32
+from lucent.core.variant import SURFACE_FRAGMENT_LIBRARY
+from lucent.reference.texture_sampling import texture_linear_repeat
+
+LIB = SURFACE_FRAGMENT_LIBRARY
+
+
+def _textures():
+    rng = np.random.default_rng(11)
+    checker = (np.indices((64, 64)).sum(axis=0) // 8 % 2).astype(float)
+    return {
+        "random_37x23": rng.uniform(0.0, 1.0, (23, 37, 4)),
+        "constant_1x1": np.full((1, 1, 4), 0.625),
+        "random_2x3": rng.uniform(0.0, 4.0, (3, 2, 4)),
+        "checker_64": np.repeat(checker[:, :, None], 4, axis=2) * [1.0, 0.5, 0.25, 1.0],
+    }
+
+
+def _uv_sweep(rng, width, height):
+    """Random uv over several tiles (negative included), exact texel centres and edges,
+    tile borders."""
+    uv = [rng.uniform(-2.5, 3.5, (10000, 2))]
+    i, j = np.meshgrid(np.arange(-width, 2 * width), np.arange(-height, 2 * height))
+    for shift in (0.5, 0.0):  # texel centres, texel edges
+        uv.append(np.stack([(i.ravel() + shift) / width, (j.ravel() + shift) / height], 1))
+    border = np.array([-2.0, -1.0, -1e-7, 0.0, 1e-7, 1.0, 1.0 - 1e-7, 2.0, 3.0])
+    uv.append(np.stack(np.meshgrid(border, border), -1).reshape(-1, 2))
+    return f32(np.concatenate(uv))
+
+
+def test_texture_linear_repeat_gpu_matches_twin():
+    rng = np.random.default_rng(12)
+    textures = {name: f32(p) for name, p in _textures().items()}
+    uvs = {name: _uv_sweep(rng, p.shape[1], p.shape[0]) for name, p in textures.items()}
+    out = run_on_gpu(
+        lambda: {
+            name: probe(
+                LIB,
+                "result = texture_linear_repeat(image, uv.xy);",
+                {"uv": uvs[name]},
+                textures={"image": pixels},
+            )
+            for name, pixels in textures.items()
+        }
+    )
+    for name, pixels in textures.items():
+        twin = texture_linear_repeat(pixels, uvs[name])
+        assert_matches(f"texture_linear_repeat {name}", out[name], twin)
+        assert np.all(out[name] >= 0.0)

@@ -1,0 +1,197 @@
+"""Planning without Blender: which passes and targets a frame graph holds for a scene, and
+that the graph checks its own wiring."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from devkit import synthetic as syn
+from lucent.core.graph.frame_graph import FrameGraph, GraphError, PassNode, TargetSpec
+from lucent.core.plan import FRAME_RULES, MASK_RULES, POST_RULES, plan_frame
+from lucent.core.scene_data import SceneSnapshot
+
+
+def names(graph):
+    return [n.name for n in graph.nodes]
+
+
+def test_default_frame_is_samples_and_one_accumulate():
+    graph = plan_frame(
+        syn.demo_snapshot([syn.point_light((2, -2, 4), shadow=False)]), syn.camera(), syn.settings()
+    )
+    assert names(graph) == [f"surface[{s}]" for s in range(8)] + ["accumulate[0]"]
+    assert graph.color_output == "accumulation" and graph.depth_output is None
+    # Nothing but what the passes use: no shadow atlas, no masks, no Z target.
+    assert set(graph.targets) == {
+        *(f"sample_color[{k}]" for k in range(8)),
+        "scene_depth",
+        "accumulation",
+    }
+    assert graph.frame.culled_count == 0 and len(graph.frame.draws) == 3
+
+
+def test_batches_of_eight_samples_accumulate_additively():
+    graph = plan_frame(syn.demo_snapshot(), syn.camera(), syn.settings(aa_samples=20))
+    accumulate = [n for n in graph.nodes if n.kind == "accumulate"]
+    assert [a.count for a in accumulate] == [8, 8, 4]
+    assert [a.first for a in accumulate] == [True, False, False]
+    assert "accumulation" in accumulate[1].reads and "accumulation" not in accumulate[0].reads
+    assert all(a.weight == pytest.approx(1 / 20) for a in accumulate)
+
+
+def test_one_sample_renders_into_its_sample_target():
+    graph = plan_frame(syn.demo_snapshot(), syn.camera(), syn.settings(aa_samples=1))
+    assert names(graph) == ["surface[0]"] and graph.color_output == "sample_color[0]"
+
+
+def test_empty_view_is_one_background_pass():
+    graph = plan_frame(SceneSnapshot(), syn.camera(), syn.settings(aa_samples=8))
+    assert names(graph) == ["background[0]"] and graph.samples == 1
+
+
+def test_everything_culled_is_one_background_pass():
+    snapshot = syn.demo_snapshot()
+    for instance in snapshot.instances:
+        instance.matrix_world = syn.translation(0.0, -50.0, 0.0)  # behind the camera
+    graph = plan_frame(snapshot, syn.camera(), syn.settings())
+    assert names(graph) == ["background[0]"] and graph.frame.culled_count == 3
+
+
+def test_depth_pass_only_when_asked():
+    graph = plan_frame(syn.demo_snapshot(), syn.camera(), syn.settings(use_depth_pass=True))
+    assert names(graph)[0] == "depth" and graph.depth_output == "z_pass"
+    assert graph.targets["z_pass"].format == "R32F"
+
+
+def test_shadowed_multi_light_frame():
+    lights = [
+        syn.point_light((2, -2, 4)),
+        syn.sun_light(),
+        syn.point_light((-3, 2, 3), shadow=False),
+    ]
+    graph = plan_frame(syn.demo_snapshot(lights), syn.camera(), syn.settings())
+    layout = graph.frame.shadows
+    shadow_nodes = [n for n in graph.nodes if n.kind == "shadow_map"]
+    assert len(shadow_nodes) == len(layout.layers) == 7  # a point light's 6 faces + the sun
+    assert set(layout.first_layer) == {0, 1}  # the unshadowed light gets no map
+    assert names(graph)[: len(shadow_nodes)] == [f"shadow[{i}]" for i in range(7)]
+    surfaces = [n for n in graph.nodes if n.kind == "surface"]
+    assert all("shadow_atlas" in n.reads for n in surfaces)
+    assert graph.targets["shadow_atlas"].persistent
+    variant = graph.frame.draws[0].variant
+    assert variant.shadow_filter == "PCF" and variant.light_kinds == (0, 1, 0)
+
+
+def test_shadow_volumes_count_once_per_sample_before_its_surfaces():
+    graph = plan_frame(
+        syn.demo_snapshot([syn.point_light((2, -2, 4))]),
+        syn.camera(),
+        syn.settings(shadow_method="VOLUME", aa_samples=2),
+    )
+    assert [n for n in names(graph) if not n.startswith("shadow[")] == [
+        "shadow_volumes[0]",
+        "surface[0]",
+        "shadow_volumes[1]",
+        "surface[1]",
+        "accumulate[0]",
+    ]
+    surface = next(n for n in graph.nodes if n.name == "surface[1]")
+    assert "shadow_mask[0]" in surface.reads
+    # The open ground plane casts through the light's map, with a warning.
+    assert graph.frame.shadows.layers and any("closed casters" in w for w in graph.frame.warnings)
+    assert graph.frame.draws[0].variant.mask_lights == (0,)
+
+
+def test_planar_shadows_only_on_receivers():
+    snapshot = syn.demo_snapshot([syn.sun_light()])
+    snapshot.instances[0].shadow_receiver = True
+    graph = plan_frame(snapshot, syn.camera(), syn.settings(shadow_method="PLANAR", aa_samples=1))
+    assert names(graph) == ["planar_shadows[0]", "surface[0]"]
+    by_instance = {d.instance_index: d.variant for d in graph.frame.draws}
+    assert by_instance[0].mask_lights == (0,) and by_instance[1].mask_lights == ()
+    assert not graph.frame.shadows.layers  # planar shadows replace the maps
+
+
+def test_disabled_shadows_plan_no_shadow_work():
+    lights = [syn.point_light((2, -2, 4), shadow=False)]
+    for method in ("MAP", "VOLUME", "PLANAR"):
+        graph = plan_frame(
+            syn.demo_snapshot(lights), syn.camera(), syn.settings(shadow_method=method)
+        )
+        assert {n.kind for n in graph.nodes} == {"surface", "accumulate"}
+
+
+def test_holdouts_draw_without_lights_or_shadows():
+    snapshot = syn.demo_snapshot([syn.point_light((2, -2, 4))])
+    snapshot.instances[1].holdout = True
+    graph = plan_frame(snapshot, syn.camera(), syn.settings())
+    variant = next(d.variant for d in graph.frame.draws if d.instance_index == 1)
+    assert variant.holdout and not variant.shadowed and variant.light_kinds is None
+
+
+def test_draws_are_nearest_first():
+    graph = plan_frame(syn.demo_snapshot(), syn.camera(eye=(6.0, 0.0, 1.0)), syn.settings())
+    order = [d.instance_index for d in graph.frame.draws]
+    assert order.index(2) < order.index(1)  # Box B (x = 1.5) is nearer the camera at x = 6
+
+
+def test_graph_validation_catches_wiring_mistakes():
+    graph = FrameGraph(width=4, height=4, samples=1)
+    graph.declare("a", TargetSpec("RGBA32F"))
+    graph.add(PassNode(name="reads a", reads=("a",)))
+    with pytest.raises(GraphError, match="before any pass writes it"):
+        graph.validate()
+    graph = FrameGraph(width=4, height=4, samples=1)
+    graph.add(PassNode(name="x", writes=("undeclared",)))
+    with pytest.raises(GraphError, match="undeclared"):
+        graph.validate()
+    graph = FrameGraph(width=4, height=4, samples=1, color_output="c")
+    graph.declare("c", TargetSpec("RGBA32F"))
+    graph.add(PassNode(name="x", writes=("c",)))
+    graph.add(PassNode(name="x", writes=("c",)))
+    with pytest.raises(GraphError, match="two passes"):
+        graph.validate()
+    with pytest.raises(GraphError, match="declared as"):
+        graph.declare("c", TargetSpec("R32F"))
+
+
+def test_nodes_are_frozen_and_typed():
+    graph = plan_frame(syn.demo_snapshot(), syn.camera(), syn.settings(aa_samples=2))
+    node = graph.nodes[0]
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        node.name = "other"
+    assert node.kind == "surface" and node.offset == tuple(graph.frame.sample_offsets[0])
+    assert np.isclose(np.sum(graph.frame.sample_offsets, axis=0), 0.0).all()  # antithetic
+
+
+def test_a_post_rule_adds_a_pass_with_one_function(monkeypatch):
+    """How a later pass plugs in: one planning rule (a node of a new kind reading the colour
+    and writing a target of its own) and one `*_pass.py` file executing that kind."""
+
+    @dataclasses.dataclass(frozen=True, kw_only=True)
+    class BloomNode(PassNode):
+        kind = "bloom"
+
+    def plan_bloom(graph, frame, settings):
+        graph.declare("bloomed", TargetSpec("RGBA32F"))
+        graph.add(BloomNode(name="bloom", reads=(graph.color_output,), writes=("bloomed",)))
+        graph.color_output = "bloomed"
+
+    from lucent.core import plan
+
+    monkeypatch.setattr(plan, "POST_RULES", (plan_bloom,))
+    graph = plan.plan_frame(syn.demo_snapshot(), syn.camera(), syn.settings(aa_samples=2))
+    assert names(graph)[-2:] == ["accumulate[0]", "bloom"] and graph.color_output == "bloomed"
+    assert FRAME_RULES and MASK_RULES and POST_RULES == ()
+
+
+def test_diagram_draws_every_edge():
+    graph = plan_frame(syn.demo_snapshot(), syn.camera(), syn.settings(aa_samples=2))
+    text = graph.diagram()
+    # Two samples into the accumulate pass, which gives the Combined pass.
+    assert text.startswith("flowchart") and text.count("-->") == 3
+    shadowed = plan_frame(
+        syn.demo_snapshot([syn.sun_light()]), syn.camera(), syn.settings(aa_samples=1)
+    ).diagram()
+    assert shadowed.count("-- shadow_atlas -->") == 1 and "Combined" in shadowed
