@@ -127,25 +127,16 @@ def _material_settings_class():
             "Level)",
             default=False,
         ),
-        "diffuse_model": EnumProperty(
-            name="Diffuse",
-            items=models.enum_items(models.DIFFUSE_MODELS),
-            default="LAMBERT",
-            update=_configured,
-        ),
-        "specular_model": EnumProperty(
-            name="Specular",
-            items=models.enum_items(models.SPECULAR_MODELS),
-            default="NONE",
-            update=_configured,
-        ),
-        "shading_method": EnumProperty(
-            name="Shading",
-            items=models.enum_items(models.SHADING_METHODS),
-            default="PER_PIXEL",
-            update=_configured,
-        ),
     }
+    choices = (
+        ("diffuse_model", "Diffuse", models.DIFFUSE_MODELS, "LAMBERT"),
+        ("specular_model", "Specular", models.SPECULAR_MODELS, "NONE"),
+        ("shading_method", "Shading", models.SHADING_METHODS, "PER_PIXEL"),
+    )
+    for name, label, table, default in choices:
+        annotations[name] = EnumProperty(
+            name=label, items=models.enum_items(table), default=default, update=_configured
+        )
     for parameter in models.PARAMETERS.values():
         annotations[parameter.name] = _model_property(parameter)
     return type(

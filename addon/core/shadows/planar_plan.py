@@ -12,7 +12,7 @@ import numpy as np
 
 from ..graph.frame_graph import PassNode
 from ..limits import MASK_LIGHTS_MAX
-from .screen_masks import MASK_DEPTH, declare_masks
+from .screen_masks import plan_mask_pass
 
 
 def receiver_plane(mesh, matrix_world) -> np.ndarray | None:
@@ -78,13 +78,6 @@ def plan_planar_masks(graph, frame, settings, sample) -> tuple:
     planar = frame.planar
     if planar is None or not planar.lights or not frame.draws:
         return ()
-    masks = declare_masks(graph, len(planar.lights))
-    graph.add(
-        PlanarMaskNode(
-            name=f"planar_shadows[{sample}]",
-            writes=(MASK_DEPTH, *masks),
-            sample=sample,
-            offset=tuple(float(v) for v in frame.sample_offsets[sample]),
-        )
+    return plan_mask_pass(
+        graph, frame, PlanarMaskNode, "planar_shadows", len(planar.lights), sample
     )
-    return masks

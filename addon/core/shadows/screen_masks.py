@@ -18,3 +18,18 @@ def declare_masks(graph, count: int) -> tuple:
     for name in names:
         graph.declare(name, TargetSpec("R32F"))
     return names
+
+
+def plan_mask_pass(graph, frame, node_type, name, light_count, sample) -> tuple:
+    """Add `sample`'s mask pass (a node of `node_type` writing the depth and one mask per
+    light) and return the masks, which that sample's surfaces read."""
+    masks = declare_masks(graph, light_count)
+    graph.add(
+        node_type(
+            name=f"{name}[{sample}]",
+            writes=(MASK_DEPTH, *masks),
+            sample=sample,
+            offset=tuple(float(v) for v in frame.sample_offsets[sample]),
+        )
+    )
+    return masks

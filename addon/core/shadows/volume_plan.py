@@ -14,7 +14,7 @@ import numpy as np
 
 from ..graph.frame_graph import PassNode
 from ..limits import MASK_LIGHTS_MAX
-from .screen_masks import MASK_DEPTH, declare_masks
+from .screen_masks import plan_mask_pass
 from .volume_geometry import (
     edge_adjacency,
     flip_winding,
@@ -112,13 +112,6 @@ def plan_volume_masks(graph, frame, settings, sample) -> tuple:
     volumes = frame.volumes
     if volumes is None or not volumes.volumes or not frame.draws:
         return ()
-    masks = declare_masks(graph, len(volumes.volumes))
-    graph.add(
-        VolumeMaskNode(
-            name=f"shadow_volumes[{sample}]",
-            writes=(MASK_DEPTH, *masks),
-            sample=sample,
-            offset=tuple(float(v) for v in frame.sample_offsets[sample]),
-        )
+    return plan_mask_pass(
+        graph, frame, VolumeMaskNode, "shadow_volumes", len(volumes.volumes), sample
     )
-    return masks
