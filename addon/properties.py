@@ -11,6 +11,7 @@ from bpy.props import (
 )
 
 from .core import models
+from .property_updates import configured
 
 
 class LucentSceneSettings(bpy.types.PropertyGroup):
@@ -97,16 +98,9 @@ class LucentSceneSettings(bpy.types.PropertyGroup):
     )
 
 
-def _configured(self, _context):
-    """Setting any model parameter (from the UI or a script) makes these settings the
-    material's, instead of the mapping from its Principled BSDF."""
-    if not self.use_lucent_settings:
-        self.use_lucent_settings = True
-
-
 def _model_property(parameter):
     """The Blender property of a models.Parameter."""
-    common = {"name": parameter.label, "update": _configured, **parameter.limits}
+    common = {"name": parameter.label, "update": configured, **parameter.limits}
     if parameter.description:
         common["description"] = parameter.description
     if parameter.kind == "FLOAT":
@@ -135,7 +129,7 @@ def _material_settings_class():
     )
     for name, label, table, default in choices:
         annotations[name] = EnumProperty(
-            name=label, items=models.enum_items(table), default=default, update=_configured
+            name=label, items=models.enum_items(table), default=default, update=configured
         )
     for parameter in models.PARAMETERS.values():
         annotations[parameter.name] = _model_property(parameter)

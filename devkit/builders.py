@@ -37,6 +37,15 @@ def empty_scene(width=64, height=64, engine="LUCENT"):
     return scene
 
 
+def node_material(name):
+    """A new material with Blender's default node tree (Principled BSDF and Material Output):
+    5.0 gives one to every new material, 4.2 and 4.5 only once `use_nodes` is set."""
+    mat = bpy.data.materials.new(name)
+    if mat.node_tree is None:
+        mat.use_nodes = True
+    return mat
+
+
 def diffuse_material(name="Diffuse", color=(0.8, 0.8, 0.8), principled=False):
     mat = bpy.data.materials.new(name)
     mat.use_nodes = True

@@ -12,7 +12,8 @@ def prepare_output(scene, folder, name="render") -> Path:
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     settings = scene.render.image_settings
-    settings.media_type = "MULTI_LAYER_IMAGE"  # Blender 5.0: multilayer EXR
+    if hasattr(settings, "media_type"):
+        settings.media_type = "MULTI_LAYER_IMAGE"  # Blender 5.0: multilayer EXR
     settings.file_format = "OPEN_EXR_MULTILAYER"
     settings.color_depth = "32"
     settings.exr_codec = "NONE"

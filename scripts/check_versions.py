@@ -98,7 +98,9 @@ def main(argv=None) -> int:
     reference_version = args.versions[-1]
     reference = read_exr(Path(args.out) / reference_version / "demo_0001.exr")
     failed = False
-    print("\n| bpy | demo exit | unfreed blocks | smoke tests | demo vs " + reference_version + " |")
+    print(
+        "\n| bpy | demo exit | unfreed blocks | smoke tests | demo vs " + reference_version + " |"
+    )
     print("|---|---|---|---|---|")
     for version, r in results.items():
         image = read_exr(Path(args.out) / version / "demo_0001.exr")

@@ -17,7 +17,7 @@ sys.path[:0] = [str(Path(__file__).resolve().parent), str(Path(__file__).resolve
 import bmesh  # noqa: E402
 import bpy  # noqa: E402
 
-from devkit.builders import canonical_order  # noqa: E402
+from devkit.builders import canonical_order, node_material  # noqa: E402
 from devkit.load import load_lucent  # noqa: E402
 
 MODELS = [
@@ -63,7 +63,7 @@ def _label(text, x):
     obj = bpy.data.objects.new(f"label {text}", curve)
     obj.location = (x, -1.2, -1.6)
     obj.rotation_euler = (math.radians(90), 0, 0)
-    mat = bpy.data.materials.new(f"label {text}")
+    mat = node_material(f"label {text}")
     mat.diffuse_color = (0.9, 0.9, 0.9, 1.0)
     mat.node_tree.nodes.remove(mat.node_tree.nodes["Principled BSDF"])
     curve.materials.append(mat)
@@ -80,7 +80,7 @@ def build(size, samples):
     spacing = 2.4
     for i, (name, settings) in enumerate(MODELS):
         x = (i - (len(MODELS) - 1) / 2) * spacing
-        mat = bpy.data.materials.new(name)
+        mat = node_material(name)
         mat.lucent.use_lucent_settings = True
         specular = settings.get("specular_model", "NONE") != "NONE"
         mat.diffuse_color = (0.5, 0.12, 0.04, 1) if specular else (0.8, 0.35, 0.1, 1)

@@ -31,7 +31,8 @@ def _value_repr(value):
 def _struct_digest(struct, h, depth=0):
     for prop in struct.bl_rna.properties:
         name = prop.identifier
-        if name in ("rna_type",) or prop.type == "COLLECTION":
+        # tool_settings: UI tool state (bpy 4.2 crashes reading uv_sculpt.palette headless).
+        if name in ("rna_type", "tool_settings") or prop.type == "COLLECTION":
             continue
         try:
             value = getattr(struct, name)

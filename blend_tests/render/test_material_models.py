@@ -7,7 +7,14 @@ import bpy
 import numpy as np
 import pytest
 
-from devkit.builders import add_camera, add_light, add_plane, add_sphere, diffuse_material
+from devkit.builders import (
+    add_camera,
+    add_light,
+    add_plane,
+    add_sphere,
+    diffuse_material,
+    node_material,
+)
 from devkit.render_io import render_passes
 from lucent.snapshot.materials import blinn_phong_exponent, extract_material
 from lucent.ui import visible_material_parameters
@@ -54,7 +61,7 @@ def test_panel_shows_only_the_chosen_models_parameters(scene):
 
 
 def test_untouched_principled_mapping(scene):
-    mat = bpy.data.materials.new("P")
+    mat = node_material("P")
     bsdf = mat.node_tree.nodes["Principled BSDF"]
     bsdf.inputs["Roughness"].default_value = 0.5
     bsdf.inputs["Specular IOR Level"].default_value = 0.5

@@ -5,7 +5,14 @@ import math
 import bpy
 import numpy as np
 
-from devkit.builders import add_camera, add_light, add_plane, diffuse_material, empty_scene
+from devkit.builders import (
+    add_camera,
+    add_light,
+    add_plane,
+    diffuse_material,
+    empty_scene,
+    node_material,
+)
 from devkit.render_io import render_passes
 
 SUN = 2.0
@@ -52,7 +59,7 @@ def test_principled_base_color_value(scene, tmp_path):
 
 
 def test_viewport_colour_without_nodes_shader(scene, tmp_path):
-    mat = bpy.data.materials.new("Plain")
+    mat = node_material("Plain")
     mat.diffuse_color = (0.3, 0.5, 0.1, 1.0)
     mat.node_tree.nodes.remove(mat.node_tree.nodes["Principled BSDF"])
     combined = _render_plane(scene, tmp_path, mat)

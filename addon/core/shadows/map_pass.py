@@ -12,6 +12,7 @@ import numpy as np
 from ..blocks import SHADOW_CLEAR, SHADOW_PASS, pack_shadow_pass
 from ..culling import visible_mask
 from ..errors import LucentError
+from ..gpu.layer_framebuffer import layer_framebuffer
 from ..graph.gpu_passes import GpuPass
 from ..shader_sources import join_sources
 from .map_plan import SHADOW_ATLAS
@@ -88,9 +89,7 @@ class ShadowMapPass(GpuPass):
         ctx.provide(SHADOW_ATLAS, self.atlas)
         if self._reused:
             return ctx.skip(node, "the atlas already holds these maps")
-        fb = gpu.types.GPUFrameBuffer(
-            depth_slot=self._depth, color_slots=({"texture": self.atlas, "layer": node.layer},)
-        )
+        fb = layer_framebuffer(self._depth, self.atlas, node.layer)
         with fb.bind():
             fb.clear(color=(SHADOW_CLEAR, 0, 0, 0), depth=1.0)
             if node.empty_face:
