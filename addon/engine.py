@@ -6,7 +6,7 @@ import bpy
 
 from .core.errors import LucentError
 from .final_render import free_final_renderer, render_frame
-from .viewport import ViewportSession, blit
+from .viewport import ViewportSession, blit, free_viewport_sessions
 
 
 class LucentRenderEngine(bpy.types.RenderEngine):
@@ -79,4 +79,5 @@ def unregister():
     # shutdown garbage collection once the backend is gone, which segfaults (exit status 139;
     # backtrace: GLShader::~GLShader appending to a freed orphan list).
     free_final_renderer()
+    free_viewport_sessions()
     bpy.utils.unregister_class(LucentRenderEngine)

@@ -2,6 +2,8 @@
 transform. Everything but the final blit is in `render_view`, which tests call with a
 stand-in region (width, height) and region data (view_matrix, window_matrix)."""
 
+import weakref
+
 import gpu
 from gpu_extras.presets import draw_texture_2d
 
@@ -10,9 +12,19 @@ from .snapshot import SnapshotBuilder
 from .snapshot.builder import render_settings
 from .snapshot.camera import camera_from_view
 
+# Every live session, so unregister (at exit: before Blender shuts the GPU down) can free
+# their GPU objects; a session dropped earlier frees them through garbage collection.
+_sessions = weakref.WeakSet()
+
+
+def free_viewport_sessions():
+    for session in list(_sessions):
+        session.free()
+
 
 class ViewportSession:
     def __init__(self):
+        _sessions.add(self)
         self.builder = SnapshotBuilder()
         self.renderer = Renderer()
         self.snapshot = None

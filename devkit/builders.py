@@ -20,6 +20,15 @@ def canonical_order(bm):
         seq.sort(key=lambda e, rank=rank: rank[e.index])
 
 
+def eevee_engine() -> str:
+    """EEVEE's engine id: BLENDER_EEVEE_NEXT in Blender 4.2-4.5, BLENDER_EEVEE from 5.0."""
+    ids = {e.identifier for e in bpy.types.RenderSettings.bl_rna.properties["engine"].enum_items}
+    return "BLENDER_EEVEE_NEXT" if "BLENDER_EEVEE_NEXT" in ids else "BLENDER_EEVEE"
+
+
+EEVEE = eevee_engine()
+
+
 def empty_scene(width=64, height=64, engine="LUCENT"):
     bpy.ops.wm.read_homefile(use_empty=True)
     scene = bpy.context.scene
@@ -131,6 +140,8 @@ def add_light(
     light.energy = energy
     light.color = color
     for key, value in settings.items():
+        if key == "exposure" and not hasattr(light, key):
+            continue  # Blender 4.2 lights have no exposure (Lucent and Cycles both read 0)
         setattr(light, key, value)
     obj = bpy.data.objects.new(light.name, light)
     obj.location, obj.rotation_euler = location, rotation

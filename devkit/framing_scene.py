@@ -3,7 +3,15 @@ shift, orthographic, pixel aspect, clip range, percentage), for Lucent against E
 
 import numpy as np
 
-from .builders import add_camera, add_cube, add_sphere, degrees, empty_scene, look_at_rotation
+from .builders import (
+    EEVEE,
+    add_camera,
+    add_cube,
+    add_sphere,
+    degrees,
+    empty_scene,
+    look_at_rotation,
+)
 from .render_io import render_passes
 
 EEVEE_SAMPLES = 32
@@ -61,7 +69,7 @@ def build_scene(engine, width, height, camera=None, render=None):
     for key, value in (render or {}).items():
         setattr(scene.render, key, value)
     scene.render.film_transparent = True
-    if engine == "BLENDER_EEVEE":
+    if engine == EEVEE:
         scene.eevee.taa_render_samples = EEVEE_SAMPLES
     else:
         scene.lucent.aa_samples = 1

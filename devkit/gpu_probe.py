@@ -17,6 +17,7 @@ Example::
     out = probe(("guards.glsl",), "result = vec4(safe_normalize(v.xyz), 0.0);", {"v": vs})
 """
 
+import atexit
 import math
 import re
 
@@ -64,6 +65,14 @@ class _ProbeEngine(bpy.types.RenderEngine):
 def _ensure_registered():
     if not _ProbeEngine.is_registered:
         bpy.utils.register_class(_ProbeEngine)
+        # Unregistered at exit as an add-on is: a Python class still registered when the
+        # interpreter shuts down crashes bpy 4.2 at exit (status 139).
+        atexit.register(_unregister)
+
+
+def _unregister():
+    if _ProbeEngine.is_registered:
+        bpy.utils.unregister_class(_ProbeEngine)
 
 
 def run_on_gpu(fn):

@@ -40,14 +40,19 @@ def render_passes(scene, folder, name="render") -> dict:
     return read_output(folder, name)
 
 
+# Blender 4.x names some passes by their short EXR names; 5.0 by their UI names.
+LEGACY_PASS_NAMES = {"IndexOB": "Object Index", "IndexMA": "Material Index"}
+
+
 def read_multilayer_exr(path) -> dict:
-    # Blender 5.0 writes each pass as its own part of a multi-part EXR.
+    # Blender 5.0 writes each pass as its own part of a multi-part EXR; 4.x one part.
     exr = OpenEXR.File(str(path), separate_channels=True)
     channels = {name: ch for part in exr.parts for name, ch in part.channels.items()}
     passes = {}
     for full_name, channel in channels.items():
         parts = full_name.split(".")
         pass_name, component = (parts[-2], parts[-1]) if len(parts) >= 2 else (parts[0], "V")
+        pass_name = LEGACY_PASS_NAMES.get(pass_name, pass_name)
         passes.setdefault(pass_name, {})[component] = np.asarray(channel.pixels, np.float32)
     out = {}
     for pass_name, comps in passes.items():

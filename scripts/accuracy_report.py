@@ -35,6 +35,7 @@ load_lucent()
 from devkit import comparison_scene as agreement  # noqa: E402
 from devkit import framing_scene as framing  # noqa: E402
 from devkit.builders import (  # noqa: E402
+    EEVEE,
     add_camera,
     add_light,
     add_plane,
@@ -88,7 +89,7 @@ def cycles_point_samples(case, config):
 
 
 def render_eevee(folder, samples, **scene_kw):
-    scene = agreement.build_scene("BLENDER_EEVEE", **scene_kw)
+    scene = agreement.build_scene(EEVEE, **scene_kw)
     scene.eevee.taa_render_samples = samples
     return render_passes(scene, folder, "eevee")
 
@@ -212,12 +213,12 @@ def framing_rows(folder, config):
     for case, (width, height, camera, render) in framing.CASES.items():
         w, h = width * k, height * k
         alphas = {}
-        for engine, aa in (("BLENDER_EEVEE", None), ("LUCENT", 1), ("LUCENT", 8)):
+        for engine, aa in ((EEVEE, None), ("LUCENT", 1), ("LUCENT", 8)):
             scene = framing.build_scene(engine, w, h, camera, render)
             if aa is not None:
                 scene.lucent.aa_samples = aa
             alphas[engine, aa] = render_passes(scene, folder, "framing")["Combined"][..., 3]
-        eevee = alphas["BLENDER_EEVEE", None]
+        eevee = alphas[EEVEE, None]
         m = framing.silhouette_metrics(alphas["LUCENT", 1], eevee)
         # Coverage centroids of the whole frame: EEVEE's filtered alpha against Lucent's 8 AA.
         coverage_shift = np.linalg.norm(

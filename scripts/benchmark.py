@@ -48,9 +48,10 @@ sys.path[:0] = [str(Path(__file__).resolve().parent.parent), str(Path(__file__).
 
 import bpy  # noqa: E402
 
+from devkit.builders import EEVEE  # noqa: E402
 from devkit.load import load_lucent, register_until_exit  # noqa: E402
 
-ENGINES = {"lucent": "LUCENT", "workbench": "BLENDER_WORKBENCH", "eevee": "BLENDER_EEVEE"}
+ENGINES = {"lucent": "LUCENT", "workbench": "BLENDER_WORKBENCH", "eevee": EEVEE}
 LABELS = {"lucent": "Lucent", "workbench": "Workbench", "eevee": "EEVEE"}
 WORKBENCH_SAMPLES = {1, 5, 8, 11, 16, 32}
 TARGET_VS_WORKBENCH = 0.25

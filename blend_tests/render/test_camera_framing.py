@@ -21,6 +21,7 @@ grouped cases. The render-border tests compare Lucent with itself (border vs ful
 import numpy as np
 import pytest
 
+from devkit.builders import EEVEE
 from devkit.framing_scene import CASES, build_scene, render_alpha, silhouette_metrics
 from devkit.render_io import render_passes
 
@@ -31,7 +32,7 @@ MAX_MEAN_DISPLACEMENT_PX = 0.25
 @pytest.mark.slow
 @pytest.mark.parametrize("case", list(CASES))
 def test_silhouette_matches_eevee(case, tmp_path):
-    eevee = render_alpha("BLENDER_EEVEE", tmp_path, case)
+    eevee = render_alpha(EEVEE, tmp_path, case)
     lucent = render_alpha("LUCENT", tmp_path, case)
     width, height, _camera, render = CASES[case]
     percentage = render.get("resolution_percentage", 100) / 100.0
