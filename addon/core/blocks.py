@@ -10,7 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import models
-from .limits import MAX_LIGHTS, MAX_SHADOW_LAYERS
+from .limits import MAX_LIGHTS, MAX_SHADOW_LAYERS, PRINCIPLED_LUT_NODES
 
 _WIDTH = {"vec4": 4, "mat4": 16}
 
@@ -130,6 +130,16 @@ MATERIAL = Std140Block(
         Member("vec4", "roughness", comment="x Oren-Nayar A, y Oren-Nayar B, z Ward sigma"),
         Member("vec4", "anisotropy", comment="x Ward sigma_x, y Ward sigma_y"),
         Member("vec4", "anisotropy_direction", comment="xyz object space: T = N x direction"),
+        # The Principled BSDF (addon/reference/principled.py prepare()):
+        Member("vec4", "principled", comment="x metallic, y alpha, z eta, w F0(eta)"),
+        Member("vec4", "principled_f0t", comment="rgb tinted F0, w E_avg"),
+        Member("vec4", "principled_spec_fss", comment="rgb specular Fss, w transmission"),
+        Member("vec4", "principled_metal_tint", comment="rgb F82 tint"),
+        Member("vec4", "principled_coat", comment="x weight, y alpha, z IOR"),
+        Member("vec4", "principled_coat_fss", comment="x Fss, y E_avg, z F0"),
+        Member("vec4", "principled_coat_tint", comment="rgb"),
+        Member("vec4", "principled_emission", comment="rgb radiance"),
+        Member("vec4", "principled_lut", PRINCIPLED_LUT_NODES, "x E, y coat E, z s, w coat s (16)"),
     ),
 )
 
@@ -144,7 +154,28 @@ def pack_material(material) -> np.ndarray:
         member, first = parameter.slot
         values = parameter.components(getattr(material, parameter.name))
         v[member][first : first + len(values)] = values
+    if material.principled is not None:
+        _pack_principled(v, material.principled)
     return MATERIAL.pack(v)
+
+
+def _pack_principled(v, principled):
+    from ..reference.principled import prepare
+
+    c = prepare(principled)
+    v["base_color"][:3] = c["base"]
+    v["weights"][:2] = (1.0, 0.0)  # the layers weigh diffuse and specular themselves
+    v["principled"][:] = (c["metallic"], c["alpha"], c["eta"], c["f0_eta"])
+    v["principled_f0t"][:] = (*c["f0t"], c["e_avg"])
+    v["principled_spec_fss"][:] = (*c["spec_fss"], c["transmission"])
+    v["principled_metal_tint"][:3] = np.minimum(principled.specular_tint[:3], 1.0)
+    v["principled_coat"][:3] = (c["coat_weight"], c["coat_alpha"], c["coat_ior"])
+    v["principled_coat_fss"][:3] = (c["coat_fss"], c["coat_e_avg"], c["coat_f0"])
+    v["principled_coat_tint"][:3] = c["coat_tint"]
+    v["principled_emission"][:3] = c["emission"]
+    lut = v["principled_lut"]
+    lut[:, 0], lut[:, 1] = c["e_row"], c["coat_e_row"]
+    lut[:16, 2], lut[:16, 3] = c["s_row"], c["coat_s_row"]
 
 
 # -- shadow maps (shaders/shadows/shadows.glsl) ------------------------------------------------

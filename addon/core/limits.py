@@ -19,6 +19,10 @@ MAX_CASCADES = 4
 # Lights shadowed through screen-space masks (shadow volumes, planar shadows): one sampler each.
 MASK_LIGHTS_MAX = 4
 
+# View-cosine nodes of the Principled BSDF's lookup rows in the MaterialBlock (Cycles' ggx_E
+# has 32; its 16-node tables use the first 16).
+PRINCIPLED_LUT_NODES = 32
+
 # AA samples summed by one accumulate pass: one sampler each.
 ACCUMULATE_BATCH = 8
 

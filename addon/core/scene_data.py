@@ -47,6 +47,25 @@ class TextureData:
     pixels: np.ndarray  # (height, width, 4) float32, scene-linear, rows bottom-up
 
 
+@dataclass(frozen=True)
+class PrincipledData:
+    """A Principled BSDF's inputs (unlinked values; Blender 4.2+ names), shaded as Cycles
+    shades them (shaders/lighting/principled.glsl)."""
+
+    base_color: tuple = (0.8, 0.8, 0.8)
+    metallic: float = 0.0
+    roughness: float = 0.5
+    ior: float = 1.5
+    specular_ior_level: float = 0.5
+    specular_tint: tuple = (1.0, 1.0, 1.0)
+    transmission: float = 0.0
+    coat_weight: float = 0.0
+    coat_roughness: float = 0.03
+    coat_ior: float = 1.5
+    coat_tint: tuple = (1.0, 1.0, 1.0)
+    emission: tuple = (0.0, 0.0, 0.0)  # Emission Color x Emission Strength
+
+
 @dataclass
 class MaterialData:
     """One diffuse and one specular model with their colours and weights (thesis 6.5-6.6)."""
@@ -72,6 +91,7 @@ class MaterialData:
     ward_exact: bool = True  # False: the thesis's cheaper anisotropic exponent
     energy_normalized: bool = False
     per_vertex_half_vector: bool = False  # True: the thesis's interpolated Blinn-Phong H
+    principled: PrincipledData | None = None  # set: Cycles' Principled BSDF, not the models
 
     @property
     def needs_face_normals(self) -> bool:

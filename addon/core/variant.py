@@ -45,6 +45,7 @@ class SurfaceVariant:
     pcf_radius: int = 0
     mask_lights: tuple = ()  # light index of each screen-space shadow mask, in sampler order
     light_kinds: tuple | None = None  # unrolled light list: each light's kind code
+    principled: tuple | None = None  # Cycles' Principled BSDF with these lobes, not the models
 
     def __post_init__(self):
         if len(self.mask_lights) > MASK_LIGHTS_MAX:
@@ -61,6 +62,13 @@ class SurfaceVariant:
     @classmethod
     def for_material(cls, material) -> "SurfaceVariant":
         """Exactly the models and inputs `material` (a MaterialData) uses."""
+        if material.principled is not None:
+            from ..reference.principled import principled_lobes
+
+            return cls(
+                principled=principled_lobes(material.principled),
+                base_texture=material.base_texture is not None,
+            )
         return cls(
             diffuse=material.diffuse_model,
             specular=material.specular_model,
@@ -112,6 +120,9 @@ class SurfaceVariant:
                 **({"LUCENT_CAMERA_DEPTH": "1"} if self.camera_depth else {}),
             }
         d = {f"LUCENT_SHADING_{self.shading}": "1"}
+        if self.principled is not None:
+            d["LUCENT_PRINCIPLED"] = "1"
+            d.update({f"LUCENT_PRINCIPLED_{lobe}": "1" for lobe in self.principled})
         if self.base_texture:
             d["LUCENT_BASE_TEXTURE"] = "1"
         if self.vertex_half_vectors:
@@ -135,6 +146,8 @@ class SurfaceVariant:
         files = list(SURFACE_FRAGMENT_LIBRARY)
         if self.specular != "NONE":
             files.append("lighting/specular.glsl")
+        if self.principled is not None:
+            files += ["lighting/principled.glsl", "lighting/principled_material.glsl"]
         if self.shadowed:
             files += ["shadows/shadow_math.glsl", "shadows/shadows.glsl"]
         return files

@@ -2,11 +2,12 @@
 a UV map), a Diffuse BSDF's Color, else the material's viewport colour."""
 
 import zlib
+from dataclasses import replace
 
 import numpy as np
 
 from ..core.models import model_setting_names
-from ..core.scene_data import MaterialData, TextureData
+from ..core.scene_data import MaterialData, PrincipledData, TextureData
 
 MISSING_TEXTURE_COLOR = (1.0, 0.0, 1.0, 1.0)  # Blender's colour for an image it cannot load
 _COLOR_INPUTS = {"BSDF_PRINCIPLED": "Base Color", "BSDF_DIFFUSE": "Color"}
@@ -45,40 +46,58 @@ def extract_image(image, warnings) -> TextureData | None:
     return TextureData(key=f"{image.name_full}:{zlib.adler32(pixels.tobytes()):08x}", pixels=pixels)
 
 
-MAX_EXPONENT = 1.0e4  # the Blinn-Phong exponent of Principled roughness 0 is capped here
+_PRINCIPLED_INPUTS = {
+    "metallic": "Metallic",
+    "roughness": "Roughness",
+    "ior": "IOR",
+    "specular_ior_level": "Specular IOR Level",
+    "specular_tint": "Specular Tint",
+    "transmission": "Transmission Weight",
+    "coat_weight": "Coat Weight",
+    "coat_roughness": "Coat Roughness",
+    "coat_ior": "Coat IOR",
+    "coat_tint": "Coat Tint",
+}
+# Inputs Lucent does not evaluate yet (docs/MATERIALS.md): a value other than the default is
+# named in a warning.
+_UNSUPPORTED_INPUTS = {
+    "Sheen Weight": 0.0,
+    "Subsurface Weight": 0.0,
+    "Anisotropic": 0.0,
+    "Diffuse Roughness": 0.0,
+    "Thin Film Thickness": 0.0,
+}
 
 
-def blinn_phong_exponent(roughness: float) -> float:
-    """Principled roughness r to a Blinn-Phong exponent: alpha = r^2 (Disney/Burley 2012),
-    n = 2 / alpha^2 - 2, the exponent whose lobe matches a Beckmann distribution of slope
-    alpha (Walter et al. 2007, eq. 30)."""
-    alpha = max(roughness, 0.0) ** 2
-    if alpha <= 0.0:
-        return MAX_EXPONENT
-    return float(min(max(2.0 / alpha**2 - 2.0, 0.0), MAX_EXPONENT))
+def _value(node, name, default):
+    socket = node.inputs.get(name)
+    if socket is None:
+        return default
+    value = socket.default_value
+    return tuple(value[:3]) if hasattr(value, "__len__") else float(value)
 
 
-def dielectric_f0(ior: float, level: float) -> float:
-    """Principled's normal-incidence reflectance: ((ior - 1) / (ior + 1))^2 scaled by
-    2 * Specular IOR Level (0.5 keeps the IOR's own value, 0 removes the highlight)."""
-    return ((ior - 1.0) / (ior + 1.0)) ** 2 * 2.0 * max(level, 0.0)
-
-
-def _principled_models(data, node):
-    """An untouched material's models, from its Principled BSDF (documented mapping)."""
-    level = node.inputs.get("Specular IOR Level")
-    ior = node.inputs.get("IOR")
-    f0 = dielectric_f0(ior.default_value if ior else 1.5, level.default_value if level else 0.5)
-    if f0 <= 0.0:
-        return
-    roughness = node.inputs.get("Roughness")
-    tint = node.inputs.get("Specular Tint")
-    data.specular_model = "BLINN_PHONG"
-    data.energy_normalized = True
-    data.exponent = blinn_phong_exponent(roughness.default_value if roughness else 0.5)
-    data.specular_weight = f0
-    if tint is not None and not tint.is_linked:
-        data.specular_color = tuple(tint.default_value[:3])
+def _principled(material, node, warnings) -> PrincipledData:
+    """An untouched material's Principled BSDF, read from the node's unlinked values."""
+    values = {
+        field: _value(node, name, getattr(PrincipledData, field))
+        for field, name in _PRINCIPLED_INPUTS.items()
+    }
+    emission = np.asarray(_value(node, "Emission Color", (1.0, 1.0, 1.0)), np.float64)
+    values["emission"] = tuple(emission * _value(node, "Emission Strength", 0.0))
+    linked = [s.name for s in node.inputs if s.is_linked and s.name not in ("Base Color",)]
+    ignored = [n for n, d in _UNSUPPORTED_INPUTS.items() if abs(_value(node, n, d) - d) > 1e-6]
+    if linked or ignored:
+        warnings.append(
+            f"material {material.name!r}: Principled "
+            + ", ".join(
+                [
+                    *(f"{n} (linked: its unlinked value)" for n in linked),
+                    *(f"{n} (not evaluated)" for n in ignored),
+                ]
+            )
+        )
+    return PrincipledData(**values)
 
 
 def _lucent_models(data, settings):
@@ -99,12 +118,13 @@ def extract_material(material, textures, warnings) -> MaterialData:
     if settings is not None and settings.use_lucent_settings:
         _lucent_models(data, settings)
     elif node is not None and node.type == "BSDF_PRINCIPLED":
-        _principled_models(data, node)
+        data.principled = _principled(material, node, warnings)
     if node is None or node.type not in _COLOR_INPUTS:
         return data
     socket = node.inputs[_COLOR_INPUTS[node.type]]
     if not socket.is_linked:
         data.base_color = tuple(socket.default_value)
+        _share_base_color(data)
         return data
     source = socket.links[0].from_node
     if source.type != "TEX_IMAGE" or source.image is None:
@@ -113,6 +133,7 @@ def extract_material(material, textures, warnings) -> MaterialData:
             "which Lucent does not evaluate; using its unlinked value"
         )
         data.base_color = tuple(socket.default_value)
+        _share_base_color(data)
         return data
     texture = extract_image(source.image, warnings)
     if texture is None:
@@ -124,3 +145,8 @@ def extract_material(material, textures, warnings) -> MaterialData:
     if vector is not None and vector.is_linked and vector.links[0].from_node.type == "UVMAP":
         data.uv_map = vector.links[0].from_node.uv_map or None
     return data
+
+
+def _share_base_color(data):
+    if data.principled is not None:
+        data.principled = replace(data.principled, base_color=tuple(data.base_color[:3]))

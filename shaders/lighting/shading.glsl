@@ -30,6 +30,16 @@ struct LightSum {
   vec3 specular; /* sum of material_specular * irradiance */
 };
 
+/* What a light adds: the models' diffuse and specular per unit albedo and weight, or the
+ * Principled BSDF's Lambert cosine and lobes (principled_material.glsl). */
+#ifdef LUCENT_PRINCIPLED
+#  define LIGHT_DIFFUSE(N, L, V) (max(dot(N, L), 0.0) / LUCENT_PI)
+#  define LIGHT_SPECULAR(N, L, V, T, B, i) principled_specular(N, L, V)
+#else
+#  define LIGHT_DIFFUSE(N, L, V) material_diffuse(N, L, V)
+#  define LIGHT_SPECULAR(N, L, V, T, B, i) material_specular(N, L, V, T, B, i)
+#endif
+
 /* Light i of the block; `kind` is a constant where the list is unrolled. */
 #define LUCENT_LIGHT(i, kind) \
   { \
@@ -46,10 +56,10 @@ struct LightSum {
                                  P); \
     s.irradiance *= shadow_factor(i, P, N, s.L); \
     if (want_diffuse) { \
-      sum.diffuse += material_diffuse(N, s.L, V) * s.irradiance; \
+      sum.diffuse += LIGHT_DIFFUSE(N, s.L, V) * s.irradiance; \
     } \
     if (want_specular) { \
-      sum.specular += material_specular(N, s.L, V, T, B, i) * s.irradiance; \
+      sum.specular += LIGHT_SPECULAR(N, s.L, V, T, B, i) * s.irradiance; \
     } \
   }
 

@@ -22,6 +22,9 @@ void main()
   vec3 V = view_direction(v_world_position);
   vec3 T, B;
   material_tangent_frame(N, T, B);
+#    ifdef LUCENT_PRINCIPLED
+  principled_w = principled_layers(N, V, albedo);
+#    endif
 #    ifdef LUCENT_SHADING_HYBRID
   vec3 diffuse_light = v_diffuse_light;
   vec3 specular_light = sum_lights(v_world_position, N, V, T, B, false, true).specular;
@@ -35,7 +38,13 @@ void main()
    * gives albedo * A (the world as ambient, diffuse only). */
   vec3 diffuse = albedo * material_block.weights.x *
                  (diffuse_light + light_block.ambient_count.rgb);
+#  ifdef LUCENT_PRINCIPLED
+  /* The layers above the base weigh its diffuse part (and the world's) by the view, and
+   * the emission is radiance, dimmed by the coat (svm/closure.h). */
+  out_color = vec4(diffuse * principled_w.diffuse + specular_light + principled_w.emission, 1.0);
+#  else
   vec3 specular = material_block.weights.y * material_block.specular_color.rgb * specular_light;
   out_color = vec4(diffuse + specular, 1.0);
+#  endif
 #endif
 }

@@ -1,0 +1,231 @@
+"""Float64 twin of shaders/lighting/principled.glsl: Cycles' Principled BSDF (v2, Blender 4.2+)
+for light from one direction, as Cycles evaluates it (intern/cycles/kernel/closure/
+bsdf_microfacet.h, bsdf_util.h, svm/closure.h; docs/MATERIALS.md lists the formulas).
+
+Conventions: V towards the viewer, L towards the light, N the shading normal, all unit; the
+functions return f * cos(N, L). Arrays broadcast over a leading axis.
+"""
+
+import numpy as np
+
+from .guards import PI, safe_normalize
+
+# Cycles' BSDF_ROUGHNESS_SQ_THRESH: a lobe with alpha_x * alpha_y at or below it is a mirror,
+# which a light from one direction never hits (no highlight below roughness ~0.0038).
+SINGULAR_ALPHA_SQ = 2e-10
+# Cycles clamps F0 to this when it turns Specular IOR Level into an IOR.
+MAX_F0 = 0.99
+
+
+def _dot(a, b):
+    return np.sum(a * b, axis=-1)
+
+
+def f0_from_ior(ior):
+    return ((ior - 1.0) / (ior + 1.0)) ** 2
+
+
+def ior_from_f0(f0):
+    c = np.sqrt(np.clip(f0, 0.0, MAX_F0))
+    return (1.0 + c) / (1.0 - c)
+
+
+def fresnel_dielectric(cos_i, eta):
+    """Unpolarised Fresnel reflectance of a dielectric of relative IOR eta (1 under total
+    internal reflection)."""
+    cos_i = np.abs(np.asarray(cos_i, np.float64))
+    eta_cos_t_sq = eta * eta - (1.0 - cos_i * cos_i)
+    tir = eta_cos_t_sq <= 0.0
+    cos_t = -np.sqrt(np.maximum(eta_cos_t_sq, 0.0)) / eta
+    r_s = (cos_i + eta * cos_t) / (cos_i - eta * cos_t)
+    r_p = (cos_t + eta * cos_i) / (eta * cos_i - cos_t)
+    return np.where(tir, 1.0, 0.5 * (r_s * r_s + r_p * r_p))
+
+
+def fresnel_dielectric_fss(eta):
+    """The hemispherical average of fresnel_dielectric (Kulla-Conty fit Cycles uses)."""
+    eta = np.asarray(eta, np.float64)
+    below = 0.997118 + eta * (0.1014 - eta * (0.965241 + eta * 0.130607))
+    return np.where(eta < 1.0, below, (eta - 1.0) / (4.08567 + 1.00071 * eta))
+
+
+def f82_tint_b(f0, tint):
+    """F82-tint's B: the metal's reflectance at 82 degrees is `tint` times Schlick's."""
+    f = 6.0 / 7.0
+    f5 = f**5
+    schlick = f0 + (1.0 - f0) * f5
+    return schlick * (7.0 / (f5 * f)) * (1.0 - tint)
+
+
+def fresnel_f82(cos_i, f0, b):
+    s = np.clip(1.0 - cos_i, 0.0, 1.0)[..., None]
+    s5 = s**5
+    return np.clip(f0 + (1.0 - f0) * s5 - b * cos_i[..., None] * s5 * s, 0.0, 1.0)
+
+
+def f82_fss(f0, b):
+    return f0 + (1.0 - f0) / 21.0 - b / 126.0
+
+
+def ggx_d(cos_nh, alpha2):
+    c2 = np.minimum(cos_nh * cos_nh, 1.0)
+    return alpha2 / (PI * (1.0 - c2 + alpha2 * c2) ** 2)
+
+
+def ggx_lambda(cos_n, alpha2):
+    c2 = np.maximum(cos_n * cos_n, 1e-300)
+    return 0.5 * (np.sqrt(1.0 + alpha2 * np.maximum(1.0 / c2 - 1.0, 0.0)) - 1.0)
+
+
+def ggx_single_scatter(N, L, V, alpha):
+    """D * G2 / (4 cos(N,V)) (height-correlated Smith), the reflection lobe with F = 1, times
+    cos(N, L); 0 below either horizon or for a singular (mirror) lobe. Also returns H.V."""
+    N, L, V = (np.asarray(a, np.float64) for a in (N, L, V))
+    alpha = np.asarray(alpha, np.float64)
+    alpha2 = alpha * alpha
+    cos_nv, cos_nl = _dot(N, V), _dot(N, L)
+    H = safe_normalize(V + L)
+    cos_hv, cos_nh = _dot(H, V), _dot(N, H)
+    ok = (cos_nv > 0.0) & (cos_nl >= 0.0) & (alpha2 > SINGULAR_ALPHA_SQ)
+    d = ggx_d(cos_nh, alpha2)
+    lv, ll = ggx_lambda(cos_nv, alpha2), ggx_lambda(cos_nl, alpha2)
+    value = d / np.maximum(cos_nv, 1e-300) * 0.25 / (1.0 + lv + ll)
+    return np.where(ok, value, 0.0), cos_hv
+
+
+def multiscatter(fss, e, e_avg):
+    """(lobe multiplier, closure weight multiplier) of Cycles' energy compensation for a lobe
+    of single-scattering albedo e, average e_avg and average Fresnel fss."""
+    e = np.maximum(e, 1e-7)
+    fms = fss * e_avg / (1.0 - fss * (1.0 - e_avg))
+    lobe = 1.0 + fms * (1.0 - e) / e
+    return lobe, lobe * e
+
+
+# -- one material ------------------------------------------------------------------------------
+
+WEIGHT_CUTOFF = 1e-5  # Cycles' CLOSURE_WEIGHT_CUTOFF: lighter closures are not made at all
+
+
+def principled_lobes(p) -> tuple:
+    """Which lobes a material has (lighter ones are not made, as in Cycles): the variant
+    compiles only these."""
+    lobes = []
+    if max(float(p.coat_weight), 0.0) > WEIGHT_CUTOFF:
+        lobes.append("COAT")
+    if float(np.clip(p.metallic, 0.0, 1.0)) > WEIGHT_CUTOFF:
+        lobes.append("METAL")
+    level = max(float(p.specular_ior_level), 0.0)
+    if max(float(p.ior), 1e-5) != 1.0 and level > 0.0:
+        lobes.append("SPECULAR")
+    return tuple(lobes)
+
+
+def prepare(p) -> dict:
+    """Per-material constants from Principled inputs `p` (a PrincipledData): what the GPU
+    gets in the MaterialBlock. The lookup rows hold E (32 view-cosine nodes) and the
+    albedo estimate's s (16 nodes) at this material's roughnesses and IORs."""
+    from . import principled_tables as pt
+
+    base = np.maximum(np.asarray(p.base_color[:3], np.float64), 0.0)
+    clamped = np.minimum(base, 1.0)
+    rough = float(np.clip(p.roughness, 0.0, 1.0))
+    ior = max(float(p.ior), 1e-5)
+    level = max(float(p.specular_ior_level), 0.0)
+    tint = np.maximum(np.asarray(p.specular_tint[:3], np.float64), 0.0)
+    eta, f0 = ior, float(f0_from_ior(ior))
+    if level != 0.5:
+        f0 *= 2.0 * level
+        eta = float(ior_from_f0(f0))
+        if ior < 1.0:
+            eta = 1.0 / eta
+    f0_eta = float(f0_from_ior(eta))
+    f0t = np.clip(f0 * tint, 0.0, 1.0)
+    s_fss = np.clip((float(fresnel_dielectric_fss(eta)) - f0_eta) / (1.0 - f0_eta), 0.0, 1.0)
+    metal_f0 = clamped
+    metal_tint = np.minimum(tint, 1.0)
+    metal_b = np.where(metal_tint == 1.0, 0.0, f82_tint_b(metal_f0, metal_tint))
+    coat_rough = float(np.clip(p.coat_roughness, 0.0, 1.0))
+    coat_ior = max(float(p.coat_ior), 1.0)
+    return {
+        "base": base,
+        "metallic": float(np.clip(p.metallic, 0.0, 1.0)),
+        "alpha": min(rough * rough, 1.0),
+        "eta": eta,
+        "f0_eta": f0_eta,
+        "f0t": f0t,
+        "spec_fss": f0t + (1.0 - f0t) * s_fss,
+        "metal_f0": metal_f0,
+        "metal_b": metal_b,
+        "metal_fss": f82_fss(metal_f0, metal_b),
+        "e_avg": pt.ggx_eavg(rough),
+        "e_row": pt.ggx_e_row(rough),
+        "s_row": pt.schlick_ior_s_row(rough, f0_eta),
+        "coat_weight": max(float(p.coat_weight), 0.0),
+        "coat_alpha": coat_rough * coat_rough,
+        "coat_ior": coat_ior,
+        "coat_f0": float(f0_from_ior(coat_ior)),
+        "coat_fss": float(fresnel_dielectric_fss(coat_ior)),
+        "coat_tint": np.maximum(np.asarray(p.coat_tint[:3], np.float64), 0.0),
+        "coat_e_avg": pt.ggx_eavg(coat_rough),
+        "coat_e_row": pt.ggx_e_row(coat_rough),
+        "coat_s_row": pt.schlick_ior_s_row(coat_rough, f0_from_ior(coat_ior)),
+        "transmission": float(np.clip(p.transmission, 0.0, 1.0)),
+        "emission": np.asarray(p.emission[:3], np.float64),
+    }
+
+
+def layers(c, N, V) -> dict:
+    """The view-dependent part: each lobe's closure weight (RGB) and energy-compensation
+    multiplier at this view, as Cycles' closure setup computes them (svm/closure.h)."""
+    from .principled_tables import lookup_mu
+
+    N, V = np.asarray(N, np.float64), np.asarray(V, np.float64)
+    mu = np.clip(_dot(N, V), 0.0, 1.0)
+    w = np.ones(mu.shape + (3,))
+    out = {}
+    if c["coat_weight"] > WEIGHT_CUTOFF:
+        e = lookup_mu(c["coat_e_row"], mu)
+        mult, dark = multiscatter(c["coat_fss"], e, c["coat_e_avg"])
+        out["coat"] = c["coat_weight"] * w * mult[..., None]
+        s = lookup_mu(c["coat_s_row"], mu)
+        albedo = c["coat_weight"] * dark * (c["coat_f0"] + (1.0 - c["coat_f0"]) * s)
+        w = w * np.clip(1.0 - albedo, 0.0, 1.0)[..., None]
+        cos_nt = np.sqrt(np.maximum(1.0 - (1.0 - mu * mu) / c["coat_ior"] ** 2, 1e-12))
+        tinted = c["coat_tint"] ** (1.0 / cos_nt[..., None])
+        w = w * (1.0 + (tinted - 1.0) * c["coat_weight"])
+    out["emission"] = c["emission"] * w
+    e = lookup_mu(c["e_row"], mu)[..., None]
+    if c["metallic"] > WEIGHT_CUTOFF:
+        mult, _dark = multiscatter(c["metal_fss"], e, c["e_avg"])
+        out["metal"] = c["metallic"] * w * mult
+        w = w * (1.0 - c["metallic"])
+    w = w * (1.0 - c["transmission"])
+    if c["eta"] != 1.0:
+        mult, dark = multiscatter(c["spec_fss"], e, c["e_avg"])
+        out["specular"] = w * mult
+        s = lookup_mu(c["s_row"], mu)[..., None]
+        albedo = np.max(dark * (c["f0t"] + (1.0 - c["f0t"]) * s), axis=-1)
+        w = w * np.clip(1.0 - albedo, 0.0, 1.0)[..., None]
+    out["diffuse"] = c["base"] * w
+    return out
+
+
+def principled_light(c, N, L, V):
+    """(diffuse, specular), RGB f * cos per unit irradiance from direction L: the Lambert part
+    and the sum of the coat, metal and dielectric specular lobes."""
+    N, L, V = (np.asarray(a, np.float64) for a in (N, L, V))
+    lw = layers(c, N, V)
+    diffuse = lw["diffuse"] * (np.maximum(_dot(N, L), 0.0) / PI)[..., None]
+    specular = np.zeros_like(diffuse)
+    if "coat" in lw:
+        ss, cos_hv = ggx_single_scatter(N, L, V, c["coat_alpha"])
+        specular += lw["coat"] * (ss * fresnel_dielectric(cos_hv, c["coat_ior"]))[..., None]
+    ss, cos_hv = ggx_single_scatter(N, L, V, c["alpha"])
+    if "metal" in lw:
+        specular += lw["metal"] * ss[..., None] * fresnel_f82(cos_hv, c["metal_f0"], c["metal_b"])
+    if "specular" in lw:
+        f_real = fresnel_dielectric(cos_hv, c["eta"])
+        s = np.clip((f_real - c["f0_eta"]) / (1.0 - c["f0_eta"]), 0.0, 1.0)[..., None]
+        specular += lw["specular"] * ss[..., None] * (c["f0t"] + (1.0 - c["f0t"]) * s)
+    return diffuse, specular

@@ -1,0 +1,66 @@
+/* Cycles' Principled BSDF (v2, Blender 4.2+) for light from one direction, as Cycles
+ * evaluates it (intern/cycles/kernel/closure/bsdf_microfacet.h, bsdf_util.h, svm/closure.h).
+ * Float64 twin: addon/reference/principled.py (same names). V towards the viewer, L towards
+ * the light; lobes return f * cos(N, L). Needs guards.glsl. */
+
+/* Cycles' BSDF_ROUGHNESS_SQ_THRESH: a lobe with alpha^2 at or below it is a mirror, which a
+ * light from one direction never hits (addon/reference/principled.py SINGULAR_ALPHA_SQ). */
+#define LUCENT_SINGULAR_ALPHA_SQ 2e-10
+
+float fresnel_dielectric(float cos_i, float eta)
+{
+  cos_i = abs(cos_i);
+  float eta_cos_t_sq = eta * eta - (1.0 - cos_i * cos_i);
+  if (eta_cos_t_sq <= 0.0) {
+    return 1.0; /* total internal reflection */
+  }
+  float cos_t = -sqrt(eta_cos_t_sq) / eta;
+  float r_s = (cos_i + eta * cos_t) / (cos_i - eta * cos_t);
+  float r_p = (cos_t + eta * cos_i) / (eta * cos_i - cos_t);
+  return 0.5 * (r_s * r_s + r_p * r_p);
+}
+
+vec3 fresnel_f82(float cos_i, vec3 f0, vec3 b)
+{
+  float s = clamp(1.0 - cos_i, 0.0, 1.0);
+  float s5 = s * s * s * s * s;
+  return clamp(f0 + (1.0 - f0) * s5 - b * cos_i * s5 * s, 0.0, 1.0);
+}
+
+float ggx_lambda(float cos_n, float alpha2)
+{
+  float c2 = max(cos_n * cos_n, 1e-30);
+  return 0.5 * (sqrt(1.0 + alpha2 * max(1.0 / c2 - 1.0, 0.0)) - 1.0);
+}
+
+/* D * G2 / (4 cos(N,V)) with F = 1 (height-correlated Smith), i.e. the lobe times cos(N,L);
+ * writes H.V for the Fresnel term. */
+float ggx_single_scatter(vec3 N, vec3 L, vec3 V, float alpha, out float cos_hv)
+{
+  float alpha2 = alpha * alpha;
+  float cos_nv = dot(N, V), cos_nl = dot(N, L);
+  vec3 H = safe_normalize(V + L);
+  cos_hv = dot(H, V);
+  if (cos_nv <= 0.0 || cos_nl < 0.0 || alpha2 <= LUCENT_SINGULAR_ALPHA_SQ) {
+    return 0.0;
+  }
+  float c2 = min(dot(N, H) * dot(N, H), 1.0);
+  float d = 1.0 - c2 + alpha2 * c2;
+  float D = alpha2 / (LUCENT_PI * d * d);
+  return D / cos_nv * 0.25 / (1.0 + ggx_lambda(cos_nv, alpha2) + ggx_lambda(cos_nl, alpha2));
+}
+
+/* Cycles' energy compensation (microfacet_ggx_preserve_energy): x the lobe multiplier, the
+ * closure weight multiplier (what layering subtracts) is x * e. */
+vec3 multiscatter_lobe(vec3 fss, float e, float e_avg)
+{
+  e = max(e, 1e-7);
+  vec3 fms = fss * e_avg / (1.0 - fss * (1.0 - e_avg));
+  return 1.0 + fms * (1.0 - e) / e;
+}
+
+/* A table row read at mu (node k at k / (n - 1)), as Cycles' lookup_table_read. */
+float lut_mix(float v0, float v1, float t)
+{
+  return v0 * (1.0 - t) + v1 * t;
+}

@@ -1,0 +1,109 @@
+/* The Principled BSDF of one material: the view-dependent layer weights once per pixel
+ * (principled_layers), then the lobes per light (principled_specular), from the constants
+ * and lookup rows addon/core/blocks.py packs (addon/reference/principled.py prepare/layers).
+ * Lobes a material does not use are compiled out (LUCENT_PRINCIPLED_COAT / _METAL /
+ * _SPECULAR). Needs principled.glsl and the material block. */
+
+struct PrincipledLayers {
+  vec3 coat;     /* each lobe's closure weight times its energy compensation */
+  vec3 metal;
+  vec3 specular;
+  vec3 diffuse;  /* times the base colour */
+  vec3 emission; /* radiance */
+  vec3 metal_f0;
+  vec3 metal_b;
+};
+
+/* Set by the fragment stage before sum_lights (the layers depend on the view only). */
+PrincipledLayers principled_w;
+
+/* Table rows in material_block.principled_lut: x E, y coat E (32 nodes), z s, w coat s (16). */
+float principled_lut(float mu, int component, int nodes)
+{
+  float x = clamp(mu, 0.0, 1.0) * float(nodes - 1);
+  int i = min(int(x), nodes - 1);
+  int j = min(i + 1, nodes - 1);
+  return lut_mix(material_block.principled_lut[i][component],
+                 material_block.principled_lut[j][component],
+                 x - float(i));
+}
+
+PrincipledLayers principled_layers(vec3 N, vec3 V, vec3 base)
+{
+  PrincipledLayers w;
+  float mu = clamp(dot(N, V), 0.0, 1.0);
+  vec3 weight = vec3(1.0);
+  w.coat = vec3(0.0);
+  w.metal = vec3(0.0);
+  w.specular = vec3(0.0);
+#ifdef LUCENT_PRINCIPLED_COAT
+  {
+    float coat_weight = material_block.principled_coat.x;
+    float coat_ior = material_block.principled_coat.z;
+    float e = max(principled_lut(mu, 1, 32), 1e-7);
+    float lobe = multiscatter_lobe(vec3(material_block.principled_coat_fss.x), e,
+                                   material_block.principled_coat_fss.y).x;
+    w.coat = coat_weight * weight * lobe;
+    float f0 = material_block.principled_coat_fss.z;
+    float albedo = coat_weight * lobe * e * (f0 + (1.0 - f0) * principled_lut(mu, 3, 16));
+    weight *= clamp(1.0 - albedo, 0.0, 1.0);
+    float cos_nt = sqrt(max(1.0 - (1.0 - mu * mu) / (coat_ior * coat_ior), 1e-12));
+    vec3 tinted = pow(material_block.principled_coat_tint.rgb, vec3(1.0 / cos_nt));
+    weight *= 1.0 + (tinted - 1.0) * coat_weight;
+  }
+#endif
+  w.emission = material_block.principled_emission.rgb * weight;
+  float e = max(principled_lut(mu, 0, 32), 1e-7);
+  float e_avg = material_block.principled_f0t.w;
+#ifdef LUCENT_PRINCIPLED_METAL
+  {
+    float metallic = material_block.principled.x;
+    vec3 f0 = min(base, vec3(1.0));
+    vec3 tint = material_block.principled_metal_tint.rgb;
+    const float f = 6.0 / 7.0;
+    const float f5 = f * f * f * f * f;
+    vec3 b = (f0 + (1.0 - f0) * f5) * (7.0 / (f5 * f)) * (1.0 - tint);
+    b = mix(b, vec3(0.0), vec3(equal(tint, vec3(1.0))));
+    vec3 fss = f0 + (1.0 - f0) / 21.0 - b / 126.0;
+    w.metal = metallic * weight * multiscatter_lobe(fss, e, e_avg);
+    w.metal_f0 = f0;
+    w.metal_b = b;
+    weight *= 1.0 - metallic;
+  }
+#endif
+  weight *= 1.0 - material_block.principled_spec_fss.w; /* transmission */
+#ifdef LUCENT_PRINCIPLED_SPECULAR
+  {
+    vec3 f0t = material_block.principled_f0t.rgb;
+    vec3 lobe = multiscatter_lobe(material_block.principled_spec_fss.rgb, e, e_avg);
+    w.specular = weight * lobe;
+    vec3 albedo = lobe * e * (f0t + (1.0 - f0t) * principled_lut(mu, 2, 16));
+    weight *= clamp(1.0 - max(albedo.r, max(albedo.g, albedo.b)), 0.0, 1.0);
+  }
+#endif
+  w.diffuse = weight;
+  return w;
+}
+
+/* The coat, metal and dielectric specular lobes for light from L, per unit irradiance. */
+vec3 principled_specular(vec3 N, vec3 L, vec3 V)
+{
+  vec3 sum = vec3(0.0);
+  float cos_hv;
+#ifdef LUCENT_PRINCIPLED_COAT
+  float coat_ss = ggx_single_scatter(N, L, V, material_block.principled_coat.y, cos_hv);
+  sum += principled_w.coat * coat_ss * fresnel_dielectric(cos_hv, material_block.principled_coat.z);
+#endif
+  float ss = ggx_single_scatter(N, L, V, material_block.principled.y, cos_hv);
+#ifdef LUCENT_PRINCIPLED_METAL
+  sum += principled_w.metal * ss * fresnel_f82(cos_hv, principled_w.metal_f0, principled_w.metal_b);
+#endif
+#ifdef LUCENT_PRINCIPLED_SPECULAR
+  float eta = material_block.principled.z;
+  float f0_eta = material_block.principled.w;
+  float s = clamp((fresnel_dielectric(cos_hv, eta) - f0_eta) / (1.0 - f0_eta), 0.0, 1.0);
+  vec3 f0t = material_block.principled_f0t.rgb;
+  sum += principled_w.specular * ss * (f0t + (1.0 - f0t) * s);
+#endif
+  return sum;
+}
