@@ -116,9 +116,8 @@ def _material_settings_class():
     annotations = {
         "use_lucent_settings": BoolProperty(
             name="Lucent Models",
-            description="Use these models and parameters; off: mapped from the Principled BSDF "
-            "(Lambert diffuse, energy-normalised Blinn-Phong from Roughness and Specular IOR "
-            "Level)",
+            description="Use these thesis models and parameters; off: the material's Principled "
+            "BSDF as Cycles shades it (GGX, multiscatter, metals, coat, emission)",
             default=False,
         ),
     }

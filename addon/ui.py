@@ -147,7 +147,7 @@ class LUCENT_PT_material_models(LucentPanel, bpy.types.Panel):
         layout.use_property_split = True
         settings = context.material.lucent
         if not settings.use_lucent_settings:
-            layout.label(text="From the Principled BSDF: Lambert + Blinn-Phong", icon="INFO")
+            layout.label(text="In use: the Principled BSDF, as Cycles shades it", icon="INFO")
         column = layout.column()
         column.active = settings.use_lucent_settings
         for name in visible_material_parameters(settings):

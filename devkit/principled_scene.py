@@ -38,6 +38,37 @@ SPHERES = {
         "Emission Strength": 2.0,
     },
 }
+# Coat, tints, F82-tint metal, a half-metal and a smooth dielectric.
+LAYERED = {
+    "coated": {
+        "Base Color": (0.7, 0.1, 0.1, 1.0),
+        "Roughness": 0.5,
+        "Coat Weight": 1.0,
+        "Coat Roughness": 0.1,
+    },
+    "coat_tint": {
+        "Base Color": (0.8, 0.8, 0.8, 1.0),
+        "Roughness": 0.6,
+        "Coat Weight": 0.8,
+        "Coat Tint": (0.2, 0.5, 1.0, 1.0),
+        "Coat IOR": 1.8,
+    },
+    "spec_tint": {
+        "Base Color": (0.1, 0.1, 0.1, 1.0),
+        "Roughness": 0.3,
+        "Specular Tint": (1.0, 0.3, 0.1, 1.0),
+        "Specular IOR Level": 0.9,
+    },
+    "metal_f82": {
+        "Base Color": (0.9, 0.6, 0.3, 1.0),
+        "Metallic": 1.0,
+        "Roughness": 0.35,
+        "Specular Tint": (0.6, 0.8, 1.0, 1.0),
+    },
+    "half_metal": {"Base Color": (0.3, 0.6, 0.9, 1.0), "Metallic": 0.5, "Roughness": 0.15},
+    "smooth": {"Base Color": (0.5, 0.5, 0.5, 1.0), "Roughness": 0.05, "IOR": 1.45},
+}
+SETS = {"basic": SPHERES, "layered": LAYERED}
 SPACING = 2.3
 LUMINANCE = np.array([0.2126, 0.7152, 0.0722])
 

@@ -67,9 +67,11 @@ def f82_fss(f0, b):
     return f0 + (1.0 - f0) / 21.0 - b / 126.0
 
 
-def ggx_d(cos_nh, alpha2):
-    c2 = np.minimum(cos_nh * cos_nh, 1.0)
-    return alpha2 / (PI * (1.0 - c2 + alpha2 * c2) ** 2)
+def ggx_d(sin2_nh, alpha2):
+    """GGX's distribution from sin^2 of the half-vector angle (|N x H|^2, which stays accurate
+    near the peak where 1 - (N.H)^2 cancels)."""
+    s2 = np.minimum(sin2_nh, 1.0)
+    return alpha2 / (PI * (s2 + alpha2 * (1.0 - s2)) ** 2)
 
 
 def ggx_lambda(cos_n, alpha2):
@@ -85,9 +87,10 @@ def ggx_single_scatter(N, L, V, alpha):
     alpha2 = alpha * alpha
     cos_nv, cos_nl = _dot(N, V), _dot(N, L)
     H = safe_normalize(V + L)
-    cos_hv, cos_nh = _dot(H, V), _dot(N, H)
+    cos_hv = _dot(H, V)
+    nxh = np.cross(N, H)
     ok = (cos_nv > 0.0) & (cos_nl >= 0.0) & (alpha2 > SINGULAR_ALPHA_SQ)
-    d = ggx_d(cos_nh, alpha2)
+    d = ggx_d(_dot(nxh, nxh), alpha2)
     lv, ll = ggx_lambda(cos_nv, alpha2), ggx_lambda(cos_nl, alpha2)
     value = d / np.maximum(cos_nv, 1e-300) * 0.25 / (1.0 + lv + ll)
     return np.where(ok, value, 0.0), cos_hv

@@ -16,7 +16,7 @@ from devkit.builders import (
     node_material,
 )
 from devkit.render_io import render_passes
-from lucent.snapshot.materials import blinn_phong_exponent, extract_material
+from lucent.snapshot.materials import extract_material
 from lucent.ui import visible_material_parameters
 
 SUN = 2.0
@@ -60,20 +60,25 @@ def test_panel_shows_only_the_chosen_models_parameters(scene):
     assert "roughness" not in shown and "exponent" not in shown and "ward_sigma" not in shown
 
 
-def test_untouched_principled_mapping(scene):
+def test_untouched_principled_is_shaded_as_principled(scene):
+    """A material Lucent never touched is its Principled BSDF (Cycles' closure, see
+    test_principled_cycles.py), read from the node's values; the thesis models apply only
+    when material.lucent says so."""
     mat = node_material("P")
     bsdf = mat.node_tree.nodes["Principled BSDF"]
-    bsdf.inputs["Roughness"].default_value = 0.5
-    bsdf.inputs["Specular IOR Level"].default_value = 0.5
-    bsdf.inputs["IOR"].default_value = 1.5
+    bsdf.inputs["Base Color"].default_value = (0.2, 0.4, 0.6, 1.0)
+    bsdf.inputs["Roughness"].default_value = 0.25
+    bsdf.inputs["Metallic"].default_value = 0.5
+    bsdf.inputs["Coat Weight"].default_value = 0.3
+    bsdf.inputs["Emission Color"].default_value = (1.0, 0.5, 0.25, 1.0)
+    bsdf.inputs["Emission Strength"].default_value = 2.0
     data = _extract(mat)
-    assert (data.diffuse_model, data.specular_model) == ("LAMBERT", "BLINN_PHONG")
-    assert data.energy_normalized
-    assert data.specular_weight == pytest.approx(0.04)  # F0 of IOR 1.5
-    assert data.exponent == pytest.approx(2 / 0.25**2 - 2)  # alpha = roughness^2 = 0.25
-    bsdf.inputs["Specular IOR Level"].default_value = 0.0
-    assert _extract(mat).specular_model == "NONE"  # 0 means no highlight
-    assert blinn_phong_exponent(0.0) == 1.0e4 and blinn_phong_exponent(1.0) == 0.0
+    p = data.principled
+    assert p is not None and p.base_color == pytest.approx((0.2, 0.4, 0.6))
+    assert (p.roughness, p.metallic, p.coat_weight) == pytest.approx((0.25, 0.5, 0.3))
+    assert p.emission == pytest.approx((2.0, 1.0, 0.5))
+    mat.lucent.specular_model = "PHONG"  # the user picks a thesis model
+    assert _extract(mat).principled is None and _extract(mat).specular_model == "PHONG"
 
 
 def _plane_render(scene, tmp_path, mat, name, samples=1):

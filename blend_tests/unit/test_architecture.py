@@ -20,7 +20,17 @@ GPU_MODULES = {
 }
 BLENDER = {"bpy", "gpu", "gpu_extras", "bmesh", "mathutils"}
 # Shader libraries that compute light, each with a float64 twin (addon/reference/X.py).
-TWINNED = ("guards", "lights", "diffuse", "specular", "texture_sampling", "shadow_math")
+TWINNED = (
+    "guards",
+    "lights",
+    "diffuse",
+    "specular",
+    "texture_sampling",
+    "shadow_math",
+    "principled",
+)
+# Twins' support modules, which have no shader of their own.
+TWIN_SUPPORT = {"principled_tables"}
 
 
 def core_modules():
@@ -101,7 +111,10 @@ def test_struct_definitions_and_limits_have_one_home():
 def test_one_naming_rule_from_shader_to_twin_to_test():
     shaders = {p.stem: p for p in (ROOT / "shaders").rglob("*.glsl")}
     assert len(shaders) == len(list((ROOT / "shaders").rglob("*.glsl")))  # names are unique
-    twins = {p.stem for p in (ROOT / "addon" / "reference").glob("*.py")} - {"__init__"}
+    twins = {p.stem for p in (ROOT / "addon" / "reference").glob("*.py")} - {
+        "__init__",
+        *TWIN_SUPPORT,
+    }
     assert twins == set(TWINNED)
     for name in TWINNED:
         assert name in shaders, name

@@ -64,7 +64,7 @@ def test_material_parameters_land_in_their_slots():
         ward_sigma_y=0.33,
         anisotropy_direction=(0.0, 1.0, 0.0),
     )
-    v = blocks.pack_material(m).reshape(6, 4)
+    v = blocks.pack_material(m)[:24].reshape(6, 4)  # the thesis models' six members
     a, b = oren_nayar_ab(0.5)
     expected = np.array(
         [

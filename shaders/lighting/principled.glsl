@@ -44,8 +44,11 @@ float ggx_single_scatter(vec3 N, vec3 L, vec3 V, float alpha, out float cos_hv)
   if (cos_nv <= 0.0 || cos_nl < 0.0 || alpha2 <= LUCENT_SINGULAR_ALPHA_SQ) {
     return 0.0;
   }
-  float c2 = min(dot(N, H) * dot(N, H), 1.0);
-  float d = 1.0 - c2 + alpha2 * c2;
+  /* sin^2 of the half angle from the cross product: 1 - (N.H)^2 cancels in float32 near the
+   * peak of a sharp lobe (2.4e-4 of the peak at alpha 0.02), |N x H|^2 does not. */
+  vec3 NxH = cross(N, H);
+  float s2 = min(dot(NxH, NxH), 1.0);
+  float d = s2 + alpha2 * (1.0 - s2);
   float D = alpha2 / (LUCENT_PI * d * d);
   return D / cos_nv * 0.25 / (1.0 + ggx_lambda(cos_nv, alpha2) + ggx_lambda(cos_nl, alpha2));
 }

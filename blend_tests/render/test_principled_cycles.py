@@ -1,0 +1,43 @@
+"""Principled materials against Cycles with max bounces 0 (the materials issue's scene):
+dielectrics at roughness 0.2 / 0.5 / 0.9, gold, steel and an emissive sphere under a point
+light and a sun. Per sphere, mean |dY| / mean Y over its interior pixels.
+
+A second set covers coat (weight, roughness, IOR, tint), Specular Tint with Specular IOR Level,
+an F82-tinted metal, a half-metal and a smooth dielectric.
+
+Targets: mean over the spheres <= 2 %, worst sphere <= 5 %. Measured with Cycles at 256 spp
+(python scripts/materials_report.py): basic set Lucent 0.15 % mean, 0.21 % worst (EEVEE 3.2 %
+/ 8.2 %); layered set Lucent 0.04 % / 0.08 % (EEVEE 6.8 % / 22 %).
+The test renders Cycles at 128 spp (its light selection between the two lamps is the only
+noise left) at a smaller size."""
+
+import numpy as np
+import pytest
+
+from devkit import principled_scene as ps
+
+MEAN_TARGET = 0.02
+WORST_TARGET = 0.05
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("which", list(ps.SETS))
+def test_principled_spheres_match_cycles(tmp_path, which):
+    spheres = ps.SETS[which]
+    cycles = ps.render_cycles(tmp_path, samples=128, size=(192, 44), spheres=spheres)
+    lucent = ps.render_engine("LUCENT", tmp_path, size=(192, 44), spheres=spheres)
+    names = list(spheres)
+    index = ps.index_pass(cycles)
+    masks = ps.sphere_masks(index, len(names))
+    assert all(m.sum() >= 150 for m in masks.values())  # every sphere is compared
+    errors = ps.per_sphere_errors(lucent["Combined"], cycles["Combined"], index, names)
+    report = ", ".join(f"{k} {100 * v:.2f} %" for k, v in errors.items())
+    assert np.mean(list(errors.values())) <= MEAN_TARGET, report
+    assert max(errors.values()) <= WORST_TARGET, report
+    if which != "basic":
+        return
+    # The metals are coloured by their base colour, and the emissive sphere glows.
+    y = ps.luminance(lucent["Combined"])
+    assert y[masks[names.index("emissive")]].min() > 1.0
+    gold = lucent["Combined"][..., :3][masks[names.index("gold")]].mean(axis=0)
+    assert gold[0] > gold[1] > gold[2]

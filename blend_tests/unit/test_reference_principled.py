@@ -1,0 +1,105 @@
+"""The Principled BSDF's float64 twin and its tables: Cycles' stored values, energy
+conservation, limits, and finiteness over 10^4 stress configurations."""
+
+import numpy as np
+import pytest
+
+from devkit.twin_checks import unit
+from lucent.core.scene_data import PrincipledData
+from lucent.reference import principled as pr
+from lucent.reference import principled_tables as pt
+
+
+def test_ggx_albedo_table_matches_cycles():
+    """Cycles' shader.tables values (quoted in docs/MATERIALS.md) at the cells we know, and
+    the cosine-weighted average of our table against Cycles' ggx_Eavg."""
+    e = pt.tables()["ggx_E"]
+    assert e[31, 31] == pytest.approx(0.306853, abs=5e-4)  # rough 1, mu 1
+    assert e[1, 31] == pytest.approx(0.888202, abs=5e-4)  # rough 1, mu 1/31
+    np.testing.assert_allclose(
+        e[1, :6], [1.0, 0.999451, 0.990086, 0.954714, 0.911203, 0.891678], atol=5e-4
+    )
+    mu = np.arange(32) / 31
+    e_avg = np.trapz(2.0 * mu[:, None] * e, mu, axis=0)
+    np.testing.assert_allclose(e_avg, pt.GGX_EAVG, atol=2.5e-3)  # trapezoid on 32 nodes
+
+
+def _sphere_directions(n, rng):
+    return unit(rng.normal(size=(n, 3)))
+
+
+def _hemisphere_integral(c, V, n=200_000, seed=1):
+    """Monte Carlo of the whole BSDF's albedo (diffuse + lobes) at view V, uniform sampling."""
+    rng = np.random.default_rng(seed)
+    L = _sphere_directions(n, rng)
+    L[:, 2] = np.abs(L[:, 2])
+    N = np.broadcast_to([0.0, 0.0, 1.0], L.shape)
+    diffuse, specular = pr.principled_light(c, N, L, np.broadcast_to(V, L.shape))
+    return (diffuse + specular).mean(axis=0) * 2.0 * np.pi
+
+
+@pytest.mark.parametrize("roughness", [0.3, 0.6, 1.0])
+def test_white_metal_conserves_energy(roughness):
+    """Multiscatter GGX with F = 1 reflects everything (Cycles' energy compensation)."""
+    c = pr.prepare(PrincipledData(base_color=(1, 1, 1), metallic=1.0, roughness=roughness))
+    for mu in (0.9, 0.5):
+        V = np.array([np.sqrt(1 - mu * mu), 0.0, mu])
+        np.testing.assert_allclose(_hemisphere_integral(c, V), 1.0, atol=0.02)
+
+
+def test_white_dielectric_on_white_diffuse_stays_at_most_one():
+    c = pr.prepare(PrincipledData(base_color=(1, 1, 1), roughness=0.5))
+    total = _hemisphere_integral(c, np.array([0.6, 0.0, 0.8]))
+    assert (total <= 1.02).all() and (total >= 0.9).all()
+
+
+def test_specular_level_zero_is_lambert_exactly():
+    c = pr.prepare(PrincipledData(base_color=(0.5, 0.6, 0.7), specular_ior_level=0.0))
+    assert pr.principled_lobes(PrincipledData(specular_ior_level=0.0)) == ()
+    rng = np.random.default_rng(3)
+    N = np.broadcast_to([0.0, 0.0, 1.0], (500, 3))
+    L, V = unit(rng.normal(size=(500, 3))), unit(np.abs(rng.normal(size=(500, 3))))
+    diffuse, specular = pr.principled_light(c, N, L, V)
+    np.testing.assert_array_equal(specular, 0.0)
+    expected = np.array([0.5, 0.6, 0.7]) * np.maximum(L[:, 2], 0.0)[:, None] / np.pi
+    np.testing.assert_allclose(diffuse, expected, rtol=1e-12)
+
+
+def test_fresnel_limits():
+    assert pr.fresnel_dielectric(1.0, 1.5) == pytest.approx(0.04)
+    assert pr.fresnel_dielectric(0.0, 1.5) == pytest.approx(1.0)
+    assert pr.fresnel_dielectric(0.5, 1.0) == pytest.approx(0.0, abs=1e-12)
+    assert pr.ior_from_f0(pr.f0_from_ior(1.45)) == pytest.approx(1.45)
+    f0 = np.array([0.9, 0.6, 0.2])
+    np.testing.assert_allclose(pr.fresnel_f82(np.array([1.0]), f0, np.zeros(3))[0], f0)
+    # F82 tint: at 82 degrees (cos = 1/7) the reflectance is tint x Schlick's.
+    tint = np.array([0.5, 0.8, 1.0])
+    b = pr.f82_tint_b(f0, tint)
+    schlick = pr.fresnel_f82(np.array([1 / 7]), f0, np.zeros(3))[0]
+    np.testing.assert_allclose(pr.fresnel_f82(np.array([1 / 7]), f0, b)[0], tint * schlick)
+
+
+def test_stress_is_finite_and_non_negative():
+    """10^4 configurations: roughness 0, grazing angles, IOR 1, metallic 1 with black tint."""
+    rng = np.random.default_rng(7)
+    checked = 0
+    for _ in range(100):
+        p = PrincipledData(
+            base_color=tuple(rng.choice([0.0, 0.3, 1.0], size=3)),
+            metallic=float(rng.choice([0.0, 0.5, 1.0])),
+            roughness=float(rng.choice([0.0, 1e-3, 0.2, 1.0])),
+            ior=float(rng.choice([1.0, 1.0001, 1.5, 3.0])),
+            specular_ior_level=float(rng.choice([0.0, 0.5, 1.0])),
+            specular_tint=tuple(rng.choice([0.0, 1.0], size=3)),
+            coat_weight=float(rng.choice([0.0, 1.0])),
+            coat_roughness=float(rng.choice([0.0, 0.5])),
+        )
+        c = pr.prepare(p)
+        N = np.broadcast_to([0.0, 0.0, 1.0], (100, 3))
+        L = unit(rng.normal(size=(100, 3)))
+        V = unit(rng.normal(size=(100, 3)) * [1, 1, 0.05] + [0, 0, 1e-3])
+        diffuse, specular = pr.principled_light(c, N, L, V)
+        for out in (diffuse, specular):
+            assert np.isfinite(out).all() and (out >= 0.0).all(), p
+        checked += len(L)
+    assert checked >= 10_000
