@@ -43,8 +43,18 @@ class MeshData:
 
 @dataclass
 class TextureData:
+    """An image a material samples, rows bottom-up: float images as float32 `pixels`
+    (scene-linear), 8-bit images as their 8-bit `texels8` (RGBA8 on the GPU, a quarter of the
+    memory), with `srgb` when the shader decodes the sRGB transfer per texel."""
+
     key: str
-    pixels: np.ndarray  # (height, width, 4) float32, scene-linear, rows bottom-up
+    pixels: np.ndarray | None = None  # (height, width, 4) float32
+    texels8: np.ndarray | None = None  # (height, width, 4) uint8
+    srgb: bool = False
+
+    @property
+    def nbytes_gpu(self) -> int:
+        return int(self.pixels.nbytes if self.pixels is not None else self.texels8.nbytes)
 
 
 @dataclass(frozen=True)
@@ -73,6 +83,7 @@ class MaterialData:
     key: str
     base_color: tuple = (0.8, 0.8, 0.8, 1.0)
     base_texture: str | None = None  # TextureData key
+    base_texture_srgb: bool = False  # its 8-bit texels are sRGB-encoded (decoded per texel)
     uv_map: str | None = None  # None: the mesh's active render UV map
     needs_tangents: bool = False
     diffuse_model: str = "LAMBERT"  # LAMBERT | OREN_NAYAR | MINNAERT

@@ -41,6 +41,7 @@ class SurfaceVariant:
     shading: str = "PER_PIXEL"
     options: frozenset = frozenset()  # the specular model's boolean options that are on
     base_texture: bool = False
+    texture_srgb: bool = False  # the base texture's 8-bit texels are decoded from sRGB
     shadow_filter: str | None = None  # None: no shadow maps
     pcf_radius: int = 0
     mask_lights: tuple = ()  # light index of each screen-space shadow mask, in sampler order
@@ -68,6 +69,7 @@ class SurfaceVariant:
             return cls(
                 principled=principled_lobes(material.principled),
                 base_texture=material.base_texture is not None,
+                texture_srgb=material.base_texture_srgb,
             )
         return cls(
             diffuse=material.diffuse_model,
@@ -75,6 +77,7 @@ class SurfaceVariant:
             shading=material.shading_method,
             options=models.active_options(material),
             base_texture=material.base_texture is not None,
+            texture_srgb=material.base_texture_srgb,
         )
 
     def with_shadows(self, shadow_filter, pcf_radius, mask_lights) -> "SurfaceVariant":
@@ -125,6 +128,8 @@ class SurfaceVariant:
             d.update({f"LUCENT_PRINCIPLED_{lobe}": "1" for lobe in self.principled})
         if self.base_texture:
             d["LUCENT_BASE_TEXTURE"] = "1"
+            if self.texture_srgb:
+                d["LUCENT_TEXEL_DECODE_SRGB"] = "1"
         if self.vertex_half_vectors:
             d["LUCENT_VERTEX_HALF_VECTOR"] = "1"
         if self.shadowed:

@@ -8,13 +8,24 @@ def texel_wrap(i, size) -> np.ndarray:
     return np.mod(np.asarray(i, dtype=np.float64).astype(np.int64), size)
 
 
-def texture_linear_repeat(pixels, uv) -> np.ndarray:
+def srgb_to_linear(c) -> np.ndarray:
+    """Twin of srgb_to_linear(vec4): IEC 61966-2-1 on RGB, alpha unchanged."""
+    c = np.asarray(c, dtype=np.float64)
+    rgb = c[..., :3]
+    out = c.copy()
+    out[..., :3] = np.where(rgb <= 0.04045, rgb / 12.92, ((rgb + 0.055) / 1.055) ** 2.4)
+    return out
+
+
+def texture_linear_repeat(pixels, uv, decode_srgb=False) -> np.ndarray:
     """Twin of texture_linear_repeat(sampler2D, vec2 uv) -> (..., channels).
 
     `pixels` (height, width, channels) as uploaded to the GPU texture: pixels[y, x] is texel
     (x, y), row 0 at v = 0 (bottom-up, as TextureData stores them).
     """
     pixels = np.asarray(pixels, dtype=np.float64)
+    if decode_srgb:  # LUCENT_TEXEL_DECODE_SRGB: each texel before filtering
+        pixels = srgb_to_linear(pixels)
     uv = np.asarray(uv, dtype=np.float64)
     size = np.array([pixels.shape[1], pixels.shape[0]])
     st = uv * size - 0.5

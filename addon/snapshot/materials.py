@@ -1,13 +1,13 @@
 """Materials to MaterialData: the Principled BSDF's Base Color (a value or an Image Texture on
 a UV map), a Diffuse BSDF's Color, else the material's viewport colour."""
 
-import zlib
 from dataclasses import replace
 
 import numpy as np
 
 from ..core.models import model_setting_names
 from ..core.scene_data import MaterialData, PrincipledData, TextureData
+from .image_cache import read_image
 
 MISSING_TEXTURE_COLOR = (1.0, 0.0, 1.0, 1.0)  # Blender's colour for an image it cannot load
 _COLOR_INPUTS = {"BSDF_PRINCIPLED": "Base Color", "BSDF_DIFFUSE": "Color"}
@@ -24,26 +24,12 @@ def _surface_node(tree):
     return surface.links[0].from_node
 
 
-def srgb_to_linear(c: np.ndarray) -> np.ndarray:
-    """IEC 61966-2-1 transfer function (what Blender's 'sRGB' colour space decodes)."""
-    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
-
-
 def extract_image(image, warnings) -> TextureData | None:
     width, height = image.size
     if width == 0 or height == 0 or not image.has_data and not image.pixels:
         warnings.append(f"image {image.name!r} has no pixels (missing file?)")
         return None
-    pixels = np.empty(width * height * 4, dtype=np.float32)
-    image.pixels.foreach_get(pixels)
-    pixels = pixels.reshape(height, width, 4)
-    space = image.colorspace_settings.name
-    if not image.is_float and space == "sRGB":
-        pixels[..., :3] = srgb_to_linear(pixels[..., :3])
-    elif space not in ("sRGB", "Linear Rec.709", "Non-Color", "Linear"):
-        warnings.append(f"image {image.name!r}: colour space {space!r} read as linear")
-    # The key follows the pixels, so a painted or reloaded image is never drawn stale.
-    return TextureData(key=f"{image.name_full}:{zlib.adler32(pixels.tobytes()):08x}", pixels=pixels)
+    return read_image(image, warnings)
 
 
 _PRINCIPLED_INPUTS = {
@@ -141,6 +127,7 @@ def extract_material(material, textures, warnings) -> MaterialData:
         return data
     textures[texture.key] = texture
     data.base_texture = texture.key
+    data.base_texture_srgb = texture.srgb
     vector = source.inputs.get("Vector")
     if vector is not None and vector.is_linked and vector.links[0].from_node.type == "UVMAP":
         data.uv_map = vector.links[0].from_node.uv_map or None

@@ -58,3 +58,33 @@ def test_texture_linear_repeat_gpu_matches_twin():
         twin = texture_linear_repeat(pixels, uvs[name])
         assert_matches(f"texture_linear_repeat {name}", out[name], twin)
         assert np.all(out[name] >= 0.0)
+
+
+def test_srgb_texels_are_decoded_before_filtering():
+    """LUCENT_TEXEL_DECODE_SRGB: every 8-bit code decoded exactly (the twin's IEC 61966-2-1),
+    per texel, then filtered."""
+    codes = np.arange(256, dtype=np.float64) / 255.0
+    ramp = np.stack([codes, codes[::-1], codes, np.full(256, 0.5)], axis=1)[None]  # 256 x 1
+    rng = np.random.default_rng(13)
+    uv = f32(
+        np.concatenate(
+            [
+                np.stack([(np.arange(256) + 0.5) / 256, np.full(256, 0.5)], 1),
+                rng.uniform(-1.0, 2.0, (4000, 2)),
+            ]
+        )
+    )
+    pixels = f32(ramp)
+    out = run_on_gpu(
+        lambda: probe(
+            LIB,
+            "result = texture_linear_repeat(image, uv.xy);",
+            {"uv": uv},
+            textures={"image": pixels},
+            defines={"LUCENT_TEXEL_DECODE_SRGB": "1"},
+        )
+    )
+    twin = texture_linear_repeat(pixels, uv, decode_srgb=True)
+    assert_matches("texture_linear_repeat sRGB", out, twin)
+    # At texel centres the value is the decoded code itself; alpha is not decoded.
+    np.testing.assert_allclose(out[:256, 3], 0.5)

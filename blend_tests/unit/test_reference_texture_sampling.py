@@ -34,3 +34,13 @@ def test_texture_linear_repeat_twin_closed_forms():
         texture_linear_repeat(pixels, uv), texture_linear_repeat(pixels, uv + [2, -3]), atol=1e-9
     )
     assert np.allclose(texture_linear_repeat(np.full((1, 1, 4), 0.3), uv), 0.3)
+
+
+def test_srgb_decode_closed_form():
+    from lucent.reference.texture_sampling import srgb_to_linear
+
+    c = np.array([[0.0, 0.04045, 0.5, 0.8], [1.0, 0.2, 0.04, 0.3]])
+    out = srgb_to_linear(c)
+    np.testing.assert_allclose(out[0, :3], [0.0, 0.04045 / 12.92, ((0.555) / 1.055) ** 2.4])
+    assert out[1, 0] == 1.0 and out[0, 3] == 0.8 and out[1, 3] == 0.3  # alpha unchanged
+    assert np.all(np.diff(srgb_to_linear(np.linspace(0, 1, 1000)[:, None].repeat(4, 1))[:, 0]) > 0)

@@ -16,6 +16,23 @@ ivec2 texel_wrap(vec2 i, ivec2 size)
   return w;
 }
 
+/* IEC 61966-2-1 (what Blender's "sRGB" colour space decodes), on the RGB of 8-bit texels.
+ * Decoded here, not by an sRGB texture format: llvmpipe's hardware decode is up to 2.5 % off
+ * (measured on all 256 codes, mean 0.5 %), and this is exact and has a twin. */
+vec4 srgb_to_linear(vec4 c)
+{
+  vec3 low = c.rgb / 12.92;
+  vec3 high = pow((c.rgb + 0.055) / 1.055, vec3(2.4));
+  return vec4(mix(high, low, vec3(lessThanEqual(c.rgb, vec3(0.04045)))), c.a);
+}
+
+#ifdef LUCENT_TEXEL_DECODE_SRGB
+#  define TEXEL_DECODE(c) srgb_to_linear(c)
+#else
+#  define TEXEL_DECODE(c) (c)
+#endif
+
+/* Each texel is decoded (sRGB images) before filtering, as Cycles filters linear values. */
 vec4 texture_linear_repeat(sampler2D tex, vec2 uv)
 {
   ivec2 size = textureSize(tex, 0);
@@ -25,9 +42,9 @@ vec4 texture_linear_repeat(sampler2D tex, vec2 uv)
   ivec2 a = texel_wrap(base, size);
   ivec2 b = a + 1;
   b -= size * ivec2(greaterThanEqual(b, size));
-  vec4 c00 = texelFetch(tex, ivec2(a.x, a.y), 0);
-  vec4 c10 = texelFetch(tex, ivec2(b.x, a.y), 0);
-  vec4 c01 = texelFetch(tex, ivec2(a.x, b.y), 0);
-  vec4 c11 = texelFetch(tex, ivec2(b.x, b.y), 0);
+  vec4 c00 = TEXEL_DECODE(texelFetch(tex, ivec2(a.x, a.y), 0));
+  vec4 c10 = TEXEL_DECODE(texelFetch(tex, ivec2(b.x, a.y), 0));
+  vec4 c01 = TEXEL_DECODE(texelFetch(tex, ivec2(a.x, b.y), 0));
+  vec4 c11 = TEXEL_DECODE(texelFetch(tex, ivec2(b.x, b.y), 0));
   return mix(mix(c00, c10, f.x), mix(c01, c11, f.x), f.y);
 }

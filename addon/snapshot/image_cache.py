@@ -1,0 +1,48 @@
+"""Images read into NumPy once per content, as the GPU keeps them: 8-bit images as 8-bit
+texels (their sRGB transfer decoded per texel in the shader), float images as float32.
+
+Blender keeps no version number on an image, so an image that is not dirty (unchanged since
+it was loaded or saved) is identified by its name, file path, size and source and read once;
+a dirty one (painted, or filled by a script) is read again and keyed by a checksum of its
+pixels, so it is never drawn stale. Warm frames of a model with clean textures read nothing.
+"""
+
+import zlib
+
+import numpy as np
+
+from ..core.scene_data import TextureData
+
+_clean = {}  # (name_full, filepath, size, source, colour space) -> TextureData
+_MAX_CLEAN = 64  # images kept; the oldest entry goes first
+LINEAR_SPACES = ("Linear Rec.709", "Non-Color", "Linear", "Linear CIE-XYZ E")
+
+
+def _read(image) -> np.ndarray:
+    width, height = image.size
+    pixels = np.empty(width * height * 4, dtype=np.float32)
+    image.pixels.foreach_get(pixels)
+    return pixels.reshape(height, width, 4)
+
+
+def read_image(image, warnings) -> TextureData:
+    space = image.colorspace_settings.name
+    srgb = not image.is_float and space == "sRGB"
+    if space not in (*LINEAR_SPACES, "sRGB"):
+        warnings.append(f"image {image.name!r}: colour space {space!r} read as linear")
+    identity = (image.name_full, image.filepath, tuple(image.size), image.source, space)
+    if not image.is_dirty and identity in _clean:
+        return _clean[identity]
+    pixels = _read(image)
+    checksum = zlib.adler32(pixels.tobytes())
+    if image.is_float:
+        data = TextureData(key=f"{image.name_full}:{checksum:08x}", pixels=pixels)
+    else:
+        # A byte image's floats are its bytes / 255: rounding gives the bytes back exactly.
+        texels = np.rint(pixels * 255.0).astype(np.uint8)
+        data = TextureData(key=f"{image.name_full}:{checksum:08x}", texels8=texels, srgb=srgb)
+    if not image.is_dirty:
+        if len(_clean) >= _MAX_CLEAN:
+            del _clean[next(iter(_clean))]
+        _clean[identity] = data
+    return data
