@@ -26,9 +26,10 @@ PRINCIPLED_LUT_NODES = 32
 # AA samples summed by one accumulate pass: one sampler each.
 ACCUMULATE_BATCH = 8
 
-# The sampler units of the surface shader: base texture, shadow atlas, then the masks.
+# The sampler units of the surface shader: base texture, normal map, shadow atlas, masks.
 SURFACE_SAMPLER_BASE_TEXTURE = 0
-SURFACE_SAMPLER_SHADOW_ATLAS = 1
-SURFACE_SAMPLER_FIRST_MASK = 2
+SURFACE_SAMPLER_NORMAL_MAP = 1
+SURFACE_SAMPLER_SHADOW_ATLAS = 2
+SURFACE_SAMPLER_FIRST_MASK = 3
 # The GL minimum of fragment texture units; every shader must stay within it.
 MIN_FRAGMENT_SAMPLERS = 16

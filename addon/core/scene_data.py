@@ -84,6 +84,8 @@ class MaterialData:
     base_color: tuple = (0.8, 0.8, 0.8, 1.0)
     base_texture: str | None = None  # TextureData key
     base_texture_srgb: bool = False  # its 8-bit texels are sRGB-encoded (decoded per texel)
+    normal_texture: str | None = None  # TextureData key of a tangent-space Normal Map's image
+    normal_strength: float = 1.0
     uv_map: str | None = None  # None: the mesh's active render UV map
     needs_tangents: bool = False
     diffuse_model: str = "LAMBERT"  # LAMBERT | OREN_NAYAR | MINNAERT

@@ -18,6 +18,7 @@ from .limits import (
     STATIC_LIGHTS_MAX,
     SURFACE_SAMPLER_BASE_TEXTURE,
     SURFACE_SAMPLER_FIRST_MASK,
+    SURFACE_SAMPLER_NORMAL_MAP,
     SURFACE_SAMPLER_SHADOW_ATLAS,
     VERTEX_HALF_MAX,
 )
@@ -42,6 +43,7 @@ class SurfaceVariant:
     options: frozenset = frozenset()  # the specular model's boolean options that are on
     base_texture: bool = False
     texture_srgb: bool = False  # the base texture's 8-bit texels are decoded from sRGB
+    normal_map: bool = False  # a tangent-space Normal Map node perturbs N
     shadow_filter: str | None = None  # None: no shadow maps
     pcf_radius: int = 0
     mask_lights: tuple = ()  # light index of each screen-space shadow mask, in sampler order
@@ -70,6 +72,7 @@ class SurfaceVariant:
                 principled=principled_lobes(material.principled),
                 base_texture=material.base_texture is not None,
                 texture_srgb=material.base_texture_srgb,
+                normal_map=material.normal_texture is not None,
             )
         return cls(
             diffuse=material.diffuse_model,
@@ -78,6 +81,7 @@ class SurfaceVariant:
             options=models.active_options(material),
             base_texture=material.base_texture is not None,
             texture_srgb=material.base_texture_srgb,
+            normal_map=material.normal_texture is not None,
         )
 
     def with_shadows(self, shadow_filter, pcf_radius, mask_lights) -> "SurfaceVariant":
@@ -129,7 +133,9 @@ class SurfaceVariant:
         if self.base_texture:
             d["LUCENT_BASE_TEXTURE"] = "1"
             if self.texture_srgb:
-                d["LUCENT_TEXEL_DECODE_SRGB"] = "1"
+                d["LUCENT_BASE_TEXTURE_SRGB"] = "1"
+        if self.normal_map:
+            d["LUCENT_NORMAL_MAP"] = "1"
         if self.vertex_half_vectors:
             d["LUCENT_VERTEX_HALF_VECTOR"] = "1"
         if self.shadowed:
@@ -149,6 +155,8 @@ class SurfaceVariant:
         if self.holdout:
             return ["common/guards.glsl"]
         files = list(SURFACE_FRAGMENT_LIBRARY)
+        if self.normal_map:
+            files.append("surface/normal_map.glsl")
         if self.specular != "NONE":
             files.append("lighting/specular.glsl")
         if self.principled is not None:
@@ -175,6 +183,8 @@ class SurfaceVariant:
         out = []
         if self.base_texture:
             out.append((SURFACE_SAMPLER_BASE_TEXTURE, "FLOAT_2D", "base_texture"))
+        if self.normal_map:
+            out.append((SURFACE_SAMPLER_NORMAL_MAP, "FLOAT_2D", "normal_texture"))
         if self.shadowed:
             out.append((SURFACE_SAMPLER_SHADOW_ATLAS, "FLOAT_2D_ARRAY", "shadow_atlas"))
         for slot in range(len(self.mask_lights)):
@@ -187,6 +197,8 @@ class SurfaceVariant:
         out.append(("smooth", "VEC2", "v_uv"))
         if self.camera_depth:
             out.append(("smooth", "FLOAT", "v_depth"))
+        if self.normal_map:
+            out.append(("smooth", "VEC4", "v_tangent"))
         method = self.method
         if not self.holdout and method.vertex_diffuse:
             interpolation = "flat" if method.flat else "smooth"
@@ -201,6 +213,8 @@ class SurfaceVariant:
         inputs = [("VEC3", "position"), ("VEC3", "normal"), ("VEC2", "uv")]
         if self.shading == "FLAT" and not self.holdout:
             inputs.append(("VEC3", "face_normal"))
+        if self.normal_map and not self.holdout:
+            inputs.append(("VEC4", "tangent"))
         return inputs
 
     def fragment_outputs(self) -> list:

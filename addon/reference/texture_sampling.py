@@ -24,7 +24,7 @@ def texture_linear_repeat(pixels, uv, decode_srgb=False) -> np.ndarray:
     (x, y), row 0 at v = 0 (bottom-up, as TextureData stores them).
     """
     pixels = np.asarray(pixels, dtype=np.float64)
-    if decode_srgb:  # LUCENT_TEXEL_DECODE_SRGB: each texel before filtering
+    if decode_srgb:  # texture_srgb_linear_repeat: each texel before filtering
         pixels = srgb_to_linear(pixels)
     uv = np.asarray(uv, dtype=np.float64)
     size = np.array([pixels.shape[1], pixels.shape[0]])

@@ -71,7 +71,7 @@ def _principled(material, node, warnings) -> PrincipledData:
     }
     emission = np.asarray(_value(node, "Emission Color", (1.0, 1.0, 1.0)), np.float64)
     values["emission"] = tuple(emission * _value(node, "Emission Strength", 0.0))
-    linked = [s.name for s in node.inputs if s.is_linked and s.name not in ("Base Color",)]
+    linked = [s.name for s in node.inputs if s.is_linked and s.name not in ("Base Color", "Normal")]
     ignored = [n for n, d in _UNSUPPORTED_INPUTS.items() if abs(_value(node, n, d) - d) > 1e-6]
     if linked or ignored:
         warnings.append(
@@ -105,6 +105,8 @@ def extract_material(material, textures, warnings) -> MaterialData:
         _lucent_models(data, settings)
     elif node is not None and node.type == "BSDF_PRINCIPLED":
         data.principled = _principled(material, node, warnings)
+    if node is not None and node.type in _COLOR_INPUTS:
+        _normal_map(data, material, node, textures, warnings)
     if node is None or node.type not in _COLOR_INPUTS:
         return data
     socket = node.inputs[_COLOR_INPUTS[node.type]]
@@ -137,3 +139,32 @@ def extract_material(material, textures, warnings) -> MaterialData:
 def _share_base_color(data):
     if data.principled is not None:
         data.principled = replace(data.principled, base_color=tuple(data.base_color[:3]))
+
+
+def _normal_map(data, material, node, textures, warnings):
+    """A tangent-space Normal Map node on the BSDF's Normal, fed by an Image Texture."""
+    socket = node.inputs.get("Normal")
+    if socket is None or not socket.is_linked:
+        return
+    source = socket.links[0].from_node
+    color = source.inputs.get("Color") if source.type == "NORMAL_MAP" else None
+    image_node = color.links[0].from_node if color is not None and color.is_linked else None
+    if source.type != "NORMAL_MAP" or source.space != "TANGENT" or image_node is None:
+        warnings.append(
+            f"material {material.name!r}: Normal from a {source.type} node "
+            f"({getattr(source, 'space', '')}) is not evaluated; using the mesh normal"
+        )
+        return
+    if image_node.type != "TEX_IMAGE" or image_node.image is None:
+        warnings.append(f"material {material.name!r}: Normal Map colour not from an image")
+        return
+    texture = extract_image(image_node.image, warnings)
+    if texture is None:
+        return
+    textures[texture.key] = texture
+    data.normal_texture = texture.key
+    strength = source.inputs.get("Strength")
+    data.normal_strength = float(strength.default_value) if strength is not None else 1.0
+    data.needs_tangents = True
+    if source.uv_map:
+        data.uv_map = data.uv_map or source.uv_map

@@ -61,7 +61,7 @@ def test_texture_linear_repeat_gpu_matches_twin():
 
 
 def test_srgb_texels_are_decoded_before_filtering():
-    """LUCENT_TEXEL_DECODE_SRGB: every 8-bit code decoded exactly (the twin's IEC 61966-2-1),
+    """texture_srgb_linear_repeat: every 8-bit code decoded exactly (the twin's IEC 61966-2-1),
     per texel, then filtered."""
     codes = np.arange(256, dtype=np.float64) / 255.0
     ramp = np.stack([codes, codes[::-1], codes, np.full(256, 0.5)], axis=1)[None]  # 256 x 1
@@ -78,10 +78,9 @@ def test_srgb_texels_are_decoded_before_filtering():
     out = run_on_gpu(
         lambda: probe(
             LIB,
-            "result = texture_linear_repeat(image, uv.xy);",
+            "result = texture_srgb_linear_repeat(image, uv.xy);",
             {"uv": uv},
             textures={"image": pixels},
-            defines={"LUCENT_TEXEL_DECODE_SRGB": "1"},
         )
     )
     twin = texture_linear_repeat(pixels, uv, decode_srgb=True)

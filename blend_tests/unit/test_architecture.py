@@ -28,6 +28,7 @@ TWINNED = (
     "texture_sampling",
     "shadow_math",
     "principled",
+    "normal_map",
 )
 # Twins' support modules, which have no shader of their own.
 TWIN_SUPPORT = {"principled_tables"}

@@ -26,14 +26,10 @@ vec4 srgb_to_linear(vec4 c)
   return vec4(mix(high, low, vec3(lessThanEqual(c.rgb, vec3(0.04045)))), c.a);
 }
 
-#ifdef LUCENT_TEXEL_DECODE_SRGB
-#  define TEXEL_DECODE(c) srgb_to_linear(c)
-#else
-#  define TEXEL_DECODE(c) (c)
-#endif
-
-/* Each texel is decoded (sRGB images) before filtering, as Cycles filters linear values. */
-vec4 texture_linear_repeat(sampler2D tex, vec2 uv)
+/* `srgb`: each texel is decoded before filtering, as Cycles filters linear values (a literal
+ * constant at every call, so the compiler drops the unused branch). */
+#define TEXEL_DECODE(c) (srgb ? srgb_to_linear(c) : (c))
+vec4 texture_filtered_repeat(sampler2D tex, vec2 uv, bool srgb)
 {
   ivec2 size = textureSize(tex, 0);
   vec2 st = uv * vec2(size) - 0.5;
@@ -47,4 +43,15 @@ vec4 texture_linear_repeat(sampler2D tex, vec2 uv)
   vec4 c01 = TEXEL_DECODE(texelFetch(tex, ivec2(a.x, b.y), 0));
   vec4 c11 = TEXEL_DECODE(texelFetch(tex, ivec2(b.x, b.y), 0));
   return mix(mix(c00, c10, f.x), mix(c01, c11, f.x), f.y);
+}
+
+vec4 texture_linear_repeat(sampler2D tex, vec2 uv)
+{
+  return texture_filtered_repeat(tex, uv, false);
+}
+
+/* An 8-bit sRGB image: decoded per texel, then filtered. */
+vec4 texture_srgb_linear_repeat(sampler2D tex, vec2 uv)
+{
+  return texture_filtered_repeat(tex, uv, true);
 }

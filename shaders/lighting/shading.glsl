@@ -32,7 +32,15 @@ struct LightSum {
 
 /* What a light adds: the models' diffuse and specular per unit albedo and weight, or the
  * Principled BSDF's Lambert cosine and lobes (principled_material.glsl). */
-#ifdef LUCENT_PRINCIPLED
+#if defined(LUCENT_PRINCIPLED) && defined(LUCENT_NORMAL_MAP)
+/* Cycles' bump shadowing against the smooth normal (normal_map.glsl), set by the fragment
+ * stage before sum_lights. */
+vec3 smooth_normal;
+#  define LIGHT_DIFFUSE(N, L, V) \
+    (max(dot(N, L), 0.0) / LUCENT_PI * bump_shadowing_term(smooth_normal, N, L, true))
+#  define LIGHT_SPECULAR(N, L, V, T, B, i) \
+    (principled_specular(N, L, V) * bump_shadowing_term(smooth_normal, N, L, false))
+#elif defined(LUCENT_PRINCIPLED)
 #  define LIGHT_DIFFUSE(N, L, V) (max(dot(N, L), 0.0) / LUCENT_PI)
 #  define LIGHT_SPECULAR(N, L, V, T, B, i) principled_specular(N, L, V)
 #else

@@ -8,7 +8,11 @@ void main()
   out_color = vec4(0.0);
 #else
 #  ifdef LUCENT_BASE_TEXTURE
+#    ifdef LUCENT_BASE_TEXTURE_SRGB
+  vec3 albedo = texture_srgb_linear_repeat(base_texture, v_uv).rgb;
+#    else
   vec3 albedo = texture_linear_repeat(base_texture, v_uv).rgb;
+#    endif
 #  else
   vec3 albedo = material_block.base_color.rgb;
 #  endif
@@ -19,6 +23,20 @@ void main()
   /* Cycles shades the side the camera sees: flip the normal on back faces. */
   vec3 N = safe_normalize(v_normal);
   N = gl_FrontFacing ? N : -N;
+#    ifdef LUCENT_NORMAL_MAP
+  /* As Cycles: the mapped normal from the interpolated (unnormalised) normal and tangent of
+   * the front side, negated for a back face. */
+  vec3 mapped = normal_map_tangent(v_normal,
+                                   v_tangent.xyz,
+                                   v_tangent.w,
+                                   texture_linear_repeat(normal_texture, v_uv).rgb,
+                                   material_block.surface_detail.x);
+  mapped = gl_FrontFacing ? mapped : -mapped;
+#      ifdef LUCENT_PRINCIPLED
+  smooth_normal = N;
+#      endif
+  N = (dot(mapped, mapped) > 0.0) ? mapped : N;
+#    endif
   vec3 V = view_direction(v_world_position);
   vec3 T, B;
   material_tangent_frame(N, T, B);

@@ -8,6 +8,12 @@ void main()
   v_world_position = world.xyz;
   v_normal = normal_matrix * normal;
   v_uv = uv;
+#ifdef LUCENT_NORMAL_MAP
+  /* The tangent is a direction on the surface (model matrix, not the normal matrix); a
+   * mirroring transform flips the bitangent, as in Blender. */
+  float mirrored = (determinant(mat3(model_matrix)) < 0.0) ? -1.0 : 1.0;
+  v_tangent = vec4(mat3(model_matrix) * tangent.xyz, tangent.w * mirrored);
+#endif
 #ifdef LUCENT_CAMERA_DEPTH
   v_depth = -(frame_block.view_matrix * world).z;
 #endif

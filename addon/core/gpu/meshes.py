@@ -12,7 +12,7 @@ import numpy as np
 
 from .keyed_cache import KeyedGpuCache
 
-_ATTRIBUTES = (("position", 3), ("normal", 3), ("uv", 2), ("face_normal", 3))
+_ATTRIBUTES = (("position", 3), ("normal", 3), ("uv", 2), ("face_normal", 3), ("tangent", 4))
 _FORMATS = {}
 
 
@@ -34,6 +34,7 @@ class GpuMesh:
             "normal": mesh.normals,
             "uv": uvs,
             "face_normal": mesh.face_normals,
+            "tangent": mesh.tangents,  # MikkTSpace tangent + bitangent sign, for normal maps
         }
         self.vbos = []
         for name, length in _ATTRIBUTES:

@@ -24,6 +24,7 @@ class PreparedDraw:
     normal: list
     material_ubo: object = None  # None: a holdout (no lighting, no material)
     texture: object = None
+    normal_texture: object = None
     flip_winding: bool = False
     instance_index: int = -1
 
@@ -43,10 +44,13 @@ def prepare_draws(renderer, snapshot, draw_items) -> list:
         instance = snapshot.instances[item.instance_index]
         material = snapshot.materials.get(item.material_key) or DEFAULT_MATERIAL
         variant = item.variant
-        texture = None
+        texture = normal_texture = None
         if variant.base_texture:
             texture = renderer.textures.get(snapshot.textures[material.base_texture])
             used_textures.add(material.base_texture)
+        if variant.normal_map:
+            normal_texture = renderer.textures.get(snapshot.textures[material.normal_texture])
+            used_textures.add(material.normal_texture)
         ubo = None
         if not variant.holdout:
             if material.key not in material_ubos:
@@ -66,6 +70,7 @@ def prepare_draws(renderer, snapshot, draw_items) -> list:
                 normal=gl_matrix(normal_matrix).tolist(),
                 material_ubo=ubo,
                 texture=texture,
+                normal_texture=normal_texture,
                 flip_winding=item.flip_winding,
                 instance_index=item.instance_index,
             )
@@ -78,7 +83,10 @@ def depth_only(renderer, draws, variant: SurfaceVariant) -> list:
     """The same draws with a depth-writing holdout variant (DEPTH_ONLY or CAMERA_DEPTH)."""
     shader = surface_shader(renderer, variant)
     return [
-        replace(d, shader=shader, variant=variant, material_ubo=None, texture=None) for d in draws
+        replace(
+            d, shader=shader, variant=variant, material_ubo=None, texture=None, normal_texture=None
+        )
+        for d in draws
     ]
 
 
@@ -109,6 +117,8 @@ def draw_surfaces(ctx, draws, frame_ubo, *, shadows=None, masks=()):
                 shader.uniform_block("material_block", draw.material_ubo)
             if draw.texture is not None:
                 shader.uniform_sampler("base_texture", draw.texture)
+            if draw.normal_texture is not None:
+                shader.uniform_sampler("normal_texture", draw.normal_texture)
             gpu.state.front_facing_set(draw.flip_winding)
             draw.batch.draw(shader)
             ctx.draw_calls += 1

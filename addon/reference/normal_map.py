@@ -1,0 +1,33 @@
+"""Float64 twin of shaders/surface/normal_map.glsl: Blender's tangent-space Normal Map node."""
+
+import numpy as np
+
+from .guards import safe_normalize
+
+
+def normal_map_tangent(N, T, sign, color, strength) -> np.ndarray:
+    N, T, color = (np.asarray(a, np.float64) for a in (N, T, color))
+    sign = np.asarray(sign, np.float64)[..., None]
+    strength = np.asarray(strength, np.float64)[..., None]
+    c = color * 2.0 - 1.0
+    cx, cy = c[..., :1] * strength, c[..., 1:2] * strength
+    t = np.clip(strength, 0.0, 1.0)
+    cz = 1.0 * (1.0 - t) + c[..., 2:3] * t
+    B = sign * np.cross(N, T)
+    return safe_normalize(cx * T + cy * B + cz * N)
+
+
+def bump_shadowing_term(Ns, N, L, diffuse) -> np.ndarray:
+    """Twin of bump_shadowing_term (Cycles' bsdf.h, Conty Estevez et al. 2019)."""
+    Ns, N, L = (np.asarray(a, np.float64) for a in (Ns, N, L))
+    cos_ns_l, cos_ns_n, cos_n_l = (np.sum(a * b, axis=-1) for a, b in ((Ns, L), (Ns, N), (N, L)))
+    cos_i, cos_d = np.abs(cos_ns_l), np.abs(cos_ns_n)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        alpha2 = np.clip(0.125 * (1.0 / (cos_d * cos_d) - 1.0), 0.0, 1.0)
+        lam = 0.5 * (np.sqrt(1.0 + alpha2 * (1.0 / (cos_i * cos_i) - 1.0)) - 1.0)
+        smooth = 1.0 / (1.0 + lam)
+    diffuse = np.broadcast_to(np.asarray(diffuse, bool), cos_i.shape)
+    out = np.where(
+        (~diffuse) | (cos_d >= 1.0) | (cos_i >= 1.0), 1.0, np.where(cos_i < 1e-6, 0.0, smooth)
+    )
+    return np.where(cos_ns_l * cos_ns_n * cos_n_l < 0.0, 0.0, out)

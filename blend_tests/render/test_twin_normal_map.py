@@ -1,0 +1,48 @@
+"""shaders/surface/normal_map.glsl on the GPU against its float64 twin
+(addon/reference/normal_map.py): the tangent-space normal map and Cycles' bump shadowing term
+on 10^4 random frames, colours, signs, strengths and light directions."""
+
+import numpy as np
+
+from devkit.gpu_probe import probe, run_on_gpu
+from devkit.twin_checks import assert_matches, f32, unit
+from lucent.reference.normal_map import bump_shadowing_term, normal_map_tangent
+
+LIB = ("guards.glsl", "normal_map.glsl")
+
+
+def test_normal_map_matches_its_twin():
+    rng = np.random.default_rng(21)
+    n = 10000
+    N = rng.normal(size=(n, 3)) * rng.uniform(0.5, 1.5, (n, 1))  # interpolated: not unit
+    T = rng.normal(size=(n, 3))
+    sign = rng.choice([-1.0, 1.0], n)
+    colour = rng.random((n, 3))
+    colour[:500] = [0.5, 0.5, 1.0]
+    strength = rng.choice([0.0, 0.5, 1.0, 2.0], n)
+    L = unit(rng.normal(size=(n, 3)))
+    mapped = unit(N + rng.normal(size=(n, 3)) * 0.3)
+    x = {
+        k: f32(v)
+        for k, v in dict(N=N, T=T, s=np.stack([sign, strength], 1), c=colour, L=L, M=mapped).items()
+    }
+    out = run_on_gpu(
+        lambda: {
+            "map": probe(
+                LIB, "result = vec4(normal_map_tangent(N.xyz, T.xyz, s.x, c.rgb, s.y), 0.0);", x
+            ),
+            "bump": probe(
+                LIB,
+                "vec3 Ns = normalize(N.xyz);"
+                "result = vec4(bump_shadowing_term(Ns, M.xyz, L.xyz, true), "
+                "bump_shadowing_term(Ns, M.xyz, L.xyz, false), 0.0, 0.0);",
+                x,
+            ),
+        }
+    )
+    twin = normal_map_tangent(x["N"], x["T"], x["s"][:, 0], x["c"], x["s"][:, 1])
+    assert_matches("normal_map_tangent", out["map"][:, :3], twin)
+    Ns = x["N"] / np.linalg.norm(x["N"].astype(np.float64), axis=1, keepdims=True)
+    for k, diffuse in ((0, True), (1, False)):
+        expected = bump_shadowing_term(Ns, x["M"], x["L"], diffuse)
+        assert_matches(f"bump_shadowing_term diffuse={diffuse}", out["bump"][:, k], expected)

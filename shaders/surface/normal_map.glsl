@@ -1,0 +1,35 @@
+/* Blender's Normal Map node in tangent space, as Cycles evaluates it (svm_node_normal_map):
+ * the colour in [0, 1] maps to [-1, 1]; Strength scales its tangent part in tangent space
+ * (x, y times strength, z from 1 towards the map's); then it is taken along the MikkTSpace
+ * tangent T, the bitangent sign * (N x T) and the interpolated normal N (front side). Float64
+ * twin: addon/reference/normal_map.py. Needs guards.glsl. */
+vec3 normal_map_tangent(vec3 N, vec3 T, float sign, vec3 color, float strength)
+{
+  vec3 c = color * 2.0 - 1.0;
+  c.xy *= strength;
+  c.z = mix(1.0, c.z, clamp(strength, 0.0, 1.0));
+  vec3 B = sign * cross(N, T);
+  return safe_normalize(c.x * T + c.y * B + c.z * N);
+}
+
+/* Cycles' bump_shadowing_term (kernel/closure/bsdf.h; Conty Estevez, Lecocq and Stein 2019,
+ * "A Microfacet-Based Shadowing Function to Solve the Bump Terminator Problem"): light from
+ * behind the smooth surface Ns that the mapped normal N would still see gives nothing, and a
+ * diffuse lobe fades by GGX masking of a microsurface as rough as the tilt of N from Ns. */
+float bump_shadowing_term(vec3 Ns, vec3 N, vec3 L, bool diffuse)
+{
+  float cos_ns_l = dot(Ns, L), cos_ns_n = dot(Ns, N), cos_n_l = dot(N, L);
+  if (cos_ns_l * cos_ns_n * cos_n_l < 0.0) {
+    return 0.0;
+  }
+  float cos_i = abs(cos_ns_l), cos_d = abs(cos_ns_n);
+  if (!diffuse || cos_d >= 1.0 || cos_i >= 1.0) {
+    return 1.0;
+  }
+  if (cos_i < 1e-6) {
+    return 0.0;
+  }
+  float alpha2 = clamp(0.125 * (1.0 / (cos_d * cos_d) - 1.0), 0.0, 1.0);
+  float lambda = 0.5 * (sqrt(1.0 + alpha2 * (1.0 / (cos_i * cos_i) - 1.0)) - 1.0);
+  return 1.0 / (1.0 + lambda);
+}
