@@ -139,7 +139,7 @@ MATERIAL = Std140Block(
         Member("vec4", "principled_coat", comment="x weight, y alpha, z IOR"),
         Member("vec4", "principled_coat_fss", comment="x Fss, y E_avg, z F0"),
         Member("vec4", "principled_coat_tint", comment="rgb"),
-        Member("vec4", "principled_emission", comment="rgb radiance"),
+        Member("vec4", "principled_emission", comment="rgb radiance, w strength (graph)"),
         Member("vec4", "principled_lut", PRINCIPLED_LUT_NODES, "x E, y coat E, z s, w coat s (16)"),
     ),
 )
@@ -174,7 +174,7 @@ def _pack_principled(v, principled):
     v["principled_coat"][:3] = (c["coat_weight"], c["coat_alpha"], c["coat_ior"])
     v["principled_coat_fss"][:3] = (c["coat_fss"], c["coat_e_avg"], c["coat_f0"])
     v["principled_coat_tint"][:3] = c["coat_tint"]
-    v["principled_emission"][:3] = c["emission"]
+    v["principled_emission"][:] = (*c["emission"], principled.emission_strength)
     lut = v["principled_lut"]
     lut[:, 0], lut[:, 1] = c["e_row"], c["coat_e_row"]
     lut[:16, 2], lut[:16, 3] = c["s_row"], c["coat_s_row"]

@@ -26,10 +26,11 @@ PRINCIPLED_LUT_NODES = 32
 # AA samples summed by one accumulate pass: one sampler each.
 ACCUMULATE_BATCH = 8
 
-# The sampler units of the surface shader: base texture, normal map, shadow atlas, masks.
-SURFACE_SAMPLER_BASE_TEXTURE = 0
-SURFACE_SAMPLER_NORMAL_MAP = 1
-SURFACE_SAMPLER_SHADOW_ATLAS = 2
-SURFACE_SAMPLER_FIRST_MASK = 3
+# The sampler units of the surface shader: material images, normal map, shadow atlas, masks.
+# Images a material's colour graphs read (units 0 .. MATERIAL_TEXTURES_MAX - 1).
+MATERIAL_TEXTURES_MAX = 4
+SURFACE_SAMPLER_NORMAL_MAP = MATERIAL_TEXTURES_MAX
+SURFACE_SAMPLER_SHADOW_ATLAS = MATERIAL_TEXTURES_MAX + 1
+SURFACE_SAMPLER_FIRST_MASK = MATERIAL_TEXTURES_MAX + 2
 # The GL minimum of fragment texture units; every shader must stay within it.
 MIN_FRAGMENT_SAMPLERS = 16

@@ -74,6 +74,7 @@ class PrincipledData:
     coat_ior: float = 1.5
     coat_tint: tuple = (1.0, 1.0, 1.0)
     emission: tuple = (0.0, 0.0, 0.0)  # Emission Color x Emission Strength
+    emission_strength: float = 0.0  # times the Emission Color graph, where it has one
 
 
 @dataclass
@@ -82,8 +83,9 @@ class MaterialData:
 
     key: str
     base_color: tuple = (0.8, 0.8, 0.8, 1.0)
-    base_texture: str | None = None  # TextureData key
-    base_texture_srgb: bool = False  # its 8-bit texels are sRGB-encoded (decoded per texel)
+    base_color_graph: object = None  # material_ir expression; None: base_color
+    emission_graph: object = None  # material_ir expression of the Emission Color; None: constant
+    texture_slots: tuple = ()  # TextureData keys the graphs' ImageSample slots name
     normal_texture: str | None = None  # TextureData key of a tangent-space Normal Map's image
     normal_strength: float = 1.0
     uv_map: str | None = None  # None: the mesh's active render UV map

@@ -16,12 +16,13 @@ from . import models
 from .limits import (
     MASK_LIGHTS_MAX,
     STATIC_LIGHTS_MAX,
-    SURFACE_SAMPLER_BASE_TEXTURE,
     SURFACE_SAMPLER_FIRST_MASK,
     SURFACE_SAMPLER_NORMAL_MAP,
     SURFACE_SAMPLER_SHADOW_ATLAS,
     VERTEX_HALF_MAX,
 )
+from .material_ir import images
+from .surface.material_codegen import color_function, texture_sampler
 
 # The shaders/ files the per-pixel surface shader builds on (the probe tests compile these).
 SURFACE_FRAGMENT_LIBRARY = (
@@ -41,8 +42,8 @@ class SurfaceVariant:
     specular: str = "NONE"
     shading: str = "PER_PIXEL"
     options: frozenset = frozenset()  # the specular model's boolean options that are on
-    base_texture: bool = False
-    texture_srgb: bool = False  # the base texture's 8-bit texels are decoded from sRGB
+    base_color_graph: object = None  # material_ir expression (None: the block's base colour)
+    emission_graph: object = None  # material_ir expression of the Principled Emission Color
     normal_map: bool = False  # a tangent-space Normal Map node perturbs N
     shadow_filter: str | None = None  # None: no shadow maps
     pcf_radius: int = 0
@@ -70,8 +71,8 @@ class SurfaceVariant:
 
             return cls(
                 principled=principled_lobes(material.principled),
-                base_texture=material.base_texture is not None,
-                texture_srgb=material.base_texture_srgb,
+                base_color_graph=material.base_color_graph,
+                emission_graph=material.emission_graph,
                 normal_map=material.normal_texture is not None,
             )
         return cls(
@@ -79,8 +80,7 @@ class SurfaceVariant:
             specular=material.specular_model,
             shading=material.shading_method,
             options=models.active_options(material),
-            base_texture=material.base_texture is not None,
-            texture_srgb=material.base_texture_srgb,
+            base_color_graph=material.base_color_graph,
             normal_map=material.normal_texture is not None,
         )
 
@@ -106,11 +106,22 @@ class SurfaceVariant:
     @property
     def shader_name(self) -> str:
         """How errors name this shader."""
-        return "surface depth" if self.holdout else f"surface ({self.diffuse}, {self.specular})"
+        if self.holdout:
+            return "surface depth"
+        if self.principled is not None:
+            return f"surface (Principled {', '.join(self.principled) or 'diffuse'})"
+        return f"surface ({self.diffuse}, {self.specular})"
 
     @property
     def method(self) -> models.ShadingMethod:
         return models.SHADING_METHODS[self.shading]
+
+    @property
+    def texture_count(self) -> int:
+        slots = [
+            i.slot for g in (self.base_color_graph, self.emission_graph) if g for i in images(g)
+        ]
+        return max(slots) + 1 if slots else 0
 
     @property
     def shadowed(self) -> bool:
@@ -130,10 +141,10 @@ class SurfaceVariant:
         if self.principled is not None:
             d["LUCENT_PRINCIPLED"] = "1"
             d.update({f"LUCENT_PRINCIPLED_{lobe}": "1" for lobe in self.principled})
-        if self.base_texture:
-            d["LUCENT_BASE_TEXTURE"] = "1"
-            if self.texture_srgb:
-                d["LUCENT_BASE_TEXTURE_SRGB"] = "1"
+        if self.base_color_graph is not None:
+            d["LUCENT_BASE_COLOR_GRAPH"] = "1"
+        if self.emission_graph is not None:
+            d["LUCENT_EMISSION_GRAPH"] = "1"
         if self.normal_map:
             d["LUCENT_NORMAL_MAP"] = "1"
         if self.vertex_half_vectors:
@@ -155,19 +166,24 @@ class SurfaceVariant:
         if self.holdout:
             return ["common/guards.glsl"]
         files = list(SURFACE_FRAGMENT_LIBRARY)
+        if self.base_color_graph is not None or self.emission_graph is not None:
+            files.append("surface/nodes.glsl")
         if self.normal_map:
             files.append("surface/normal_map.glsl")
         if self.specular != "NONE":
             files.append("lighting/specular.glsl")
         if self.principled is not None:
-            files += ["lighting/principled.glsl", "lighting/principled_material.glsl"]
+            files.append("lighting/principled.glsl")
         if self.shadowed:
             files += ["shadows/shadow_math.glsl", "shadows/shadows.glsl"]
         return files
 
     def after_generated(self) -> list:
         """The shaders/ files between generated_glsl and generated_after_glsl."""
-        return [] if self.holdout else ["lighting/shading.glsl"]
+        if self.holdout:
+            return []
+        material = ["lighting/principled_material.glsl"] if self.principled is not None else []
+        return [*material, "lighting/shading.glsl"]
 
     def uniform_blocks(self) -> list:
         """(binding, struct, name)."""
@@ -181,8 +197,8 @@ class SurfaceVariant:
     def samplers(self) -> list:
         """(unit, type, name)."""
         out = []
-        if self.base_texture:
-            out.append((SURFACE_SAMPLER_BASE_TEXTURE, "FLOAT_2D", "base_texture"))
+        for slot in range(self.texture_count):
+            out.append((slot, "FLOAT_2D", texture_sampler(slot)))
         if self.normal_map:
             out.append((SURFACE_SAMPLER_NORMAL_MAP, "FLOAT_2D", "normal_texture"))
         if self.shadowed:
@@ -251,6 +267,12 @@ class SurfaceVariant:
             + "}\n"
         )
         parts.append(_screen_mask_factor(self.mask_lights))
+        for name, graph in (
+            ("material_base_color", self.base_color_graph),
+            ("material_emission_color", self.emission_graph),
+        ):
+            if graph is not None:
+                parts.append(f"#ifdef GPU_FRAGMENT_SHADER\n{color_function(name, graph)}#endif\n")
         return "".join(parts)
 
     def generated_after_glsl(self) -> str:

@@ -24,8 +24,6 @@ def texture_linear_repeat(pixels, uv, decode_srgb=False) -> np.ndarray:
     (x, y), row 0 at v = 0 (bottom-up, as TextureData stores them).
     """
     pixels = np.asarray(pixels, dtype=np.float64)
-    if decode_srgb:  # texture_srgb_linear_repeat: each texel before filtering
-        pixels = srgb_to_linear(pixels)
     uv = np.asarray(uv, dtype=np.float64)
     size = np.array([pixels.shape[1], pixels.shape[0]])
     st = uv * size - 0.5
@@ -43,4 +41,6 @@ def texture_linear_repeat(pixels, uv, decode_srgb=False) -> np.ndarray:
     def mix(x, y, t):  # GLSL mix: x * (1 - t) + y * t
         return x * (1.0 - t) + y * t
 
-    return mix(mix(c00, c10, fx), mix(c01, c11, fx), fy)
+    filtered = mix(mix(c00, c10, fx), mix(c01, c11, fx), fy)
+    # texture_srgb_linear_repeat: the bytes filtered, then decoded (as Cycles does)
+    return srgb_to_linear(filtered) if decode_srgb else filtered

@@ -5,11 +5,13 @@ from dataclasses import replace
 
 import numpy as np
 
+from ..core.limits import MATERIAL_TEXTURES_MAX
+from ..core.material_ir import Const
 from ..core.models import model_setting_names
 from ..core.scene_data import MaterialData, PrincipledData, TextureData
 from .image_cache import read_image
+from .node_graph import GraphReader
 
-MISSING_TEXTURE_COLOR = (1.0, 0.0, 1.0, 1.0)  # Blender's colour for an image it cannot load
 _COLOR_INPUTS = {"BSDF_PRINCIPLED": "Base Color", "BSDF_DIFFUSE": "Color"}
 
 
@@ -70,8 +72,11 @@ def _principled(material, node, warnings) -> PrincipledData:
         for field, name in _PRINCIPLED_INPUTS.items()
     }
     emission = np.asarray(_value(node, "Emission Color", (1.0, 1.0, 1.0)), np.float64)
-    values["emission"] = tuple(emission * _value(node, "Emission Strength", 0.0))
-    linked = [s.name for s in node.inputs if s.is_linked and s.name not in ("Base Color", "Normal")]
+    strength = _value(node, "Emission Strength", 0.0)
+    values["emission"] = tuple(emission * strength)
+    values["emission_strength"] = strength
+    graphs = ("Base Color", "Normal", "Emission Color")
+    linked = [s.name for s in node.inputs if s.is_linked and s.name not in graphs]
     ignored = [n for n, d in _UNSUPPORTED_INPUTS.items() if abs(_value(node, n, d) - d) > 1e-6]
     if linked or ignored:
         warnings.append(
@@ -109,31 +114,41 @@ def extract_material(material, textures, warnings) -> MaterialData:
         _normal_map(data, material, node, textures, warnings)
     if node is None or node.type not in _COLOR_INPUTS:
         return data
+    reader = GraphReader(material, textures, warnings)
     socket = node.inputs[_COLOR_INPUTS[node.type]]
-    if not socket.is_linked:
+    base = reader.color(socket)
+    if isinstance(base, Const):
+        data.base_color = (*base.value[:3], 1.0)
+    else:
         data.base_color = tuple(socket.default_value)
-        _share_base_color(data)
-        return data
-    source = socket.links[0].from_node
-    if source.type != "TEX_IMAGE" or source.image is None:
+        data.base_color_graph = base
+    _share_base_color(data)
+    emission = node.inputs.get("Emission Color")
+    if data.principled is not None and emission is not None and emission.is_linked:
+        graph = reader.color(emission)
+        if not isinstance(graph, Const):
+            data.emission_graph = graph
+    reader.finish()
+    if len(reader.slots) > MATERIAL_TEXTURES_MAX:
         warnings.append(
-            f"material {material.name!r}: {socket.name} comes from a {source.type} node, "
-            "which Lucent does not evaluate; using its unlinked value"
+            f"material {material.name!r}: {len(reader.slots)} images, at most "
+            f"{MATERIAL_TEXTURES_MAX}; using its unlinked colours"
         )
-        data.base_color = tuple(socket.default_value)
-        _share_base_color(data)
+        data.base_color_graph = data.emission_graph = None
         return data
-    texture = extract_image(source.image, warnings)
-    if texture is None:
-        data.base_color = MISSING_TEXTURE_COLOR
-        return data
-    textures[texture.key] = texture
-    data.base_texture = texture.key
-    data.base_texture_srgb = texture.srgb
-    vector = source.inputs.get("Vector")
-    if vector is not None and vector.is_linked and vector.links[0].from_node.type == "UVMAP":
-        data.uv_map = vector.links[0].from_node.uv_map or None
+    data.texture_slots = tuple(reader.slots)
+    data.uv_map = data.uv_map or _image_uv_map(socket)
     return data
+
+
+def _image_uv_map(socket):
+    """The UV map an Image Texture directly on `socket` names (None: the active one)."""
+    if not socket.is_linked or socket.links[0].from_node.type != "TEX_IMAGE":
+        return None
+    vector = socket.links[0].from_node.inputs.get("Vector")
+    if vector is not None and vector.is_linked and vector.links[0].from_node.type == "UVMAP":
+        return vector.links[0].from_node.uv_map or None
+    return None
 
 
 def _share_base_color(data):

@@ -60,9 +60,9 @@ def test_texture_linear_repeat_gpu_matches_twin():
         assert np.all(out[name] >= 0.0)
 
 
-def test_srgb_texels_are_decoded_before_filtering():
+def test_srgb_texels_are_decoded_after_filtering():
     """texture_srgb_linear_repeat: every 8-bit code decoded exactly (the twin's IEC 61966-2-1),
-    per texel, then filtered."""
+    after filtering, as Cycles decodes an sRGB byte image."""
     codes = np.arange(256, dtype=np.float64) / 255.0
     ramp = np.stack([codes, codes[::-1], codes, np.full(256, 0.5)], axis=1)[None]  # 256 x 1
     rng = np.random.default_rng(13)

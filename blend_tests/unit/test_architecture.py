@@ -29,6 +29,7 @@ TWINNED = (
     "shadow_math",
     "principled",
     "normal_map",
+    "nodes",
 )
 # Twins' support modules, which have no shader of their own.
 TWIN_SUPPORT = {"principled_tables"}

@@ -7,6 +7,7 @@ import pytest
 
 from lucent.core import limits
 from lucent.core import variant as variant_module
+from lucent.core.material_ir import Const, ImageSample, Mix
 from lucent.core.scene_data import MaterialData
 from lucent.core.variant import CAMERA_DEPTH, SurfaceVariant, accumulate_glsl
 
@@ -82,9 +83,14 @@ def test_too_many_masks_or_lights_is_refused():
 
 
 def test_every_variant_fits_the_sampler_units():
-    fullest = SurfaceVariant(base_texture=True, shadow_filter="PCSS").with_shadows(
+    images = [ImageSample(k, False) for k in range(limits.MATERIAL_TEXTURES_MAX)]
+    graph = images[0]
+    for image in images[1:]:
+        graph = Mix("MULTIPLY", Const((0.5,)), graph, image)
+    fullest = SurfaceVariant(base_color_graph=graph, normal_map=True).with_shadows(
         "PCSS", 0, range(limits.MASK_LIGHTS_MAX)
     )
+    assert fullest.texture_count == limits.MATERIAL_TEXTURES_MAX
     units = [unit for unit, _t, _n in fullest.samplers()]
     assert len(set(units)) == len(units) and max(units) < limits.MIN_FRAGMENT_SAMPLERS
     assert limits.ACCUMULATE_BATCH <= limits.MIN_FRAGMENT_SAMPLERS

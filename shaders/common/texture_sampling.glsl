@@ -26,10 +26,7 @@ vec4 srgb_to_linear(vec4 c)
   return vec4(mix(high, low, vec3(lessThanEqual(c.rgb, vec3(0.04045)))), c.a);
 }
 
-/* `srgb`: each texel is decoded before filtering, as Cycles filters linear values (a literal
- * constant at every call, so the compiler drops the unused branch). */
-#define TEXEL_DECODE(c) (srgb ? srgb_to_linear(c) : (c))
-vec4 texture_filtered_repeat(sampler2D tex, vec2 uv, bool srgb)
+vec4 texture_linear_repeat(sampler2D tex, vec2 uv)
 {
   ivec2 size = textureSize(tex, 0);
   vec2 st = uv * vec2(size) - 0.5;
@@ -38,20 +35,16 @@ vec4 texture_filtered_repeat(sampler2D tex, vec2 uv, bool srgb)
   ivec2 a = texel_wrap(base, size);
   ivec2 b = a + 1;
   b -= size * ivec2(greaterThanEqual(b, size));
-  vec4 c00 = TEXEL_DECODE(texelFetch(tex, ivec2(a.x, a.y), 0));
-  vec4 c10 = TEXEL_DECODE(texelFetch(tex, ivec2(b.x, a.y), 0));
-  vec4 c01 = TEXEL_DECODE(texelFetch(tex, ivec2(a.x, b.y), 0));
-  vec4 c11 = TEXEL_DECODE(texelFetch(tex, ivec2(b.x, b.y), 0));
+  vec4 c00 = texelFetch(tex, ivec2(a.x, a.y), 0);
+  vec4 c10 = texelFetch(tex, ivec2(b.x, a.y), 0);
+  vec4 c01 = texelFetch(tex, ivec2(a.x, b.y), 0);
+  vec4 c11 = texelFetch(tex, ivec2(b.x, b.y), 0);
   return mix(mix(c00, c10, f.x), mix(c01, c11, f.x), f.y);
 }
 
-vec4 texture_linear_repeat(sampler2D tex, vec2 uv)
-{
-  return texture_filtered_repeat(tex, uv, false);
-}
-
-/* An 8-bit sRGB image: decoded per texel, then filtered. */
+/* An 8-bit sRGB image as Cycles samples it (svm_image_texture with the image stored as sRGB
+ * bytes, NODE_IMAGE_COMPRESS_AS_SRGB): the bytes are filtered, then the result decoded. */
 vec4 texture_srgb_linear_repeat(sampler2D tex, vec2 uv)
 {
-  return texture_filtered_repeat(tex, uv, true);
+  return srgb_to_linear(texture_linear_repeat(tex, uv));
 }

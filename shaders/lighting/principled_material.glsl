@@ -2,7 +2,7 @@
  * (principled_layers), then the lobes per light (principled_specular), from the constants
  * and lookup rows addon/core/blocks.py packs (addon/reference/principled.py prepare/layers).
  * Lobes a material does not use are compiled out (LUCENT_PRINCIPLED_COAT / _METAL /
- * _SPECULAR). Needs principled.glsl and the material block. */
+ * _SPECULAR). Needs principled.glsl, the material block and the generated graph functions. */
 
 struct PrincipledLayers {
   vec3 coat;     /* each lobe's closure weight times its energy compensation */
@@ -52,7 +52,11 @@ PrincipledLayers principled_layers(vec3 N, vec3 V, vec3 base)
     weight *= 1.0 + (tinted - 1.0) * coat_weight;
   }
 #endif
+#if defined(LUCENT_EMISSION_GRAPH) && defined(GPU_FRAGMENT_SHADER)
+  w.emission = material_emission_color() * material_block.principled_emission.w * weight;
+#else
   w.emission = material_block.principled_emission.rgb * weight;
+#endif
   float e = max(principled_lut(mu, 0, 32), 1e-7);
   float e_avg = material_block.principled_f0t.w;
 #ifdef LUCENT_PRINCIPLED_METAL

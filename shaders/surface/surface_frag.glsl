@@ -7,12 +7,8 @@ void main()
 #elif defined(LUCENT_HOLDOUT)
   out_color = vec4(0.0);
 #else
-#  ifdef LUCENT_BASE_TEXTURE
-#    ifdef LUCENT_BASE_TEXTURE_SRGB
-  vec3 albedo = texture_srgb_linear_repeat(base_texture, v_uv).rgb;
-#    else
-  vec3 albedo = texture_linear_repeat(base_texture, v_uv).rgb;
-#    endif
+#  ifdef LUCENT_BASE_COLOR_GRAPH
+  vec3 albedo = material_base_color(); /* the node graph, generated (material_codegen.py) */
 #  else
   vec3 albedo = material_block.base_color.rgb;
 #  endif

@@ -11,6 +11,7 @@ import numpy as np
 
 from ..blocks import gl_matrix, pack_material
 from ..variant import SurfaceVariant, mask_sampler
+from .material_codegen import texture_sampler
 from .surface_plan import DEFAULT_MATERIAL
 from .surface_shader import surface_info
 
@@ -23,7 +24,7 @@ class PreparedDraw:
     model: list
     normal: list
     material_ubo: object = None  # None: a holdout (no lighting, no material)
-    texture: object = None
+    textures: tuple = ()  # the material graphs' images, by slot
     normal_texture: object = None
     flip_winding: bool = False
     instance_index: int = -1
@@ -44,10 +45,12 @@ def prepare_draws(renderer, snapshot, draw_items) -> list:
         instance = snapshot.instances[item.instance_index]
         material = snapshot.materials.get(item.material_key) or DEFAULT_MATERIAL
         variant = item.variant
-        texture = normal_texture = None
-        if variant.base_texture:
-            texture = renderer.textures.get(snapshot.textures[material.base_texture])
-            used_textures.add(material.base_texture)
+        normal_texture = None
+        textures = tuple(
+            renderer.textures.get(snapshot.textures[key])
+            for key in material.texture_slots[: variant.texture_count]
+        )
+        used_textures.update(material.texture_slots)
         if variant.normal_map:
             normal_texture = renderer.textures.get(snapshot.textures[material.normal_texture])
             used_textures.add(material.normal_texture)
@@ -69,7 +72,7 @@ def prepare_draws(renderer, snapshot, draw_items) -> list:
                 model=gl_matrix(model).tolist(),
                 normal=gl_matrix(normal_matrix).tolist(),
                 material_ubo=ubo,
-                texture=texture,
+                textures=textures,
                 normal_texture=normal_texture,
                 flip_winding=item.flip_winding,
                 instance_index=item.instance_index,
@@ -84,7 +87,7 @@ def depth_only(renderer, draws, variant: SurfaceVariant) -> list:
     shader = surface_shader(renderer, variant)
     return [
         replace(
-            d, shader=shader, variant=variant, material_ubo=None, texture=None, normal_texture=None
+            d, shader=shader, variant=variant, material_ubo=None, textures=(), normal_texture=None
         )
         for d in draws
     ]
@@ -115,8 +118,8 @@ def draw_surfaces(ctx, draws, frame_ubo, *, shadows=None, masks=()):
             if draw.material_ubo is not None:
                 shader.uniform_float("normal_matrix", draw.normal)
                 shader.uniform_block("material_block", draw.material_ubo)
-            if draw.texture is not None:
-                shader.uniform_sampler("base_texture", draw.texture)
+            for slot, texture in enumerate(draw.textures):
+                shader.uniform_sampler(texture_sampler(slot), texture)
             if draw.normal_texture is not None:
                 shader.uniform_sampler("normal_texture", draw.normal_texture)
             gpu.state.front_facing_set(draw.flip_winding)

@@ -1,0 +1,58 @@
+"""A material's colour inputs as a small typed expression tree (pure data, hashable): what
+the node-graph reader (snapshot/node_graph.py) builds and the code generator
+(surface/material_codegen.py) turns into GLSL. Images are slots of the material (not names),
+so materials with the same graph share one compiled shader."""
+
+from dataclasses import dataclass
+
+# Blend modes of the Mix node (colour) with a GLSL and a float64 twin (shaders/surface/
+# nodes.glsl, reference/nodes.py); others fall back to MIX with a warning.
+BLENDS = ("MIX", "MULTIPLY", "ADD", "SUBTRACT", "SCREEN", "DARKEN", "LIGHTEN", "DIFFERENCE")
+
+
+@dataclass(frozen=True)
+class Const:
+    value: tuple  # RGB (3) or a scalar (1)
+
+
+@dataclass(frozen=True)
+class ImageSample:
+    """An Image Texture's Color (Linear interpolation, Repeat, the mesh's UV map)."""
+
+    slot: int
+    srgb: bool  # 8-bit sRGB texels, decoded per texel
+    alpha: bool = False  # its Alpha output instead of Color
+
+
+@dataclass(frozen=True)
+class Mix:
+    blend: str
+    factor: object  # scalar expression
+    a: object
+    b: object
+    clamp_factor: bool = True
+    clamp_result: bool = False
+
+
+@dataclass(frozen=True)
+class Invert:
+    factor: object
+    color: object
+
+
+@dataclass(frozen=True)
+class Gamma:
+    color: object
+    gamma: object
+
+
+def images(expr) -> list:
+    """The ImageSample nodes of `expr`, depth first."""
+    if isinstance(expr, ImageSample):
+        return [expr]
+    out = []
+    for field in ("factor", "a", "b", "color", "gamma"):
+        child = getattr(expr, field, None)
+        if child is not None:
+            out += images(child)
+    return out

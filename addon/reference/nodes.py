@@ -1,0 +1,42 @@
+"""Float64 twin of shaders/surface/nodes.glsl: Blender's colour nodes as Cycles evaluates them."""
+
+import numpy as np
+
+from ..core.material_ir import BLENDS
+
+
+def _mix(a, b, t):
+    return a + (b - a) * t
+
+
+def node_mix_blend(blend, t, a, b) -> np.ndarray:
+    t = np.asarray(t, np.float64)[..., None]
+    a, b = np.asarray(a, np.float64), np.asarray(b, np.float64)
+    name = BLENDS[blend] if isinstance(blend, int) else blend
+    if name == "MULTIPLY":
+        return _mix(a, a * b, t)
+    if name == "ADD":
+        return a + t * b
+    if name == "SUBTRACT":
+        return a - t * b
+    if name == "SCREEN":
+        return 1.0 - ((1.0 - t) + t * (1.0 - b)) * (1.0 - a)
+    if name == "DARKEN":
+        return _mix(a, np.minimum(a, b), t)
+    if name == "LIGHTEN":
+        return _mix(a, np.maximum(a, b), t)
+    if name == "DIFFERENCE":
+        return _mix(a, np.abs(a - b), t)
+    return _mix(a, b, t)
+
+
+def node_invert(t, color) -> np.ndarray:
+    color = np.asarray(color, np.float64)
+    return _mix(color, 1.0 - color, np.asarray(t, np.float64)[..., None])
+
+
+def node_gamma(color, gamma) -> np.ndarray:
+    color = np.asarray(color, np.float64)
+    gamma = np.asarray(gamma, np.float64)[..., None]
+    with np.errstate(invalid="ignore"):
+        return np.where(color > 0.0, np.power(np.maximum(color, 1e-300), gamma), color)

@@ -1,0 +1,136 @@
+"""A material's node graph, from a Principled (or Diffuse) BSDF's colour input back to its
+sources, as a material_ir expression. Reroutes and node groups are followed through; a node
+Lucent does not evaluate is named in one warning per material and its socket's unlinked
+value is used instead."""
+
+from ..core.material_ir import BLENDS, Const, Gamma, ImageSample, Invert, Mix
+from .image_cache import read_image
+
+MISSING_IMAGE_COLOR = (1.0, 0.0, 1.0)  # Blender's colour for an image it cannot load
+
+
+class GraphReader:
+    def __init__(self, material, textures, warnings):
+        self.material = material
+        self.textures = textures  # snapshot key -> TextureData
+        self.warnings = warnings
+        self.slots = []  # TextureData keys, in slot order
+        self._unsupported = set()
+
+    def finish(self):
+        if self._unsupported:
+            self.warnings.append(
+                f"material {self.material.name!r}: not evaluated (unlinked values used): "
+                + ", ".join(sorted(self._unsupported))
+            )
+
+    def _slot(self, image):
+        width, height = image.size
+        if width == 0 or height == 0 or not image.has_data and not image.pixels:
+            self.warnings.append(f"image {image.name!r} has no pixels (missing file?)")
+            return None
+        texture = read_image(image, self.warnings)
+        self.textures[texture.key] = texture
+        if texture.key not in self.slots:
+            self.slots.append(texture.key)
+        return self.slots.index(texture.key), texture.srgb
+
+    def _source(self, socket, groups):
+        """(node, output socket, group stack) feeding `socket`, through reroutes and groups."""
+        link = socket.links[0]
+        node, output = link.from_node, link.from_socket
+        while True:
+            if node.type == "REROUTE":
+                inp = node.inputs[0]
+                if not inp.is_linked:
+                    return None
+                link = inp.links[0]
+                node, output = link.from_node, link.from_socket
+            elif node.type == "GROUP" and node.node_tree is not None:
+                inner = next((n for n in node.node_tree.nodes if n.type == "GROUP_OUTPUT"), None)
+                target = inner.inputs.get(output.name) if inner is not None else None
+                if target is None or not target.is_linked:
+                    return None
+                groups = (*groups, node)
+                link = target.links[0]
+                node, output = link.from_node, link.from_socket
+            elif node.type == "GROUP_INPUT" and groups:
+                outer = groups[-1].inputs.get(output.name)
+                groups = groups[:-1]
+                if outer is None or not outer.is_linked:
+                    return ("value", outer, groups)
+                link = outer.links[0]
+                node, output = link.from_node, link.from_socket
+            else:
+                return node, output, groups
+
+    def color(self, socket, groups=()):
+        if not socket.is_linked:
+            return _const(socket)
+        found = self._source(socket, groups)
+        if found is None:
+            return _const(socket)
+        node, output, groups = found
+        if node == "value":
+            return _const(output) if output is not None else _const(socket)
+        if node.type == "TEX_IMAGE" and node.image is not None:
+            slot = self._slot(node.image)
+            if slot is None:
+                return Const(MISSING_IMAGE_COLOR)
+            return ImageSample(slot[0], slot[1], alpha=output.name == "Alpha")
+        if node.type == "RGB":
+            return Const(tuple(output.default_value[:3]))
+        if node.type == "MIX" and node.data_type == "RGBA" or node.type == "MIX_RGB":
+            return self._mix(node, groups)
+        if node.type == "INVERT":
+            return Invert(
+                self.scalar(node.inputs["Fac"], groups), self.color(node.inputs["Color"], groups)
+            )
+        if node.type == "GAMMA":
+            return Gamma(
+                self.color(node.inputs["Color"], groups), self.scalar(node.inputs["Gamma"], groups)
+            )
+        self._unsupported.add(f"{node.bl_label or node.type} → {socket.name}")
+        return _const(socket)
+
+    def scalar(self, socket, groups=()):
+        if not socket.is_linked:
+            return Const((float(socket.default_value),))
+        found = self._source(socket, groups)
+        if found is not None and found[0] != "value":
+            node, output, _groups = found
+            if node.type == "TEX_IMAGE" and node.image is not None:
+                slot = self._slot(node.image)
+                if slot is not None:
+                    return ImageSample(slot[0], slot[1], alpha=output.name == "Alpha")
+            if node.type == "VALUE":
+                return Const((float(output.default_value),))
+            self._unsupported.add(f"{node.bl_label or node.type} → {socket.name}")
+        return Const((float(socket.default_value),))
+
+    def _mix(self, node, groups):
+        if node.type == "MIX_RGB":
+            factor, a, b = node.inputs[0], node.inputs[1], node.inputs[2]
+            clamp_factor, clamp_result = True, node.use_clamp
+        else:
+            factor = next(s for s in node.inputs if s.identifier == "Factor_Float")
+            a = next(s for s in node.inputs if s.identifier == "A_Color")
+            b = next(s for s in node.inputs if s.identifier == "B_Color")
+            clamp_factor, clamp_result = node.clamp_factor, node.clamp_result
+        blend = node.blend_type
+        if blend not in BLENDS:
+            self._unsupported.add(f"Mix ({blend.title()})")
+            blend = "MIX"
+        return Mix(
+            blend,
+            self.scalar(factor, groups),
+            self.color(a, groups),
+            self.color(b, groups),
+            clamp_factor,
+            clamp_result,
+        )
+
+
+def _const(socket):
+    value = socket.default_value
+    return Const(tuple(value[:3]) if hasattr(value, "__len__") else (float(value),) * 3)

@@ -1,0 +1,106 @@
+"""Material node graphs compiled to GLSL, against Cycles (max bounces 0): a Base Color from a
+Mix (Multiply) of an 8-bit sRGB image and an RGB colour through a node group and a reroute,
+an Emission Color from an image through Invert and Gamma, Principled with its default
+specular, under a sun. And a node Lucent does not evaluate is named in a warning."""
+
+import bpy
+import numpy as np
+import pytest
+
+from devkit.builders import add_camera, add_light, add_plane, empty_scene, node_material
+from devkit.comparison_scene import setup_cycles
+from devkit.image_masks import dilate
+from devkit.render_io import render_passes
+
+SIZE = (48, 48)
+
+
+def _image(name, seed, colorspace="sRGB"):
+    image = bpy.data.images.new(name, 4, 4, alpha=True)
+    image.colorspace_settings.name = colorspace  # before the pixels (it regenerates them)
+    pixels = np.ones((4, 4, 4))
+    pixels[..., :3] = np.random.default_rng(seed).uniform(0.1, 0.9, (4, 4, 3))
+    image.pixels.foreach_set(pixels.astype(np.float32).ravel())
+    return image
+
+
+def _tint_group():
+    group = bpy.data.node_groups.new("Tint", "ShaderNodeTree")
+    group.interface.new_socket("Color", in_out="INPUT", socket_type="NodeSocketColor")
+    group.interface.new_socket("Color", in_out="OUTPUT", socket_type="NodeSocketColor")
+    inp, out = group.nodes.new("NodeGroupInput"), group.nodes.new("NodeGroupOutput")
+    mix = group.nodes.new("ShaderNodeMix")
+    mix.data_type, mix.blend_type = "RGBA", "MULTIPLY"
+    mix.inputs["Factor"].default_value = 1.0
+    rgb = group.nodes.new("ShaderNodeRGB")
+    rgb.outputs[0].default_value = (0.9, 0.6, 0.3, 1.0)
+    group.links.new(inp.outputs[0], mix.inputs[6])  # A (colour)
+    group.links.new(rgb.outputs[0], mix.inputs[7])  # B (colour)
+    group.links.new(mix.outputs[2], out.inputs[0])
+    return group
+
+
+def _material():
+    mat = node_material("Graph")
+    nodes, links = mat.node_tree.nodes, mat.node_tree.links
+    bsdf = nodes["Principled BSDF"]
+    base = nodes.new("ShaderNodeTexImage")
+    base.image = _image("Base", 1)
+    group = nodes.new("ShaderNodeGroup")
+    group.node_tree = _tint_group()
+    reroute = nodes.new("NodeReroute")
+    links.new(base.outputs["Color"], group.inputs[0])
+    links.new(group.outputs[0], reroute.inputs[0])
+    links.new(reroute.outputs[0], bsdf.inputs["Base Color"])
+    glow = nodes.new("ShaderNodeTexImage")
+    glow.image = _image("Glow", 2, "Non-Color")
+    invert = nodes.new("ShaderNodeInvert")
+    invert.inputs["Fac"].default_value = 0.7
+    gamma = nodes.new("ShaderNodeGamma")
+    gamma.inputs["Gamma"].default_value = 2.2
+    links.new(glow.outputs["Color"], invert.inputs["Color"])
+    links.new(invert.outputs["Color"], gamma.inputs["Color"])
+    links.new(gamma.outputs["Color"], bsdf.inputs["Emission Color"])
+    bsdf.inputs["Emission Strength"].default_value = 0.5
+    return mat
+
+
+def _scene(engine):
+    scene = empty_scene(*SIZE, engine=engine)
+    add_plane(size=2.0, material=_material())
+    add_light("SUN", energy=2.0, rotation=(0.5, 0.2, 0.0), angle=0.0)
+    add_camera(location=(0, 0, 5), ortho_scale=2.0)
+    return scene
+
+
+@pytest.mark.slow
+def test_node_graph_matches_cycles(tmp_path):
+    cycles = render_passes(setup_cycles(_scene("CYCLES"), 4), tmp_path, "cycles")["Combined"]
+    scene = _scene("LUCENT")
+    scene.lucent.aa_samples = 1
+    lucent = render_passes(scene, tmp_path, "lucent")["Combined"]
+    inside = cycles[..., 3] > 0.999
+    inside &= ~dilate(~inside, 1)
+    ref = cycles[..., :3][inside]
+    assert ref.std() > 0.05  # the textures really vary across the plane
+    err = np.abs(lucent[..., :3][inside] - ref) / ref.mean()
+    p99 = np.percentile(err, 99)
+    print(f"node graph vs Cycles: mean {100 * err.mean():.3f} %, p99 {100 * p99:.3f} %")
+    assert err.mean() < 0.002 and p99 < 0.01
+
+
+def test_unsupported_node_is_named_and_its_value_used(scene, tmp_path, capfd):
+    mat = node_material("Noisy")
+    noise = mat.node_tree.nodes.new("ShaderNodeTexNoise")
+    bsdf = mat.node_tree.nodes["Principled BSDF"]
+    bsdf.inputs["Base Color"].default_value = (0.2, 0.4, 0.6, 1.0)
+    bsdf.inputs["Specular IOR Level"].default_value = 0.0  # diffuse only: colour ratios
+    mat.node_tree.links.new(noise.outputs["Color"], bsdf.inputs["Base Color"])
+    add_plane(material=mat)
+    add_light("SUN")
+    add_camera(ortho_scale=2.0)
+    scene.lucent.aa_samples = 1
+    combined = render_passes(scene, tmp_path)["Combined"]
+    captured = capfd.readouterr()
+    assert "Noise Texture" in captured.out + captured.err
+    np.testing.assert_allclose(combined[32, 32, 0] / combined[32, 32, 2], 0.2 / 0.6, rtol=0.05)
