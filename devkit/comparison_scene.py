@@ -214,3 +214,15 @@ def relative_error_stats(test, reference, mask) -> dict:
         "max": float(err.max()),
         "pixels": int(mask.sum()),
     }
+
+
+def render_against_cycles(build_scene, folder, cycles_samples=4):
+    """(Cycles Combined, Lucent Combined, interior mask) of `build_scene(engine)`: Cycles with
+    direct light only at pixel centres, Lucent with 1 AA sample (the same points); the mask is
+    the covered pixels less a 1 px border (silhouettes are the framing tests' concern)."""
+    cycles = render_passes(setup_cycles(build_scene("CYCLES"), cycles_samples), folder, "cycles")
+    scene = build_scene("LUCENT")
+    scene.lucent.aa_samples = 1
+    lucent = render_passes(scene, folder, "lucent")
+    inside = cycles["Combined"][..., 3] > 0.999
+    return cycles["Combined"], lucent["Combined"], inside & ~dilate(~inside, 1)

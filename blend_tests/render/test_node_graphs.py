@@ -8,8 +8,7 @@ import numpy as np
 import pytest
 
 from devkit.builders import add_camera, add_light, add_plane, empty_scene, node_material
-from devkit.comparison_scene import setup_cycles
-from devkit.image_masks import dilate
+from devkit.comparison_scene import render_against_cycles
 from devkit.render_io import render_passes
 
 SIZE = (48, 48)
@@ -75,12 +74,7 @@ def _scene(engine):
 
 @pytest.mark.slow
 def test_node_graph_matches_cycles(tmp_path):
-    cycles = render_passes(setup_cycles(_scene("CYCLES"), 4), tmp_path, "cycles")["Combined"]
-    scene = _scene("LUCENT")
-    scene.lucent.aa_samples = 1
-    lucent = render_passes(scene, tmp_path, "lucent")["Combined"]
-    inside = cycles[..., 3] > 0.999
-    inside &= ~dilate(~inside, 1)
+    cycles, lucent, inside = render_against_cycles(_scene, tmp_path)
     ref = cycles[..., :3][inside]
     assert ref.std() > 0.05  # the textures really vary across the plane
     err = np.abs(lucent[..., :3][inside] - ref) / ref.mean()

@@ -9,9 +9,7 @@ import numpy as np
 import pytest
 
 from devkit.builders import add_camera, add_light, add_plane, empty_scene, node_material
-from devkit.comparison_scene import setup_cycles
-from devkit.image_masks import dilate
-from devkit.render_io import render_passes
+from devkit.comparison_scene import render_against_cycles
 
 SIZE = (96, 32)
 
@@ -64,12 +62,7 @@ def _scene(engine):
 
 @pytest.mark.slow
 def test_normal_maps_match_cycles(tmp_path):
-    cycles = render_passes(setup_cycles(_scene("CYCLES"), 4), tmp_path, "cycles")["Combined"]
-    scene = _scene("LUCENT")
-    scene.lucent.aa_samples = 1
-    lucent = render_passes(scene, tmp_path, "lucent")["Combined"]
-    covered = cycles[..., 3] > 0.999
-    covered &= ~dilate(~covered, 1)  # interior pixels: silhouettes are another test's concern
+    cycles, lucent, covered = render_against_cycles(_scene, tmp_path)
     flat = 0.7 * 3.0 * np.cos(0.6) * np.cos(0.3) / np.pi  # what an unmapped plane would show
     ref = cycles[..., :3][covered]
     assert np.abs(ref - flat).max() > 0.05  # the map really tilts the normals
