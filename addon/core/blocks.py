@@ -137,7 +137,7 @@ MATERIAL = Std140Block(
         Member("vec4", "principled_spec_fss", comment="rgb specular Fss, w transmission"),
         Member("vec4", "principled_metal_tint", comment="rgb F82 tint"),
         Member("vec4", "principled_coat", comment="x weight, y alpha, z IOR"),
-        Member("vec4", "principled_coat_fss", comment="x Fss, y E_avg, z F0"),
+        Member("vec4", "principled_coat_fss", comment="x Fss, y E_avg, z F0; w spec z (tables)"),
         Member("vec4", "principled_coat_tint", comment="rgb"),
         Member("vec4", "principled_emission", comment="rgb radiance, w strength (graph)"),
         Member("vec4", "principled_lut", PRINCIPLED_LUT_NODES, "x E, y coat E, z s, w coat s (16)"),
@@ -172,7 +172,12 @@ def _pack_principled(v, principled):
     v["principled_spec_fss"][:] = (*c["spec_fss"], c["transmission"])
     v["principled_metal_tint"][:3] = np.minimum(principled.specular_tint[:3], 1.0)
     v["principled_coat"][:3] = (c["coat_weight"], c["coat_alpha"], c["coat_ior"])
-    v["principled_coat_fss"][:3] = (c["coat_fss"], c["coat_e_avg"], c["coat_f0"])
+    v["principled_coat_fss"][:] = (
+        c["coat_fss"],
+        c["coat_e_avg"],
+        c["coat_f0"],
+        c["f0_eta"] ** 0.25,
+    )
     v["principled_coat_tint"][:3] = c["coat_tint"]
     v["principled_emission"][:] = (*c["emission"], principled.emission_strength)
     lut = v["principled_lut"]

@@ -34,6 +34,26 @@ class Mix:
     clamp_result: bool = False
 
 
+# Math node operations with a GLSL and a twin (others fall back to their socket's value).
+MATH_OPS = ("ADD", "SUBTRACT", "MULTIPLY", "DIVIDE", "POWER", "MINIMUM", "MAXIMUM")
+
+
+@dataclass(frozen=True)
+class Channel:
+    """One channel of a colour (Separate Color in RGB mode, the legacy Separate RGB)."""
+
+    color: object
+    index: int
+
+
+@dataclass(frozen=True)
+class MathOp:
+    op: str
+    a: object
+    b: object
+    clamp: bool = False
+
+
 @dataclass(frozen=True)
 class Invert:
     factor: object

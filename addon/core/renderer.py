@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 from .gpu.meshes import GpuMeshCache
 from .gpu.readback import read_texture
 from .gpu.shader_cache import ShaderCache
-from .gpu.textures import GpuTextureCache
+from .gpu.textures import GpuTextureCache, make_ggx_tables
 from .graph.executor import FrameContext, execute
 from .graph.gpu_passes import load_passes
 from .graph.targets import TargetPool
@@ -49,6 +49,13 @@ class Renderer:
         self.targets = TargetPool()
         self._pass_types = load_passes(importlib.import_module(__package__))
         self._passes = {}  # kind -> GpuPass, made when a frame first needs one
+        self._ggx_tables = None
+
+    def ggx_tables(self):
+        """Cycles' GGX tables as textures, made the first time a material needs them."""
+        if self._ggx_tables is None:
+            self._ggx_tables = make_ggx_tables()
+        return self._ggx_tables
 
     def pass_for(self, kind):
         made = self._passes.get(kind)
@@ -60,6 +67,7 @@ class Renderer:
         for gpu_pass in self._passes.values():
             gpu_pass.free()
         self._passes.clear()
+        self._ggx_tables = None
         self.targets.free()
         self.shaders.clear()
         self.meshes.clear()

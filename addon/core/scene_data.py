@@ -85,6 +85,8 @@ class MaterialData:
     base_color: tuple = (0.8, 0.8, 0.8, 1.0)
     base_color_graph: object = None  # material_ir expression; None: base_color
     emission_graph: object = None  # material_ir expression of the Emission Color; None: constant
+    roughness_graph: object = None  # Principled Roughness / Metallic from the node graph
+    metallic_graph: object = None
     texture_slots: tuple = ()  # TextureData keys the graphs' ImageSample slots name
     normal_texture: str | None = None  # TextureData key of a tangent-space Normal Map's image
     normal_strength: float = 1.0

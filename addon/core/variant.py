@@ -17,12 +17,14 @@ from .limits import (
     MASK_LIGHTS_MAX,
     STATIC_LIGHTS_MAX,
     SURFACE_SAMPLER_FIRST_MASK,
+    SURFACE_SAMPLER_GGX_E,
     SURFACE_SAMPLER_NORMAL_MAP,
+    SURFACE_SAMPLER_S_IOR,
     SURFACE_SAMPLER_SHADOW_ATLAS,
     VERTEX_HALF_MAX,
 )
 from .material_ir import images
-from .surface.material_codegen import color_function, texture_sampler
+from .surface.material_codegen import color_function, scalar_function, texture_sampler
 
 # The shaders/ files the per-pixel surface shader builds on (the probe tests compile these).
 SURFACE_FRAGMENT_LIBRARY = (
@@ -44,6 +46,8 @@ class SurfaceVariant:
     options: frozenset = frozenset()  # the specular model's boolean options that are on
     base_color_graph: object = None  # material_ir expression (None: the block's base colour)
     emission_graph: object = None  # material_ir expression of the Principled Emission Color
+    roughness_graph: object = None  # Principled Roughness and Metallic from the node graph
+    metallic_graph: object = None
     normal_map: bool = False  # a tangent-space Normal Map node perturbs N
     shadow_filter: str | None = None  # None: no shadow maps
     pcf_radius: int = 0
@@ -69,10 +73,15 @@ class SurfaceVariant:
         if material.principled is not None:
             from ..reference.principled import principled_lobes
 
+            lobes = principled_lobes(material.principled)
+            if material.metallic_graph is not None and "METAL" not in lobes:
+                lobes = tuple(sorted((*lobes, "METAL")))
             return cls(
-                principled=principled_lobes(material.principled),
+                principled=lobes,
                 base_color_graph=material.base_color_graph,
                 emission_graph=material.emission_graph,
+                roughness_graph=material.roughness_graph,
+                metallic_graph=material.metallic_graph,
                 normal_map=material.normal_texture is not None,
             )
         return cls(
@@ -117,10 +126,17 @@ class SurfaceVariant:
         return models.SHADING_METHODS[self.shading]
 
     @property
+    def graphs(self) -> tuple:
+        return (
+            self.base_color_graph,
+            self.emission_graph,
+            self.roughness_graph,
+            self.metallic_graph,
+        )
+
+    @property
     def texture_count(self) -> int:
-        slots = [
-            i.slot for g in (self.base_color_graph, self.emission_graph) if g for i in images(g)
-        ]
+        slots = [i.slot for g in self.graphs if g is not None for i in images(g)]
         return max(slots) + 1 if slots else 0
 
     @property
@@ -145,6 +161,10 @@ class SurfaceVariant:
             d["LUCENT_BASE_COLOR_GRAPH"] = "1"
         if self.emission_graph is not None:
             d["LUCENT_EMISSION_GRAPH"] = "1"
+        if self.roughness_graph is not None:
+            d["LUCENT_ROUGHNESS_GRAPH"] = "1"
+        if self.metallic_graph is not None:
+            d["LUCENT_METALLIC_GRAPH"] = "1"
         if self.normal_map:
             d["LUCENT_NORMAL_MAP"] = "1"
         if self.vertex_half_vectors:
@@ -166,7 +186,7 @@ class SurfaceVariant:
         if self.holdout:
             return ["common/guards.glsl"]
         files = list(SURFACE_FRAGMENT_LIBRARY)
-        if self.base_color_graph is not None or self.emission_graph is not None:
+        if any(g is not None for g in self.graphs):
             files.append("surface/nodes.glsl")
         if self.normal_map:
             files.append("surface/normal_map.glsl")
@@ -199,6 +219,9 @@ class SurfaceVariant:
         out = []
         for slot in range(self.texture_count):
             out.append((slot, "FLOAT_2D", texture_sampler(slot)))
+        if self.roughness_graph is not None:
+            out.append((SURFACE_SAMPLER_GGX_E, "FLOAT_2D", "principled_ggx_e"))
+            out.append((SURFACE_SAMPLER_S_IOR, "FLOAT_2D", "principled_s_ior"))
         if self.normal_map:
             out.append((SURFACE_SAMPLER_NORMAL_MAP, "FLOAT_2D", "normal_texture"))
         if self.shadowed:
@@ -273,6 +296,14 @@ class SurfaceVariant:
         ):
             if graph is not None:
                 parts.append(f"#ifdef GPU_FRAGMENT_SHADER\n{color_function(name, graph)}#endif\n")
+        for name, graph in (
+            ("material_roughness", self.roughness_graph),
+            ("material_metallic", self.metallic_graph),
+        ):
+            if graph is not None:
+                parts.append(f"#ifdef GPU_FRAGMENT_SHADER\n{scalar_function(name, graph)}#endif\n")
+        if self.roughness_graph is not None:
+            parts.append(_eavg_function())
         return "".join(parts)
 
     def generated_after_glsl(self) -> str:
@@ -331,3 +362,19 @@ def accumulate_glsl(count: int) -> str:
     """The sum of `count` sample textures at one pixel, in sample order."""
     lines = "".join(f"  sum += texelFetch(sample_{k}, p, 0);\n" for k in range(1, count))
     return f"vec4 sum_samples(ivec2 p)\n{{\n  vec4 sum = texelFetch(sample_0, p, 0);\n{lines}  return sum;\n}}\n"
+
+
+def _eavg_function() -> str:
+    """Cycles' ggx_Eavg (32 values, addon/reference/principled_tables.py) as GLSL, read as
+    Cycles reads it: one table, one definition."""
+    from ..reference.principled_tables import GGX_EAVG
+
+    values = ", ".join(repr(float(v)) for v in GGX_EAVG)
+    return (
+        f"const float LUCENT_GGX_EAVG[{len(GGX_EAVG)}] = float[{len(GGX_EAVG)}]({values});\n"
+        "float ggx_eavg_at(float rough)\n{\n"
+        f"  float x = clamp(rough, 0.0, 1.0) * {float(len(GGX_EAVG) - 1)};\n"
+        f"  int i = min(int(x), {len(GGX_EAVG) - 1});\n"
+        f"  int j = min(i + 1, {len(GGX_EAVG) - 1});\n"
+        "  return lut_mix(LUCENT_GGX_EAVG[i], LUCENT_GGX_EAVG[j], x - float(i));\n}\n"
+    )

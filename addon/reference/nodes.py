@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from ..core.material_ir import BLENDS
+from ..core.material_ir import BLENDS, MATH_OPS
 
 
 def _mix(a, b, t):
@@ -40,3 +40,26 @@ def node_gamma(color, gamma) -> np.ndarray:
     gamma = np.asarray(gamma, np.float64)[..., None]
     with np.errstate(invalid="ignore"):
         return np.where(color > 0.0, np.power(np.maximum(color, 1e-300), gamma), color)
+
+
+def node_math(op, a, b) -> np.ndarray:
+    """Twin of node_math: the Math node as Cycles evaluates it (safe divide and power)."""
+    name = MATH_OPS[op] if isinstance(op, int) else op
+    a, b = np.asarray(a, np.float64), np.asarray(b, np.float64)
+    if name == "ADD":
+        return a + b
+    if name == "SUBTRACT":
+        return a - b
+    if name == "MULTIPLY":
+        return a * b
+    if name == "DIVIDE":
+        return np.where(b != 0.0, a / np.where(b != 0.0, b, 1.0), 0.0)
+    if name == "POWER":
+        with np.errstate(invalid="ignore", divide="ignore"):
+            positive = np.power(np.abs(a), b)
+            sign = np.where(np.mod(b, 2.0) == 0.0, 1.0, -1.0)
+            out = np.where(a < 0.0, positive * sign, positive)
+            return np.where((a < 0.0) & (b != np.floor(b)), 0.0, out)
+    if name == "MINIMUM":
+        return np.minimum(a, b)
+    return np.maximum(a, b)

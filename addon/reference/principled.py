@@ -178,13 +178,16 @@ def prepare(p) -> dict:
     }
 
 
-def layers(c, N, V) -> dict:
+def layers(c, N, V, rough=None, metallic=None) -> dict:
     """The view-dependent part: each lobe's closure weight (RGB) and energy-compensation
-    multiplier at this view, as Cycles' closure setup computes them (svm/closure.h)."""
-    from .principled_tables import lookup_mu
+    multiplier at this view, as Cycles' closure setup computes them (svm/closure.h).
+    `rough`, `metallic`: per-point values where the material's graphs give them (the full
+    tables are read at each roughness, as on the GPU); None: the material's constants."""
+    from .principled_tables import ggx_e_at, ggx_eavg_at, lookup_mu, s_ior_at
 
     N, V = np.asarray(N, np.float64), np.asarray(V, np.float64)
     mu = np.clip(_dot(N, V), 0.0, 1.0)
+    metallic_value = c["metallic"] if metallic is None else np.clip(metallic, 0.0, 1.0)[..., None]
     w = np.ones(mu.shape + (3,))
     out = {}
     if c["coat_weight"] > WEIGHT_CUTOFF:
@@ -198,33 +201,41 @@ def layers(c, N, V) -> dict:
         tinted = c["coat_tint"] ** (1.0 / cos_nt[..., None])
         w = w * (1.0 + (tinted - 1.0) * c["coat_weight"])
     out["emission"] = c["emission"] * w
-    e = lookup_mu(c["e_row"], mu)[..., None]
-    if c["metallic"] > WEIGHT_CUTOFF:
-        mult, _dark = multiscatter(c["metal_fss"], e, c["e_avg"])
-        out["metal"] = c["metallic"] * w * mult
-        w = w * (1.0 - c["metallic"])
+    if rough is None:
+        e = lookup_mu(c["e_row"], mu)[..., None]
+        e_avg = c["e_avg"]
+        s_spec = lookup_mu(c["s_row"], mu)[..., None]
+    else:
+        r = np.clip(rough, 0.0, 1.0)
+        e = ggx_e_at(r, mu)[..., None]
+        e_avg = ggx_eavg_at(r)[..., None]
+        s_spec = s_ior_at(r, mu, c["f0_eta"] ** 0.25)[..., None]
+    if metallic is not None or c["metallic"] > WEIGHT_CUTOFF:
+        mult, _dark = multiscatter(c["metal_fss"], e, e_avg)
+        out["metal"] = metallic_value * w * mult
+        w = w * (1.0 - metallic_value)
     w = w * (1.0 - c["transmission"])
     if c["eta"] != 1.0:
-        mult, dark = multiscatter(c["spec_fss"], e, c["e_avg"])
+        mult, dark = multiscatter(c["spec_fss"], e, e_avg)
         out["specular"] = w * mult
-        s = lookup_mu(c["s_row"], mu)[..., None]
-        albedo = np.max(dark * (c["f0t"] + (1.0 - c["f0t"]) * s), axis=-1)
+        albedo = np.max(dark * (c["f0t"] + (1.0 - c["f0t"]) * s_spec), axis=-1)
         w = w * np.clip(1.0 - albedo, 0.0, 1.0)[..., None]
     out["diffuse"] = c["base"] * w
     return out
 
 
-def principled_light(c, N, L, V):
+def principled_light(c, N, L, V, rough=None, metallic=None):
     """(diffuse, specular), RGB f * cos per unit irradiance from direction L: the Lambert part
     and the sum of the coat, metal and dielectric specular lobes."""
     N, L, V = (np.asarray(a, np.float64) for a in (N, L, V))
-    lw = layers(c, N, V)
+    lw = layers(c, N, V, rough, metallic)
     diffuse = lw["diffuse"] * (np.maximum(_dot(N, L), 0.0) / PI)[..., None]
     specular = np.zeros_like(diffuse)
     if "coat" in lw:
         ss, cos_hv = ggx_single_scatter(N, L, V, c["coat_alpha"])
         specular += lw["coat"] * (ss * fresnel_dielectric(cos_hv, c["coat_ior"]))[..., None]
-    ss, cos_hv = ggx_single_scatter(N, L, V, c["alpha"])
+    alpha = c["alpha"] if rough is None else np.minimum(np.clip(rough, 0.0, 1.0) ** 2, 1.0)
+    ss, cos_hv = ggx_single_scatter(N, L, V, alpha)
     if "metal" in lw:
         specular += lw["metal"] * ss[..., None] * fresnel_f82(cos_hv, c["metal_f0"], c["metal_b"])
     if "specular" in lw:

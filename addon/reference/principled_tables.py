@@ -136,3 +136,37 @@ def schlick_ior_s_row(rough, f0) -> np.ndarray:
 def lookup_mu(row, mu):
     """A table row (values at mu nodes) read at mu, as Cycles reads it."""
     return _interp_axis(np.asarray(row, np.float64), mu, axis=0)
+
+
+# -- lookups at per-pixel roughness (as the GPU reads the tables, principled_lookup.glsl) -----
+
+
+def _bilinear(table, x, y):
+    """table[y, x] read at x, y in [0, 1] on node-centred grids (x along columns)."""
+    ny, nx = table.shape
+    fx = np.clip(np.asarray(x, np.float64), 0.0, 1.0) * (nx - 1)
+    fy = np.clip(np.asarray(y, np.float64), 0.0, 1.0) * (ny - 1)
+    ix, iy = (
+        np.minimum(np.floor(fx).astype(int), nx - 1),
+        np.minimum(np.floor(fy).astype(int), ny - 1),
+    )
+    jx, jy = np.minimum(ix + 1, nx - 1), np.minimum(iy + 1, ny - 1)
+    tx, ty = fx - ix, fy - iy
+    row0 = table[iy, ix] * (1.0 - tx) + table[iy, jx] * tx
+    row1 = table[jy, ix] * (1.0 - tx) + table[jy, jx] * tx
+    return row0 * (1.0 - ty) + row1 * ty
+
+
+def ggx_e_at(rough, mu):
+    return _bilinear(tables()["ggx_E"].astype(np.float64), rough, mu)
+
+
+def ggx_eavg_at(rough):
+    return _interp_axis(GGX_EAVG, np.asarray(rough, np.float64), axis=0)
+
+
+def s_ior_at(rough, mu, z):
+    """The 16^3 table at (rough, mu) for the layer coordinate z = F0^(1/4) (a constant)."""
+    table = tables()["ggx_gen_schlick_ior_s"].astype(np.float64)
+    by_z = _interp_axis(table, float(z), axis=0)
+    return _bilinear(by_z, rough, mu)

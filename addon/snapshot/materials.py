@@ -75,7 +75,7 @@ def _principled(material, node, warnings) -> PrincipledData:
     strength = _value(node, "Emission Strength", 0.0)
     values["emission"] = tuple(emission * strength)
     values["emission_strength"] = strength
-    graphs = ("Base Color", "Normal", "Emission Color")
+    graphs = ("Base Color", "Normal", "Emission Color", "Roughness", "Metallic")
     linked = [s.name for s in node.inputs if s.is_linked and s.name not in graphs]
     ignored = [n for n, d in _UNSUPPORTED_INPUTS.items() if abs(_value(node, n, d) - d) > 1e-6]
     if linked or ignored:
@@ -128,6 +128,12 @@ def extract_material(material, textures, warnings) -> MaterialData:
         graph = reader.color(emission)
         if not isinstance(graph, Const):
             data.emission_graph = graph
+    for name, field in (("Roughness", "roughness_graph"), ("Metallic", "metallic_graph")):
+        scalar = node.inputs.get(name)
+        if data.principled is not None and scalar is not None and scalar.is_linked:
+            graph = reader.scalar(scalar)
+            if not isinstance(graph, Const):
+                setattr(data, field, graph)
     reader.finish()
     if len(reader.slots) > MATERIAL_TEXTURES_MAX:
         warnings.append(
@@ -135,6 +141,7 @@ def extract_material(material, textures, warnings) -> MaterialData:
             f"{MATERIAL_TEXTURES_MAX}; using its unlinked colours"
         )
         data.base_color_graph = data.emission_graph = None
+        data.roughness_graph = data.metallic_graph = None
         return data
     data.texture_slots = tuple(reader.slots)
     data.uv_map = data.uv_map or _image_uv_map(socket)

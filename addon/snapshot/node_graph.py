@@ -3,7 +3,17 @@ sources, as a material_ir expression. Reroutes and node groups are followed thro
 Lucent does not evaluate is named in one warning per material and its socket's unlinked
 value is used instead."""
 
-from ..core.material_ir import BLENDS, Const, Gamma, ImageSample, Invert, Mix
+from ..core.material_ir import (
+    BLENDS,
+    MATH_OPS,
+    Channel,
+    Const,
+    Gamma,
+    ImageSample,
+    Invert,
+    MathOp,
+    Mix,
+)
 from .image_cache import read_image
 
 MISSING_IMAGE_COLOR = (1.0, 0.0, 1.0)  # Blender's colour for an image it cannot load
@@ -105,6 +115,16 @@ class GraphReader:
                     return ImageSample(slot[0], slot[1], alpha=output.name == "Alpha")
             if node.type == "VALUE":
                 return Const((float(output.default_value),))
+            if node.type in ("SEPARATE_COLOR", "SEPRGB") and getattr(node, "mode", "RGB") == "RGB":
+                index = [o.name for o in node.outputs].index(output.name)
+                return Channel(self.color(node.inputs[0], groups), index)
+            if node.type == "MATH" and node.operation in MATH_OPS:
+                return MathOp(
+                    node.operation,
+                    self.scalar(node.inputs[0], groups),
+                    self.scalar(node.inputs[1], groups),
+                    node.use_clamp,
+                )
             self._unsupported.add(f"{node.bl_label or node.type} → {socket.name}")
         return Const((float(socket.default_value),))
 

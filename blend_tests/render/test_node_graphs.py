@@ -98,3 +98,43 @@ def test_unsupported_node_is_named_and_its_value_used(scene, tmp_path, capfd):
     captured = capfd.readouterr()
     assert "Noise Texture" in captured.out + captured.err
     np.testing.assert_allclose(combined[32, 32, 0] / combined[32, 32, 2], 0.2 / 0.6, rtol=0.05)
+
+
+def _metallic_roughness_material():
+    """What Blender's glTF importer builds for a metallic-roughness texture: Separate Color of
+    a Non-Color image, G to Roughness (here through Math Multiply, a roughness factor), B to
+    Metallic."""
+    mat = node_material("MetalRough")
+    nodes, links = mat.node_tree.nodes, mat.node_tree.links
+    bsdf = nodes["Principled BSDF"]
+    bsdf.inputs["Base Color"].default_value = (0.9, 0.7, 0.4, 1.0)
+    image = nodes.new("ShaderNodeTexImage")
+    image.image = _image("MetalRough", 3, "Non-Color")
+    separate = nodes.new("ShaderNodeSeparateColor")
+    factor = nodes.new("ShaderNodeMath")
+    factor.operation = "MULTIPLY"
+    factor.inputs[1].default_value = 0.8
+    links.new(image.outputs["Color"], separate.inputs["Color"])
+    links.new(separate.outputs["Green"], factor.inputs[0])
+    links.new(factor.outputs[0], bsdf.inputs["Roughness"])
+    links.new(separate.outputs["Blue"], bsdf.inputs["Metallic"])
+    return mat
+
+
+def _metal_scene(engine):
+    scene = empty_scene(*SIZE, engine=engine)
+    add_plane(size=2.0, material=_metallic_roughness_material())
+    add_light("POINT", energy=40.0, location=(0.3, -0.5, 1.2), shadow_soft_size=0.0)
+    add_camera(location=(0, 0, 5), ortho_scale=2.0)
+    return scene
+
+
+@pytest.mark.slow
+def test_per_pixel_roughness_and_metallic_match_cycles(tmp_path):
+    """Roughness and Metallic vary per pixel: the shader reads Cycles' whole GGX tables."""
+    cycles, lucent, inside = render_against_cycles(_metal_scene, tmp_path)
+    ref = cycles[..., :3][inside]
+    err = np.abs(lucent[..., :3][inside] - ref) / ref.mean()
+    p99 = np.percentile(err, 99)
+    print(f"metallic-roughness vs Cycles: mean {100 * err.mean():.3f} %, p99 {100 * p99:.3f} %")
+    assert err.mean() < 0.005 and p99 < 0.02

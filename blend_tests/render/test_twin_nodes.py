@@ -5,8 +5,8 @@ import numpy as np
 
 from devkit.gpu_probe import probe, run_on_gpu
 from devkit.twin_checks import assert_matches, f32
-from lucent.core.material_ir import BLENDS
-from lucent.reference.nodes import node_gamma, node_invert, node_mix_blend
+from lucent.core.material_ir import BLENDS, MATH_OPS
+from lucent.reference.nodes import node_gamma, node_invert, node_math, node_mix_blend
 
 LIB = ("nodes.glsl",)
 
@@ -24,11 +24,17 @@ def test_colour_nodes_match_their_twin():
         for k, blend in enumerate(BLENDS)
     }
     bodies["invert"] = "result = vec4(node_invert(t.x, a.rgb), 0.0);"
+    for k, op in enumerate(MATH_OPS):
+        bodies[f"math {op}"] = f"result = vec4(node_math({k}, a.r * 4.0 - 2.0, b.r * 4.0 - 2.0));"
     bodies["gamma"] = "result = vec4(node_gamma(a.rgb - 0.2, 0.5 + 2.0 * t.x), 0.0);"
     out = run_on_gpu(lambda: {k: probe(LIB, body, x) for k, body in bodies.items()})
     t = x["t"].astype(np.float64)
     for blend in BLENDS:
         assert_matches(f"mix {blend}", out[blend][:, :3], node_mix_blend(blend, t, x["a"], x["b"]))
     assert_matches("invert", out["invert"][:, :3], node_invert(t, x["a"]))
+    a4 = x["a"][:, 0].astype(np.float64) * np.float32(4.0) - np.float32(2.0)
+    b4 = x["b"][:, 0].astype(np.float64) * np.float32(4.0) - np.float32(2.0)
+    for op in MATH_OPS:
+        assert_matches(f"math {op}", out[f"math {op}"][:, 0], node_math(op, a4, b4))
     gamma = node_gamma(x["a"].astype(np.float64) - np.float32(0.2), 0.5 + 2.0 * t)
     assert_matches("gamma", out["gamma"][:, :3], gamma)

@@ -63,3 +63,32 @@ def test_principled_functions_match_their_twin():
     lit = ggx > 0
     assert_matches("ggx H.V", out["ggx"][lit, 1], cos_hv[lit])
     assert (out["ggx"][p[:, 0] == 0.0, 0] == 0.0).all()  # a mirror gets no highlight
+
+
+def test_table_lookups_match_their_twin():
+    """Cycles' tables read at per-pixel roughness (principled.glsl ggx_e_at, s_ior_at) against
+    principled_tables.ggx_e_at / s_ior_at, on the textures the renderer uploads."""
+    from lucent.reference import principled_tables as pt
+
+    rng = np.random.default_rng(41)
+    n = 12000
+    rough, mu = rng.random(n), rng.random(n)
+    rough[:200], mu[200:400] = 0.0, 1.0  # the table edges
+    t = pt.tables()
+    e_table = np.zeros((32, 32, 4))
+    e_table[..., 0] = t["ggx_E"]
+    s_table = np.zeros((16, 256, 4))
+    s_table[..., 0] = np.concatenate(list(t["ggx_gen_schlick_ior_s"]), axis=1)
+    x = {"p": f32(np.stack([rough, mu], 1))}
+    z = float(twin.f0_from_ior(1.5) ** 0.25)
+    out = run_on_gpu(
+        lambda: probe(
+            LIB,
+            f"result = vec4(ggx_e_at(e_table, p.x, p.y), s_ior_at(s_table, p.x, p.y, {z!r}), 0.0, 0.0);",
+            x,
+            textures={"e_table": f32(e_table), "s_table": f32(s_table)},
+        )
+    )
+    p = x["p"].astype(np.float64)
+    assert_matches("ggx_e_at", out[:, 0], pt.ggx_e_at(p[:, 0], p[:, 1]))
+    assert_matches("s_ior_at", out[:, 1], pt.s_ior_at(p[:, 0], p[:, 1], z))

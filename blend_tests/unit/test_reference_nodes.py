@@ -22,3 +22,12 @@ def test_invert_and_gamma():
     np.testing.assert_allclose(node_invert([1.0], A), 1 - A)
     np.testing.assert_allclose(node_gamma(A, [2.0]), A**2)
     assert node_gamma(np.array([[-0.5, 0.0, 0.5]]), [2.0])[0, 0] == -0.5  # as Cycles
+
+
+def test_math_node_safe_division_and_power():
+    from lucent.reference.nodes import node_math
+
+    assert node_math("DIVIDE", [1.0], [0.0])[0] == 0.0
+    assert node_math("POWER", [-2.0], [3.0])[0] == -8.0
+    assert node_math("POWER", [-2.0], [0.5])[0] == 0.0
+    assert node_math("MULTIPLY", [0.5], [0.8])[0] == 0.4

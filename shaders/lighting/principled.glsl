@@ -67,3 +67,36 @@ float lut_mix(float v0, float v1, float t)
 {
   return v0 * (1.0 - t) + v1 * t;
 }
+
+/* Cycles' tables read at a per-pixel roughness (addon/reference/principled_tables.py
+ * ggx_e_at / s_ior_at): `ggx_e` is 32 x 32 (x roughness, y view cosine), `s_ior` the 16^3
+ * table as 16 layers of 16 x 16 side by side (x = layer * 16 + roughness node); both in the
+ * red channel, node-centred. */
+float table_bilinear(sampler2D table, int x0, int nx, int ny, float x, float y)
+{
+  float fx = clamp(x, 0.0, 1.0) * float(nx - 1);
+  float fy = clamp(y, 0.0, 1.0) * float(ny - 1);
+  int ix = min(int(fx), nx - 1), iy = min(int(fy), ny - 1);
+  int jx = min(ix + 1, nx - 1), jy = min(iy + 1, ny - 1);
+  float tx = fx - float(ix), ty = fy - float(iy);
+  float row0 = lut_mix(texelFetch(table, ivec2(x0 + ix, iy), 0).r,
+                       texelFetch(table, ivec2(x0 + jx, iy), 0).r, tx);
+  float row1 = lut_mix(texelFetch(table, ivec2(x0 + ix, jy), 0).r,
+                       texelFetch(table, ivec2(x0 + jx, jy), 0).r, tx);
+  return lut_mix(row0, row1, ty);
+}
+
+float ggx_e_at(sampler2D ggx_e, float rough, float mu)
+{
+  return table_bilinear(ggx_e, 0, 32, 32, rough, mu);
+}
+
+/* z = F0^(1/4) of the dielectric: the two layers around it, then between them. */
+float s_ior_at(sampler2D s_ior, float rough, float mu, float z)
+{
+  float fz = clamp(z, 0.0, 1.0) * 15.0;
+  int iz = min(int(fz), 15), jz = min(iz + 1, 15);
+  return lut_mix(table_bilinear(s_ior, iz * 16, 16, 16, rough, mu),
+                 table_bilinear(s_ior, jz * 16, 16, 16, rough, mu),
+                 fz - float(iz));
+}

@@ -2,7 +2,8 @@
  * (principled_layers), then the lobes per light (principled_specular), from the constants
  * and lookup rows addon/core/blocks.py packs (addon/reference/principled.py prepare/layers).
  * Lobes a material does not use are compiled out (LUCENT_PRINCIPLED_COAT / _METAL /
- * _SPECULAR). Needs principled.glsl, the material block and the generated graph functions. */
+ * _SPECULAR). Needs principled.glsl, the material block and the generated graph functions
+ * (with LUCENT_ROUGHNESS_GRAPH, the table samplers and ggx_eavg_at). */
 
 struct PrincipledLayers {
   vec3 coat;     /* each lobe's closure weight times its energy compensation */
@@ -12,6 +13,7 @@ struct PrincipledLayers {
   vec3 emission; /* radiance */
   vec3 metal_f0;
   vec3 metal_b;
+  float alpha; /* GGX alpha of the metal and specular lobes (per pixel with a graph) */
 };
 
 /* Set by the fragment stage before sum_lights (the layers depend on the view only). */
@@ -57,11 +59,26 @@ PrincipledLayers principled_layers(vec3 N, vec3 V, vec3 base)
 #else
   w.emission = material_block.principled_emission.rgb * weight;
 #endif
+#if defined(LUCENT_ROUGHNESS_GRAPH) && defined(GPU_FRAGMENT_SHADER)
+  /* Roughness from the node graph: Cycles' whole tables, read at this pixel's roughness. */
+  float rough = clamp(material_roughness(), 0.0, 1.0);
+  w.alpha = min(rough * rough, 1.0);
+  float e = max(ggx_e_at(principled_ggx_e, rough, mu), 1e-7);
+  float e_avg = ggx_eavg_at(rough);
+  float s_spec = s_ior_at(principled_s_ior, rough, mu, material_block.principled_coat_fss.w);
+#else
+  w.alpha = material_block.principled.y;
   float e = max(principled_lut(mu, 0, 32), 1e-7);
   float e_avg = material_block.principled_f0t.w;
+  float s_spec = principled_lut(mu, 2, 16);
+#endif
+#if defined(LUCENT_METALLIC_GRAPH) && defined(GPU_FRAGMENT_SHADER)
+  float metallic = clamp(material_metallic(), 0.0, 1.0);
+#else
+  float metallic = material_block.principled.x;
+#endif
 #ifdef LUCENT_PRINCIPLED_METAL
   {
-    float metallic = material_block.principled.x;
     vec3 f0 = min(base, vec3(1.0));
     vec3 tint = material_block.principled_metal_tint.rgb;
     const float f = 6.0 / 7.0;
@@ -81,7 +98,7 @@ PrincipledLayers principled_layers(vec3 N, vec3 V, vec3 base)
     vec3 f0t = material_block.principled_f0t.rgb;
     vec3 lobe = multiscatter_lobe(material_block.principled_spec_fss.rgb, e, e_avg);
     w.specular = weight * lobe;
-    vec3 albedo = lobe * e * (f0t + (1.0 - f0t) * principled_lut(mu, 2, 16));
+    vec3 albedo = lobe * e * (f0t + (1.0 - f0t) * s_spec);
     weight *= clamp(1.0 - max(albedo.r, max(albedo.g, albedo.b)), 0.0, 1.0);
   }
 #endif
@@ -98,7 +115,7 @@ vec3 principled_specular(vec3 N, vec3 L, vec3 V)
   float coat_ss = ggx_single_scatter(N, L, V, material_block.principled_coat.y, cos_hv);
   sum += principled_w.coat * coat_ss * fresnel_dielectric(cos_hv, material_block.principled_coat.z);
 #endif
-  float ss = ggx_single_scatter(N, L, V, material_block.principled.y, cos_hv);
+  float ss = ggx_single_scatter(N, L, V, principled_w.alpha, cos_hv);
 #ifdef LUCENT_PRINCIPLED_METAL
   sum += principled_w.metal * ss * fresnel_f82(cos_hv, principled_w.metal_f0, principled_w.metal_b);
 #endif

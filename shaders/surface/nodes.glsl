@@ -40,3 +40,30 @@ vec3 node_gamma(vec3 color, float gamma)
               color.g > 0.0 ? pow(color.g, gamma) : color.g,
               color.b > 0.0 ? pow(color.b, gamma) : color.b);
 }
+
+/* The Math node (svm_math_util.h): op is the index in material_ir.py MATH_OPS. */
+float node_math(int op, float a, float b)
+{
+  if (op == 0) {
+    return a + b;
+  }
+  if (op == 1) {
+    return a - b;
+  }
+  if (op == 2) {
+    return a * b;
+  }
+  if (op == 3) {
+    return (b != 0.0) ? a / b : 0.0; /* safe_divide */
+  }
+  if (op == 4) { /* safe_powf: negative bases only with integer exponents, else 0 */
+    if (a < 0.0 && b != floor(b)) {
+      return 0.0;
+    }
+    return (a < 0.0) ? pow(-a, b) * ((mod(b, 2.0) == 0.0) ? 1.0 : -1.0) : pow(a, b);
+  }
+  if (op == 5) {
+    return min(a, b);
+  }
+  return max(a, b);
+}

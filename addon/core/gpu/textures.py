@@ -22,3 +22,22 @@ def make_texture(texture_data):
 class GpuTextureCache(KeyedGpuCache):
     def __init__(self):
         super().__init__(make_texture)
+
+
+def _table_texture(values):
+    """A 2D table as an RGBA32F texture, the values in red (rows bottom-up = table rows)."""
+    height, width = values.shape
+    data = np.zeros((height, width, 4), np.float32)
+    data[..., 0] = values
+    buffer = gpu.types.Buffer("FLOAT", data.size, data.ravel())
+    return gpu.types.GPUTexture((width, height), format="RGBA32F", data=buffer)
+
+
+def make_ggx_tables():
+    """(ggx_E 32 x 32, gen_schlick_ior_s as 16 layers of 16 x 16 side by side)."""
+    from ...reference.principled_tables import tables
+
+    t = tables()
+    s_ior = t["ggx_gen_schlick_ior_s"]  # (z, mu, rough)
+    side_by_side = np.concatenate(list(s_ior), axis=1)  # (mu, z * 16 + rough)
+    return _table_texture(t["ggx_E"]), _table_texture(side_by_side)

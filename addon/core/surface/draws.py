@@ -26,6 +26,7 @@ class PreparedDraw:
     material_ubo: object = None  # None: a holdout (no lighting, no material)
     textures: tuple = ()  # the material graphs' images, by slot
     normal_texture: object = None
+    ggx_tables: tuple = ()  # (ggx_E, gen_schlick_ior_s) textures, for a roughness graph
     flip_winding: bool = False
     instance_index: int = -1
 
@@ -74,6 +75,7 @@ def prepare_draws(renderer, snapshot, draw_items) -> list:
                 material_ubo=ubo,
                 textures=textures,
                 normal_texture=normal_texture,
+                ggx_tables=renderer.ggx_tables() if variant.roughness_graph is not None else (),
                 flip_winding=item.flip_winding,
                 instance_index=item.instance_index,
             )
@@ -87,7 +89,13 @@ def depth_only(renderer, draws, variant: SurfaceVariant) -> list:
     shader = surface_shader(renderer, variant)
     return [
         replace(
-            d, shader=shader, variant=variant, material_ubo=None, textures=(), normal_texture=None
+            d,
+            shader=shader,
+            variant=variant,
+            material_ubo=None,
+            textures=(),
+            normal_texture=None,
+            ggx_tables=(),
         )
         for d in draws
     ]
@@ -120,6 +128,9 @@ def draw_surfaces(ctx, draws, frame_ubo, *, shadows=None, masks=()):
                 shader.uniform_block("material_block", draw.material_ubo)
             for slot, texture in enumerate(draw.textures):
                 shader.uniform_sampler(texture_sampler(slot), texture)
+            if draw.ggx_tables:
+                shader.uniform_sampler("principled_ggx_e", draw.ggx_tables[0])
+                shader.uniform_sampler("principled_s_ior", draw.ggx_tables[1])
             if draw.normal_texture is not None:
                 shader.uniform_sampler("normal_texture", draw.normal_texture)
             gpu.state.front_facing_set(draw.flip_winding)

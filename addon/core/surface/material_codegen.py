@@ -2,7 +2,7 @@
 `vec3 material_base_color()` and `vec3 material_emission_color()`, each a sequence of
 assignments over the library in shaders/surface/nodes.glsl. Pure Python."""
 
-from ..material_ir import BLENDS, Const, Gamma, ImageSample, Invert, Mix
+from ..material_ir import BLENDS, MATH_OPS, Channel, Const, Gamma, ImageSample, Invert, MathOp, Mix
 
 
 def texture_sampler(slot: int) -> str:
@@ -29,6 +29,12 @@ class _Writer:
             return _float(expr.value[0])
         if isinstance(expr, ImageSample):
             return f"{self._sample(expr)}.a" if expr.alpha else f"{self._sample(expr)}.r"
+        if isinstance(expr, Channel):
+            return self.let("float", f"{self.color(expr.color)}[{expr.index}]")
+        if isinstance(expr, MathOp):
+            a, b = self.scalar(expr.a), self.scalar(expr.b)
+            out = self.let("float", f"node_math({MATH_OPS.index(expr.op)}, {a}, {b})")
+            return self.let("float", f"clamp({out}, 0.0, 1.0)") if expr.clamp else out
         raise ValueError(f"no scalar form for {type(expr).__name__}")
 
     def _sample(self, expr: ImageSample) -> str:
@@ -63,3 +69,10 @@ def color_function(name: str, expr) -> str:
     result = writer.color(expr)
     body = "\n".join(writer.lines)
     return f"vec3 {name}()\n{{\n{body}\n  return {result};\n}}\n"
+
+
+def scalar_function(name: str, expr) -> str:
+    writer = _Writer()
+    result = writer.scalar(expr)
+    body = "\n".join(writer.lines)
+    return f"float {name}()\n{{\n{body}\n  return {result};\n}}\n"

@@ -1,0 +1,74 @@
+"""The shared glTF models (../shared/assets) against Cycles: FLIP (LDR, the Standard view's
+sRGB) of Lucent and of EEVEE per model, and Lucent's warnings (what it does not evaluate yet).
+
+    .venv/bin/python scripts/models_report.py [--size 320x240] [--cycles-samples 64]
+                                               [--models Suzanne OrientationTest ...]
+
+Each model is imported with Blender's glTF importer into an empty scene, framed by a camera
+from its bounds and lit by a sun (plus the lights the file brings); Cycles renders direct
+light only (max bounces 0, no denoising), Lucent 8 AA samples, EEVEE 16.
+"""
+
+import argparse
+import sys
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path[:0] = [str(ROOT), str(ROOT / "scripts")]
+
+import numpy as np  # noqa: E402
+
+from devkit.load import load_lucent  # noqa: E402
+
+
+def to_display(rgb):
+    c = np.clip(rgb, 0.0, 1.0)
+    return np.where(c <= 0.0031308, 12.92 * c, 1.055 * np.power(c, 1 / 2.4) - 0.055)
+
+
+def main(argv):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--size", default="320x240")
+    parser.add_argument("--cycles-samples", type=int, default=64)
+    parser.add_argument("--models", nargs="*")
+    args = parser.parse_args(argv)
+    size = tuple(int(v) for v in args.size.split("x"))
+    load_lucent()
+    import flip_evaluator
+    from bench_textured import ASSETS, build
+
+    from devkit.builders import EEVEE
+    from devkit.comparison_scene import setup_cycles
+    from devkit.render_io import render_passes
+
+    models = args.models or sorted(p.name for p in ASSETS.iterdir() if p.is_dir())
+    print("| model | Lucent FLIP | EEVEE FLIP | Lucent warnings |")
+    print("|---|---|---|---|")
+    for model in models:
+        with tempfile.TemporaryDirectory() as tmp:
+            scene = setup_cycles(build(model, size), args.cycles_samples)
+            scene.render.engine = "CYCLES"
+            reference = render_passes(scene, tmp, "cycles")["Combined"][..., :3]
+            images = {}
+            for engine in ("LUCENT", EEVEE):
+                scene.render.engine = engine
+                scene.lucent.aa_samples = 8
+                scene.eevee.taa_render_samples = 16
+                images[engine] = render_passes(scene, tmp, engine.lower())["Combined"][..., :3]
+            import bpy
+
+            from lucent.snapshot import SnapshotBuilder
+
+            warnings = SnapshotBuilder().build(bpy.context.evaluated_depsgraph_get()).warnings
+        ref = to_display(reference).astype(np.float32)
+        scores = {
+            engine: flip_evaluator.evaluate(ref, to_display(img).astype(np.float32), "LDR")[1]
+            for engine, img in images.items()
+        }
+        note = "; ".join(sorted(set(warnings)))[:300] or "none"
+        print(f"| {model} | {scores['LUCENT']:.4f} | {scores[EEVEE]:.4f} | {note} |", flush=True)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
