@@ -85,7 +85,7 @@ def principled_material(name, inputs):
     return mat
 
 
-def build_scene(engine, size=SIZE, spheres=SPHERES):
+def build_scene(engine, size=SIZE, spheres=SPHERES, light_radius=0.0):
     scene = empty_scene(*size, engine=engine)
     names = list(spheres)
     for i, name in enumerate(names):
@@ -104,7 +104,7 @@ def build_scene(engine, size=SIZE, spheres=SPHERES):
             # Nor do rays from the other spheres see it (max bounces 0 still counts a glossy
             # or diffuse ray that hits an emitter as direct light).
             sphere.visible_diffuse = sphere.visible_glossy = False
-    add_light("POINT", energy=3000.0, location=(-3.0, -6.0, 5.0), shadow_soft_size=0.0)
+    add_light("POINT", energy=3000.0, location=(-3.0, -6.0, 5.0), shadow_soft_size=light_radius)
     add_light("SUN", energy=1.5, rotation=(math.radians(50), 0.0, math.radians(-40)), angle=0.0)
     location = (0.0, -16.0, 0.0)
     camera = add_camera(location=location, rotation=look_at_rotation(location, (0, 0, 0)))
