@@ -55,6 +55,51 @@ class MathOp:
 
 
 @dataclass(frozen=True)
+class CombineRGB:
+    r: object
+    g: object
+    b: object
+
+
+@dataclass(frozen=True)
+class BrightContrast:
+    color: object
+    bright: object
+    contrast: object
+
+
+@dataclass(frozen=True)
+class ClampValue:
+    value: object
+    low: object
+    high: object
+    range_mode: bool = False  # Clamp type Range: the bounds may come in either order
+
+
+@dataclass(frozen=True)
+class MapRange:
+    """Map Range, Float, Linear."""
+
+    value: object
+    from_min: object
+    from_max: object
+    to_min: object
+    to_max: object
+    clamp: bool = True
+
+
+@dataclass(frozen=True)
+class ColorRamp:
+    """A Color Ramp as Cycles evaluates it: a 256-entry table of the ramp (Blender's own
+    evaluation) read linearly, or nearest for Constant interpolation."""
+
+    factor: object
+    table: tuple  # 256 RGBA tuples
+    constant: bool = False
+    alpha: bool = False  # its Alpha output
+
+
+@dataclass(frozen=True)
 class Invert:
     factor: object
     color: object
@@ -71,7 +116,9 @@ def images(expr) -> list:
     if isinstance(expr, ImageSample):
         return [expr]
     out = []
-    for field in ("factor", "a", "b", "color", "gamma"):
+    fields = ("factor", "a", "b", "color", "gamma", "r", "g", "bright", "contrast", "value")
+    fields += ("low", "high", "from_min", "from_max", "to_min", "to_max")
+    for field in fields:
         child = getattr(expr, field, None)
         if child is not None:
             out += images(child)

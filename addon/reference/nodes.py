@@ -63,3 +63,43 @@ def node_math(op, a, b) -> np.ndarray:
     if name == "MINIMUM":
         return np.minimum(a, b)
     return np.maximum(a, b)
+
+
+def node_bright_contrast(color, bright, contrast) -> np.ndarray:
+    color = np.asarray(color, np.float64)
+    a = 1.0 + np.asarray(contrast, np.float64)[..., None]
+    b = (
+        np.asarray(bright, np.float64)[..., None]
+        - np.asarray(contrast, np.float64)[..., None] * 0.5
+    )
+    return np.maximum(a * color + b, 0.0)
+
+
+def node_clamp(value, low, high, range_mode=False) -> np.ndarray:
+    value, low, high = (np.asarray(a, np.float64) for a in (value, low, high))
+    swap = range_mode & (low > high)
+    return np.clip(value, np.where(swap, high, low), np.where(swap, low, high))
+
+
+def node_map_range(value, from_min, from_max, to_min, to_max, clamp_result=True) -> np.ndarray:
+    value, from_min, from_max, to_min, to_max = (
+        np.asarray(a, np.float64) for a in (value, from_min, from_max, to_min, to_max)
+    )
+    span = np.where(from_max != from_min, from_max - from_min, 1.0)
+    factor = np.where(from_max != from_min, (value - from_min) / span, 0.0)
+    result = to_min + factor * (to_max - to_min)
+    if clamp_result:
+        lo, hi = np.minimum(to_min, to_max), np.maximum(to_min, to_max)
+        result = np.clip(result, lo, hi)
+    return result
+
+
+def ramp_lookup(table, f, constant=False) -> np.ndarray:
+    """Cycles' rgb_ramp_lookup over a ramp's 256-entry table (no extrapolation)."""
+    table = np.asarray(table, np.float64)
+    f = np.clip(np.asarray(f, np.float64), 0.0, 1.0) * (len(table) - 1)
+    i = np.clip(np.floor(f).astype(int), 0, len(table) - 1)
+    t = (f - i)[..., None]
+    j = np.minimum(i + 1, len(table) - 1)
+    mixed = table[i] * (1.0 - t) + table[j] * t
+    return table[i] if constant else np.where(t > 0.0, mixed, table[i])

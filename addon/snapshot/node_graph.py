@@ -6,11 +6,16 @@ value is used instead."""
 from ..core.material_ir import (
     BLENDS,
     MATH_OPS,
+    BrightContrast,
     Channel,
+    ClampValue,
+    ColorRamp,
+    CombineRGB,
     Const,
     Gamma,
     ImageSample,
     Invert,
+    MapRange,
     MathOp,
     Mix,
 )
@@ -96,6 +101,16 @@ class GraphReader:
             return Invert(
                 self.scalar(node.inputs["Fac"], groups), self.color(node.inputs["Color"], groups)
             )
+        if node.type in ("COMBINE_COLOR", "COMBRGB") and getattr(node, "mode", "RGB") == "RGB":
+            return CombineRGB(*(self.scalar(node.inputs[k], groups) for k in range(3)))
+        if node.type == "BRIGHTCONTRAST":
+            return BrightContrast(
+                self.color(node.inputs["Color"], groups),
+                self.scalar(node.inputs["Bright"], groups),
+                self.scalar(node.inputs["Contrast"], groups),
+            )
+        if node.type == "VALTORGB":
+            return self._ramp(node, output, groups)
         if node.type == "GAMMA":
             return Gamma(
                 self.color(node.inputs["Color"], groups), self.scalar(node.inputs["Gamma"], groups)
@@ -118,6 +133,21 @@ class GraphReader:
             if node.type in ("SEPARATE_COLOR", "SEPRGB") and getattr(node, "mode", "RGB") == "RGB":
                 index = [o.name for o in node.outputs].index(output.name)
                 return Channel(self.color(node.inputs[0], groups), index)
+            if node.type == "CLAMP":
+                return ClampValue(
+                    *(self.scalar(node.inputs[k], groups) for k in range(3)),
+                    node.clamp_type == "RANGE",
+                )
+            if (
+                node.type == "MAP_RANGE"
+                and node.data_type == "FLOAT"
+                and node.interpolation_type == "LINEAR"
+            ):
+                return MapRange(
+                    *(self.scalar(node.inputs[k], groups) for k in range(5)), node.clamp
+                )
+            if node.type == "VALTORGB":
+                return self._ramp(node, output, groups)
             if node.type == "MATH" and node.operation in MATH_OPS:
                 return MathOp(
                     node.operation,
@@ -127,6 +157,17 @@ class GraphReader:
                 )
             self._unsupported.add(f"{node.bl_label or node.type} → {socket.name}")
         return Const((float(socket.default_value),))
+
+    def _ramp(self, node, output, groups):
+        """Cycles bakes a Color Ramp into 256 entries of Blender's own evaluation."""
+        ramp = node.color_ramp
+        table = tuple(tuple(ramp.evaluate(i / 255.0)) for i in range(256))
+        return ColorRamp(
+            self.scalar(node.inputs["Fac"], groups),
+            table,
+            ramp.interpolation == "CONSTANT",
+            alpha=output.name == "Alpha",
+        )
 
     def _mix(self, node, groups):
         if node.type == "MIX_RGB":

@@ -138,3 +138,61 @@ def test_per_pixel_roughness_and_metallic_match_cycles(tmp_path):
     p99 = np.percentile(err, 99)
     print(f"metallic-roughness vs Cycles: mean {100 * err.mean():.3f} %, p99 {100 * p99:.3f} %")
     assert err.mean() < 0.005 and p99 < 0.02
+
+
+def _ramp_material():
+    """Base Color from a Color Ramp of a Map Range of an image's red channel; Roughness from
+    a Clamp; Emission from Combine Color of Bright/Contrast channels."""
+    mat = node_material("Ramp")
+    nodes, links = mat.node_tree.nodes, mat.node_tree.links
+    bsdf = nodes["Principled BSDF"]
+    image = nodes.new("ShaderNodeTexImage")
+    image.image = _image("RampSource", 4, "Non-Color")
+    separate = nodes.new("ShaderNodeSeparateColor")
+    map_range = nodes.new("ShaderNodeMapRange")
+    map_range.inputs["From Min"].default_value = 0.2
+    map_range.inputs["From Max"].default_value = 0.8
+    ramp = nodes.new("ShaderNodeValToRGB")
+    ramp.color_ramp.elements[0].color = (0.1, 0.2, 0.8, 1.0)
+    ramp.color_ramp.elements[1].color = (0.9, 0.6, 0.1, 1.0)
+    ramp.color_ramp.elements.new(0.4).color = (0.2, 0.8, 0.3, 1.0)
+    clamp = nodes.new("ShaderNodeClamp")
+    clamp.inputs["Min"].default_value = 0.3
+    clamp.inputs["Max"].default_value = 0.6
+    bright = nodes.new("ShaderNodeBrightContrast")
+    bright.inputs["Bright"].default_value = 0.1
+    bright.inputs["Contrast"].default_value = 0.4
+    combine = nodes.new("ShaderNodeCombineColor")
+    links.new(image.outputs["Color"], separate.inputs["Color"])
+    links.new(separate.outputs["Red"], map_range.inputs["Value"])
+    links.new(map_range.outputs["Result"], ramp.inputs["Fac"])
+    links.new(ramp.outputs["Color"], bsdf.inputs["Base Color"])
+    links.new(separate.outputs["Green"], clamp.inputs["Value"])
+    links.new(clamp.outputs["Result"], bsdf.inputs["Roughness"])
+    links.new(image.outputs["Color"], bright.inputs["Color"])
+    separate2 = nodes.new("ShaderNodeSeparateColor")
+    links.new(bright.outputs["Color"], separate2.inputs["Color"])
+    links.new(separate2.outputs["Blue"], combine.inputs["Red"])
+    links.new(separate2.outputs["Red"], combine.inputs["Blue"])
+    links.new(combine.outputs["Color"], bsdf.inputs["Emission Color"])
+    bsdf.inputs["Emission Strength"].default_value = 0.3
+    return mat
+
+
+def _ramp_scene(engine):
+    scene = empty_scene(*SIZE, engine=engine)
+    add_plane(size=2.0, material=_ramp_material())
+    add_light("SUN", energy=2.0, rotation=(0.5, 0.2, 0.0), angle=0.0)
+    add_camera(location=(0, 0, 5), ortho_scale=2.0)
+    return scene
+
+
+@pytest.mark.slow
+def test_ramp_map_range_clamp_combine_match_cycles(tmp_path):
+    cycles, lucent, inside = render_against_cycles(_ramp_scene, tmp_path)
+    ref = cycles[..., :3][inside]
+    assert ref.std() > 0.05
+    err = np.abs(lucent[..., :3][inside] - ref) / ref.mean()
+    p99 = np.percentile(err, 99)
+    print(f"ramp graph vs Cycles: mean {100 * err.mean():.3f} %, p99 {100 * p99:.3f} %")
+    assert err.mean() < 0.003 and p99 < 0.02

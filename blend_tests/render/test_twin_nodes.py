@@ -6,7 +6,15 @@ import numpy as np
 from devkit.gpu_probe import probe, run_on_gpu
 from devkit.twin_checks import assert_matches, f32
 from lucent.core.material_ir import BLENDS, MATH_OPS
-from lucent.reference.nodes import node_gamma, node_invert, node_math, node_mix_blend
+from lucent.reference.nodes import (
+    node_bright_contrast,
+    node_clamp,
+    node_gamma,
+    node_invert,
+    node_map_range,
+    node_math,
+    node_mix_blend,
+)
 
 LIB = ("nodes.glsl",)
 
@@ -38,3 +46,33 @@ def test_colour_nodes_match_their_twin():
         assert_matches(f"math {op}", out[f"math {op}"][:, 0], node_math(op, a4, b4))
     gamma = node_gamma(x["a"].astype(np.float64) - np.float32(0.2), 0.5 + 2.0 * t)
     assert_matches("gamma", out["gamma"][:, :3], gamma)
+
+
+def test_value_nodes_match_their_twin():
+    """Bright/Contrast, Clamp (both modes) and Map Range (clamped and not)."""
+    rng = np.random.default_rng(32)
+    n = 10000
+    v = rng.uniform(-1.0, 2.0, (n, 4))
+    x = {"v": f32(v), "c": f32(rng.random((n, 3)))}
+    bodies = {
+        "bright_contrast": "result = vec4(node_bright_contrast(c.rgb, v.x, v.y), 0.0);",
+        "clamp": "result = vec4(node_clamp(v.x, v.y, v.z, false), node_clamp(v.x, v.y, v.z, true), 0.0, 0.0);",
+        "map_range": "result = vec4(node_map_range(v.x, v.y, v.z, 0.2, v.w, true), "
+        "node_map_range(v.x, v.y, v.z, 0.2, v.w, false), 0.0, 0.0);",
+    }
+    out = run_on_gpu(lambda: {k: probe(LIB, body, x) for k, body in bodies.items()})
+    v = x["v"].astype(np.float64)
+    assert_matches(
+        "bright_contrast",
+        out["bright_contrast"][:, :3],
+        node_bright_contrast(x["c"], v[:, 0], v[:, 1]),
+    )
+    for k, mode in ((0, False), (1, True)):
+        assert_matches(
+            f"clamp range={mode}", out["clamp"][:, k], node_clamp(v[:, 0], v[:, 1], v[:, 2], mode)
+        )
+    # Map Range divides by From Max - From Min: groups by its size keep the tolerance relative.
+    groups = np.digitize(np.abs(v[:, 2] - v[:, 1]), [0.01, 0.1])
+    for k, clamp in ((0, True), (1, False)):
+        expected = node_map_range(v[:, 0], v[:, 1], v[:, 2], np.float32(0.2), v[:, 3], clamp)
+        assert_matches(f"map_range clamp={clamp}", out["map_range"][:, k], expected, groups=groups)

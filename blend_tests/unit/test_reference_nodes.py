@@ -31,3 +31,24 @@ def test_math_node_safe_division_and_power():
     assert node_math("POWER", [-2.0], [3.0])[0] == -8.0
     assert node_math("POWER", [-2.0], [0.5])[0] == 0.0
     assert node_math("MULTIPLY", [0.5], [0.8])[0] == 0.4
+
+
+def test_ramp_lookup_is_cycles_table_read():
+    from lucent.reference.nodes import ramp_lookup
+
+    table = np.stack([np.linspace(0, 1, 256)] * 4, axis=1)
+    np.testing.assert_allclose(ramp_lookup(table, [0.5]), [[0.5] * 4])
+    np.testing.assert_allclose(ramp_lookup(table, [2.0]), [[1.0] * 4])  # no extrapolation
+    step = ramp_lookup(table, [0.5], constant=True)[0, 0]
+    assert step == table[127, 0]  # Constant: the entry below, as rgb_ramp_lookup
+
+
+def test_map_range_and_clamp():
+    from lucent.reference.nodes import node_clamp, node_map_range
+
+    assert node_map_range([0.5], [0.0], [1.0], [10.0], [20.0])[0] == 15.0
+    assert node_map_range([2.0], [0.0], [1.0], [10.0], [20.0])[0] == 20.0
+    assert node_map_range([2.0], [0.0], [1.0], [10.0], [20.0], False)[0] == 30.0
+    assert node_map_range([0.5], [1.0], [1.0], [10.0], [20.0])[0] == 10.0
+    assert node_clamp([0.5], [1.0], [0.0], True)[0] == 0.5
+    assert node_clamp([0.5], [1.0], [0.0], False)[0] == 0.0

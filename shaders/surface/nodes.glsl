@@ -67,3 +67,29 @@ float node_math(int op, float a, float b)
   }
   return max(a, b);
 }
+
+/* Bright/Contrast (svm_brightness.h). */
+vec3 node_bright_contrast(vec3 color, float bright, float contrast)
+{
+  float a = 1.0 + contrast;
+  float b = bright - contrast * 0.5;
+  return max(a * color + b, vec3(0.0));
+}
+
+/* Clamp (svm_clamp.h): Range accepts the bounds in either order. */
+float node_clamp(float value, float low, float high, bool range_mode)
+{
+  return (range_mode && low > high) ? clamp(value, high, low) : clamp(value, low, high);
+}
+
+/* Map Range, Float, Linear (svm_map_range.h). */
+float node_map_range(float value, float from_min, float from_max, float to_min, float to_max,
+                     bool clamp_result)
+{
+  float factor = (from_max != from_min) ? (value - from_min) / (from_max - from_min) : 0.0;
+  float result = to_min + factor * (to_max - to_min);
+  if (clamp_result) {
+    result = (to_max > to_min) ? clamp(result, to_min, to_max) : clamp(result, to_max, to_min);
+  }
+  return result;
+}

@@ -2,7 +2,22 @@
 `vec3 material_base_color()` and `vec3 material_emission_color()`, each a sequence of
 assignments over the library in shaders/surface/nodes.glsl. Pure Python."""
 
-from ..material_ir import BLENDS, MATH_OPS, Channel, Const, Gamma, ImageSample, Invert, MathOp, Mix
+from ..material_ir import (
+    BLENDS,
+    MATH_OPS,
+    BrightContrast,
+    Channel,
+    ClampValue,
+    ColorRamp,
+    CombineRGB,
+    Const,
+    Gamma,
+    ImageSample,
+    Invert,
+    MapRange,
+    MathOp,
+    Mix,
+)
 
 
 def texture_sampler(slot: int) -> str:
@@ -14,9 +29,11 @@ def _float(value) -> str:
 
 
 class _Writer:
-    def __init__(self):
+    def __init__(self, prefix):
         self.lines = []
+        self.globals = []  # constant tables (Color Ramps), declared before the function
         self.count = 0
+        self.prefix = prefix
 
     def let(self, glsl_type, expression) -> str:
         name = f"n{self.count}"
@@ -35,6 +52,17 @@ class _Writer:
             a, b = self.scalar(expr.a), self.scalar(expr.b)
             out = self.let("float", f"node_math({MATH_OPS.index(expr.op)}, {a}, {b})")
             return self.let("float", f"clamp({out}, 0.0, 1.0)") if expr.clamp else out
+        if isinstance(expr, ClampValue):
+            args = ", ".join(self.scalar(x) for x in (expr.value, expr.low, expr.high))
+            mode = "true" if expr.range_mode else "false"
+            return self.let("float", f"node_clamp({args}, {mode})")
+        if isinstance(expr, MapRange):
+            values = (expr.value, expr.from_min, expr.from_max, expr.to_min, expr.to_max)
+            args = ", ".join(self.scalar(x) for x in values)
+            clamp = "true" if expr.clamp else "false"
+            return self.let("float", f"node_map_range({args}, {clamp})")
+        if isinstance(expr, ColorRamp) and expr.alpha:
+            return self.let("float", f"{self._ramp(expr)}.a")
         raise ValueError(f"no scalar form for {type(expr).__name__}")
 
     def _sample(self, expr: ImageSample) -> str:
@@ -61,18 +89,58 @@ class _Writer:
         if isinstance(expr, Gamma):
             g = self.scalar(expr.gamma)
             return self.let("vec3", f"node_gamma({self.color(expr.color)}, {g})")
+        if isinstance(expr, CombineRGB):
+            r, g, b = (self.scalar(x) for x in (expr.r, expr.g, expr.b))
+            return self.let("vec3", f"vec3({r}, {g}, {b})")
+        if isinstance(expr, BrightContrast):
+            color, bright, contrast = (
+                self.color(expr.color),
+                self.scalar(expr.bright),
+                self.scalar(expr.contrast),
+            )
+            return self.let("vec3", f"node_bright_contrast({color}, {bright}, {contrast})")
+        if isinstance(expr, ColorRamp):
+            ramp = self._ramp(expr)
+            return self.let("vec3", f"{ramp}.aaa" if expr.alpha else f"{ramp}.rgb")
+        if isinstance(expr, Channel | MathOp | ClampValue | MapRange):
+            value = self.scalar(expr)
+            return self.let("vec3", f"vec3({value})")
         raise ValueError(f"no GLSL for {type(expr).__name__}")
+
+    def _ramp(self, expr: ColorRamp) -> str:
+        """Cycles' rgb_ramp_lookup over the ramp's table, a global constant array."""
+        table = f"{self.prefix}_ramp{len(self.globals)}"
+        entries = ", ".join(
+            f"vec4({', '.join(repr(float(c)) for c in rgba)})" for rgba in expr.table
+        )
+        self.globals.append(
+            f"const vec4 {table}[{len(expr.table)}] = vec4[{len(expr.table)}]({entries});"
+        )
+        last = len(expr.table) - 1
+        f = self.let("float", f"clamp({self.scalar(expr.factor)}, 0.0, 1.0) * {float(last)}")
+        i = self.let("int", f"clamp(int({f}), 0, {last})")
+        t = self.let("float", f"{f} - float({i})")
+        if expr.constant:
+            return self.let("vec4", f"{table}[{i}]")
+        return self.let(
+            "vec4",
+            f"({t} > 0.0) ? mix({table}[{i}], {table}[min({i} + 1, {last})], {t}) : {table}[{i}]",
+        )
 
 
 def color_function(name: str, expr) -> str:
-    writer = _Writer()
+    writer = _Writer(name)
     result = writer.color(expr)
+    return _function(writer, "vec3", name, result)
+
+
+def _function(writer, glsl_type, name, result) -> str:
     body = "\n".join(writer.lines)
-    return f"vec3 {name}()\n{{\n{body}\n  return {result};\n}}\n"
+    tables = "".join(line + "\n" for line in writer.globals)
+    return f"{tables}{glsl_type} {name}()\n{{\n{body}\n  return {result};\n}}\n"
 
 
 def scalar_function(name: str, expr) -> str:
-    writer = _Writer()
+    writer = _Writer(name)
     result = writer.scalar(expr)
-    body = "\n".join(writer.lines)
-    return f"float {name}()\n{{\n{body}\n  return {result};\n}}\n"
+    return _function(writer, "float", name, result)
