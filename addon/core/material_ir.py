@@ -20,8 +20,11 @@ class ImageSample:
     """An Image Texture's Color (Linear interpolation, Repeat, the mesh's UV map)."""
 
     slot: int
-    srgb: bool  # 8-bit sRGB texels, decoded per texel
+    srgb: bool  # 8-bit sRGB texels, decoded after filtering
     alpha: bool = False  # its Alpha output instead of Color
+    # A Mapping node (Point) on the UV: the first two rows of its 4 x 4 matrix (row-major),
+    # applied to (u, v, 0, 1). None: the UV as it is.
+    uv_rows: tuple | None = None
 
 
 @dataclass(frozen=True)

@@ -89,10 +89,7 @@ class GraphReader:
         if node == "value":
             return _const(output) if output is not None else _const(socket)
         if node.type == "TEX_IMAGE" and node.image is not None:
-            slot = self._slot(node.image)
-            if slot is None:
-                return Const(MISSING_IMAGE_COLOR)
-            return ImageSample(slot[0], slot[1], alpha=output.name == "Alpha")
+            return self._image(node, output, groups) or Const(MISSING_IMAGE_COLOR)
         if node.type == "RGB":
             return Const(tuple(output.default_value[:3]))
         if node.type == "MIX" and node.data_type == "RGBA" or node.type == "MIX_RGB":
@@ -125,9 +122,9 @@ class GraphReader:
         if found is not None and found[0] != "value":
             node, output, _groups = found
             if node.type == "TEX_IMAGE" and node.image is not None:
-                slot = self._slot(node.image)
-                if slot is not None:
-                    return ImageSample(slot[0], slot[1], alpha=output.name == "Alpha")
+                sample = self._image(node, output, groups)
+                if sample is not None:
+                    return sample
             if node.type == "VALUE":
                 return Const((float(output.default_value),))
             if node.type in ("SEPARATE_COLOR", "SEPRGB") and getattr(node, "mode", "RGB") == "RGB":
@@ -157,6 +154,44 @@ class GraphReader:
                 )
             self._unsupported.add(f"{node.bl_label or node.type} → {socket.name}")
         return Const((float(socket.default_value),))
+
+    def _image(self, node, output, groups):
+        slot = self._slot(node.image)
+        if slot is None:
+            return None
+        return ImageSample(slot[0], slot[1], output.name == "Alpha", self._uv_rows(node, groups))
+
+    def _uv_rows(self, node, groups):
+        """The UV transform in front of an Image Texture: none, a UV Map / Texture Coordinate
+        UV, or a Mapping (Point, unlinked location, rotation, scale) of one."""
+        vector = node.inputs.get("Vector")
+        if vector is None or not vector.is_linked:
+            return None
+        found = self._source(vector, groups)
+        if found is None or found[0] == "value":
+            return None
+        source, output, groups = found
+        if source.type == "UVMAP" or (source.type == "TEX_COORD" and output.name == "UV"):
+            return None
+        if source.type == "MAPPING" and source.vector_type == "POINT":
+            inner = source.inputs["Vector"]
+            settings = [source.inputs[n] for n in ("Location", "Rotation", "Scale")]
+            if not any(s.is_linked for s in settings):
+                if inner.is_linked and self._is_uv(inner, groups):
+                    from mathutils import Euler, Matrix
+
+                    location, rotation, scale = (tuple(s.default_value) for s in settings)
+                    m = Matrix.LocRotScale(location, Euler(rotation, "XYZ"), scale)
+                    return tuple(tuple(m[row]) for row in range(2))
+        self._unsupported.add(f"{source.bl_label or source.type} → Image Texture Vector")
+        return None
+
+    def _is_uv(self, socket, groups):
+        found = self._source(socket, groups)
+        if found is None or found[0] == "value":
+            return False
+        source, output, _groups = found
+        return source.type == "UVMAP" or (source.type == "TEX_COORD" and output.name == "UV")
 
     def _ramp(self, node, output, groups):
         """Cycles bakes a Color Ramp into 256 entries of Blender's own evaluation."""

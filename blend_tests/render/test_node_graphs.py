@@ -196,3 +196,35 @@ def test_ramp_map_range_clamp_combine_match_cycles(tmp_path):
     p99 = np.percentile(err, 99)
     print(f"ramp graph vs Cycles: mean {100 * err.mean():.3f} %, p99 {100 * p99:.3f} %")
     assert err.mean() < 0.003 and p99 < 0.02
+
+
+def _mapped_scene(engine):
+    """An image through Mapping (Point: location, rotation, non-uniform scale) of the Texture
+    Coordinate's UV: a tiled, rotated texture."""
+    scene = empty_scene(*SIZE, engine=engine)
+    mat = node_material("Mapped")
+    nodes, links = mat.node_tree.nodes, mat.node_tree.links
+    image = nodes.new("ShaderNodeTexImage")
+    image.image = _image("Tiles", 6)
+    mapping = nodes.new("ShaderNodeMapping")
+    mapping.inputs["Location"].default_value = (0.1, -0.2, 0.0)
+    mapping.inputs["Rotation"].default_value = (0.0, 0.0, 0.5)
+    mapping.inputs["Scale"].default_value = (2.0, 3.0, 1.0)
+    coords = nodes.new("ShaderNodeTexCoord")
+    links.new(coords.outputs["UV"], mapping.inputs["Vector"])
+    links.new(mapping.outputs["Vector"], image.inputs["Vector"])
+    links.new(image.outputs["Color"], nodes["Principled BSDF"].inputs["Base Color"])
+    add_plane(size=2.0, material=mat)
+    add_light("SUN", energy=2.0, rotation=(0.5, 0.2, 0.0), angle=0.0)
+    add_camera(location=(0, 0, 5), ortho_scale=2.0)
+    return scene
+
+
+@pytest.mark.slow
+def test_mapping_of_uv_matches_cycles(tmp_path):
+    cycles, lucent, inside = render_against_cycles(_mapped_scene, tmp_path)
+    ref = cycles[..., :3][inside]
+    err = np.abs(lucent[..., :3][inside] - ref) / ref.mean()
+    p99 = np.percentile(err, 99)
+    print(f"mapped texture vs Cycles: mean {100 * err.mean():.3f} %, p99 {100 * p99:.3f} %")
+    assert err.mean() < 0.003 and p99 < 0.02

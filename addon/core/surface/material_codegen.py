@@ -67,7 +67,12 @@ class _Writer:
 
     def _sample(self, expr: ImageSample) -> str:
         function = "texture_srgb_linear_repeat" if expr.srgb else "texture_linear_repeat"
-        return f"{function}({texture_sampler(expr.slot)}, v_uv)"
+        uv = "v_uv"
+        if expr.uv_rows is not None:
+            rows = [f"vec4({', '.join(_float(v) for v in row)})" for row in expr.uv_rows]
+            point = "vec4(v_uv, 0.0, 1.0)"
+            uv = self.let("vec2", f"vec2(dot({rows[0]}, {point}), dot({rows[1]}, {point}))")
+        return f"{function}({texture_sampler(expr.slot)}, {uv})"
 
     def color(self, expr) -> str:
         if isinstance(expr, Const):
