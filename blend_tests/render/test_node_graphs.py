@@ -23,6 +23,32 @@ def _image(name, seed, colorspace="sRGB"):
     return image
 
 
+def _plane_scene(
+    material, light=("SUN", {"energy": 2.0, "rotation": (0.5, 0.2, 0.0), "angle": 0.0})
+):
+    """A scene builder for render_against_cycles: `material()` on a 2 m plane seen from above."""
+
+    def build(engine):
+        scene = empty_scene(*SIZE, engine=engine)
+        add_plane(size=2.0, material=material())
+        add_light(light[0], **light[1])
+        add_camera(location=(0, 0, 5), ortho_scale=2.0)
+        return scene
+
+    return build
+
+
+def _compare(tmp_path, build, label, mean, p99_bound, varied=True):
+    cycles, lucent, inside = render_against_cycles(build, tmp_path)
+    ref = cycles[..., :3][inside]
+    if varied:
+        assert ref.std() > 0.05  # the graph really varies across the plane
+    err = np.abs(lucent[..., :3][inside] - ref) / ref.mean()
+    p99 = np.percentile(err, 99)
+    print(f"{label} vs Cycles: mean {100 * err.mean():.3f} %, p99 {100 * p99:.3f} %")
+    assert err.mean() < mean and p99 < p99_bound
+
+
 def _tint_group():
     group = bpy.data.node_groups.new("Tint", "ShaderNodeTree")
     group.interface.new_socket("Color", in_out="INPUT", socket_type="NodeSocketColor")
@@ -64,23 +90,9 @@ def _material():
     return mat
 
 
-def _scene(engine):
-    scene = empty_scene(*SIZE, engine=engine)
-    add_plane(size=2.0, material=_material())
-    add_light("SUN", energy=2.0, rotation=(0.5, 0.2, 0.0), angle=0.0)
-    add_camera(location=(0, 0, 5), ortho_scale=2.0)
-    return scene
-
-
 @pytest.mark.slow
 def test_node_graph_matches_cycles(tmp_path):
-    cycles, lucent, inside = render_against_cycles(_scene, tmp_path)
-    ref = cycles[..., :3][inside]
-    assert ref.std() > 0.05  # the textures really vary across the plane
-    err = np.abs(lucent[..., :3][inside] - ref) / ref.mean()
-    p99 = np.percentile(err, 99)
-    print(f"node graph vs Cycles: mean {100 * err.mean():.3f} %, p99 {100 * p99:.3f} %")
-    assert err.mean() < 0.002 and p99 < 0.01
+    _compare(tmp_path, _plane_scene(_material), "node graph", 0.002, 0.01)
 
 
 def test_unsupported_node_is_named_and_its_value_used(scene, tmp_path, capfd):
@@ -121,23 +133,12 @@ def _metallic_roughness_material():
     return mat
 
 
-def _metal_scene(engine):
-    scene = empty_scene(*SIZE, engine=engine)
-    add_plane(size=2.0, material=_metallic_roughness_material())
-    add_light("POINT", energy=40.0, location=(0.3, -0.5, 1.2), shadow_soft_size=0.0)
-    add_camera(location=(0, 0, 5), ortho_scale=2.0)
-    return scene
-
-
 @pytest.mark.slow
 def test_per_pixel_roughness_and_metallic_match_cycles(tmp_path):
     """Roughness and Metallic vary per pixel: the shader reads Cycles' whole GGX tables."""
-    cycles, lucent, inside = render_against_cycles(_metal_scene, tmp_path)
-    ref = cycles[..., :3][inside]
-    err = np.abs(lucent[..., :3][inside] - ref) / ref.mean()
-    p99 = np.percentile(err, 99)
-    print(f"metallic-roughness vs Cycles: mean {100 * err.mean():.3f} %, p99 {100 * p99:.3f} %")
-    assert err.mean() < 0.005 and p99 < 0.02
+    point = ("POINT", {"energy": 40.0, "location": (0.3, -0.5, 1.2), "shadow_soft_size": 0.0})
+    build = _plane_scene(_metallic_roughness_material, point)
+    _compare(tmp_path, build, "metallic-roughness", 0.005, 0.02, varied=False)
 
 
 def _ramp_material():
@@ -179,29 +180,14 @@ def _ramp_material():
     return mat
 
 
-def _ramp_scene(engine):
-    scene = empty_scene(*SIZE, engine=engine)
-    add_plane(size=2.0, material=_ramp_material())
-    add_light("SUN", energy=2.0, rotation=(0.5, 0.2, 0.0), angle=0.0)
-    add_camera(location=(0, 0, 5), ortho_scale=2.0)
-    return scene
-
-
 @pytest.mark.slow
 def test_ramp_map_range_clamp_combine_match_cycles(tmp_path):
-    cycles, lucent, inside = render_against_cycles(_ramp_scene, tmp_path)
-    ref = cycles[..., :3][inside]
-    assert ref.std() > 0.05
-    err = np.abs(lucent[..., :3][inside] - ref) / ref.mean()
-    p99 = np.percentile(err, 99)
-    print(f"ramp graph vs Cycles: mean {100 * err.mean():.3f} %, p99 {100 * p99:.3f} %")
-    assert err.mean() < 0.003 and p99 < 0.02
+    _compare(tmp_path, _plane_scene(_ramp_material), "ramp graph", 0.003, 0.02)
 
 
-def _mapped_scene(engine):
+def _mapped_material():
     """An image through Mapping (Point: location, rotation, non-uniform scale) of the Texture
     Coordinate's UV: a tiled, rotated texture."""
-    scene = empty_scene(*SIZE, engine=engine)
     mat = node_material("Mapped")
     nodes, links = mat.node_tree.nodes, mat.node_tree.links
     image = nodes.new("ShaderNodeTexImage")
@@ -214,17 +200,9 @@ def _mapped_scene(engine):
     links.new(coords.outputs["UV"], mapping.inputs["Vector"])
     links.new(mapping.outputs["Vector"], image.inputs["Vector"])
     links.new(image.outputs["Color"], nodes["Principled BSDF"].inputs["Base Color"])
-    add_plane(size=2.0, material=mat)
-    add_light("SUN", energy=2.0, rotation=(0.5, 0.2, 0.0), angle=0.0)
-    add_camera(location=(0, 0, 5), ortho_scale=2.0)
-    return scene
+    return mat
 
 
 @pytest.mark.slow
 def test_mapping_of_uv_matches_cycles(tmp_path):
-    cycles, lucent, inside = render_against_cycles(_mapped_scene, tmp_path)
-    ref = cycles[..., :3][inside]
-    err = np.abs(lucent[..., :3][inside] - ref) / ref.mean()
-    p99 = np.percentile(err, 99)
-    print(f"mapped texture vs Cycles: mean {100 * err.mean():.3f} %, p99 {100 * p99:.3f} %")
-    assert err.mean() < 0.003 and p99 < 0.02
+    _compare(tmp_path, _plane_scene(_mapped_material), "mapped texture", 0.003, 0.02)
