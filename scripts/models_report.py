@@ -3,6 +3,7 @@ sRGB) of Lucent and of EEVEE per model, and Lucent's warnings (what it does not 
 
     .venv/bin/python scripts/models_report.py [--size 320x240] [--cycles-samples 64]
                                                [--models Suzanne OrientationTest ...]
+                                               [--gallery docs/gallery_gltf.png]
 
 Each model is imported with Blender's glTF importer into an empty scene, framed by a camera
 from its bounds and lit by a sun (plus the lights the file brings); Cycles renders direct
@@ -32,6 +33,7 @@ def main(argv):
     parser.add_argument("--size", default="320x240")
     parser.add_argument("--cycles-samples", type=int, default=64)
     parser.add_argument("--models", nargs="*")
+    parser.add_argument("--gallery", help="save a PNG: a row per model, Cycles | Lucent | EEVEE")
     args = parser.parse_args(argv)
     size = tuple(int(v) for v in args.size.split("x"))
     load_lucent()
@@ -43,6 +45,7 @@ def main(argv):
     from devkit.render_io import render_passes
 
     models = args.models or sorted(p.name for p in ASSETS.iterdir() if p.is_dir())
+    rows = []
     print("| model | Lucent FLIP | EEVEE FLIP | Lucent warnings |")
     print("|---|---|---|---|")
     for model in models:
@@ -66,8 +69,30 @@ def main(argv):
             engine: flip_evaluator.evaluate(ref, to_display(img).astype(np.float32), "LDR")[1]
             for engine, img in images.items()
         }
+        rows.append([ref, *(to_display(images[e]).astype(np.float32) for e in ("LUCENT", EEVEE))])
         note = "; ".join(sorted(set(warnings)))[:300] or "none"
         print(f"| {model} | {scores['LUCENT']:.4f} | {scores[EEVEE]:.4f} | {note} |", flush=True)
+
+    if args.gallery:
+        save_gallery(rows, models, args.gallery)
+
+
+def save_gallery(rows, models, path):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(len(rows), 3, figsize=(9, 2.4 * len(rows)), squeeze=False)
+    for r, (model, images) in enumerate(zip(models, rows, strict=True)):
+        for c, (title, image) in enumerate(zip(("Cycles", "Lucent", "EEVEE"), images, strict=True)):
+            axes[r, c].imshow(np.clip(image, 0.0, 1.0))
+            axes[r, c].set_axis_off()
+            axes[r, c].set_title(f"{model}: {title}" if c == 0 else title, fontsize=8)
+    fig.tight_layout()
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    print(f"saved {path}")
 
 
 if __name__ == "__main__":
