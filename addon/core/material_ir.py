@@ -3,7 +3,7 @@ the node-graph reader (snapshot/node_graph.py) builds and the code generator
 (surface/material_codegen.py) turns into GLSL. Images are slots of the material (not names),
 so materials with the same graph share one compiled shader."""
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields, is_dataclass
 
 # Blend modes of the Mix node (colour) with a GLSL and a float64 twin (shaders/surface/
 # nodes.glsl, reference/nodes.py); others fall back to MIX with a warning.
@@ -103,6 +103,24 @@ class ColorRamp:
 
 
 @dataclass(frozen=True)
+class Fresnel:
+    """The Fresnel node (its Normal unlinked: the shading normal)."""
+
+    ior: object
+
+
+@dataclass(frozen=True)
+class LayerWeight:
+    """The Layer Weight node's Fresnel or Facing output (Normal unlinked)."""
+
+    blend: object
+    facing: bool
+
+
+GEOMETRY_NODES = (Fresnel, LayerWeight)  # read the normal and the view direction
+
+
+@dataclass(frozen=True)
 class Invert:
     factor: object
     color: object
@@ -114,15 +132,22 @@ class Gamma:
     gamma: object
 
 
+def children(expr) -> list:
+    """The sub-expressions of `expr` (its fields that are expressions)."""
+    return [
+        getattr(expr, f.name)
+        for f in fields(expr)
+        if is_dataclass(getattr(expr, f.name)) and not isinstance(getattr(expr, f.name), type)
+    ]
+
+
 def images(expr) -> list:
     """The ImageSample nodes of `expr`, depth first."""
     if isinstance(expr, ImageSample):
         return [expr]
-    out = []
-    fields = ("factor", "a", "b", "color", "gamma", "r", "g", "bright", "contrast", "value")
-    fields += ("low", "high", "from_min", "from_max", "to_min", "to_max")
-    for field in fields:
-        child = getattr(expr, field, None)
-        if child is not None:
-            out += images(child)
-    return out
+    return [image for child in children(expr) for image in images(child)]
+
+
+def uses_geometry(expr) -> bool:
+    """Whether `expr` reads the normal or the view direction (Fresnel, Layer Weight)."""
+    return isinstance(expr, GEOMETRY_NODES) or any(uses_geometry(c) for c in children(expr))

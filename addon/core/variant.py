@@ -23,7 +23,7 @@ from .limits import (
     SURFACE_SAMPLER_SHADOW_ATLAS,
     VERTEX_HALF_MAX,
 )
-from .material_ir import images
+from .material_ir import images, uses_geometry
 from .surface.material_codegen import color_function, scalar_function, texture_sampler
 
 # The shaders/ files the per-pixel surface shader builds on (the probe tests compile these).
@@ -163,6 +163,8 @@ class SurfaceVariant:
             d["LUCENT_EMISSION_GRAPH"] = "1"
         if self.roughness_graph is not None:
             d["LUCENT_ROUGHNESS_GRAPH"] = "1"
+        if any(g is not None and uses_geometry(g) for g in self.graphs):
+            d["LUCENT_GRAPH_GEOMETRY"] = "1"
         if self.metallic_graph is not None:
             d["LUCENT_METALLIC_GRAPH"] = "1"
         if self.normal_map:
@@ -290,6 +292,9 @@ class SurfaceVariant:
             + "}\n"
         )
         parts.append(_screen_mask_factor(self.mask_lights))
+        if any(g is not None and uses_geometry(g) for g in self.graphs):
+            # What Fresnel and Layer Weight read, set by the fragment stage before the graphs.
+            parts.append("vec3 graph_N;\nvec3 graph_V;\nbool graph_backfacing;\n")
         for name, graph in (
             ("material_base_color", self.base_color_graph),
             ("material_emission_color", self.emission_graph),

@@ -103,3 +103,34 @@ def ramp_lookup(table, f, constant=False) -> np.ndarray:
     j = np.minimum(i + 1, len(table) - 1)
     mixed = table[i] * (1.0 - t) + table[j] * t
     return table[i] if constant else np.where(t > 0.0, mixed, table[i])
+
+
+def fresnel_dielectric_cos(cosi, eta) -> np.ndarray:
+    c = np.abs(np.asarray(cosi, np.float64))
+    eta = np.asarray(eta, np.float64)
+    g2 = eta * eta - 1.0 + c * c
+    g = np.sqrt(np.maximum(g2, 0.0))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        A = (g - c) / (g + c)
+        B = (c * (g + c) - 1.0) / (c * (g - c) + 1.0)
+        value = 0.5 * A * A * (1.0 + B * B)
+    return np.where(g2 > 0.0, value, 1.0)
+
+
+def node_fresnel(ior, N, V, backfacing) -> np.ndarray:
+    eta = np.maximum(np.asarray(ior, np.float64), 1e-5)
+    eta = np.where(backfacing, 1.0 / eta, eta)
+    return fresnel_dielectric_cos(np.sum(np.asarray(V) * np.asarray(N), axis=-1), eta)
+
+
+def node_layer_weight(blend, N, V, backfacing, facing) -> np.ndarray:
+    blend = np.asarray(blend, np.float64)
+    cos_nv = np.sum(np.asarray(V, np.float64) * np.asarray(N, np.float64), axis=-1)
+    if not facing:
+        eta = np.maximum(1.0 - blend, 1e-5)
+        eta = np.where(backfacing, eta, 1.0 / eta)
+        return fresnel_dielectric_cos(cos_nv, eta)
+    cosi = np.abs(cos_nv)
+    b = np.clip(blend, 0.0, 1.0 - 1e-5)
+    exponent = np.where(b < 0.5, 2.0 * b, 0.5 / (1.0 - b))
+    return 1.0 - np.where(blend != 0.5, np.power(cosi, exponent), cosi)

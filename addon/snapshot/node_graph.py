@@ -12,9 +12,11 @@ from ..core.material_ir import (
     ColorRamp,
     CombineRGB,
     Const,
+    Fresnel,
     Gamma,
     ImageSample,
     Invert,
+    LayerWeight,
     MapRange,
     MathOp,
     Mix,
@@ -145,6 +147,12 @@ class GraphReader:
                 )
             if node.type == "VALTORGB":
                 return self._ramp(node, output, groups)
+            if node.type in ("FRESNEL", "LAYER_WEIGHT") and not node.inputs["Normal"].is_linked:
+                if node.type == "FRESNEL":
+                    return Fresnel(self.scalar(node.inputs["IOR"], groups))
+                return LayerWeight(
+                    self.scalar(node.inputs["Blend"], groups), output.name == "Facing"
+                )
             if node.type == "MATH" and node.operation in MATH_OPS:
                 return MathOp(
                     node.operation,

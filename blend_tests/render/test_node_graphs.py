@@ -7,7 +7,7 @@ import bpy
 import numpy as np
 import pytest
 
-from devkit.builders import add_camera, add_light, add_plane, empty_scene, node_material
+from devkit.builders import add_camera, add_light, add_plane, add_sphere, empty_scene, node_material
 from devkit.comparison_scene import render_against_cycles
 from devkit.render_io import render_passes
 
@@ -206,3 +206,43 @@ def _mapped_material():
 @pytest.mark.slow
 def test_mapping_of_uv_matches_cycles(tmp_path):
     _compare(tmp_path, _plane_scene(_mapped_material), "mapped texture", 0.003, 0.02)
+
+
+def _rim_material():
+    """Rim colours: Mix of two colours by Layer Weight (Facing), then Mix by a Fresnel (IOR
+    1.6) towards white, and Roughness from Layer Weight (Fresnel), on a sphere."""
+    mat = node_material("Rim")
+    nodes, links = mat.node_tree.nodes, mat.node_tree.links
+    bsdf = nodes["Principled BSDF"]
+    layer = nodes.new("ShaderNodeLayerWeight")
+    layer.inputs["Blend"].default_value = 0.3
+    fresnel = nodes.new("ShaderNodeFresnel")
+    fresnel.inputs["IOR"].default_value = 1.6
+    first, second = nodes.new("ShaderNodeMix"), nodes.new("ShaderNodeMix")
+    for mix, a, b in (
+        (first, (0.8, 0.1, 0.1, 1.0), (0.1, 0.3, 0.9, 1.0)),
+        (second, None, (1, 1, 1, 1)),
+    ):
+        mix.data_type = "RGBA"
+        if a is not None:
+            mix.inputs[6].default_value = a
+        mix.inputs[7].default_value = b
+    links.new(layer.outputs["Facing"], first.inputs[0])
+    links.new(first.outputs[2], second.inputs[6])
+    links.new(fresnel.outputs["Fac"], second.inputs[0])
+    links.new(second.outputs[2], bsdf.inputs["Base Color"])
+    links.new(layer.outputs["Fresnel"], bsdf.inputs["Roughness"])
+    return mat
+
+
+def _rim_scene(engine):
+    scene = empty_scene(*SIZE, engine=engine)
+    add_sphere(radius=0.9, segments=64, rings=32, smooth=True, material=_rim_material())
+    add_light("SUN", energy=2.0, rotation=(0.5, 0.2, 0.0), angle=0.0)
+    add_camera(location=(0, 0, 5), ortho_scale=2.0)
+    return scene
+
+
+@pytest.mark.slow
+def test_fresnel_and_layer_weight_match_cycles(tmp_path):
+    _compare(tmp_path, _rim_scene, "fresnel and layer weight", 0.005, 0.03)

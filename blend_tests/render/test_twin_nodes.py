@@ -4,13 +4,15 @@ every Mix blend mode, Invert and Gamma on 10^4 random colours and factors."""
 import numpy as np
 
 from devkit.gpu_probe import probe, run_on_gpu
-from devkit.twin_checks import assert_matches, f32
+from devkit.twin_checks import assert_matches, f32, unit
 from lucent.core.material_ir import BLENDS, MATH_OPS
 from lucent.reference.nodes import (
     node_bright_contrast,
     node_clamp,
+    node_fresnel,
     node_gamma,
     node_invert,
+    node_layer_weight,
     node_map_range,
     node_math,
     node_mix_blend,
@@ -76,3 +78,33 @@ def test_value_nodes_match_their_twin():
     for k, clamp in ((0, True), (1, False)):
         expected = node_map_range(v[:, 0], v[:, 1], v[:, 2], np.float32(0.2), v[:, 3], clamp)
         assert_matches(f"map_range clamp={clamp}", out["map_range"][:, k], expected, groups=groups)
+
+
+def test_fresnel_and_layer_weight_match_their_twin():
+    rng = np.random.default_rng(33)
+    n = 10000
+    N = unit(rng.normal(size=(n, 3)))
+    V = unit(rng.normal(size=(n, 3)))
+    # Blend up to 0.95: beyond it Layer Weight's eta = 1 / (1 - blend) explodes and float32
+    # cancels in fresnel_dielectric_cos (Cycles' own float32 too: 1.5e-4 of the peak at 0.999).
+    p = np.stack(
+        [rng.uniform(1.0, 2.5, n), rng.uniform(0.0, 0.95, n), rng.integers(0, 2, n)], axis=1
+    )
+    p[:300, 1] = 0.5  # Layer Weight's linear case
+    x = {"N": f32(N), "V": f32(V), "p": f32(p)}
+    body = (
+        "bool back = p.z > 0.5;"
+        "result = vec4(node_fresnel(p.x, N.xyz, V.xyz, back), "
+        "node_layer_weight(p.y, N.xyz, V.xyz, back, false), "
+        "node_layer_weight(p.y, N.xyz, V.xyz, back, true), 0.0);"
+    )
+    out = run_on_gpu(lambda: probe(LIB, body, x))
+    q = x["p"].astype(np.float64)
+    back = q[:, 2] > 0.5
+    assert_matches("fresnel", out[:, 0], node_fresnel(q[:, 0], x["N"], x["V"], back))
+    assert_matches(
+        "layer weight fresnel", out[:, 1], node_layer_weight(q[:, 1], x["N"], x["V"], back, False)
+    )
+    assert_matches(
+        "layer weight facing", out[:, 2], node_layer_weight(q[:, 1], x["N"], x["V"], back, True)
+    )

@@ -93,3 +93,42 @@ float node_map_range(float value, float from_min, float from_max, float to_min, 
   }
   return result;
 }
+
+/* Cycles' fresnel_dielectric_cos (bsdf_util.h). */
+float fresnel_dielectric_cos(float cosi, float eta)
+{
+  float c = abs(cosi);
+  float g = eta * eta - 1.0 + c * c;
+  if (g <= 0.0) {
+    return 1.0; /* total internal reflection */
+  }
+  g = sqrt(g);
+  float A = (g - c) / (g + c);
+  float B = (c * (g + c) - 1.0) / (c * (g - c) + 1.0);
+  return 0.5 * A * A * (1.0 + B * B);
+}
+
+/* The Fresnel node (svm_fresnel.h): V towards the viewer, N the shading normal. */
+float node_fresnel(float ior, vec3 N, vec3 V, bool backfacing)
+{
+  float eta = max(ior, 1e-5);
+  eta = backfacing ? 1.0 / eta : eta;
+  return fresnel_dielectric_cos(dot(V, N), eta);
+}
+
+/* The Layer Weight node (svm_fresnel.h svm_node_layer_weight): Fresnel or Facing. */
+float node_layer_weight(float blend, vec3 N, vec3 V, bool backfacing, bool facing)
+{
+  if (!facing) {
+    float eta = max(1.0 - blend, 1e-5);
+    eta = backfacing ? eta : 1.0 / eta;
+    return fresnel_dielectric_cos(dot(V, N), eta);
+  }
+  float cosi = abs(dot(V, N));
+  if (blend != 0.5) {
+    blend = clamp(blend, 0.0, 1.0 - 1e-5);
+    blend = (blend < 0.5) ? 2.0 * blend : 0.5 / (1.0 - blend);
+    cosi = pow(cosi, blend);
+  }
+  return 1.0 - cosi;
+}

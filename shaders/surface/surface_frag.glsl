@@ -7,6 +7,12 @@ void main()
 #elif defined(LUCENT_HOLDOUT)
   out_color = vec4(0.0);
 #else
+#  ifdef LUCENT_GRAPH_GEOMETRY
+  /* Fresnel and Layer Weight nodes: the shading normal (the side the camera sees) and V. */
+  graph_backfacing = !gl_FrontFacing;
+  graph_N = gl_FrontFacing ? safe_normalize(v_normal) : -safe_normalize(v_normal);
+  graph_V = view_direction(v_world_position);
+#  endif
 #  ifdef LUCENT_BASE_COLOR_GRAPH
   vec3 albedo = material_base_color(); /* the node graph, generated (material_codegen.py) */
 #  else

@@ -11,9 +11,11 @@ from ..material_ir import (
     ColorRamp,
     CombineRGB,
     Const,
+    Fresnel,
     Gamma,
     ImageSample,
     Invert,
+    LayerWeight,
     MapRange,
     MathOp,
     Mix,
@@ -61,6 +63,15 @@ class _Writer:
             args = ", ".join(self.scalar(x) for x in values)
             clamp = "true" if expr.clamp else "false"
             return self.let("float", f"node_map_range({args}, {clamp})")
+        if isinstance(expr, Fresnel):
+            ior = self.scalar(expr.ior)
+            return self.let("float", f"node_fresnel({ior}, graph_N, graph_V, graph_backfacing)")
+        if isinstance(expr, LayerWeight):
+            blend, facing = self.scalar(expr.blend), "true" if expr.facing else "false"
+            return self.let(
+                "float",
+                f"node_layer_weight({blend}, graph_N, graph_V, graph_backfacing, {facing})",
+            )
         if isinstance(expr, ColorRamp) and expr.alpha:
             return self.let("float", f"{self._ramp(expr)}.a")
         raise ValueError(f"no scalar form for {type(expr).__name__}")
@@ -107,7 +118,7 @@ class _Writer:
         if isinstance(expr, ColorRamp):
             ramp = self._ramp(expr)
             return self.let("vec3", f"{ramp}.aaa" if expr.alpha else f"{ramp}.rgb")
-        if isinstance(expr, Channel | MathOp | ClampValue | MapRange):
+        if isinstance(expr, Channel | MathOp | ClampValue | MapRange | Fresnel | LayerWeight):
             value = self.scalar(expr)
             return self.let("vec3", f"vec3({value})")
         raise ValueError(f"no GLSL for {type(expr).__name__}")
