@@ -61,6 +61,12 @@ def _scene(engine):
 
 
 @pytest.mark.slow
+@pytest.mark.xfail(
+    bpy.app.version < (4, 5, 0),
+    reason="Lucent follows Cycles 4.5 and 5.0 (Strength in tangent space, the GGX bump "
+    "shadowing term); Blender 4.2's Cycles differs by 0.68 % mean on this scene",
+    strict=True,
+)
 def test_normal_maps_match_cycles(tmp_path):
     cycles, lucent, covered = render_against_cycles(_scene, tmp_path)
     flat = 0.7 * 3.0 * np.cos(0.6) * np.cos(0.3) / np.pi  # what an unmapped plane would show
