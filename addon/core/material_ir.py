@@ -132,6 +132,17 @@ class Gamma:
     gamma: object
 
 
+@dataclass(frozen=True)
+class HueSatVal:
+    """The Hue/Saturation/Value node."""
+
+    color: object
+    hue: object
+    saturation: object
+    value: object
+    factor: object
+
+
 def children(expr) -> list:
     """The sub-expressions of `expr` (its fields that are expressions)."""
     return [

@@ -134,3 +134,48 @@ def node_layer_weight(blend, N, V, backfacing, facing) -> np.ndarray:
     b = np.clip(blend, 0.0, 1.0 - 1e-5)
     exponent = np.where(b < 0.5, 2.0 * b, 0.5 / (1.0 - b))
     return 1.0 - np.where(blend != 0.5, np.power(cosi, exponent), cosi)
+
+
+def node_rgb_to_hsv(rgb) -> np.ndarray:
+    """Twin of node_rgb_to_hsv (Cycles' rgb_to_hsv)."""
+    rgb = np.asarray(rgb, np.float64)
+    cmax, cmin = rgb.max(axis=-1), rgb.min(axis=-1)
+    delta = cmax - cmin
+    s = np.where(cmax != 0.0, delta / np.where(cmax != 0.0, cmax, 1.0), 0.0)
+    c = (cmax[..., None] - rgb) / np.where(s != 0.0, delta, 1.0)[..., None]
+    r_max, g_max = rgb[..., 0] == cmax, rgb[..., 1] == cmax
+    h = np.where(
+        r_max,
+        c[..., 2] - c[..., 1],
+        np.where(g_max, 2.0 + c[..., 0] - c[..., 2], 4.0 + c[..., 1] - c[..., 0]),
+    )
+    h = h / 6.0
+    h = np.where(h < 0.0, h + 1.0, h)
+    return np.stack([np.where(s != 0.0, h, 0.0), s, cmax], axis=-1)
+
+
+def node_hsv_to_rgb(hsv) -> np.ndarray:
+    """Twin of node_hsv_to_rgb (Cycles' hsv_to_rgb)."""
+    hsv = np.asarray(hsv, np.float64)
+    h, s, v = hsv[..., 0], hsv[..., 1], hsv[..., 2]
+    h = np.where(h == 1.0, 0.0, h) * 6.0
+    i = np.floor(h)
+    f = h - i
+    p, q, t = v * (1.0 - s), v * (1.0 - s * f), v * (1.0 - s * (1.0 - f))
+    sectors = [(v, t, p), (q, v, p), (p, v, t), (p, q, v), (t, p, v)]
+    rgb = np.stack([v, p, q], axis=-1)
+    for k, sector in enumerate(sectors):
+        rgb = np.where((i == k)[..., None], np.stack(sector, axis=-1), rgb)
+    return np.where((s == 0.0)[..., None], v[..., None], rgb)
+
+
+def node_hue_sat_val(color, hue, saturation, value, factor) -> np.ndarray:
+    """Twin of node_hue_sat_val (Cycles' svm_node_hsv)."""
+    color = np.asarray(color, np.float64)
+    hsv = node_rgb_to_hsv(color)
+    turned = hsv[..., 0] + np.asarray(hue, np.float64) + 0.5
+    hsv[..., 0] = turned - np.trunc(turned)
+    hsv[..., 1] = np.clip(hsv[..., 1] * saturation, 0.0, 1.0)
+    hsv[..., 2] = hsv[..., 2] * value
+    t = np.asarray(factor, np.float64)[..., None]
+    return np.maximum(t * node_hsv_to_rgb(hsv) + (1.0 - t) * color, 0.0)

@@ -14,6 +14,7 @@ from ..core.material_ir import (
     Const,
     Fresnel,
     Gamma,
+    HueSatVal,
     ImageSample,
     Invert,
     LayerWeight,
@@ -113,6 +114,12 @@ class GraphReader:
         if node.type == "GAMMA":
             return Gamma(
                 self.color(node.inputs["Color"], groups), self.scalar(node.inputs["Gamma"], groups)
+            )
+        if node.type == "HUE_SAT":
+            return HueSatVal(
+                self.color(node.inputs["Color"], groups),
+                *(self.scalar(node.inputs[k], groups) for k in ("Hue", "Saturation", "Value")),
+                self.scalar(node.inputs["Fac"], groups),
             )
         self._unsupported.add(f"{node.bl_label or node.type} → {socket.name}")
         return _const(socket)

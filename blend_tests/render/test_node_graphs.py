@@ -246,3 +246,23 @@ def _rim_scene(engine):
 @pytest.mark.slow
 def test_fresnel_and_layer_weight_match_cycles(tmp_path):
     _compare(tmp_path, _rim_scene, "fresnel and layer weight", 0.005, 0.03)
+
+
+def _hsv_material():
+    """An 8-bit sRGB image through Hue/Saturation/Value (hue turned, saturation raised past
+    1 so it clamps, value lowered, factor 0.8) into Base Color."""
+    mat = node_material("HSV")
+    nodes, links = mat.node_tree.nodes, mat.node_tree.links
+    image = nodes.new("ShaderNodeTexImage")
+    image.image = _image("Hues", 7)
+    hsv = nodes.new("ShaderNodeHueSaturation")
+    for name, value in (("Hue", 0.62), ("Saturation", 1.8), ("Value", 0.9), ("Fac", 0.8)):
+        hsv.inputs[name].default_value = value
+    links.new(image.outputs["Color"], hsv.inputs["Color"])
+    links.new(hsv.outputs["Color"], nodes["Principled BSDF"].inputs["Base Color"])
+    return mat
+
+
+@pytest.mark.slow
+def test_hue_saturation_value_matches_cycles(tmp_path):
+    _compare(tmp_path, _plane_scene(_hsv_material), "hue/saturation/value", 0.003, 0.02)

@@ -1,5 +1,5 @@
 """shaders/surface/nodes.glsl on the GPU against its float64 twin (addon/reference/nodes.py):
-every Mix blend mode, Invert and Gamma on 10^4 random colours and factors."""
+every Mix blend mode, Invert, Gamma, Hue/Saturation/Value on 10^4 random colours and factors."""
 
 import numpy as np
 
@@ -11,6 +11,7 @@ from lucent.reference.nodes import (
     node_clamp,
     node_fresnel,
     node_gamma,
+    node_hue_sat_val,
     node_invert,
     node_layer_weight,
     node_map_range,
@@ -37,6 +38,7 @@ def test_colour_nodes_match_their_twin():
     for k, op in enumerate(MATH_OPS):
         bodies[f"math {op}"] = f"result = vec4(node_math({k}, a.r * 4.0 - 2.0, b.r * 4.0 - 2.0));"
     bodies["gamma"] = "result = vec4(node_gamma(a.rgb - 0.2, 0.5 + 2.0 * t.x), 0.0);"
+    bodies["hsv"] = "result = vec4(node_hue_sat_val(a.rgb, b.r, 2.0 * b.g, b.b, t.x), 0.0);"
     out = run_on_gpu(lambda: {k: probe(LIB, body, x) for k, body in bodies.items()})
     t = x["t"].astype(np.float64)
     for blend in BLENDS:
@@ -48,6 +50,9 @@ def test_colour_nodes_match_their_twin():
         assert_matches(f"math {op}", out[f"math {op}"][:, 0], node_math(op, a4, b4))
     gamma = node_gamma(x["a"].astype(np.float64) - np.float32(0.2), 0.5 + 2.0 * t)
     assert_matches("gamma", out["gamma"][:, :3], gamma)
+    b = x["b"].astype(np.float64)
+    hsv = node_hue_sat_val(x["a"], b[:, 0], np.float32(2.0) * b[:, 1], b[:, 2], t)
+    assert_matches("hue/saturation/value", out["hsv"][:, :3], hsv)
 
 
 def test_value_nodes_match_their_twin():

@@ -52,3 +52,26 @@ def test_map_range_and_clamp():
     assert node_map_range([0.5], [1.0], [1.0], [10.0], [20.0])[0] == 10.0
     assert node_clamp([0.5], [1.0], [0.0], True)[0] == 0.5
     assert node_clamp([0.5], [1.0], [0.0], False)[0] == 0.0
+
+
+def test_hue_saturation_value_against_colorsys():
+    import colorsys
+
+    from lucent.reference.nodes import node_hsv_to_rgb, node_hue_sat_val, node_rgb_to_hsv
+
+    rgb = np.random.default_rng(5).random((200, 3))
+    rgb[:5] = [[0.3, 0.3, 0.3], [0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]]  # grey, pure hues
+    expected = np.array([colorsys.rgb_to_hsv(*c) for c in rgb])
+    np.testing.assert_allclose(node_rgb_to_hsv(rgb), expected, atol=1e-12)
+    np.testing.assert_allclose(node_hsv_to_rgb(expected), rgb, atol=1e-12)
+    ones = np.ones(len(rgb))
+    # Blender's defaults (Hue 0.5, Saturation 1, Value 1) leave a colour as it is.
+    np.testing.assert_allclose(node_hue_sat_val(rgb, 0.5, 1.0, 1.0, ones), rgb, atol=1e-12)
+    # Hue 0.5 + 1/3 turns red into green; Saturation 0 gives the grey of the maximum.
+    red = np.array([[0.8, 0.0, 0.0]])
+    np.testing.assert_allclose(
+        node_hue_sat_val(red, 0.5 + 1 / 3, 1, 1, [1.0]), [[0, 0.8, 0]], atol=1e-9
+    )
+    np.testing.assert_allclose(node_hue_sat_val(red, 0.5, 0.0, 2.0, [1.0]), [[1.6, 1.6, 1.6]])
+    # Factor 0 keeps the input.
+    np.testing.assert_allclose(node_hue_sat_val(rgb, 0.1, 3.0, 0.2, 0 * ones), rgb)

@@ -132,3 +132,74 @@ float node_layer_weight(float blend, vec3 N, vec3 V, bool backfacing, bool facin
   }
   return 1.0 - cosi;
 }
+
+/* Cycles' rgb_to_hsv and hsv_to_rgb (util/color.h). */
+vec3 node_rgb_to_hsv(vec3 rgb)
+{
+  float cmax = max(rgb.r, max(rgb.g, rgb.b));
+  float cmin = min(rgb.r, min(rgb.g, rgb.b));
+  float cdelta = cmax - cmin;
+  float s = (cmax != 0.0) ? cdelta / cmax : 0.0;
+  float h = 0.0;
+  if (s != 0.0) {
+    vec3 c = (vec3(cmax) - rgb) / cdelta;
+    if (rgb.r == cmax) {
+      h = c.b - c.g;
+    }
+    else if (rgb.g == cmax) {
+      h = 2.0 + c.r - c.b;
+    }
+    else {
+      h = 4.0 + c.g - c.r;
+    }
+    h /= 6.0;
+    if (h < 0.0) {
+      h += 1.0;
+    }
+  }
+  return vec3(h, s, cmax);
+}
+
+vec3 node_hsv_to_rgb(vec3 hsv)
+{
+  float h = hsv.x, s = hsv.y, v = hsv.z;
+  if (s == 0.0) {
+    return vec3(v);
+  }
+  h = (h == 1.0) ? 0.0 : h;
+  h *= 6.0;
+  float i = floor(h);
+  float f = h - i;
+  float p = v * (1.0 - s);
+  float q = v * (1.0 - s * f);
+  float t = v * (1.0 - s * (1.0 - f));
+  if (i == 0.0) {
+    return vec3(v, t, p);
+  }
+  if (i == 1.0) {
+    return vec3(q, v, p);
+  }
+  if (i == 2.0) {
+    return vec3(p, v, t);
+  }
+  if (i == 3.0) {
+    return vec3(p, q, v);
+  }
+  if (i == 4.0) {
+    return vec3(t, p, v);
+  }
+  return vec3(v, p, q);
+}
+
+/* Hue/Saturation/Value (svm_hsv.h): the hue turned by (Hue - 0.5) with C's fmodf (the
+ * result keeps the sign of its argument), saturation clamped, negatives clamped at the end. */
+vec3 node_hue_sat_val(vec3 color, float hue, float saturation, float value, float factor)
+{
+  vec3 hsv = node_rgb_to_hsv(color);
+  float turned = hsv.x + hue + 0.5;
+  hsv.x = turned - trunc(turned);
+  hsv.y = clamp(hsv.y * saturation, 0.0, 1.0);
+  hsv.z *= value;
+  vec3 rgb = node_hsv_to_rgb(hsv);
+  return max(factor * rgb + (1.0 - factor) * color, vec3(0.0));
+}

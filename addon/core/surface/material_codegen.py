@@ -13,6 +13,7 @@ from ..material_ir import (
     Const,
     Fresnel,
     Gamma,
+    HueSatVal,
     ImageSample,
     Invert,
     LayerWeight,
@@ -105,6 +106,12 @@ class _Writer:
         if isinstance(expr, Gamma):
             g = self.scalar(expr.gamma)
             return self.let("vec3", f"node_gamma({self.color(expr.color)}, {g})")
+        if isinstance(expr, HueSatVal):
+            color = self.color(expr.color)
+            h, s, v, t = (
+                self.scalar(x) for x in (expr.hue, expr.saturation, expr.value, expr.factor)
+            )
+            return self.let("vec3", f"node_hue_sat_val({color}, {h}, {s}, {v}, {t})")
         if isinstance(expr, CombineRGB):
             r, g, b = (self.scalar(x) for x in (expr.r, expr.g, expr.b))
             return self.let("vec3", f"vec3({r}, {g}, {b})")
