@@ -103,6 +103,20 @@ class ColorRamp:
 
 
 @dataclass(frozen=True)
+class RGBCurves:
+    """RGB Curves as Cycles evaluates it: each channel of the colour, placed in the curves'
+    x range, read from a 256-entry RGB table of Blender's own evaluation (the combined curve,
+    then the channel's), extended linearly past the ends when the curves extrapolate."""
+
+    color: object
+    factor: object
+    table: tuple  # 256 RGB tuples over [min_x, max_x]
+    min_x: float
+    max_x: float
+    extrapolate: bool
+
+
+@dataclass(frozen=True)
 class Fresnel:
     """The Fresnel node (its Normal unlinked: the shading normal)."""
 

@@ -179,3 +179,21 @@ def node_hue_sat_val(color, hue, saturation, value, factor) -> np.ndarray:
     hsv[..., 2] = hsv[..., 2] * value
     t = np.asarray(factor, np.float64)[..., None]
     return np.maximum(t * node_hsv_to_rgb(hsv) + (1.0 - t) * color, 0.0)
+
+
+def node_rgb_curves(table, min_x, max_x, extrapolate, color, factor) -> np.ndarray:
+    """Twin of the generated RGB Curves code (Cycles' svm_node_curves over its table)."""
+    table = np.asarray(table, np.float64)
+    color = np.asarray(color, np.float64)
+    last = len(table) - 1
+    f = (color - min_x) / ((max_x - min_x) or 1.0)
+    curved = np.empty_like(color)
+    for k in range(3):
+        value = ramp_lookup(table, f[..., k])[..., k]
+        if extrapolate:
+            low = table[0, k] + (table[0, k] - table[1, k]) * -f[..., k] * last
+            high = table[last, k] + (table[last, k] - table[last - 1, k]) * (f[..., k] - 1) * last
+            value = np.where(f[..., k] < 0, low, np.where(f[..., k] > 1, high, value))
+        curved[..., k] = value
+    t = np.asarray(factor, np.float64)[..., None]
+    return (1.0 - t) * color + t * curved

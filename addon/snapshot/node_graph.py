@@ -21,6 +21,7 @@ from ..core.material_ir import (
     MapRange,
     MathOp,
     Mix,
+    RGBCurves,
 )
 from .image_cache import read_image
 
@@ -115,6 +116,8 @@ class GraphReader:
             return Gamma(
                 self.color(node.inputs["Color"], groups), self.scalar(node.inputs["Gamma"], groups)
             )
+        if node.type == "CURVE_RGB":
+            return self._curves(node, groups)
         if node.type == "HUE_SAT":
             return HueSatVal(
                 self.color(node.inputs["Color"], groups),
@@ -217,6 +220,27 @@ class GraphReader:
             table,
             ramp.interpolation == "CONSTANT",
             alpha=output.name == "Alpha",
+        )
+
+    def _curves(self, node, groups):
+        """Cycles' curvemapping_color_to_array: 256 samples over the x range of all four
+        curves, each channel's curve applied to the combined curve's value."""
+        mapping = node.mapping
+        mapping.initialize()
+        curves = mapping.curves
+        ends = [(c.points[0].location[0], c.points[-1].location[0]) for c in curves]
+        min_x, max_x = min(e[0] for e in ends), max(e[1] for e in ends)
+        table = []
+        for i in range(256):
+            combined = mapping.evaluate(curves[3], min_x + i / 255.0 * (max_x - min_x))
+            table.append(tuple(mapping.evaluate(curves[k], combined) for k in range(3)))
+        return RGBCurves(
+            self.color(node.inputs["Color"], groups),
+            self.scalar(node.inputs["Fac"], groups),
+            tuple(table),
+            float(min_x),
+            float(max_x),
+            mapping.extend == "EXTRAPOLATED",
         )
 
     def _mix(self, node, groups):

@@ -266,3 +266,40 @@ def _hsv_material():
 @pytest.mark.slow
 def test_hue_saturation_value_matches_cycles(tmp_path):
     _compare(tmp_path, _plane_scene(_hsv_material), "hue/saturation/value", 0.003, 0.02)
+
+
+def _curves_material(extend):
+    """An 8-bit image through RGB Curves: every curve's ends moved to x 0.1 and 0.6 (so the
+    image's darkest and brightest texels fall outside and `extend` decides), an S on the
+    combined curve, a lifted red, a lowered blue; factor 0.9."""
+    mat = node_material(f"Curves {extend}")
+    nodes, links = mat.node_tree.nodes, mat.node_tree.links
+    image = nodes.new("ShaderNodeTexImage")
+    image.image = _image("Curved", 8)
+    curves = nodes.new("ShaderNodeRGBCurve")
+    mapping = curves.mapping
+    mapping.extend = extend
+    for k, curve in enumerate(mapping.curves):
+        curve.points[0].location = (0.1, 0.05 * k)
+        curve.points[1].location = (0.6, 1.0 - 0.1 * k)
+    mapping.curves[3].points.new(0.25, 0.15)
+    mapping.curves[3].points.new(0.45, 0.85)
+    mapping.curves[0].points.new(0.3, 0.6)
+    mapping.curves[2].points.new(0.4, 0.2)
+    mapping.update()
+    curves.inputs["Fac"].default_value = 0.9
+    links.new(image.outputs["Color"], curves.inputs["Color"])
+    links.new(curves.outputs["Color"], nodes["Principled BSDF"].inputs["Base Color"])
+    return mat
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("extend", ["EXTRAPOLATED", "HORIZONTAL"])
+def test_rgb_curves_match_cycles(tmp_path, extend):
+    _compare(
+        tmp_path,
+        _plane_scene(lambda: _curves_material(extend)),
+        f"rgb curves {extend}",
+        0.003,
+        0.02,
+    )

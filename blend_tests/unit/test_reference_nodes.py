@@ -75,3 +75,21 @@ def test_hue_saturation_value_against_colorsys():
     np.testing.assert_allclose(node_hue_sat_val(red, 0.5, 0.0, 2.0, [1.0]), [[1.6, 1.6, 1.6]])
     # Factor 0 keeps the input.
     np.testing.assert_allclose(node_hue_sat_val(rgb, 0.1, 3.0, 0.2, 0 * ones), rgb)
+
+
+def test_rgb_curves_table_read_and_extrapolation():
+    from lucent.reference.nodes import node_rgb_curves
+
+    x = np.linspace(0.0, 1.0, 256)
+    table = np.stack([x, x**2, 1.0 - x], axis=1)  # identity, square, inverse
+    color = np.array([[0.5, 0.5, 0.25], [1.5, -0.5, 2.0]])
+    out = node_rgb_curves(table, 0.0, 1.0, False, color, [1.0, 1.0])
+    np.testing.assert_allclose(out[0], [0.5, 0.25, 0.75], atol=1e-5)
+    np.testing.assert_allclose(out[1], [1.0, 0.0, 0.0])  # held at the ends
+    out = node_rgb_curves(table, 0.0, 1.0, True, color, [1.0, 1.0])
+    np.testing.assert_allclose(out[1, [0, 2]], [1.5, -1.0])  # the end slopes carry on
+    # The range of the curves places the colour: x in [0, 2] halves the colour first.
+    np.testing.assert_allclose(
+        node_rgb_curves(table, 0.0, 2.0, False, color, [1.0, 1.0])[0, 0], 0.25
+    )
+    np.testing.assert_allclose(node_rgb_curves(table, 0.0, 1.0, True, color, [0.0, 0.0]), color)

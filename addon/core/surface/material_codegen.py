@@ -20,6 +20,7 @@ from ..material_ir import (
     MapRange,
     MathOp,
     Mix,
+    RGBCurves,
 )
 
 
@@ -106,6 +107,8 @@ class _Writer:
         if isinstance(expr, Gamma):
             g = self.scalar(expr.gamma)
             return self.let("vec3", f"node_gamma({self.color(expr.color)}, {g})")
+        if isinstance(expr, RGBCurves):
+            return self._curves(expr)
         if isinstance(expr, HueSatVal):
             color = self.color(expr.color)
             h, s, v, t = (
@@ -130,25 +133,56 @@ class _Writer:
             return self.let("vec3", f"vec3({value})")
         raise ValueError(f"no GLSL for {type(expr).__name__}")
 
-    def _ramp(self, expr: ColorRamp) -> str:
-        """Cycles' rgb_ramp_lookup over the ramp's table, a global constant array."""
-        table = f"{self.prefix}_ramp{len(self.globals)}"
-        entries = ", ".join(
-            f"vec4({', '.join(repr(float(c)) for c in rgba)})" for rgba in expr.table
-        )
+    def _table(self, glsl_type, rows) -> str:
+        """A global constant array of `rows` (tuples), named after this function."""
+        table = f"{self.prefix}_table{len(self.globals)}"
+        entries = ", ".join(f"{glsl_type}({', '.join(_float(c) for c in row)})" for row in rows)
         self.globals.append(
-            f"const vec4 {table}[{len(expr.table)}] = vec4[{len(expr.table)}]({entries});"
+            f"const {glsl_type} {table}[{len(rows)}] = {glsl_type}[{len(rows)}]({entries});"
         )
-        last = len(expr.table) - 1
-        f = self.let("float", f"clamp({self.scalar(expr.factor)}, 0.0, 1.0) * {float(last)}")
+        return table
+
+    def _lookup(self, glsl_type, table, last, factor, constant=False) -> str:
+        """Cycles' rgb_ramp_lookup: a table read linearly (or nearest) at `factor` in [0, 1]."""
+        f = self.let("float", f"clamp({factor}, 0.0, 1.0) * {float(last)}")
         i = self.let("int", f"clamp(int({f}), 0, {last})")
         t = self.let("float", f"{f} - float({i})")
-        if expr.constant:
-            return self.let("vec4", f"{table}[{i}]")
+        if constant:
+            return self.let(glsl_type, f"{table}[{i}]")
         return self.let(
-            "vec4",
+            glsl_type,
             f"({t} > 0.0) ? mix({table}[{i}], {table}[min({i} + 1, {last})], {t}) : {table}[{i}]",
         )
+
+    def _ramp(self, expr: ColorRamp) -> str:
+        """Cycles' rgb_ramp_lookup over the ramp's table, a global constant array."""
+        table = self._table("vec4", expr.table)
+        last = len(expr.table) - 1
+        return self._lookup("vec4", table, last, self.scalar(expr.factor), expr.constant)
+
+    def _curves(self, expr: RGBCurves) -> str:
+        """Cycles' svm_node_curves: channel k of the colour looked up in component k of the
+        table; past the ends, when extrapolating, the end segments' slopes carry on."""
+        table, last = self._table("vec3", expr.table), len(expr.table) - 1
+        color = self.color(expr.color)
+        span = (expr.max_x - expr.min_x) or 1.0  # all curves at one x: no NaN
+        channels = []
+        for k in range(3):
+            f = self.let("float", f"({color}[{k}] - {_float(expr.min_x)}) / {_float(span)}")
+            inside = self.let("vec3", self._lookup("vec3", table, last, f))
+            if expr.extrapolate:
+                low = f"{table}[0] + ({table}[0] - {table}[1]) * (-{f}) * {float(last)}"
+                high = (
+                    f"{table}[{last}] + ({table}[{last}] - {table}[{last - 1}])"
+                    f" * ({f} - 1.0) * {float(last)}"
+                )
+                inside = self.let(
+                    "vec3", f"({f} < 0.0) ? {low} : (({f} > 1.0) ? {high} : {inside})"
+                )
+            channels.append(f"{inside}[{k}]")
+        curved = self.let("vec3", f"vec3({', '.join(channels)})")
+        t = self.scalar(expr.factor)
+        return self.let("vec3", f"(1.0 - {t}) * {color} + {t} * {curved}")
 
 
 def color_function(name: str, expr) -> str:
