@@ -117,6 +117,18 @@ class RGBCurves:
 
 
 @dataclass(frozen=True)
+class FloatCurve:
+    """Float Curve as Cycles evaluates it: RGBCurves' rule on one value and one curve."""
+
+    value: object
+    factor: object
+    table: tuple  # 256 values over [min_x, max_x]
+    min_x: float
+    max_x: float
+    extrapolate: bool
+
+
+@dataclass(frozen=True)
 class Fresnel:
     """The Fresnel node (its Normal unlinked: the shading normal)."""
 

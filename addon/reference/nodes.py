@@ -181,19 +181,34 @@ def node_hue_sat_val(color, hue, saturation, value, factor) -> np.ndarray:
     return np.maximum(t * node_hsv_to_rgb(hsv) + (1.0 - t) * color, 0.0)
 
 
+def _curve_read(column, min_x, max_x, extrapolate, value) -> np.ndarray:
+    """Twin of material_codegen's _curve_read on one table column (256 values)."""
+    column = np.asarray(column, np.float64)
+    last = len(column) - 1
+    f = (np.asarray(value, np.float64) - min_x) / ((max_x - min_x) or 1.0)
+    inside = ramp_lookup(column[:, None], f)[..., 0]
+    if not extrapolate:
+        return inside
+    low = column[0] + (column[0] - column[1]) * -f * last
+    high = column[last] + (column[last] - column[last - 1]) * (f - 1.0) * last
+    return np.where(f < 0.0, low, np.where(f > 1.0, high, inside))
+
+
 def node_rgb_curves(table, min_x, max_x, extrapolate, color, factor) -> np.ndarray:
     """Twin of the generated RGB Curves code (Cycles' svm_node_curves over its table)."""
     table = np.asarray(table, np.float64)
     color = np.asarray(color, np.float64)
-    last = len(table) - 1
-    f = (color - min_x) / ((max_x - min_x) or 1.0)
-    curved = np.empty_like(color)
-    for k in range(3):
-        value = ramp_lookup(table, f[..., k])[..., k]
-        if extrapolate:
-            low = table[0, k] + (table[0, k] - table[1, k]) * -f[..., k] * last
-            high = table[last, k] + (table[last, k] - table[last - 1, k]) * (f[..., k] - 1) * last
-            value = np.where(f[..., k] < 0, low, np.where(f[..., k] > 1, high, value))
-        curved[..., k] = value
+    curved = np.stack(
+        [_curve_read(table[:, k], min_x, max_x, extrapolate, color[..., k]) for k in range(3)],
+        axis=-1,
+    )
     t = np.asarray(factor, np.float64)[..., None]
     return (1.0 - t) * color + t * curved
+
+
+def node_float_curve(table, min_x, max_x, extrapolate, value, factor) -> np.ndarray:
+    """Twin of the generated Float Curve code (Cycles' svm_node_curve)."""
+    table = np.asarray(table, np.float64).reshape(-1)
+    value = np.asarray(value, np.float64)
+    t = np.asarray(factor, np.float64)
+    return (1.0 - t) * value + t * _curve_read(table, min_x, max_x, extrapolate, value)

@@ -12,6 +12,7 @@ from ..core.material_ir import (
     ColorRamp,
     CombineRGB,
     Const,
+    FloatCurve,
     Fresnel,
     Gamma,
     HueSatVal,
@@ -157,6 +158,8 @@ class GraphReader:
                 )
             if node.type == "VALTORGB":
                 return self._ramp(node, output, groups)
+            if node.type == "CURVE_FLOAT":
+                return self._float_curve(node, groups)
             if node.type in ("FRESNEL", "LAYER_WEIGHT") and not node.inputs["Normal"].is_linked:
                 if node.type == "FRESNEL":
                     return Fresnel(self.scalar(node.inputs["IOR"], groups))
@@ -226,10 +229,8 @@ class GraphReader:
         """Cycles' curvemapping_color_to_array: 256 samples over the x range of all four
         curves, each channel's curve applied to the combined curve's value."""
         mapping = node.mapping
-        mapping.initialize()
+        min_x, max_x = _curves_range(mapping)
         curves = mapping.curves
-        ends = [(c.points[0].location[0], c.points[-1].location[0]) for c in curves]
-        min_x, max_x = min(e[0] for e in ends), max(e[1] for e in ends)
         table = []
         for i in range(256):
             combined = mapping.evaluate(curves[3], min_x + i / 255.0 * (max_x - min_x))
@@ -238,6 +239,23 @@ class GraphReader:
             self.color(node.inputs["Color"], groups),
             self.scalar(node.inputs["Fac"], groups),
             tuple(table),
+            float(min_x),
+            float(max_x),
+            mapping.extend == "EXTRAPOLATED",
+        )
+
+    def _float_curve(self, node, groups):
+        """Cycles' curvemap_float_to_array: 256 samples of the one curve over its x range."""
+        mapping = node.mapping
+        min_x, max_x = _curves_range(mapping)
+        curve = mapping.curves[0]
+        table = tuple(
+            (mapping.evaluate(curve, min_x + i / 255.0 * (max_x - min_x)),) for i in range(256)
+        )
+        return FloatCurve(
+            self.scalar(node.inputs["Value"], groups),
+            self.scalar(node.inputs["Factor"], groups),
+            table,
             float(min_x),
             float(max_x),
             mapping.extend == "EXTRAPOLATED",
@@ -264,6 +282,14 @@ class GraphReader:
             clamp_factor,
             clamp_result,
         )
+
+
+def _curves_range(mapping):
+    """The x range of all a curve mapping's curves (Cycles' curvemapping_minmax); the mapping
+    is initialised first, as Blender does before evaluating it."""
+    mapping.initialize()
+    ends = [(c.points[0].location[0], c.points[-1].location[0]) for c in mapping.curves]
+    return min(e[0] for e in ends), max(e[1] for e in ends)
 
 
 def _const(socket):

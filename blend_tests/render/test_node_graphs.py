@@ -293,13 +293,37 @@ def _curves_material(extend):
     return mat
 
 
+def _float_curve_material(extend):
+    """An image's red through a Float Curve (ends at x 0.1 and 0.6, a bump between; factor
+    0.85) into the red of a Combine Color that keeps the image's green and blue."""
+    mat = node_material(f"Float curve {extend}")
+    nodes, links = mat.node_tree.nodes, mat.node_tree.links
+    image = nodes.new("ShaderNodeTexImage")
+    image.image = _image("Curved value", 9)
+    split, join = nodes.new("ShaderNodeSeparateColor"), nodes.new("ShaderNodeCombineColor")
+    curve = nodes.new("ShaderNodeFloatCurve")
+    mapping = curve.mapping
+    mapping.extend = extend
+    mapping.curves[0].points[0].location = (0.1, 0.1)
+    mapping.curves[0].points[1].location = (0.6, 0.7)
+    mapping.curves[0].points.new(0.3, 0.9)
+    mapping.update()
+    curve.inputs["Factor"].default_value = 0.85
+    links.new(image.outputs["Color"], split.inputs[0])
+    links.new(split.outputs[0], curve.inputs["Value"])
+    links.new(curve.outputs[0], join.inputs[0])
+    links.new(split.outputs[1], join.inputs[1])
+    links.new(split.outputs[2], join.inputs[2])
+    links.new(join.outputs[0], nodes["Principled BSDF"].inputs["Base Color"])
+    return mat
+
+
+CURVE_MATERIALS = {"rgb curves": _curves_material, "float curve": _float_curve_material}
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("extend", ["EXTRAPOLATED", "HORIZONTAL"])
-def test_rgb_curves_match_cycles(tmp_path, extend):
-    _compare(
-        tmp_path,
-        _plane_scene(lambda: _curves_material(extend)),
-        f"rgb curves {extend}",
-        0.003,
-        0.02,
-    )
+@pytest.mark.parametrize("kind", sorted(CURVE_MATERIALS))
+def test_curves_match_cycles(tmp_path, kind, extend):
+    material = CURVE_MATERIALS[kind]
+    _compare(tmp_path, _plane_scene(lambda: material(extend)), f"{kind} {extend}", 0.003, 0.02)

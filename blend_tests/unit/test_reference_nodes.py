@@ -93,3 +93,25 @@ def test_rgb_curves_table_read_and_extrapolation():
         node_rgb_curves(table, 0.0, 2.0, False, color, [1.0, 1.0])[0, 0], 0.25
     )
     np.testing.assert_allclose(node_rgb_curves(table, 0.0, 1.0, True, color, [0.0, 0.0]), color)
+
+
+def test_float_curve_is_one_channel_of_the_rgb_rule():
+    from lucent.reference.nodes import node_float_curve, node_rgb_curves
+
+    x = np.linspace(0.0, 1.0, 256)
+    table = np.sqrt(x)
+    values = np.array([-0.3, 0.0, 0.09, 0.5, 1.0, 1.7])
+    for extrapolate in (False, True):
+        rgb = node_rgb_curves(
+            np.stack([table] * 3, 1),
+            -0.2,
+            1.2,
+            extrapolate,
+            np.stack([values] * 3, 1),
+            np.full(6, 0.7),
+        )
+        single = node_float_curve(table, -0.2, 1.2, extrapolate, values, np.full(6, 0.7))
+        np.testing.assert_allclose(single, rgb[:, 0])
+    np.testing.assert_allclose(
+        node_float_curve(table, 0.0, 1.0, False, [0.25], [1.0]), [0.5], atol=2e-3
+    )

@@ -18,6 +18,9 @@ void main()
 #  else
   vec3 albedo = material_block.base_color.rgb;
 #  endif
+#  ifdef LUCENT_PRINCIPLED
+  albedo = max(albedo, vec3(0.0)); /* Cycles' Principled (and the twin's prepare): negative is black */
+#  endif
 #  if defined(LUCENT_SHADING_GOURAUD) || defined(LUCENT_SHADING_FLAT)
   vec3 diffuse_light = v_diffuse_light;
   vec3 specular_light = v_specular_light;

@@ -11,6 +11,7 @@ from ..material_ir import (
     ColorRamp,
     CombineRGB,
     Const,
+    FloatCurve,
     Fresnel,
     Gamma,
     HueSatVal,
@@ -76,6 +77,12 @@ class _Writer:
             )
         if isinstance(expr, ColorRamp) and expr.alpha:
             return self.let("float", f"{self._ramp(expr)}.a")
+        if isinstance(expr, FloatCurve):
+            table = self._table("float", expr.table)
+            value = self.let("float", self.scalar(expr.value))
+            curved = self._curve_read("float", table, expr, value)
+            t = self.scalar(expr.factor)
+            return self.let("float", f"(1.0 - {t}) * {value} + {t} * {curved}")
         raise ValueError(f"no scalar form for {type(expr).__name__}")
 
     def _sample(self, expr: ImageSample) -> str:
@@ -128,7 +135,9 @@ class _Writer:
         if isinstance(expr, ColorRamp):
             ramp = self._ramp(expr)
             return self.let("vec3", f"{ramp}.aaa" if expr.alpha else f"{ramp}.rgb")
-        if isinstance(expr, Channel | MathOp | ClampValue | MapRange | Fresnel | LayerWeight):
+        if isinstance(
+            expr, Channel | MathOp | ClampValue | MapRange | Fresnel | LayerWeight | FloatCurve
+        ):
             value = self.scalar(expr)
             return self.let("vec3", f"vec3({value})")
         raise ValueError(f"no GLSL for {type(expr).__name__}")
@@ -160,26 +169,29 @@ class _Writer:
         last = len(expr.table) - 1
         return self._lookup("vec4", table, last, self.scalar(expr.factor), expr.constant)
 
-    def _curves(self, expr: RGBCurves) -> str:
-        """Cycles' svm_node_curves: channel k of the colour looked up in component k of the
-        table; past the ends, when extrapolating, the end segments' slopes carry on."""
-        table, last = self._table("vec3", expr.table), len(expr.table) - 1
-        color = self.color(expr.color)
+    def _curve_read(self, glsl_type, table, expr, value) -> str:
+        """Cycles' svm_node_curve(s) read: `value` placed in the curves' x range, looked up in
+        `table`; past the ends, when extrapolating, the end segments' slopes carry on."""
+        last = len(expr.table) - 1
         span = (expr.max_x - expr.min_x) or 1.0  # all curves at one x: no NaN
-        channels = []
-        for k in range(3):
-            f = self.let("float", f"({color}[{k}] - {_float(expr.min_x)}) / {_float(span)}")
-            inside = self.let("vec3", self._lookup("vec3", table, last, f))
-            if expr.extrapolate:
-                low = f"{table}[0] + ({table}[0] - {table}[1]) * (-{f}) * {float(last)}"
-                high = (
-                    f"{table}[{last}] + ({table}[{last}] - {table}[{last - 1}])"
-                    f" * ({f} - 1.0) * {float(last)}"
-                )
-                inside = self.let(
-                    "vec3", f"({f} < 0.0) ? {low} : (({f} > 1.0) ? {high} : {inside})"
-                )
-            channels.append(f"{inside}[{k}]")
+        f = self.let("float", f"({value} - {_float(expr.min_x)}) / {_float(span)}")
+        inside = self._lookup(glsl_type, table, last, f)
+        if not expr.extrapolate:
+            return inside
+        low = f"{table}[0] + ({table}[0] - {table}[1]) * (-{f}) * {float(last)}"
+        high = (
+            f"{table}[{last}] + ({table}[{last}] - {table}[{last - 1}])"
+            f" * ({f} - 1.0) * {float(last)}"
+        )
+        return self.let(glsl_type, f"({f} < 0.0) ? {low} : (({f} > 1.0) ? {high} : {inside})")
+
+    def _curves(self, expr: RGBCurves) -> str:
+        """Cycles' svm_node_curves: channel k of the colour read from component k."""
+        table = self._table("vec3", expr.table)
+        color = self.color(expr.color)
+        channels = [
+            f"{self._curve_read('vec3', table, expr, f'{color}[{k}]')}[{k}]" for k in range(3)
+        ]
         curved = self.let("vec3", f"vec3({', '.join(channels)})")
         t = self.scalar(expr.factor)
         return self.let("vec3", f"(1.0 - {t}) * {color} + {t} * {curved}")
