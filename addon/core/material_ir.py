@@ -42,6 +42,16 @@ MATH_OPS = ("ADD", "SUBTRACT", "MULTIPLY", "DIVIDE", "POWER", "MINIMUM", "MAXIMU
 
 
 @dataclass(frozen=True)
+class MixValue:
+    """The Mix node on floats: a (1 - t) + b t, the factor clamped when asked."""
+
+    factor: object
+    a: object
+    b: object
+    clamp_factor: bool = True
+
+
+@dataclass(frozen=True)
 class Channel:
     """One channel of a colour (Separate Color in RGB mode, the legacy Separate RGB)."""
 

@@ -22,6 +22,7 @@ from ..core.material_ir import (
     MapRange,
     MathOp,
     Mix,
+    MixValue,
     RGBCurves,
 )
 from .image_cache import read_image
@@ -158,6 +159,15 @@ class GraphReader:
                 )
             if node.type == "VALTORGB":
                 return self._ramp(node, output, groups)
+            if node.type == "MIX" and node.data_type == "FLOAT":
+                by_id = {s.identifier: s for s in node.inputs}
+                return MixValue(
+                    *(
+                        self.scalar(by_id[k], groups)
+                        for k in ("Factor_Float", "A_Float", "B_Float")
+                    ),
+                    node.clamp_factor,
+                )
             if node.type == "CURVE_FLOAT":
                 return self._float_curve(node, groups)
             if node.type in ("FRESNEL", "LAYER_WEIGHT") and not node.inputs["Normal"].is_linked:

@@ -327,3 +327,44 @@ CURVE_MATERIALS = {"rgb curves": _curves_material, "float curve": _float_curve_m
 def test_curves_match_cycles(tmp_path, kind, extend):
     material = CURVE_MATERIALS[kind]
     _compare(tmp_path, _plane_scene(lambda: material(extend)), f"{kind} {extend}", 0.003, 0.02)
+
+
+def _float_mix_material():
+    """Float Mix nodes into Combine Color: red mixes the image's red and green by its blue
+    (clamped factor), green mixes 0.2 and the red by 2 x blue - 0.5 (unclamped: it
+    extrapolates), blue from the image."""
+    mat = node_material("Float mix")
+    nodes, links = mat.node_tree.nodes, mat.node_tree.links
+    image = nodes.new("ShaderNodeTexImage")
+    image.image = _image("Mixed values", 10)
+    split, join = nodes.new("ShaderNodeSeparateColor"), nodes.new("ShaderNodeCombineColor")
+    links.new(image.outputs["Color"], split.inputs[0])
+    first, second = nodes.new("ShaderNodeMix"), nodes.new("ShaderNodeMix")
+    scale = nodes.new("ShaderNodeMath")
+    scale.operation, scale.use_clamp = "MULTIPLY", False
+    scale.inputs[1].default_value = 2.0
+    shift = nodes.new("ShaderNodeMath")
+    shift.operation = "SUBTRACT"
+    shift.inputs[1].default_value = 0.5
+    links.new(split.outputs[2], scale.inputs[0])
+    links.new(scale.outputs[0], shift.inputs[0])
+    for mix in (first, second):
+        mix.data_type = "FLOAT"
+    second.clamp_factor = False
+    by_id = [{s.identifier: s for s in mix.inputs} for mix in (first, second)]
+    links.new(split.outputs[2], by_id[0]["Factor_Float"])
+    links.new(split.outputs[0], by_id[0]["A_Float"])
+    links.new(split.outputs[1], by_id[0]["B_Float"])
+    links.new(shift.outputs[0], by_id[1]["Factor_Float"])
+    by_id[1]["A_Float"].default_value = 0.2
+    links.new(split.outputs[0], by_id[1]["B_Float"])
+    links.new(first.outputs[0], join.inputs[0])
+    links.new(second.outputs[0], join.inputs[1])
+    links.new(split.outputs[2], join.inputs[2])
+    links.new(join.outputs[0], nodes["Principled BSDF"].inputs["Base Color"])
+    return mat
+
+
+@pytest.mark.slow
+def test_float_mix_matches_cycles(tmp_path):
+    _compare(tmp_path, _plane_scene(_float_mix_material), "float mix", 0.003, 0.02)

@@ -21,6 +21,7 @@ from ..material_ir import (
     MapRange,
     MathOp,
     Mix,
+    MixValue,
     RGBCurves,
 )
 
@@ -77,6 +78,12 @@ class _Writer:
             )
         if isinstance(expr, ColorRamp) and expr.alpha:
             return self.let("float", f"{self._ramp(expr)}.a")
+        if isinstance(expr, MixValue):
+            t = self.let("float", self.scalar(expr.factor))
+            if expr.clamp_factor:
+                t = self.let("float", f"clamp({t}, 0.0, 1.0)")
+            a, b = self.scalar(expr.a), self.scalar(expr.b)
+            return self.let("float", f"{a} * (1.0 - {t}) + {b} * {t}")  # svm_node_mix_float
         if isinstance(expr, FloatCurve):
             table = self._table("float", expr.table)
             value = self.let("float", self.scalar(expr.value))
@@ -136,7 +143,15 @@ class _Writer:
             ramp = self._ramp(expr)
             return self.let("vec3", f"{ramp}.aaa" if expr.alpha else f"{ramp}.rgb")
         if isinstance(
-            expr, Channel | MathOp | ClampValue | MapRange | Fresnel | LayerWeight | FloatCurve
+            expr,
+            Channel
+            | MathOp
+            | ClampValue
+            | MapRange
+            | Fresnel
+            | LayerWeight
+            | FloatCurve
+            | MixValue,
         ):
             value = self.scalar(expr)
             return self.let("vec3", f"vec3({value})")
