@@ -38,7 +38,28 @@ class Mix:
 
 
 # Math node operations with a GLSL and a twin (others fall back to their socket's value).
-MATH_OPS = ("ADD", "SUBTRACT", "MULTIPLY", "DIVIDE", "POWER", "MINIMUM", "MAXIMUM")
+MATH_OPS = (
+    "ADD",
+    "SUBTRACT",
+    "MULTIPLY",
+    "DIVIDE",
+    "POWER",
+    "MINIMUM",
+    "MAXIMUM",
+    "ABSOLUTE",
+    "SQRT",
+    "FLOOR",
+    "CEIL",
+    "FRACT",
+    "MODULO",
+    "FLOORED_MODULO",
+    "LESS_THAN",
+    "GREATER_THAN",
+    "SINE",
+    "COSINE",
+    "ROUND",
+    "SIGN",
+)
 
 
 @dataclass(frozen=True)

@@ -62,7 +62,25 @@ def node_math(op, a, b) -> np.ndarray:
             return np.where((a < 0.0) & (b != np.floor(b)), 0.0, out)
     if name == "MINIMUM":
         return np.minimum(a, b)
-    return np.maximum(a, b)
+    if name == "MAXIMUM":
+        return np.maximum(a, b)
+    safe_b = np.where(b != 0.0, b, 1.0)
+    unary = {
+        "ABSOLUTE": lambda: np.abs(a),
+        "SQRT": lambda: np.sqrt(np.maximum(a, 0.0)),
+        "FLOOR": lambda: np.floor(a),
+        "CEIL": lambda: np.ceil(a),
+        "FRACT": lambda: a - np.floor(a),
+        "MODULO": lambda: np.where(b != 0.0, np.fmod(a, safe_b), 0.0),
+        "FLOORED_MODULO": lambda: np.where(b != 0.0, a - np.floor(a / safe_b) * safe_b, 0.0),
+        "LESS_THAN": lambda: (a < b).astype(np.float64),
+        "GREATER_THAN": lambda: (a > b).astype(np.float64),
+        "SINE": lambda: np.sin(a),
+        "COSINE": lambda: np.cos(a),
+        "ROUND": lambda: np.floor(a + 0.5),
+        "SIGN": lambda: np.sign(a),
+    }
+    return unary[name]()
 
 
 def node_bright_contrast(color, bright, contrast) -> np.ndarray:

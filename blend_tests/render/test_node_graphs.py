@@ -293,14 +293,23 @@ def _curves_material(extend):
     return mat
 
 
+def _channel_graph(name, seed):
+    """A material whose Base Color is a Combine Color and an 8-bit image split into its
+    channels: (material, nodes, links, the Separate Color, the Combine Color)."""
+    mat = node_material(name)
+    nodes, links = mat.node_tree.nodes, mat.node_tree.links
+    image = nodes.new("ShaderNodeTexImage")
+    image.image = _image(f"{name} image", seed)
+    split, join = nodes.new("ShaderNodeSeparateColor"), nodes.new("ShaderNodeCombineColor")
+    links.new(image.outputs["Color"], split.inputs[0])
+    links.new(join.outputs[0], nodes["Principled BSDF"].inputs["Base Color"])
+    return mat, nodes, links, split, join
+
+
 def _float_curve_material(extend):
     """An image's red through a Float Curve (ends at x 0.1 and 0.6, a bump between; factor
     0.85) into the red of a Combine Color that keeps the image's green and blue."""
-    mat = node_material(f"Float curve {extend}")
-    nodes, links = mat.node_tree.nodes, mat.node_tree.links
-    image = nodes.new("ShaderNodeTexImage")
-    image.image = _image("Curved value", 9)
-    split, join = nodes.new("ShaderNodeSeparateColor"), nodes.new("ShaderNodeCombineColor")
+    mat, nodes, links, split, join = _channel_graph(f"Float curve {extend}", 9)
     curve = nodes.new("ShaderNodeFloatCurve")
     mapping = curve.mapping
     mapping.extend = extend
@@ -309,12 +318,10 @@ def _float_curve_material(extend):
     mapping.curves[0].points.new(0.3, 0.9)
     mapping.update()
     curve.inputs["Factor"].default_value = 0.85
-    links.new(image.outputs["Color"], split.inputs[0])
     links.new(split.outputs[0], curve.inputs["Value"])
     links.new(curve.outputs[0], join.inputs[0])
     links.new(split.outputs[1], join.inputs[1])
     links.new(split.outputs[2], join.inputs[2])
-    links.new(join.outputs[0], nodes["Principled BSDF"].inputs["Base Color"])
     return mat
 
 
@@ -333,12 +340,7 @@ def _float_mix_material():
     """Float Mix nodes into Combine Color: red mixes the image's red and green by its blue
     (clamped factor), green mixes 0.2 and the red by 2 x blue - 0.5 (unclamped: it
     extrapolates), blue from the image."""
-    mat = node_material("Float mix")
-    nodes, links = mat.node_tree.nodes, mat.node_tree.links
-    image = nodes.new("ShaderNodeTexImage")
-    image.image = _image("Mixed values", 10)
-    split, join = nodes.new("ShaderNodeSeparateColor"), nodes.new("ShaderNodeCombineColor")
-    links.new(image.outputs["Color"], split.inputs[0])
+    mat, nodes, links, split, join = _channel_graph("Float mix", 10)
     first, second = nodes.new("ShaderNodeMix"), nodes.new("ShaderNodeMix")
     scale = nodes.new("ShaderNodeMath")
     scale.operation, scale.use_clamp = "MULTIPLY", False
@@ -361,10 +363,36 @@ def _float_mix_material():
     links.new(first.outputs[0], join.inputs[0])
     links.new(second.outputs[0], join.inputs[1])
     links.new(split.outputs[2], join.inputs[2])
-    links.new(join.outputs[0], nodes["Principled BSDF"].inputs["Base Color"])
     return mat
 
 
 @pytest.mark.slow
 def test_float_mix_matches_cycles(tmp_path):
     _compare(tmp_path, _plane_scene(_float_mix_material), "float mix", 0.003, 0.02)
+
+
+def _math_material():
+    """Math nodes on an image's channels into Combine Color: Square Root of the red, Sine of
+    three times the green, twice the Absolute of the blue less 0.5 (Floored Modulo 1 of it)."""
+    mat, nodes, links, split, join = _channel_graph("Math", 11)
+
+    def math(operation, a, b=0.0):
+        node = nodes.new("ShaderNodeMath")
+        node.operation = operation
+        for k, value in enumerate((a, b)):
+            if isinstance(value, float):
+                node.inputs[k].default_value = value
+            else:
+                links.new(value, node.inputs[k])
+        return node.outputs[0]
+
+    links.new(math("SQRT", split.outputs[0]), join.inputs[0])
+    links.new(math("SINE", math("MULTIPLY", split.outputs[1], 3.0)), join.inputs[1])
+    blue = math("MULTIPLY", math("ABSOLUTE", math("SUBTRACT", split.outputs[2], 0.5)), 2.0)
+    links.new(math("FLOORED_MODULO", blue, 1.0), join.inputs[2])
+    return mat
+
+
+@pytest.mark.slow
+def test_math_functions_match_cycles(tmp_path):
+    _compare(tmp_path, _plane_scene(_math_material), "math functions", 0.003, 0.02)

@@ -115,3 +115,21 @@ def test_float_curve_is_one_channel_of_the_rgb_rule():
     np.testing.assert_allclose(
         node_float_curve(table, 0.0, 1.0, False, [0.25], [1.0]), [0.5], atol=2e-3
     )
+
+
+def test_math_node_unary_and_modulo_as_cycles():
+    from lucent.reference.nodes import node_math
+
+    assert node_math("SQRT", [-4.0], [0.0])[0] == 0.0  # safe_sqrtf
+    assert node_math("MODULO", [-5.0], [3.0])[0] == -2.0  # fmodf: the sign of a
+    assert node_math("FLOORED_MODULO", [-5.0], [3.0])[0] == 1.0
+    assert (
+        node_math("MODULO", [5.0], [0.0])[0] == 0.0 == node_math("FLOORED_MODULO", [5.0], [0.0])[0]
+    )
+    assert node_math("SIGN", [0.0], [0.0])[0] == 0.0 and node_math("SIGN", [-3.0], [0.0])[0] == -1.0
+    assert node_math("ROUND", [-2.5], [0.0])[0] == -2.0  # floorf(a + 0.5)
+    assert node_math("FRACT", [-0.25], [0.0])[0] == 0.75
+    assert (
+        node_math("LESS_THAN", [1.0], [2.0])[0] == 1.0
+        and node_math("GREATER_THAN", [1.0], [2.0])[0] == 0.0
+    )

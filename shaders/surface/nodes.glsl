@@ -65,7 +65,46 @@ float node_math(int op, float a, float b)
   if (op == 5) {
     return min(a, b);
   }
-  return max(a, b);
+  if (op == 6) {
+    return max(a, b);
+  }
+  if (op == 7) {
+    return abs(a);
+  }
+  if (op == 8) {
+    return (a > 0.0) ? sqrt(a) : 0.0; /* safe_sqrtf */
+  }
+  if (op == 9) {
+    return floor(a);
+  }
+  if (op == 10) {
+    return ceil(a);
+  }
+  if (op == 11) {
+    return a - floor(a);
+  }
+  if (op == 12) { /* safe_modulo: C's fmodf, the sign of a */
+    return (b != 0.0) ? a - b * trunc(a / b) : 0.0;
+  }
+  if (op == 13) { /* safe_floored_modulo */
+    return (b != 0.0) ? a - floor(a / b) * b : 0.0;
+  }
+  if (op == 14) {
+    return (a < b) ? 1.0 : 0.0;
+  }
+  if (op == 15) {
+    return (a > b) ? 1.0 : 0.0;
+  }
+  if (op == 16) {
+    return sin(a);
+  }
+  if (op == 17) {
+    return cos(a);
+  }
+  if (op == 18) {
+    return floor(a + 0.5);
+  }
+  return (a == 0.0) ? 0.0 : sign(a); /* 19 SIGN: compatible_signf */
 }
 
 /* Bright/Contrast (svm_brightness.h). */
