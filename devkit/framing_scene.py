@@ -12,6 +12,7 @@ from .builders import (
     empty_scene,
     look_at_rotation,
 )
+from .image_masks import dilate, shift
 from .render_io import render_passes
 
 EEVEE_SAMPLES = 32
@@ -85,24 +86,6 @@ def render_alpha(engine, folder, case) -> np.ndarray:
 # -- silhouette metrics ----------------------------------------------------------------------
 
 
-def _shift(a, dy, dx, fill):
-    out = np.full_like(a, fill)
-    h, w = a.shape
-    out[max(-dy, 0) : h - max(dy, 0), max(-dx, 0) : w - max(dx, 0)] = a[
-        max(dy, 0) : h - max(-dy, 0), max(dx, 0) : w - max(-dx, 0)
-    ]
-    return out
-
-
-def _grow(mask, radius=1):
-    """mask grown by `radius` px (square neighbourhood)."""
-    out = mask.copy()
-    for dy in range(-radius, radius + 1):
-        for dx in range(-radius, radius + 1):
-            out |= _shift(mask, dy, dx, False)
-    return out
-
-
 def components(mask) -> np.ndarray:
     """4-connected components of a boolean mask: labels > 0, 0 outside."""
     big = mask.size + 1
@@ -110,7 +93,7 @@ def components(mask) -> np.ndarray:
     while True:
         low = labels
         for dy, dx in ((0, 1), (1, 0), (0, -1), (-1, 0)):
-            low = np.minimum(low, _shift(labels, dy, dx, big))
+            low = np.minimum(low, shift(labels, dy, dx, big))
         low = np.where(mask, low, big)
         if np.array_equal(low, labels):
             return np.where(mask, labels, 0)
@@ -121,7 +104,7 @@ def _boundary(mask) -> np.ndarray:
     """Pixels of mask with a 4-neighbour outside it (beyond the frame counts as inside)."""
     inside = mask.copy()
     for dy, dx in ((0, 1), (1, 0), (0, -1), (-1, 0)):
-        inside &= _shift(mask, dy, dx, True)
+        inside &= shift(mask, dy, dx, True)
     return mask & ~inside
 
 
@@ -137,7 +120,7 @@ def silhouette_metrics(test_alpha, reference_alpha, threshold=0.5) -> dict:
     """
     test, ref = test_alpha > threshold, reference_alpha > threshold
     assert ref.any() and (~ref).any(), "the reference silhouette is empty or fills the frame"
-    band = _grow(ref) & _grow(~ref)
+    band = dilate(ref, 1) & dilate(~ref, 1)
     differ = test ^ ref
     labels = components(ref)
     frame_edge = np.ones_like(ref)
@@ -152,10 +135,10 @@ def silhouette_metrics(test_alpha, reference_alpha, threshold=0.5) -> dict:
         shape = labels == label
         # Skip shapes the frame cuts, and thin ones: EEVEE's filter (radius 1.5 px) blurs a
         # feature narrower than itself, which moves its 0.5 alpha contour.
-        interior = shape & ~_grow(~shape, 2)
+        interior = shape & ~dilate(~shape, 2)
         if interior.sum() < 9 or (shape & frame_edge).any():
             continue
-        near = _grow(shape, 2)
+        near = dilate(shape, 2)
         matched = test & near
         if not matched.any():
             centroid_shift = displacement = float("inf")

@@ -81,9 +81,6 @@ class FrameGraph:
         if unused:
             raise GraphError(f"targets nobody uses: {sorted(unused)}")
 
-    def used_targets(self) -> set:
-        return {t for node in self.nodes for t in (*node.reads, *node.writes)}
-
     def describe(self) -> str:
         """One line for the stats: size, samples, passes by kind, draws."""
         counts = {}

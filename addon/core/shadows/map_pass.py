@@ -9,7 +9,7 @@ skipped (a material-only edit, or re-rendering a still, costs nothing).
 import gpu
 import numpy as np
 
-from ..blocks import SHADOW_CLEAR, SHADOW_PASS, pack_shadow_pass
+from ..blocks import SHADOW_CLEAR, SHADOW_PASS, gl_matrix, pack_shadow_pass
 from ..culling import visible_mask
 from ..errors import LucentError
 from ..gpu.layer_framebuffer import layer_framebuffer
@@ -118,8 +118,8 @@ class ShadowMapPass(GpuPass):
                 if not visible:
                     continue
                 gpu_mesh = self.renderer.meshes.get(mesh)
-                model = np.asarray(snapshot.instances[caster].matrix_world, np.float32)
-                shader.uniform_float("model_matrix", model.T.ravel().tolist())
+                model = gl_matrix(snapshot.instances[caster].matrix_world)
+                shader.uniform_float("model_matrix", model.tolist())
                 for _slot, batch, _count in gpu_mesh.batches:
                     batch.draw(shader)
                     ctx.draw_calls += 1

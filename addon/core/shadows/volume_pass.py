@@ -39,7 +39,7 @@ import gpu
 import numpy as np
 
 from ..aa_pattern import jitter_projection
-from ..blocks import pack_frame
+from ..blocks import gl_matrix, pack_frame
 from ..graph.gpu_passes import GpuPass
 from ..shader_sources import join_sources
 from ..surface.draws import depth_only, draw_surfaces
@@ -80,10 +80,6 @@ def choose_method(view_projection, volume: ShadowVolume, method: str = "AUTO") -
     if method != "AUTO":
         return method
     return "ZFAIL" if camera_inside_volume(view_projection, volume) else "ZPASS"
-
-
-def _gl_matrix(m) -> list:
-    return np.asarray(m, dtype=np.float32).T.ravel().tolist()
 
 
 def shader_info():
@@ -150,7 +146,7 @@ def render_scene_depth(size, view_projection, meshes, *, shaders=None, depth_tex
         gpu.state.blend_set("NONE")
         try:
             shader.bind()
-            shader.uniform_float("view_projection", _gl_matrix(view_projection))
+            shader.uniform_float("view_projection", gl_matrix(view_projection).tolist())
             shader.uniform_float("count_sign", 0.0)
             for mesh in meshes:
                 batch = mesh if isinstance(mesh, gpu.types.GPUBatch) else make_batch(*mesh)
@@ -213,7 +209,7 @@ def count_shadow_volume(
         gpu.state.blend_set("ADDITIVE_PREMULT")
         try:
             shader.bind()
-            shader.uniform_float("view_projection", _gl_matrix(view_projection))
+            shader.uniform_float("view_projection", gl_matrix(view_projection).tolist())
             for name, test, sign in (("ZPASS", "LESS", 1.0), ("ZFAIL", "GREATER", -1.0)):
                 if not groups[name]:
                     continue
