@@ -131,10 +131,14 @@ class GraphReader:
 
     def scalar(self, socket, groups=()):
         if not socket.is_linked:
-            return Const((float(socket.default_value),))
+            return _scalar(socket)
         found = self._source(socket, groups)
-        if found is not None and found[0] != "value":
-            node, output, _groups = found
+        if found is not None and found[0] == "value":  # an unlinked input of a group node
+            outer = found[1]
+            scalar_outer = outer is not None and not hasattr(outer.default_value, "__len__")
+            return _scalar(outer if scalar_outer else socket)
+        if found is not None:
+            node, output, groups = found  # the stack inside the groups the link came through
             if node.type == "TEX_IMAGE" and node.image is not None:
                 sample = self._image(node, output, groups)
                 if sample is not None:
@@ -184,7 +188,7 @@ class GraphReader:
                     node.use_clamp,
                 )
             self._unsupported.add(f"{node.bl_label or node.type} → {socket.name}")
-        return Const((float(socket.default_value),))
+        return _scalar(socket)
 
     def _image(self, node, output, groups):
         slot = self._slot(node.image)
@@ -300,6 +304,10 @@ def _curves_range(mapping):
     mapping.initialize()
     ends = [(c.points[0].location[0], c.points[-1].location[0]) for c in mapping.curves]
     return min(e[0] for e in ends), max(e[1] for e in ends)
+
+
+def _scalar(socket):
+    return Const((float(socket.default_value),))
 
 
 def _const(socket):

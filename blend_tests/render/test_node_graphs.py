@@ -396,3 +396,41 @@ def _math_material():
 @pytest.mark.slow
 def test_math_functions_match_cycles(tmp_path):
     _compare(tmp_path, _plane_scene(_math_material), "math functions", 0.003, 0.02)
+
+
+def _roughness_group():
+    """A node group computing Roughness inside: its float input times 0.7 (Math), plus 0.1."""
+    group = bpy.data.node_groups.new("Rough", "ShaderNodeTree")
+    group.interface.new_socket("Value", in_out="INPUT", socket_type="NodeSocketFloat")
+    group.interface.new_socket("Amount", in_out="INPUT", socket_type="NodeSocketFloat")
+    group.interface.new_socket("Value", in_out="OUTPUT", socket_type="NodeSocketFloat")
+    inp, out = group.nodes.new("NodeGroupInput"), group.nodes.new("NodeGroupOutput")
+    scale, offset = group.nodes.new("ShaderNodeMath"), group.nodes.new("ShaderNodeMath")
+    scale.operation = "MULTIPLY"
+    group.links.new(inp.outputs[0], scale.inputs[0])
+    group.links.new(inp.outputs[1], scale.inputs[1])
+    offset.inputs[1].default_value = 0.1
+    group.links.new(scale.outputs[0], offset.inputs[0])
+    group.links.new(offset.outputs[0], out.inputs[0])
+    return group
+
+
+def _grouped_roughness_material():
+    """Roughness from an image's green through a node group whose Math reads the Group Input
+    (one input linked, one left at the group node's own value 0.7)."""
+    mat, nodes, links, split, join = _channel_graph("Grouped roughness", 12)
+    group = nodes.new("ShaderNodeGroup")
+    group.node_tree = _roughness_group()
+    group.inputs[1].default_value = 0.7
+    links.new(split.outputs[1], group.inputs[0])
+    links.new(group.outputs[0], nodes["Principled BSDF"].inputs["Roughness"])
+    for k in range(3):
+        join.inputs[k].default_value = 0.6
+    return mat
+
+
+@pytest.mark.slow
+def test_scalar_graph_inside_a_group_matches_cycles(tmp_path):
+    point = ("POINT", {"energy": 40.0, "location": (0.3, -0.5, 1.2), "shadow_soft_size": 0.0})
+    build = _plane_scene(_grouped_roughness_material, point)
+    _compare(tmp_path, build, "grouped roughness", 0.005, 0.02, varied=False)

@@ -118,7 +118,8 @@ vec3 node_bright_contrast(vec3 color, float bright, float contrast)
 /* Clamp (svm_clamp.h): Range accepts the bounds in either order. */
 float node_clamp(float value, float low, float high, bool range_mode)
 {
-  return (range_mode && low > high) ? clamp(value, high, low) : clamp(value, low, high);
+  /* min(max()) as Cycles' clamp: GLSL's clamp is undefined when low > high (Min Max). */
+  return (range_mode && low > high) ? clamp(value, high, low) : min(max(value, low), high);
 }
 
 /* Map Range, Float, Linear (svm_map_range.h). */
