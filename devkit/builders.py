@@ -6,10 +6,20 @@ import bmesh
 import bpy
 import numpy as np
 
-from .load import load_lucent_core
 
-load_lucent_core()  # `lucent` importable (not registered): its canonical_order is shared
-from lucent.demo_scene import canonical_order  # noqa: E402, F401
+def canonical_order(bm):
+    """Sort a BMesh's vertices and faces by position: bmesh.ops builds them in an order that
+    changes between processes (its loops' order with it), and corner order changes the float
+    rounding of interpolation, so without this two runs of one script differ by ~1e-6.
+    The same as addon/demo_scene.py's: devkit also builds scenes where Lucent is the installed
+    extension (blend_tests/render/install_and_render.py), so it must not load the source tree."""
+    for seq, key in (
+        (bm.verts, lambda v: tuple(v.co)),
+        (bm.faces, lambda f: tuple(f.calc_center_median())),
+    ):
+        seq.index_update()
+        rank = {e.index: r for r, e in enumerate(sorted(seq, key=key))}
+        seq.sort(key=lambda e, rank=rank: rank[e.index])
 
 
 def eevee_engine() -> str:
