@@ -73,11 +73,14 @@ FRAME = Std140Block(
         Member("mat4", "view_projection_matrix"),
         Member("vec4", "camera_position", comment="w: 1 perspective, 0 orthographic"),
         Member("vec4", "camera_forward"),
+        Member(
+            "vec4", "sample_info", comment="x this AA sample, y the sample count (hashed alpha)"
+        ),
     ),
 )
 
 
-def pack_frame(camera, view_projection) -> np.ndarray:
+def pack_frame(camera, view_projection, sample=0, samples=1) -> np.ndarray:
     camera_to_world = np.linalg.inv(np.asarray(camera.view_matrix, dtype=np.float64))
     position = np.append(camera_to_world[:3, 3], 0.0 if camera.is_orthographic else 1.0)
     forward = np.append(-camera_to_world[:3, 2] / np.linalg.norm(camera_to_world[:3, 2]), 0.0)
@@ -87,6 +90,7 @@ def pack_frame(camera, view_projection) -> np.ndarray:
             "view_projection_matrix": gl_matrix(view_projection),
             "camera_position": position.astype(np.float32),
             "camera_forward": forward.astype(np.float32),
+            "sample_info": np.array([sample, samples, 0.0, 0.0], np.float32),
         }
     )
 

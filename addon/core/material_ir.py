@@ -25,6 +25,9 @@ class ImageSample:
     # A Mapping node (Point) on the UV: the first two rows of its 4 x 4 matrix (row-major),
     # applied to (u, v, 0, 1). None: the UV as it is.
     uv_rows: tuple | None = None
+    # The texels are premultiplied (TextureData.associated) and the node's Alpha output is
+    # linked: Cycles divides the filtered colour by the alpha again (NODE_IMAGE_ALPHA_UNASSOCIATE).
+    unassociate: bool = False
 
 
 @dataclass(frozen=True)
@@ -187,6 +190,19 @@ class Invert:
 class Gamma:
     color: object
     gamma: object
+
+
+# A colour linked into a float socket becomes its luminance, as Cycles converts it
+# (svm_node_convert CONVERT_CF: linear_rgb_to_gray, the film's rgb_to_y), with the luma
+# coefficients of Blender's OCIO config (datafiles/colormanagement/config.ocio, `luma:`).
+LUMA_COEFFICIENTS = (0.2126, 0.7152, 0.0722)
+
+
+@dataclass(frozen=True)
+class Luminance:
+    """A colour read by a float socket."""
+
+    color: object
 
 
 @dataclass(frozen=True)

@@ -51,6 +51,9 @@ class TextureData:
     pixels: np.ndarray | None = None  # (height, width, 4) float32
     texels8: np.ndarray | None = None  # (height, width, 4) uint8
     srgb: bool = False
+    # The colour premultiplied by alpha, as Cycles stores an 8-bit image (its Color output is
+    # unassociated again after filtering where the node's Alpha is linked).
+    associated: bool = False
 
     @property
     def nbytes_gpu(self) -> int:
@@ -109,6 +112,12 @@ class MaterialData:
     energy_normalized: bool = False
     per_vertex_half_vector: bool = False  # True: the thesis's interpolated Blinn-Phong H
     principled: PrincipledData | None = None  # set: Cycles' Principled BSDF, not the models
+    # The Principled Alpha (a scalar material_ir expression; None: opaque) and how it renders:
+    # "HASHED" (the material's Render Method Dithered) or "BLENDED".
+    alpha_graph: object = None
+    alpha_mode: str = "HASHED"
+    transparency_overlap: bool = True  # blended: False draws only the object's front layer
+    backface_culling: bool = False  # the material's Backface Culling (camera)
 
     @property
     def needs_face_normals(self) -> bool:

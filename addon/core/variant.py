@@ -34,6 +34,7 @@ SURFACE_FRAGMENT_LIBRARY = (
     "common/texture_sampling.glsl",
 )
 SHADOW_FILTERS = ("NONE", "PCF", "POISSON", "PCSS")
+ALPHA_MODES = (None, "HASHED", "BLENDED")
 
 
 @dataclass(frozen=True)
@@ -54,6 +55,11 @@ class SurfaceVariant:
     mask_lights: tuple = ()  # light index of each screen-space shadow mask, in sampler order
     light_kinds: tuple | None = None  # unrolled light list: each light's kind code
     principled: tuple | None = None  # Cycles' Principled BSDF with these lobes, not the models
+    # Principled Alpha < 1 somewhere: "HASHED" (Dithered: fragments dropped per AA sample) or
+    # "BLENDED" (drawn after the opaque surfaces, back to front, blended); the alpha graph is
+    # a scalar material_ir expression (a Const for an unlinked Alpha). None: opaque.
+    alpha: str | None = None
+    alpha_graph: object = None
 
     def __post_init__(self):
         if len(self.mask_lights) > MASK_LIGHTS_MAX:
@@ -64,6 +70,8 @@ class SurfaceVariant:
             )
         if self.shadow_filter is not None and self.shadow_filter not in SHADOW_FILTERS:
             raise ValueError(f"unknown shadow filter {self.shadow_filter!r}")
+        if (self.alpha is None) != (self.alpha_graph is None) or self.alpha not in ALPHA_MODES:
+            raise ValueError(f"alpha {self.alpha!r} needs an alpha graph (and only it)")
 
     # -- construction ---------------------------------------------------------------------
 
@@ -83,6 +91,8 @@ class SurfaceVariant:
                 roughness_graph=material.roughness_graph,
                 metallic_graph=material.metallic_graph,
                 normal_map=material.normal_texture is not None,
+                alpha=material.alpha_mode if material.alpha_graph is not None else None,
+                alpha_graph=material.alpha_graph,
             )
         return cls(
             diffuse=material.diffuse_model,
@@ -92,6 +102,18 @@ class SurfaceVariant:
             base_color_graph=material.base_color_graph,
             normal_map=material.normal_texture is not None,
         )
+
+    def for_depth(self, base: "SurfaceVariant") -> "SurfaceVariant | None":
+        """The depth-only variant `base` (DEPTH_ONLY, CAMERA_DEPTH) for this surface: with its
+        alpha where it is hashed, so the depth passes drop what its colour pass drops; None
+        where it writes no depth (blended, as EEVEE's blended surfaces). A hashed alpha that
+        reads the normal or view (Fresnel, Layer Weight) is written whole: the depth shader
+        has no view."""
+        if self.alpha == "BLENDED":
+            return None
+        if self.alpha == "HASHED" and not uses_geometry(self.alpha_graph):
+            return replace(base, alpha=self.alpha, alpha_graph=self.alpha_graph)
+        return base
 
     def with_shadows(self, shadow_filter, pcf_radius, mask_lights) -> "SurfaceVariant":
         if self.holdout:
@@ -132,6 +154,7 @@ class SurfaceVariant:
             self.emission_graph,
             self.roughness_graph,
             self.metallic_graph,
+            self.alpha_graph,
         )
 
     @property
@@ -148,12 +171,14 @@ class SurfaceVariant:
         return self.specular == "BLINN_PHONG" and "per_vertex_half_vector" in self.options
 
     def defines(self) -> dict:
+        alpha = {f"LUCENT_ALPHA_{self.alpha}": "1"} if self.alpha else {}
         if self.holdout:
             return {
                 "LUCENT_HOLDOUT": "1",
                 **({"LUCENT_CAMERA_DEPTH": "1"} if self.camera_depth else {}),
+                **alpha,
             }
-        d = {f"LUCENT_SHADING_{self.shading}": "1"}
+        d = {f"LUCENT_SHADING_{self.shading}": "1", **alpha}
         if self.principled is not None:
             d["LUCENT_PRINCIPLED"] = "1"
             d.update({f"LUCENT_PRINCIPLED_{lobe}": "1" for lobe in self.principled})
@@ -185,9 +210,17 @@ class SurfaceVariant:
 
     def library(self) -> list:
         """The shaders/ files before the generated code, in dependency order."""
+        hashed = ["common/alpha_hash.glsl"] if self.alpha == "HASHED" else []
         if self.holdout:
-            return ["common/guards.glsl"]
-        files = list(SURFACE_FRAGMENT_LIBRARY)
+            if self.alpha_graph is None:
+                return ["common/guards.glsl"]
+            return [
+                "common/guards.glsl",
+                "common/texture_sampling.glsl",
+                "surface/nodes.glsl",
+                *hashed,
+            ]
+        files = list(SURFACE_FRAGMENT_LIBRARY) + hashed
         if any(g is not None for g in self.graphs):
             files.append("surface/nodes.glsl")
         if self.normal_map:
@@ -261,9 +294,15 @@ class SurfaceVariant:
     def fragment_outputs(self) -> list:
         return [("FLOAT", "out_depth")] if self.camera_depth else [("VEC4", "out_color")]
 
+    def _alpha_glsl(self) -> str:
+        if self.alpha_graph is None:
+            return ""
+        function = scalar_function("material_alpha", self.alpha_graph)
+        return f"#ifdef GPU_FRAGMENT_SHADER\n{function}#endif\n"
+
     def generated_glsl(self) -> str:
         if self.holdout:
-            return ""
+            return self._alpha_glsl()
         diffuse = models.DIFFUSE_MODELS[self.diffuse]
         specular = models.SPECULAR_MODELS[self.specular]
         parts = [
@@ -309,6 +348,7 @@ class SurfaceVariant:
                 parts.append(f"#ifdef GPU_FRAGMENT_SHADER\n{scalar_function(name, graph)}#endif\n")
         if self.roughness_graph is not None:
             parts.append(_eavg_function())
+        parts.append(self._alpha_glsl())
         return "".join(parts)
 
     def generated_after_glsl(self) -> str:

@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from ..core.material_ir import BLENDS, MATH_OPS
+from ..core.material_ir import BLENDS, LUMA_COEFFICIENTS, MATH_OPS
 
 
 def _mix(a, b, t):
@@ -28,6 +28,11 @@ def node_mix_blend(blend, t, a, b) -> np.ndarray:
     if name == "DIFFERENCE":
         return _mix(a, np.abs(a - b), t)
     return _mix(a, b, t)
+
+
+def rgb_to_gray(color) -> np.ndarray:
+    """Twin of rgb_to_gray: a colour read by a float socket (Cycles' linear_rgb_to_gray)."""
+    return np.asarray(color, dtype=np.float64) @ np.asarray(LUMA_COEFFICIENTS)
 
 
 def node_invert(t, color) -> np.ndarray:

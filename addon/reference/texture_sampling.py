@@ -17,6 +17,16 @@ def srgb_to_linear(c) -> np.ndarray:
     return out
 
 
+def unassociate_alpha(c) -> np.ndarray:
+    """Twin of unassociate_alpha(vec4): the colour divided by an alpha other than 0 and 1."""
+    c = np.asarray(c, dtype=np.float64)
+    a = c[..., 3:4]
+    divide = (a != 0.0) & (a != 1.0)
+    out = c.copy()
+    out[..., :3] = np.where(divide, c[..., :3] / np.where(divide, a, 1.0), c[..., :3])
+    return out
+
+
 def texture_linear_repeat(pixels, uv, decode_srgb=False) -> np.ndarray:
     """Twin of texture_linear_repeat(sampler2D, vec2 uv) -> (..., channels).
 

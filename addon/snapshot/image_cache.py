@@ -25,12 +25,35 @@ def _read(image) -> np.ndarray:
     return pixels.reshape(height, width, 4)
 
 
+def associate_alpha(texels) -> np.ndarray:
+    """Cycles' premultiplication of 8-bit texels (BlenderImageLoader load_byte_pixels): each
+    colour byte times the alpha byte, divided by 255 in integers (truncated)."""
+    out = texels.copy()
+    alpha = texels[..., 3:4].astype(np.uint16)
+    out[..., :3] = (texels[..., :3].astype(np.uint16) * alpha // 255).astype(np.uint8)
+    return out
+
+
 def read_image(image, warnings) -> TextureData:
     space = image.colorspace_settings.name
     srgb = not image.is_float and space == "sRGB"
     if space not in (*LINEAR_SPACES, "sRGB"):
         warnings.append(f"image {image.name!r}: colour space {space!r} read as linear")
-    identity = (image.name_full, image.filepath, tuple(image.size), image.source, space)
+    # Cycles associates (premultiplies) the alpha of an 8-bit image unless it is data or its
+    # alpha is channel-packed or ignored (image_associate_alpha, blender/image.cpp).
+    associate = (
+        not image.is_float
+        and space != "Non-Color"
+        and image.alpha_mode not in ("CHANNEL_PACKED", "NONE")
+    )
+    identity = (
+        image.name_full,
+        image.filepath,
+        tuple(image.size),
+        image.source,
+        space,
+        associate,
+    )
     if not image.is_dirty and identity in _clean:
         return _clean[identity]
     pixels = _read(image)
@@ -40,7 +63,14 @@ def read_image(image, warnings) -> TextureData:
     else:
         # A byte image's floats are its bytes / 255: rounding gives the bytes back exactly.
         texels = np.rint(pixels * 255.0).astype(np.uint8)
-        data = TextureData(key=f"{image.name_full}:{checksum:08x}", texels8=texels, srgb=srgb)
+        if associate:
+            texels = associate_alpha(texels)
+        data = TextureData(
+            key=f"{image.name_full}:{checksum:08x}{':assoc' if associate else ''}",
+            texels8=texels,
+            srgb=srgb,
+            associated=associate,
+        )
     if not image.is_dirty:
         if len(_clean) >= _MAX_CLEAN:
             del _clean[next(iter(_clean))]

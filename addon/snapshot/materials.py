@@ -75,7 +75,7 @@ def _principled(material, node, warnings) -> PrincipledData:
     strength = _value(node, "Emission Strength", 0.0)
     values["emission"] = tuple(emission * strength)
     values["emission_strength"] = strength
-    graphs = ("Base Color", "Normal", "Emission Color", "Roughness", "Metallic")
+    graphs = ("Base Color", "Normal", "Emission Color", "Roughness", "Metallic", "Alpha")
     linked = [s.name for s in node.inputs if s.is_linked and s.name not in graphs]
     ignored = [n for n, d in _UNSUPPORTED_INPUTS.items() if abs(_value(node, n, d) - d) > 1e-6]
     if linked or ignored:
@@ -102,7 +102,15 @@ def _lucent_models(data, settings):
 
 
 def extract_material(material, textures, warnings) -> MaterialData:
-    data = MaterialData(key=material.name_full, base_color=tuple(material.diffuse_color))
+    data = MaterialData(
+        key=material.name_full,
+        base_color=tuple(material.diffuse_color),
+        alpha_mode="BLENDED"
+        if getattr(material, "surface_render_method", "DITHERED") == "BLENDED"
+        else "HASHED",
+        transparency_overlap=bool(getattr(material, "use_transparency_overlap", True)),
+        backface_culling=bool(material.use_backface_culling),
+    )
     tree = material.node_tree if getattr(material, "use_nodes", True) else None
     node = _surface_node(tree) if tree is not None else None
     settings = getattr(material, "lucent", None)
@@ -134,6 +142,9 @@ def extract_material(material, textures, warnings) -> MaterialData:
             graph = reader.scalar(scalar)
             if not isinstance(graph, Const):
                 setattr(data, field, graph)
+    alpha = node.inputs.get("Alpha")
+    if data.principled is not None and alpha is not None:
+        data.alpha_graph = _alpha_graph(reader.scalar(alpha))
     reader.finish()
     if len(reader.slots) > MATERIAL_TEXTURES_MAX:
         warnings.append(
@@ -142,10 +153,17 @@ def extract_material(material, textures, warnings) -> MaterialData:
         )
         data.base_color_graph = data.emission_graph = None
         data.roughness_graph = data.metallic_graph = None
+        if data.alpha_graph is not None:
+            data.alpha_graph = _alpha_graph(Const((float(alpha.default_value),)))
         return data
     data.texture_slots = tuple(reader.slots)
     data.uv_map = data.uv_map or _image_uv_map(socket)
     return data
+
+
+def _alpha_graph(graph):
+    """None for an opaque Alpha (a constant of 1 or more: Cycles clamps it to [0, 1])."""
+    return None if isinstance(graph, Const) and graph.value[0] >= 1.0 else graph
 
 
 def _image_uv_map(socket):

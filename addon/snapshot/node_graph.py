@@ -19,6 +19,7 @@ from ..core.material_ir import (
     ImageSample,
     Invert,
     LayerWeight,
+    Luminance,
     MapRange,
     MathOp,
     Mix,
@@ -54,7 +55,7 @@ class GraphReader:
         self.textures[texture.key] = texture
         if texture.key not in self.slots:
             self.slots.append(texture.key)
-        return self.slots.index(texture.key), texture.srgb
+        return self.slots.index(texture.key), texture
 
     def _source(self, socket, groups):
         """(node, output socket, group stack) feeding `socket`, through reroutes and groups."""
@@ -137,6 +138,8 @@ class GraphReader:
             outer = found[1]
             scalar_outer = outer is not None and not hasattr(outer.default_value, "__len__")
             return _scalar(outer if scalar_outer else socket)
+        if found is not None and found[1].type == "RGBA":
+            return Luminance(self.color(socket, groups))  # Cycles' colour-to-float conversion
         if found is not None:
             node, output, groups = found  # the stack inside the groups the link came through
             if node.type == "TEX_IMAGE" and node.image is not None:
@@ -194,7 +197,14 @@ class GraphReader:
         slot = self._slot(node.image)
         if slot is None:
             return None
-        return ImageSample(slot[0], slot[1], output.name == "Alpha", self._uv_rows(node, groups))
+        index, texture = slot
+        return ImageSample(
+            index,
+            texture.srgb,
+            output.name == "Alpha",
+            self._uv_rows(node, groups),
+            unassociate=texture.associated and node.outputs["Alpha"].is_linked,
+        )
 
     def _uv_rows(self, node, groups):
         """The UV transform in front of an Image Texture: none, a UV Map / Texture Coordinate

@@ -434,3 +434,26 @@ def test_scalar_graph_inside_a_group_matches_cycles(tmp_path):
     point = ("POINT", {"energy": 40.0, "location": (0.3, -0.5, 1.2), "shadow_soft_size": 0.0})
     build = _plane_scene(_grouped_roughness_material, point)
     _compare(tmp_path, build, "grouped roughness", 0.005, 0.02, varied=False)
+
+
+def _colour_into_float_material():
+    """Colours linked into float sockets (Cycles takes their luminance): an image's Color into
+    the red of a Combine Color and into Roughness, a Color Ramp's Color into the green."""
+    mat, nodes, links, split, join = _channel_graph("Colour to float", 11)
+    image = split.inputs[0].links[0].from_node
+    ramp = nodes.new("ShaderNodeValToRGB")
+    ramp.color_ramp.elements[0].color = (0.9, 0.1, 0.2, 1.0)
+    ramp.color_ramp.elements[1].color = (0.1, 0.3, 0.9, 1.0)
+    links.new(image.outputs["Color"], join.inputs[0])
+    links.new(split.outputs[1], ramp.inputs["Fac"])
+    links.new(ramp.outputs["Color"], join.inputs[1])
+    links.new(split.outputs[2], join.inputs[2])
+    links.new(image.outputs["Color"], nodes["Principled BSDF"].inputs["Roughness"])
+    return mat
+
+
+@pytest.mark.slow
+def test_colour_into_a_float_socket_is_its_luminance_as_in_cycles(tmp_path):
+    point = ("POINT", {"energy": 40.0, "location": (0.3, -0.5, 1.2), "shadow_soft_size": 0.0})
+    build = _plane_scene(_colour_into_float_material, point)
+    _compare(tmp_path, build, "colour into float", 0.005, 0.02)

@@ -1,5 +1,5 @@
 """shaders/surface/nodes.glsl on the GPU against its float64 twin (addon/reference/nodes.py):
-every Mix blend mode, Invert, Gamma, Hue/Saturation/Value on 10^4 random colours and factors."""
+every Mix blend mode, Invert, the colour-to-float luminance, Gamma, Hue/Saturation/Value on 10^4 random colours and factors."""
 
 import numpy as np
 
@@ -17,6 +17,7 @@ from lucent.reference.nodes import (
     node_map_range,
     node_math,
     node_mix_blend,
+    rgb_to_gray,
 )
 
 LIB = ("nodes.glsl",)
@@ -35,6 +36,7 @@ def test_colour_nodes_match_their_twin():
         for k, blend in enumerate(BLENDS)
     }
     bodies["invert"] = "result = vec4(node_invert(t.x, a.rgb), 0.0);"
+    bodies["gray"] = "result = vec4(rgb_to_gray(a.rgb));"
     for k, op in enumerate(MATH_OPS):
         bodies[f"math {op}"] = f"result = vec4(node_math({k}, a.r * 4.0 - 2.0, b.r * 4.0 - 2.0));"
     bodies["gamma"] = "result = vec4(node_gamma(a.rgb - 0.2, 0.5 + 2.0 * t.x), 0.0);"
@@ -44,6 +46,7 @@ def test_colour_nodes_match_their_twin():
     for blend in BLENDS:
         assert_matches(f"mix {blend}", out[blend][:, :3], node_mix_blend(blend, t, x["a"], x["b"]))
     assert_matches("invert", out["invert"][:, :3], node_invert(t, x["a"]))
+    assert_matches("rgb_to_gray", out["gray"][:, 0], rgb_to_gray(x["a"]))
     a4 = x["a"][:, 0].astype(np.float64) * np.float32(4.0) - np.float32(2.0)
     b4 = x["b"][:, 0].astype(np.float64) * np.float32(4.0) - np.float32(2.0)
     for op in MATH_OPS:

@@ -11,7 +11,7 @@ import numpy as np
 from devkit.gpu_probe import probe, run_on_gpu
 from devkit.twin_checks import assert_matches, f32
 from lucent.core.variant import SURFACE_FRAGMENT_LIBRARY
-from lucent.reference.texture_sampling import texture_linear_repeat
+from lucent.reference.texture_sampling import texture_linear_repeat, unassociate_alpha
 
 LIB = SURFACE_FRAGMENT_LIBRARY
 
@@ -87,3 +87,23 @@ def test_srgb_texels_are_decoded_after_filtering():
     assert_matches("texture_linear_repeat sRGB", out, twin)
     # At texel centres the value is the decoded code itself; alpha is not decoded.
     np.testing.assert_allclose(out[:256, 3], 0.5)
+
+
+def test_premultiplied_texels_are_unassociated_after_filtering():
+    """unassociate_alpha on filtered premultiplied texels (alpha 0, 1 and between)."""
+    rng = np.random.default_rng(14)
+    pixels = rng.uniform(0.0, 1.0, (5, 7, 4))
+    pixels[0, :, 3], pixels[1, :, 3] = 0.0, 1.0
+    pixels[..., :3] *= pixels[..., 3:]
+    pixels = f32(pixels)
+    uv = f32(rng.uniform(-1.0, 2.0, (6000, 2)))
+    out = run_on_gpu(
+        lambda: probe(
+            LIB,
+            "result = unassociate_alpha(texture_linear_repeat(image, uv.xy));",
+            {"uv": uv},
+            textures={"image": pixels},
+        )
+    )
+    twin = unassociate_alpha(texture_linear_repeat(pixels, uv))
+    assert_matches("unassociate_alpha", out, twin)

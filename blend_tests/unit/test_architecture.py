@@ -16,6 +16,7 @@ GPU_MODULES = {
     "graph/executor.py",
     "graph/targets.py",
     "surface/draws.py",
+    "surface/sample_camera.py",
     "surface/surface_shader.py",
 }
 BLENDER = {"bpy", "gpu", "gpu_extras", "bmesh", "mathutils"}

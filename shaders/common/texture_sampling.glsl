@@ -42,6 +42,13 @@ vec4 texture_linear_repeat(sampler2D tex, vec2 uv)
   return mix(mix(c00, c10, f.x), mix(c01, c11, f.x), f.y);
 }
 
+/* A premultiplied texel's colour divided by its alpha again (Cycles' svm_image_texture with
+ * NODE_IMAGE_ALPHA_UNASSOCIATE; an alpha of 0 or 1 is left as it is). */
+vec4 unassociate_alpha(vec4 c)
+{
+  return (c.a != 0.0 && c.a != 1.0) ? vec4(c.rgb / c.a, c.a) : c;
+}
+
 /* An 8-bit sRGB image as Cycles samples it (svm_image_texture with the image stored as sRGB
  * bytes, NODE_IMAGE_COMPRESS_AS_SRGB): the bytes are filtered, then the result decoded. */
 vec4 texture_srgb_linear_repeat(sampler2D tex, vec2 uv)

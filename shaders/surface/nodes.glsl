@@ -28,6 +28,13 @@ vec3 node_mix_blend(int blend, float t, vec3 a, vec3 b)
   return mix(a, b, t); /* MIX */
 }
 
+/* A colour linked into a float socket: its luminance (Cycles' linear_rgb_to_gray), with the
+ * luma of Blender's OCIO config (addon/core/material_ir.py LUMA_COEFFICIENTS). */
+float rgb_to_gray(vec3 color)
+{
+  return dot(color, vec3(0.2126, 0.7152, 0.0722));
+}
+
 vec3 node_invert(float t, vec3 color)
 {
   return mix(color, vec3(1.0) - color, t);

@@ -2,17 +2,22 @@
  * interpolated from the vertex stage), plus the world as constant ambient. */
 void main()
 {
+#ifdef LUCENT_GRAPH_GEOMETRY
+  /* Fresnel and Layer Weight nodes: the shading normal (the side the camera sees) and V. */
+  graph_backfacing = !gl_FrontFacing;
+  graph_N = gl_FrontFacing ? safe_normalize(v_normal) : -safe_normalize(v_normal);
+  graph_V = view_direction(v_world_position);
+#endif
+#ifdef LUCENT_ALPHA_HASHED
+  if (!alpha_hashed_keep(material_alpha())) {
+    discard;
+  }
+#endif
 #if defined(LUCENT_CAMERA_DEPTH)
   out_depth = v_depth; /* the Z pass: camera depth at pixel centres, no colour */
 #elif defined(LUCENT_HOLDOUT)
   out_color = vec4(0.0);
 #else
-#  ifdef LUCENT_GRAPH_GEOMETRY
-  /* Fresnel and Layer Weight nodes: the shading normal (the side the camera sees) and V. */
-  graph_backfacing = !gl_FrontFacing;
-  graph_N = gl_FrontFacing ? safe_normalize(v_normal) : -safe_normalize(v_normal);
-  graph_V = view_direction(v_world_position);
-#  endif
 #  ifdef LUCENT_BASE_COLOR_GRAPH
   vec3 albedo = material_base_color(); /* the node graph, generated (material_codegen.py) */
 #  else
@@ -64,7 +69,13 @@ void main()
 #  ifdef LUCENT_PRINCIPLED
   /* The layers above the base weigh its diffuse part (and the world's) by the view, and
    * the emission is radiance, dimmed by the coat (svm/closure.h). */
-  out_color = vec4(diffuse * principled_w.diffuse + specular_light + principled_w.emission, 1.0);
+#    ifdef LUCENT_ALPHA_BLENDED
+  /* Cycles' Principled: alpha clamped to [0, 1]; the blend state weighs the shade by it. */
+  float alpha = clamp(material_alpha(), 0.0, 1.0);
+#    else
+  float alpha = 1.0;
+#    endif
+  out_color = vec4(diffuse * principled_w.diffuse + specular_light + principled_w.emission, alpha);
 #  else
   vec3 specular = material_block.weights.y * material_block.specular_color.rgb * specular_light;
   out_color = vec4(diffuse + specular, 1.0);

@@ -5,11 +5,11 @@ light) are rejected in the shader."""
 
 import gpu
 
-from ..aa_pattern import jitter_projection
-from ..blocks import PLANAR_PASS, gl_matrix, pack_frame, pack_planar_pass
+from ..blocks import PLANAR_PASS, gl_matrix, pack_planar_pass
 from ..graph.gpu_passes import GpuPass
 from ..shader_sources import join_sources
 from ..surface.draws import depth_only, draw_surfaces
+from ..surface.sample_camera import sample_frame
 from ..variant import DEPTH_ONLY
 from .screen_masks import MASK_DEPTH, shadow_mask
 
@@ -40,17 +40,13 @@ class PlanarMaskPass(GpuPass):
     kind = "planar_shadow_mask"
 
     def execute(self, node, ctx):
-        camera, graph, planar, snapshot = ctx.camera, ctx.graph, ctx.frame.planar, ctx.snapshot
-        projection = jitter_projection(
-            camera.projection_matrix, node.offset, graph.width, graph.height
-        )
-        view_projection = projection @ camera.view_matrix
+        planar, snapshot = ctx.frame.planar, ctx.snapshot
+        view_projection, frame_ubo = sample_frame(ctx, node)
         receivers = [
             d
             for d in depth_only(self.renderer, ctx.draws, DEPTH_ONLY)
             if d.instance_index in planar.receivers
         ]
-        frame_ubo = gpu.types.GPUUniformBuf(pack_frame(camera, view_projection))
         shader = self.renderer.shaders.get(("planar_shadow",), planar_pass_info)
         casters = [
             (

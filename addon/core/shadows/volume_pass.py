@@ -38,11 +38,11 @@ Conventions the counting pass expects:
 import gpu
 import numpy as np
 
-from ..aa_pattern import jitter_projection
-from ..blocks import gl_matrix, pack_frame
+from ..blocks import gl_matrix
 from ..graph.gpu_passes import GpuPass
 from ..shader_sources import join_sources
 from ..surface.draws import depth_only, draw_surfaces
+from ..surface.sample_camera import sample_frame
 from ..variant import DEPTH_ONLY
 from .screen_masks import MASK_DEPTH, shadow_mask
 from .volume_geometry import ShadowVolume, camera_inside_volume
@@ -238,12 +238,11 @@ class VolumeMaskPass(GpuPass):
     kind = "shadow_volume_mask"
 
     def execute(self, node, ctx):
-        camera, graph, volumes = ctx.camera, ctx.graph, ctx.frame.volumes.volumes
-        projection = jitter_projection(
-            camera.projection_matrix, node.offset, graph.width, graph.height
+        volumes = ctx.frame.volumes.volumes
+        orthographic = ctx.camera.is_orthographic
+        view_projection, frame_ubo = sample_frame(
+            ctx, node, lambda projection: volume_projection(projection, orthographic)
         )
-        view_projection = volume_projection(projection, camera.is_orthographic) @ camera.view_matrix
-        frame_ubo = gpu.types.GPUUniformBuf(pack_frame(camera, view_projection))
         depth = ctx.texture(MASK_DEPTH)
         fb = ctx.framebuffer(depth=MASK_DEPTH)
         with fb.bind():

@@ -10,7 +10,7 @@ import gpu
 import numpy as np
 
 from ..blocks import gl_matrix, pack_material
-from ..variant import SurfaceVariant, mask_sampler
+from ..variant import DEPTH_ONLY, SurfaceVariant, mask_sampler
 from .material_codegen import texture_sampler
 from .surface_plan import DEFAULT_MATERIAL
 from .surface_shader import surface_info
@@ -29,6 +29,10 @@ class PreparedDraw:
     ggx_tables: tuple = ()  # (ggx_E, gen_schlick_ior_s) textures, for a roughness graph
     flip_winding: bool = False
     instance_index: int = -1
+    backface_culling: bool = False
+    # A blended surface without Transparency Overlap: its depth first (this DEPTH_ONLY shader,
+    # no colour), so only its front layer blends (EEVEE's prepass).
+    prepass_shader: object = None
 
 
 def surface_shader(renderer, variant: SurfaceVariant):
@@ -78,6 +82,10 @@ def prepare_draws(renderer, snapshot, draw_items) -> list:
                 ggx_tables=renderer.ggx_tables() if variant.roughness_graph is not None else (),
                 flip_winding=item.flip_winding,
                 instance_index=item.instance_index,
+                backface_culling=material.backface_culling,
+                prepass_shader=surface_shader(renderer, DEPTH_ONLY)
+                if variant.alpha == "BLENDED" and not material.transparency_overlap
+                else None,
             )
         )
     renderer.textures.keep_only(used_textures)
@@ -85,20 +93,26 @@ def prepare_draws(renderer, snapshot, draw_items) -> list:
 
 
 def depth_only(renderer, draws, variant: SurfaceVariant) -> list:
-    """The same draws with a depth-writing holdout variant (DEPTH_ONLY or CAMERA_DEPTH)."""
-    shader = surface_shader(renderer, variant)
-    return [
-        replace(
-            d,
-            shader=shader,
-            variant=variant,
-            material_ubo=None,
-            textures=(),
-            normal_texture=None,
-            ggx_tables=(),
+    """The draws that write depth, with a depth-writing holdout variant (DEPTH_ONLY or
+    CAMERA_DEPTH; a hashed alpha keeps its graph and images, SurfaceVariant.for_depth)."""
+    out = []
+    for d in draws:
+        own = d.variant.for_depth(variant)
+        if own is None:
+            continue
+        out.append(
+            replace(
+                d,
+                shader=surface_shader(renderer, own),
+                variant=own,
+                material_ubo=None,
+                textures=d.textures if own.alpha_graph is not None else (),
+                normal_texture=None,
+                ggx_tables=(),
+                prepass_shader=None,
+            )
         )
-        for d in draws
-    ]
+    return out
 
 
 def draw_surfaces(ctx, draws, frame_ubo, *, shadows=None, masks=()):
@@ -111,6 +125,11 @@ def draw_surfaces(ctx, draws, frame_ubo, *, shadows=None, masks=()):
         # Uniforms a variant compiles out (a holdout has no lights) must not be set.
         for draw in draws:
             shader, variant = draw.shader, draw.variant
+            gpu.state.front_facing_set(draw.flip_winding)
+            gpu.state.face_culling_set("BACK" if draw.backface_culling else "NONE")
+            if draw.prepass_shader is not None:
+                _depth_prepass(ctx, draw, frame_ubo)
+                current = None
             if shader is not current:
                 shader.bind()
                 shader.uniform_block("frame_block", frame_ubo)
@@ -133,10 +152,33 @@ def draw_surfaces(ctx, draws, frame_ubo, *, shadows=None, masks=()):
                 shader.uniform_sampler("principled_s_ior", draw.ggx_tables[1])
             if draw.normal_texture is not None:
                 shader.uniform_sampler("normal_texture", draw.normal_texture)
-            gpu.state.front_facing_set(draw.flip_winding)
+            if variant.alpha == "HASHED":
+                shader.uniform_int("alpha_seed", draw.instance_index)
+            blended = variant.alpha == "BLENDED"
+            gpu.state.blend_set("ALPHA" if blended else "NONE")
+            gpu.state.depth_mask_set(not blended)
             draw.batch.draw(shader)
             ctx.draw_calls += 1
     finally:
         gpu.state.front_facing_set(False)
+        gpu.state.face_culling_set("NONE")
+        gpu.state.blend_set("NONE")
         gpu.state.depth_test_set("NONE")
         gpu.state.depth_mask_set(False)
+
+
+def _depth_prepass(ctx, draw, frame_ubo):
+    """The depth of a blended draw, no colour: its own layers behind the front one fail the
+    depth test when it blends."""
+    prepass = draw.prepass_shader
+    prepass.bind()
+    prepass.uniform_block("frame_block", frame_ubo)
+    prepass.uniform_float("model_matrix", draw.model)
+    gpu.state.color_mask_set(False, False, False, False)
+    gpu.state.blend_set("NONE")
+    gpu.state.depth_mask_set(True)
+    try:
+        draw.batch.draw(prepass)
+        ctx.draw_calls += 1
+    finally:
+        gpu.state.color_mask_set(True, True, True, True)

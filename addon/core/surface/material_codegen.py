@@ -2,6 +2,8 @@
 `vec3 material_base_color()` and `vec3 material_emission_color()`, each a sequence of
 assignments over the library in shaders/surface/nodes.glsl. Pure Python."""
 
+from dataclasses import replace
+
 from ..material_ir import (
     BLENDS,
     MATH_OPS,
@@ -18,6 +20,7 @@ from ..material_ir import (
     ImageSample,
     Invert,
     LayerWeight,
+    Luminance,
     MapRange,
     MathOp,
     Mix,
@@ -40,6 +43,19 @@ class _Writer:
         self.globals = []  # constant tables (Color Ramps), declared before the function
         self.count = 0
         self.prefix = prefix
+        self._done = {}  # (kind, expression) -> its GLSL: a node feeding two sockets runs once
+
+    def scalar(self, expr) -> str:
+        return self._once("float", expr, self._scalar)
+
+    def color(self, expr) -> str:
+        return self._once("vec3", expr, self._color)
+
+    def _once(self, kind, expr, write) -> str:
+        key = (kind, expr)
+        if key not in self._done:
+            self._done[key] = write(expr)
+        return self._done[key]
 
     def let(self, glsl_type, expression) -> str:
         name = f"n{self.count}"
@@ -47,11 +63,13 @@ class _Writer:
         self.lines.append(f"  {glsl_type} {name} = {expression};")
         return name
 
-    def scalar(self, expr) -> str:
+    def _scalar(self, expr) -> str:
         if isinstance(expr, Const):
             return _float(expr.value[0])
         if isinstance(expr, ImageSample):
-            return f"{self._sample(expr)}.a" if expr.alpha else f"{self._sample(expr)}.r"
+            if not expr.alpha:
+                raise ValueError("an image's Color in a float socket is a Luminance")
+            return f"{self._sample(expr)}.a"
         if isinstance(expr, Channel):
             return self.let("float", f"{self.color(expr.color)}[{expr.index}]")
         if isinstance(expr, MathOp):
@@ -78,6 +96,8 @@ class _Writer:
             )
         if isinstance(expr, ColorRamp) and expr.alpha:
             return self.let("float", f"{self._ramp(expr)}.a")
+        if isinstance(expr, Luminance):
+            return self.let("float", f"rgb_to_gray({self.color(expr.color)})")
         if isinstance(expr, MixValue):
             t = self.let("float", self.scalar(expr.factor))
             if expr.clamp_factor:
@@ -93,15 +113,22 @@ class _Writer:
         raise ValueError(f"no scalar form for {type(expr).__name__}")
 
     def _sample(self, expr: ImageSample) -> str:
-        function = "texture_srgb_linear_repeat" if expr.srgb else "texture_linear_repeat"
+        """The texel lookup (vec4), once per image and UV whichever of its outputs is read."""
+        return self._once("vec4", replace(expr, alpha=False), self._write_sample)
+
+    def _write_sample(self, expr: ImageSample) -> str:
+        """Cycles' svm_image_texture: filtered, unassociated, then sRGB-decoded."""
         uv = "v_uv"
         if expr.uv_rows is not None:
             rows = [f"vec4({', '.join(_float(v) for v in row)})" for row in expr.uv_rows]
             point = "vec4(v_uv, 0.0, 1.0)"
             uv = self.let("vec2", f"vec2(dot({rows[0]}, {point}), dot({rows[1]}, {point}))")
-        return f"{function}({texture_sampler(expr.slot)}, {uv})"
+        texel = f"texture_linear_repeat({texture_sampler(expr.slot)}, {uv})"
+        if expr.unassociate:
+            texel = f"unassociate_alpha({texel})"
+        return self.let("vec4", f"srgb_to_linear({texel})" if expr.srgb else texel)
 
-    def color(self, expr) -> str:
+    def _color(self, expr) -> str:
         if isinstance(expr, Const):
             r, g, b = (list(expr.value) * 3)[:3] if len(expr.value) == 1 else expr.value[:3]
             return f"vec3({_float(r)}, {_float(g)}, {_float(b)})"
@@ -151,14 +178,19 @@ class _Writer:
             | Fresnel
             | LayerWeight
             | FloatCurve
-            | MixValue,
+            | MixValue
+            | Luminance,
         ):
             value = self.scalar(expr)
             return self.let("vec3", f"vec3({value})")
         raise ValueError(f"no GLSL for {type(expr).__name__}")
 
     def _table(self, glsl_type, rows) -> str:
-        """A global constant array of `rows` (tuples), named after this function."""
+        """A global constant array of `rows` (tuples), named after this function; one per
+        distinct table (a ramp's Color and Alpha share it)."""
+        return self._once(glsl_type + "[]", rows, lambda r: self._write_table(glsl_type, r))
+
+    def _write_table(self, glsl_type, rows) -> str:
         table = f"{self.prefix}_table{len(self.globals)}"
         entries = ", ".join(f"{glsl_type}({', '.join(_float(c) for c in row)})" for row in rows)
         self.globals.append(

@@ -4,11 +4,11 @@
 import gpu
 import numpy as np
 
-from ..aa_pattern import jitter_projection
 from ..blocks import pack_frame
 from ..graph.gpu_passes import GpuPass
 from ..variant import CAMERA_DEPTH
 from .draws import depth_only, draw_surfaces
+from .sample_camera import sample_frame
 from .surface_plan import SCENE_DEPTH, Z_PASS, sample_color
 
 BACKGROUND_DEPTH = 1.0e10  # what Cycles writes to the Z pass where no surface is hit
@@ -18,12 +18,7 @@ class SurfacePass(GpuPass):
     kind = "surface"
 
     def execute(self, node, ctx):
-        camera, graph = ctx.camera, ctx.graph
-        view_projection = (
-            jitter_projection(camera.projection_matrix, node.offset, graph.width, graph.height)
-            @ camera.view_matrix
-        )
-        frame_ubo = gpu.types.GPUUniformBuf(pack_frame(camera, view_projection))
+        _view_projection, frame_ubo = sample_frame(ctx, node)
         fb = ctx.framebuffer(depth=SCENE_DEPTH, colors=(sample_color(node.slot),))
         masks = [ctx.texture(name) for name in node.reads if name.startswith("shadow_mask")]
         with fb.bind():

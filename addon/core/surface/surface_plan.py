@@ -87,8 +87,8 @@ def front_to_back(indices, instances, meshes, view_matrix):
 
 
 def plan_draws(snapshot, seen, camera, variant_for):
-    """[DrawItem] of the seen instances, nearest first. `variant_for(index, material)`: the
-    draw's SurfaceVariant (shadows and lights included)."""
+    """[DrawItem] of the seen instances, nearest first, then the blended ones farthest first.
+    `variant_for(index, material)`: the draw's SurfaceVariant (shadows and lights included)."""
     instances = snapshot.instances
     meshes = [snapshot.meshes[i.mesh_key] for i in instances]
     draws = []
@@ -103,7 +103,9 @@ def plan_draws(snapshot, seen, camera, variant_for):
                 else variant_for(int(index), material or DEFAULT_MATERIAL)
             )
             draws.append(DrawItem(int(index), mesh.key, material_key, slot, variant, count, flip))
-    return draws
+    # Blended surfaces after the opaque ones, farthest first, as EEVEE sorts them (per object).
+    blended = [d for d in draws if d.variant.alpha == "BLENDED"]
+    return [d for d in draws if d.variant.alpha != "BLENDED"] + blended[::-1]
 
 
 # -- planning rules ---------------------------------------------------------------------------

@@ -28,6 +28,8 @@ def surface_info(variant: SurfaceVariant) -> gpu.types.GPUShaderCreateInfo:
     # Per draw: model and normal matrices (112 bytes, within the portable 128 of Vulkan).
     info.push_constant("MAT4", "model_matrix")
     info.push_constant("MAT3", "normal_matrix")
+    if variant.alpha == "HASHED":
+        info.push_constant("INT", "alpha_seed")  # the instance: decorrelates objects' hashes
     blocks = variant.uniform_blocks()
     # One typedef_source call: a second one replaces the first.
     info.typedef_source("".join(_TYPEDEFS[struct].typedef() for _b, struct, _n in blocks))

@@ -1,0 +1,96 @@
+"""Principled Alpha as Cycles composites it (a transparent closure of weight 1 - alpha): an
+8-bit texture's Alpha on a plane over an opaque one, under a sun that casts no shadow, with
+the material's Render Method Dithered (hashed, stratified over the AA samples) and Blended
+(sorted, blended), against Cycles (max bounces 0). And the depth passes drop what hashed
+alpha drops; a blended surface writes no depth."""
+
+import bpy
+import numpy as np
+import pytest
+
+from devkit.builders import (
+    add_camera,
+    add_light,
+    add_plane,
+    diffuse_material,
+    empty_scene,
+    node_material,
+)
+from devkit.comparison_scene import setup_cycles
+from devkit.render_io import render_passes
+
+SIZE = (48, 48)
+LUCENT_SAMPLES = 32
+CYCLES_SAMPLES = 256
+
+
+def _alpha_image():
+    image = bpy.data.images.new("AlphaTex", 4, 4, alpha=True)
+    rng = np.random.default_rng(41)
+    pixels = np.ones((4, 4, 4))
+    pixels[..., :3] = rng.uniform(0.2, 0.9, (4, 4, 3))
+    pixels[..., 3] = rng.uniform(0.1, 0.9, (4, 4))
+    image.pixels.foreach_set(pixels.astype(np.float32).ravel())
+    return image
+
+
+def _veil(method, overlap=True):
+    mat = node_material(f"Veil {method}")
+    nodes, links = mat.node_tree.nodes, mat.node_tree.links
+    bsdf = nodes["Principled BSDF"]
+    image = nodes.new("ShaderNodeTexImage")
+    image.image = _alpha_image()
+    links.new(image.outputs["Color"], bsdf.inputs["Base Color"])
+    links.new(image.outputs["Alpha"], bsdf.inputs["Alpha"])
+    mat.surface_render_method = method
+    mat.use_transparency_overlap = overlap
+    return mat
+
+
+def _build(engine, method):
+    scene = empty_scene(*SIZE, engine=engine)
+    add_plane(size=3.0, material=diffuse_material("Ground", (0.1, 0.5, 0.9)))
+    add_plane(size=1.6, location=(0.0, 0.0, 0.5), material=_veil(method))
+    sun = add_light("SUN", energy=2.0, rotation=(0.4, 0.2, 0.0), angle=0.0)
+    sun.data.use_shadow = False
+    add_camera(location=(0, 0, 5), ortho_scale=2.0)
+    return scene
+
+
+def _render(tmp_path, method):
+    cycles = setup_cycles(_build("CYCLES", method), CYCLES_SAMPLES)
+    reference = render_passes(cycles, tmp_path, "cycles")["Combined"][..., :3]
+    scene = _build("LUCENT", method)
+    scene.lucent.aa_samples = LUCENT_SAMPLES
+    scene.render.filter_size = 0.01  # pixel centres, as Cycles' 0.01 px Gaussian above
+    scene.view_layers[0].use_pass_z = True
+    passes = render_passes(scene, tmp_path, "lucent")
+    return reference, passes
+
+
+def _veil_pixels():
+    """Pixels well inside the 1.6 m veil (it covers 0.8 of the 2 m view): not its border."""
+    y, x = np.mgrid[0 : SIZE[1], 0 : SIZE[0]]
+    centre = (np.array(SIZE) - 1) / 2
+    half = 0.8 * SIZE[0] / 2 - 2
+    return (np.abs(x - centre[0]) < half) & (np.abs(y - centre[1]) < half)
+
+
+@pytest.mark.parametrize("method", ["DITHERED", "BLENDED"])
+def test_alpha_composites_as_in_cycles(tmp_path, method):
+    reference, passes = _render(tmp_path, method)
+    lucent = passes["Combined"][..., :3]
+    inside = _veil_pixels()
+    err = np.abs(lucent[inside] - reference[inside]) / reference[inside].mean()
+    bias = abs(lucent[inside].mean() - reference[inside].mean()) / reference[inside].mean()
+    print(f"alpha {method} vs Cycles: mean {100 * err.mean():.3f} %, bias {100 * bias:.3f} %")
+    # Hashed: 32 stratified samples leave at most 1/32 of the contrast per pixel; Cycles'
+    # 256 stochastic ones about 3 % (binomial). With alpha ignored: over 40 %.
+    assert err.mean() < (0.03 if method == "DITHERED" else 0.02) and bias < 0.01
+    depth = passes["Depth"]
+    z = (depth if depth.ndim == 2 else depth[..., 0])[inside]
+    if method == "BLENDED":
+        assert np.allclose(z, 5.0, atol=1e-3)  # the ground: a blended veil writes no depth
+    else:
+        assert np.isin(np.round(z, 3), (4.5, 5.0)).all()  # the veil where kept, else the ground
+        assert 0.1 < np.mean(np.isclose(z, 4.5, atol=1e-3)) < 0.9
