@@ -131,13 +131,16 @@ def visible_material_parameters(settings) -> list:
     return models.visible_parameters(settings.diffuse_model, settings.specular_model)
 
 
-class LUCENT_PT_material_models(LucentPanel, bpy.types.Panel):
-    bl_label = "Lucent Lighting Models"
+class MaterialPanel(LucentPanel):
     bl_context = "material"
 
     @classmethod
     def poll(cls, context):
         return super().poll(context) and context.material is not None
+
+
+class LUCENT_PT_material_models(MaterialPanel, bpy.types.Panel):
+    bl_label = "Lucent Lighting Models"
 
     def draw_header(self, context):
         self.layout.prop(context.material.lucent, "use_lucent_settings", text="")
@@ -154,6 +157,24 @@ class LUCENT_PT_material_models(LucentPanel, bpy.types.Panel):
             column.prop(settings, name)
 
 
+class LUCENT_PT_material_settings(MaterialPanel, bpy.types.Panel):
+    """The material settings Lucent reads (snapshot/materials.py), and only those."""
+
+    bl_label = "Settings"
+
+    def draw(self, context):
+        layout = self.layout
+        layout.use_property_split = True
+        material = context.material
+        column = layout.column(heading="Backface Culling")
+        column.prop(material, "use_backface_culling", text="Camera")
+        if hasattr(material, "surface_render_method"):
+            layout.prop(material, "surface_render_method", text="Render Method")
+            if material.surface_render_method == "BLENDED":
+                layout.prop(material, "use_transparency_overlap")
+        layout.prop(material, "use_transparent_shadow")
+
+
 CLASSES = (
     LUCENT_PT_sampling,
     LUCENT_PT_film,
@@ -161,6 +182,7 @@ CLASSES = (
     LUCENT_PT_light_shadow,
     LUCENT_PT_object_shadows,
     LUCENT_PT_material_models,
+    LUCENT_PT_material_settings,
 )
 
 

@@ -118,6 +118,7 @@ class MaterialData:
     alpha_mode: str = "HASHED"
     transparency_overlap: bool = True  # blended: False draws only the object's front layer
     backface_culling: bool = False  # the material's Backface Culling (camera)
+    transparent_shadow: bool = True  # its alpha lets light through shadow maps
 
     @property
     def needs_face_normals(self) -> bool:

@@ -78,6 +78,10 @@ class SurfaceVariant:
     @classmethod
     def for_material(cls, material) -> "SurfaceVariant":
         """Exactly the models and inputs `material` (a MaterialData) uses."""
+        alpha = {
+            "alpha": material.alpha_mode if material.alpha_graph is not None else None,
+            "alpha_graph": material.alpha_graph,
+        }
         if material.principled is not None:
             from ..reference.principled import principled_lobes
 
@@ -91,8 +95,7 @@ class SurfaceVariant:
                 roughness_graph=material.roughness_graph,
                 metallic_graph=material.metallic_graph,
                 normal_map=material.normal_texture is not None,
-                alpha=material.alpha_mode if material.alpha_graph is not None else None,
-                alpha_graph=material.alpha_graph,
+                **alpha,
             )
         return cls(
             diffuse=material.diffuse_model,
@@ -101,6 +104,7 @@ class SurfaceVariant:
             options=models.active_options(material),
             base_color_graph=material.base_color_graph,
             normal_map=material.normal_texture is not None,
+            **alpha,
         )
 
     def for_depth(self, base: "SurfaceVariant") -> "SurfaceVariant | None":

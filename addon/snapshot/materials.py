@@ -6,24 +6,14 @@ from dataclasses import replace
 import numpy as np
 
 from ..core.limits import MATERIAL_TEXTURES_MAX
-from ..core.material_ir import Const
+from ..core.material_ir import ClampValue, Const, MathOp
 from ..core.models import model_setting_names
 from ..core.scene_data import MaterialData, PrincipledData, TextureData
 from .image_cache import read_image
 from .node_graph import GraphReader
+from .surface_nodes import resolve_surface
 
 _COLOR_INPUTS = {"BSDF_PRINCIPLED": "Base Color", "BSDF_DIFFUSE": "Color"}
-
-
-def _surface_node(tree):
-    outputs = [n for n in tree.nodes if n.type == "OUTPUT_MATERIAL"]
-    active = [n for n in outputs if n.is_active_output] or outputs
-    if not active:
-        return None
-    surface = active[0].inputs.get("Surface")
-    if surface is None or not surface.is_linked:
-        return None
-    return surface.links[0].from_node
 
 
 def extract_image(image, warnings) -> TextureData | None:
@@ -110,19 +100,64 @@ def extract_material(material, textures, warnings) -> MaterialData:
         else "HASHED",
         transparency_overlap=bool(getattr(material, "use_transparency_overlap", True)),
         backface_culling=bool(material.use_backface_culling),
+        transparent_shadow=bool(getattr(material, "use_transparent_shadow", True)),
     )
     tree = material.node_tree if getattr(material, "use_nodes", True) else None
-    node = _surface_node(tree) if tree is not None else None
+    surface = resolve_surface(tree, material, warnings) if tree is not None else None
+    node = surface.node if surface is not None else None
     settings = getattr(material, "lucent", None)
-    if settings is not None and settings.use_lucent_settings:
+    uses_models = settings is not None and settings.use_lucent_settings
+    if uses_models:
         _lucent_models(data, settings)
     elif node is not None and node.type == "BSDF_PRINCIPLED":
         data.principled = _principled(material, node, warnings)
     if node is not None and node.type in _COLOR_INPUTS:
         _normal_map(data, material, node, textures, warnings)
-    if node is None or node.type not in _COLOR_INPUTS:
-        return data
     reader = GraphReader(material, textures, warnings)
+    if node is not None and node.type == "EMISSION" and not uses_models:
+        _emission_shader(data, node, reader)
+    elif node is None or node.type not in _COLOR_INPUTS:
+        return data
+    else:
+        _bsdf_graphs(data, node, reader)
+    alpha = node.inputs.get("Alpha") if data.principled is not None else None
+    data.alpha_graph = _alpha_graph(surface, alpha, reader)
+    reader.finish()
+    if len(reader.slots) > MATERIAL_TEXTURES_MAX:
+        warnings.append(
+            f"material {material.name!r}: {len(reader.slots)} images, at most "
+            f"{MATERIAL_TEXTURES_MAX}; using its unlinked colours"
+        )
+        data.base_color_graph = data.emission_graph = None
+        data.roughness_graph = data.metallic_graph = None
+        data.alpha_graph = _alpha_graph(surface, alpha, None)
+        return data
+    data.texture_slots = tuple(reader.slots)
+    if node.type in _COLOR_INPUTS:
+        data.uv_map = data.uv_map or _image_uv_map(node.inputs[_COLOR_INPUTS[node.type]])
+    return data
+
+
+def _emission_shader(data, node, reader):
+    """An Emission shader: radiance Color x Strength, as a Principled BSDF that reflects
+    nothing (black base, no specular), which Cycles' emission closure is."""
+    strength = float(node.inputs["Strength"].default_value)
+    color = reader.color(node.inputs["Color"])
+    constant = isinstance(color, Const)
+    emission = np.asarray(color.value[:3] if constant else (1.0, 1.0, 1.0)) * strength
+    data.base_color = (0.0, 0.0, 0.0, 1.0)
+    data.principled = PrincipledData(
+        base_color=(0.0, 0.0, 0.0),
+        specular_ior_level=0.0,
+        emission=tuple(emission),
+        emission_strength=strength,
+    )
+    if not constant:
+        data.emission_graph = color
+
+
+def _bsdf_graphs(data, node, reader):
+    """A Principled or Diffuse BSDF's colour and scalar inputs, from their graphs."""
     socket = node.inputs[_COLOR_INPUTS[node.type]]
     base = reader.color(socket)
     if isinstance(base, Const):
@@ -142,28 +177,34 @@ def extract_material(material, textures, warnings) -> MaterialData:
             graph = reader.scalar(scalar)
             if not isinstance(graph, Const):
                 setattr(data, field, graph)
-    alpha = node.inputs.get("Alpha")
-    if data.principled is not None and alpha is not None:
-        data.alpha_graph = _alpha_graph(reader.scalar(alpha))
-    reader.finish()
-    if len(reader.slots) > MATERIAL_TEXTURES_MAX:
-        warnings.append(
-            f"material {material.name!r}: {len(reader.slots)} images, at most "
-            f"{MATERIAL_TEXTURES_MAX}; using its unlinked colours"
-        )
-        data.base_color_graph = data.emission_graph = None
-        data.roughness_graph = data.metallic_graph = None
-        if data.alpha_graph is not None:
-            data.alpha_graph = _alpha_graph(Const((float(alpha.default_value),)))
-        return data
-    data.texture_slots = tuple(reader.slots)
-    data.uv_map = data.uv_map or _image_uv_map(socket)
-    return data
 
 
-def _alpha_graph(graph):
-    """None for an opaque Alpha (a constant of 1 or more: Cycles clamps it to [0, 1])."""
-    return None if isinstance(graph, Const) and graph.value[0] >= 1.0 else graph
+def _clamped(graph):
+    return ClampValue(graph, Const((0.0,)), Const((1.0,)))
+
+
+def _alpha_graph(surface, alpha, reader):
+    """The surface's coverage: the Principled Alpha times a Transparent mix's weight, each
+    clamped to [0, 1] as Cycles clamps them. None where it is 1 (opaque). `reader` None: the
+    unlinked values only (a material past the image limit)."""
+
+    def read(socket):
+        if reader is None or not socket.is_linked:
+            return Const((float(socket.default_value),))
+        return reader.scalar(socket)
+
+    parts = []
+    if alpha is not None:
+        parts.append(read(alpha))
+    if surface.coverage is not None:
+        fac = read(surface.coverage)
+        parts.append(fac if surface.transparent_first else MathOp("SUBTRACT", Const((1.0,)), fac))
+    parts = [p for p in parts if not (isinstance(p, Const) and p.value[0] >= 1.0)]
+    if not parts:
+        return None
+    if len(parts) == 1:
+        return parts[0]  # the shader clamps the alpha it reads
+    return MathOp("MULTIPLY", _clamped(parts[0]), _clamped(parts[1]))
 
 
 def _image_uv_map(socket):

@@ -34,33 +34,43 @@ def _alpha_image():
     return image
 
 
-def _veil(method, overlap=True):
+def _veil(method, overlap=True, mix_shader=False):
+    """The Principled BSDF with an image's Alpha; or (`mix_shader`) mixed by the image's Alpha
+    with a Transparent BSDF (the Transparent BSDF first, so Fac is the coverage)."""
     mat = node_material(f"Veil {method}")
     nodes, links = mat.node_tree.nodes, mat.node_tree.links
     bsdf = nodes["Principled BSDF"]
     image = nodes.new("ShaderNodeTexImage")
     image.image = _alpha_image()
     links.new(image.outputs["Color"], bsdf.inputs["Base Color"])
-    links.new(image.outputs["Alpha"], bsdf.inputs["Alpha"])
+    if mix_shader:
+        mix, transparent = nodes.new("ShaderNodeMixShader"), nodes.new("ShaderNodeBsdfTransparent")
+        links.new(image.outputs["Alpha"], mix.inputs["Fac"])
+        links.new(transparent.outputs[0], mix.inputs[1])
+        links.new(bsdf.outputs[0], mix.inputs[2])
+        links.new(mix.outputs[0], nodes["Material Output"].inputs["Surface"])
+    else:
+        links.new(image.outputs["Alpha"], bsdf.inputs["Alpha"])
     mat.surface_render_method = method
     mat.use_transparency_overlap = overlap
     return mat
 
 
-def _build(engine, method):
+def _build(engine, method, shadow=False):
     scene = empty_scene(*SIZE, engine=engine)
     add_plane(size=3.0, material=diffuse_material("Ground", (0.1, 0.5, 0.9)))
-    add_plane(size=1.6, location=(0.0, 0.0, 0.5), material=_veil(method))
+    veil = _veil(method.removesuffix(" MIX"), mix_shader=method.endswith(" MIX"))
+    add_plane(size=1.6, location=(0.0, 0.0, 0.5), material=veil)
     sun = add_light("SUN", energy=2.0, rotation=(0.4, 0.2, 0.0), angle=0.0)
-    sun.data.use_shadow = False
+    sun.data.use_shadow = shadow
     add_camera(location=(0, 0, 5), ortho_scale=2.0)
     return scene
 
 
-def _render(tmp_path, method):
-    cycles = setup_cycles(_build("CYCLES", method), CYCLES_SAMPLES)
+def _render(tmp_path, method, shadow=False):
+    cycles = setup_cycles(_build("CYCLES", method, shadow), CYCLES_SAMPLES)
     reference = render_passes(cycles, tmp_path, "cycles")["Combined"][..., :3]
-    scene = _build("LUCENT", method)
+    scene = _build("LUCENT", method, shadow)
     scene.lucent.aa_samples = LUCENT_SAMPLES
     scene.render.filter_size = 0.01  # pixel centres, as Cycles' 0.01 px Gaussian above
     scene.view_layers[0].use_pass_z = True
@@ -76,7 +86,7 @@ def _veil_pixels():
     return (np.abs(x - centre[0]) < half) & (np.abs(y - centre[1]) < half)
 
 
-@pytest.mark.parametrize("method", ["DITHERED", "BLENDED"])
+@pytest.mark.parametrize("method", ["DITHERED", "BLENDED", "DITHERED MIX"])
 def test_alpha_composites_as_in_cycles(tmp_path, method):
     reference, passes = _render(tmp_path, method)
     lucent = passes["Combined"][..., :3]
@@ -86,7 +96,7 @@ def test_alpha_composites_as_in_cycles(tmp_path, method):
     print(f"alpha {method} vs Cycles: mean {100 * err.mean():.3f} %, bias {100 * bias:.3f} %")
     # Hashed: 32 stratified samples leave at most 1/32 of the contrast per pixel; Cycles'
     # 256 stochastic ones about 3 % (binomial). With alpha ignored: over 40 %.
-    assert err.mean() < (0.03 if method == "DITHERED" else 0.02) and bias < 0.01
+    assert err.mean() < (0.03 if method.startswith("DITHERED") else 0.02) and bias < 0.01
     depth = passes["Depth"]
     z = (depth if depth.ndim == 2 else depth[..., 0])[inside]
     if method == "BLENDED":
@@ -94,3 +104,67 @@ def test_alpha_composites_as_in_cycles(tmp_path, method):
     else:
         assert np.isin(np.round(z, 3), (4.5, 5.0)).all()  # the veil where kept, else the ground
         assert 0.1 < np.mean(np.isclose(z, 4.5, atol=1e-3)) < 0.9
+
+
+@pytest.mark.slow
+def test_transparent_shadows_match_cycles(tmp_path):
+    """The veil's shadow on the ground lets 1 - alpha of the sun through, as in Cycles: the
+    shadow map holds a dithered fraction alpha of the veil's texels, which PCF averages. The
+    rest is the shadow map's edge against Cycles' exact one (opaque shadows: 28.8 %)."""
+    reference, passes = _render(tmp_path, "DITHERED", shadow=True)
+    lucent = passes["Combined"][..., :3]
+    inside = np.zeros(SIZE[::-1], bool)
+    inside[2:-2, 2:-2] = True
+    err = np.abs(lucent[inside] - reference[inside]) / reference[inside].mean()
+    bias = abs(lucent[inside].mean() - reference[inside].mean()) / reference[inside].mean()
+    print(f"transparent shadow vs Cycles: mean {100 * err.mean():.3f} %, bias {100 * bias:.3f} %")
+    assert err.mean() < 0.05 and bias < 0.01
+
+
+def test_backface_culling_hides_the_back_of_a_surface(scene, tmp_path):
+    """A plane seen from behind: drawn without the material's Backface Culling, the world's
+    colour with it (as EEVEE)."""
+    from devkit.builders import set_world_color
+
+    set_world_color(scene, (0.2, 0.3, 0.4), 1.0)
+    mat = diffuse_material("Culled", (0.8, 0.8, 0.8))
+    plane = add_plane(size=4.0, material=mat)
+    plane.rotation_euler = (3.14159265, 0.0, 0.0)  # its front faces away from the camera
+    add_light("SUN", energy=2.0, rotation=(0.3, 0.0, 0.0), angle=0.0)
+    add_camera(location=(0, 0, 5), ortho_scale=2.0)
+    seen = render_passes(scene, tmp_path, "drawn")["Combined"][..., :3]
+    mat.use_backface_culling = True
+    culled = render_passes(scene, tmp_path, "culled")["Combined"][..., :3]
+    world = np.array([0.2, 0.3, 0.4], np.float32)
+    assert np.abs(seen - world).max() > 0.1
+    np.testing.assert_allclose(culled, np.broadcast_to(world, culled.shape), atol=1e-6)
+
+
+class _Recorder:
+    """A panel layout that records the properties drawn."""
+
+    def __init__(self, drawn):
+        self.drawn = drawn
+        self.use_property_split = False
+
+    def prop(self, owner, name, **_kw):
+        assert hasattr(owner, name), name
+        self.drawn.append(name)
+
+    def column(self, **_kw):
+        return self
+
+
+def test_the_material_settings_lucent_reads_are_drawn_for_lucent():
+    from types import SimpleNamespace
+
+    import lucent.ui as ui
+
+    panel = ui.LUCENT_PT_material_settings
+    assert "LUCENT" in panel.COMPAT_ENGINES and panel.bl_context == "material"
+    material = bpy.data.materials.new("Panel")
+    material.surface_render_method = "BLENDED"
+    drawn = []
+    panel.draw(SimpleNamespace(layout=_Recorder(drawn)), SimpleNamespace(material=material))
+    read = {"use_backface_culling", "surface_render_method", "use_transparency_overlap"}
+    assert read | {"use_transparent_shadow"} == set(drawn)

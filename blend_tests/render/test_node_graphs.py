@@ -457,3 +457,25 @@ def test_colour_into_a_float_socket_is_its_luminance_as_in_cycles(tmp_path):
     point = ("POINT", {"energy": 40.0, "location": (0.3, -0.5, 1.2), "shadow_soft_size": 0.0})
     build = _plane_scene(_colour_into_float_material, point)
     _compare(tmp_path, build, "colour into float", 0.005, 0.02)
+
+
+def _emission_shader_material():
+    """An Emission shader (no BSDF) whose Color is an image through Invert."""
+    mat = node_material("Glow shader")
+    nodes, links = mat.node_tree.nodes, mat.node_tree.links
+    nodes.remove(nodes["Principled BSDF"])
+    emission = nodes.new("ShaderNodeEmission")
+    emission.inputs["Strength"].default_value = 1.7
+    image = nodes.new("ShaderNodeTexImage")
+    image.image = _image("Glow shader image", 12)
+    invert = nodes.new("ShaderNodeInvert")
+    invert.inputs["Fac"].default_value = 0.4
+    links.new(image.outputs["Color"], invert.inputs["Color"])
+    links.new(invert.outputs["Color"], emission.inputs["Color"])
+    links.new(emission.outputs[0], nodes["Material Output"].inputs["Surface"])
+    return mat
+
+
+@pytest.mark.slow
+def test_emission_shader_matches_cycles(tmp_path):
+    _compare(tmp_path, _plane_scene(_emission_shader_material), "emission shader", 0.002, 0.01)

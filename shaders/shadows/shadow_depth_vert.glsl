@@ -3,5 +3,8 @@ void main()
 {
   vec4 world = model_matrix * vec4(position, 1.0);
   v_shadow_world = world.xyz;
+#ifdef LUCENT_CASTER_ALPHA
+  v_uv = uv;
+#endif
   gl_Position = shadow_pass.view_projection * world;
 }

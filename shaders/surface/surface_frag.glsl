@@ -66,19 +66,19 @@ void main()
    * gives albedo * A (the world as ambient, diffuse only). */
   vec3 diffuse = albedo * material_block.weights.x *
                  (diffuse_light + light_block.ambient_count.rgb);
+#  ifdef LUCENT_ALPHA_BLENDED
+  /* Cycles clamps the alpha to [0, 1]; the blend state weighs the shade by it. */
+  float alpha = clamp(material_alpha(), 0.0, 1.0);
+#  else
+  float alpha = 1.0;
+#  endif
 #  ifdef LUCENT_PRINCIPLED
   /* The layers above the base weigh its diffuse part (and the world's) by the view, and
    * the emission is radiance, dimmed by the coat (svm/closure.h). */
-#    ifdef LUCENT_ALPHA_BLENDED
-  /* Cycles' Principled: alpha clamped to [0, 1]; the blend state weighs the shade by it. */
-  float alpha = clamp(material_alpha(), 0.0, 1.0);
-#    else
-  float alpha = 1.0;
-#    endif
   out_color = vec4(diffuse * principled_w.diffuse + specular_light + principled_w.emission, alpha);
 #  else
   vec3 specular = material_block.weights.y * material_block.specular_color.rgb * specular_light;
-  out_color = vec4(diffuse + specular, 1.0);
+  out_color = vec4(diffuse + specular, alpha);
 #  endif
 #endif
 }

@@ -14,23 +14,57 @@ from ..culling import visible_mask
 from ..errors import LucentError
 from ..gpu.layer_framebuffer import layer_framebuffer
 from ..graph.gpu_passes import GpuPass
+from ..material_ir import images
 from ..shader_sources import join_sources
+from ..surface.material_codegen import scalar_function, texture_sampler
 from .map_plan import SHADOW_ATLAS
 
 
-def shadow_pass_info() -> gpu.types.GPUShaderCreateInfo:
+def shadow_pass_info(alpha_graph=None) -> gpu.types.GPUShaderCreateInfo:
+    """The caster shader; with `alpha_graph` (a caster's Principled Alpha, material_ir), one
+    that writes the fraction alpha of its texels (shadows/shadow_alpha.glsl)."""
     iface = gpu.types.GPUStageInterfaceInfo("lucent_shadow_iface")
     iface.smooth("VEC3", "v_shadow_world")
     info = gpu.types.GPUShaderCreateInfo()
     info.vertex_in(0, "VEC3", "position")
-    info.vertex_out(iface)
     info.push_constant("MAT4", "model_matrix")
+    library, generated = [], ""
+    if alpha_graph is not None:
+        iface.smooth("VEC2", "v_uv")
+        info.define("LUCENT_CASTER_ALPHA", "1")
+        info.vertex_in(1, "VEC2", "uv")
+        info.push_constant("INT", "alpha_seed")
+        for slot in range(max((i.slot for i in images(alpha_graph)), default=-1) + 1):
+            info.sampler(slot, "FLOAT_2D", texture_sampler(slot))
+        library = [
+            "common/guards.glsl",
+            "common/texture_sampling.glsl",
+            "surface/nodes.glsl",
+            "shadows/shadow_alpha.glsl",
+        ]
+        function = scalar_function("material_alpha", alpha_graph)
+        generated = f"#ifdef GPU_FRAGMENT_SHADER\n{function}#endif\n"
+    info.vertex_out(iface)
     info.typedef_source(SHADOW_PASS.typedef())
     info.uniform_buf(0, "ShadowPassBlock", "shadow_pass")
     info.fragment_out(0, "FLOAT", "out_distance")
     info.vertex_source(join_sources(["shadows/shadow_depth_vert.glsl"]))
-    info.fragment_source(join_sources(["shadows/shadow_depth_frag.glsl"]))
+    info.fragment_source(
+        join_sources(library, generated, ["shadows/shadow_depth_frag.glsl"])
+        if alpha_graph is not None
+        else join_sources(["shadows/shadow_depth_frag.glsl"])
+    )
     return info
+
+
+def caster_alpha(snapshot, instance, slot):
+    """The alpha graph slot `slot` of `instance` casts its shadow with, and the texture keys
+    its image slots name (None, (): an opaque caster)."""
+    key = instance.materials[slot] if slot < len(instance.materials) else None
+    material = snapshot.materials.get(key)
+    if material is None or material.alpha_graph is None or not material.transparent_shadow:
+        return None, ()
+    return material.alpha_graph, material.texture_slots
 
 
 def layout_signature(snapshot, layout) -> tuple:
@@ -46,6 +80,12 @@ def layout_signature(snapshot, layout) -> tuple:
             (
                 snapshot.meshes[snapshot.instances[i].mesh_key].checksum,
                 snapshot.instances[i].matrix_world.tobytes(),
+                tuple(
+                    caster_alpha(snapshot, snapshot.instances[i], slot)
+                    for slot, _first, _count in snapshot.meshes[
+                        snapshot.instances[i].mesh_key
+                    ].material_ranges
+                ),
             )
             for i in casters
         ),
@@ -97,9 +137,16 @@ class ShadowMapPass(GpuPass):
             self._draw_layer(ctx, layout.layers[node.layer])
         return fb
 
+    def _caster_shader(self, ctx, alpha, slots):
+        """(shader, textures) of a caster's alpha (None: the opaque caster shader)."""
+        shader = self.renderer.shaders.get(("shadow_pass", alpha), lambda: shadow_pass_info(alpha))
+        if alpha is None:
+            return shader, ()
+        textures = ctx.snapshot.textures
+        return shader, tuple(self.renderer.textures.get(textures[key]) for key in slots)
+
     def _draw_layer(self, ctx, layer):
         snapshot = ctx.snapshot
-        shader = self.renderer.shaders.get(("shadow_pass",), shadow_pass_info)
         casters = layer.casters
         meshes = [snapshot.meshes[snapshot.instances[i].mesh_key] for i in casters]
         seen = visible_mask(
@@ -111,16 +158,26 @@ class ShadowMapPass(GpuPass):
         ubo = gpu.types.GPUUniformBuf(pack_shadow_pass(layer))
         gpu.state.depth_test_set("LESS_EQUAL")
         gpu.state.depth_mask_set(True)
+        current = None
         try:
-            shader.bind()
-            shader.uniform_block("shadow_pass", ubo)
             for caster, mesh, visible in zip(casters, meshes, seen, strict=True):
                 if not visible:
                     continue
+                instance = snapshot.instances[caster]
                 gpu_mesh = self.renderer.meshes.get(mesh)
-                model = gl_matrix(snapshot.instances[caster].matrix_world)
-                shader.uniform_float("model_matrix", model.tolist())
-                for _slot, batch, _count in gpu_mesh.batches:
+                model = gl_matrix(instance.matrix_world).tolist()
+                for slot, batch, _count in gpu_mesh.batches:
+                    alpha, slots = caster_alpha(snapshot, instance, slot)
+                    shader, textures = self._caster_shader(ctx, alpha, slots)
+                    if shader is not current:
+                        shader.bind()
+                        shader.uniform_block("shadow_pass", ubo)
+                        current = shader
+                    shader.uniform_float("model_matrix", model)
+                    if alpha is not None:
+                        shader.uniform_int("alpha_seed", caster)
+                        for k, texture in enumerate(textures):
+                            shader.uniform_sampler(texture_sampler(k), texture)
                     batch.draw(shader)
                     ctx.draw_calls += 1
         finally:
