@@ -57,6 +57,15 @@ class LucentSceneSettings(bpy.types.PropertyGroup):
         items=[(str(s), str(s), f"{s} x {s} texels per map") for s in (512, 1024, 2048, 4096)],
         default="2048",
     )
+    texture_budget_mb: IntProperty(
+        name="Texture Budget",
+        description="GPU memory for image textures (with their mipmaps), in MiB; past it "
+        "the largest images are drawn at half resolution, with a warning",
+        default=2048,
+        min=1,
+        soft_max=16384,
+        subtype="NONE",
+    )
     shadow_kernel_radius: IntProperty(
         name="Kernel Radius",
         description="PCF: (2r+1)x(2r+1) texels; Poisson: the disc's radius in texels",

@@ -37,3 +37,11 @@ SURFACE_SAMPLER_GGX_E = SURFACE_SAMPLER_FIRST_MASK + MASK_LIGHTS_MAX
 SURFACE_SAMPLER_S_IOR = SURFACE_SAMPLER_GGX_E + 1
 # The GL minimum of fragment texture units; every shader must stay within it.
 MIN_FRAGMENT_SAMPLERS = 16
+
+# Mip level of detail per AA sample: lod + this * log2(samples). The samples of a pixel also
+# average the texels under it, so each could read a footprint sqrt(samples) smaller (-0.5).
+# Measured on the test_mipmaps.py scene (mean error against Cycles at 4 / 8 / 16 / 64 AA
+# samples): 0 -> 6.0 / 4.8 / 4.8 / 2.9 %, -0.25 -> 6.6 / 5.5 / 4.7 / 1.8 %, -0.5 -> 7.7 / - /
+# 5.1 / 1.7 %, no mipmaps 12.5 / 9.2 / 6.2 / 1.8 %: no bias is as good on average and the
+# plain OpenGL rule.
+MIP_LOD_BIAS_PER_SAMPLES = 0.0

@@ -30,6 +30,7 @@ from .shadows.map_plan import (
 from .shadows.planar_plan import PlanarPlan, plan_planar, plan_planar_masks
 from .shadows.volume_plan import VolumePlan, plan_volume_masks, plan_volumes
 from .surface.surface_plan import plan_camera_depth, plan_draws, plan_sample
+from .texture_budget import plan_texture_levels
 from .variant import SurfaceVariant
 
 
@@ -45,6 +46,8 @@ class FramePlan:
     volumes: VolumePlan = None  # shadow_method VOLUME only
     planar: PlanarPlan = None  # shadow_method PLANAR only
     warnings: list = field(default_factory=list)
+    texture_drops: dict = field(default_factory=dict)  # texture key -> mip levels left out
+    texture_bytes: int = 0  # GPU memory of the frame's image atlases
 
     @property
     def mask_lights(self) -> list:
@@ -124,6 +127,10 @@ def plan_frame_data(snapshot, camera, settings) -> FramePlan:
     # Nothing to draw: every AA sample would be the same flat background, so one.
     samples = max(1, int(settings.aa_samples)) if frame.draws else 1
     frame.sample_offsets = sample_offsets(samples, settings.filter_size)
+    frame.texture_drops, frame.texture_bytes, budget_warnings = plan_texture_levels(
+        list(snapshot.textures.values()), settings.texture_budget_mb * 2**20
+    )
+    frame.warnings.extend(budget_warnings)
     return frame
 
 

@@ -81,6 +81,9 @@ class Renderer:
         self.targets.prepare(graph)
         ctx = FrameContext(self, graph, snapshot, camera, settings)
         frame = graph.frame
+        # The images at this frame's texture budget (those of the scene's materials).
+        self.textures.drops = frame.texture_drops
+        self.textures.keep_only(snapshot.textures)
         # Keep the meshes this frame draws or casts shadows with.
         self.meshes.keep_only(
             {d.mesh_key for d in frame.draws}
@@ -100,6 +103,7 @@ class Renderer:
             "objects_culled": frame.culled_count,
             "shader_variants_compiled": self.shaders.compiled_count - compiled_before,
             "targets": {k: list(v) for k, v in self.targets.allocated().items()},
+            "texture_mib": round(frame.texture_bytes / 2**20, 3),
             "total_ms": 1000.0 * (time.perf_counter() - start),
         }
         return FrameOutput(graph=graph, context=ctx, stats=stats, cancelled=cancelled)

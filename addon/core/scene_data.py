@@ -56,8 +56,14 @@ class TextureData:
     associated: bool = False
 
     @property
-    def nbytes_gpu(self) -> int:
-        return int(self.pixels.nbytes if self.pixels is not None else self.texels8.nbytes)
+    def shape(self) -> tuple:
+        """(height, width) of level 0."""
+        data = self.pixels if self.pixels is not None else self.texels8
+        return data.shape[:2]
+
+    @property
+    def texel_bytes(self) -> int:
+        return 16 if self.pixels is not None else 4
 
 
 @dataclass(frozen=True)
@@ -181,6 +187,7 @@ class RenderSettings:
     shadow_bias_constant: float = 1.0
     shadow_bias_slope: float = 1.0
     shadow_normal_offset: float = 1.5
+    texture_budget_mb: int = 2048  # GPU memory for image textures (mip atlases)
 
 
 @dataclass

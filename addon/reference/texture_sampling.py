@@ -27,6 +27,16 @@ def unassociate_alpha(c) -> np.ndarray:
     return out
 
 
+def linear_to_srgb(c) -> np.ndarray:
+    """The inverse of srgb_to_linear (IEC 61966-2-1) on RGB, alpha unchanged (CPU only: the
+    mipmaps of 8-bit sRGB images are averaged in linear light, core/mip_chain.py)."""
+    c = np.asarray(c, dtype=np.float64)
+    rgb = np.maximum(c[..., :3], 0.0)
+    out = c.copy()
+    out[..., :3] = np.where(rgb <= 0.0031308, rgb * 12.92, 1.055 * rgb ** (1.0 / 2.4) - 0.055)
+    return out
+
+
 def texture_linear_repeat(pixels, uv, decode_srgb=False) -> np.ndarray:
     """Twin of texture_linear_repeat(sampler2D, vec2 uv) -> (..., channels).
 
@@ -54,3 +64,34 @@ def texture_linear_repeat(pixels, uv, decode_srgb=False) -> np.ndarray:
     filtered = mix(mix(c00, c10, fx), mix(c01, c11, fx), fy)
     # texture_srgb_linear_repeat: the bytes filtered, then decoded (as Cycles does)
     return srgb_to_linear(filtered) if decode_srgb else filtered
+
+
+def texture_lod_linear_repeat(atlas, uv, lod) -> np.ndarray:
+    """Twin of texture_lod_linear_repeat(sampler2D atlas, vec2 uv, float lod): the mip atlas
+    of core/mip_chain.py read at level of detail `lod` (per point)."""
+    from ..core.mip_chain import level_count, level_origin
+
+    atlas = np.asarray(atlas, dtype=np.float64)
+    uv = np.asarray(uv, dtype=np.float64)
+    width, height = (2 * atlas.shape[1] + 1) // 3, atlas.shape[0]
+    levels = level_count(width, height)
+    lod = np.clip(np.broadcast_to(np.asarray(lod, dtype=np.float64), uv.shape[:-1]), 0, levels - 1)
+    k = np.floor(lod).astype(int)
+    t = (lod - k)[..., None]
+
+    def level(j):
+        x, y = level_origin(width, height, j)
+        return atlas[y : y + (height >> j), x : x + (width >> j)]
+
+    out = np.zeros((*uv.shape[:-1], atlas.shape[2]))
+    for j in np.unique(k):
+        at = k == j
+        c = texture_linear_repeat(level(j), uv[at])
+        if j + 1 < levels:
+            c = np.where(
+                t[at] > 0.0,
+                c * (1.0 - t[at]) + texture_linear_repeat(level(j + 1), uv[at]) * t[at],
+                c,
+            )
+        out[at] = c
+    return out

@@ -10,8 +10,13 @@ import numpy as np
 
 from devkit.gpu_probe import probe, run_on_gpu
 from devkit.twin_checks import assert_matches, f32
+from lucent.core.mip_chain import texture_atlas
 from lucent.core.variant import SURFACE_FRAGMENT_LIBRARY
-from lucent.reference.texture_sampling import texture_linear_repeat, unassociate_alpha
+from lucent.reference.texture_sampling import (
+    texture_linear_repeat,
+    texture_lod_linear_repeat,
+    unassociate_alpha,
+)
 
 LIB = SURFACE_FRAGMENT_LIBRARY
 
@@ -107,3 +112,32 @@ def test_premultiplied_texels_are_unassociated_after_filtering():
     )
     twin = unassociate_alpha(texture_linear_repeat(pixels, uv))
     assert_matches("unassociate_alpha", out, twin)
+
+
+def test_mip_atlas_lookups_match_their_twin():
+    """texture_lod_linear_repeat on mip atlases (core/mip_chain.py) of odd, wide and square
+    images, at levels of detail between and past the levels, against its float64 twin."""
+    rng = np.random.default_rng(15)
+    images = {
+        "37x23": rng.uniform(0.0, 1.0, (23, 37, 4)),
+        "64x64": rng.uniform(0.0, 1.0, (64, 64, 4)),
+        "40x5": rng.uniform(0.0, 2.0, (5, 40, 4)),
+    }
+    n = 8000
+    x = {"uv": f32(np.column_stack([rng.uniform(-1.5, 2.5, (n, 2)), rng.uniform(-1, 7, n)]))}
+    atlases = {name: f32(texture_atlas(pixels=f32(img))) for name, img in images.items()}
+    out = run_on_gpu(
+        lambda: {
+            name: probe(
+                LIB,
+                "result = texture_lod_linear_repeat(image, uv.xy, uv.z);",
+                x,
+                textures={"image": atlas},
+            )
+            for name, atlas in atlases.items()
+        }
+    )
+    uv = x["uv"].astype(np.float64)
+    for name, atlas in atlases.items():
+        twin = texture_lod_linear_repeat(atlas, uv[:, :2], uv[:, 2])
+        assert_matches(f"mip atlas {name}", out[name], twin)

@@ -26,20 +26,26 @@ vec4 srgb_to_linear(vec4 c)
   return vec4(mix(high, low, vec3(lessThanEqual(c.rgb, vec3(0.04045)))), c.a);
 }
 
-vec4 texture_linear_repeat(sampler2D tex, vec2 uv)
+/* Bilinear over the texel centres of the size-texel rectangle at `origin` of `tex`, uv wrapped
+ * per texel within it (one image, or one level of a mip atlas). */
+vec4 texture_rect_linear_repeat(sampler2D tex, vec2 uv, ivec2 origin, ivec2 size)
 {
-  ivec2 size = textureSize(tex, 0);
   vec2 st = uv * vec2(size) - 0.5;
   vec2 base = floor(st);
   vec2 f = st - base;
   ivec2 a = texel_wrap(base, size);
   ivec2 b = a + 1;
   b -= size * ivec2(greaterThanEqual(b, size));
-  vec4 c00 = texelFetch(tex, ivec2(a.x, a.y), 0);
-  vec4 c10 = texelFetch(tex, ivec2(b.x, a.y), 0);
-  vec4 c01 = texelFetch(tex, ivec2(a.x, b.y), 0);
-  vec4 c11 = texelFetch(tex, ivec2(b.x, b.y), 0);
+  vec4 c00 = texelFetch(tex, origin + ivec2(a.x, a.y), 0);
+  vec4 c10 = texelFetch(tex, origin + ivec2(b.x, a.y), 0);
+  vec4 c01 = texelFetch(tex, origin + ivec2(a.x, b.y), 0);
+  vec4 c11 = texelFetch(tex, origin + ivec2(b.x, b.y), 0);
   return mix(mix(c00, c10, f.x), mix(c01, c11, f.x), f.y);
+}
+
+vec4 texture_linear_repeat(sampler2D tex, vec2 uv)
+{
+  return texture_rect_linear_repeat(tex, uv, ivec2(0), textureSize(tex, 0));
 }
 
 /* A premultiplied texel's colour divided by its alpha again (Cycles' svm_image_texture with
@@ -55,3 +61,62 @@ vec4 texture_srgb_linear_repeat(sampler2D tex, vec2 uv)
 {
   return srgb_to_linear(texture_linear_repeat(tex, uv));
 }
+
+/* Mipmapped images: one atlas per image, laid out by addon/core/mip_chain.py (level 0 at the
+ * origin, level k >= 1 at (W, sum_{j<k} H >> j), W >> k by H >> k, down to where the smaller
+ * side is 1; the atlas W + max(1, W >> 1) wide, H high), read trilinearly: two bilinear
+ * levels mixed by the fraction of the level of detail. */
+ivec2 mip_base_size(sampler2D atlas)
+{
+  ivec2 a = textureSize(atlas, 0);
+  return ivec2((2 * a.x + 1) / 3, a.y); /* the W whose W + max(1, W >> 1) is a.x */
+}
+
+int mip_level_count(ivec2 size0)
+{
+  return findMSB(max(min(size0.x, size0.y), 1)) + 1;
+}
+
+/* Level k's bilinear, Repeat-wrapped lookup (within its rectangle of the atlas). */
+vec4 texture_level_linear_repeat(sampler2D atlas, vec2 uv, ivec2 size0, int k)
+{
+  ivec2 origin = ivec2(0);
+  ivec2 size = size0;
+  if (k > 0) {
+    origin.x = size0.x;
+    for (int j = 1; j < k; j++) {
+      origin.y += size0.y >> j;
+    }
+    size = size0 >> k;
+  }
+  return texture_rect_linear_repeat(atlas, uv, origin, size);
+}
+
+/* Trilinear at a given level of detail (lod <= 0: level 0 alone, as without mipmaps). */
+vec4 texture_lod_linear_repeat(sampler2D atlas, vec2 uv, float lod)
+{
+  ivec2 size0 = mip_base_size(atlas);
+  float top = float(mip_level_count(size0) - 1);
+  float l = clamp(lod, 0.0, top);
+  int k = int(floor(l));
+  float t = l - float(k);
+  vec4 c = texture_level_linear_repeat(atlas, uv, size0, k);
+  return (t > 0.0) ? mix(c, texture_level_linear_repeat(atlas, uv, size0, k + 1), t) : c;
+}
+
+/* The level of detail of uv at this pixel: log2 of the longer pixel footprint in level-0
+ * texels (the OpenGL rho), MIP_MIN_FOOTPRINT2 keeping log2 finite where uv is constant, plus
+ * `lod_bias` (the shader's MIP_LOD_BIAS: the AA samples of a pixel average the texels too, so
+ * each sample's footprint is a pixel's divided by sqrt(samples), see surface_shader.py). */
+#ifdef GPU_FRAGMENT_SHADER
+#  define MIP_MIN_FOOTPRINT2 1e-20
+vec4 texture_mip_linear_repeat(sampler2D atlas, vec2 uv, float lod_bias)
+{
+  vec2 size0 = vec2(mip_base_size(atlas));
+  vec2 dx = dFdx(uv) * size0;
+  vec2 dy = dFdy(uv) * size0;
+  float rho2 = max(dot(dx, dx), dot(dy, dy));
+  return texture_lod_linear_repeat(
+      atlas, uv, 0.5 * log2(max(rho2, MIP_MIN_FOOTPRINT2)) + lod_bias);
+}
+#endif

@@ -9,9 +9,9 @@ void main()
   graph_V = view_direction(v_world_position);
 #endif
 #ifdef LUCENT_ALPHA_HASHED
-  if (!alpha_hashed_keep(material_alpha())) {
-    discard;
-  }
+  /* Decided here, dropped at the end: the graphs' texture lookups take derivatives, which
+   * need every fragment of the quad alive until then. */
+  bool alpha_kept = alpha_hashed_keep(material_alpha());
 #endif
 #if defined(LUCENT_CAMERA_DEPTH)
   out_depth = v_depth; /* the Z pass: camera depth at pixel centres, no colour */
@@ -39,7 +39,7 @@ void main()
   vec3 mapped = normal_map_tangent(v_normal,
                                    v_tangent.xyz,
                                    v_tangent.w,
-                                   texture_linear_repeat(normal_texture, v_uv).rgb,
+                                   texture_lod_linear_repeat(normal_texture, v_uv, 0.0).rgb,
                                    material_block.surface_detail.x);
   mapped = gl_FrontFacing ? mapped : -mapped;
 #      ifdef LUCENT_PRINCIPLED
@@ -80,5 +80,10 @@ void main()
   vec3 specular = material_block.weights.y * material_block.specular_color.rgb * specular_light;
   out_color = vec4(diffuse + specular, alpha);
 #  endif
+#endif
+#ifdef LUCENT_ALPHA_HASHED
+  if (!alpha_kept) {
+    discard;
+  }
 #endif
 }

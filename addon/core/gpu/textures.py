@@ -1,27 +1,53 @@
-"""Image textures on the GPU, uploaded once per key: float images as RGBA32F, 8-bit images as
-RGBA8 (their sRGB transfer decoded per texel in the shader, texture_sampling.glsl)."""
+"""Image textures on the GPU, uploaded once per key and level budget, each as its mip atlas
+(core/mip_chain.py): float images as RGBA32F, 8-bit images as RGBA8 (their sRGB transfer
+decoded per texel in the shader, texture_sampling.glsl)."""
+
+from dataclasses import dataclass
 
 import gpu
 import numpy as np
 
+from ..mip_chain import texture_atlas
 from .keyed_cache import KeyedGpuCache
 
 
-def make_texture(texture_data):
-    if texture_data.pixels is not None:
-        data, fmt = texture_data.pixels, "RGBA32F"
+@dataclass(frozen=True)
+class _Upload:
+    texture: object  # TextureData
+    drop: int  # top mip levels left out (the texture budget)
+
+    @property
+    def key(self):
+        return (self.texture.key, self.drop)
+
+
+def make_texture(upload):
+    t = upload.texture
+    atlas = texture_atlas(t.texels8, t.pixels, t.srgb, upload.drop)
+    if t.pixels is not None:
+        data, fmt = atlas, "RGBA32F"
     else:
         # Blender converts the float buffer to the texture's 8-bit format on upload; the
         # values are k / 255, so every byte arrives unchanged.
-        data, fmt = texture_data.texels8.astype(np.float32) / np.float32(255.0), "RGBA8"
+        data, fmt = atlas.astype(np.float32) / np.float32(255.0), "RGBA8"
     height, width = data.shape[:2]
     buffer = gpu.types.Buffer("FLOAT", data.size, data.ravel())
     return gpu.types.GPUTexture((width, height), format=fmt, data=buffer)
 
 
 class GpuTextureCache(KeyedGpuCache):
+    """`get(texture, drop)`: the atlas of `texture` without its first `drop` levels."""
+
     def __init__(self):
         super().__init__(make_texture)
+        self.drops = {}  # texture key -> levels dropped, set per frame from the plan
+
+    def get(self, texture):
+        return super().get(_Upload(texture, self.drops.get(texture.key, 0)))
+
+    def keep_only(self, keys):
+        """Keep the atlases of `keys` (texture keys) at this frame's budget."""
+        super().keep_only({(k, self.drops.get(k, 0)) for k in keys})
 
 
 def _table_texture(values):

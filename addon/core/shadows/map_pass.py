@@ -32,6 +32,7 @@ def shadow_pass_info(alpha_graph=None) -> gpu.types.GPUShaderCreateInfo:
     if alpha_graph is not None:
         iface.smooth("VEC2", "v_uv")
         info.define("LUCENT_CASTER_ALPHA", "1")
+        info.define("MIP_LOD_BIAS", "0.0")  # one shadow map, no samples to average
         info.vertex_in(1, "VEC2", "uv")
         info.push_constant("INT", "alpha_seed")
         for slot in range(max((i.slot for i in images(alpha_graph)), default=-1) + 1):

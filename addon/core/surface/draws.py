@@ -40,7 +40,7 @@ def surface_shader(renderer, variant: SurfaceVariant):
 
 
 def prepare_draws(renderer, snapshot, draw_items) -> list:
-    used_textures, prepared = set(), []
+    prepared = []
     gpu_meshes, material_ubos = {}, {}
     for item in draw_items:
         mesh = snapshot.meshes[item.mesh_key]
@@ -55,10 +55,8 @@ def prepare_draws(renderer, snapshot, draw_items) -> list:
             renderer.textures.get(snapshot.textures[key])
             for key in material.texture_slots[: variant.texture_count]
         )
-        used_textures.update(material.texture_slots)
         if variant.normal_map:
             normal_texture = renderer.textures.get(snapshot.textures[material.normal_texture])
-            used_textures.add(material.normal_texture)
         ubo = None
         if not variant.holdout:
             if material.key not in material_ubos:
@@ -88,7 +86,6 @@ def prepare_draws(renderer, snapshot, draw_items) -> list:
                 else None,
             )
         )
-    renderer.textures.keep_only(used_textures)
     return prepared
 
 

@@ -117,13 +117,14 @@ class _Writer:
         return self._once("vec4", replace(expr, alpha=False), self._write_sample)
 
     def _write_sample(self, expr: ImageSample) -> str:
-        """Cycles' svm_image_texture: filtered, unassociated, then sRGB-decoded."""
+        """Cycles' svm_image_texture: filtered (trilinear where minified: Cycles' many samples
+        a pixel average the texels it covers), unassociated, then sRGB-decoded."""
         uv = "v_uv"
         if expr.uv_rows is not None:
             rows = [f"vec4({', '.join(_float(v) for v in row)})" for row in expr.uv_rows]
             point = "vec4(v_uv, 0.0, 1.0)"
             uv = self.let("vec2", f"vec2(dot({rows[0]}, {point}), dot({rows[1]}, {point}))")
-        texel = f"texture_linear_repeat({texture_sampler(expr.slot)}, {uv})"
+        texel = f"texture_mip_linear_repeat({texture_sampler(expr.slot)}, {uv}, MIP_LOD_BIAS)"
         if expr.unassociate:
             texel = f"unassociate_alpha({texel})"
         return self.let("vec4", f"srgb_to_linear({texel})" if expr.srgb else texel)

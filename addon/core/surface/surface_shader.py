@@ -4,6 +4,7 @@ variant, nothing decided here) and of the accumulate pass."""
 import gpu
 
 from ..blocks import FRAME, LIGHTS, MATERIAL, SHADOW
+from ..limits import MIP_LOD_BIAS_PER_SAMPLES
 from ..shader_sources import join_sources
 from ..variant import SurfaceVariant, accumulate_glsl
 
@@ -22,6 +23,10 @@ def surface_info(variant: SurfaceVariant) -> gpu.types.GPUShaderCreateInfo:
     info = gpu.types.GPUShaderCreateInfo()
     for name, value in variant.defines().items():
         info.define(name, value)
+    # A pixel's AA samples each read a footprint sqrt(samples) times smaller (texture_sampling.glsl).
+    info.define(
+        "MIP_LOD_BIAS", f"({MIP_LOD_BIAS_PER_SAMPLES} * log2(max(frame_block.sample_info.y, 1.0)))"
+    )
     for location, (glsl_type, name) in enumerate(variant.vertex_inputs()):
         info.vertex_in(location, glsl_type, name)
     info.vertex_out(iface)
