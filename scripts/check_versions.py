@@ -22,7 +22,7 @@ VERSIONS = ("4.2.23", "4.5.17", "5.0.1")
 PINNED = ("numpy==1.26.4", "pytest==9.2.0", "OpenEXR==3.5.3")
 # The smoke subset: the bpy-free layer, the installed extension, output and errors, shadows
 # of each method, materials and lighting models, the viewport path, the batch script, and the
-# Principled BSDF, node graphs and normal maps against that version's Cycles.
+# Principled BSDF, node graphs, normal maps, alpha and mipmaps against that version's Cycles.
 SMOKE_TESTS = (
     "blend_tests/unit",
     "blend_tests/render/test_extension_install.py",
@@ -36,6 +36,9 @@ SMOKE_TESTS = (
     "blend_tests/render/test_principled_cycles.py",
     "blend_tests/render/test_node_graphs.py",
     "blend_tests/render/test_normal_maps.py",
+    "blend_tests/render/test_alpha.py",
+    "blend_tests/render/test_mipmaps.py",
+    "blend_tests/render/test_twin_texture_sampling.py",
 )
 
 

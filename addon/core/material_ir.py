@@ -192,6 +192,16 @@ class Gamma:
     gamma: object
 
 
+# Principled inputs that may come from a graph besides Base Color, Emission Color, Roughness,
+# Metallic and Alpha, each read per pixel where it is linked (principled_material.glsl):
+# name -> the GLSL type of its generated function material_<name>().
+PRINCIPLED_GRAPH_INPUTS = {
+    "transmission": "float",
+    "coat_weight": "float",
+    "coat_tint": "vec3",
+    "emission_strength": "float",
+}
+
 # A colour linked into a float socket becomes its luminance, as Cycles converts it
 # (svm_node_convert CONVERT_CF: linear_rgb_to_gray, the film's rgb_to_y), with the luma
 # coefficients of Blender's OCIO config (datafiles/colormanagement/config.ocio, `luma:`).

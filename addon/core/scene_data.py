@@ -96,6 +96,8 @@ class MaterialData:
     emission_graph: object = None  # material_ir expression of the Emission Color; None: constant
     roughness_graph: object = None  # Principled Roughness / Metallic from the node graph
     metallic_graph: object = None
+    # Other linked Principled inputs: ((name in material_ir.PRINCIPLED_GRAPH_INPUTS, graph), ...)
+    input_graphs: tuple = ()
     texture_slots: tuple = ()  # TextureData keys the graphs' ImageSample slots name
     normal_texture: str | None = None  # TextureData key of a tangent-space Normal Map's image
     normal_strength: float = 1.0

@@ -23,7 +23,7 @@ from .limits import (
     SURFACE_SAMPLER_SHADOW_ATLAS,
     VERTEX_HALF_MAX,
 )
-from .material_ir import images, uses_geometry
+from .material_ir import PRINCIPLED_GRAPH_INPUTS, images, uses_geometry
 from .surface.material_codegen import color_function, scalar_function, texture_sampler
 
 # The shaders/ files the per-pixel surface shader builds on (the probe tests compile these).
@@ -49,6 +49,7 @@ class SurfaceVariant:
     emission_graph: object = None  # material_ir expression of the Principled Emission Color
     roughness_graph: object = None  # Principled Roughness and Metallic from the node graph
     metallic_graph: object = None
+    input_graphs: tuple = ()  # ((name, graph), ...): other Principled inputs, per pixel
     normal_map: bool = False  # a tangent-space Normal Map node perturbs N
     shadow_filter: str | None = None  # None: no shadow maps
     pcf_radius: int = 0
@@ -88,12 +89,16 @@ class SurfaceVariant:
             lobes = principled_lobes(material.principled)
             if material.metallic_graph is not None and "METAL" not in lobes:
                 lobes = tuple(sorted((*lobes, "METAL")))
+            graphed = {name for name, _g in material.input_graphs}
+            if graphed & {"coat_weight"} and "COAT" not in lobes:
+                lobes = tuple(sorted((*lobes, "COAT")))
             return cls(
                 principled=lobes,
                 base_color_graph=material.base_color_graph,
                 emission_graph=material.emission_graph,
                 roughness_graph=material.roughness_graph,
                 metallic_graph=material.metallic_graph,
+                input_graphs=material.input_graphs,
                 normal_map=material.normal_texture is not None,
                 **alpha,
             )
@@ -159,6 +164,7 @@ class SurfaceVariant:
             self.roughness_graph,
             self.metallic_graph,
             self.alpha_graph,
+            *(graph for _name, graph in self.input_graphs),
         )
 
     @property
@@ -196,6 +202,8 @@ class SurfaceVariant:
             d["LUCENT_GRAPH_GEOMETRY"] = "1"
         if self.metallic_graph is not None:
             d["LUCENT_METALLIC_GRAPH"] = "1"
+        for name, _graph in self.input_graphs:
+            d[f"LUCENT_GRAPH_{name.upper()}"] = "1"
         if self.normal_map:
             d["LUCENT_NORMAL_MAP"] = "1"
         if self.vertex_half_vectors:
@@ -350,6 +358,10 @@ class SurfaceVariant:
         ):
             if graph is not None:
                 parts.append(f"#ifdef GPU_FRAGMENT_SHADER\n{scalar_function(name, graph)}#endif\n")
+        for name, graph in self.input_graphs:
+            write = color_function if PRINCIPLED_GRAPH_INPUTS[name] == "vec3" else scalar_function
+            function = write(f"material_{name}", graph)
+            parts.append(f"#ifdef GPU_FRAGMENT_SHADER\n{function}#endif\n")
         if self.roughness_graph is not None:
             parts.append(_eavg_function())
         parts.append(self._alpha_glsl())

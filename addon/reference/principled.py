@@ -178,7 +178,7 @@ def prepare(p) -> dict:
     }
 
 
-def layers(c, N, V, rough=None, metallic=None) -> dict:
+def layers(c, N, V, rough=None, metallic=None, transmission=None) -> dict:
     """The view-dependent part: each lobe's closure weight (RGB) and energy-compensation
     multiplier at this view, as Cycles' closure setup computes them (svm/closure.h).
     `rough`, `metallic`: per-point values where the material's graphs give them (the full
@@ -214,10 +214,20 @@ def layers(c, N, V, rough=None, metallic=None) -> dict:
         mult, _dark = multiscatter(c["metal_fss"], e, e_avg)
         out["metal"] = metallic_value * w * mult
         w = w * (1.0 - metallic_value)
-    w = w * (1.0 - c["transmission"])
+    # Transmission: Cycles' glass closure of this weight reflects with the dielectric's
+    # Fresnel (generalized Schlick from F0 x tint, the real curve's shape), so its reflection
+    # is the specular lobe's, taken here with the dielectric's energy compensation
+    # (approximation: Cycles uses its glass tables); its refraction lights nothing below.
+    transmission = c["transmission"] if transmission is None else np.clip(transmission, 0, 1)
+    covered = w  # the dielectric and the glass together
+    w = (
+        w * (1.0 - np.asarray(transmission, np.float64))[..., None]
+        if np.ndim(transmission)
+        else w * (1.0 - transmission)
+    )
     if c["eta"] != 1.0:
         mult, dark = multiscatter(c["spec_fss"], e, e_avg)
-        out["specular"] = w * mult
+        out["specular"] = covered * mult
         albedo = np.max(dark * (c["f0t"] + (1.0 - c["f0t"]) * s_spec), axis=-1)
         w = w * np.clip(1.0 - albedo, 0.0, 1.0)[..., None]
     out["diffuse"] = c["base"] * w

@@ -6,7 +6,7 @@ from dataclasses import replace
 import numpy as np
 
 from ..core.limits import MATERIAL_TEXTURES_MAX
-from ..core.material_ir import ClampValue, Const, MathOp
+from ..core.material_ir import PRINCIPLED_GRAPH_INPUTS, ClampValue, Const, MathOp
 from ..core.models import model_setting_names
 from ..core.scene_data import MaterialData, PrincipledData, TextureData
 from .image_cache import read_image
@@ -24,6 +24,13 @@ def extract_image(image, warnings) -> TextureData | None:
     return read_image(image, warnings)
 
 
+# The Principled sockets of material_ir.PRINCIPLED_GRAPH_INPUTS.
+GRAPH_INPUT_SOCKETS = {
+    "transmission": "Transmission Weight",
+    "coat_weight": "Coat Weight",
+    "coat_tint": "Coat Tint",
+    "emission_strength": "Emission Strength",
+}
 _PRINCIPLED_INPUTS = {
     "metallic": "Metallic",
     "roughness": "Roughness",
@@ -65,7 +72,15 @@ def _principled(material, node, warnings) -> PrincipledData:
     strength = _value(node, "Emission Strength", 0.0)
     values["emission"] = tuple(emission * strength)
     values["emission_strength"] = strength
-    graphs = ("Base Color", "Normal", "Emission Color", "Roughness", "Metallic", "Alpha")
+    graphs = (
+        "Base Color",
+        "Normal",
+        "Emission Color",
+        "Roughness",
+        "Metallic",
+        "Alpha",
+        *GRAPH_INPUT_SOCKETS.values(),
+    )
     linked = [s.name for s in node.inputs if s.is_linked and s.name not in graphs]
     ignored = [n for n, d in _UNSUPPORTED_INPUTS.items() if abs(_value(node, n, d) - d) > 1e-6]
     if linked or ignored:
@@ -130,12 +145,31 @@ def extract_material(material, textures, warnings) -> MaterialData:
         )
         data.base_color_graph = data.emission_graph = None
         data.roughness_graph = data.metallic_graph = None
+        data.input_graphs = ()
         data.alpha_graph = _alpha_graph(surface, alpha, None)
         return data
     data.texture_slots = tuple(reader.slots)
     if node.type in _COLOR_INPUTS:
         data.uv_map = data.uv_map or _image_uv_map(node.inputs[_COLOR_INPUTS[node.type]])
     return data
+
+
+def _input_graphs(data, node, reader):
+    """The other linked Principled inputs as per-pixel graphs. A linked Emission Strength
+    multiplies the Emission Color in the shader, so that colour becomes a graph (a constant
+    one where unlinked)."""
+    graphs = []
+    for name, socket_name in GRAPH_INPUT_SOCKETS.items():
+        socket = node.inputs.get(socket_name)
+        if socket is None or not socket.is_linked:
+            continue
+        color = PRINCIPLED_GRAPH_INPUTS[name] == "vec3"
+        graph = reader.color(socket) if color else reader.scalar(socket)
+        if not isinstance(graph, Const):
+            graphs.append((name, graph))
+    data.input_graphs = tuple(graphs)
+    if any(name == "emission_strength" for name, _g in graphs) and data.emission_graph is None:
+        data.emission_graph = Const(tuple(node.inputs["Emission Color"].default_value[:3]))
 
 
 def _emission_shader(data, node, reader):
@@ -171,6 +205,8 @@ def _bsdf_graphs(data, node, reader):
         graph = reader.color(emission)
         if not isinstance(graph, Const):
             data.emission_graph = graph
+    if data.principled is not None:
+        _input_graphs(data, node, reader)
     for name, field in (("Roughness", "roughness_graph"), ("Metallic", "metallic_graph")):
         scalar = node.inputs.get(name)
         if data.principled is not None and scalar is not None and scalar.is_linked:

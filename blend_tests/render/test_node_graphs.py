@@ -38,8 +38,8 @@ def _plane_scene(
     return build
 
 
-def _compare(tmp_path, build, label, mean, p99_bound, varied=True):
-    cycles, lucent, inside = render_against_cycles(build, tmp_path)
+def _compare(tmp_path, build, label, mean, p99_bound, varied=True, cycles_samples=4):
+    cycles, lucent, inside = render_against_cycles(build, tmp_path, cycles_samples)
     ref = cycles[..., :3][inside]
     if varied:
         assert ref.std() > 0.05  # the graph really varies across the plane
@@ -479,3 +479,41 @@ def _emission_shader_material():
 @pytest.mark.slow
 def test_emission_shader_matches_cycles(tmp_path):
     _compare(tmp_path, _plane_scene(_emission_shader_material), "emission shader", 0.002, 0.01)
+
+
+def _principled_inputs_material(with_transmission):
+    """Coat Weight, Coat Tint and Emission Strength (and Transmission Weight) from an image's
+    channels, per pixel."""
+    mat, nodes, links, split, join = _channel_graph(f"Inputs {with_transmission}", 13)
+    bsdf = nodes["Principled BSDF"]
+    links.new(split.outputs[0], bsdf.inputs["Coat Weight"])
+    links.new(join.outputs[0], bsdf.inputs["Coat Tint"])
+    links.new(split.outputs[2], join.inputs[0])
+    links.new(split.outputs[1], join.inputs[1])
+    join.inputs[2].default_value = 0.7
+    bsdf.inputs["Emission Color"].default_value = (0.9, 0.5, 0.2, 1.0)
+    links.new(split.outputs[1], bsdf.inputs["Emission Strength"])
+    bsdf.inputs["Base Color"].default_value = (0.6, 0.4, 0.3, 1.0)
+    bsdf.inputs["Coat Roughness"].default_value = 0.3
+    if with_transmission:
+        links.new(split.outputs[2], bsdf.inputs["Transmission Weight"])
+    # Base Color stays as the socket's value: unlink the Combine Color from it.
+    for link in list(bsdf.inputs["Base Color"].links):
+        links.remove(link)
+    return mat
+
+
+@pytest.mark.slow
+def test_other_principled_inputs_per_pixel_match_cycles(tmp_path):
+    point = ("POINT", {"energy": 40.0, "location": (0.3, -0.5, 1.2), "shadow_soft_size": 0.0})
+    build = _plane_scene(lambda: _principled_inputs_material(False), point)
+    _compare(tmp_path, build, "coat and emission inputs", 0.005, 0.03)
+
+
+@pytest.mark.slow
+def test_transmission_weight_per_pixel_matches_cycles(tmp_path):
+    """A Transmission Weight from an image: the glass closure's reflection is the dielectric's
+    lobe (without it 2.2 % mean, p99 15 %); Cycles samples the glass, so 64 spp."""
+    point = ("POINT", {"energy": 40.0, "location": (0.3, -0.5, 1.2), "shadow_soft_size": 0.0})
+    build = _plane_scene(lambda: _principled_inputs_material(True), point)
+    _compare(tmp_path, build, "transmission input", 0.008, 0.04, cycles_samples=64)

@@ -30,6 +30,30 @@ float principled_lut(float mu, int component, int nodes)
                  x - float(i));
 }
 
+/* The Principled inputs a graph may set per pixel (LUCENT_GRAPH_<NAME>, generated
+ * material_<name>(), clamped as Cycles' svm_node_closure_bsdf clamps them), else the
+ * material's constants. */
+#if defined(LUCENT_GRAPH_COAT_WEIGHT) && defined(GPU_FRAGMENT_SHADER)
+#  define PRINCIPLED_COAT_WEIGHT max(material_coat_weight(), 0.0)
+#else
+#  define PRINCIPLED_COAT_WEIGHT material_block.principled_coat.x
+#endif
+#if defined(LUCENT_GRAPH_COAT_TINT) && defined(GPU_FRAGMENT_SHADER)
+#  define PRINCIPLED_COAT_TINT max(material_coat_tint(), vec3(0.0))
+#else
+#  define PRINCIPLED_COAT_TINT material_block.principled_coat_tint.rgb
+#endif
+#if defined(LUCENT_GRAPH_TRANSMISSION) && defined(GPU_FRAGMENT_SHADER)
+#  define PRINCIPLED_TRANSMISSION clamp(material_transmission(), 0.0, 1.0)
+#else
+#  define PRINCIPLED_TRANSMISSION material_block.principled_spec_fss.w
+#endif
+#if defined(LUCENT_GRAPH_EMISSION_STRENGTH) && defined(GPU_FRAGMENT_SHADER)
+#  define PRINCIPLED_EMISSION_STRENGTH material_emission_strength()
+#else
+#  define PRINCIPLED_EMISSION_STRENGTH material_block.principled_emission.w
+#endif
+
 PrincipledLayers principled_layers(vec3 N, vec3 V, vec3 base)
 {
   PrincipledLayers w;
@@ -40,7 +64,7 @@ PrincipledLayers principled_layers(vec3 N, vec3 V, vec3 base)
   w.specular = vec3(0.0);
 #ifdef LUCENT_PRINCIPLED_COAT
   {
-    float coat_weight = material_block.principled_coat.x;
+    float coat_weight = PRINCIPLED_COAT_WEIGHT;
     float coat_ior = material_block.principled_coat.z;
     float e = max(principled_lut(mu, 1, 32), 1e-7);
     float lobe = multiscatter_lobe(vec3(material_block.principled_coat_fss.x), e,
@@ -50,12 +74,12 @@ PrincipledLayers principled_layers(vec3 N, vec3 V, vec3 base)
     float albedo = coat_weight * lobe * e * (f0 + (1.0 - f0) * principled_lut(mu, 3, 16));
     weight *= clamp(1.0 - albedo, 0.0, 1.0);
     float cos_nt = sqrt(max(1.0 - (1.0 - mu * mu) / (coat_ior * coat_ior), 1e-12));
-    vec3 tinted = pow(material_block.principled_coat_tint.rgb, vec3(1.0 / cos_nt));
+    vec3 tinted = pow(PRINCIPLED_COAT_TINT, vec3(1.0 / cos_nt));
     weight *= 1.0 + (tinted - 1.0) * coat_weight;
   }
 #endif
 #if defined(LUCENT_EMISSION_GRAPH) && defined(GPU_FRAGMENT_SHADER)
-  w.emission = material_emission_color() * material_block.principled_emission.w * weight;
+  w.emission = material_emission_color() * PRINCIPLED_EMISSION_STRENGTH * weight;
 #else
   w.emission = material_block.principled_emission.rgb * weight;
 #endif
@@ -92,12 +116,15 @@ PrincipledLayers principled_layers(vec3 N, vec3 V, vec3 base)
     weight *= 1.0 - metallic;
   }
 #endif
-  weight *= 1.0 - material_block.principled_spec_fss.w; /* transmission */
+  /* Transmission: the glass closure reflects as the dielectric does (reference/principled.py
+   * layers: the same lobe over both), and lights nothing below. */
+  vec3 covered = weight;
+  weight *= 1.0 - PRINCIPLED_TRANSMISSION;
 #ifdef LUCENT_PRINCIPLED_SPECULAR
   {
     vec3 f0t = material_block.principled_f0t.rgb;
     vec3 lobe = multiscatter_lobe(material_block.principled_spec_fss.rgb, e, e_avg);
-    w.specular = weight * lobe;
+    w.specular = covered * lobe;
     vec3 albedo = lobe * e * (f0t + (1.0 - f0t) * s_spec);
     weight *= clamp(1.0 - max(albedo.r, max(albedo.g, albedo.b)), 0.0, 1.0);
   }
