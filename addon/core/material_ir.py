@@ -28,6 +28,8 @@ class ImageSample:
     # The texels are premultiplied (TextureData.associated) and the node's Alpha output is
     # linked: Cycles divides the filtered colour by the alpha again (NODE_IMAGE_ALPHA_UNASSOCIATE).
     unassociate: bool = False
+    # Any other vector on the Vector input (Cycles' flat projection reads its x, y); None: UV.
+    vector: object = None
 
 
 @dataclass(frozen=True)
@@ -177,6 +179,50 @@ class LayerWeight:
     facing: bool
 
 
+@dataclass(frozen=True)
+class TexCoord:
+    """A Texture Coordinate output as a vector: "UV" (u, v, 0), "OBJECT" (the object-space
+    position), "NORMAL" (the object-space shading normal, unit length, as Cycles' tex_coord)."""
+
+    output: str
+
+
+# Vector Math operations with a GLSL and a twin; the last three give a Value.
+VECTOR_MATH_OPS = (
+    "ADD",
+    "SUBTRACT",
+    "MULTIPLY",
+    "DIVIDE",
+    "SCALE",
+    "CROSS_PRODUCT",
+    "NORMALIZE",
+    "ABSOLUTE",
+    "MINIMUM",
+    "MAXIMUM",
+    "FLOOR",
+    "FRACTION",
+    "DOT_PRODUCT",
+    "LENGTH",
+    "DISTANCE",
+)
+VECTOR_MATH_VALUE_OPS = ("DOT_PRODUCT", "LENGTH", "DISTANCE")
+
+
+@dataclass(frozen=True)
+class VectorMath:
+    op: str
+    a: object  # vector expressions (vec3)
+    b: object
+    scale: object  # scalar, for SCALE
+
+
+@dataclass(frozen=True)
+class VectorAverage:
+    """A vector read by a float socket: (x + y + z) / 3, Cycles' CONVERT_VF."""
+
+    vector: object
+
+
 GEOMETRY_NODES = (Fresnel, LayerWeight)  # read the normal and the view direction
 
 
@@ -243,5 +289,12 @@ def images(expr) -> list:
 
 
 def uses_geometry(expr) -> bool:
-    """Whether `expr` reads the normal or the view direction (Fresnel, Layer Weight)."""
-    return isinstance(expr, GEOMETRY_NODES) or any(uses_geometry(c) for c in children(expr))
+    """Whether `expr` reads the normal or the view direction (Fresnel, Layer Weight, the
+    Texture Coordinate's Normal)."""
+    own = isinstance(expr, GEOMETRY_NODES) or expr == TexCoord("NORMAL")
+    return own or any(uses_geometry(c) for c in children(expr))
+
+
+def uses_object_position(expr) -> bool:
+    """Whether `expr` reads the object-space position (the Texture Coordinate's Object)."""
+    return expr == TexCoord("OBJECT") or any(uses_object_position(c) for c in children(expr))

@@ -23,7 +23,7 @@ from .limits import (
     SURFACE_SAMPLER_SHADOW_ATLAS,
     VERTEX_HALF_MAX,
 )
-from .material_ir import PRINCIPLED_GRAPH_INPUTS, images, uses_geometry
+from .material_ir import PRINCIPLED_GRAPH_INPUTS, images, uses_geometry, uses_object_position
 from .surface.material_codegen import color_function, scalar_function, texture_sampler
 
 # The shaders/ files the per-pixel surface shader builds on (the probe tests compile these).
@@ -173,6 +173,11 @@ class SurfaceVariant:
         return max(slots) + 1 if slots else 0
 
     @property
+    def object_position(self) -> bool:
+        """A graph reads the object-space position (the vertex stage passes it on)."""
+        return any(g is not None and uses_object_position(g) for g in self.graphs)
+
+    @property
     def shadowed(self) -> bool:
         return self.shadow_filter is not None
 
@@ -182,6 +187,8 @@ class SurfaceVariant:
 
     def defines(self) -> dict:
         alpha = {f"LUCENT_ALPHA_{self.alpha}": "1"} if self.alpha else {}
+        if self.object_position:
+            alpha["LUCENT_GRAPH_OBJECT_POSITION"] = "1"
         if self.holdout:
             return {
                 "LUCENT_HOLDOUT": "1",
@@ -283,6 +290,8 @@ class SurfaceVariant:
         out.append(("smooth", "VEC2", "v_uv"))
         if self.camera_depth:
             out.append(("smooth", "FLOAT", "v_depth"))
+        if self.object_position:
+            out.append(("smooth", "VEC3", "v_object_position"))
         if self.normal_map:
             out.append(("smooth", "VEC4", "v_tangent"))
         method = self.method

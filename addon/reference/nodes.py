@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from ..core.material_ir import BLENDS, LUMA_COEFFICIENTS, MATH_OPS
+from ..core.material_ir import BLENDS, LUMA_COEFFICIENTS, MATH_OPS, VECTOR_MATH_OPS
 
 
 def _mix(a, b, t):
@@ -235,3 +235,33 @@ def node_float_curve(table, min_x, max_x, extrapolate, value, factor) -> np.ndar
     value = np.asarray(value, np.float64)
     t = np.asarray(factor, np.float64)
     return (1.0 - t) * value + t * _curve_read(table, min_x, max_x, extrapolate, value)
+
+
+def node_vector_math(op, a, b, scale=1.0) -> np.ndarray:
+    """Twin of node_vector_math (vector results) and node_vector_math_value (DOT_PRODUCT,
+    LENGTH, DISTANCE: a value per point)."""
+    assert op in VECTOR_MATH_OPS, op
+    a, b = np.asarray(a, np.float64), np.asarray(b, np.float64)
+    scale = np.asarray(scale, np.float64)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        if op == "DIVIDE":
+            return np.where(b != 0.0, a / np.where(b != 0.0, b, 1.0), 0.0)
+        if op == "NORMALIZE":
+            n = np.linalg.norm(a, axis=-1, keepdims=True)
+            return np.where(n != 0.0, a / np.where(n != 0.0, n, 1.0), 0.0)
+    simple = {
+        "ADD": lambda: a + b,
+        "SUBTRACT": lambda: a - b,
+        "MULTIPLY": lambda: a * b,
+        "SCALE": lambda: a * scale[..., None] if scale.ndim else a * scale,
+        "CROSS_PRODUCT": lambda: np.cross(a, b),
+        "ABSOLUTE": lambda: np.abs(a),
+        "MINIMUM": lambda: np.minimum(a, b),
+        "MAXIMUM": lambda: np.maximum(a, b),
+        "FLOOR": lambda: np.floor(a),
+        "FRACTION": lambda: a - np.floor(a),
+        "DOT_PRODUCT": lambda: np.sum(a * b, axis=-1),
+        "LENGTH": lambda: np.linalg.norm(a, axis=-1),
+        "DISTANCE": lambda: np.linalg.norm(a - b, axis=-1),
+    }
+    return simple[op]()

@@ -6,6 +6,8 @@ value is used instead."""
 from ..core.material_ir import (
     BLENDS,
     MATH_OPS,
+    VECTOR_MATH_OPS,
+    VECTOR_MATH_VALUE_OPS,
     BrightContrast,
     Channel,
     ClampValue,
@@ -25,6 +27,9 @@ from ..core.material_ir import (
     Mix,
     MixValue,
     RGBCurves,
+    TexCoord,
+    VectorAverage,
+    VectorMath,
 )
 from .image_cache import read_image
 
@@ -107,6 +112,16 @@ class GraphReader:
             )
         if node.type in ("COMBINE_COLOR", "COMBRGB") and getattr(node, "mode", "RGB") == "RGB":
             return CombineRGB(*(self.scalar(node.inputs[k], groups) for k in range(3)))
+        if node.type == "COMBXYZ":
+            return CombineRGB(*(self.scalar(node.inputs[k], groups) for k in range(3)))
+        if node.type == "TEX_COORD" and output.name.upper() in ("UV", "OBJECT", "NORMAL"):
+            if output.name != "Object" or node.object is None:  # another object's space: no
+                return TexCoord(output.name.upper())
+        if node.type == "UVMAP" and not node.uv_map:
+            return TexCoord("UV")
+        if node.type == "VECT_MATH" and node.operation in VECTOR_MATH_OPS:
+            if node.operation not in VECTOR_MATH_VALUE_OPS:
+                return self._vector_math(node, groups)
         if node.type == "BRIGHTCONTRAST":
             return BrightContrast(
                 self.color(node.inputs["Color"], groups),
@@ -140,6 +155,8 @@ class GraphReader:
             return _scalar(outer if scalar_outer else socket)
         if found is not None and found[1].type == "RGBA":
             return Luminance(self.color(socket, groups))  # Cycles' colour-to-float conversion
+        if found is not None and found[1].type == "VECTOR":
+            return VectorAverage(self.color(socket, groups))  # Cycles' vector-to-float
         if found is not None:
             node, output, groups = found  # the stack inside the groups the link came through
             if node.type == "TEX_IMAGE" and node.image is not None:
@@ -148,6 +165,11 @@ class GraphReader:
                     return sample
             if node.type == "VALUE":
                 return Const((float(output.default_value),))
+            if node.type == "SEPXYZ":
+                index = [o.name for o in node.outputs].index(output.name)
+                return Channel(self.color(node.inputs[0], groups), index)
+            if node.type == "VECT_MATH" and node.operation in VECTOR_MATH_VALUE_OPS:
+                return self._vector_math(node, groups)
             if node.type in ("SEPARATE_COLOR", "SEPRGB") and getattr(node, "mode", "RGB") == "RGB":
                 index = [o.name for o in node.outputs].index(output.name)
                 return Channel(self.color(node.inputs[0], groups), index)
@@ -193,31 +215,45 @@ class GraphReader:
             self._unsupported.add(f"{node.bl_label or node.type} → {socket.name}")
         return _scalar(socket)
 
+    def _vector_math(self, node, groups):
+        by_id = {s.identifier: s for s in node.inputs}  # (unavailable sockets hide by name)
+        scale = by_id.get("Scale")
+        return VectorMath(
+            node.operation,
+            self.color(by_id["Vector"], groups),
+            self.color(by_id["Vector_001"], groups),
+            self.scalar(scale, groups) if scale is not None else Const((1.0,)),
+        )
+
     def _image(self, node, output, groups):
         slot = self._slot(node.image)
         if slot is None:
             return None
         index, texture = slot
+        rows, vector = self._uv_rows(node, groups)
         return ImageSample(
             index,
             texture.srgb,
             output.name == "Alpha",
-            self._uv_rows(node, groups),
+            rows,
             unassociate=texture.associated and node.outputs["Alpha"].is_linked,
+            vector=vector,
         )
 
     def _uv_rows(self, node, groups):
-        """The UV transform in front of an Image Texture: none, a UV Map / Texture Coordinate
-        UV, or a Mapping (Point, unlinked location, rotation, scale) of one."""
+        """(UV rows, vector) in front of an Image Texture: (None, None) for the UV (a UV Map /
+        Texture Coordinate UV), the rows of a Mapping (Point, unlinked location, rotation,
+        scale) of it, or any other vector expression Lucent evaluates."""
         vector = node.inputs.get("Vector")
         if vector is None or not vector.is_linked:
-            return None
+            return None, None
         found = self._source(vector, groups)
         if found is None or found[0] == "value":
-            return None
+            return None, None
+        inner_groups = groups
         source, output, groups = found
         if source.type == "UVMAP" or (source.type == "TEX_COORD" and output.name == "UV"):
-            return None
+            return None, None
         if source.type == "MAPPING" and source.vector_type == "POINT":
             inner = source.inputs["Vector"]
             settings = [source.inputs[n] for n in ("Location", "Rotation", "Scale")]
@@ -227,9 +263,11 @@ class GraphReader:
 
                     location, rotation, scale = (tuple(s.default_value) for s in settings)
                     m = Matrix.LocRotScale(location, Euler(rotation, "XYZ"), scale)
-                    return tuple(tuple(m[row]) for row in range(2))
+                    return tuple(tuple(m[row]) for row in range(2)), None
+        if source.type != "MAPPING":
+            return None, self.color(vector, inner_groups)
         self._unsupported.add(f"{source.bl_label or source.type} → Image Texture Vector")
-        return None
+        return None, None
 
     def _is_uv(self, socket, groups):
         found = self._source(socket, groups)

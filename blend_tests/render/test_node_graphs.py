@@ -517,3 +517,59 @@ def test_transmission_weight_per_pixel_matches_cycles(tmp_path):
     point = ("POINT", {"energy": 40.0, "location": (0.3, -0.5, 1.2), "shadow_soft_size": 0.0})
     build = _plane_scene(lambda: _principled_inputs_material(True), point)
     _compare(tmp_path, build, "transmission input", 0.008, 0.04, cycles_samples=64)
+
+
+def _vector_material():
+    """Vector nodes on a sphere: an image looked up at the Texture Coordinate's Object
+    position (Vector Math Scale and Add), Emission Color from the absolute object Normal
+    (Vector Math Absolute), Roughness from Separate XYZ of the position (through Math) and
+    from a Dot Product, a vector into a float socket (Coat Weight: the average)."""
+    mat = node_material("Vectors")
+    nodes, links = mat.node_tree.nodes, mat.node_tree.links
+    bsdf = nodes["Principled BSDF"]
+    coords = nodes.new("ShaderNodeTexCoord")
+    scale, add, absolute = (nodes.new("ShaderNodeVectorMath") for _ in range(3))
+    scale.operation, add.operation, absolute.operation = "SCALE", "ADD", "ABSOLUTE"
+    scale.inputs["Scale"].default_value = 0.6
+    add.inputs[1].default_value = (0.5, 0.5, 0.0)
+    links.new(coords.outputs["Object"], scale.inputs[0])
+    links.new(scale.outputs[0], add.inputs[0])
+    image = nodes.new("ShaderNodeTexImage")
+    image.image = _image("Object lookup", 14)
+    links.new(add.outputs[0], image.inputs["Vector"])
+    links.new(image.outputs["Color"], bsdf.inputs["Base Color"])
+    links.new(coords.outputs["Normal"], absolute.inputs[0])
+    links.new(absolute.outputs[0], bsdf.inputs["Emission Color"])
+    bsdf.inputs["Emission Strength"].default_value = 0.3
+    split, math, dot = (
+        nodes.new("ShaderNodeSeparateXYZ"),
+        nodes.new("ShaderNodeMath"),
+        nodes.new("ShaderNodeVectorMath"),
+    )
+    dot.operation = "DOT_PRODUCT"
+    dot.inputs[1].default_value = (0.2, 0.1, 0.3)
+    math.operation = "ADD"
+    links.new(coords.outputs["Object"], split.inputs[0])
+    links.new(coords.outputs["Object"], dot.inputs[0])
+    links.new(split.outputs["X"], math.inputs[0])
+    links.new(dot.outputs["Value"], math.inputs[1])
+    clamp = nodes.new("ShaderNodeClamp")
+    clamp.inputs["Min"].default_value = 0.1
+    links.new(math.outputs[0], clamp.inputs["Value"])
+    links.new(clamp.outputs[0], bsdf.inputs["Roughness"])
+    links.new(absolute.outputs[0], bsdf.inputs["Coat Weight"])
+    return mat
+
+
+def _vector_scene(engine):
+    scene = empty_scene(*SIZE, engine=engine)
+    sphere = add_sphere(radius=0.9, segments=64, rings=32, smooth=True, material=_vector_material())
+    sphere.rotation_euler = (0.3, 0.0, 0.5)  # object space differs from world space
+    add_light("POINT", energy=60.0, location=(0.8, -1.0, 2.0), shadow_soft_size=0.0)
+    add_camera(location=(0, 0, 5), ortho_scale=2.0)
+    return scene
+
+
+@pytest.mark.slow
+def test_vector_nodes_match_cycles(tmp_path):
+    _compare(tmp_path, _vector_scene, "vector nodes", 0.005, 0.03)

@@ -5,7 +5,7 @@ import numpy as np
 
 from devkit.gpu_probe import probe, run_on_gpu
 from devkit.twin_checks import assert_matches, f32, unit
-from lucent.core.material_ir import BLENDS, MATH_OPS
+from lucent.core.material_ir import BLENDS, MATH_OPS, VECTOR_MATH_OPS, VECTOR_MATH_VALUE_OPS
 from lucent.reference.nodes import (
     node_bright_contrast,
     node_clamp,
@@ -17,6 +17,7 @@ from lucent.reference.nodes import (
     node_map_range,
     node_math,
     node_mix_blend,
+    node_vector_math,
     rgb_to_gray,
 )
 
@@ -116,3 +117,25 @@ def test_fresnel_and_layer_weight_match_their_twin():
     assert_matches(
         "layer weight facing", out[:, 2], node_layer_weight(q[:, 1], x["N"], x["V"], back, True)
     )
+
+
+def test_vector_math_matches_its_twin():
+    """Every Vector Math operation on 10^4 random vectors (zeros included, for the safe
+    division and normalisation)."""
+    rng = np.random.default_rng(33)
+    n = 10000
+    a, b = rng.uniform(-2.0, 2.0, (n, 3)), rng.uniform(-2.0, 2.0, (n, 3))
+    a[:50], b[50:100] = 0.0, 0.0
+    x = {"a": f32(a), "b": f32(b), "t": f32(rng.uniform(-2.0, 2.0, n))}
+    bodies = {}
+    for k, op in enumerate(VECTOR_MATH_OPS):
+        if op in VECTOR_MATH_VALUE_OPS:
+            bodies[op] = f"result = vec4(node_vector_math_value({k}, a.xyz, b.xyz));"
+        else:
+            bodies[op] = f"result = vec4(node_vector_math({k}, a.xyz, b.xyz, t.x), 0.0);"
+    out = run_on_gpu(lambda: {k: probe(LIB, body, x) for k, body in bodies.items()})
+    a64, b64, t64 = (x[k].astype(np.float64) for k in ("a", "b", "t"))
+    for op in VECTOR_MATH_OPS:
+        twin = node_vector_math(op, a64[:, :3], b64[:, :3], t64)
+        got = out[op][:, 0] if op in VECTOR_MATH_VALUE_OPS else out[op][:, :3]
+        assert_matches(f"vector math {op}", got, twin)

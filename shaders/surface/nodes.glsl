@@ -250,3 +250,58 @@ vec3 node_hue_sat_val(vec3 color, float hue, float saturation, float value, floa
   vec3 rgb = node_hsv_to_rgb(hsv);
   return max(factor * rgb + (1.0 - factor) * color, vec3(0.0));
 }
+
+/* Cycles' svm_vector_math (kernel/svm/vector_math.h, math_util.h) for the vector results;
+ * op: the index in addon/core/material_ir.py VECTOR_MATH_OPS (a literal at every call).
+ * Division and normalisation are Cycles' safe ones: 0 where the divisor or length is 0. */
+vec3 node_vector_math(int op, vec3 a, vec3 b, float scale)
+{
+  if (op == 1) { /* SUBTRACT */
+    return a - b;
+  }
+  if (op == 2) { /* MULTIPLY */
+    return a * b;
+  }
+  if (op == 3) { /* DIVIDE: safe_divide per component */
+    return vec3(b.x != 0.0 ? a.x / b.x : 0.0, b.y != 0.0 ? a.y / b.y : 0.0,
+                b.z != 0.0 ? a.z / b.z : 0.0);
+  }
+  if (op == 4) { /* SCALE */
+    return a * scale;
+  }
+  if (op == 5) { /* CROSS_PRODUCT */
+    return cross(a, b);
+  }
+  if (op == 6) { /* NORMALIZE: safe_normalize */
+    float len = length(a);
+    return (len != 0.0) ? a / len : vec3(0.0);
+  }
+  if (op == 7) { /* ABSOLUTE */
+    return abs(a);
+  }
+  if (op == 8) { /* MINIMUM */
+    return min(a, b);
+  }
+  if (op == 9) { /* MAXIMUM */
+    return max(a, b);
+  }
+  if (op == 10) { /* FLOOR */
+    return floor(a);
+  }
+  if (op == 11) { /* FRACTION */
+    return a - floor(a);
+  }
+  return a + b; /* ADD */
+}
+
+/* The Value results of svm_vector_math: DOT_PRODUCT (12), LENGTH (13), DISTANCE (14). */
+float node_vector_math_value(int op, vec3 a, vec3 b)
+{
+  if (op == 12) {
+    return dot(a, b);
+  }
+  if (op == 13) {
+    return length(a);
+  }
+  return distance(a, b);
+}

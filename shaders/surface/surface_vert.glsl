@@ -8,6 +8,9 @@ void main()
   v_world_position = world.xyz;
   v_normal = normal_matrix * normal;
   v_uv = uv;
+#ifdef LUCENT_GRAPH_OBJECT_POSITION
+  v_object_position = position; /* the Texture Coordinate's Object */
+#endif
 #ifdef LUCENT_NORMAL_MAP
   /* The tangent is a direction on the surface (model matrix, not the normal matrix); a
    * mirroring transform flips the bitangent, as in Blender. */

@@ -7,6 +7,8 @@ from dataclasses import replace
 from ..material_ir import (
     BLENDS,
     MATH_OPS,
+    VECTOR_MATH_OPS,
+    VECTOR_MATH_VALUE_OPS,
     BrightContrast,
     Channel,
     ClampValue,
@@ -26,7 +28,18 @@ from ..material_ir import (
     Mix,
     MixValue,
     RGBCurves,
+    TexCoord,
+    VectorAverage,
+    VectorMath,
 )
+
+# The Texture Coordinate outputs: the object position comes from the vertex stage
+# (variant.py), the normal is the shading normal the graphs see (graph_N) in object space.
+TEX_COORDS = {
+    "UV": "vec3(v_uv, 0.0)",
+    "OBJECT": "v_object_position",
+    "NORMAL": "safe_normalize(transpose(mat3(model_matrix)) * graph_N)",
+}
 
 
 def texture_sampler(slot: int) -> str:
@@ -98,6 +111,12 @@ class _Writer:
             return self.let("float", f"{self._ramp(expr)}.a")
         if isinstance(expr, Luminance):
             return self.let("float", f"rgb_to_gray({self.color(expr.color)})")
+        if isinstance(expr, VectorAverage):
+            return self.let("float", f"dot({self.color(expr.vector)}, vec3(1.0 / 3.0))")
+        if isinstance(expr, VectorMath) and expr.op in VECTOR_MATH_VALUE_OPS:
+            a, b = self.color(expr.a), self.color(expr.b)
+            op = VECTOR_MATH_OPS.index(expr.op)
+            return self.let("float", f"node_vector_math_value({op}, {a}, {b})")
         if isinstance(expr, MixValue):
             t = self.let("float", self.scalar(expr.factor))
             if expr.clamp_factor:
@@ -120,7 +139,9 @@ class _Writer:
         """Cycles' svm_image_texture: filtered (trilinear where minified: Cycles' many samples
         a pixel average the texels it covers), unassociated, then sRGB-decoded."""
         uv = "v_uv"
-        if expr.uv_rows is not None:
+        if expr.vector is not None:  # Cycles' flat projection: the vector's x and y
+            uv = self.let("vec2", f"{self.color(expr.vector)}.xy")
+        elif expr.uv_rows is not None:
             rows = [f"vec4({', '.join(_float(v) for v in row)})" for row in expr.uv_rows]
             point = "vec4(v_uv, 0.0, 1.0)"
             uv = self.let("vec2", f"vec2(dot({rows[0]}, {point}), dot({rows[1]}, {point}))")
@@ -157,6 +178,12 @@ class _Writer:
                 self.scalar(x) for x in (expr.hue, expr.saturation, expr.value, expr.factor)
             )
             return self.let("vec3", f"node_hue_sat_val({color}, {h}, {s}, {v}, {t})")
+        if isinstance(expr, TexCoord):
+            return self.let("vec3", TEX_COORDS[expr.output])
+        if isinstance(expr, VectorMath) and expr.op not in VECTOR_MATH_VALUE_OPS:
+            a, b, scale = self.color(expr.a), self.color(expr.b), self.scalar(expr.scale)
+            op = VECTOR_MATH_OPS.index(expr.op)
+            return self.let("vec3", f"node_vector_math({op}, {a}, {b}, {scale})")
         if isinstance(expr, CombineRGB):
             r, g, b = (self.scalar(x) for x in (expr.r, expr.g, expr.b))
             return self.let("vec3", f"vec3({r}, {g}, {b})")
@@ -180,7 +207,9 @@ class _Writer:
             | LayerWeight
             | FloatCurve
             | MixValue
-            | Luminance,
+            | Luminance
+            | VectorAverage
+            | VectorMath,
         ):
             value = self.scalar(expr)
             return self.let("vec3", f"vec3({value})")
