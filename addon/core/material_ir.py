@@ -187,6 +187,14 @@ class TexCoord:
     output: str
 
 
+@dataclass(frozen=True)
+class VertexColor:
+    """The Color Attribute node (or Attribute of a colour attribute): the mesh's per-corner
+    colour, interpolated, scene-linear; its Alpha output with `alpha`."""
+
+    alpha: bool = False
+
+
 # Vector Math operations with a GLSL and a twin; the last three give a Value.
 VECTOR_MATH_OPS = (
     "ADD",
@@ -293,6 +301,10 @@ def uses_geometry(expr) -> bool:
     Texture Coordinate's Normal)."""
     own = isinstance(expr, GEOMETRY_NODES) or expr == TexCoord("NORMAL")
     return own or any(uses_geometry(c) for c in children(expr))
+
+
+def uses_vertex_color(expr) -> bool:
+    return isinstance(expr, VertexColor) or any(uses_vertex_color(c) for c in children(expr))
 
 
 def uses_object_position(expr) -> bool:

@@ -25,6 +25,7 @@ class MeshData:
     material_ranges: list  # [(slot, first_triangle, triangle_count)]
     bounds_min: np.ndarray  # (3,) object-space box
     bounds_max: np.ndarray
+    colors: np.ndarray | None = None  # (corners, 4) float32, a colour attribute, scene-linear
 
     @property
     def triangle_count(self) -> int:
@@ -102,6 +103,7 @@ class MaterialData:
     normal_texture: str | None = None  # TextureData key of a tangent-space Normal Map's image
     normal_strength: float = 1.0
     uv_map: str | None = None  # None: the mesh's active render UV map
+    color_attribute: str | None = None  # read by a graph ("": the render colour attribute)
     needs_tangents: bool = False
     diffuse_model: str = "LAMBERT"  # LAMBERT | OREN_NAYAR | MINNAERT
     specular_model: str = "NONE"  # NONE | PHONG | BLINN_PHONG | SCHLICK | WARD_ISO | WARD_ANISO

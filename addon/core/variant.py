@@ -23,7 +23,13 @@ from .limits import (
     SURFACE_SAMPLER_SHADOW_ATLAS,
     VERTEX_HALF_MAX,
 )
-from .material_ir import PRINCIPLED_GRAPH_INPUTS, images, uses_geometry, uses_object_position
+from .material_ir import (
+    PRINCIPLED_GRAPH_INPUTS,
+    images,
+    uses_geometry,
+    uses_object_position,
+    uses_vertex_color,
+)
 from .surface.material_codegen import color_function, scalar_function, texture_sampler
 
 # The shaders/ files the per-pixel surface shader builds on (the probe tests compile these).
@@ -178,6 +184,11 @@ class SurfaceVariant:
         return any(g is not None and uses_object_position(g) for g in self.graphs)
 
     @property
+    def vertex_color(self) -> bool:
+        """A graph reads the mesh's colour attribute (a vertex input, passed on)."""
+        return any(g is not None and uses_vertex_color(g) for g in self.graphs)
+
+    @property
     def shadowed(self) -> bool:
         return self.shadow_filter is not None
 
@@ -189,6 +200,8 @@ class SurfaceVariant:
         alpha = {f"LUCENT_ALPHA_{self.alpha}": "1"} if self.alpha else {}
         if self.object_position:
             alpha["LUCENT_GRAPH_OBJECT_POSITION"] = "1"
+        if self.vertex_color:
+            alpha["LUCENT_GRAPH_VERTEX_COLOR"] = "1"
         if self.holdout:
             return {
                 "LUCENT_HOLDOUT": "1",
@@ -292,6 +305,8 @@ class SurfaceVariant:
             out.append(("smooth", "FLOAT", "v_depth"))
         if self.object_position:
             out.append(("smooth", "VEC3", "v_object_position"))
+        if self.vertex_color:
+            out.append(("smooth", "VEC4", "v_color"))
         if self.normal_map:
             out.append(("smooth", "VEC4", "v_tangent"))
         method = self.method
@@ -310,6 +325,8 @@ class SurfaceVariant:
             inputs.append(("VEC3", "face_normal"))
         if self.normal_map and not self.holdout:
             inputs.append(("VEC4", "tangent"))
+        if self.vertex_color:
+            inputs.append(("VEC4", "color"))
         return inputs
 
     def fragment_outputs(self) -> list:

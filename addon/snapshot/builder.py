@@ -85,14 +85,13 @@ class SnapshotBuilder:
                 next(iter(uv_maps), None),
                 any(m.needs_tangents for m in used),
                 any(m.needs_face_normals for m in used),
+                next((m.color_attribute for m in used if m.color_attribute is not None), None),
             )
             # What the materials need from the mesh is part of its key: a material switched
             # to flat shading gets a mesh (and GPU buffers) with face normals.
             key = (*self._mesh_key(inst, obj), needs)
             if key not in snap.meshes:
-                mesh = self._extract(
-                    obj, key, needs[0], needs_tangents=needs[1], needs_face_normals=needs[2]
-                )
+                mesh = self._extract(obj, key, *needs)
                 if mesh is None:
                     continue
                 snap.meshes[key] = mesh
@@ -129,30 +128,24 @@ class SnapshotBuilder:
         owner = inst.parent.original.name_full if inst.is_instance and inst.parent else ""
         return ("object", name, owner, inst.random_id, version)
 
-    def _extract(self, obj, key, uv_map, *, needs_tangents, needs_face_normals):
+    def _extract(self, obj, key, uv_map, needs_tangents, needs_face_normals, color_attribute):
         cached = self._meshes.get(key)
         if cached is not None:
             return cached
+        options = {
+            "uv_map": uv_map,
+            "need_tangents": needs_tangents,
+            "need_face_normals": needs_face_normals,
+            "color_attribute": color_attribute,
+        }
         if obj.type == "MESH":
-            mesh = extract_mesh(
-                obj.data,
-                key,
-                uv_map=uv_map,
-                need_tangents=needs_tangents,
-                need_face_normals=needs_face_normals,
-            )
+            mesh = extract_mesh(obj.data, key, **options)
         else:
             temp = obj.to_mesh()
             if temp is None:
                 return None
             try:
-                mesh = extract_mesh(
-                    temp,
-                    key,
-                    uv_map=uv_map,
-                    need_tangents=needs_tangents,
-                    need_face_normals=needs_face_normals,
-                )
+                mesh = extract_mesh(temp, key, **options)
             finally:
                 obj.to_mesh_clear()
         if mesh.triangle_count == 0:

@@ -97,8 +97,31 @@ def _corner_face_normals(mesh, n_corners):
     return np.take(face_normals, corner_face, axis=0)
 
 
+def _color_attribute(mesh, name, vertex_index, n_corners):
+    """(corners, 4) scene-linear colours of the colour attribute `name` ("": the render one),
+    point or corner domain; None where the mesh has none."""
+    attributes = mesh.color_attributes
+    if not len(attributes):
+        return None
+    if name:
+        attribute = attributes.get(name)
+    else:
+        index = attributes.render_color_index
+        attribute = attributes[index] if 0 <= index < len(attributes) else attributes[0]
+    if attribute is None or attribute.domain not in ("POINT", "CORNER"):
+        return None
+    values = _get(attribute.data, "color", len(attribute.data), 4, np.float32)  # linear
+    return np.take(values, vertex_index, axis=0) if attribute.domain == "POINT" else values
+
+
 def extract_mesh(
-    mesh, key, *, uv_map=None, need_tangents=False, need_face_normals=False
+    mesh,
+    key,
+    *,
+    uv_map=None,
+    need_tangents=False,
+    need_face_normals=False,
+    color_attribute=None,
 ) -> MeshData:
     n_vertices, n_corners = len(mesh.vertices), len(mesh.loops)
     n_triangles = len(mesh.loop_triangles)
@@ -121,6 +144,11 @@ def extract_mesh(
             tangents[:, 3] = _get(mesh.loops, "bitangent_sign", n_corners, 1, np.float32)
 
     face_normals = _corner_face_normals(mesh, n_corners) if need_face_normals else None
+    colors = None
+    if color_attribute is not None:
+        colors = _color_attribute(mesh, color_attribute, vertex_index, n_corners)
+        if colors is None:  # as Cycles reads a missing attribute: zero
+            colors = np.zeros((n_corners, 4), np.float32)
 
     if n_vertices:
         # Column by column: a reduction over axis 0 of an (n, 3) array is ~10x slower.
@@ -139,4 +167,5 @@ def extract_mesh(
         material_ranges=ranges,
         bounds_min=lo.astype(np.float64),
         bounds_max=hi.astype(np.float64),
+        colors=colors,
     )

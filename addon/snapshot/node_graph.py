@@ -30,6 +30,7 @@ from ..core.material_ir import (
     TexCoord,
     VectorAverage,
     VectorMath,
+    VertexColor,
 )
 from .image_cache import read_image
 
@@ -42,6 +43,7 @@ class GraphReader:
         self.textures = textures  # snapshot key -> TextureData
         self.warnings = warnings
         self.slots = []  # TextureData keys, in slot order
+        self.color_attribute = None  # the colour attribute the graphs read ("": render one)
         self._unsupported = set()
 
     def finish(self):
@@ -112,6 +114,8 @@ class GraphReader:
             )
         if node.type in ("COMBINE_COLOR", "COMBRGB") and getattr(node, "mode", "RGB") == "RGB":
             return CombineRGB(*(self.scalar(node.inputs[k], groups) for k in range(3)))
+        if node.type in ("VERTEX_COLOR", "ATTRIBUTE") and self._vertex_color(node):
+            return _vertex_color_output(output.identifier)
         if node.type == "COMBXYZ":
             return CombineRGB(*(self.scalar(node.inputs[k], groups) for k in range(3)))
         if node.type == "TEX_COORD" and output.name.upper() in ("UV", "OBJECT", "NORMAL"):
@@ -165,6 +169,8 @@ class GraphReader:
                     return sample
             if node.type == "VALUE":
                 return Const((float(output.default_value),))
+            if node.type in ("VERTEX_COLOR", "ATTRIBUTE") and self._vertex_color(node):
+                return _vertex_color_output(output.identifier)
             if node.type == "SEPXYZ":
                 index = [o.name for o in node.outputs].index(output.name)
                 return Channel(self.color(node.inputs[0], groups), index)
@@ -214,6 +220,23 @@ class GraphReader:
                 )
             self._unsupported.add(f"{node.bl_label or node.type} → {socket.name}")
         return _scalar(socket)
+
+    def _vertex_color(self, node) -> bool:
+        """Whether `node` reads a colour attribute Lucent passes: one per material, an
+        Attribute node of type Geometry naming one; "" (the render colour attribute) is taken
+        to be the one a node names (exact for the common mesh with one)."""
+        if node.type == "VERTEX_COLOR":
+            name = node.layer_name
+        elif getattr(node, "attribute_type", "GEOMETRY") == "GEOMETRY":
+            name = node.attribute_name
+        else:
+            return False
+        if self.color_attribute not in (None, "", name) and name != "":
+            self._unsupported.add(f"a second colour attribute {name!r}")
+            return False
+        if self.color_attribute in (None, ""):
+            self.color_attribute = name
+        return True
 
     def _vector_math(self, node, groups):
         by_id = {s.identifier: s for s in node.inputs}  # (unavailable sockets hide by name)
@@ -344,6 +367,17 @@ class GraphReader:
             clamp_factor,
             clamp_result,
         )
+
+
+def _vertex_color_output(name):
+    """A Color Attribute / Attribute output by identifier (5.0 names "Fac" "Factor"): the
+    colour, its alpha, or the Attribute's Fac, the average of its RGB, as Cycles'
+    svm_node_attr gives a float of a colour."""
+    if name == "Alpha":
+        return VertexColor(alpha=True)
+    if name == "Fac":
+        return VectorAverage(VertexColor())
+    return VertexColor()
 
 
 def _curves_range(mapping):

@@ -565,7 +565,11 @@ def _vector_scene(engine):
     scene = empty_scene(*SIZE, engine=engine)
     sphere = add_sphere(radius=0.9, segments=64, rings=32, smooth=True, material=_vector_material())
     sphere.rotation_euler = (0.3, 0.0, 0.5)  # object space differs from world space
-    add_light("POINT", energy=60.0, location=(0.8, -1.0, 2.0), shadow_soft_size=0.0)
+    return _point_light_from_above(scene, (0.8, -1.0, 2.0), 60.0)
+
+
+def _point_light_from_above(scene, location, energy):
+    add_light("POINT", energy=energy, location=location, shadow_soft_size=0.0)
     add_camera(location=(0, 0, 5), ortho_scale=2.0)
     return scene
 
@@ -573,3 +577,36 @@ def _vector_scene(engine):
 @pytest.mark.slow
 def test_vector_nodes_match_cycles(tmp_path):
     _compare(tmp_path, _vector_scene, "vector nodes", 0.005, 0.03)
+
+
+def _vertex_color_scene(engine):
+    """A 6 x 6 grid with random byte colours per point: Base Color from the Color Attribute,
+    Roughness from an Attribute node's Fac of it (the RGB average)."""
+    import bmesh
+
+    scene = empty_scene(*SIZE, engine=engine)
+    mat = node_material("Painted")
+    nodes, links = mat.node_tree.nodes, mat.node_tree.links
+    bsdf = nodes["Principled BSDF"]
+    colors, attribute = nodes.new("ShaderNodeVertexColor"), nodes.new("ShaderNodeAttribute")
+    attribute.attribute_name = "Paint"
+    links.new(colors.outputs["Color"], bsdf.inputs["Base Color"])
+    links.new(attribute.outputs["Fac"], bsdf.inputs["Roughness"])
+    mesh = bpy.data.meshes.new("Painted")
+    bm = bmesh.new()
+    bmesh.ops.create_grid(bm, x_segments=6, y_segments=6, size=1.0)
+    bm.to_mesh(mesh)
+    bm.free()
+    paint = mesh.color_attributes.new("Paint", "BYTE_COLOR", "POINT")
+    rng = np.random.default_rng(17)
+    values = rng.uniform(0.05, 0.95, (len(mesh.vertices), 4))
+    values[:, 3] = 1.0
+    paint.data.foreach_set("color", values.astype(np.float32).ravel())
+    mesh.materials.append(mat)
+    scene.collection.objects.link(bpy.data.objects.new("Painted", mesh))
+    return _point_light_from_above(scene, (0.3, -0.5, 1.2), 40.0)
+
+
+@pytest.mark.slow
+def test_color_attribute_matches_cycles(tmp_path):
+    _compare(tmp_path, _vertex_color_scene, "color attribute", 0.005, 0.03)

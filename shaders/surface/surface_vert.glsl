@@ -8,6 +8,9 @@ void main()
   v_world_position = world.xyz;
   v_normal = normal_matrix * normal;
   v_uv = uv;
+#ifdef LUCENT_GRAPH_VERTEX_COLOR
+  v_color = color; /* the Color Attribute, scene-linear */
+#endif
 #ifdef LUCENT_GRAPH_OBJECT_POSITION
   v_object_position = position; /* the Texture Coordinate's Object */
 #endif

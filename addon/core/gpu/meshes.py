@@ -12,7 +12,14 @@ import numpy as np
 
 from .keyed_cache import KeyedGpuCache
 
-_ATTRIBUTES = (("position", 3), ("normal", 3), ("uv", 2), ("face_normal", 3), ("tangent", 4))
+_ATTRIBUTES = (
+    ("position", 3),
+    ("normal", 3),
+    ("uv", 2),
+    ("face_normal", 3),
+    ("tangent", 4),
+    ("color", 4),
+)
 _FORMATS = {}
 
 
@@ -35,11 +42,12 @@ class GpuMesh:
             "uv": uvs,
             "face_normal": mesh.face_normals,
             "tangent": mesh.tangents,  # MikkTSpace tangent + bitangent sign, for normal maps
+            "color": mesh.colors,  # a Color Attribute, where a material reads one
         }
         self.vbos = []
         for name, length in _ATTRIBUTES:
             if data[name] is None:
-                continue  # face normals only where a material shades flat
+                continue  # face normals, tangents, colours only where a material needs them
             vbo = gpu.types.GPUVertBuf(_vertex_format(name, length), corners)
             vbo.attr_fill(name, data[name])
             self.vbos.append(vbo)

@@ -31,6 +31,7 @@ from ..material_ir import (
     TexCoord,
     VectorAverage,
     VectorMath,
+    VertexColor,
 )
 
 # The Texture Coordinate outputs: the object position comes from the vertex stage
@@ -111,6 +112,8 @@ class _Writer:
             return self.let("float", f"{self._ramp(expr)}.a")
         if isinstance(expr, Luminance):
             return self.let("float", f"rgb_to_gray({self.color(expr.color)})")
+        if isinstance(expr, VertexColor) and expr.alpha:
+            return self.let("float", "v_color.a")
         if isinstance(expr, VectorAverage):
             return self.let("float", f"dot({self.color(expr.vector)}, vec3(1.0 / 3.0))")
         if isinstance(expr, VectorMath) and expr.op in VECTOR_MATH_VALUE_OPS:
@@ -180,6 +183,8 @@ class _Writer:
             return self.let("vec3", f"node_hue_sat_val({color}, {h}, {s}, {v}, {t})")
         if isinstance(expr, TexCoord):
             return self.let("vec3", TEX_COORDS[expr.output])
+        if isinstance(expr, VertexColor):
+            return self.let("vec3", "v_color.aaa" if expr.alpha else "v_color.rgb")
         if isinstance(expr, VectorMath) and expr.op not in VECTOR_MATH_VALUE_OPS:
             a, b, scale = self.color(expr.a), self.color(expr.b), self.scalar(expr.scale)
             op = VECTOR_MATH_OPS.index(expr.op)
