@@ -102,6 +102,8 @@ class MaterialData:
     texture_slots: tuple = ()  # TextureData keys the graphs' ImageSample slots name
     normal_texture: str | None = None  # TextureData key of a tangent-space Normal Map's image
     normal_strength: float = 1.0
+    bump_graph: object = None  # a Bump node's Height (scalar material_ir); None: no bump
+    bump: tuple = (1.0, 1.0, 1.0)  # its (Strength, Distance negated by Invert, Filter Width)
     uv_map: str | None = None  # None: the mesh's active render UV map
     color_attribute: str | None = None  # read by a graph ("": the render colour attribute)
     needs_tangents: bool = False

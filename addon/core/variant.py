@@ -57,6 +57,8 @@ class SurfaceVariant:
     metallic_graph: object = None
     input_graphs: tuple = ()  # ((name, graph), ...): other Principled inputs, per pixel
     normal_map: bool = False  # a tangent-space Normal Map node perturbs N
+    bump_graph: object = None  # a Bump node's Height graph perturbs N
+    bump: tuple = (1.0, 1.0, 1.0)  # its (Strength, signed Distance, Filter Width), compiled in
     shadow_filter: str | None = None  # None: no shadow maps
     pcf_radius: int = 0
     mask_lights: tuple = ()  # light index of each screen-space shadow mask, in sampler order
@@ -89,6 +91,9 @@ class SurfaceVariant:
             "alpha": material.alpha_mode if material.alpha_graph is not None else None,
             "alpha_graph": material.alpha_graph,
         }
+        bump = {"bump_graph": material.bump_graph}
+        if material.bump_graph is not None:
+            bump["bump"] = tuple(material.bump)
         if material.principled is not None:
             from ..reference.principled import principled_lobes
 
@@ -106,6 +111,7 @@ class SurfaceVariant:
                 metallic_graph=material.metallic_graph,
                 input_graphs=material.input_graphs,
                 normal_map=material.normal_texture is not None,
+                **bump,
                 **alpha,
             )
         return cls(
@@ -115,6 +121,7 @@ class SurfaceVariant:
             options=models.active_options(material),
             base_color_graph=material.base_color_graph,
             normal_map=material.normal_texture is not None,
+            **bump,
             **alpha,
         )
 
@@ -170,6 +177,7 @@ class SurfaceVariant:
             self.roughness_graph,
             self.metallic_graph,
             self.alpha_graph,
+            self.bump_graph,
             *(graph for _name, graph in self.input_graphs),
         )
 
@@ -226,6 +234,8 @@ class SurfaceVariant:
             d[f"LUCENT_GRAPH_{name.upper()}"] = "1"
         if self.normal_map:
             d["LUCENT_NORMAL_MAP"] = "1"
+        if self.bump_graph is not None:
+            d["LUCENT_BUMP"] = "1"
         if self.vertex_half_vectors:
             d["LUCENT_VERTEX_HALF_VECTOR"] = "1"
         if self.shadowed:
@@ -255,7 +265,7 @@ class SurfaceVariant:
         files = list(SURFACE_FRAGMENT_LIBRARY) + hashed
         if any(g is not None for g in self.graphs):
             files.append("surface/nodes.glsl")
-        if self.normal_map:
+        if self.normal_map or self.bump_graph is not None:
             files.append("surface/normal_map.glsl")
         if self.specular != "NONE":
             files.append("lighting/specular.glsl")
@@ -391,6 +401,8 @@ class SurfaceVariant:
         if self.roughness_graph is not None:
             parts.append(_eavg_function())
         parts.append(self._alpha_glsl())
+        if self.bump_graph is not None:
+            parts.append(_bump_glsl(self.bump_graph, self.bump))
         return "".join(parts)
 
     def generated_after_glsl(self) -> str:
@@ -449,6 +461,24 @@ def accumulate_glsl(count: int) -> str:
     """The sum of `count` sample textures at one pixel, in sample order."""
     lines = "".join(f"  sum += texelFetch(sample_{k}, p, 0);\n" for k in range(1, count))
     return f"vec4 sum_samples(ivec2 p)\n{{\n  vec4 sum = texelFetch(sample_0, p, 0);\n{lines}  return sum;\n}}\n"
+
+
+def _bump_glsl(graph, bump) -> str:
+    """The Bump node's height as a function of the position it is read at (the uv and object
+    position the graphs read, renamed to arguments), and its constants: Cycles evaluates the
+    height at P and at P + filter width x dP (svm_node_set_bump), and so does the shader."""
+    strength, distance, width = (repr(float(v)) for v in bump)
+    height = scalar_function("material_bump_height", graph)
+    height = height.replace(
+        "material_bump_height()", "material_bump_height(vec2 at_uv, vec3 at_object)"
+    )
+    height = height.replace("v_uv", "at_uv").replace("v_object_position", "at_object")
+    return (
+        f"#ifdef GPU_FRAGMENT_SHADER\n{height}#endif\n"
+        f"const float LUCENT_BUMP_STRENGTH = {strength};\n"
+        f"const float LUCENT_BUMP_DISTANCE = {distance};\n"
+        f"const float LUCENT_BUMP_FILTER_WIDTH = {width};\n"
+    )
 
 
 def _eavg_function() -> str:

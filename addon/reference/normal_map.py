@@ -31,3 +31,18 @@ def bump_shadowing_term(Ns, N, L, diffuse) -> np.ndarray:
         (~diffuse) | (cos_d >= 1.0) | (cos_i >= 1.0), 1.0, np.where(cos_i < 1e-6, 0.0, smooth)
     )
     return np.where(cos_ns_l * cos_ns_n * cos_n_l < 0.0, 0.0, out)
+
+
+def bump_normal(N, dPdx, dPdy, dhdx, dhdy, strength, distance) -> np.ndarray:
+    """Twin of bump_normal (Cycles' svm_node_set_bump)."""
+    N, dPdx, dPdy = (np.asarray(a, np.float64) for a in (N, dPdx, dPdy))
+    dhdx, dhdy = (np.asarray(a, np.float64)[..., None] for a in (dhdx, dhdy))
+    Rx, Ry = np.cross(dPdy, N), np.cross(N, dPdx)
+    det = np.sum(dPdx * Rx, axis=-1, keepdims=True)
+    surfgrad = dhdx * Rx + dhdy * Ry
+    sign_det = np.where(det < 0.0, -1.0, 1.0)
+    n = safe_normalize(np.abs(det) * N - distance * sign_det * surfgrad)
+    s = max(float(strength), 0.0)
+    mixed = s * n + (1.0 - s) * N
+    mixed = mixed / np.linalg.norm(mixed, axis=-1, keepdims=True)
+    return np.where(np.sum(n * n, axis=-1, keepdims=True) == 0.0, N, mixed)

@@ -135,6 +135,7 @@ def extract_material(material, textures, warnings) -> MaterialData:
         return data
     else:
         _bsdf_graphs(data, node, reader)
+        _bump(data, node, reader)
     alpha = node.inputs.get("Alpha") if data.principled is not None else None
     data.alpha_graph = _alpha_graph(surface, alpha, reader)
     reader.finish()
@@ -144,7 +145,7 @@ def extract_material(material, textures, warnings) -> MaterialData:
             f"{MATERIAL_TEXTURES_MAX}; using its unlinked colours"
         )
         data.base_color_graph = data.emission_graph = None
-        data.roughness_graph = data.metallic_graph = None
+        data.roughness_graph = data.metallic_graph = data.bump_graph = None
         data.input_graphs = ()
         data.alpha_graph = _alpha_graph(surface, alpha, None)
         return data
@@ -259,12 +260,35 @@ def _share_base_color(data):
         data.principled = replace(data.principled, base_color=tuple(data.base_color[:3]))
 
 
+def _bump(data, node, reader):
+    """A Bump node on the BSDF's Normal (its own Normal unlinked): the Height graph, Strength,
+    Distance and Filter Width (unlinked values; Blender 4.2 has no Filter Width: a whole
+    differential, as its Cycles), Invert."""
+    socket = node.inputs.get("Normal")
+    if socket is None or not socket.is_linked or socket.links[0].from_node.type != "BUMP":
+        return
+    bump = socket.links[0].from_node
+    height = reader.scalar(bump.inputs["Height"])
+    if isinstance(height, Const) or bump.inputs["Normal"].is_linked:
+        return  # a constant height bumps nothing; a chained Normal was named by _normal_map
+    distance = float(bump.inputs["Distance"].default_value)
+    data.bump_graph = height
+    width = bump.inputs.get("Filter Width")
+    data.bump = (
+        float(bump.inputs["Strength"].default_value),
+        -distance if bump.invert else distance,
+        max(float(width.default_value), 1e-4) if width is not None else 1.0,
+    )
+
+
 def _normal_map(data, material, node, textures, warnings):
     """A tangent-space Normal Map node on the BSDF's Normal, fed by an Image Texture."""
     socket = node.inputs.get("Normal")
     if socket is None or not socket.is_linked:
         return
     source = socket.links[0].from_node
+    if source.type == "BUMP" and not source.inputs["Normal"].is_linked:
+        return  # _bump
     color = source.inputs.get("Color") if source.type == "NORMAL_MAP" else None
     image_node = color.links[0].from_node if color is not None and color.is_linked else None
     if source.type != "NORMAL_MAP" or source.space != "TANGENT" or image_node is None:

@@ -610,3 +610,34 @@ def _vertex_color_scene(engine):
 @pytest.mark.slow
 def test_color_attribute_matches_cycles(tmp_path):
     _compare(tmp_path, _vertex_color_scene, "color attribute", 0.005, 0.03)
+
+
+def _bump_material(invert=False):
+    """A Bump node whose Height is a smooth wave of the object position (Sine of Separate
+    XYZ's X times 6, plus a fraction of Y), Strength 0.8, Distance 0.15."""
+    mat = node_material(f"Bumpy {invert}")
+    nodes, links = mat.node_tree.nodes, mat.node_tree.links
+    coords, split = nodes.new("ShaderNodeTexCoord"), nodes.new("ShaderNodeSeparateXYZ")
+    scale, sine, add = (nodes.new("ShaderNodeMath") for _ in range(3))
+    scale.operation, sine.operation, add.operation = "MULTIPLY", "SINE", "ADD"
+    scale.inputs[1].default_value = 6.0
+    links.new(coords.outputs["Object"], split.inputs[0])
+    links.new(split.outputs["X"], scale.inputs[0])
+    links.new(scale.outputs[0], sine.inputs[0])
+    links.new(sine.outputs[0], add.inputs[0])
+    links.new(split.outputs["Y"], add.inputs[1])
+    bump = nodes.new("ShaderNodeBump")
+    bump.inputs["Strength"].default_value = 0.8
+    bump.inputs["Distance"].default_value = 0.15
+    bump.invert = invert
+    links.new(add.outputs[0], bump.inputs["Height"])
+    links.new(bump.outputs[0], nodes["Principled BSDF"].inputs["Normal"])
+    return mat
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("invert", [False, True])
+def test_bump_matches_cycles(tmp_path, invert):
+    point = ("POINT", {"energy": 40.0, "location": (0.3, -0.5, 1.2), "shadow_soft_size": 0.0})
+    build = _plane_scene(lambda: _bump_material(invert), point)
+    _compare(tmp_path, build, f"bump (invert {invert})", 0.003, 0.01)

@@ -6,7 +6,7 @@ import numpy as np
 
 from devkit.gpu_probe import probe, run_on_gpu
 from devkit.twin_checks import assert_matches, f32, unit
-from lucent.reference.normal_map import bump_shadowing_term, normal_map_tangent
+from lucent.reference.normal_map import bump_normal, bump_shadowing_term, normal_map_tangent
 
 LIB = ("guards.glsl", "normal_map.glsl")
 
@@ -46,3 +46,31 @@ def test_normal_map_matches_its_twin():
     for k, diffuse in ((0, True), (1, False)):
         expected = bump_shadowing_term(Ns, x["M"], x["L"], diffuse)
         assert_matches(f"bump_shadowing_term diffuse={diffuse}", out["bump"][:, k], expected)
+
+
+def test_bump_normal_matches_its_twin():
+    """bump_normal on random unit normals, pixel differentials (mirrored ones included: the
+    determinant's sign), height differences, three strengths and an inverted distance."""
+    rng = np.random.default_rng(22)
+    n = 10000
+    N = unit(rng.normal(size=(n, 3)))
+    dPdx, dPdy = rng.normal(size=(n, 3)) * 0.01, rng.normal(size=(n, 3)) * 0.01
+    dh = rng.normal(size=(n, 2)) * 0.002
+    x = {k: f32(v) for k, v in dict(N=N, dx=dPdx, dy=dPdy, dh=dh).items()}
+    cases = {(0.8, 0.1), (1.0, -0.05), (0.0, 0.1)}
+    out = run_on_gpu(
+        lambda: {
+            case: probe(
+                LIB,
+                f"result = vec4(bump_normal(N.xyz, dx.xyz, dy.xyz, dh.x, dh.y, {case[0]}, "
+                f"{case[1]}), 0.0);",
+                x,
+            )
+            for case in cases
+        }
+    )
+    for strength, distance in cases:
+        twin = bump_normal(
+            x["N"], x["dx"], x["dy"], x["dh"][:, 0], x["dh"][:, 1], strength, distance
+        )
+        assert_matches(f"bump_normal {strength} {distance}", out[(strength, distance)][:, :3], twin)

@@ -32,7 +32,7 @@ struct LightSum {
 
 /* What a light adds: the models' diffuse and specular per unit albedo and weight, or the
  * Principled BSDF's Lambert cosine and lobes (principled_material.glsl). */
-#if defined(LUCENT_PRINCIPLED) && defined(LUCENT_NORMAL_MAP)
+#if defined(LUCENT_PRINCIPLED) && (defined(LUCENT_NORMAL_MAP) || defined(LUCENT_BUMP))
 /* Cycles' bump shadowing against the smooth normal (normal_map.glsl), set by the fragment
  * stage before sum_lights. */
 vec3 smooth_normal;

@@ -33,3 +33,21 @@ float bump_shadowing_term(vec3 Ns, vec3 N, vec3 L, bool diffuse)
   float lambda = 0.5 * (sqrt(1.0 + alpha2 * (1.0 / (cos_i * cos_i) - 1.0)) - 1.0);
   return 1.0 / (1.0 + lambda);
 }
+
+/* Blender's Bump node as Cycles evaluates it (svm_node_set_bump; Mikkelsen 2010, "Bump
+ * Mapping Unparametrized Surfaces on the GPU"): the surface gradient of the height from its
+ * differences along the position differentials dPdx, dPdy (here the pixel's, dFdx / dFdy;
+ * Cycles' are a pixel's too, and for a height smooth over a pixel the two agree to first
+ * order), `distance` with its sign (Invert), `strength` blending towards N. */
+vec3 bump_normal(vec3 N, vec3 dPdx, vec3 dPdy, float dhdx, float dhdy, float strength,
+                 float distance)
+{
+  vec3 Rx = cross(dPdy, N);
+  vec3 Ry = cross(N, dPdx);
+  float det = dot(dPdx, Rx);
+  vec3 surfgrad = dhdx * Rx + dhdy * Ry;
+  float sign_det = (det < 0.0) ? -1.0 : 1.0; /* Cycles' signf */
+  vec3 n = safe_normalize(abs(det) * N - distance * sign_det * surfgrad);
+  float s = max(strength, 0.0);
+  return (dot(n, n) == 0.0) ? N : normalize(s * n + (1.0 - s) * N);
+}

@@ -47,6 +47,30 @@ void main()
 #      endif
   N = (dot(mapped, mapped) > 0.0) ? mapped : N;
 #    endif
+#    ifdef LUCENT_BUMP
+  /* The Bump node: the height at this point and a filter width along each of the pixel's
+   * position differentials (as Cycles), the differences scaled back to a whole pixel. */
+#      ifdef LUCENT_GRAPH_OBJECT_POSITION
+  vec3 bump_at = v_object_position;
+#      else
+  vec3 bump_at = vec3(0.0);
+#      endif
+  float w = LUCENT_BUMP_FILTER_WIDTH;
+  float h_c = material_bump_height(v_uv, bump_at);
+  float h_x = material_bump_height(v_uv + w * dFdx(v_uv), bump_at + w * dFdx(bump_at));
+  float h_y = material_bump_height(v_uv + w * dFdy(v_uv), bump_at + w * dFdy(bump_at));
+  vec3 bumped = bump_normal(N,
+                            dFdx(v_world_position),
+                            dFdy(v_world_position),
+                            (h_x - h_c) / w,
+                            (h_y - h_c) / w,
+                            LUCENT_BUMP_STRENGTH,
+                            LUCENT_BUMP_DISTANCE);
+#      if defined(LUCENT_PRINCIPLED) && !defined(LUCENT_NORMAL_MAP)
+  smooth_normal = N;
+#      endif
+  N = bumped;
+#    endif
   vec3 V = view_direction(v_world_position);
   vec3 T, B;
   material_tangent_frame(N, T, B);
