@@ -638,6 +638,18 @@ def _bump_material(invert=False):
 @pytest.mark.slow
 @pytest.mark.parametrize("invert", [False, True])
 def test_bump_matches_cycles(tmp_path, invert):
+    """Where the Bump node has a Filter Width (Blender 4.4+) Lucent steps as Cycles does;
+    Blender 4.2's Cycles steps a whole ray differential of its own (a disc in the tangent
+    plane, not the pixel's footprint), which Lucent approximates by the pixel's: 1.3 %."""
     point = ("POINT", {"energy": 40.0, "location": (0.3, -0.5, 1.2), "shadow_soft_size": 0.0})
     build = _plane_scene(lambda: _bump_material(invert), point)
-    _compare(tmp_path, build, f"bump (invert {invert})", 0.003, 0.01)
+    mean, p99 = (0.003, 0.01) if _bump_has_filter_width() else (0.02, 0.06)
+    _compare(tmp_path, build, f"bump (invert {invert})", mean, p99)
+
+
+def _bump_has_filter_width() -> bool:
+    group = bpy.data.node_groups.new("Bump probe", "ShaderNodeTree")
+    try:
+        return group.nodes.new("ShaderNodeBump").inputs.get("Filter Width") is not None
+    finally:
+        bpy.data.node_groups.remove(group)
