@@ -15,6 +15,12 @@ class Const:
     value: tuple  # RGB (3) or a scalar (1)
 
 
+# The Image Texture node's extension modes and interpolations with a GLSL and a twin
+# (shaders/common/texture_sampling.glsl); Smart is Cubic, as in Cycles' kernel.
+EXTENSIONS = ("REPEAT", "EXTEND", "CLIP", "MIRROR")
+INTERPOLATIONS = ("Linear", "Closest", "Cubic")
+
+
 @dataclass(frozen=True)
 class ImageSample:
     """An Image Texture's Color (Linear interpolation, Repeat, the mesh's UV map)."""
@@ -30,6 +36,8 @@ class ImageSample:
     unassociate: bool = False
     # Any other vector on the Vector input (Cycles' flat projection reads its x, y); None: UV.
     vector: object = None
+    interpolation: str = "Linear"  # INTERPOLATIONS: Linear is trilinear with mipmaps
+    extension: str = "REPEAT"  # EXTENSIONS
 
 
 @dataclass(frozen=True)

@@ -1,5 +1,5 @@
 """Mipmaps of an image texture, packed into one atlas texture the shader reads by itself
-(shaders/common/texture_sampling.glsl, texture_mip_linear_repeat). Pure NumPy.
+(shaders/common/texture_sampling.glsl, texture_mip_linear). Pure NumPy.
 
 Blender's Python `gpu` module makes no mipmaps and sets no sampler state, so Lucent builds
 the chain here and filters in the shader (trilinear, with a float64 twin):

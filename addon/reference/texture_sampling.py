@@ -66,9 +66,80 @@ def texture_linear_repeat(pixels, uv, decode_srgb=False) -> np.ndarray:
     return srgb_to_linear(filtered) if decode_srgb else filtered
 
 
+def texel_fetch_extended(pixels, i, extension) -> np.ndarray:
+    """Twin of texel_fetch_extended: texels at integer indices i (..., 2) under an extension
+    mode (material_ir.EXTENSIONS); Clip reads zero outside."""
+    pixels = np.asarray(pixels, dtype=np.float64)
+    size = np.array([pixels.shape[1], pixels.shape[0]])
+    i = np.asarray(i, dtype=np.int64)
+    if extension == "REPEAT":
+        j = np.mod(i, size)
+    elif extension == "MIRROR":
+        m = np.mod(np.abs(i + (i < 0)), 2 * size)
+        j = np.where(m >= size, 2 * size - m - 1, m)
+    else:
+        j = np.clip(i, 0, size - 1)
+    out = pixels[j[..., 1], j[..., 0]]
+    if extension == "CLIP":
+        outside = np.any((i < 0) | (i >= size), axis=-1)
+        out = np.where(outside[..., None], 0.0, out)
+    return out
+
+
+def cubic_bspline_weights(t) -> np.ndarray:
+    """Twin of cubic_bspline_weights: (..., 4)."""
+    t = np.asarray(t, dtype=np.float64)
+    return np.stack(
+        [
+            (((-1.0 / 6.0) * t + 0.5) * t - 0.5) * t + 1.0 / 6.0,
+            ((0.5 * t - 1.0) * t) * t + 2.0 / 3.0,
+            ((-0.5 * t + 0.5) * t + 0.5) * t + 1.0 / 6.0,
+            (1.0 / 6.0) * t * t * t,
+        ],
+        axis=-1,
+    )
+
+
+def texture_sample(pixels, uv, interpolation="Linear", extension="REPEAT") -> np.ndarray:
+    """Twin of texture_rect_linear / _closest / _cubic on one image (level 0): Cycles'
+    interp_linear, interp_closest and interp_cubic with its extension modes."""
+    pixels = np.asarray(pixels, dtype=np.float64)
+    uv = np.asarray(uv, dtype=np.float64)
+    size = np.array([pixels.shape[1], pixels.shape[0]])
+    if interpolation == "Closest":
+        return texel_fetch_extended(pixels, np.floor(uv * size), extension)
+    st = uv * size - 0.5
+    base = np.floor(st)
+    f = st - base
+    a = base.astype(np.int64)
+    if interpolation == "Linear":
+        c = {
+            d: texel_fetch_extended(pixels, a + d, extension)
+            for d in ((0, 0), (1, 0), (0, 1), (1, 1))
+        }
+        fx, fy = f[..., :1], f[..., 1:2]
+        lo = c[(0, 0)] * (1.0 - fx) + c[(1, 0)] * fx
+        hi = c[(0, 1)] * (1.0 - fx) + c[(1, 1)] * fx
+        return lo * (1.0 - fy) + hi * fy
+    u, v = cubic_bspline_weights(f[..., 0]), cubic_bspline_weights(f[..., 1])
+    out = 0.0
+    for j in range(4):
+        row = sum(
+            u[..., i : i + 1] * texel_fetch_extended(pixels, a + (i - 1, j - 1), extension)
+            for i in range(4)
+        )
+        out = out + v[..., j : j + 1] * row
+    return out
+
+
 def texture_lod_linear_repeat(atlas, uv, lod) -> np.ndarray:
-    """Twin of texture_lod_linear_repeat(sampler2D atlas, vec2 uv, float lod): the mip atlas
-    of core/mip_chain.py read at level of detail `lod` (per point)."""
+    """Twin of texture_lod_linear_repeat(sampler2D atlas, vec2 uv, float lod)."""
+    return texture_lod_linear(atlas, uv, lod, "REPEAT")
+
+
+def texture_lod_linear(atlas, uv, lod, extension) -> np.ndarray:
+    """Twin of texture_lod_linear(sampler2D atlas, vec2 uv, float lod, int extension): the mip
+    atlas of core/mip_chain.py read at level of detail `lod` (per point)."""
     from ..core.mip_chain import level_count, level_origin
 
     atlas = np.asarray(atlas, dtype=np.float64)
@@ -86,12 +157,9 @@ def texture_lod_linear_repeat(atlas, uv, lod) -> np.ndarray:
     out = np.zeros((*uv.shape[:-1], atlas.shape[2]))
     for j in np.unique(k):
         at = k == j
-        c = texture_linear_repeat(level(j), uv[at])
+        c = texture_sample(level(j), uv[at], "Linear", extension)
         if j + 1 < levels:
-            c = np.where(
-                t[at] > 0.0,
-                c * (1.0 - t[at]) + texture_linear_repeat(level(j + 1), uv[at]) * t[at],
-                c,
-            )
+            upper = texture_sample(level(j + 1), uv[at], "Linear", extension)
+            c = np.where(t[at] > 0.0, c * (1.0 - t[at]) + upper * t[at], c)
         out[at] = c
     return out

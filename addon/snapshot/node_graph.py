@@ -5,6 +5,8 @@ value is used instead."""
 
 from ..core.material_ir import (
     BLENDS,
+    EXTENSIONS,
+    INTERPOLATIONS,
     MATH_OPS,
     VECTOR_MATH_OPS,
     VECTOR_MATH_VALUE_OPS,
@@ -254,6 +256,11 @@ class GraphReader:
             return None
         index, texture = slot
         rows, vector = self._uv_rows(node, groups)
+        interpolation = "Cubic" if node.interpolation == "Smart" else node.interpolation
+        if interpolation not in INTERPOLATIONS or node.extension not in EXTENSIONS:
+            self._unsupported.add(f"{node.interpolation} / {node.extension} (Linear, Repeat used)")
+        if node.projection != "FLAT":
+            self._unsupported.add(f"Image Texture projection {node.projection} (Flat used)")
         return ImageSample(
             index,
             texture.srgb,
@@ -261,6 +268,8 @@ class GraphReader:
             rows,
             unassociate=texture.associated and node.outputs["Alpha"].is_linked,
             vector=vector,
+            interpolation=interpolation if interpolation in INTERPOLATIONS else "Linear",
+            extension=node.extension if node.extension in EXTENSIONS else "REPEAT",
         )
 
     def _uv_rows(self, node, groups):

@@ -653,3 +653,29 @@ def _bump_has_filter_width() -> bool:
         return group.nodes.new("ShaderNodeBump").inputs.get("Filter Width") is not None
     finally:
         bpy.data.node_groups.remove(group)
+
+
+def _sampled_material(interpolation, extension):
+    """A 4 x 4 8-bit image tiled past [0, 1] by a Mapping of the UV, with an interpolation and
+    an extension mode."""
+    mat = node_material(f"Sampled {interpolation} {extension}")
+    nodes, links = mat.node_tree.nodes, mat.node_tree.links
+    image = nodes.new("ShaderNodeTexImage")
+    image.image = _image(f"Sampled {interpolation} {extension}", 15)
+    image.interpolation, image.extension = interpolation, extension
+    mapping = nodes.new("ShaderNodeMapping")
+    mapping.inputs["Location"].default_value = (-0.6, -0.35, 0.0)
+    mapping.inputs["Scale"].default_value = (2.2, 1.7, 1.0)
+    links.new(nodes.new("ShaderNodeTexCoord").outputs["UV"], mapping.inputs["Vector"])
+    links.new(mapping.outputs["Vector"], image.inputs["Vector"])
+    links.new(image.outputs["Color"], nodes["Principled BSDF"].inputs["Base Color"])
+    return mat
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("extension", ["REPEAT", "EXTEND", "CLIP", "MIRROR"])
+@pytest.mark.parametrize("interpolation", ["Linear", "Closest", "Cubic"])
+def test_image_interpolation_and_extension_match_cycles(tmp_path, interpolation, extension):
+    build = _plane_scene(lambda: _sampled_material(interpolation, extension))
+    varied = interpolation != "Cubic"  # the B-spline smooths the 4 x 4 image below 0.05 std
+    _compare(tmp_path, build, f"image {interpolation} {extension}", 0.003, 0.05, varied)

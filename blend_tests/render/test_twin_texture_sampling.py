@@ -10,11 +10,13 @@ import numpy as np
 
 from devkit.gpu_probe import probe, run_on_gpu
 from devkit.twin_checks import assert_matches, f32
+from lucent.core.material_ir import EXTENSIONS
 from lucent.core.mip_chain import texture_atlas
 from lucent.core.variant import SURFACE_FRAGMENT_LIBRARY
 from lucent.reference.texture_sampling import (
     texture_linear_repeat,
     texture_lod_linear_repeat,
+    texture_sample,
     unassociate_alpha,
 )
 
@@ -141,3 +143,26 @@ def test_mip_atlas_lookups_match_their_twin():
     for name, atlas in atlases.items():
         twin = texture_lod_linear_repeat(atlas, uv[:, :2], uv[:, 2])
         assert_matches(f"mip atlas {name}", out[name], twin)
+
+
+def test_interpolations_and_extensions_match_their_twin():
+    """Linear, Closest and Cubic under Repeat, Extend, Clip and Mirror on an odd-sized image,
+    uv over several tiles (negative included), against the float64 twin."""
+    rng = np.random.default_rng(16)
+    pixels = f32(rng.uniform(0.0, 1.0, (7, 11, 4)))
+    uv = f32(rng.uniform(-1.5, 2.5, (6000, 2)))
+    functions = {"Linear": "linear", "Closest": "closest", "Cubic": "cubic"}
+    bodies = {
+        (interp, ext): f"result = texture_rect_{fn}(image, uv.xy, ivec2(0), "
+        f"textureSize(image, 0), {k});"
+        for interp, fn in functions.items()
+        for k, ext in enumerate(EXTENSIONS)
+    }
+    out = run_on_gpu(
+        lambda: {
+            key: probe(LIB, body, {"uv": uv}, textures={"image": pixels})
+            for key, body in bodies.items()
+        }
+    )
+    for (interp, ext), got in out.items():
+        assert_matches(f"{interp} {ext}", got, texture_sample(pixels, uv, interp, ext))

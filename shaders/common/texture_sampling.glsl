@@ -1,7 +1,14 @@
-/* Image lookups that reproduce Blender's Image Texture node with Linear interpolation and
- * Repeat extension, as Cycles evaluates it: bilinear over texel centres, no mipmaps, UV wrapped
- * per texel so there is no seam at the tile border. Float64 twin:
+/* Image lookups that reproduce Blender's Image Texture node as Cycles evaluates it
+ * (kernel/device/cpu/image.h): Linear (bilinear over texel centres), Closest and Cubic (the
+ * cubic B-spline) interpolation; Repeat, Extend, Clip and Mirror extension, per texel so there
+ * is no seam at the tile border; and trilinear mipmaps. Float64 twin:
  * addon/reference/texture_sampling.py. */
+
+/* Extension modes: the index in addon/core/material_ir.py EXTENSIONS (a literal per call). */
+#define EXTENSION_REPEAT 0
+#define EXTENSION_EXTEND 1
+#define EXTENSION_CLIP 2
+#define EXTENSION_MIRROR 3
 
 /* Texel index i wrapped into [0, size). Not `((i % size) + size) % size`: GLSL leaves `%`
  * undefined for negative operands, and Mesa's llvmpipe computes it as unsigned (-1 % 37 = 6),
@@ -14,6 +21,28 @@ ivec2 texel_wrap(vec2 i, ivec2 size)
   w += size * ivec2(lessThan(w, ivec2(0)));
   w -= size * ivec2(greaterThanEqual(w, size));
   return w;
+}
+
+/* Texel i of a size-texel rectangle at `origin` under an extension mode: Repeat wraps, Extend
+ * clamps, Mirror reflects (Cycles' wrap_mirror), Clip reads transparent black outside. */
+vec4 texel_fetch_extended(sampler2D tex, ivec2 origin, ivec2 i, ivec2 size, int extension)
+{
+  ivec2 j;
+  if (extension == EXTENSION_REPEAT) {
+    j = texel_wrap(vec2(i), size);
+  }
+  else if (extension == EXTENSION_MIRROR) {
+    ivec2 m = abs(i + ivec2(lessThan(i, ivec2(0)))) % (2 * size); /* m >= 0: % is defined */
+    j = m + ivec2(greaterThanEqual(m, size)) * (2 * size - 2 * m - 1);
+  }
+  else {
+    if (extension == EXTENSION_CLIP &&
+        (any(lessThan(i, ivec2(0))) || any(greaterThanEqual(i, size)))) {
+      return vec4(0.0);
+    }
+    j = clamp(i, ivec2(0), size - 1);
+  }
+  return texelFetch(tex, origin + j, 0);
 }
 
 /* IEC 61966-2-1 (what Blender's "sRGB" colour space decodes), on the RGB of 8-bit texels.
@@ -41,6 +70,58 @@ vec4 texture_rect_linear_repeat(sampler2D tex, vec2 uv, ivec2 origin, ivec2 size
   vec4 c01 = texelFetch(tex, origin + ivec2(a.x, b.y), 0);
   vec4 c11 = texelFetch(tex, origin + ivec2(b.x, b.y), 0);
   return mix(mix(c00, c10, f.x), mix(c01, c11, f.x), f.y);
+}
+
+/* Any extension; Repeat is texture_rect_linear_repeat itself. */
+vec4 texture_rect_linear(sampler2D tex, vec2 uv, ivec2 origin, ivec2 size, int extension)
+{
+  if (extension == EXTENSION_REPEAT) {
+    return texture_rect_linear_repeat(tex, uv, origin, size);
+  }
+  vec2 st = uv * vec2(size) - 0.5;
+  vec2 base = floor(st);
+  vec2 f = st - base;
+  ivec2 a = ivec2(base);
+  vec4 c00 = texel_fetch_extended(tex, origin, a, size, extension);
+  vec4 c10 = texel_fetch_extended(tex, origin, a + ivec2(1, 0), size, extension);
+  vec4 c01 = texel_fetch_extended(tex, origin, a + ivec2(0, 1), size, extension);
+  vec4 c11 = texel_fetch_extended(tex, origin, a + ivec2(1, 1), size, extension);
+  return mix(mix(c00, c10, f.x), mix(c01, c11, f.x), f.y);
+}
+
+/* Closest: the texel the point falls in (Cycles' interp_closest). */
+vec4 texture_rect_closest(sampler2D tex, vec2 uv, ivec2 origin, ivec2 size, int extension)
+{
+  return texel_fetch_extended(tex, origin, ivec2(floor(uv * vec2(size))), size, extension);
+}
+
+/* Cycles' cubic B-spline weights of the four texels around t in [0, 1). */
+vec4 cubic_bspline_weights(float t)
+{
+  return vec4((((-1.0 / 6.0) * t + 0.5) * t - 0.5) * t + (1.0 / 6.0),
+              ((0.5 * t - 1.0) * t) * t + (2.0 / 3.0),
+              ((-0.5 * t + 0.5) * t + 0.5) * t + (1.0 / 6.0),
+              (1.0 / 6.0) * t * t * t);
+}
+
+/* Cubic: the B-spline over 4 x 4 texels (Cycles' interp_cubic; Smart is the same there). */
+vec4 texture_rect_cubic(sampler2D tex, vec2 uv, ivec2 origin, ivec2 size, int extension)
+{
+  vec2 st = uv * vec2(size) - 0.5;
+  vec2 base = floor(st);
+  vec2 f = st - base;
+  ivec2 a = ivec2(base);
+  vec4 u = cubic_bspline_weights(f.x);
+  vec4 v = cubic_bspline_weights(f.y);
+  vec4 sum = vec4(0.0);
+  for (int j = 0; j < 4; j++) {
+    vec4 row = vec4(0.0);
+    for (int i = 0; i < 4; i++) {
+      row += u[i] * texel_fetch_extended(tex, origin, a + ivec2(i - 1, j - 1), size, extension);
+    }
+    sum += v[j] * row;
+  }
+  return sum;
 }
 
 vec4 texture_linear_repeat(sampler2D tex, vec2 uv)
@@ -77,8 +158,8 @@ int mip_level_count(ivec2 size0)
   return findMSB(max(min(size0.x, size0.y), 1)) + 1;
 }
 
-/* Level k's bilinear, Repeat-wrapped lookup (within its rectangle of the atlas). */
-vec4 texture_level_linear_repeat(sampler2D atlas, vec2 uv, ivec2 size0, int k)
+/* Level k's bilinear lookup (within its rectangle of the atlas). */
+vec4 texture_level_linear(sampler2D atlas, vec2 uv, ivec2 size0, int k, int extension)
 {
   ivec2 origin = ivec2(0);
   ivec2 size = size0;
@@ -89,19 +170,36 @@ vec4 texture_level_linear_repeat(sampler2D atlas, vec2 uv, ivec2 size0, int k)
     }
     size = size0 >> k;
   }
-  return texture_rect_linear_repeat(atlas, uv, origin, size);
+  return texture_rect_linear(atlas, uv, origin, size, extension);
 }
 
 /* Trilinear at a given level of detail (lod <= 0: level 0 alone, as without mipmaps). */
-vec4 texture_lod_linear_repeat(sampler2D atlas, vec2 uv, float lod)
+vec4 texture_lod_linear(sampler2D atlas, vec2 uv, float lod, int extension)
 {
   ivec2 size0 = mip_base_size(atlas);
   float top = float(mip_level_count(size0) - 1);
   float l = clamp(lod, 0.0, top);
   int k = int(floor(l));
   float t = l - float(k);
-  vec4 c = texture_level_linear_repeat(atlas, uv, size0, k);
-  return (t > 0.0) ? mix(c, texture_level_linear_repeat(atlas, uv, size0, k + 1), t) : c;
+  vec4 c = texture_level_linear(atlas, uv, size0, k, extension);
+  return (t > 0.0) ? mix(c, texture_level_linear(atlas, uv, size0, k + 1, extension), t) : c;
+}
+
+vec4 texture_lod_linear_repeat(sampler2D atlas, vec2 uv, float lod)
+{
+  return texture_lod_linear(atlas, uv, lod, EXTENSION_REPEAT);
+}
+
+/* Closest and Cubic read level 0 of the atlas (Cycles has no mipmaps; an artist picks
+ * Closest for crisp texels). */
+vec4 texture_atlas_closest(sampler2D atlas, vec2 uv, int extension)
+{
+  return texture_rect_closest(atlas, uv, ivec2(0), mip_base_size(atlas), extension);
+}
+
+vec4 texture_atlas_cubic(sampler2D atlas, vec2 uv, int extension)
+{
+  return texture_rect_cubic(atlas, uv, ivec2(0), mip_base_size(atlas), extension);
 }
 
 /* The level of detail of uv at this pixel: log2 of the longer pixel footprint in level-0
@@ -110,13 +208,13 @@ vec4 texture_lod_linear_repeat(sampler2D atlas, vec2 uv, float lod)
  * each sample's footprint is a pixel's divided by sqrt(samples), see surface_shader.py). */
 #ifdef GPU_FRAGMENT_SHADER
 #  define MIP_MIN_FOOTPRINT2 1e-20
-vec4 texture_mip_linear_repeat(sampler2D atlas, vec2 uv, float lod_bias)
+vec4 texture_mip_linear(sampler2D atlas, vec2 uv, float lod_bias, int extension)
 {
   vec2 size0 = vec2(mip_base_size(atlas));
   vec2 dx = dFdx(uv) * size0;
   vec2 dy = dFdy(uv) * size0;
   float rho2 = max(dot(dx, dx), dot(dy, dy));
-  return texture_lod_linear_repeat(
-      atlas, uv, 0.5 * log2(max(rho2, MIP_MIN_FOOTPRINT2)) + lod_bias);
+  return texture_lod_linear(
+      atlas, uv, 0.5 * log2(max(rho2, MIP_MIN_FOOTPRINT2)) + lod_bias, extension);
 }
 #endif

@@ -6,6 +6,7 @@ from dataclasses import replace
 
 from ..material_ir import (
     BLENDS,
+    EXTENSIONS,
     MATH_OPS,
     VECTOR_MATH_OPS,
     VECTOR_MATH_VALUE_OPS,
@@ -148,7 +149,13 @@ class _Writer:
             rows = [f"vec4({', '.join(_float(v) for v in row)})" for row in expr.uv_rows]
             point = "vec4(v_uv, 0.0, 1.0)"
             uv = self.let("vec2", f"vec2(dot({rows[0]}, {point}), dot({rows[1]}, {point}))")
-        texel = f"texture_mip_linear_repeat({texture_sampler(expr.slot)}, {uv}, MIP_LOD_BIAS)"
+        sampler, extension = texture_sampler(expr.slot), EXTENSIONS.index(expr.extension)
+        if expr.interpolation == "Closest":
+            texel = f"texture_atlas_closest({sampler}, {uv}, {extension})"
+        elif expr.interpolation == "Cubic":
+            texel = f"texture_atlas_cubic({sampler}, {uv}, {extension})"
+        else:
+            texel = f"texture_mip_linear({sampler}, {uv}, MIP_LOD_BIAS, {extension})"
         if expr.unassociate:
             texel = f"unassociate_alpha({texel})"
         return self.let("vec4", f"srgb_to_linear({texel})" if expr.srgb else texel)
