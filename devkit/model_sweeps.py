@@ -21,7 +21,7 @@ fixture), which keeps each file at a few seconds.
 
 import numpy as np
 
-from devkit.twin_checks import MEASURED, TOL, f32, rotations, unit
+from devkit.twin_checks import assert_matches, f32, rotations, unit
 from lucent.reference import diffuse as dif
 from lucent.reference import specular as spe
 
@@ -244,17 +244,8 @@ def assert_gpu_matches_twin(results, body):
     """(a): max |GPU - twin| <= TOL * peak per (channel, parameter set) of `body`."""
     inp, k, out = results["sweep"]
     gpu_out, twin = out[body].astype(np.float64), twins(inp)[body]
-    assert np.isfinite(twin).all() and np.isfinite(gpu_out).all()
     for c, label in enumerate(CHANNELS[body]):
-        worst = 0.0
-        for g in range(4):
-            m = k == g
-            peak = np.abs(twin[m, c]).max()
-            err = np.abs(gpu_out[m, c] - twin[m, c]).max()
-            assert err <= TOL * peak + 1e-30, f"{label} [{g}]: {err:.3g} > {TOL} * {peak:.3g}"
-            worst = max(worst, err / peak) if peak > 0 else worst
-        MEASURED[label] = worst
-        print(f"\n{label}: {m.size} points, worst max|GPU - twin| / peak = {worst:.3g}")
+        assert_matches(label, gpu_out[:, c], twin[:, c], groups=k)
 
 
 def assert_stress_finite_nonnegative_and_limits(results, bodies):

@@ -61,6 +61,14 @@ def read_exr(path: Path) -> np.ndarray:
     return np.stack([np.asarray(channels[c].pixels, np.float64) for c in "RGB"], axis=-1)
 
 
+def _demo_image(folder: Path):
+    """The demo EXR a version rendered, or None where it rendered none (or a broken one)."""
+    try:
+        return read_exr(folder / "demo_0001.exr")
+    except Exception:  # noqa: BLE001 - a missing or unreadable file is a failed row
+        return None
+
+
 def check(python: Path, out: Path, tests) -> dict:
     result = {}
     render = subprocess.run(
@@ -103,21 +111,25 @@ def main(argv=None) -> int:
         results[version] = check(python, out, args.tests)
         print(f"bpy {version}: {results[version]}", flush=True)
     reference_version = args.versions[-1]
-    reference = read_exr(Path(args.out) / reference_version / "demo_0001.exr")
+    reference = _demo_image(Path(args.out) / reference_version)
     failed = False
     print(
         "\n| bpy | demo exit | unfreed blocks | smoke tests | demo vs " + reference_version + " |"
     )
     print("|---|---|---|---|---|")
     for version, r in results.items():
-        image = read_exr(Path(args.out) / version / "demo_0001.exr")
-        difference = float(np.abs(image - reference).mean() / reference.mean())
+        image = _demo_image(Path(args.out) / version)
+        if image is None or reference is None:  # a demo that did not render: a failed row
+            difference, shown = float("inf"), "no demo image"
+        else:
+            difference = float(np.abs(image - reference).mean() / reference.mean())
+            shown = f"{100 * difference:.4f} %"
         ok = r["render_exit"] == 0 and not r["unfreed"] and r["tests_exit"] == 0
         ok &= difference <= args.tolerance
         failed |= not ok
         print(
             f"| {version} | {r['render_exit']} | {'yes' if r['unfreed'] else 'none'} | "
-            f"{r['tests']} | {100 * difference:.4f} % |"
+            f"{r['tests']} | {shown} |"
         )
     return 1 if failed else 0
 

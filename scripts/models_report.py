@@ -20,12 +20,8 @@ sys.path[:0] = [str(ROOT), str(ROOT / "scripts")]
 
 import numpy as np  # noqa: E402
 
+from devkit.display import to_display  # noqa: E402
 from devkit.load import load_lucent  # noqa: E402
-
-
-def to_display(rgb):
-    c = np.clip(rgb, 0.0, 1.0)
-    return np.where(c <= 0.0031308, 12.92 * c, 1.055 * np.power(c, 1 / 2.4) - 0.055)
 
 
 def main(argv):

@@ -22,6 +22,7 @@ sys.path[:0] = [str(ROOT), str(ROOT / "scripts")]
 import bpy  # noqa: E402
 import numpy as np  # noqa: E402
 
+from devkit.display import to_display_bytes  # noqa: E402
 from devkit.load import load_lucent  # noqa: E402
 
 PANELS = (  # label, shadow_filter, kernel radius, light radius used, shadow method
@@ -91,13 +92,6 @@ def build_scene(width, height, map_size, radius):
     return scene, spot
 
 
-def to_display(rgb):
-    """Linear -> sRGB bytes."""
-    c = np.clip(rgb, 0.0, 1.0)
-    c = np.where(c <= 0.0031308, 12.92 * c, 1.055 * np.power(c, 1 / 2.4) - 0.055)
-    return (255.0 * c + 0.5).astype(np.uint8)
-
-
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--size", default="400x300")
@@ -127,7 +121,7 @@ def main(argv):
             scene.lucent.shadow_kernel_radius = kernel
             spot.data.shadow_soft_size = args.radius if soft else 0.0
             rgb = render_passes(scene, tmp, "gallery")["Combined"][..., :3]
-            panels.append((label, to_display(rgb)))
+            panels.append((label, to_display_bytes(rgb)))
     elapsed = time.perf_counter() - start
 
     import matplotlib

@@ -152,7 +152,7 @@ def plan_frame(snapshot, camera, settings) -> FrameGraph:
         masks = ()
         for rule in MASK_RULES:
             masks += rule(graph, frame, settings, sample)
-        plan_sample(graph, frame, settings, sample, reads=(*atlas, *masks))
+        plan_sample(graph, frame, settings, sample, reads=atlas, masks=masks)
     for rule in POST_RULES:
         rule(graph, frame, settings)
     graph.validate()

@@ -8,7 +8,7 @@ import gpu
 import numpy as np
 
 from ..blocks import pack_lights, pack_shadow
-from ..surface.draws import prepare_draws
+from ..surface.draws import depth_only, prepare_draws
 
 
 class FrameContext:
@@ -26,6 +26,7 @@ class FrameContext:
         self.draw_calls = 0
         self.skipped = []  # [{"name", "reason"}]
         self._provided = {}  # persistent targets, given by the passes that keep them
+        self._depth_draws = {}  # depth-only variant -> the draws with it, made once a frame
 
     def provide(self, name, texture):
         self._provided[name] = texture
@@ -44,6 +45,13 @@ class FrameContext:
     @cached_property
     def draws(self) -> list:
         return prepare_draws(self.renderer, self.snapshot, self.frame.draws)
+
+    def depth_draws(self, variant) -> list:
+        """The draws that write depth, with the depth-only `variant` (DEPTH_ONLY, CAMERA_DEPTH):
+        made once a frame, not once per AA sample of each mask pass."""
+        if variant not in self._depth_draws:
+            self._depth_draws[variant] = depth_only(self.renderer, self.draws, variant)
+        return self._depth_draws[variant]
 
     @cached_property
     def light_ubo(self):

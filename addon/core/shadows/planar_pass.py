@@ -8,7 +8,7 @@ import gpu
 from ..blocks import PLANAR_PASS, gl_matrix, pack_planar_pass
 from ..graph.gpu_passes import GpuPass
 from ..shader_sources import join_sources
-from ..surface.draws import depth_only, draw_surfaces
+from ..surface.draws import draw_surfaces
 from ..surface.sample_camera import sample_frame
 from ..variant import DEPTH_ONLY
 from .screen_masks import MASK_DEPTH, shadow_mask
@@ -42,11 +42,7 @@ class PlanarMaskPass(GpuPass):
     def execute(self, node, ctx):
         planar, snapshot = ctx.frame.planar, ctx.snapshot
         view_projection, frame_ubo = sample_frame(ctx, node)
-        receivers = [
-            d
-            for d in depth_only(self.renderer, ctx.draws, DEPTH_ONLY)
-            if d.instance_index in planar.receivers
-        ]
+        receivers = [d for d in ctx.depth_draws(DEPTH_ONLY) if d.instance_index in planar.receivers]
         shader = self.renderer.shaders.get(("planar_shadow",), planar_pass_info)
         casters = [
             (

@@ -41,7 +41,7 @@ import numpy as np
 from ..blocks import gl_matrix
 from ..graph.gpu_passes import GpuPass
 from ..shader_sources import join_sources
-from ..surface.draws import depth_only, draw_surfaces
+from ..surface.draws import draw_surfaces
 from ..surface.sample_camera import sample_frame
 from ..variant import DEPTH_ONLY
 from .screen_masks import MASK_DEPTH, shadow_mask
@@ -247,7 +247,7 @@ class VolumeMaskPass(GpuPass):
         fb = ctx.framebuffer(depth=MASK_DEPTH)
         with fb.bind():
             fb.clear(depth=1.0)
-            draw_surfaces(ctx, depth_only(self.renderer, ctx.draws, DEPTH_ONLY), frame_ubo)
+            draw_surfaces(ctx, ctx.depth_draws(DEPTH_ONLY), frame_ubo)
             for slot, light in enumerate(sorted(volumes)):
                 count_shadow_volume(
                     depth,

@@ -7,7 +7,7 @@ import numpy as np
 from ..blocks import pack_frame
 from ..graph.gpu_passes import GpuPass
 from ..variant import CAMERA_DEPTH
-from .draws import depth_only, draw_surfaces
+from .draws import draw_surfaces
 from .sample_camera import sample_frame
 from .surface_plan import SCENE_DEPTH, Z_PASS, sample_color
 
@@ -20,7 +20,7 @@ class SurfacePass(GpuPass):
     def execute(self, node, ctx):
         _view_projection, frame_ubo = sample_frame(ctx, node)
         fb = ctx.framebuffer(depth=SCENE_DEPTH, colors=(sample_color(node.slot),))
-        masks = [ctx.texture(name) for name in node.reads if name.startswith("shadow_mask")]
+        masks = [ctx.texture(name) for name in node.masks]
         with fb.bind():
             fb.clear(color=ctx.background, depth=1.0)
             if ctx.draws:
@@ -42,5 +42,5 @@ class CameraDepthPass(GpuPass):
         with fb.bind():
             fb.clear(depth=1.0)
             if ctx.draws:
-                draw_surfaces(ctx, depth_only(self.renderer, ctx.draws, CAMERA_DEPTH), frame_ubo)
+                draw_surfaces(ctx, ctx.depth_draws(CAMERA_DEPTH), frame_ubo)
         return fb

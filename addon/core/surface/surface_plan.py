@@ -52,6 +52,7 @@ class SurfaceNode(PassNode):
     kind = "surface"
     slot: int  # which sample_color target
     offset: tuple  # sub-pixel offset of this sample, in pixels
+    masks: tuple = ()  # the shadow masks it reads (also in reads), in sampler order
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -122,9 +123,10 @@ def plan_camera_depth(graph, frame, settings):
     graph.depth_output = Z_PASS
 
 
-def plan_sample(graph, frame, settings, sample, reads=()):
+def plan_sample(graph, frame, settings, sample, reads=(), masks=()):
     """Sample `sample`'s surface pass, and the accumulate pass that closes its batch.
-    `reads`: what this sample's surfaces read besides the shadow atlas (its shadow masks)."""
+    `reads`: what this sample's surfaces read besides their masks (the shadow atlas);
+    `masks`: this sample's screen-space shadow masks, in the variants' sampler order."""
     batch = min(graph.samples, ACCUMULATE_BATCH)
     slot = sample % batch
     graph.declare(sample_color(slot), TargetSpec("RGBA32F"))
@@ -133,7 +135,8 @@ def plan_sample(graph, frame, settings, sample, reads=()):
     graph.add(
         SurfaceNode(
             name=name,
-            reads=tuple(reads),
+            reads=(*reads, *masks),
+            masks=tuple(masks),
             writes=(sample_color(slot), SCENE_DEPTH),
             sample=sample,
             slot=slot,
