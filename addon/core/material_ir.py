@@ -190,7 +190,8 @@ class LayerWeight:
 @dataclass(frozen=True)
 class TexCoord:
     """A Texture Coordinate output as a vector: "UV" (u, v, 0), "OBJECT" (the object-space
-    position), "NORMAL" (the object-space shading normal, unit length, as Cycles' tex_coord)."""
+    position), "NORMAL" (the object-space shading normal, unit length, as Cycles' tex_coord),
+    "GENERATED" (the position in the mesh's texture space, 0 to 1 over its box)."""
 
     output: str
 
@@ -313,6 +314,10 @@ def uses_geometry(expr) -> bool:
 
 def uses_vertex_color(expr) -> bool:
     return isinstance(expr, VertexColor) or any(uses_vertex_color(c) for c in children(expr))
+
+
+def uses_generated(expr) -> bool:
+    return expr == TexCoord("GENERATED") or any(uses_generated(c) for c in children(expr))
 
 
 def uses_object_position(expr) -> bool:

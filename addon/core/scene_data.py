@@ -26,6 +26,7 @@ class MeshData:
     bounds_min: np.ndarray  # (3,) object-space box
     bounds_max: np.ndarray
     colors: np.ndarray | None = None  # (corners, 4) float32, a colour attribute, scene-linear
+    generated: np.ndarray | None = None  # (corners, 3) float32, in the mesh's texture space
 
     @property
     def triangle_count(self) -> int:
@@ -106,6 +107,7 @@ class MaterialData:
     bump: tuple = (1.0, 1.0, 1.0)  # its (Strength, Distance negated by Invert, Filter Width)
     uv_map: str | None = None  # None: the mesh's active render UV map
     color_attribute: str | None = None  # read by a graph ("": the render colour attribute)
+    needs_generated: bool = False  # a graph reads the Generated texture coordinate
     needs_tangents: bool = False
     diffuse_model: str = "LAMBERT"  # LAMBERT | OREN_NAYAR | MINNAERT
     specular_model: str = "NONE"  # NONE | PHONG | BLINN_PHONG | SCHLICK | WARD_ISO | WARD_ANISO

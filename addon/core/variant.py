@@ -26,6 +26,7 @@ from .limits import (
 from .material_ir import (
     PRINCIPLED_GRAPH_INPUTS,
     images,
+    uses_generated,
     uses_geometry,
     uses_object_position,
     uses_vertex_color,
@@ -197,6 +198,11 @@ class SurfaceVariant:
         return any(g is not None and uses_vertex_color(g) for g in self.graphs)
 
     @property
+    def generated(self) -> bool:
+        """A graph reads the Generated texture coordinate (a vertex input, passed on)."""
+        return any(g is not None and uses_generated(g) for g in self.graphs)
+
+    @property
     def shadowed(self) -> bool:
         return self.shadow_filter is not None
 
@@ -210,6 +216,8 @@ class SurfaceVariant:
             alpha["LUCENT_GRAPH_OBJECT_POSITION"] = "1"
         if self.vertex_color:
             alpha["LUCENT_GRAPH_VERTEX_COLOR"] = "1"
+        if self.generated:
+            alpha["LUCENT_GRAPH_GENERATED"] = "1"
         if self.holdout:
             return {
                 "LUCENT_HOLDOUT": "1",
@@ -317,6 +325,8 @@ class SurfaceVariant:
             out.append(("smooth", "VEC3", "v_object_position"))
         if self.vertex_color:
             out.append(("smooth", "VEC4", "v_color"))
+        if self.generated:
+            out.append(("smooth", "VEC3", "v_generated"))
         if self.normal_map:
             out.append(("smooth", "VEC4", "v_tangent"))
         method = self.method
@@ -337,6 +347,8 @@ class SurfaceVariant:
             inputs.append(("VEC4", "tangent"))
         if self.vertex_color:
             inputs.append(("VEC4", "color"))
+        if self.generated:
+            inputs.append(("VEC3", "generated"))
         return inputs
 
     def fragment_outputs(self) -> list:

@@ -86,6 +86,7 @@ class SnapshotBuilder:
                 any(m.needs_tangents for m in used),
                 any(m.needs_face_normals for m in used),
                 next((m.color_attribute for m in used if m.color_attribute is not None), None),
+                any(m.needs_generated for m in used),
             )
             # What the materials need from the mesh is part of its key: a material switched
             # to flat shading gets a mesh (and GPU buffers) with face normals.
@@ -128,7 +129,9 @@ class SnapshotBuilder:
         owner = inst.parent.original.name_full if inst.is_instance and inst.parent else ""
         return ("object", name, owner, inst.random_id, version)
 
-    def _extract(self, obj, key, uv_map, needs_tangents, needs_face_normals, color_attribute):
+    def _extract(
+        self, obj, key, uv_map, needs_tangents, needs_face_normals, color_attribute, generated
+    ):
         cached = self._meshes.get(key)
         if cached is not None:
             return cached
@@ -137,6 +140,7 @@ class SnapshotBuilder:
             "need_tangents": needs_tangents,
             "need_face_normals": needs_face_normals,
             "color_attribute": color_attribute,
+            "need_generated": generated,
         }
         if obj.type == "MESH":
             mesh = extract_mesh(obj.data, key, **options)

@@ -151,6 +151,7 @@ def extract_material(material, textures, warnings) -> MaterialData:
         return data
     data.texture_slots = tuple(reader.slots)
     data.color_attribute = reader.color_attribute
+    data.needs_generated = reader.needs_generated
     if node.type in _COLOR_INPUTS:
         data.uv_map = data.uv_map or _image_uv_map(node.inputs[_COLOR_INPUTS[node.type]])
     return data

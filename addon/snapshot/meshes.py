@@ -114,6 +114,16 @@ def _color_attribute(mesh, name, vertex_index, n_corners):
     return np.take(values, vertex_index, axis=0) if attribute.domain == "POINT" else values
 
 
+def _generated(mesh, positions):
+    """Cycles' generated coordinates (the orco attribute): the position in the mesh's texture
+    space, (P - (location - size)) / (2 size); Blender keeps the auto texture space's size
+    nonzero."""
+    location = np.asarray(mesh.texspace_location, np.float32)
+    size = np.asarray(mesh.texspace_size, np.float32)
+    size = np.where(size != 0.0, size, np.float32(1.0))
+    return ((positions - (location - size)) / (2.0 * size)).astype(np.float32)
+
+
 def extract_mesh(
     mesh,
     key,
@@ -122,6 +132,7 @@ def extract_mesh(
     need_tangents=False,
     need_face_normals=False,
     color_attribute=None,
+    need_generated=False,
 ) -> MeshData:
     n_vertices, n_corners = len(mesh.vertices), len(mesh.loops)
     n_triangles = len(mesh.loop_triangles)
@@ -144,6 +155,7 @@ def extract_mesh(
             tangents[:, 3] = _get(mesh.loops, "bitangent_sign", n_corners, 1, np.float32)
 
     face_normals = _corner_face_normals(mesh, n_corners) if need_face_normals else None
+    generated = _generated(mesh, positions) if need_generated else None
     colors = None
     if color_attribute is not None:
         colors = _color_attribute(mesh, color_attribute, vertex_index, n_corners)
@@ -168,4 +180,5 @@ def extract_mesh(
         bounds_min=lo.astype(np.float64),
         bounds_max=hi.astype(np.float64),
         colors=colors,
+        generated=generated,
     )

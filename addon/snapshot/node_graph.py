@@ -36,7 +36,13 @@ from ..core.material_ir import (
 )
 from .image_cache import read_image
 
-MISSING_IMAGE_COLOR = (1.0, 0.0, 1.0)  # Blender's colour for an image it cannot load
+MISSING_IMAGE_COLOR = (1.0, 0.0, 1.0)
+TEX_COORD_OUTPUTS = (
+    "UV",
+    "OBJECT",
+    "NORMAL",
+    "GENERATED",
+)  # Blender's colour for an image it cannot load
 
 
 class GraphReader:
@@ -46,6 +52,7 @@ class GraphReader:
         self.warnings = warnings
         self.slots = []  # TextureData keys, in slot order
         self.color_attribute = None  # the colour attribute the graphs read ("": render one)
+        self.needs_generated = False  # the graphs read the Generated texture coordinate
         self._unsupported = set()
 
     def finish(self):
@@ -120,8 +127,9 @@ class GraphReader:
             return _vertex_color_output(output.identifier)
         if node.type == "COMBXYZ":
             return CombineRGB(*(self.scalar(node.inputs[k], groups) for k in range(3)))
-        if node.type == "TEX_COORD" and output.name.upper() in ("UV", "OBJECT", "NORMAL"):
+        if node.type == "TEX_COORD" and output.name.upper() in TEX_COORD_OUTPUTS:
             if output.name != "Object" or node.object is None:  # another object's space: no
+                self.needs_generated |= output.name == "Generated"
                 return TexCoord(output.name.upper())
         if node.type == "UVMAP" and not node.uv_map:
             return TexCoord("UV")

@@ -679,3 +679,26 @@ def test_image_interpolation_and_extension_match_cycles(tmp_path, interpolation,
     build = _plane_scene(lambda: _sampled_material(interpolation, extension))
     varied = interpolation != "Cubic"  # the B-spline smooths the 4 x 4 image below 0.05 std
     _compare(tmp_path, build, f"image {interpolation} {extension}", 0.003, 0.05, varied)
+
+
+def _generated_scene(engine):
+    """An image at the Texture Coordinate's Generated (the mesh's texture space) on a rotated,
+    non-uniformly scaled sphere, and Roughness from its Z."""
+    scene = empty_scene(*SIZE, engine=engine)
+    mat = node_material("Generated")
+    nodes, links = mat.node_tree.nodes, mat.node_tree.links
+    coords, split = nodes.new("ShaderNodeTexCoord"), nodes.new("ShaderNodeSeparateXYZ")
+    image = nodes.new("ShaderNodeTexImage")
+    image.image = _image("Generated lookup", 18)
+    links.new(coords.outputs["Generated"], image.inputs["Vector"])
+    links.new(image.outputs["Color"], nodes["Principled BSDF"].inputs["Base Color"])
+    links.new(coords.outputs["Generated"], split.inputs[0])
+    links.new(split.outputs["Z"], nodes["Principled BSDF"].inputs["Roughness"])
+    sphere = add_sphere(radius=0.8, segments=64, rings=32, smooth=True, material=mat)
+    sphere.rotation_euler, sphere.scale = (0.4, 0.2, 0.7), (1.1, 0.9, 1.0)
+    return _point_light_from_above(scene, (0.8, -1.0, 2.0), 60.0)
+
+
+@pytest.mark.slow
+def test_generated_coordinates_match_cycles(tmp_path):
+    _compare(tmp_path, _generated_scene, "generated coordinates", 0.005, 0.03)

@@ -8,6 +8,9 @@ void main()
   v_world_position = world.xyz;
   v_normal = normal_matrix * normal;
   v_uv = uv;
+#ifdef LUCENT_GRAPH_GENERATED
+  v_generated = generated; /* the Texture Coordinate's Generated */
+#endif
 #ifdef LUCENT_GRAPH_VERTEX_COLOR
   v_color = color; /* the Color Attribute, scene-linear */
 #endif

@@ -19,6 +19,7 @@ _ATTRIBUTES = (
     ("face_normal", 3),
     ("tangent", 4),
     ("color", 4),
+    ("generated", 3),
 )
 _FORMATS = {}
 
@@ -43,6 +44,7 @@ class GpuMesh:
             "face_normal": mesh.face_normals,
             "tangent": mesh.tangents,  # MikkTSpace tangent + bitangent sign, for normal maps
             "color": mesh.colors,  # a Color Attribute, where a material reads one
+            "generated": mesh.generated,  # texture-space positions, where a material reads them
         }
         self.vbos = []
         for name, length in _ATTRIBUTES:

@@ -14,7 +14,13 @@ from ..culling import visible_mask
 from ..errors import LucentError
 from ..gpu.layer_framebuffer import layer_framebuffer
 from ..graph.gpu_passes import GpuPass
-from ..material_ir import images, uses_geometry, uses_object_position, uses_vertex_color
+from ..material_ir import (
+    images,
+    uses_generated,
+    uses_geometry,
+    uses_object_position,
+    uses_vertex_color,
+)
 from ..shader_sources import join_sources
 from ..surface.material_codegen import scalar_function, texture_sampler
 from .map_plan import SHADOW_ATLAS
@@ -66,8 +72,9 @@ def caster_alpha(snapshot, instance, slot):
     if material is None or material.alpha_graph is None or not material.transparent_shadow:
         return None, ()
     graph = material.alpha_graph
-    if uses_geometry(graph) or uses_object_position(graph) or uses_vertex_color(graph):
-        return None, ()  # the caster shader has no normal, view, position, colour: opaque
+    per_vertex = uses_object_position(graph) or uses_vertex_color(graph) or uses_generated(graph)
+    if uses_geometry(graph) or per_vertex:
+        return None, ()  # the caster shader has no normal, view or vertex data: opaque
     return material.alpha_graph, material.texture_slots
 
 

@@ -41,6 +41,7 @@ TEX_COORDS = {
     "UV": "vec3(v_uv, 0.0)",
     "OBJECT": "v_object_position",
     "NORMAL": "safe_normalize(transpose(mat3(model_matrix)) * graph_N)",
+    "GENERATED": "v_generated",  # a vertex input, from the mesh's texture space
 }
 
 
