@@ -271,9 +271,23 @@ PLANAR_PASS = Std140Block(
 
 
 def homogeneous_light(light) -> np.ndarray:
+    """(position, 1), or (-direction, 0) for a sun: the planar pass's convention (towards
+    the light; shadows/volume_geometry.py's volumes use the sun's axis itself)."""
     if light.kind == "SUN":
         return np.append(-np.asarray(light.axis, dtype=np.float64), 0.0)
     return np.append(np.asarray(light.position, dtype=np.float64), 1.0)
+
+
+# |plane . light| below this: the light lies in the plane (it casts no shadow onto it).
+LIGHT_IN_PLANE_EPSILON = 1e-9
+
+
+def light_in_plane(plane, light) -> bool:
+    """Whether `light` lies in `plane` (a point light on it, a sun parallel to it)."""
+    return (
+        abs(float(np.asarray(plane, np.float64) @ homogeneous_light(light)))
+        < LIGHT_IN_PLANE_EPSILON
+    )
 
 
 def pack_planar_pass(view_projection, plane, light) -> np.ndarray:

@@ -5,7 +5,7 @@ light) are rejected in the shader."""
 
 import gpu
 
-from ..blocks import PLANAR_PASS, gl_matrix, pack_planar_pass
+from ..blocks import PLANAR_PASS, gl_matrix, light_in_plane, pack_planar_pass
 from ..graph.gpu_passes import GpuPass
 from ..shader_sources import join_sources
 from ..surface.draws import draw_surfaces
@@ -67,11 +67,12 @@ class PlanarMaskPass(GpuPass):
                     shader.bind()
                     shader.uniform_sampler("receiver_depth", depth)
                     for plane in planar.receivers.values():
-                        block = pack_planar_pass(view_projection, plane, light)
-                        if abs(float(block[16:20] @ block[20:24])) < 1e-9:
-                            continue  # the light lies in the plane: no shadow on it
+                        if light_in_plane(plane, light):
+                            continue  # no shadow on it
                         # Keep the buffer alive until the draws below have used it.
-                        ubo = gpu.types.GPUUniformBuf(block)
+                        ubo = gpu.types.GPUUniformBuf(
+                            pack_planar_pass(view_projection, plane, light)
+                        )
                         shader.uniform_block("planar_pass", ubo)
                         for instance, gpu_mesh in casters:
                             shader.uniform_float(

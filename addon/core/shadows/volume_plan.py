@@ -7,7 +7,6 @@ counted per AA sample into one screen-space mask per light (volume_pass.py), so 
 MASK_LIGHTS_MAX lights use them (one sampler each); further lights use maps only.
 """
 
-import zlib
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -37,11 +36,7 @@ class VolumePlan:
 
 
 def _mesh_topology(mesh):
-    key = (
-        mesh.key,
-        zlib.adler32(mesh.positions.tobytes()),
-        zlib.adler32(mesh.triangles.tobytes()),
-    )
+    key = (mesh.key, mesh.checksum)  # computed once per MeshData (cached_property)
     topology = _welded.get(key)
     if topology is None:
         vertices, tris = weld(mesh.positions, mesh.triangles)
