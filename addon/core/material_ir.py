@@ -320,6 +320,12 @@ def uses_generated(expr) -> bool:
     return expr == TexCoord("GENERATED") or any(uses_generated(c) for c in children(expr))
 
 
+def uses_vertex_data(expr) -> bool:
+    """Whether `expr` reads what the vertex stage passes besides the uv: the object position,
+    the colour attribute, the Generated coordinate."""
+    return uses_object_position(expr) or uses_vertex_color(expr) or uses_generated(expr)
+
+
 def uses_object_position(expr) -> bool:
     """Whether `expr` reads the object-space position (the Texture Coordinate's Object)."""
     return expr == TexCoord("OBJECT") or any(uses_object_position(c) for c in children(expr))

@@ -31,7 +31,7 @@ from .material_ir import (
     uses_object_position,
     uses_vertex_color,
 )
-from .surface.material_codegen import color_function, scalar_function, texture_sampler
+from .surface.material_codegen import fragment_function, texture_sampler
 
 # The shaders/ files the per-pixel surface shader builds on (the probe tests compile these).
 SURFACE_FRAGMENT_LIBRARY = (
@@ -40,6 +40,8 @@ SURFACE_FRAGMENT_LIBRARY = (
     "lighting/diffuse.glsl",
     "common/texture_sampling.glsl",
 )
+# What a material graph needs alone (a depth or caster shader that reads an alpha graph).
+GRAPH_LIBRARY = ("common/guards.glsl", "common/texture_sampling.glsl", "surface/nodes.glsl")
 SHADOW_FILTERS = ("NONE", "PCF", "POISSON", "PCSS")
 ALPHA_MODES = (None, "HASHED", "BLENDED")
 
@@ -101,8 +103,8 @@ class SurfaceVariant:
             lobes = principled_lobes(material.principled)
             if material.metallic_graph is not None and "METAL" not in lobes:
                 lobes = tuple(sorted((*lobes, "METAL")))
-            graphed = {name for name, _g in material.input_graphs}
-            if graphed & {"coat_weight"} and "COAT" not in lobes:
+            coat_graph = any(name == "coat_weight" for name, _g in material.input_graphs)
+            if coat_graph and "COAT" not in lobes:
                 lobes = tuple(sorted((*lobes, "COAT")))
             return cls(
                 principled=lobes,
@@ -264,12 +266,7 @@ class SurfaceVariant:
         if self.holdout:
             if self.alpha_graph is None:
                 return ["common/guards.glsl"]
-            return [
-                "common/guards.glsl",
-                "common/texture_sampling.glsl",
-                "surface/nodes.glsl",
-                *hashed,
-            ]
+            return [*GRAPH_LIBRARY, *hashed]
         files = list(SURFACE_FRAGMENT_LIBRARY) + hashed
         if any(g is not None for g in self.graphs):
             files.append("surface/nodes.glsl")
@@ -357,8 +354,7 @@ class SurfaceVariant:
     def _alpha_glsl(self) -> str:
         if self.alpha_graph is None:
             return ""
-        function = scalar_function("material_alpha", self.alpha_graph)
-        return f"#ifdef GPU_FRAGMENT_SHADER\n{function}#endif\n"
+        return fragment_function("float", "material_alpha", self.alpha_graph)
 
     def generated_glsl(self) -> str:
         if self.holdout:
@@ -394,22 +390,16 @@ class SurfaceVariant:
         if any(g is not None and uses_geometry(g) for g in self.graphs):
             # What Fresnel and Layer Weight read, set by the fragment stage before the graphs.
             parts.append("vec3 graph_N;\nvec3 graph_V;\nbool graph_backfacing;\n")
-        for name, graph in (
-            ("material_base_color", self.base_color_graph),
-            ("material_emission_color", self.emission_graph),
-        ):
+        functions = (
+            ("vec3", "material_base_color", self.base_color_graph),
+            ("vec3", "material_emission_color", self.emission_graph),
+            ("float", "material_roughness", self.roughness_graph),
+            ("float", "material_metallic", self.metallic_graph),
+            *((PRINCIPLED_GRAPH_INPUTS[n], f"material_{n}", g) for n, g in self.input_graphs),
+        )
+        for glsl_type, name, graph in functions:
             if graph is not None:
-                parts.append(f"#ifdef GPU_FRAGMENT_SHADER\n{color_function(name, graph)}#endif\n")
-        for name, graph in (
-            ("material_roughness", self.roughness_graph),
-            ("material_metallic", self.metallic_graph),
-        ):
-            if graph is not None:
-                parts.append(f"#ifdef GPU_FRAGMENT_SHADER\n{scalar_function(name, graph)}#endif\n")
-        for name, graph in self.input_graphs:
-            write = color_function if PRINCIPLED_GRAPH_INPUTS[name] == "vec3" else scalar_function
-            function = write(f"material_{name}", graph)
-            parts.append(f"#ifdef GPU_FRAGMENT_SHADER\n{function}#endif\n")
+                parts.append(fragment_function(glsl_type, name, graph))
         if self.roughness_graph is not None:
             parts.append(_eavg_function())
         parts.append(self._alpha_glsl())
@@ -480,13 +470,13 @@ def _bump_glsl(graph, bump) -> str:
     position the graphs read, renamed to arguments), and its constants: Cycles evaluates the
     height at P and at P + filter width x dP (svm_node_set_bump), and so does the shader."""
     strength, distance, width = (repr(float(v)) for v in bump)
-    height = scalar_function("material_bump_height", graph)
+    height = fragment_function("float", "material_bump_height", graph)
     height = height.replace(
         "material_bump_height()", "material_bump_height(vec2 at_uv, vec3 at_object)"
     )
     height = height.replace("v_uv", "at_uv").replace("v_object_position", "at_object")
     return (
-        f"#ifdef GPU_FRAGMENT_SHADER\n{height}#endif\n"
+        f"{height}"
         f"const float LUCENT_BUMP_STRENGTH = {strength};\n"
         f"const float LUCENT_BUMP_DISTANCE = {distance};\n"
         f"const float LUCENT_BUMP_FILTER_WIDTH = {width};\n"

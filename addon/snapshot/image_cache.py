@@ -34,6 +34,15 @@ def associate_alpha(texels) -> np.ndarray:
     return out
 
 
+def extract_image(image, warnings) -> TextureData | None:
+    """`image` read (once per content), or None with a warning where it has no pixels."""
+    width, height = image.size
+    if width == 0 or height == 0 or not image.has_data and not image.pixels:
+        warnings.append(f"image {image.name!r} has no pixels (missing file?)")
+        return None
+    return read_image(image, warnings)
+
+
 def read_image(image, warnings) -> TextureData:
     space = image.colorspace_settings.name
     srgb = not image.is_float and space == "sRGB"

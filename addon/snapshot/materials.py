@@ -8,20 +8,12 @@ import numpy as np
 from ..core.limits import MATERIAL_TEXTURES_MAX
 from ..core.material_ir import PRINCIPLED_GRAPH_INPUTS, ClampValue, Const, MathOp
 from ..core.models import model_setting_names
-from ..core.scene_data import MaterialData, PrincipledData, TextureData
-from .image_cache import read_image
+from ..core.scene_data import MaterialData, PrincipledData
+from .image_cache import extract_image
 from .node_graph import GraphReader
 from .surface_nodes import resolve_surface
 
 _COLOR_INPUTS = {"BSDF_PRINCIPLED": "Base Color", "BSDF_DIFFUSE": "Color"}
-
-
-def extract_image(image, warnings) -> TextureData | None:
-    width, height = image.size
-    if width == 0 or height == 0 or not image.has_data and not image.pixels:
-        warnings.append(f"image {image.name!r} has no pixels (missing file?)")
-        return None
-    return read_image(image, warnings)
 
 
 # The Principled sockets of material_ir.PRINCIPLED_GRAPH_INPUTS.
@@ -163,12 +155,9 @@ def _input_graphs(data, node, reader):
     one where unlinked)."""
     graphs = []
     for name, socket_name in GRAPH_INPUT_SOCKETS.items():
-        socket = node.inputs.get(socket_name)
-        if socket is None or not socket.is_linked:
-            continue
         color = PRINCIPLED_GRAPH_INPUTS[name] == "vec3"
-        graph = reader.color(socket) if color else reader.scalar(socket)
-        if not isinstance(graph, Const):
+        graph = _linked_graph(reader, node.inputs.get(socket_name), color)
+        if graph is not None:
             graphs.append((name, graph))
     data.input_graphs = tuple(graphs)
     if any(name == "emission_strength" for name, _g in graphs) and data.emission_graph is None:
@@ -203,19 +192,21 @@ def _bsdf_graphs(data, node, reader):
         data.base_color = tuple(socket.default_value)
         data.base_color_graph = base
     _share_base_color(data)
-    emission = node.inputs.get("Emission Color")
-    if data.principled is not None and emission is not None and emission.is_linked:
-        graph = reader.color(emission)
-        if not isinstance(graph, Const):
-            data.emission_graph = graph
-    if data.principled is not None:
-        _input_graphs(data, node, reader)
-    for name, field in (("Roughness", "roughness_graph"), ("Metallic", "metallic_graph")):
-        scalar = node.inputs.get(name)
-        if data.principled is not None and scalar is not None and scalar.is_linked:
-            graph = reader.scalar(scalar)
-            if not isinstance(graph, Const):
-                setattr(data, field, graph)
+    if data.principled is None:
+        return
+    data.emission_graph = _linked_graph(reader, node.inputs.get("Emission Color"), color=True)
+    _input_graphs(data, node, reader)
+    data.roughness_graph = _linked_graph(reader, node.inputs.get("Roughness"))
+    data.metallic_graph = _linked_graph(reader, node.inputs.get("Metallic"))
+
+
+def _linked_graph(reader, socket, color=False):
+    """The graph on a linked `socket` (a colour or a scalar one), None where it is unlinked
+    or its graph is a constant (the unlinked values the material block already holds)."""
+    if socket is None or not socket.is_linked:
+        return None
+    graph = reader.color(socket) if color else reader.scalar(socket)
+    return None if isinstance(graph, Const) else graph
 
 
 def _clamped(graph):

@@ -34,15 +34,10 @@ from ..core.material_ir import (
     VectorMath,
     VertexColor,
 )
-from .image_cache import read_image
+from .image_cache import extract_image
 
-MISSING_IMAGE_COLOR = (1.0, 0.0, 1.0)
-TEX_COORD_OUTPUTS = (
-    "UV",
-    "OBJECT",
-    "NORMAL",
-    "GENERATED",
-)  # Blender's colour for an image it cannot load
+MISSING_IMAGE_COLOR = (1.0, 0.0, 1.0)  # Blender's colour for an image it cannot load
+TEX_COORD_OUTPUTS = ("UV", "OBJECT", "NORMAL", "GENERATED")  # the Texture Coordinate's, read
 
 
 class GraphReader:
@@ -63,11 +58,9 @@ class GraphReader:
             )
 
     def _slot(self, image):
-        width, height = image.size
-        if width == 0 or height == 0 or not image.has_data and not image.pixels:
-            self.warnings.append(f"image {image.name!r} has no pixels (missing file?)")
+        texture = extract_image(image, self.warnings)
+        if texture is None:
             return None
-        texture = read_image(image, self.warnings)
         self.textures[texture.key] = texture
         if texture.key not in self.slots:
             self.slots.append(texture.key)
@@ -121,12 +114,13 @@ class GraphReader:
             return Invert(
                 self.scalar(node.inputs["Fac"], groups), self.color(node.inputs["Color"], groups)
             )
-        if node.type in ("COMBINE_COLOR", "COMBRGB") and getattr(node, "mode", "RGB") == "RGB":
+        combine = (
+            node.type in ("COMBINE_COLOR", "COMBRGB") and getattr(node, "mode", "RGB") == "RGB"
+        )
+        if combine or node.type == "COMBXYZ":
             return CombineRGB(*(self.scalar(node.inputs[k], groups) for k in range(3)))
         if node.type in ("VERTEX_COLOR", "ATTRIBUTE") and self._vertex_color(node):
             return _vertex_color_output(output.identifier)
-        if node.type == "COMBXYZ":
-            return CombineRGB(*(self.scalar(node.inputs[k], groups) for k in range(3)))
         if node.type == "TEX_COORD" and output.name.upper() in TEX_COORD_OUTPUTS:
             if output.name != "Object" or node.object is None:  # another object's space: no
                 self.needs_generated |= output.name == "Generated"
@@ -181,12 +175,12 @@ class GraphReader:
                 return Const((float(output.default_value),))
             if node.type in ("VERTEX_COLOR", "ATTRIBUTE") and self._vertex_color(node):
                 return _vertex_color_output(output.identifier)
-            if node.type == "SEPXYZ":
-                index = [o.name for o in node.outputs].index(output.name)
-                return Channel(self.color(node.inputs[0], groups), index)
             if node.type == "VECT_MATH" and node.operation in VECTOR_MATH_VALUE_OPS:
                 return self._vector_math(node, groups)
-            if node.type in ("SEPARATE_COLOR", "SEPRGB") and getattr(node, "mode", "RGB") == "RGB":
+            separate = (
+                node.type in ("SEPARATE_COLOR", "SEPRGB") and getattr(node, "mode", "RGB") == "RGB"
+            )
+            if separate or node.type == "SEPXYZ":
                 index = [o.name for o in node.outputs].index(output.name)
                 return Channel(self.color(node.inputs[0], groups), index)
             if node.type == "CLAMP":
@@ -265,8 +259,11 @@ class GraphReader:
         index, texture = slot
         rows, vector = self._uv_rows(node, groups)
         interpolation = "Cubic" if node.interpolation == "Smart" else node.interpolation
-        if interpolation not in INTERPOLATIONS or node.extension not in EXTENSIONS:
-            self._unsupported.add(f"{node.interpolation} / {node.extension} (Linear, Repeat used)")
+        extension = node.extension
+        if interpolation not in INTERPOLATIONS or extension not in EXTENSIONS:
+            self._unsupported.add(f"{node.interpolation} / {extension} (Linear, Repeat used)")
+        interpolation = interpolation if interpolation in INTERPOLATIONS else "Linear"
+        extension = extension if extension in EXTENSIONS else "REPEAT"
         if node.projection != "FLAT":
             self._unsupported.add(f"Image Texture projection {node.projection} (Flat used)")
         return ImageSample(
@@ -276,8 +273,8 @@ class GraphReader:
             rows,
             unassociate=texture.associated and node.outputs["Alpha"].is_linked,
             vector=vector,
-            interpolation=interpolation if interpolation in INTERPOLATIONS else "Linear",
-            extension=node.extension if node.extension in EXTENSIONS else "REPEAT",
+            interpolation=interpolation,
+            extension=extension,
         )
 
     def _uv_rows(self, node, groups):

@@ -67,9 +67,15 @@ def test_texture_linear_repeat_gpu_matches_twin():
         assert np.all(out[name] >= 0.0)
 
 
+def _lookup(body, uv, pixels):
+    """`body` on the GPU at each uv, with `pixels` as the texture `image`."""
+    return run_on_gpu(lambda: probe(LIB, body, {"uv": uv}, textures={"image": pixels}))
+
+
 def test_srgb_texels_are_decoded_after_filtering():
-    """texture_srgb_linear_repeat: every 8-bit code decoded exactly (the twin's IEC 61966-2-1),
-    after filtering, as Cycles decodes an sRGB byte image."""
+    """srgb_to_linear of texture_linear_repeat (what a graph's 8-bit sRGB lookup is): every
+    8-bit code decoded exactly (the twin's IEC 61966-2-1), after filtering, as Cycles decodes
+    an sRGB byte image."""
     codes = np.arange(256, dtype=np.float64) / 255.0
     ramp = np.stack([codes, codes[::-1], codes, np.full(256, 0.5)], axis=1)[None]  # 256 x 1
     rng = np.random.default_rng(13)
@@ -82,14 +88,7 @@ def test_srgb_texels_are_decoded_after_filtering():
         )
     )
     pixels = f32(ramp)
-    out = run_on_gpu(
-        lambda: probe(
-            LIB,
-            "result = texture_srgb_linear_repeat(image, uv.xy);",
-            {"uv": uv},
-            textures={"image": pixels},
-        )
-    )
+    out = _lookup("result = srgb_to_linear(texture_linear_repeat(image, uv.xy));", uv, pixels)
     twin = texture_linear_repeat(pixels, uv, decode_srgb=True)
     assert_matches("texture_linear_repeat sRGB", out, twin)
     # At texel centres the value is the decoded code itself; alpha is not decoded.
@@ -104,14 +103,7 @@ def test_premultiplied_texels_are_unassociated_after_filtering():
     pixels[..., :3] *= pixels[..., 3:]
     pixels = f32(pixels)
     uv = f32(rng.uniform(-1.0, 2.0, (6000, 2)))
-    out = run_on_gpu(
-        lambda: probe(
-            LIB,
-            "result = unassociate_alpha(texture_linear_repeat(image, uv.xy));",
-            {"uv": uv},
-            textures={"image": pixels},
-        )
-    )
+    out = _lookup("result = unassociate_alpha(texture_linear_repeat(image, uv.xy));", uv, pixels)
     twin = unassociate_alpha(texture_linear_repeat(pixels, uv))
     assert_matches("unassociate_alpha", out, twin)
 

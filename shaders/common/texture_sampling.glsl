@@ -23,24 +23,26 @@ ivec2 texel_wrap(vec2 i, ivec2 size)
   return w;
 }
 
-/* Texel i of a size-texel rectangle at `origin` under an extension mode: Repeat wraps, Extend
- * clamps, Mirror reflects (Cycles' wrap_mirror), Clip reads transparent black outside. */
-vec4 texel_fetch_extended(sampler2D tex, ivec2 origin, ivec2 i, ivec2 size, int extension)
+/* Texel i (integer-valued: float indices stay exact to 2^24 and never overflow an int) of a
+ * size-texel rectangle at `origin` under an extension mode: Repeat wraps, Extend clamps,
+ * Mirror reflects (Cycles' wrap_mirror), Clip reads transparent black outside. */
+vec4 texel_fetch_extended(sampler2D tex, ivec2 origin, vec2 i, ivec2 size, int extension)
 {
+  vec2 fsize = vec2(size);
   ivec2 j;
   if (extension == EXTENSION_REPEAT) {
-    j = texel_wrap(vec2(i), size);
+    j = texel_wrap(i, size);
   }
   else if (extension == EXTENSION_MIRROR) {
-    ivec2 m = abs(i + ivec2(lessThan(i, ivec2(0)))) % (2 * size); /* m >= 0: % is defined */
-    j = m + ivec2(greaterThanEqual(m, size)) * (2 * size - 2 * m - 1);
+    vec2 m = mod(abs(i + vec2(lessThan(i, vec2(0.0)))), 2.0 * fsize); /* m >= 0 */
+    j = ivec2(mix(m, 2.0 * fsize - m - 1.0, vec2(greaterThanEqual(m, fsize))));
   }
   else {
     if (extension == EXTENSION_CLIP &&
-        (any(lessThan(i, ivec2(0))) || any(greaterThanEqual(i, size)))) {
+        (any(lessThan(i, vec2(0.0))) || any(greaterThanEqual(i, fsize)))) {
       return vec4(0.0);
     }
-    j = clamp(i, ivec2(0), size - 1);
+    j = ivec2(clamp(i, vec2(0.0), fsize - 1.0));
   }
   return texelFetch(tex, origin + j, 0);
 }
@@ -55,44 +57,24 @@ vec4 srgb_to_linear(vec4 c)
   return vec4(mix(high, low, vec3(lessThanEqual(c.rgb, vec3(0.04045)))), c.a);
 }
 
-/* Bilinear over the texel centres of the size-texel rectangle at `origin` of `tex`, uv wrapped
- * per texel within it (one image, or one level of a mip atlas). */
-vec4 texture_rect_linear_repeat(sampler2D tex, vec2 uv, ivec2 origin, ivec2 size)
-{
-  vec2 st = uv * vec2(size) - 0.5;
-  vec2 base = floor(st);
-  vec2 f = st - base;
-  ivec2 a = texel_wrap(base, size);
-  ivec2 b = a + 1;
-  b -= size * ivec2(greaterThanEqual(b, size));
-  vec4 c00 = texelFetch(tex, origin + ivec2(a.x, a.y), 0);
-  vec4 c10 = texelFetch(tex, origin + ivec2(b.x, a.y), 0);
-  vec4 c01 = texelFetch(tex, origin + ivec2(a.x, b.y), 0);
-  vec4 c11 = texelFetch(tex, origin + ivec2(b.x, b.y), 0);
-  return mix(mix(c00, c10, f.x), mix(c01, c11, f.x), f.y);
-}
-
-/* Any extension; Repeat is texture_rect_linear_repeat itself. */
+/* Bilinear over the texel centres of the size-texel rectangle at `origin` of `tex` (one
+ * image, or one level of a mip atlas), under an extension mode (Cycles' interp_linear). */
 vec4 texture_rect_linear(sampler2D tex, vec2 uv, ivec2 origin, ivec2 size, int extension)
 {
-  if (extension == EXTENSION_REPEAT) {
-    return texture_rect_linear_repeat(tex, uv, origin, size);
-  }
   vec2 st = uv * vec2(size) - 0.5;
   vec2 base = floor(st);
   vec2 f = st - base;
-  ivec2 a = ivec2(base);
-  vec4 c00 = texel_fetch_extended(tex, origin, a, size, extension);
-  vec4 c10 = texel_fetch_extended(tex, origin, a + ivec2(1, 0), size, extension);
-  vec4 c01 = texel_fetch_extended(tex, origin, a + ivec2(0, 1), size, extension);
-  vec4 c11 = texel_fetch_extended(tex, origin, a + ivec2(1, 1), size, extension);
+  vec4 c00 = texel_fetch_extended(tex, origin, base, size, extension);
+  vec4 c10 = texel_fetch_extended(tex, origin, base + vec2(1.0, 0.0), size, extension);
+  vec4 c01 = texel_fetch_extended(tex, origin, base + vec2(0.0, 1.0), size, extension);
+  vec4 c11 = texel_fetch_extended(tex, origin, base + vec2(1.0, 1.0), size, extension);
   return mix(mix(c00, c10, f.x), mix(c01, c11, f.x), f.y);
 }
 
 /* Closest: the texel the point falls in (Cycles' interp_closest). */
 vec4 texture_rect_closest(sampler2D tex, vec2 uv, ivec2 origin, ivec2 size, int extension)
 {
-  return texel_fetch_extended(tex, origin, ivec2(floor(uv * vec2(size))), size, extension);
+  return texel_fetch_extended(tex, origin, floor(uv * vec2(size)), size, extension);
 }
 
 /* Cycles' cubic B-spline weights of the four texels around t in [0, 1). */
@@ -110,14 +92,14 @@ vec4 texture_rect_cubic(sampler2D tex, vec2 uv, ivec2 origin, ivec2 size, int ex
   vec2 st = uv * vec2(size) - 0.5;
   vec2 base = floor(st);
   vec2 f = st - base;
-  ivec2 a = ivec2(base);
   vec4 u = cubic_bspline_weights(f.x);
   vec4 v = cubic_bspline_weights(f.y);
   vec4 sum = vec4(0.0);
   for (int j = 0; j < 4; j++) {
     vec4 row = vec4(0.0);
     for (int i = 0; i < 4; i++) {
-      row += u[i] * texel_fetch_extended(tex, origin, a + ivec2(i - 1, j - 1), size, extension);
+      vec2 at = base + vec2(float(i - 1), float(j - 1));
+      row += u[i] * texel_fetch_extended(tex, origin, at, size, extension);
     }
     sum += v[j] * row;
   }
@@ -126,7 +108,7 @@ vec4 texture_rect_cubic(sampler2D tex, vec2 uv, ivec2 origin, ivec2 size, int ex
 
 vec4 texture_linear_repeat(sampler2D tex, vec2 uv)
 {
-  return texture_rect_linear_repeat(tex, uv, ivec2(0), textureSize(tex, 0));
+  return texture_rect_linear(tex, uv, ivec2(0), textureSize(tex, 0), EXTENSION_REPEAT);
 }
 
 /* A premultiplied texel's colour divided by its alpha again (Cycles' svm_image_texture with
@@ -134,13 +116,6 @@ vec4 texture_linear_repeat(sampler2D tex, vec2 uv)
 vec4 unassociate_alpha(vec4 c)
 {
   return (c.a != 0.0 && c.a != 1.0) ? vec4(c.rgb / c.a, c.a) : c;
-}
-
-/* An 8-bit sRGB image as Cycles samples it (svm_image_texture with the image stored as sRGB
- * bytes, NODE_IMAGE_COMPRESS_AS_SRGB): the bytes are filtered, then the result decoded. */
-vec4 texture_srgb_linear_repeat(sampler2D tex, vec2 uv)
-{
-  return srgb_to_linear(texture_linear_repeat(tex, uv));
 }
 
 /* Mipmapped images: one atlas per image, laid out by addon/core/mip_chain.py (level 0 at the

@@ -14,15 +14,10 @@ from ..culling import visible_mask
 from ..errors import LucentError
 from ..gpu.layer_framebuffer import layer_framebuffer
 from ..graph.gpu_passes import GpuPass
-from ..material_ir import (
-    images,
-    uses_generated,
-    uses_geometry,
-    uses_object_position,
-    uses_vertex_color,
-)
+from ..material_ir import images, uses_geometry, uses_vertex_data
 from ..shader_sources import join_sources
-from ..surface.material_codegen import scalar_function, texture_sampler
+from ..surface.material_codegen import fragment_function, texture_sampler
+from ..variant import GRAPH_LIBRARY
 from .map_plan import SHADOW_ATLAS
 
 
@@ -43,14 +38,8 @@ def shadow_pass_info(alpha_graph=None) -> gpu.types.GPUShaderCreateInfo:
         info.push_constant("INT", "alpha_seed")
         for slot in range(max((i.slot for i in images(alpha_graph)), default=-1) + 1):
             info.sampler(slot, "FLOAT_2D", texture_sampler(slot))
-        library = [
-            "common/guards.glsl",
-            "common/texture_sampling.glsl",
-            "surface/nodes.glsl",
-            "shadows/shadow_alpha.glsl",
-        ]
-        function = scalar_function("material_alpha", alpha_graph)
-        generated = f"#ifdef GPU_FRAGMENT_SHADER\n{function}#endif\n"
+        library = [*GRAPH_LIBRARY, "shadows/shadow_alpha.glsl"]
+        generated = fragment_function("float", "material_alpha", alpha_graph)
     info.vertex_out(iface)
     info.typedef_source(SHADOW_PASS.typedef())
     info.uniform_buf(0, "ShadowPassBlock", "shadow_pass")
@@ -72,8 +61,7 @@ def caster_alpha(snapshot, instance, slot):
     if material is None or material.alpha_graph is None or not material.transparent_shadow:
         return None, ()
     graph = material.alpha_graph
-    per_vertex = uses_object_position(graph) or uses_vertex_color(graph) or uses_generated(graph)
-    if uses_geometry(graph) or per_vertex:
+    if uses_geometry(graph) or uses_vertex_data(graph):
         return None, ()  # the caster shader has no normal, view or vertex data: opaque
     return material.alpha_graph, material.texture_slots
 

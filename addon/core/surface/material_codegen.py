@@ -303,3 +303,10 @@ def scalar_function(name: str, expr) -> str:
     writer = _Writer(name)
     result = writer.scalar(expr)
     return _function(writer, "float", name, result)
+
+
+def fragment_function(glsl_type: str, name: str, expr) -> str:
+    """`expr` as `glsl_type name()` ("vec3" or "float") in the fragment stage only: the graphs
+    read fragment inputs (derivatives, the facing)."""
+    write = color_function if glsl_type == "vec3" else scalar_function
+    return f"#ifdef GPU_FRAGMENT_SHADER\n{write(name, expr)}#endif\n"
