@@ -68,7 +68,47 @@ LAYERED = {
     "half_metal": {"Base Color": (0.3, 0.6, 0.9, 1.0), "Metallic": 0.5, "Roughness": 0.15},
     "smooth": {"Base Color": (0.5, 0.5, 0.5, 1.0), "Roughness": 0.05, "IOR": 1.45},
 }
-SETS = {"basic": SPHERES, "layered": LAYERED}
+# Sheen (Cycles' microfiber LTC), anisotropy about the default tangent, rotated.
+DETAIL = {
+    "sheen": {
+        "Base Color": (0.1, 0.1, 0.4, 1.0),
+        "Roughness": 0.8,
+        "Sheen Weight": 1.0,
+        "Sheen Roughness": 0.3,
+    },
+    "sheen_tint": {
+        "Base Color": (0.5, 0.1, 0.1, 1.0),
+        "Roughness": 0.6,
+        "Sheen Weight": 0.8,
+        "Sheen Roughness": 0.7,
+        "Sheen Tint": (1.0, 0.8, 0.3, 1.0),
+    },
+    "aniso_metal": {
+        "Base Color": (0.9, 0.9, 0.9, 1.0),
+        "Metallic": 1.0,
+        "Roughness": 0.35,
+        "Anisotropic": 0.8,
+    },
+    "aniso_rotated": {
+        "Base Color": (0.95, 0.64, 0.54, 1.0),
+        "Metallic": 1.0,
+        "Roughness": 0.3,
+        "Anisotropic": 0.6,
+        "Anisotropic Rotation": 0.2,
+    },
+    "aniso_dielectric": {
+        "Base Color": (0.1, 0.3, 0.1, 1.0),
+        "Roughness": 0.25,
+        "Anisotropic": 1.0,
+    },
+    "sheen_coat": {
+        "Base Color": (0.6, 0.6, 0.2, 1.0),
+        "Roughness": 0.5,
+        "Sheen Weight": 0.5,
+        "Coat Weight": 0.5,
+    },
+}
+SETS = {"basic": SPHERES, "layered": LAYERED, "detail": DETAIL}
 SPACING = 2.3
 LUMINANCE = np.array([0.2126, 0.7152, 0.0722])
 

@@ -1,9 +1,10 @@
 """Principled materials against Cycles (max bounces 0): Lucent and EEVEE per sphere.
 
-    .venv/bin/python scripts/materials_report.py [--samples 256] [--size 288x64]
+    .venv/bin/python scripts/materials_report.py [--samples 256] [--size 288x64] [--sets basic,...]
 
 The scene is devkit/principled_scene.py (dielectrics at roughness 0.2 / 0.5 / 0.9, gold,
-steel, an emissive sphere; a point light and a sun). Prints a Markdown table of the mean
+steel, an emissive sphere; a point light and a sun), the layered set (coat, tints, F82) and
+the detail set (sheen, anisotropy). Prints a Markdown table of the mean
 |dY| / mean Y over each sphere's interior pixels, in %.
 """
 
@@ -24,13 +25,15 @@ def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--samples", type=int, default=256, help="Cycles samples per pixel")
     parser.add_argument("--size", default="288x64")
+    parser.add_argument("--sets", default=",".join(["basic", "layered", "detail"]))
     args = parser.parse_args(argv)
     size = tuple(int(v) for v in args.size.split("x"))
     load_lucent()
     from devkit import principled_scene as ps
     from devkit.builders import EEVEE
 
-    for label, spheres in ps.SETS.items():
+    for label in args.sets.split(","):
+        spheres = ps.SETS[label]
         rows = {}
         with tempfile.TemporaryDirectory() as tmp:
             cycles = ps.render_cycles(tmp, samples=args.samples, size=size, spheres=spheres)

@@ -263,6 +263,11 @@ PRINCIPLED_GRAPH_INPUTS = {
     "coat_weight": "float",
     "coat_tint": "vec3",
     "emission_strength": "float",
+    "sheen_weight": "float",
+    "sheen_roughness": "float",
+    "sheen_tint": "vec3",
+    "anisotropic": "float",
+    "anisotropic_rotation": "float",
 }
 
 # A colour linked into a float socket becomes its luminance, as Cycles converts it

@@ -86,6 +86,11 @@ class PrincipledData:
     coat_tint: tuple = (1.0, 1.0, 1.0)
     emission: tuple = (0.0, 0.0, 0.0)  # Emission Color x Emission Strength
     emission_strength: float = 0.0  # times the Emission Color graph, where it has one
+    sheen_weight: float = 0.0
+    sheen_roughness: float = 0.5
+    sheen_tint: tuple = (1.0, 1.0, 1.0)
+    anisotropic: float = 0.0
+    anisotropic_rotation: float = 0.0  # turns about N (1 = 360 degrees)
 
 
 @dataclass

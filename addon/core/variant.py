@@ -43,6 +43,13 @@ SURFACE_FRAGMENT_LIBRARY = (
 # What a material graph needs alone (a depth or caster shader that reads an alpha graph).
 GRAPH_LIBRARY = ("common/guards.glsl", "common/texture_sampling.glsl", "surface/nodes.glsl")
 SHADOW_FILTERS = ("NONE", "PCF", "POISSON", "PCSS")
+# A linked Principled input (material_ir.PRINCIPLED_GRAPH_INPUTS) compiles in the lobe it
+# may turn on per pixel.
+_LOBES_OF_GRAPHS = {
+    "COAT": {"coat_weight"},
+    "SHEEN": {"sheen_weight"},
+    "ANISOTROPIC": {"anisotropic", "anisotropic_rotation"},
+}
 ALPHA_MODES = (None, "HASHED", "BLENDED")
 
 
@@ -103,9 +110,10 @@ class SurfaceVariant:
             lobes = principled_lobes(material.principled)
             if material.metallic_graph is not None and "METAL" not in lobes:
                 lobes = tuple(sorted((*lobes, "METAL")))
-            coat_graph = any(name == "coat_weight" for name, _g in material.input_graphs)
-            if coat_graph and "COAT" not in lobes:
-                lobes = tuple(sorted((*lobes, "COAT")))
+            linked = {name for name, _g in material.input_graphs}
+            for lobe, names in _LOBES_OF_GRAPHS.items():
+                if linked & names and lobe not in lobes:
+                    lobes = tuple(sorted((*lobes, lobe)))
             return cls(
                 principled=lobes,
                 base_color_graph=material.base_color_graph,
@@ -201,7 +209,10 @@ class SurfaceVariant:
 
     @property
     def generated(self) -> bool:
-        """A graph reads the Generated texture coordinate (a vertex input, passed on)."""
+        """A graph reads the Generated texture coordinate (a vertex input, passed on), or the
+        anisotropic lobes turn about the default tangent made from it."""
+        if self.principled is not None and "ANISOTROPIC" in self.principled:
+            return True
         return any(g is not None and uses_generated(g) for g in self.graphs)
 
     @property
@@ -276,6 +287,8 @@ class SurfaceVariant:
             files.append("lighting/specular.glsl")
         if self.principled is not None:
             files.append("lighting/principled.glsl")
+            if "SHEEN" in self.principled:
+                files.append("lighting/sheen.glsl")
         if self.shadowed:
             files += ["shadows/shadow_math.glsl", "shadows/shadows.glsl"]
         return files

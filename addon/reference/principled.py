@@ -8,7 +8,8 @@ functions return f * cos(N, L). Arrays broadcast over a leading axis.
 
 import numpy as np
 
-from .guards import PI, safe_normalize
+from .guards import PI, load_defines, safe_normalize
+from .sheen import sheen_frame, sheen_lobe, sheen_ltc
 
 # Cycles' BSDF_ROUGHNESS_SQ_THRESH: a lobe with alpha_x * alpha_y at or below it is a mirror,
 # which a light from one direction never hits (no highlight below roughness ~0.0038).
@@ -96,6 +97,70 @@ def ggx_single_scatter(N, L, V, alpha):
     return np.where(ok, value, 0.0), cos_hv
 
 
+# Cycles' Principled stretches GGX along the tangent (svm/closure.h): aspect =
+# sqrt(1 - 0.9 anisotropic), alpha_x = alpha / aspect, alpha_y = alpha * aspect, so
+# alpha_x alpha_y = alpha^2 and the energy tables are read at the same roughness. The
+# constants are read from principled.glsl.
+_DEFINES = load_defines("principled.glsl", prefix="LUCENT_")
+ANISOTROPIC_ASPECT_SCALE = _DEFINES["LUCENT_ANISOTROPIC_ASPECT_SCALE"]
+
+
+def anisotropic_alphas(alpha, anisotropic):
+    aspect = np.sqrt(1.0 - np.clip(anisotropic, 0.0, 1.0) * ANISOTROPIC_ASPECT_SCALE)
+    return alpha / aspect, alpha * aspect
+
+
+def rotate_around_axis(p, axis, angle):
+    """Rodrigues' rotation of p about the unit axis (Cycles' rotate_around_axis)."""
+    p, axis = np.asarray(p, np.float64), np.asarray(axis, np.float64)
+    c, s = np.cos(angle)[..., None], np.sin(angle)[..., None]
+    return p * c + np.cross(axis, p) * s + axis * _dot(axis, p)[..., None] * (1.0 - c)
+
+
+# Length of N x T below which the tangent is degenerate (Cycles would normalise a zero
+# vector): any frame about N instead.
+TANGENT_MIN_LEN = _DEFINES["LUCENT_TANGENT_MIN_LEN"]
+
+
+def principled_tangent(smooth_N, N, radial, rotation):
+    """The anisotropic lobes' frame (X, Y): Cycles' default Tangent (the Geometry node's,
+    primitive_tangent: the radial direction about the object's Z axis from the Generated
+    coordinate, `radial` = normal_matrix (-(g.y - 0.5), g.x - 0.5, 0), made perpendicular to
+    the smooth normal), rotated about N by 2 pi rotation, then make_orthonormals_tangent(N, T).
+    Where the radial direction vanishes (the Z axis) or lies along N, any frame about N."""
+    smooth_N, N = np.asarray(smooth_N, np.float64), np.asarray(N, np.float64)
+    T = np.cross(smooth_N, safe_normalize(np.cross(radial, smooth_N)))
+    T = rotate_around_axis(T, N, 2.0 * PI * np.asarray(rotation, np.float64))
+    Y = np.cross(N, T)
+    length = np.linalg.norm(Y, axis=-1, keepdims=True)
+    helper = np.where(np.abs(N[..., :1]) < 0.9, [1.0, 0.0, 0.0], [0.0, 1.0, 0.0])
+    fallback = safe_normalize(np.cross(N, helper))
+    Y = np.where(length > TANGENT_MIN_LEN, Y / np.maximum(length, 1e-300), fallback)
+    return np.cross(Y, N), Y
+
+
+def ggx_single_scatter_aniso(N, X, Y, L, V, alpha_x, alpha_y):
+    """ggx_single_scatter for the anisotropic GGX of Cycles (bsdf_aniso_D,
+    bsdf_aniso_lambda) in the frame (X, Y, N)."""
+    N, X, Y, L, V = (np.asarray(a, np.float64) for a in (N, X, Y, L, V))
+    ax, ay = np.asarray(alpha_x, np.float64), np.asarray(alpha_y, np.float64)
+    H = safe_normalize(V + L)
+    cos_hv = _dot(H, V)
+    cos_nv, cos_nl = _dot(N, V), _dot(N, L)
+    ok = (cos_nv > 0.0) & (cos_nl >= 0.0) & (ax * ay > SINGULAR_ALPHA_SQ)
+    ax, ay = np.where(ok, ax, 1.0), np.where(ok, ay, 1.0)  # a mirror: no lobe to evaluate
+    hx, hy, hz = _dot(X, H) / ax, _dot(Y, H) / ay, _dot(N, H)
+    d = 1.0 / (PI * ax * ay * (hx * hx + hy * hy + hz * hz) ** 2)
+
+    def lam(w, cos_n):
+        c2 = np.maximum(cos_n * cos_n, 1e-300)
+        t = ((ax * _dot(X, w)) ** 2 + (ay * _dot(Y, w)) ** 2) / c2
+        return 0.5 * (np.sqrt(1.0 + t) - 1.0)
+
+    value = d / np.maximum(cos_nv, 1e-300) * 0.25 / (1.0 + lam(V, cos_nv) + lam(L, cos_nl))
+    return np.where(ok, value, 0.0), cos_hv
+
+
 def multiscatter(fss, e, e_avg):
     """(lobe multiplier, closure weight multiplier) of Cycles' energy compensation for a lobe
     of single-scattering albedo e, average e_avg and average Fresnel fss."""
@@ -114,6 +179,8 @@ def principled_lobes(p) -> tuple:
     """Which lobes a material has (lighter ones are not made, as in Cycles): the variant
     compiles only these."""
     lobes = []
+    if max(float(p.sheen_weight), 0.0) > WEIGHT_CUTOFF:
+        lobes.append("SHEEN")
     if max(float(p.coat_weight), 0.0) > WEIGHT_CUTOFF:
         lobes.append("COAT")
     if float(np.clip(p.metallic, 0.0, 1.0)) > WEIGHT_CUTOFF:
@@ -121,7 +188,9 @@ def principled_lobes(p) -> tuple:
     level = max(float(p.specular_ior_level), 0.0)
     if max(float(p.ior), 1e-5) != 1.0 and level > 0.0:
         lobes.append("SPECULAR")
-    return tuple(lobes)
+    if float(np.clip(p.anisotropic, 0.0, 1.0)) > 0.0:
+        lobes.append("ANISOTROPIC")  # not a lobe: the metal and specular lobes stretched
+    return tuple(sorted(lobes))
 
 
 def prepare(p) -> dict:
@@ -175,6 +244,12 @@ def prepare(p) -> dict:
         "coat_s_row": pt.schlick_ior_s_row(coat_rough, f0_from_ior(coat_ior)),
         "transmission": float(np.clip(p.transmission, 0.0, 1.0)),
         "emission": np.asarray(p.emission[:3], np.float64),
+        "sheen_weight": max(float(p.sheen_weight), 0.0),
+        "sheen": max(float(p.sheen_weight), 0.0)
+        * np.maximum(np.asarray(p.sheen_tint[:3], np.float64), 0.0),
+        "sheen_roughness": float(np.clip(p.sheen_roughness, 0.0, 1.0)),
+        "anisotropic": float(np.clip(p.anisotropic, 0.0, 1.0)),
+        "anisotropic_rotation": float(p.anisotropic_rotation),
     }
 
 
@@ -190,6 +265,14 @@ def layers(c, N, V, rough=None, metallic=None, transmission=None) -> dict:
     metallic_value = c["metallic"] if metallic is None else np.clip(metallic, 0.0, 1.0)[..., None]
     w = np.ones(mu.shape + (3,))
     out = {}
+    if c["sheen_weight"] > WEIGHT_CUTOFF:
+        # The first layer (Cycles: its normal mixes towards the coat's by the coat weight;
+        # the coat's normal is N here).
+        a, b, albedo = sheen_ltc(_dot(N, V), c["sheen_roughness"])
+        tinted = c["sheen"] * albedo[..., None]
+        out["sheen"] = tinted * w
+        out["sheen_ltc"] = (*sheen_frame(N, V), a, b)
+        w = w * np.clip(1.0 - np.max(tinted, axis=-1), 0.0, 1.0)[..., None]
     if c["coat_weight"] > WEIGHT_CUTOFF:
         e = lookup_mu(c["coat_e_row"], mu)
         mult, dark = multiscatter(c["coat_fss"], e, c["coat_e_avg"])
@@ -234,18 +317,26 @@ def layers(c, N, V, rough=None, metallic=None, transmission=None) -> dict:
     return out
 
 
-def principled_light(c, N, L, V, rough=None, metallic=None):
+def principled_light(c, N, L, V, rough=None, metallic=None, frame=None):
     """(diffuse, specular), RGB f * cos per unit irradiance from direction L: the Lambert part
-    and the sum of the coat, metal and dielectric specular lobes."""
+    and the sum of the sheen, coat, metal and dielectric specular lobes. `frame`: the (X, Y)
+    tangent frame of an anisotropic material (principled_tangent)."""
     N, L, V = (np.asarray(a, np.float64) for a in (N, L, V))
     lw = layers(c, N, V, rough, metallic)
     diffuse = lw["diffuse"] * (np.maximum(_dot(N, L), 0.0) / PI)[..., None]
     specular = np.zeros_like(diffuse)
+    if "sheen" in lw:
+        T, B, a, b = lw["sheen_ltc"]
+        specular += lw["sheen"] * sheen_lobe(N, T, B, L, a, b)[..., None]
     if "coat" in lw:
         ss, cos_hv = ggx_single_scatter(N, L, V, c["coat_alpha"])
         specular += lw["coat"] * (ss * fresnel_dielectric(cos_hv, c["coat_ior"]))[..., None]
     alpha = c["alpha"] if rough is None else np.minimum(np.clip(rough, 0.0, 1.0) ** 2, 1.0)
-    ss, cos_hv = ggx_single_scatter(N, L, V, alpha)
+    if c["anisotropic"] > 0.0:
+        alpha_x, alpha_y = anisotropic_alphas(alpha, c["anisotropic"])
+        ss, cos_hv = ggx_single_scatter_aniso(N, *frame, L, V, alpha_x, alpha_y)
+    else:
+        ss, cos_hv = ggx_single_scatter(N, L, V, alpha)
     if "metal" in lw:
         specular += lw["metal"] * ss[..., None] * fresnel_f82(cos_hv, c["metal_f0"], c["metal_b"])
     if "specular" in lw:

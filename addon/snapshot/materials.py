@@ -22,6 +22,11 @@ GRAPH_INPUT_SOCKETS = {
     "coat_weight": "Coat Weight",
     "coat_tint": "Coat Tint",
     "emission_strength": "Emission Strength",
+    "sheen_weight": "Sheen Weight",
+    "sheen_roughness": "Sheen Roughness",
+    "sheen_tint": "Sheen Tint",
+    "anisotropic": "Anisotropic",
+    "anisotropic_rotation": "Anisotropic Rotation",
 }
 _PRINCIPLED_INPUTS = {
     "metallic": "Metallic",
@@ -34,13 +39,16 @@ _PRINCIPLED_INPUTS = {
     "coat_roughness": "Coat Roughness",
     "coat_ior": "Coat IOR",
     "coat_tint": "Coat Tint",
+    "sheen_weight": "Sheen Weight",
+    "sheen_roughness": "Sheen Roughness",
+    "sheen_tint": "Sheen Tint",
+    "anisotropic": "Anisotropic",
+    "anisotropic_rotation": "Anisotropic Rotation",
 }
 # Inputs Lucent does not evaluate yet (docs/MATERIALS.md): a value other than the default is
 # named in a warning.
 _UNSUPPORTED_INPUTS = {
-    "Sheen Weight": 0.0,
     "Subsurface Weight": 0.0,
-    "Anisotropic": 0.0,
     "Diffuse Roughness": 0.0,
     "Thin Film Thickness": 0.0,
 }
@@ -143,10 +151,16 @@ def extract_material(material, textures, warnings) -> MaterialData:
         return data
     data.texture_slots = tuple(reader.slots)
     data.color_attribute = reader.color_attribute
-    data.needs_generated = reader.needs_generated
+    # Anisotropic lobes turn about Cycles' default tangent, made from the Generated coordinate.
+    data.needs_generated = reader.needs_generated or _anisotropic(data)
     if node.type in _COLOR_INPUTS:
         data.uv_map = data.uv_map or _image_uv_map(node.inputs[_COLOR_INPUTS[node.type]])
     return data
+
+
+def _anisotropic(data) -> bool:
+    graphs = any(name.startswith("anisotropic") for name, _g in data.input_graphs)
+    return data.principled is not None and (data.principled.anisotropic > 0.0 or graphs)
 
 
 def _input_graphs(data, node, reader):

@@ -92,3 +92,52 @@ def test_table_lookups_match_their_twin():
     p = x["p"].astype(np.float64)
     assert_matches("ggx_e_at", out[:, 0], pt.ggx_e_at(p[:, 0], p[:, 1]))
     assert_matches("s_ior_at", out[:, 1], pt.s_ior_at(p[:, 0], p[:, 1], z))
+
+
+def test_anisotropic_functions_match_their_twin():
+    """The anisotropic GGX lobe (Cycles' bsdf_aniso_D / bsdf_aniso_lambda) in the default
+    tangent's frame (principled_tangent: radial about Z from the Generated coordinate, turned
+    about N), with degenerate tangents (on the Z axis, along N) and anisotropy 0 and 1."""
+    rng = np.random.default_rng(29)
+    n = 16384
+    smooth_N = unit(rng.normal(size=(n, 3)))
+    N = unit(smooth_N + 0.3 * rng.normal(size=(n, 3)))  # a mapped normal
+    radial = rng.normal(size=(n, 3))
+    radial[:200] = 0.0  # on the object's Z axis
+    radial[200:400] = smooth_N[200:400]  # along the normal
+    V = unit(rng.normal(size=(n, 3)))
+    V = np.where((np.sum(N * V, 1) < 0)[:, None], -V, V)
+    L = unit(rng.normal(size=(n, 3)))
+    L[400:900] = 2.0 * np.sum(N * V, 1)[400:900, None] * N[400:900] - V[400:900]  # the peak
+    p = np.stack(
+        [
+            rng.choice([0.0, 0.02, 0.1, 0.3, 0.7, 1.0], n),  # alpha
+            rng.choice([0.0, 0.5, 0.8, 1.0], n),  # anisotropic
+            rng.random(n) * 2.0 - 0.5,  # rotation (turns)
+            np.zeros(n),
+        ],
+        axis=1,
+    )
+    x = {k: f32(v) for k, v in dict(sN=smooth_N, N=N, R=radial, V=V, L=L, p=p).items()}
+    bodies = {
+        "frame": "vec3 X, Y; principled_tangent(sN.xyz, N.xyz, R.xyz, p.z, X, Y);"
+        "result = vec4(X, 0.0);",
+        "lobe": "vec3 X, Y; principled_tangent(sN.xyz, N.xyz, R.xyz, p.z, X, Y);"
+        "float c; float v = ggx_single_scatter_aniso(N.xyz, X, Y, L.xyz, V.xyz, "
+        "anisotropic_alphas(p.x, p.y), c); result = vec4(v, c, 0.0, 0.0);",
+    }
+    out = run_on_gpu(lambda: {k: probe(LIB, b, x) for k, b in bodies.items()})
+    sN, N, R, V, L = (x[k].astype(np.float64) for k in ("sN", "N", "R", "V", "L"))
+    p = x["p"].astype(np.float64)
+    X, Y = twin.principled_tangent(sN, N, R, p[:, 2])
+    regular = np.arange(n) >= 400  # a degenerate tangent's fallback frame may differ in sign
+    assert_matches("tangent X", out["frame"][regular, :3], X[regular])
+    ax, ay = twin.anisotropic_alphas(p[:, 0], p[:, 1])
+    lobe, _c = twin.ggx_single_scatter_aniso(N, X, Y, L, V, ax, ay)
+    assert_matches(
+        "aniso ggx", out["lobe"][regular, 0], lobe[regular], groups=np.round(p[regular, 0], 3)
+    )
+    assert np.isfinite(out["lobe"]).all() and (out["lobe"][:, 0] >= 0).all()
+    iso, _c = twin.ggx_single_scatter(N, L, V, p[:, 0])
+    round_ = p[:, 1] == 0.0
+    np.testing.assert_allclose(lobe[round_], iso[round_], rtol=1e-6, atol=1e-12)

@@ -31,6 +31,7 @@ TWINNED = (
     "principled",
     "normal_map",
     "nodes",
+    "sheen",
 )
 # Twins' support modules, which have no shader of their own.
 TWIN_SUPPORT = {"principled_tables"}

@@ -8,6 +8,7 @@ from devkit.twin_checks import unit
 from lucent.core.scene_data import PrincipledData
 from lucent.reference import principled as pr
 from lucent.reference import principled_tables as pt
+from lucent.reference import sheen as sh
 
 
 def test_ggx_albedo_table_matches_cycles():
@@ -80,7 +81,8 @@ def test_fresnel_limits():
 
 
 def test_stress_is_finite_and_non_negative():
-    """10^4 configurations: roughness 0, grazing angles, IOR 1, metallic 1 with black tint."""
+    """10^4 configurations: roughness 0, grazing angles, IOR 1, metallic 1 with black tint,
+    sheen at roughness 0, full anisotropy with degenerate tangents."""
     rng = np.random.default_rng(7)
     checked = 0
     for _ in range(100):
@@ -93,13 +95,65 @@ def test_stress_is_finite_and_non_negative():
             specular_tint=tuple(rng.choice([0.0, 1.0], size=3)),
             coat_weight=float(rng.choice([0.0, 1.0])),
             coat_roughness=float(rng.choice([0.0, 0.5])),
+            sheen_weight=float(rng.choice([0.0, 1.0, 2.0])),
+            sheen_roughness=float(rng.choice([0.0, 1e-3, 0.5, 1.0])),
+            anisotropic=float(rng.choice([0.0, 0.5, 1.0])),
+            anisotropic_rotation=float(rng.random()),
         )
         c = pr.prepare(p)
         N = np.broadcast_to([0.0, 0.0, 1.0], (100, 3))
         L = unit(rng.normal(size=(100, 3)))
         V = unit(rng.normal(size=(100, 3)) * [1, 1, 0.05] + [0, 0, 1e-3])
-        diffuse, specular = pr.principled_light(c, N, L, V)
+        radial = rng.normal(size=(100, 3)) * rng.choice([0.0, 1.0], size=(100, 1))
+        frame = pr.principled_tangent(N, N, radial, np.full(100, p.anisotropic_rotation))
+        diffuse, specular = pr.principled_light(c, N, L, V, frame=frame)
         for out in (diffuse, specular):
             assert np.isfinite(out).all() and (out >= 0.0).all(), p
         checked += len(L)
     assert checked >= 10_000
+
+
+@pytest.mark.parametrize("mu", [0.05, 0.5, 1.0])
+@pytest.mark.parametrize("roughness", [0.1, 0.3, 1.0])
+def test_sheen_lobe_is_normalised_and_its_albedo_bounded(mu, roughness):
+    """The LTC integrates to 1 over the hemisphere (its albedo is the fit's), and the fit's
+    albedo stays in [0, 1]."""
+    rng = np.random.default_rng(5)
+    L = _sphere_directions(400_000, rng)
+    L[:, 2] = np.abs(L[:, 2])
+    N = np.broadcast_to([0.0, 0.0, 1.0], L.shape)
+    V = np.broadcast_to([np.sqrt(1.0 - mu * mu), 0.0, mu], L.shape)
+    a, b, albedo = sh.sheen_ltc(mu, roughness)
+    integral = sh.sheen_lobe(N, *sh.sheen_frame(N, V), L, a, b).mean() * 2.0 * np.pi
+    assert integral == pytest.approx(1.0, abs=0.01)
+    assert 0.0 <= albedo <= 1.0
+
+
+def test_white_sheen_over_a_white_base_stays_at_most_one():
+    """The sheen takes its albedo from the layers below (Cycles' closure_layering_weight)."""
+    c = pr.prepare(PrincipledData(base_color=(1, 1, 1), sheen_weight=1.0, sheen_roughness=1.0))
+    for mu in (0.2, 0.7):
+        total = _hemisphere_integral(c, np.array([np.sqrt(1 - mu * mu), 0.0, mu]))
+        assert (total <= 1.02).all() and (total >= 0.9).all()
+
+
+def test_anisotropy_zero_is_the_isotropic_lobe_and_rotation_turns_it():
+    rng = np.random.default_rng(9)
+    N = np.broadcast_to([0.0, 0.0, 1.0], (2000, 3))
+    L, V = (
+        unit(rng.normal(size=(2000, 3)) + [0, 0, 1]),
+        unit(rng.normal(size=(2000, 3)) + [0, 0, 1]),
+    )
+    X, Y = pr.principled_tangent(N, N, np.broadcast_to([1.0, 0.0, 0.0], N.shape), np.zeros(2000))
+    np.testing.assert_allclose(X, np.broadcast_to([1.0, 0.0, 0.0], N.shape), atol=1e-12)
+    iso, _ = pr.ggx_single_scatter(N, L, V, 0.2)
+    same, _ = pr.ggx_single_scatter_aniso(N, X, Y, L, V, 0.2, 0.2)
+    np.testing.assert_allclose(same, iso, rtol=1e-9)
+    # A quarter turn swaps the axes: alpha_x along Y is alpha_y along X.
+    ax, ay = pr.anisotropic_alphas(0.2, 0.8)
+    X4, Y4 = pr.principled_tangent(
+        N, N, np.broadcast_to([1.0, 0.0, 0.0], N.shape), np.full(2000, 0.25)
+    )
+    turned, _ = pr.ggx_single_scatter_aniso(N, X4, Y4, L, V, ax, ay)
+    swapped, _ = pr.ggx_single_scatter_aniso(N, X, Y, L, V, ay, ax)
+    np.testing.assert_allclose(turned, swapped, rtol=1e-9, atol=1e-12)

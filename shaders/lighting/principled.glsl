@@ -53,6 +53,68 @@ float ggx_single_scatter(vec3 N, vec3 L, vec3 V, float alpha, out float cos_hv)
   return D / cos_nv * 0.25 / (1.0 + ggx_lambda(cos_nv, alpha2) + ggx_lambda(cos_nl, alpha2));
 }
 
+/* Cycles' Principled anisotropy: aspect = sqrt(1 - 0.9 anisotropic), alpha_x = alpha / aspect,
+ * alpha_y = alpha * aspect (twin: ANISOTROPIC_ASPECT_SCALE, anisotropic_alphas). */
+#define LUCENT_ANISOTROPIC_ASPECT_SCALE 0.9
+/* Length of N x T below which the anisotropic tangent is degenerate (on the object's Z axis,
+ * or along N): any frame about N instead of a normalised zero vector (twin: TANGENT_MIN_LEN). */
+#define LUCENT_TANGENT_MIN_LEN 1e-10
+
+vec2 anisotropic_alphas(float alpha, float anisotropic)
+{
+  float aspect = sqrt(1.0 - clamp(anisotropic, 0.0, 1.0) * LUCENT_ANISOTROPIC_ASPECT_SCALE);
+  return vec2(alpha / aspect, alpha * aspect);
+}
+
+vec3 rotate_around_axis(vec3 p, vec3 axis, float angle)
+{
+  float c = cos(angle), s = sin(angle);
+  return p * c + cross(axis, p) * s + axis * dot(axis, p) * (1.0 - c);
+}
+
+/* The anisotropic frame (X, Y): Cycles' default Tangent (primitive_tangent: `radial`, the
+ * direction about the object's Z axis from the Generated coordinate through the normal
+ * matrix, made perpendicular to the smooth normal), turned about N by 2 pi rotation, then
+ * make_orthonormals_tangent(N, T). */
+void principled_tangent(vec3 smooth_N, vec3 N, vec3 radial, float rotation, out vec3 X, out vec3 Y)
+{
+  vec3 T = cross(smooth_N, safe_normalize(cross(radial, smooth_N)));
+  T = rotate_around_axis(T, N, 2.0 * LUCENT_PI * rotation);
+  Y = cross(N, T);
+  float len = length(Y);
+  if (len > LUCENT_TANGENT_MIN_LEN) {
+    Y /= len;
+  }
+  else {
+    Y = safe_normalize(cross(N, (abs(N.x) < 0.9) ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0)));
+  }
+  X = cross(Y, N);
+}
+
+/* ggx_single_scatter for Cycles' anisotropic GGX (bsdf_aniso_D, bsdf_aniso_lambda) in the
+ * frame (X, Y, N). */
+float ggx_aniso_lambda(vec3 w, vec3 X, vec3 Y, float cos_n, vec2 alpha)
+{
+  float c2 = max(cos_n * cos_n, 1e-30);
+  float ax = alpha.x * dot(X, w), ay = alpha.y * dot(Y, w);
+  return 0.5 * (sqrt(1.0 + (ax * ax + ay * ay) / c2) - 1.0);
+}
+
+float ggx_single_scatter_aniso(vec3 N, vec3 X, vec3 Y, vec3 L, vec3 V, vec2 alpha, out float cos_hv)
+{
+  vec3 H = safe_normalize(V + L);
+  cos_hv = dot(H, V);
+  float cos_nv = dot(N, V), cos_nl = dot(N, L);
+  if (cos_nv <= 0.0 || cos_nl < 0.0 || alpha.x * alpha.y <= LUCENT_SINGULAR_ALPHA_SQ) {
+    return 0.0;
+  }
+  vec3 h = vec3(dot(X, H) / alpha.x, dot(Y, H) / alpha.y, dot(N, H));
+  float h2 = dot(h, h);
+  float D = 1.0 / (LUCENT_PI * alpha.x * alpha.y * h2 * h2);
+  return D / cos_nv * 0.25 /
+         (1.0 + ggx_aniso_lambda(V, X, Y, cos_nv, alpha) + ggx_aniso_lambda(L, X, Y, cos_nl, alpha));
+}
+
 /* Cycles' energy compensation (microfacet_ggx_preserve_energy): x the lobe multiplier, the
  * closure weight multiplier (what layering subtracts) is x * e. */
 vec3 multiscatter_lobe(vec3 fss, float e, float e_avg)

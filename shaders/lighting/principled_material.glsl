@@ -1,11 +1,13 @@
 /* The Principled BSDF of one material: the view-dependent layer weights once per pixel
  * (principled_layers), then the lobes per light (principled_specular), from the constants
  * and lookup rows addon/core/blocks.py packs (addon/reference/principled.py prepare/layers).
- * Lobes a material does not use are compiled out (LUCENT_PRINCIPLED_COAT / _METAL /
- * _SPECULAR). Needs principled.glsl, the material block and the generated graph functions
- * (with LUCENT_ROUGHNESS_GRAPH, the table samplers and ggx_eavg_at). */
+ * Lobes a material does not use are compiled out (LUCENT_PRINCIPLED_SHEEN / _COAT / _METAL /
+ * _SPECULAR; _ANISOTROPIC stretches the metal and specular lobes). Needs principled.glsl, the material block and the generated graph functions
+ * (with LUCENT_ROUGHNESS_GRAPH, the table samplers and ggx_eavg_at); sheen.glsl with
+ * LUCENT_PRINCIPLED_SHEEN. */
 
 struct PrincipledLayers {
+  vec3 sheen;    /* the sheen's closure weight times its albedo (sheen.glsl) */
   vec3 coat;     /* each lobe's closure weight times its energy compensation */
   vec3 metal;
   vec3 specular;
@@ -14,6 +16,12 @@ struct PrincipledLayers {
   vec3 metal_f0;
   vec3 metal_b;
   float alpha; /* GGX alpha of the metal and specular lobes (per pixel with a graph) */
+  vec2 sheen_ab; /* the sheen LTC's a, b at this view, in the frame (sheen_T, sheen_B, N) */
+  vec3 sheen_T;
+  vec3 sheen_B;
+  vec2 alpha_xy; /* anisotropic: alpha along aniso_X, aniso_Y (principled_anisotropic_frame) */
+  vec3 aniso_X;
+  vec3 aniso_Y;
 };
 
 /* Set by the fragment stage before sum_lights (the layers depend on the view only). */
@@ -54,14 +62,63 @@ float principled_lut(float mu, int component, int nodes)
 #  define PRINCIPLED_EMISSION_STRENGTH material_block.principled_emission.w
 #endif
 
+#if defined(LUCENT_GRAPH_SHEEN_WEIGHT) && defined(GPU_FRAGMENT_SHADER)
+#  define PRINCIPLED_SHEEN_WEIGHT max(material_sheen_weight(), 0.0)
+#else
+#  define PRINCIPLED_SHEEN_WEIGHT material_block.principled_sheen.x
+#endif
+#if defined(LUCENT_GRAPH_SHEEN_ROUGHNESS) && defined(GPU_FRAGMENT_SHADER)
+#  define PRINCIPLED_SHEEN_ROUGHNESS clamp(material_sheen_roughness(), 0.0, 1.0)
+#else
+#  define PRINCIPLED_SHEEN_ROUGHNESS material_block.principled_sheen.y
+#endif
+#if defined(LUCENT_GRAPH_SHEEN_TINT) && defined(GPU_FRAGMENT_SHADER)
+#  define PRINCIPLED_SHEEN_TINT max(material_sheen_tint(), vec3(0.0))
+#else
+#  define PRINCIPLED_SHEEN_TINT material_block.principled_sheen_tint.rgb
+#endif
+#if defined(LUCENT_GRAPH_ANISOTROPIC) && defined(GPU_FRAGMENT_SHADER)
+#  define PRINCIPLED_ANISOTROPIC clamp(material_anisotropic(), 0.0, 1.0)
+#else
+#  define PRINCIPLED_ANISOTROPIC material_block.principled_aniso.x
+#endif
+#if defined(LUCENT_GRAPH_ANISOTROPIC_ROTATION) && defined(GPU_FRAGMENT_SHADER)
+#  define PRINCIPLED_ANISOTROPIC_ROTATION material_anisotropic_rotation()
+#else
+#  define PRINCIPLED_ANISOTROPIC_ROTATION material_block.principled_aniso.y
+#endif
+
+#if defined(LUCENT_PRINCIPLED_ANISOTROPIC) && defined(GPU_FRAGMENT_SHADER)
+/* The anisotropic lobes' frame at this pixel: Cycles' default tangent from the Generated
+ * coordinate (principled.glsl principled_tangent); smooth_N before normal or bump mapping. */
+void principled_anisotropic_frame(vec3 smooth_N, vec3 N)
+{
+  vec3 radial = normal_matrix * vec3(0.5 - v_generated.y, v_generated.x - 0.5, 0.0);
+  principled_tangent(
+      smooth_N, N, radial, PRINCIPLED_ANISOTROPIC_ROTATION, principled_w.aniso_X, principled_w.aniso_Y);
+}
+#endif
+
 PrincipledLayers principled_layers(vec3 N, vec3 V, vec3 base)
 {
   PrincipledLayers w;
   float mu = clamp(dot(N, V), 0.0, 1.0);
   vec3 weight = vec3(1.0);
+  w.sheen = vec3(0.0);
   w.coat = vec3(0.0);
   w.metal = vec3(0.0);
   w.specular = vec3(0.0);
+#ifdef LUCENT_PRINCIPLED_SHEEN
+  {
+    /* The first layer (its normal: N, the coat's normal being N here). */
+    vec3 ltc = sheen_ltc(dot(N, V), PRINCIPLED_SHEEN_ROUGHNESS);
+    vec3 tinted = PRINCIPLED_SHEEN_WEIGHT * PRINCIPLED_SHEEN_TINT * ltc.z;
+    w.sheen = tinted;
+    w.sheen_ab = ltc.xy;
+    sheen_frame(N, V, w.sheen_T, w.sheen_B);
+    weight *= clamp(1.0 - max(tinted.r, max(tinted.g, tinted.b)), 0.0, 1.0);
+  }
+#endif
 #ifdef LUCENT_PRINCIPLED_COAT
   {
     float coat_weight = PRINCIPLED_COAT_WEIGHT;
@@ -95,6 +152,9 @@ PrincipledLayers principled_layers(vec3 N, vec3 V, vec3 base)
   float e = max(principled_lut(mu, 0, 32), 1e-7);
   float e_avg = material_block.principled_f0t.w;
   float s_spec = principled_lut(mu, 2, 16);
+#endif
+#ifdef LUCENT_PRINCIPLED_ANISOTROPIC
+  w.alpha_xy = anisotropic_alphas(w.alpha, PRINCIPLED_ANISOTROPIC);
 #endif
 #if defined(LUCENT_METALLIC_GRAPH) && defined(GPU_FRAGMENT_SHADER)
   float metallic = clamp(material_metallic(), 0.0, 1.0);
@@ -138,11 +198,20 @@ vec3 principled_specular(vec3 N, vec3 L, vec3 V)
 {
   vec3 sum = vec3(0.0);
   float cos_hv;
+#ifdef LUCENT_PRINCIPLED_SHEEN
+  sum += principled_w.sheen * sheen_lobe(N, principled_w.sheen_T, principled_w.sheen_B, L,
+                                         principled_w.sheen_ab.x, principled_w.sheen_ab.y);
+#endif
 #ifdef LUCENT_PRINCIPLED_COAT
   float coat_ss = ggx_single_scatter(N, L, V, material_block.principled_coat.y, cos_hv);
   sum += principled_w.coat * coat_ss * fresnel_dielectric(cos_hv, material_block.principled_coat.z);
 #endif
+#ifdef LUCENT_PRINCIPLED_ANISOTROPIC
+  float ss = ggx_single_scatter_aniso(
+      N, principled_w.aniso_X, principled_w.aniso_Y, L, V, principled_w.alpha_xy, cos_hv);
+#else
   float ss = ggx_single_scatter(N, L, V, principled_w.alpha, cos_hv);
+#endif
 #ifdef LUCENT_PRINCIPLED_METAL
   sum += principled_w.metal * ss * fresnel_f82(cos_hv, principled_w.metal_f0, principled_w.metal_b);
 #endif

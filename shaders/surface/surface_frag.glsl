@@ -33,6 +33,7 @@ void main()
   /* Cycles shades the side the camera sees: flip the normal on back faces. */
   vec3 N = safe_normalize(v_normal);
   N = gl_FrontFacing ? N : -N;
+  vec3 geometry_N = N; /* before normal and bump mapping */
 #    ifdef LUCENT_NORMAL_MAP
   /* As Cycles: the mapped normal from the interpolated (unnormalised) normal and tangent of
    * the front side, negated for a back face. */
@@ -76,6 +77,9 @@ void main()
   material_tangent_frame(N, T, B);
 #    ifdef LUCENT_PRINCIPLED
   principled_w = principled_layers(N, V, albedo);
+#      ifdef LUCENT_PRINCIPLED_ANISOTROPIC
+  principled_anisotropic_frame(geometry_N, N);
+#      endif
 #    endif
 #    ifdef LUCENT_SHADING_HYBRID
   vec3 diffuse_light = v_diffuse_light;
