@@ -68,7 +68,8 @@ LAYERED = {
     "half_metal": {"Base Color": (0.3, 0.6, 0.9, 1.0), "Metallic": 0.5, "Roughness": 0.15},
     "smooth": {"Base Color": (0.5, 0.5, 0.5, 1.0), "Roughness": 0.05, "IOR": 1.45},
 }
-# Sheen (Cycles' microfiber LTC), anisotropy about the default tangent, rotated.
+# Sheen (Cycles' microfiber LTC), anisotropy about the default tangent, rotated, and Diffuse
+# Roughness (Oren-Nayar; Blender 4.3+, a Lambert sphere on 4.2).
 DETAIL = {
     "sheen": {
         "Base Color": (0.1, 0.1, 0.4, 1.0),
@@ -107,6 +108,11 @@ DETAIL = {
         "Sheen Weight": 0.5,
         "Coat Weight": 0.5,
     },
+    "rough_diffuse": {
+        "Base Color": (0.8, 0.5, 0.4, 1.0),
+        "Roughness": 0.5,
+        "Diffuse Roughness": 1.0,
+    },
 }
 SETS = {"basic": SPHERES, "layered": LAYERED, "detail": DETAIL}
 SPACING = 2.3
@@ -117,7 +123,8 @@ def principled_material(name, inputs):
     mat = node_material(name)
     bsdf = mat.node_tree.nodes["Principled BSDF"]
     for socket, value in inputs.items():
-        bsdf.inputs[socket].default_value = value
+        if socket in bsdf.inputs:  # Diffuse Roughness: Blender 4.3+
+            bsdf.inputs[socket].default_value = value
     if "Emission Strength" in inputs and hasattr(mat, "emission_sampling"):
         # Cycles lights the neighbours with an emissive mesh even at max bounces 0; the
         # reference is direct light from the lamps only.

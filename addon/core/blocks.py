@@ -146,7 +146,11 @@ MATERIAL = Std140Block(
         Member("vec4", "principled_emission", comment="rgb radiance, w strength (graph)"),
         Member("vec4", "principled_sheen", comment="x weight, y roughness"),
         Member("vec4", "principled_sheen_tint", comment="rgb"),
-        Member("vec4", "principled_aniso", comment="x anisotropic, y rotation (turns)"),
+        Member(
+            "vec4",
+            "principled_aniso",
+            comment="x anisotropic, y rotation (turns), z diffuse roughness",
+        ),
         Member("vec4", "principled_lut", PRINCIPLED_LUT_NODES, "x E, y coat E, z s, w coat s (16)"),
     ),
 )
@@ -189,7 +193,11 @@ def _pack_principled(v, principled):
     v["principled_emission"][:] = (*c["emission"], principled.emission_strength)
     v["principled_sheen"][:2] = (c["sheen_weight"], c["sheen_roughness"])
     v["principled_sheen_tint"][:3] = np.maximum(principled.sheen_tint[:3], 0.0)
-    v["principled_aniso"][:2] = (c["anisotropic"], c["anisotropic_rotation"])
+    v["principled_aniso"][:3] = (
+        c["anisotropic"],
+        c["anisotropic_rotation"],
+        c["diffuse_roughness"],
+    )
     lut = v["principled_lut"]
     lut[:, 0], lut[:, 1] = c["e_row"], c["coat_e_row"]
     lut[:16, 2], lut[:16, 3] = c["s_row"], c["coat_s_row"]

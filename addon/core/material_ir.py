@@ -268,6 +268,7 @@ PRINCIPLED_GRAPH_INPUTS = {
     "sheen_tint": "vec3",
     "anisotropic": "float",
     "anisotropic_rotation": "float",
+    "diffuse_roughness": "float",
 }
 
 # A colour linked into a float socket becomes its luminance, as Cycles converts it

@@ -91,6 +91,7 @@ class PrincipledData:
     sheen_tint: tuple = (1.0, 1.0, 1.0)
     anisotropic: float = 0.0
     anisotropic_rotation: float = 0.0  # turns about N (1 = 360 degrees)
+    diffuse_roughness: float = 0.0  # Blender 4.3+; > 0: Cycles' Oren-Nayar
 
 
 @dataclass

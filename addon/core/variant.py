@@ -49,6 +49,7 @@ _LOBES_OF_GRAPHS = {
     "COAT": {"coat_weight"},
     "SHEEN": {"sheen_weight"},
     "ANISOTROPIC": {"anisotropic", "anisotropic_rotation"},
+    "ROUGH_DIFFUSE": {"diffuse_roughness"},
 }
 ALPHA_MODES = (None, "HASHED", "BLENDED")
 

@@ -170,6 +170,60 @@ def multiscatter(fss, e, e_avg):
     return lobe, lobe * e
 
 
+# Cycles' Principled diffuse with Diffuse Roughness (Blender 4.3+, bsdf_oren_nayar.h):
+# Fujii's improved Oren-Nayar plus OpenPBR's energy-preserving multiple-scattering term.
+# Below this roughness Cycles makes a Lambert closure instead.
+ROUGH_DIFFUSE_MIN = 1e-5
+
+
+def oren_nayar_g(cos_theta):
+    """Cycles' bsdf_oren_nayar_G: the directional albedo's roughness part (a Taylor form
+    below cos 1e-6, where tan(theta) misbehaves)."""
+    c = np.asarray(cos_theta, np.float64)
+    safe = np.maximum(c, 1e-6)
+    s = np.sqrt(np.maximum(1.0 - safe * safe, 0.0))
+    theta = np.arccos(np.clip(safe, -1.0, 1.0))
+    g = s * (theta - 2.0 / 3.0 - s * safe) + 2.0 / 3.0 * (s / safe) * (1.0 - s * s * s)
+    return np.where(c < 1e-6, (PI / 2.0 - 2.0 / 3.0) - c, g)
+
+
+def oren_nayar_ab(sigma):
+    a = 1.0 / (PI + np.clip(sigma, 0.0, 1.0) * (PI / 2.0 - 2.0 / 3.0))
+    return a, np.clip(sigma, 0.0, 1.0) * a
+
+
+# 1 - E = sigma (c0 - G) / (pi + c0 sigma) for the albedo E = a pi + b G (c0 = pi/2 - 2/3),
+# and E_avg = a pi + c1 b (c1 = (2 pi - 5.6) / 3): written so, the multiple-scattering term
+# has sigma cancelled instead of E_avg / (1 - E_avg) dividing by a float32 zero as
+# sigma -> 0 (Cycles' direct form gives inf * 0 there). Same value in exact arithmetic.
+_ON_C0 = PI / 2.0 - 2.0 / 3.0
+FLT_MIN = _DEFINES["LUCENT_FLT_MIN"]  # under t / max(N.L, N.V), as Cycles (principled.glsl)
+_ON_C1 = (2.0 * PI - 5.6) / 3.0
+
+
+def oren_nayar_multiscatter(albedo, sigma, cos_nv):
+    """The view's part of the multiple-scattering term, Cycles' multiscatter_term
+    E_ms (1 - E_v) (bsdf_oren_nayar_setup) in the cancelled form, RGB."""
+    albedo = np.clip(albedo, 0.0, 1.0)
+    sigma = np.asarray(np.clip(sigma, 0.0, 1.0), np.float64)
+    one_minus_avg = (_ON_C0 - _ON_C1) * sigma / (PI + _ON_C0 * sigma)
+    ratio = (PI + _ON_C1 * sigma) / ((_ON_C0 - _ON_C1) * (PI + _ON_C0 * sigma))
+    loss_v = _ON_C0 - oren_nayar_g(np.maximum(cos_nv, 0.0))
+    e_ms = albedo * albedo / (PI * (1.0 - albedo * one_minus_avg[..., None]))
+    return e_ms * (ratio * loss_v)[..., None]
+
+
+def oren_nayar_cos(N, L, V, sigma, multiscatter):
+    """f * cos per unit albedo (RGB: the multiple scattering depends on the colour)."""
+    a, b = oren_nayar_ab(sigma)
+    nl = np.maximum(_dot(N, L), 0.0)
+    nv = np.maximum(_dot(N, V), 0.0)
+    t = _dot(L, V) - nl * nv
+    t = np.where(t > 0.0, t / (np.maximum(nl, nv) + FLT_MIN), t)
+    loss_l = b * (_ON_C0 - oren_nayar_g(nl))  # sigma (c0 - G) / (pi + c0 sigma)
+    return nl[..., None] * ((a + b * t)[..., None] + multiscatter * loss_l[..., None])
+
+
 # -- one material ------------------------------------------------------------------------------
 
 WEIGHT_CUTOFF = 1e-5  # Cycles' CLOSURE_WEIGHT_CUTOFF: lighter closures are not made at all
@@ -188,6 +242,8 @@ def principled_lobes(p) -> tuple:
     level = max(float(p.specular_ior_level), 0.0)
     if max(float(p.ior), 1e-5) != 1.0 and level > 0.0:
         lobes.append("SPECULAR")
+    if float(np.clip(p.diffuse_roughness, 0.0, 1.0)) >= ROUGH_DIFFUSE_MIN:
+        lobes.append("ROUGH_DIFFUSE")  # Oren-Nayar for the Lambert part
     if float(np.clip(p.anisotropic, 0.0, 1.0)) > 0.0:
         lobes.append("ANISOTROPIC")  # not a lobe: the metal and specular lobes stretched
     return tuple(sorted(lobes))
@@ -250,6 +306,7 @@ def prepare(p) -> dict:
         "sheen_roughness": float(np.clip(p.sheen_roughness, 0.0, 1.0)),
         "anisotropic": float(np.clip(p.anisotropic, 0.0, 1.0)),
         "anisotropic_rotation": float(p.anisotropic_rotation),
+        "diffuse_roughness": float(np.clip(p.diffuse_roughness, 0.0, 1.0)),
     }
 
 
@@ -323,7 +380,12 @@ def principled_light(c, N, L, V, rough=None, metallic=None, frame=None):
     tangent frame of an anisotropic material (principled_tangent)."""
     N, L, V = (np.asarray(a, np.float64) for a in (N, L, V))
     lw = layers(c, N, V, rough, metallic)
-    diffuse = lw["diffuse"] * (np.maximum(_dot(N, L), 0.0) / PI)[..., None]
+    if c["diffuse_roughness"] >= ROUGH_DIFFUSE_MIN:
+        sigma = c["diffuse_roughness"]
+        ms = oren_nayar_multiscatter(c["base"], sigma, _dot(N, V))
+        diffuse = lw["diffuse"] * oren_nayar_cos(N, L, V, sigma, ms)
+    else:
+        diffuse = lw["diffuse"] * (np.maximum(_dot(N, L), 0.0) / PI)[..., None]
     specular = np.zeros_like(diffuse)
     if "sheen" in lw:
         T, B, a, b = lw["sheen_ltc"]

@@ -27,6 +27,7 @@ GRAPH_INPUT_SOCKETS = {
     "sheen_tint": "Sheen Tint",
     "anisotropic": "Anisotropic",
     "anisotropic_rotation": "Anisotropic Rotation",
+    "diffuse_roughness": "Diffuse Roughness",
 }
 _PRINCIPLED_INPUTS = {
     "metallic": "Metallic",
@@ -44,12 +45,12 @@ _PRINCIPLED_INPUTS = {
     "sheen_tint": "Sheen Tint",
     "anisotropic": "Anisotropic",
     "anisotropic_rotation": "Anisotropic Rotation",
+    "diffuse_roughness": "Diffuse Roughness",
 }
 # Inputs Lucent does not evaluate yet (docs/MATERIALS.md): a value other than the default is
 # named in a warning.
 _UNSUPPORTED_INPUTS = {
     "Subsurface Weight": 0.0,
-    "Diffuse Roughness": 0.0,
     "Thin Film Thickness": 0.0,
 }
 
@@ -96,6 +97,36 @@ def _principled(material, node, warnings) -> PrincipledData:
     return PrincipledData(**values)
 
 
+# Blender 4.3 gave Cycles' Oren-Nayar its current form (Fujii's model with OpenPBR's multiple
+# scattering, the Principled BSDF's Diffuse Roughness); 4.2's is the older one.
+_OREN_NAYAR_SINCE = (4, 3, 0)
+
+
+def _rough_diffuse(material, node, warnings):
+    """A Diffuse BSDF with a Roughness: Cycles' Oren-Nayar closure, which the Principled
+    BSDF's diffuse part is with that Diffuse Roughness and no specular. None where it is
+    Lambert (roughness below Cycles' 1e-5)."""
+    import bpy
+
+    from ..reference.principled import ROUGH_DIFFUSE_MIN
+
+    socket = node.inputs["Roughness"]
+    roughness = float(socket.default_value)
+    if socket.is_linked:
+        warnings.append(
+            f"material {material.name!r}: Diffuse BSDF Roughness (linked: its unlinked value)"
+        )
+    if roughness < ROUGH_DIFFUSE_MIN:
+        return None
+    if tuple(bpy.app.version) < _OREN_NAYAR_SINCE:
+        warnings.append(
+            f"material {material.name!r}: Diffuse BSDF Roughness is not evaluated before "
+            "Blender 4.3 (its Oren-Nayar differs); drawn as Lambert"
+        )
+        return None
+    return PrincipledData(specular_ior_level=0.0, diffuse_roughness=roughness)
+
+
 def _lucent_models(data, settings):
     for name in model_setting_names():
         value = getattr(settings, name)
@@ -126,6 +157,8 @@ def extract_material(material, textures, warnings) -> MaterialData:
         _lucent_models(data, settings)
     elif node is not None and node.type == "BSDF_PRINCIPLED":
         data.principled = _principled(material, node, warnings)
+    elif node is not None and node.type == "BSDF_DIFFUSE":
+        data.principled = _rough_diffuse(material, node, warnings)
     if node is not None and node.type in _COLOR_INPUTS:
         _normal_map(data, material, node, textures, warnings)
     reader = GraphReader(material, textures, warnings)
@@ -206,7 +239,7 @@ def _bsdf_graphs(data, node, reader):
         data.base_color = tuple(socket.default_value)
         data.base_color_graph = base
     _share_base_color(data)
-    if data.principled is None:
+    if data.principled is None or node.type != "BSDF_PRINCIPLED":
         return
     data.emission_graph = _linked_graph(reader, node.inputs.get("Emission Color"), color=True)
     _input_graphs(data, node, reader)

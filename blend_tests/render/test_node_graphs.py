@@ -510,6 +510,59 @@ def test_other_principled_inputs_per_pixel_match_cycles(tmp_path):
     _compare(tmp_path, build, "coat and emission inputs", 0.005, 0.03)
 
 
+def _sheen_and_anisotropy_material():
+    """Sheen Weight, Anisotropic, Anisotropic Rotation and Diffuse Roughness (Blender 4.3+)
+    from an image's channels and a Sheen Tint from them, per pixel, on a half metal: the
+    anisotropic lobes turn about Cycles' default tangent (radial about the object's Z, from
+    the Generated coordinate), which on a plane is a circle about its centre."""
+    mat, nodes, links, split, join = _channel_graph("Sheen and anisotropy", 17)
+    bsdf = nodes["Principled BSDF"]
+    links.new(split.outputs[0], bsdf.inputs["Sheen Weight"])
+    links.new(split.outputs[1], bsdf.inputs["Anisotropic"])
+    links.new(split.outputs[2], bsdf.inputs["Anisotropic Rotation"])
+    links.new(join.outputs[0], bsdf.inputs["Sheen Tint"])
+    links.new(split.outputs[2], join.inputs[0])
+    links.new(split.outputs[0], join.inputs[1])
+    join.inputs[2].default_value = 0.5
+    if "Diffuse Roughness" in bsdf.inputs:
+        links.new(split.outputs[1], bsdf.inputs["Diffuse Roughness"])
+    bsdf.inputs["Base Color"].default_value = (0.7, 0.5, 0.3, 1.0)
+    bsdf.inputs["Metallic"].default_value = 0.5
+    bsdf.inputs["Roughness"].default_value = 0.35
+    bsdf.inputs["Sheen Roughness"].default_value = 0.4
+    for link in list(bsdf.inputs["Base Color"].links):
+        links.remove(link)
+    return mat
+
+
+@pytest.mark.slow
+def test_sheen_and_anisotropy_inputs_per_pixel_match_cycles(tmp_path):
+    """Without the sheen and the anisotropy (their unlinked values) this measured 6.9 % mean."""
+    point = ("POINT", {"energy": 60.0, "location": (0.6, -0.9, 1.0), "shadow_soft_size": 0.0})
+    build = _plane_scene(_sheen_and_anisotropy_material, point)
+    _compare(tmp_path, build, "sheen and anisotropy inputs", 0.01, 0.05, cycles_samples=16)
+
+
+def _rough_diffuse_material():
+    mat = node_material("Rough diffuse")
+    nodes = mat.node_tree.nodes
+    nodes.remove(nodes["Principled BSDF"])
+    diffuse = nodes.new("ShaderNodeBsdfDiffuse")
+    diffuse.inputs["Color"].default_value = (0.8, 0.6, 0.3, 1.0)
+    diffuse.inputs["Roughness"].default_value = 0.9
+    mat.node_tree.links.new(diffuse.outputs[0], nodes["Material Output"].inputs["Surface"])
+    return mat
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(bpy.app.version < (4, 3, 0), reason="Cycles' Oren-Nayar changed in 4.3")
+def test_diffuse_bsdf_roughness_matches_cycles(tmp_path):
+    """A Diffuse BSDF's Roughness is Cycles' Oren-Nayar (as Lambert: 13.3 % mean here)."""
+    point = ("POINT", {"energy": 40.0, "location": (0.9, -0.9, 0.6), "shadow_soft_size": 0.0})
+    build = _plane_scene(_rough_diffuse_material, point)
+    _compare(tmp_path, build, "rough diffuse", 0.005, 0.02, varied=False)
+
+
 @pytest.mark.slow
 def test_transmission_weight_per_pixel_matches_cycles(tmp_path):
     """A Transmission Weight from an image: the glass closure's reflection is the dielectric's

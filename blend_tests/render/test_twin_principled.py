@@ -141,3 +141,27 @@ def test_anisotropic_functions_match_their_twin():
     iso, _c = twin.ggx_single_scatter(N, L, V, p[:, 0])
     round_ = p[:, 1] == 0.0
     np.testing.assert_allclose(lobe[round_], iso[round_], rtol=1e-6, atol=1e-12)
+
+
+def test_oren_nayar_matches_its_twin():
+    """Cycles' Oren-Nayar (Diffuse Roughness): the lobe with its multiple scattering, at
+    grazing views and lights, roughness 0 to 1 and black to white albedo."""
+    rng = np.random.default_rng(31)
+    n = 16384
+    N = np.broadcast_to([0.0, 0.0, 1.0], (n, 3)).copy()
+    L = unit(rng.normal(size=(n, 3)))
+    V = unit(rng.normal(size=(n, 3)) + [0.0, 0.0, 0.3])
+    V[:500, 2], L[500:1000, 2] = 1e-7, 1e-7
+    V[:500], L[500:1000] = unit(V[:500]), unit(L[500:1000])
+    albedo = rng.choice([0.0, 0.3, 1.0], size=(n, 3))
+    sigma = rng.choice([1e-5, 0.2, 0.7, 1.0], n)
+    x = {k: f32(v) for k, v in dict(N=N, L=L, V=V, albedo=albedo, sigma=sigma[:, None]).items()}
+    body = (
+        "vec3 ms = oren_nayar_multiscatter(albedo.rgb, sigma.x, dot(N.xyz, V.xyz));"
+        "result = vec4(oren_nayar_cos(N.xyz, L.xyz, V.xyz, sigma.x, ms), 0.0);"
+    )
+    out = run_on_gpu(lambda: probe(LIB, body, x))
+    s = x["sigma"].astype(np.float64)[:, 0]
+    N, L, V = (x[k].astype(np.float64) for k in "NLV")
+    ms = twin.oren_nayar_multiscatter(x["albedo"].astype(np.float64), s, np.sum(N * V, 1))
+    assert_matches("oren-nayar", out[:, :3], twin.oren_nayar_cos(N, L, V, s, ms))

@@ -157,3 +157,39 @@ def test_anisotropy_zero_is_the_isotropic_lobe_and_rotation_turns_it():
     turned, _ = pr.ggx_single_scatter_aniso(N, X4, Y4, L, V, ax, ay)
     swapped, _ = pr.ggx_single_scatter_aniso(N, X, Y, L, V, ay, ax)
     np.testing.assert_allclose(turned, swapped, rtol=1e-9, atol=1e-12)
+
+
+@pytest.mark.parametrize("sigma", [0.5, 1.0])
+def test_rough_diffuse_white_conserves_energy(sigma):
+    """Cycles' Oren-Nayar with its multiple-scattering term reflects all of a white albedo
+    (OpenPBR's energy-preserving form); without the term it would lose up to ~10 %."""
+    c = pr.prepare(
+        PrincipledData(base_color=(1, 1, 1), specular_ior_level=0.0, diffuse_roughness=sigma)
+    )
+    for mu in (0.3, 0.9):
+        total = _hemisphere_integral(c, np.array([np.sqrt(1 - mu * mu), 0.0, mu]))
+        assert total == pytest.approx(np.ones(3), abs=0.02)
+
+
+def test_oren_nayar_multiscatter_is_cycles_direct_form():
+    """The cancelled form equals Cycles' E_ms (1 - E_v)(1 - E_l) where that is well defined."""
+    rng = np.random.default_rng(13)
+    sigma, nv, nl = rng.uniform(0.01, 1.0, 500), rng.random(500), rng.random(500)
+    albedo = rng.random((500, 3))
+    a, b = pr.oren_nayar_ab(sigma)
+    e_avg = a * np.pi + ((2 * np.pi - 5.6) / 3) * b
+    e_ms = (
+        albedo**2 * (e_avg / (1 - e_avg))[:, None] / (np.pi * (1 - albedo * (1 - e_avg)[:, None]))
+    )
+    direct = (
+        e_ms
+        * (
+            (1 - (a * np.pi + b * pr.oren_nayar_g(nv)))
+            * (1 - (a * np.pi + b * pr.oren_nayar_g(nl)))
+        )[:, None]
+    )
+    ours = (
+        pr.oren_nayar_multiscatter(albedo, sigma, nv)
+        * (b * (np.pi / 2 - 2 / 3 - pr.oren_nayar_g(nl)))[:, None]
+    )
+    np.testing.assert_allclose(ours, direct, rtol=1e-9, atol=1e-15)

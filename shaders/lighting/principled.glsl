@@ -115,6 +115,59 @@ float ggx_single_scatter_aniso(vec3 N, vec3 X, vec3 Y, vec3 L, vec3 V, vec2 alph
          (1.0 + ggx_aniso_lambda(V, X, Y, cos_nv, alpha) + ggx_aniso_lambda(L, X, Y, cos_nl, alpha));
 }
 
+/* Cycles' Principled diffuse with Diffuse Roughness (bsdf_oren_nayar.h): Fujii's improved
+ * Oren-Nayar and OpenPBR's multiple-scattering term (twin: oren_nayar_*). */
+float oren_nayar_g(float cos_theta)
+{
+  if (cos_theta < 1e-6) {
+    return (0.5 * LUCENT_PI - 2.0 / 3.0) - cos_theta; /* tan(theta) misbehaves: Taylor */
+  }
+  float s = sqrt(max(1.0 - cos_theta * cos_theta, 0.0));
+  float theta = acos(clamp(cos_theta, -1.0, 1.0));
+  return s * (theta - 2.0 / 3.0 - s * cos_theta) + 2.0 / 3.0 * (s / cos_theta) * (1.0 - s * s * s);
+}
+
+vec2 oren_nayar_ab(float sigma)
+{
+  sigma = clamp(sigma, 0.0, 1.0);
+  float a = 1.0 / (LUCENT_PI + sigma * (0.5 * LUCENT_PI - 2.0 / 3.0));
+  return vec2(a, sigma * a);
+}
+
+/* E_ms (1 - E_v) without its sigma / (pi + c0 sigma) factor: 1 - E = sigma (c0 - G) /
+ * (pi + c0 sigma), so sigma cancels where Cycles' E_avg / (1 - E_avg) divides by a float32
+ * zero as sigma -> 0 (twin: oren_nayar_multiscatter, which explains the algebra). */
+/* Cycles' FLT_MIN under t / max(N.L, N.V): t > 0 with both cosines 0 (light and view on the
+ * horizon) would divide by zero; 1e-38 would be a denormal, which the GPU may flush to 0. */
+#define LUCENT_FLT_MIN 1.17549435e-38
+#define LUCENT_ON_C0 (0.5 * LUCENT_PI - 2.0 / 3.0)
+#define LUCENT_ON_C1 ((2.0 * LUCENT_PI - 5.6) / 3.0)
+vec3 oren_nayar_multiscatter(vec3 albedo, float sigma, float cos_nv)
+{
+  albedo = clamp(albedo, 0.0, 1.0);
+  sigma = clamp(sigma, 0.0, 1.0);
+  float one_minus_avg = (LUCENT_ON_C0 - LUCENT_ON_C1) * sigma / (LUCENT_PI + LUCENT_ON_C0 * sigma);
+  float ratio = (LUCENT_PI + LUCENT_ON_C1 * sigma) /
+                ((LUCENT_ON_C0 - LUCENT_ON_C1) * (LUCENT_PI + LUCENT_ON_C0 * sigma));
+  float loss_v = LUCENT_ON_C0 - oren_nayar_g(max(cos_nv, 0.0));
+  vec3 e_ms = albedo * albedo / (LUCENT_PI * (1.0 - albedo * one_minus_avg));
+  return e_ms * (ratio * loss_v);
+}
+
+/* f * cos per unit albedo. */
+vec3 oren_nayar_cos(vec3 N, vec3 L, vec3 V, float sigma, vec3 multiscatter)
+{
+  vec2 ab = oren_nayar_ab(sigma);
+  float nl = max(dot(N, L), 0.0);
+  float nv = max(dot(N, V), 0.0);
+  float t = dot(L, V) - nl * nv;
+  if (t > 0.0) {
+    t /= max(nl, nv) + LUCENT_FLT_MIN;
+  }
+  float loss_l = ab.y * (LUCENT_ON_C0 - oren_nayar_g(nl));
+  return nl * (vec3(ab.x + ab.y * t) + multiscatter * loss_l);
+}
+
 /* Cycles' energy compensation (microfacet_ggx_preserve_energy): x the lobe multiplier, the
  * closure weight multiplier (what layering subtracts) is x * e. */
 vec3 multiscatter_lobe(vec3 fss, float e, float e_avg)

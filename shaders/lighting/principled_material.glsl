@@ -22,6 +22,8 @@ struct PrincipledLayers {
   vec2 alpha_xy; /* anisotropic: alpha along aniso_X, aniso_Y (principled_anisotropic_frame) */
   vec3 aniso_X;
   vec3 aniso_Y;
+  float oren_nayar_sigma; /* Diffuse Roughness: Cycles' Oren-Nayar at this view */
+  vec3 oren_nayar_ms;
 };
 
 /* Set by the fragment stage before sum_lights (the layers depend on the view only). */
@@ -86,6 +88,12 @@ float principled_lut(float mu, int component, int nodes)
 #  define PRINCIPLED_ANISOTROPIC_ROTATION material_anisotropic_rotation()
 #else
 #  define PRINCIPLED_ANISOTROPIC_ROTATION material_block.principled_aniso.y
+#endif
+
+#if defined(LUCENT_GRAPH_DIFFUSE_ROUGHNESS) && defined(GPU_FRAGMENT_SHADER)
+#  define PRINCIPLED_DIFFUSE_ROUGHNESS clamp(material_diffuse_roughness(), 0.0, 1.0)
+#else
+#  define PRINCIPLED_DIFFUSE_ROUGHNESS material_block.principled_aniso.z
 #endif
 
 #if defined(LUCENT_PRINCIPLED_ANISOTROPIC) && defined(GPU_FRAGMENT_SHADER)
@@ -190,8 +198,26 @@ PrincipledLayers principled_layers(vec3 N, vec3 V, vec3 base)
   }
 #endif
   w.diffuse = weight;
+#ifdef LUCENT_PRINCIPLED_ROUGH_DIFFUSE
+  w.oren_nayar_sigma = PRINCIPLED_DIFFUSE_ROUGHNESS;
+  w.oren_nayar_ms = oren_nayar_multiscatter(base, w.oren_nayar_sigma, dot(N, V));
+#endif
   return w;
 }
+
+/* The diffuse part's f * cos per unit albedo and weight: Lambert, or Cycles' Oren-Nayar where
+ * the material has a Diffuse Roughness. */
+#ifdef LUCENT_PRINCIPLED_ROUGH_DIFFUSE
+vec3 principled_diffuse(vec3 N, vec3 L, vec3 V)
+{
+  return oren_nayar_cos(N, L, V, principled_w.oren_nayar_sigma, principled_w.oren_nayar_ms);
+}
+#else
+float principled_diffuse(vec3 N, vec3 L, vec3 V)
+{
+  return max(dot(N, L), 0.0) / LUCENT_PI;
+}
+#endif
 
 /* The coat, metal and dielectric specular lobes for light from L, per unit irradiance. */
 vec3 principled_specular(vec3 N, vec3 L, vec3 V)

@@ -37,11 +37,11 @@ struct LightSum {
  * stage before sum_lights. */
 vec3 smooth_normal;
 #  define LIGHT_DIFFUSE(N, L, V) \
-    (max(dot(N, L), 0.0) / LUCENT_PI * bump_shadowing_term(smooth_normal, N, L, true))
+    (principled_diffuse(N, L, V) * bump_shadowing_term(smooth_normal, N, L, true))
 #  define LIGHT_SPECULAR(N, L, V, T, B, i) \
     (principled_specular(N, L, V) * bump_shadowing_term(smooth_normal, N, L, false))
 #elif defined(LUCENT_PRINCIPLED)
-#  define LIGHT_DIFFUSE(N, L, V) (max(dot(N, L), 0.0) / LUCENT_PI)
+#  define LIGHT_DIFFUSE(N, L, V) principled_diffuse(N, L, V)
 #  define LIGHT_SPECULAR(N, L, V, T, B, i) principled_specular(N, L, V)
 #else
 #  define LIGHT_DIFFUSE(N, L, V) material_diffuse(N, L, V)
