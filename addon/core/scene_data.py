@@ -107,8 +107,9 @@ class MaterialData:
     # Other linked Principled inputs: ((name in material_ir.PRINCIPLED_GRAPH_INPUTS, graph), ...)
     input_graphs: tuple = ()
     texture_slots: tuple = ()  # TextureData keys the graphs' ImageSample slots name
-    normal_texture: str | None = None  # TextureData key of a tangent-space Normal Map's image
+    normal_texture: str | None = None  # TextureData key of a Normal Map node's image
     normal_strength: float = 1.0
+    normal_space: str = "TANGENT"  # the node's space (TANGENT, OBJECT, WORLD, BLENDER_*)
     bump_graph: object = None  # a Bump node's Height (scalar material_ir); None: no bump
     bump: tuple = (1.0, 1.0, 1.0)  # its (Strength, Distance negated by Invert, Filter Width)
     uv_map: str | None = None  # None: the mesh's active render UV map

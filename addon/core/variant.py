@@ -67,7 +67,8 @@ class SurfaceVariant:
     roughness_graph: object = None  # Principled Roughness and Metallic from the node graph
     metallic_graph: object = None
     input_graphs: tuple = ()  # ((name, graph), ...): other Principled inputs, per pixel
-    normal_map: bool = False  # a tangent-space Normal Map node perturbs N
+    normal_map: bool = False  # a Normal Map node perturbs N
+    normal_map_space: str = "TANGENT"  # its space (reference/normal_map.py NORMAL_MAP_FLIP)
     bump_graph: object = None  # a Bump node's Height graph perturbs N
     bump: tuple = (1.0, 1.0, 1.0)  # its (Strength, signed Distance, Filter Width), compiled in
     shadow_filter: str | None = None  # None: no shadow maps
@@ -123,6 +124,7 @@ class SurfaceVariant:
                 metallic_graph=material.metallic_graph,
                 input_graphs=material.input_graphs,
                 normal_map=material.normal_texture is not None,
+                normal_map_space=material.normal_space,
                 **bump,
                 **alpha,
             )
@@ -133,6 +135,7 @@ class SurfaceVariant:
             options=models.active_options(material),
             base_color_graph=material.base_color_graph,
             normal_map=material.normal_texture is not None,
+            normal_map_space=material.normal_space,
             **bump,
             **alpha,
         )
@@ -217,6 +220,11 @@ class SurfaceVariant:
         return any(g is not None and uses_generated(g) for g in self.graphs)
 
     @property
+    def tangent_space_normal_map(self) -> bool:
+        """The normal map reads the mesh's MikkTSpace tangents (a vertex input)."""
+        return self.normal_map and self.normal_map_space == "TANGENT"
+
+    @property
     def shadowed(self) -> bool:
         return self.shadow_filter is not None
 
@@ -256,6 +264,16 @@ class SurfaceVariant:
             d[f"LUCENT_GRAPH_{name.upper()}"] = "1"
         if self.normal_map:
             d["LUCENT_NORMAL_MAP"] = "1"
+            if not self.tangent_space_normal_map:
+                from ..reference.normal_map import NORMAL_MAP_FLIP, OBJECT_SPACES
+
+                d["LUCENT_NORMAL_MAP_OBJECT"] = "1"
+                d["LUCENT_NORMAL_MAP_FLIP"] = "vec3({}, {}, {})".format(
+                    *NORMAL_MAP_FLIP[self.normal_map_space]
+                )
+                d["LUCENT_NORMAL_MAP_TO_WORLD"] = (
+                    "normal_matrix" if self.normal_map_space in OBJECT_SPACES else "mat3(1.0)"
+                )
         if self.bump_graph is not None:
             d["LUCENT_BUMP"] = "1"
         if self.vertex_half_vectors:
@@ -338,7 +356,7 @@ class SurfaceVariant:
             out.append(("smooth", "VEC4", "v_color"))
         if self.generated:
             out.append(("smooth", "VEC3", "v_generated"))
-        if self.normal_map:
+        if self.tangent_space_normal_map:
             out.append(("smooth", "VEC4", "v_tangent"))
         method = self.method
         if not self.holdout and method.vertex_diffuse:
@@ -354,7 +372,7 @@ class SurfaceVariant:
         inputs = [("VEC3", "position"), ("VEC3", "normal"), ("VEC2", "uv")]
         if self.shading == "FLAT" and not self.holdout:
             inputs.append(("VEC3", "face_normal"))
-        if self.normal_map and not self.holdout:
+        if self.tangent_space_normal_map and not self.holdout:
             inputs.append(("VEC4", "tangent"))
         if self.vertex_color:
             inputs.append(("VEC4", "color"))

@@ -17,6 +17,30 @@ def normal_map_tangent(N, T, sign, color, strength) -> np.ndarray:
     return safe_normalize(cx * T + cy * B + cz * N)
 
 
+# The Normal Map node's spaces: the colour's vector is flipped in y and z for Blender's own
+# object and world spaces (Cycles' "strange blender convention"), read through the object's
+# normal matrix for the object spaces.
+NORMAL_MAP_FLIP = {
+    "OBJECT": (1.0, 1.0, 1.0),
+    "WORLD": (1.0, 1.0, 1.0),
+    "BLENDER_OBJECT": (1.0, -1.0, -1.0),
+    "BLENDER_WORLD": (1.0, -1.0, -1.0),
+}
+OBJECT_SPACES = ("OBJECT", "BLENDER_OBJECT")
+
+
+def normal_map_object(N, to_world, flip, color, strength, backfacing) -> np.ndarray:
+    """Twin of normal_map_object (Cycles' svm_node_normal_map outside tangent space)."""
+    N, color = np.asarray(N, np.float64), np.asarray(color, np.float64)
+    c = (color * 2.0 - 1.0) * np.asarray(flip, np.float64)
+    mapped = safe_normalize(np.einsum("ij,...j->...i", np.asarray(to_world, np.float64), c))
+    mapped = np.where(np.asarray(backfacing)[..., None], -mapped, mapped)
+    strength = np.asarray(strength, np.float64)[..., None]
+    blended = safe_normalize(N + (mapped - N) * np.maximum(strength, 0.0))
+    mapped = np.where(strength != 1.0, blended, mapped)
+    return np.where(np.sum(mapped * mapped, axis=-1, keepdims=True) > 0.0, mapped, N)
+
+
 def bump_shadowing_term(Ns, N, L, diffuse) -> np.ndarray:
     """Twin of bump_shadowing_term (Cycles' bsdf.h, Conty Estevez et al. 2019)."""
     Ns, N, L = (np.asarray(a, np.float64) for a in (Ns, N, L))

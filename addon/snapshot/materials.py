@@ -321,7 +321,8 @@ def _bump(data, node, reader):
 
 
 def _normal_map(data, material, node, textures, warnings):
-    """A tangent-space Normal Map node on the BSDF's Normal, fed by an Image Texture."""
+    """A Normal Map node (tangent, object or world space) on the BSDF's Normal, fed by an
+    Image Texture."""
     socket = node.inputs.get("Normal")
     if socket is None or not socket.is_linked:
         return
@@ -330,7 +331,7 @@ def _normal_map(data, material, node, textures, warnings):
         return  # _bump
     color = source.inputs.get("Color") if source.type == "NORMAL_MAP" else None
     image_node = color.links[0].from_node if color is not None and color.is_linked else None
-    if source.type != "NORMAL_MAP" or source.space != "TANGENT" or image_node is None:
+    if source.type != "NORMAL_MAP" or image_node is None:
         warnings.append(
             f"material {material.name!r}: Normal from a {source.type} node "
             f"({getattr(source, 'space', '')}) is not evaluated; using the mesh normal"
@@ -346,6 +347,7 @@ def _normal_map(data, material, node, textures, warnings):
     data.normal_texture = texture.key
     strength = source.inputs.get("Strength")
     data.normal_strength = float(strength.default_value) if strength is not None else 1.0
-    data.needs_tangents = True
+    data.normal_space = source.space
+    data.needs_tangents = source.space == "TANGENT"
     if source.uv_map:
         data.uv_map = data.uv_map or source.uv_map

@@ -78,3 +78,43 @@ def test_normal_maps_match_cycles(tmp_path):
     )
     # Measured: mean 0.004 %, p99 0.025 % (Cycles' bump shadowing term included).
     assert err.mean() < 0.001 and np.percentile(err, 99) < 0.005, (err.mean(), err.max())
+
+
+def _space_material(image, space, strength):
+    mat = _material(image, strength)
+    mat.name = f"NormalMapped {space} {strength}"
+    mat.node_tree.nodes["Normal Map"].space = space
+    return mat
+
+
+def _spaces_scene(engine):
+    """Object, Blender-object (y and z flipped) and world space, on planes rotated and scaled
+    (the object spaces go through the normal matrix), one at strength 0.5."""
+    scene = empty_scene(*SIZE, engine=engine)
+    image = _normal_image()
+    cases = (("OBJECT", 1.0), ("BLENDER_OBJECT", 1.0), ("WORLD", 0.5))
+    for i, (space, strength) in enumerate(cases):
+        plane = add_plane(
+            size=1.8,
+            material=_space_material(image, space, strength),
+            location=(2.0 * (i - 1), 0, 0),
+        )
+        plane.name = f"plane {space}"
+        plane.rotation_euler = (0.25, -0.2, 0.7)
+        plane.scale = (1.0, 0.6, 1.3)
+    add_light("SUN", energy=3.0, rotation=(0.6, 0.3, 0.4), angle=0.0)
+    add_camera(location=(0, 0, 6), ortho_scale=6.0)
+    return scene
+
+
+@pytest.mark.slow
+def test_object_and_world_space_normal_maps_match_cycles(tmp_path):
+    """Drawn with the mesh normal instead (before this was built) it measured 70 % mean."""
+    cycles, lucent, covered = render_against_cycles(_spaces_scene, tmp_path)
+    ref = cycles[..., :3][covered]
+    err = np.abs(lucent[..., :3][covered] - ref) / ref.mean()
+    print(
+        f"object/world normal maps vs Cycles: mean {100 * err.mean():.3f} %, "
+        f"p99 {100 * np.percentile(err, 99):.3f} %"
+    )
+    assert err.mean() < 0.002 and np.percentile(err, 99) < 0.01, (err.mean(), err.max())

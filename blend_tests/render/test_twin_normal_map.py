@@ -74,3 +74,30 @@ def test_bump_normal_matches_its_twin():
             x["N"], x["dx"], x["dy"], x["dh"][:, 0], x["dh"][:, 1], strength, distance
         )
         assert_matches(f"bump_normal {strength} {distance}", out[(strength, distance)][:, :3], twin)
+
+
+def test_object_space_normal_map_matches_its_twin():
+    """Object / world / Blender-object space: a non-uniform normal matrix, both flips, back
+    faces, strengths 0 / 0.5 / 1 / 2, and a neutral colour with strength 0 (N itself)."""
+    from lucent.reference.normal_map import normal_map_object
+
+    rng = np.random.default_rng(27)
+    n = 10000
+    N = unit(rng.normal(size=(n, 3)))
+    colour = rng.random((n, 3))
+    colour[:300] = 0.5  # the zero vector: falls back to N
+    strength = rng.choice([0.0, 0.5, 1.0, 2.0], n)
+    flip = rng.choice([1.0, -1.0], n)
+    back = rng.random(n) < 0.3
+    to_world = np.array([[0.0, -2.0, 0.0], [1.5, 0.0, 0.3], [0.0, 0.2, 0.7]])
+    x = {k: f32(v) for k, v in dict(N=N, c=colour, s=np.stack([strength, flip, back], 1)).items()}
+    matrix = ", ".join(repr(float(v)) for v in to_world.T.ravel())  # GLSL: by columns
+    body = (
+        f"mat3 m = mat3({matrix});"
+        "result = vec4(normal_map_object(N.xyz, m, vec3(1.0, s.y, s.y), c.rgb, s.x, "
+        "s.z > 0.5), 0.0);"
+    )
+    out = run_on_gpu(lambda: probe(LIB, body, x))
+    flips = np.stack([np.ones(n), flip, flip], 1)
+    twin = normal_map_object(x["N"], to_world, flips, x["c"], x["s"][:, 0], x["s"][:, 2] > 0.5)
+    assert_matches("normal_map_object", out[:, :3], twin)

@@ -1,4 +1,4 @@
-/* Blender's Normal Map node in tangent space, as Cycles evaluates it (svm_node_normal_map):
+/* Blender's Normal Map node in tangent space (object and world space below), as Cycles evaluates it (svm_node_normal_map):
  * the colour in [0, 1] maps to [-1, 1]; Strength scales its tangent part in tangent space
  * (x, y times strength, z from 1 towards the map's); then it is taken along the MikkTSpace
  * tangent T, the bitangent sign * (N x T) and the interpolated normal N (front side). Float64
@@ -10,6 +10,21 @@ vec3 normal_map_tangent(vec3 N, vec3 T, float sign, vec3 color, float strength)
   c.z = mix(1.0, c.z, clamp(strength, 0.0, 1.0));
   vec3 B = sign * cross(N, T);
   return safe_normalize(c.x * T + c.y * B + c.z * N);
+}
+
+/* The Normal Map node in object or world space (svm_node_normal_map): the colour's vector,
+ * y and z negated for Blender's own spaces (`flip`), through the normal matrix for object
+ * space (`to_world`; identity for world space), then towards the smooth normal N (the side
+ * the camera sees) by Strength, linearly as Cycles does outside tangent space. A zero
+ * result falls back to N, as in Cycles. */
+vec3 normal_map_object(vec3 N, mat3 to_world, vec3 flip, vec3 color, float strength, bool backfacing)
+{
+  vec3 mapped = safe_normalize(to_world * ((color * 2.0 - 1.0) * flip));
+  mapped = backfacing ? -mapped : mapped;
+  if (strength != 1.0) {
+    mapped = safe_normalize(N + (mapped - N) * max(strength, 0.0));
+  }
+  return (dot(mapped, mapped) > 0.0) ? mapped : N;
 }
 
 /* Cycles' bump_shadowing_term (kernel/closure/bsdf.h; Conty Estevez, Lecocq and Stein 2019,

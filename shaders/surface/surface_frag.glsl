@@ -37,12 +37,19 @@ void main()
 #    ifdef LUCENT_NORMAL_MAP
   /* As Cycles: the mapped normal from the interpolated (unnormalised) normal and tangent of
    * the front side, negated for a back face. */
-  vec3 mapped = normal_map_tangent(v_normal,
-                                   v_tangent.xyz,
-                                   v_tangent.w,
-                                   texture_lod_linear_repeat(normal_texture, v_uv, 0.0).rgb,
-                                   material_block.surface_detail.x);
+  vec3 map_color = texture_lod_linear_repeat(normal_texture, v_uv, 0.0).rgb;
+#      ifdef LUCENT_NORMAL_MAP_OBJECT
+  vec3 mapped = normal_map_object(N,
+                                  LUCENT_NORMAL_MAP_TO_WORLD,
+                                  LUCENT_NORMAL_MAP_FLIP,
+                                  map_color,
+                                  material_block.surface_detail.x,
+                                  !gl_FrontFacing);
+#      else
+  vec3 mapped = normal_map_tangent(
+      v_normal, v_tangent.xyz, v_tangent.w, map_color, material_block.surface_detail.x);
   mapped = gl_FrontFacing ? mapped : -mapped;
+#      endif
 #      ifdef LUCENT_PRINCIPLED
   smooth_normal = N;
 #      endif
