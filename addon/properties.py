@@ -57,6 +57,15 @@ class LucentSceneSettings(bpy.types.PropertyGroup):
         items=[(str(s), str(s), f"{s} x {s} texels per map") for s in (512, 1024, 2048, 4096)],
         default="2048",
     )
+    light_size_samples: IntProperty(
+        name="Light Size Samples",
+        description="Directions per light over which glossy highlights integrate the "
+        "light's disc (point and spot radius, sun angle), turned each render sample; 1: "
+        "from the light's centre. Time against error: docs/MATERIALS.md",
+        default=4,
+        min=1,
+        max=64,
+    )
     texture_budget_mb: IntProperty(
         name="Texture Budget",
         description="GPU memory for image textures (with their mipmaps), in MiB; past it "

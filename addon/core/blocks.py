@@ -11,6 +11,7 @@ import numpy as np
 
 from . import models
 from .limits import MAX_LIGHTS, MAX_SHADOW_LAYERS, PRINCIPLED_LUT_NODES
+from .scene_data import light_size
 
 _WIDTH = {"vec4": 4, "mat4": 16}
 
@@ -116,7 +117,9 @@ def pack_lights(lights, ambient) -> np.ndarray:
         v["axis"][i, :3] = light.axis
         v["axis"][i, 3] = light.soft_radius_sq
         v["intensity"][i, :3] = light.intensity
-        v["shape"][i, :2] = (light.spot_cos_half, light.spot_smooth)
+        # z: the disc (or a sun's cone) glossy lobes integrate over, w: 1 for a soft disc.
+        soft = light.soft_radius_sq > 0.0
+        v["shape"][i] = (light.spot_cos_half, light.spot_smooth, light_size(light), float(soft))
         v["spot_x"][i, :3], v["spot_y"][i, :3], v["spot_z"][i, :3] = light.spot_frame
     v["ambient_count"][:3] = ambient
     v["ambient_count"][3] = len(lights)
@@ -145,11 +148,12 @@ MATERIAL = Std140Block(
         Member("vec4", "principled_coat_tint", comment="rgb"),
         Member("vec4", "principled_emission", comment="rgb radiance, w strength (graph)"),
         Member("vec4", "principled_sheen", comment="x weight, y roughness"),
+        Member("vec4", "principled_inputs", comment="x IOR, y Specular IOR Level, z coat rough"),
         Member("vec4", "principled_sheen_tint", comment="rgb"),
         Member(
             "vec4",
             "principled_aniso",
-            comment="x anisotropic, y rotation (turns), z diffuse roughness",
+            comment="x anisotropic, y rotation (turns), z diffuse roughness, w roughness",
         ),
         Member("vec4", "principled_lut", PRINCIPLED_LUT_NODES, "x E, y coat E, z s, w coat s (16)"),
     ),
@@ -192,11 +196,17 @@ def _pack_principled(v, principled):
     v["principled_coat_tint"][:3] = c["coat_tint"]
     v["principled_emission"][:] = (*c["emission"], principled.emission_strength)
     v["principled_sheen"][:2] = (c["sheen_weight"], c["sheen_roughness"])
+    v["principled_inputs"][:3] = (
+        principled.ior,
+        principled.specular_ior_level,
+        np.clip(principled.coat_roughness, 0.0, 1.0),
+    )
     v["principled_sheen_tint"][:3] = np.maximum(principled.sheen_tint[:3], 0.0)
-    v["principled_aniso"][:3] = (
+    v["principled_aniso"][:] = (
         c["anisotropic"],
         c["anisotropic_rotation"],
         c["diffuse_roughness"],
+        c["roughness"],
     )
     lut = v["principled_lut"]
     lut[:, 0], lut[:, 1] = c["e_row"], c["coat_e_row"]

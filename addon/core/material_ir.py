@@ -269,6 +269,11 @@ PRINCIPLED_GRAPH_INPUTS = {
     "anisotropic": "float",
     "anisotropic_rotation": "float",
     "diffuse_roughness": "float",
+    "ior": "float",
+    "specular_ior_level": "float",
+    "specular_tint": "vec3",
+    "coat_roughness": "float",
+    "coat_ior": "float",
 }
 
 # A colour linked into a float socket becomes its luminance, as Cycles converts it

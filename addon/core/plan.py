@@ -20,6 +20,7 @@ from .blocks import KIND_CODES
 from .culling import visible_mask
 from .graph.frame_graph import FrameGraph
 from .limits import MAX_SHADOW_LAYERS
+from .scene_data import light_size
 from .shadows.map_plan import (
     SHADOW_ATLAS,
     ShadowLayout,
@@ -109,6 +110,9 @@ def plan_frame_data(snapshot, camera, settings) -> FramePlan:
     _shadow_plans(frame, snapshot, camera, settings, seen)
     mapped = bool(frame.shadows.layers)
     light_kinds = tuple(KIND_CODES[light.kind] for light in snapshot.lights)
+    # Glossy lobes integrate over the lights' discs only where a light has a size.
+    sized = any(light_size(light) > 0.0 for light in snapshot.lights)
+    disc_samples = settings.light_size_samples if sized else 0
     mask_lights = frame.mask_lights
 
     def variant_for(index, material):
@@ -120,7 +124,7 @@ def plan_frame_data(snapshot, camera, settings) -> FramePlan:
                 settings.shadow_kernel_radius,
                 mask_lights,
             )
-        return variant.with_lights(light_kinds)
+        return variant.with_lights(light_kinds, disc_samples)
 
     frame.draws = plan_draws(snapshot, seen, camera, variant_for)
     frame.triangle_count = sum(d.triangle_count for d in frame.draws)

@@ -177,6 +177,14 @@ class LightData:
     name: str = ""
 
 
+def light_size(light) -> float:
+    """The disc (a sun: tan of its half angle) glossy lobes integrate over; 0 for area lights,
+    which are lit from their centre (issue 9)."""
+    if light.kind == "AREA":
+        return 0.0
+    return light.angular_radius if light.kind == "SUN" else light.radius
+
+
 @dataclass
 class CameraData:
     """View and projection as Blender computes them for this camera and output size."""
@@ -203,6 +211,7 @@ class RenderSettings:
     shadow_bias_slope: float = 1.0
     shadow_normal_offset: float = 1.5
     texture_budget_mb: int = 2048  # GPU memory for image textures (mip atlases)
+    light_size_samples: int = 4  # glossy lobes over each sized light's disc (lights.glsl)
 
 
 @dataclass

@@ -50,7 +50,10 @@ _LOBES_OF_GRAPHS = {
     "SHEEN": {"sheen_weight"},
     "ANISOTROPIC": {"anisotropic", "anisotropic_rotation"},
     "ROUGH_DIFFUSE": {"diffuse_roughness"},
+    "SPECULAR": {"ior", "specular_ior_level"},
 }
+# Linked Principled inputs that read Cycles' whole tables per pixel (as a Roughness graph).
+_TABLE_GRAPHS = {"ior", "specular_ior_level", "coat_roughness", "coat_ior"}
 ALPHA_MODES = (None, "HASHED", "BLENDED")
 
 
@@ -76,6 +79,8 @@ class SurfaceVariant:
     mask_lights: tuple = ()  # light index of each screen-space shadow mask, in sampler order
     light_kinds: tuple | None = None  # unrolled light list: each light's kind code
     principled: tuple | None = None  # Cycles' Principled BSDF with these lobes, not the models
+    # Directions per light its glossy lobes integrate over the light's disc (0: its centre).
+    light_disc_samples: int = 0
     # Principled Alpha < 1 somewhere: "HASHED" (Dithered: fragments dropped per AA sample) or
     # "BLENDED" (drawn after the opaque surfaces, back to front, blended); the alpha graph is
     # a scalar material_ir expression (a Const for an unlinked Alpha). None: opaque.
@@ -162,12 +167,19 @@ class SurfaceVariant:
             mask_lights=tuple(mask_lights),
         )
 
-    def with_lights(self, light_kinds) -> "SurfaceVariant":
+    def with_lights(self, light_kinds, disc_samples=0) -> "SurfaceVariant":
         """Lights unrolled (kind codes in light-block order), except for a holdout, with no
-        lights (the shader would drop normal_matrix, which every draw sets) or too many."""
-        if self.holdout or not 0 < len(light_kinds) <= STATIC_LIGHTS_MAX:
+        lights (the shader would drop normal_matrix, which every draw sets) or too many; a
+        Principled surface's glossy lobes over `disc_samples` directions of each light's
+        disc where the frame has a light with a size (2 or more)."""
+        if self.holdout:
             return self
-        return replace(self, light_kinds=tuple(light_kinds))
+        variant = self
+        if self.principled is not None and disc_samples >= 2:
+            variant = replace(variant, light_disc_samples=int(disc_samples))
+        if not 0 < len(light_kinds) <= STATIC_LIGHTS_MAX:
+            return variant
+        return replace(variant, light_kinds=tuple(light_kinds))
 
     # -- what the shader is made of -------------------------------------------------------
 
@@ -220,6 +232,12 @@ class SurfaceVariant:
         return any(g is not None and uses_generated(g) for g in self.graphs)
 
     @property
+    def per_pixel_tables(self) -> bool:
+        """A graph sets the roughness or an IOR: the shader reads Cycles' whole tables."""
+        linked = {name for name, _g in self.input_graphs}
+        return self.roughness_graph is not None or bool(linked & _TABLE_GRAPHS)
+
+    @property
     def tangent_space_normal_map(self) -> bool:
         """The normal map reads the mesh's MikkTSpace tangents (a vertex input)."""
         return self.normal_map and self.normal_map_space == "TANGENT"
@@ -256,6 +274,8 @@ class SurfaceVariant:
             d["LUCENT_EMISSION_GRAPH"] = "1"
         if self.roughness_graph is not None:
             d["LUCENT_ROUGHNESS_GRAPH"] = "1"
+        if self.per_pixel_tables:
+            d["LUCENT_PRINCIPLED_TABLES"] = "1"
         if any(g is not None and uses_geometry(g) for g in self.graphs):
             d["LUCENT_GRAPH_GEOMETRY"] = "1"
         if self.metallic_graph is not None:
@@ -283,6 +303,8 @@ class SurfaceVariant:
             d[f"LUCENT_SHADOW_FILTER_{self.shadow_filter}"] = "1"
             if self.shadow_filter == "PCF":
                 d["LUCENT_SHADOW_PCF_RADIUS"] = str(self.pcf_radius)
+        if self.light_disc_samples >= 2:
+            d["LUCENT_LIGHT_DISC_SAMPLES"] = str(self.light_disc_samples)
         if self.light_kinds is not None:
             d["LUCENT_STATIC_LIGHTS"] = "1"
             d["LUCENT_LIGHT_LIST"] = " ".join(
@@ -333,7 +355,7 @@ class SurfaceVariant:
         out = []
         for slot in range(self.texture_count):
             out.append((slot, "FLOAT_2D", texture_sampler(slot)))
-        if self.roughness_graph is not None:
+        if self.per_pixel_tables:
             out.append((SURFACE_SAMPLER_GGX_E, "FLOAT_2D", "principled_ggx_e"))
             out.append((SURFACE_SAMPLER_S_IOR, "FLOAT_2D", "principled_s_ior"))
         if self.normal_map:
@@ -432,7 +454,7 @@ class SurfaceVariant:
         for glsl_type, name, graph in functions:
             if graph is not None:
                 parts.append(fragment_function(glsl_type, name, graph))
-        if self.roughness_graph is not None:
+        if self.per_pixel_tables:
             parts.append(_eavg_function())
         parts.append(self._alpha_glsl())
         if self.bump_graph is not None:

@@ -69,3 +69,46 @@ def light_sample(
     L = np.where(sun, -axis, L)
     irradiance = np.where(sun, intensity, intensity * falloff[..., None])
     return LightSample(L, irradiance)
+
+
+GOLDEN_ANGLE = load_defines("lights.glsl", prefix="LUCENT_GOLDEN")["LUCENT_GOLDEN_ANGLE"]
+
+
+def orthonormal_frame(n):
+    """Twin of orthonormal_frame (Duff et al. 2017)."""
+    n = np.asarray(n, dtype=np.float64)
+    sign_z = np.where(n[..., 2] >= 0.0, 1.0, -1.0)
+    a = -1.0 / (sign_z + n[..., 2])
+    b = n[..., 0] * n[..., 1] * a
+    u = np.stack([1.0 + sign_z * n[..., 0] ** 2 * a, sign_z * b, -sign_z * n[..., 0]], -1)
+    v = np.stack([b, sign_z + n[..., 1] ** 2 * a, -n[..., 1]], -1)
+    return u, v
+
+
+def light_disc_direction(kind, center, axis, radius, soft, P, k, count, jitter):
+    """Twin of light_disc_direction: (direction, weight) of quadrature point k of `count` on
+    a light's disc facing P (a sun's cone), in mirrored pairs (an odd count's last: the
+    centre)."""
+    center, axis, P = (np.asarray(a, dtype=np.float64) for a in (center, axis, P))
+    radius, jitter = np.asarray(radius, np.float64), np.asarray(jitter, np.float64)
+    pairs = count // 2
+    j = k // 2
+    paired = k < 2 * pairs
+    t = np.where(paired, (j + jitter) / max(pairs, 1), 0.0)
+    phi = j * GOLDEN_ANGLE + 2.0 * np.pi * jitter
+    sign = -1.0 if k % 2 == 1 else 1.0
+    dx, dy = sign * np.sqrt(t) * np.cos(phi), sign * np.sqrt(t) * np.sin(phi)
+    sun = np.asarray(kind) == LIGHT_SUN
+    u, v = orthonormal_frame(-axis)
+    sun_dir = -axis + radius[..., None] * (dx[..., None] * u + dy[..., None] * v)
+    sun_dir = sun_dir / np.linalg.norm(sun_dir, axis=-1, keepdims=True)
+    d = center - P
+    dist_sq = np.maximum(_dot(d, d), MIN_DIST_SQ)
+    dist = np.sqrt(dist_sq)
+    u, v = orthonormal_frame(d / dist[..., None])
+    to_point = d + radius[..., None] * (dx[..., None] * u + dy[..., None] * v)
+    point_sq = dist_sq + radius * radius * t
+    soft_weight = dist * (dist_sq + radius * radius) / (count * point_sq * np.sqrt(point_sq))
+    weight = np.where(sun | ~np.asarray(soft, bool), 1.0 / count, soft_weight)
+    direction = np.where(sun[..., None], sun_dir, to_point / np.sqrt(point_sq)[..., None])
+    return direction, weight

@@ -13,9 +13,10 @@ from .sheen import sheen_frame, sheen_lobe, sheen_ltc
 
 # Cycles' BSDF_ROUGHNESS_SQ_THRESH: a lobe with alpha_x * alpha_y at or below it is a mirror,
 # which a light from one direction never hits (no highlight below roughness ~0.0038).
-SINGULAR_ALPHA_SQ = 2e-10
-# Cycles clamps F0 to this when it turns Specular IOR Level into an IOR.
-MAX_F0 = 0.99
+_DEFINES = load_defines("principled.glsl", prefix="LUCENT_")  # the guards, defined there
+SINGULAR_ALPHA_SQ = _DEFINES["LUCENT_SINGULAR_ALPHA_SQ"]
+# Cycles clamps F0 to this when it turns Specular IOR Level into an IOR (principled.glsl).
+MAX_F0 = _DEFINES["LUCENT_MAX_F0"]
 
 
 def _dot(a, b):
@@ -99,9 +100,7 @@ def ggx_single_scatter(N, L, V, alpha):
 
 # Cycles' Principled stretches GGX along the tangent (svm/closure.h): aspect =
 # sqrt(1 - 0.9 anisotropic), alpha_x = alpha / aspect, alpha_y = alpha * aspect, so
-# alpha_x alpha_y = alpha^2 and the energy tables are read at the same roughness. The
-# constants are read from principled.glsl.
-_DEFINES = load_defines("principled.glsl", prefix="LUCENT_")
+# alpha_x alpha_y = alpha^2 and the energy tables are read at the same roughness.
 ANISOTROPIC_ASPECT_SCALE = _DEFINES["LUCENT_ANISOTROPIC_ASPECT_SCALE"]
 
 
@@ -249,6 +248,25 @@ def principled_lobes(p) -> tuple:
     return tuple(sorted(lobes))
 
 
+def dielectric(ior, specular_ior_level, tint):
+    """The dielectric lobe's (eta, F0(eta), tinted F0, Fss) from IOR, Specular IOR Level and
+    Specular Tint (clamped as Cycles' svm_node_closure_bsdf): a level other than 0.5 scales
+    F0 by 2 level and re-derives eta (F0 <= MAX_F0). Per material here, per pixel on the GPU
+    where a graph sets one of them (principled.glsl principled_dielectric)."""
+    ior = max(float(ior), 1e-5)
+    level = max(float(specular_ior_level), 0.0)
+    eta, f0 = ior, float(f0_from_ior(ior))
+    if level != 0.5:
+        f0 *= 2.0 * level
+        eta = float(ior_from_f0(f0))
+        if ior < 1.0:
+            eta = 1.0 / eta
+    f0_eta = float(f0_from_ior(eta))
+    f0t = np.clip(f0 * np.asarray(tint, np.float64), 0.0, 1.0)
+    s_fss = np.clip((float(fresnel_dielectric_fss(eta)) - f0_eta) / (1.0 - f0_eta), 0.0, 1.0)
+    return eta, f0_eta, f0t, f0t + (1.0 - f0t) * s_fss
+
+
 def prepare(p) -> dict:
     """Per-material constants from Principled inputs `p` (a PrincipledData): what the GPU
     gets in the MaterialBlock. The lookup rows hold E (32 view-cosine nodes) and the
@@ -258,18 +276,8 @@ def prepare(p) -> dict:
     base = np.maximum(np.asarray(p.base_color[:3], np.float64), 0.0)
     clamped = np.minimum(base, 1.0)
     rough = float(np.clip(p.roughness, 0.0, 1.0))
-    ior = max(float(p.ior), 1e-5)
-    level = max(float(p.specular_ior_level), 0.0)
     tint = np.maximum(np.asarray(p.specular_tint[:3], np.float64), 0.0)
-    eta, f0 = ior, float(f0_from_ior(ior))
-    if level != 0.5:
-        f0 *= 2.0 * level
-        eta = float(ior_from_f0(f0))
-        if ior < 1.0:
-            eta = 1.0 / eta
-    f0_eta = float(f0_from_ior(eta))
-    f0t = np.clip(f0 * tint, 0.0, 1.0)
-    s_fss = np.clip((float(fresnel_dielectric_fss(eta)) - f0_eta) / (1.0 - f0_eta), 0.0, 1.0)
+    eta, f0_eta, f0t, spec_fss = dielectric(p.ior, p.specular_ior_level, tint)
     metal_f0 = clamped
     metal_tint = np.minimum(tint, 1.0)
     metal_b = np.where(metal_tint == 1.0, 0.0, f82_tint_b(metal_f0, metal_tint))
@@ -282,7 +290,7 @@ def prepare(p) -> dict:
         "eta": eta,
         "f0_eta": f0_eta,
         "f0t": f0t,
-        "spec_fss": f0t + (1.0 - f0t) * s_fss,
+        "spec_fss": spec_fss,
         "metal_f0": metal_f0,
         "metal_b": metal_b,
         "metal_fss": f82_fss(metal_f0, metal_b),
@@ -307,6 +315,7 @@ def prepare(p) -> dict:
         "anisotropic": float(np.clip(p.anisotropic, 0.0, 1.0)),
         "anisotropic_rotation": float(p.anisotropic_rotation),
         "diffuse_roughness": float(np.clip(p.diffuse_roughness, 0.0, 1.0)),
+        "roughness": rough,
     }
 
 

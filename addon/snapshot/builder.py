@@ -26,6 +26,7 @@ def render_settings(scene, view_layer, *, viewport=False) -> RenderSettings:
         shadow_bias_slope=props.shadow_bias_slope,
         shadow_normal_offset=props.shadow_normal_offset,
         texture_budget_mb=int(props.texture_budget_mb),
+        light_size_samples=int(props.light_size_samples),
     )
 
 

@@ -28,6 +28,11 @@ GRAPH_INPUT_SOCKETS = {
     "anisotropic": "Anisotropic",
     "anisotropic_rotation": "Anisotropic Rotation",
     "diffuse_roughness": "Diffuse Roughness",
+    "ior": "IOR",
+    "specular_ior_level": "Specular IOR Level",
+    "specular_tint": "Specular Tint",
+    "coat_roughness": "Coat Roughness",
+    "coat_ior": "Coat IOR",
 }
 _PRINCIPLED_INPUTS = {
     "metallic": "Metallic",
@@ -53,6 +58,9 @@ _UNSUPPORTED_INPUTS = {
     "Subsurface Weight": 0.0,
     "Thin Film Thickness": 0.0,
 }
+# What the render shows instead (docs/MATERIALS.md: subsurface measured 7.5 % against Cycles,
+# as EEVEE's 7.4 %).
+_UNSUPPORTED_AS = {"Subsurface Weight": "drawn as diffuse, without its blur"}
 
 
 def _value(node, name, default):
@@ -90,7 +98,7 @@ def _principled(material, node, warnings) -> PrincipledData:
             + ", ".join(
                 [
                     *(f"{n} (linked: its unlinked value)" for n in linked),
-                    *(f"{n} (not evaluated)" for n in ignored),
+                    *(f"{n} ({_UNSUPPORTED_AS.get(n, 'not evaluated')})" for n in ignored),
                 ]
             )
         )

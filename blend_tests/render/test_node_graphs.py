@@ -510,6 +510,43 @@ def test_other_principled_inputs_per_pixel_match_cycles(tmp_path):
     _compare(tmp_path, build, "coat and emission inputs", 0.005, 0.03)
 
 
+def _ior_inputs_material():
+    """IOR, Specular IOR Level, Specular Tint, Coat Roughness and Coat IOR from an image's
+    channels (through Map Range where the socket's range is not [0, 1]), per pixel."""
+    mat, nodes, links, split, join = _channel_graph("IOR inputs", 19)
+    bsdf = nodes["Principled BSDF"]
+
+    def ranged(output, low, high):
+        node = nodes.new("ShaderNodeMapRange")
+        node.inputs["To Min"].default_value, node.inputs["To Max"].default_value = low, high
+        links.new(output, node.inputs["Value"])
+        return node.outputs["Result"]
+
+    links.new(ranged(split.outputs[0], 1.1, 2.5), bsdf.inputs["IOR"])
+    links.new(split.outputs[1], bsdf.inputs["Specular IOR Level"])
+    links.new(join.outputs[0], bsdf.inputs["Specular Tint"])
+    links.new(split.outputs[2], join.inputs[0])
+    links.new(split.outputs[0], join.inputs[1])
+    join.inputs[2].default_value = 0.8
+    links.new(split.outputs[2], bsdf.inputs["Coat Roughness"])
+    links.new(ranged(split.outputs[1], 1.2, 2.2), bsdf.inputs["Coat IOR"])
+    bsdf.inputs["Base Color"].default_value = (0.2, 0.3, 0.5, 1.0)
+    bsdf.inputs["Roughness"].default_value = 0.3
+    bsdf.inputs["Metallic"].default_value = 0.3
+    bsdf.inputs["Coat Weight"].default_value = 0.6
+    for link in list(bsdf.inputs["Base Color"].links):
+        links.remove(link)
+    return mat
+
+
+@pytest.mark.slow
+def test_ior_and_coat_inputs_per_pixel_match_cycles(tmp_path):
+    """Read as their unlinked values (before this was built) this measured 16.2 % mean."""
+    point = ("POINT", {"energy": 60.0, "location": (0.5, -0.8, 1.1), "shadow_soft_size": 0.0})
+    build = _plane_scene(_ior_inputs_material, point)
+    _compare(tmp_path, build, "IOR and coat inputs", 0.005, 0.03, cycles_samples=16)
+
+
 def _sheen_and_anisotropy_material():
     """Sheen Weight, Anisotropic, Anisotropic Rotation and Diffuse Roughness (Blender 4.3+)
     from an image's channels and a Sheen Tint from them, per pixel, on a half metal: the

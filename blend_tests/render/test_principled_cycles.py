@@ -41,3 +41,27 @@ def test_principled_spheres_match_cycles(tmp_path, which):
     assert y[masks[names.index("emissive")]].min() > 1.0
     gold = lucent["Combined"][..., :3][masks[names.index("gold")]].mean(axis=0)
     assert gold[0] > gold[1] > gold[2]
+
+
+@pytest.mark.slow
+def test_glossy_highlights_of_a_large_light_match_cycles(tmp_path):
+    """The basic spheres under a point light of radius 1 m (8.4 m away): the glossy lobes
+    integrate the light's disc (Light Size Samples 4, turned over 8 AA samples, here all at
+    the pixel centre as the reference is unfiltered). From the light's centre only this
+    measured gold 9.7 %, mean 2.4 % (scripts/light_size_report.py)."""
+    from devkit.render_io import render_passes
+
+    spheres = ps.SPHERES
+    size = (192, 44)
+    cycles = ps.render_cycles(tmp_path, samples=128, size=size, spheres=spheres, light_radius=1.0)
+    scene = ps.build_scene("LUCENT", size=size, spheres=spheres, light_radius=1.0)
+    scene.lucent.aa_samples = 8
+    scene.render.filter_size = 0.0
+    lucent = render_passes(scene, tmp_path, "lucent_sized")
+    names = list(spheres)
+    errors = ps.per_sphere_errors(
+        lucent["Combined"], cycles["Combined"], ps.index_pass(cycles), names
+    )
+    report = ", ".join(f"{k} {100 * v:.2f} %" for k, v in errors.items())
+    assert np.mean(list(errors.values())) <= MEAN_TARGET, report
+    assert max(errors.values()) <= 0.02, report

@@ -239,3 +239,48 @@ def test_light_sample_gpu_matches_twin():
     spot = kind == LIGHT_SPOT
     spot_att = twin.irradiance[spot, 0] * dist_sq[spot] / inputs["intensity"][spot, 0]
     assert ((spot_att > 1e-3) & (spot_att < 0.999)).sum() > 200
+
+
+def test_light_disc_directions_match_their_twin():
+    """The glossy quadrature's directions and weights over a light's disc (point, spot, sun;
+    soft and hard; odd and even counts; the shaded point at the light's centre)."""
+    from lucent.reference.lights import light_disc_direction
+
+    rng = np.random.default_rng(43)
+    n = 12000
+    kind = rng.choice([0, 1, 2], n)
+    center = rng.normal(size=(n, 3)) * 4.0
+    axis = unit(rng.normal(size=(n, 3)))
+    P = rng.normal(size=(n, 3))
+    P[:200] = center[:200]  # at the light
+    radius = rng.choice([0.01, 0.25, 1.0, 3.0], n)
+    soft = rng.random(n) < 0.7
+    count = rng.choice([1, 2, 3, 4, 8], n)
+    k = np.floor(rng.random(n) * count).astype(int)
+    jitter = rng.random(n)
+    x = {
+        k_: f32(v)
+        for k_, v in dict(
+            c=np.column_stack([center, kind]),
+            a=np.column_stack([axis, radius]),
+            P=P,
+            q=np.stack([soft, k, count, jitter], 1),
+        ).items()
+    }
+    body = (
+        "float w; vec3 L = light_disc_direction(int(c.w), c.xyz, a.xyz, a.w, q.x > 0.5, "
+        "P.xyz, int(q.y), int(q.z), q.w, w); result = vec4(L, w);"
+    )
+    out = run_on_gpu(lambda: probe(LIB, body, x))
+    L, w = [], []
+    for i in range(n):  # per point: k and count are integers that select the pair
+        li, wi = light_disc_direction(
+            kind[i], center[i], axis[i], radius[i], soft[i], P[i], k[i], count[i], x["q"][i, 3]
+        )
+        L.append(li)
+        w.append(wi)
+    L, w = np.array(L), np.array(w)
+    far = np.arange(n) >= 200
+    assert_matches("disc direction", out[far, :3], L[far])
+    assert_matches("disc weight", out[far, 3], w[far], groups=np.round(radius[far], 2))
+    assert np.isfinite(out).all()

@@ -165,3 +165,33 @@ def test_oren_nayar_matches_its_twin():
     N, L, V = (x[k].astype(np.float64) for k in "NLV")
     ms = twin.oren_nayar_multiscatter(x["albedo"].astype(np.float64), s, np.sum(N * V, 1))
     assert_matches("oren-nayar", out[:, :3], twin.oren_nayar_cos(N, L, V, s, ms))
+
+
+def test_per_pixel_dielectric_matches_its_twin():
+    """principled_dielectric (a graph on IOR, Specular IOR Level or Specular Tint) against the
+    twin's dielectric(), which prepares the per-material constants: IOR below 1, 1 and
+    above, levels 0 / 0.5 / 1 / 2 (the F0 clamp), black to white tints."""
+    rng = np.random.default_rng(37)
+    n = 4000
+    ior = rng.choice([0.5, 1.0, 1.0001, 1.33, 1.5, 2.5, 4.0], n)
+    level = rng.choice([0.0, 0.2, 0.5, 1.0, 2.0], n)
+    tint = rng.choice([0.0, 0.5, 1.0], size=(n, 3))
+    x = {"p": f32(np.stack([ior, level], 1)), "tint": f32(tint)}
+    body = (
+        "float eta, f0_eta; vec3 f0t, fss;"
+        "principled_dielectric(p.x, p.y, tint.rgb, eta, f0_eta, f0t, fss);"
+        "result = vec4(eta, f0_eta, fss.r, f0t.g);"
+    )
+    out = run_on_gpu(lambda: probe(LIB, body, x))
+    p = x["p"].astype(np.float64)
+    expected = np.array(
+        [
+            (eta, f0_eta, fss[0], f0t[1])
+            for (eta, f0_eta, f0t, fss) in (
+                twin.dielectric(i, lv, t)
+                for i, lv, t in zip(p[:, 0], p[:, 1], x["tint"], strict=True)
+            )
+        ]
+    )
+    assert_matches("eta", out[:, 0], expected[:, 0], groups=np.round(p[:, 0], 4))
+    assert_matches("F0(eta), Fss, tinted F0", out[:, 1:], expected[:, 1:])

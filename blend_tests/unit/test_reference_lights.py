@@ -7,6 +7,7 @@ the GPU)."""
 import math
 
 import numpy as np
+import pytest
 
 from devkit.twin_checks import (
     SPOT_BLENDS,
@@ -172,3 +173,30 @@ def test_spot_light_twin_non_uniform_scale_is_an_elliptic_cone():
                 frame=frame,
             )
             np.testing.assert_allclose(s.irradiance[0], inside / d**2, rtol=1e-12)
+
+
+def test_light_disc_quadrature_integrates_the_disc():
+    """The soft disc's weights integrate its radiance: for a constant lobe their sum tends to
+    (d^2 + r^2) (2 / r^2) (1 - d / sqrt(d^2 + r^2)), the disc's solid-angle integral of
+    d / dist^3 per unit irradiance; a hard light's and a sun's weights sum to 1; mirrored
+    pairs average to the centre's direction."""
+    from lucent.reference.lights import LIGHT_POINT, LIGHT_SUN, light_disc_direction
+
+    centre, P, axis = np.array([0.0, 0.0, 5.0]), np.zeros(3), np.array([0.0, 0.0, -1.0])
+    d, r = 5.0, 1.5
+    count = 2000
+    total = sum(
+        light_disc_direction(LIGHT_POINT, centre, axis, r, True, P, k, count, 0.5)[1]
+        for k in range(count)
+    )
+    exact = (d * d + r * r) * (2.0 / (r * r)) * (1.0 - d / np.sqrt(d * d + r * r))
+    assert total == pytest.approx(exact, rel=1e-4)
+    for kind, soft in ((LIGHT_POINT, False), (LIGHT_SUN, True)):
+        weights = [
+            light_disc_direction(kind, centre, axis, 0.3, soft, P, k, 7, 0.3)[1] for k in range(7)
+        ]
+        assert sum(weights) == pytest.approx(1.0)
+    a = light_disc_direction(LIGHT_POINT, centre, axis, r, True, P, 0, 2, 0.7)[0]
+    b = light_disc_direction(LIGHT_POINT, centre, axis, r, True, P, 1, 2, 0.7)[0]
+    mean = (a + b) / 2
+    np.testing.assert_allclose(mean / np.linalg.norm(mean), [0.0, 0.0, 1.0], atol=1e-12)

@@ -66,3 +66,60 @@ LightSample light_sample(int kind,
   s.irradiance = intensity * falloff;
   return s;
 }
+
+/* ---- Light size for glossy lobes: a quadrature over the light's disc ---------------------
+ * Cycles lights a soft point or spot light as a disc of its radius facing the shaded point
+ * (the 1 / (d^2 + r^2) above) and a sun as a cone of its angle. Diffuse light from such a disc
+ * above the horizon is exactly the centre's (its irradiance is linear in N), glossy light is
+ * not: `count` directions to the disc, on Vogel's spiral (equal areas, successive ones turned
+ * by the golden angle) in mirrored pairs, turned and shifted by `jitter` in [0, 1) (each AA
+ * sample its own).
+ * Float64 twin: addon/reference/lights.py light_disc_direction. */
+#define LUCENT_GOLDEN_ANGLE 2.39996322972865332
+
+/* An orthonormal frame about unit n (Duff et al. 2017, "Building an Orthonormal Basis,
+ * Revisited": no division by a vanishing length). */
+void orthonormal_frame(vec3 n, out vec3 u, out vec3 v)
+{
+  float sign_z = (n.z >= 0.0) ? 1.0 : -1.0;
+  float a = -1.0 / (sign_z + n.z);
+  float b = n.x * n.y * a;
+  u = vec3(1.0 + sign_z * n.x * n.x * a, sign_z * b, -sign_z * n.x);
+  v = vec3(b, sign_z + n.y * n.y * a, -n.y);
+}
+
+/* Direction k of `count` and its weight: the specular light is irradiance (light_sample) times
+ * the sum of weight * (f cos) over the directions. A soft disc's weights integrate its
+ * radiance exactly in the limit (d (d^2 + r^2) / (count dist_k^3): they sum to 1 as r -> 0);
+ * a sun's (tan of its half angle as `radius`) and a hard sphere's are 1 / count. */
+vec3 light_disc_direction(
+    int kind, vec3 center, vec3 axis, float radius, bool soft, vec3 P, int k, int count, float jitter, out float weight)
+{
+  /* Antithetic: directions 2j and 2j + 1 are mirrored about the centre (the pattern's mean is
+   * the centre, so a lobe's gradient across the disc cancels); an odd count's last is the
+   * centre. */
+  int pairs = count / 2;
+  float t = 0.0;
+  vec2 disc = vec2(0.0);
+  if (k < 2 * pairs) {
+    int j = k / 2;
+    t = (float(j) + jitter) / float(pairs);
+    float phi = float(j) * LUCENT_GOLDEN_ANGLE + 2.0 * LUCENT_PI * jitter;
+    disc = ((k % 2 == 1) ? -1.0 : 1.0) * sqrt(t) * vec2(cos(phi), sin(phi));
+  }
+  vec3 u, v;
+  if (kind == LIGHT_SUN) {
+    orthonormal_frame(-axis, u, v);
+    weight = 1.0 / float(count);
+    return normalize(-axis + radius * (disc.x * u + disc.y * v));
+  }
+  vec3 d = center - P;
+  float dist_sq = max(dot(d, d), LUCENT_MIN_DIST_SQ);
+  float dist = sqrt(dist_sq);
+  orthonormal_frame(d / dist, u, v);
+  vec3 to_point = d + radius * (disc.x * u + disc.y * v);
+  float point_sq = dist_sq + radius * radius * t;
+  weight = soft ? dist * (dist_sq + radius * radius) / (float(count) * point_sq * sqrt(point_sq)) :
+                  1.0 / float(count);
+  return to_point * inversesqrt(point_sq);
+}

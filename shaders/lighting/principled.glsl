@@ -20,6 +20,43 @@ float fresnel_dielectric(float cos_i, float eta)
   return 0.5 * (r_s * r_s + r_p * r_p);
 }
 
+/* The hemispherical average of fresnel_dielectric (the Kulla-Conty fit Cycles uses). */
+float fresnel_dielectric_fss(float eta)
+{
+  return (eta < 1.0) ? 0.997118 + eta * (0.1014 - eta * (0.965241 + eta * 0.130607)) :
+                       (eta - 1.0) / (4.08567 + 1.00071 * eta);
+}
+
+float f0_from_ior(float ior)
+{
+  float r = (ior - 1.0) / (ior + 1.0);
+  return r * r;
+}
+
+/* Cycles clamps F0 to this when it turns Specular IOR Level into an IOR (twin: MAX_F0). */
+#define LUCENT_MAX_F0 0.99
+
+/* The dielectric lobe's eta, F0(eta), tinted F0 and Fss (twin: dielectric), for a graph that
+ * sets the IOR, Specular IOR Level or Specular Tint per pixel. */
+void principled_dielectric(float ior, float level, vec3 tint, out float eta, out float f0_eta,
+                           out vec3 f0t, out vec3 fss)
+{
+  ior = max(ior, 1e-5);
+  level = max(level, 0.0);
+  eta = ior;
+  float f0 = f0_from_ior(ior);
+  if (level != 0.5) {
+    f0 *= 2.0 * level;
+    float c = sqrt(clamp(f0, 0.0, LUCENT_MAX_F0));
+    eta = (1.0 + c) / (1.0 - c);
+    eta = (ior < 1.0) ? 1.0 / eta : eta;
+  }
+  f0_eta = f0_from_ior(eta);
+  f0t = clamp(f0 * max(tint, vec3(0.0)), 0.0, 1.0);
+  float s = clamp((fresnel_dielectric_fss(eta) - f0_eta) / (1.0 - f0_eta), 0.0, 1.0);
+  fss = f0t + (1.0 - f0t) * s;
+}
+
 vec3 fresnel_f82(float cos_i, vec3 f0, vec3 b)
 {
   float s = clamp(1.0 - cos_i, 0.0, 1.0);

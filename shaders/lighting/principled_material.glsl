@@ -3,7 +3,7 @@
  * and lookup rows addon/core/blocks.py packs (addon/reference/principled.py prepare/layers).
  * Lobes a material does not use are compiled out (LUCENT_PRINCIPLED_SHEEN / _COAT / _METAL /
  * _SPECULAR; _ANISOTROPIC stretches the metal and specular lobes). Needs principled.glsl, the material block and the generated graph functions
- * (with LUCENT_ROUGHNESS_GRAPH, the table samplers and ggx_eavg_at); sheen.glsl with
+ * (with LUCENT_PRINCIPLED_TABLES, the table samplers and ggx_eavg_at); sheen.glsl with
  * LUCENT_PRINCIPLED_SHEEN. */
 
 struct PrincipledLayers {
@@ -16,6 +16,11 @@ struct PrincipledLayers {
   vec3 metal_f0;
   vec3 metal_b;
   float alpha; /* GGX alpha of the metal and specular lobes (per pixel with a graph) */
+  float eta;    /* the dielectric's (per pixel where a graph sets IOR, level or tint) */
+  float f0_eta;
+  vec3 f0t;
+  float coat_alpha; /* the coat's (per pixel where a graph sets its roughness or IOR) */
+  float coat_ior;
   vec2 sheen_ab; /* the sheen LTC's a, b at this view, in the frame (sheen_T, sheen_B, N) */
   vec3 sheen_T;
   vec3 sheen_B;
@@ -90,6 +95,41 @@ float principled_lut(float mu, int component, int nodes)
 #  define PRINCIPLED_ANISOTROPIC_ROTATION material_block.principled_aniso.y
 #endif
 
+#if defined(LUCENT_GRAPH_IOR) && defined(GPU_FRAGMENT_SHADER)
+#  define PRINCIPLED_IOR material_ior()
+#else
+#  define PRINCIPLED_IOR material_block.principled_inputs.x
+#endif
+#if defined(LUCENT_GRAPH_SPECULAR_IOR_LEVEL) && defined(GPU_FRAGMENT_SHADER)
+#  define PRINCIPLED_SPECULAR_IOR_LEVEL material_specular_ior_level()
+#else
+#  define PRINCIPLED_SPECULAR_IOR_LEVEL material_block.principled_inputs.y
+#endif
+#if defined(LUCENT_GRAPH_SPECULAR_TINT) && defined(GPU_FRAGMENT_SHADER)
+#  define PRINCIPLED_SPECULAR_TINT max(material_specular_tint(), vec3(0.0))
+#else
+#  define PRINCIPLED_SPECULAR_TINT material_block.principled_metal_tint.rgb
+#endif
+#if defined(LUCENT_GRAPH_COAT_ROUGHNESS) && defined(GPU_FRAGMENT_SHADER)
+#  define PRINCIPLED_COAT_ROUGHNESS clamp(material_coat_roughness(), 0.0, 1.0)
+#else
+#  define PRINCIPLED_COAT_ROUGHNESS material_block.principled_inputs.z
+#endif
+#if defined(LUCENT_GRAPH_COAT_IOR) && defined(GPU_FRAGMENT_SHADER)
+#  define PRINCIPLED_COAT_IOR max(material_coat_ior(), 1.0)
+#else
+#  define PRINCIPLED_COAT_IOR material_block.principled_coat.z
+#endif
+#if defined(GPU_FRAGMENT_SHADER) && \
+    (defined(LUCENT_GRAPH_IOR) || defined(LUCENT_GRAPH_SPECULAR_IOR_LEVEL) || \
+     defined(LUCENT_GRAPH_SPECULAR_TINT))
+#  define PRINCIPLED_DIELECTRIC_PER_PIXEL
+#endif
+#if defined(GPU_FRAGMENT_SHADER) && \
+    (defined(LUCENT_GRAPH_COAT_ROUGHNESS) || defined(LUCENT_GRAPH_COAT_IOR))
+#  define PRINCIPLED_COAT_PER_PIXEL
+#endif
+
 #if defined(LUCENT_GRAPH_DIFFUSE_ROUGHNESS) && defined(GPU_FRAGMENT_SHADER)
 #  define PRINCIPLED_DIFFUSE_ROUGHNESS clamp(material_diffuse_roughness(), 0.0, 1.0)
 #else
@@ -130,13 +170,28 @@ PrincipledLayers principled_layers(vec3 N, vec3 V, vec3 base)
 #ifdef LUCENT_PRINCIPLED_COAT
   {
     float coat_weight = PRINCIPLED_COAT_WEIGHT;
+#  ifdef PRINCIPLED_COAT_PER_PIXEL
+    /* Cycles' whole tables at this pixel's coat roughness and IOR. */
+    float coat_rough = PRINCIPLED_COAT_ROUGHNESS;
+    float coat_ior = PRINCIPLED_COAT_IOR;
+    w.coat_alpha = coat_rough * coat_rough;
+    float f0 = f0_from_ior(coat_ior);
+    float e = max(ggx_e_at(principled_ggx_e, coat_rough, mu), 1e-7);
+    float lobe = multiscatter_lobe(
+        vec3(fresnel_dielectric_fss(coat_ior)), e, ggx_eavg_at(coat_rough)).x;
+    float coat_s = s_ior_at(principled_s_ior, coat_rough, mu, sqrt(sqrt(f0)));
+#  else
     float coat_ior = material_block.principled_coat.z;
+    w.coat_alpha = material_block.principled_coat.y;
+    float f0 = material_block.principled_coat_fss.z;
     float e = max(principled_lut(mu, 1, 32), 1e-7);
     float lobe = multiscatter_lobe(vec3(material_block.principled_coat_fss.x), e,
                                    material_block.principled_coat_fss.y).x;
+    float coat_s = principled_lut(mu, 3, 16);
+#  endif
+    w.coat_ior = coat_ior;
     w.coat = coat_weight * weight * lobe;
-    float f0 = material_block.principled_coat_fss.z;
-    float albedo = coat_weight * lobe * e * (f0 + (1.0 - f0) * principled_lut(mu, 3, 16));
+    float albedo = coat_weight * lobe * e * (f0 + (1.0 - f0) * coat_s);
     weight *= clamp(1.0 - albedo, 0.0, 1.0);
     float cos_nt = sqrt(max(1.0 - (1.0 - mu * mu) / (coat_ior * coat_ior), 1e-12));
     vec3 tinted = pow(PRINCIPLED_COAT_TINT, vec3(1.0 / cos_nt));
@@ -148,13 +203,27 @@ PrincipledLayers principled_layers(vec3 N, vec3 V, vec3 base)
 #else
   w.emission = material_block.principled_emission.rgb * weight;
 #endif
-#if defined(LUCENT_ROUGHNESS_GRAPH) && defined(GPU_FRAGMENT_SHADER)
-  /* Roughness from the node graph: Cycles' whole tables, read at this pixel's roughness. */
+#ifdef PRINCIPLED_DIELECTRIC_PER_PIXEL
+  vec3 spec_fss;
+  principled_dielectric(
+      PRINCIPLED_IOR, PRINCIPLED_SPECULAR_IOR_LEVEL, PRINCIPLED_SPECULAR_TINT, w.eta, w.f0_eta, w.f0t, spec_fss);
+#else
+  w.eta = material_block.principled.z;
+  w.f0_eta = material_block.principled.w;
+  w.f0t = material_block.principled_f0t.rgb;
+  vec3 spec_fss = material_block.principled_spec_fss.rgb;
+#endif
+#if defined(LUCENT_PRINCIPLED_TABLES) && defined(GPU_FRAGMENT_SHADER)
+  /* A graph sets the roughness or the IOR: Cycles' whole tables, read at this pixel's. */
+#  ifdef LUCENT_ROUGHNESS_GRAPH
   float rough = clamp(material_roughness(), 0.0, 1.0);
+#  else
+  float rough = material_block.principled_aniso.w;
+#  endif
   w.alpha = min(rough * rough, 1.0);
   float e = max(ggx_e_at(principled_ggx_e, rough, mu), 1e-7);
   float e_avg = ggx_eavg_at(rough);
-  float s_spec = s_ior_at(principled_s_ior, rough, mu, material_block.principled_coat_fss.w);
+  float s_spec = s_ior_at(principled_s_ior, rough, mu, sqrt(sqrt(w.f0_eta)));
 #else
   w.alpha = material_block.principled.y;
   float e = max(principled_lut(mu, 0, 32), 1e-7);
@@ -172,7 +241,7 @@ PrincipledLayers principled_layers(vec3 N, vec3 V, vec3 base)
 #ifdef LUCENT_PRINCIPLED_METAL
   {
     vec3 f0 = min(base, vec3(1.0));
-    vec3 tint = material_block.principled_metal_tint.rgb;
+    vec3 tint = min(PRINCIPLED_SPECULAR_TINT, vec3(1.0));
     const float f = 6.0 / 7.0;
     const float f5 = f * f * f * f * f;
     vec3 b = (f0 + (1.0 - f0) * f5) * (7.0 / (f5 * f)) * (1.0 - tint);
@@ -190,10 +259,9 @@ PrincipledLayers principled_layers(vec3 N, vec3 V, vec3 base)
   weight *= 1.0 - PRINCIPLED_TRANSMISSION;
 #ifdef LUCENT_PRINCIPLED_SPECULAR
   {
-    vec3 f0t = material_block.principled_f0t.rgb;
-    vec3 lobe = multiscatter_lobe(material_block.principled_spec_fss.rgb, e, e_avg);
+    vec3 lobe = multiscatter_lobe(spec_fss, e, e_avg);
     w.specular = covered * lobe;
-    vec3 albedo = lobe * e * (f0t + (1.0 - f0t) * s_spec);
+    vec3 albedo = lobe * e * (w.f0t + (1.0 - w.f0t) * s_spec);
     weight *= clamp(1.0 - max(albedo.r, max(albedo.g, albedo.b)), 0.0, 1.0);
   }
 #endif
@@ -229,8 +297,8 @@ vec3 principled_specular(vec3 N, vec3 L, vec3 V)
                                          principled_w.sheen_ab.x, principled_w.sheen_ab.y);
 #endif
 #ifdef LUCENT_PRINCIPLED_COAT
-  float coat_ss = ggx_single_scatter(N, L, V, material_block.principled_coat.y, cos_hv);
-  sum += principled_w.coat * coat_ss * fresnel_dielectric(cos_hv, material_block.principled_coat.z);
+  float coat_ss = ggx_single_scatter(N, L, V, principled_w.coat_alpha, cos_hv);
+  sum += principled_w.coat * coat_ss * fresnel_dielectric(cos_hv, principled_w.coat_ior);
 #endif
 #ifdef LUCENT_PRINCIPLED_ANISOTROPIC
   float ss = ggx_single_scatter_aniso(
@@ -242,11 +310,9 @@ vec3 principled_specular(vec3 N, vec3 L, vec3 V)
   sum += principled_w.metal * ss * fresnel_f82(cos_hv, principled_w.metal_f0, principled_w.metal_b);
 #endif
 #ifdef LUCENT_PRINCIPLED_SPECULAR
-  float eta = material_block.principled.z;
-  float f0_eta = material_block.principled.w;
-  float s = clamp((fresnel_dielectric(cos_hv, eta) - f0_eta) / (1.0 - f0_eta), 0.0, 1.0);
-  vec3 f0t = material_block.principled_f0t.rgb;
-  sum += principled_w.specular * ss * (f0t + (1.0 - f0t) * s);
+  float f0_eta = principled_w.f0_eta;
+  float s = clamp((fresnel_dielectric(cos_hv, principled_w.eta) - f0_eta) / (1.0 - f0_eta), 0.0, 1.0);
+  sum += principled_w.specular * ss * (principled_w.f0t + (1.0 - principled_w.f0t) * s);
 #endif
   return sum;
 }

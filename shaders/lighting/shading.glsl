@@ -48,6 +48,39 @@ vec3 smooth_normal;
 #  define LIGHT_SPECULAR(N, L, V, T, B, i) material_specular(N, L, V, T, B, i)
 #endif
 
+#if defined(LUCENT_PRINCIPLED) && defined(LUCENT_LIGHT_DISC_SAMPLES)
+/* Glossy light from light i's disc (lights.glsl light_disc_direction), per unit irradiance;
+ * a light with no size (or an area light) from its centre. */
+vec3 light_specular(int i, int kind, vec3 P, vec3 N, vec3 L, vec3 V, vec3 T, vec3 B)
+{
+  float radius = light_block.shape[i].z;
+  if (radius <= 0.0 || kind == LIGHT_AREA) {
+    return LIGHT_SPECULAR(N, L, V, T, B, i);
+  }
+  /* Each AA sample turns the spiral: the samples together cover the disc more densely. */
+  float jitter = (frame_block.sample_info.x + 0.5) / max(frame_block.sample_info.y, 1.0);
+  bool soft = light_block.shape[i].w > 0.5;
+  vec3 sum = vec3(0.0);
+  for (int k = 0; k < LUCENT_LIGHT_DISC_SAMPLES; k++) {
+    float weight;
+    vec3 Lk = light_disc_direction(kind,
+                                   light_block.position_kind[i].xyz,
+                                   light_block.axis[i].xyz,
+                                   radius,
+                                   soft,
+                                   P,
+                                   k,
+                                   LUCENT_LIGHT_DISC_SAMPLES,
+                                   jitter,
+                                   weight);
+    sum += weight * LIGHT_SPECULAR(N, Lk, V, T, B, i);
+  }
+  return sum;
+}
+#else
+#  define light_specular(i, kind, P, N, L, V, T, B) LIGHT_SPECULAR(N, L, V, T, B, i)
+#endif
+
 /* Light i of the block; `kind` is a constant where the list is unrolled. */
 #define LUCENT_LIGHT(i, kind) \
   { \
@@ -67,7 +100,7 @@ vec3 smooth_normal;
       sum.diffuse += LIGHT_DIFFUSE(N, s.L, V) * s.irradiance; \
     } \
     if (want_specular) { \
-      sum.specular += LIGHT_SPECULAR(N, s.L, V, T, B, i) * s.irradiance; \
+      sum.specular += light_specular(i, kind, P, N, s.L, V, T, B) * s.irradiance; \
     } \
   }
 

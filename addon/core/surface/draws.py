@@ -77,7 +77,7 @@ def prepare_draws(renderer, snapshot, draw_items) -> list:
                 material_ubo=ubo,
                 textures=textures,
                 normal_texture=normal_texture,
-                ggx_tables=renderer.ggx_tables() if variant.roughness_graph is not None else (),
+                ggx_tables=renderer.ggx_tables() if variant.per_pixel_tables else (),
                 flip_winding=item.flip_winding,
                 instance_index=item.instance_index,
                 backface_culling=material.backface_culling,
