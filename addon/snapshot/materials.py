@@ -308,7 +308,8 @@ def _share_base_color(data):
 
 
 def _bump(data, node, reader):
-    """A Bump node on the BSDF's Normal (its own Normal unlinked): the Height graph, Strength,
+    """A Bump node on the BSDF's Normal (its own Normal unlinked, or a Normal Map's, which
+    _normal_map reads and the shader applies first, as Cycles): the Height graph, Strength,
     Distance and Filter Width (unlinked values; Blender 4.2 has no Filter Width: a whole
     differential, as its Cycles), Invert."""
     socket = node.inputs.get("Normal")
@@ -316,8 +317,8 @@ def _bump(data, node, reader):
         return
     bump = socket.links[0].from_node
     height = reader.scalar(bump.inputs["Height"])
-    if isinstance(height, Const) or bump.inputs["Normal"].is_linked:
-        return  # a constant height bumps nothing; a chained Normal was named by _normal_map
+    if isinstance(height, Const):
+        return  # a constant height bumps nothing
     distance = float(bump.inputs["Distance"].default_value)
     data.bump_graph = height
     width = bump.inputs.get("Filter Width")
@@ -328,6 +329,14 @@ def _bump(data, node, reader):
     )
 
 
+def _bump_input_normal_map(bump):
+    """The Normal Map node on a Bump node's Normal input, else None."""
+    normal = bump.inputs["Normal"]
+    if not normal.is_linked or normal.links[0].from_node.type != "NORMAL_MAP":
+        return None
+    return normal.links[0].from_node
+
+
 def _normal_map(data, material, node, textures, warnings):
     """A Normal Map node (tangent, object or world space) on the BSDF's Normal, fed by an
     Image Texture."""
@@ -335,8 +344,17 @@ def _normal_map(data, material, node, textures, warnings):
     if socket is None or not socket.is_linked:
         return
     source = socket.links[0].from_node
-    if source.type == "BUMP" and not source.inputs["Normal"].is_linked:
-        return  # _bump
+    if source.type == "BUMP":
+        chained = _bump_input_normal_map(source)
+        if chained is None:
+            if source.inputs["Normal"].is_linked:
+                warnings.append(
+                    f"material {material.name!r}: a Bump node's Normal from a "
+                    f"{source.inputs['Normal'].links[0].from_node.type} node is not "
+                    "evaluated; bumping the mesh normal"
+                )
+            return  # _bump alone
+        source = chained  # the Normal Map first, then the Bump on its normal
     color = source.inputs.get("Color") if source.type == "NORMAL_MAP" else None
     image_node = color.links[0].from_node if color is not None and color.is_linked else None
     if source.type != "NORMAL_MAP" or image_node is None:

@@ -737,6 +737,30 @@ def test_bump_matches_cycles(tmp_path, invert):
     _compare(tmp_path, build, f"bump (invert {invert})", mean, p99)
 
 
+def _bump_after_normal_map_material():
+    """The Bump above with a tangent-space Normal Map (a random 8-bit image) on its Normal."""
+    mat = _bump_material()
+    mat.name = "Bump after normal map"
+    nodes, links = mat.node_tree.nodes, mat.node_tree.links
+    image = nodes.new("ShaderNodeTexImage")
+    image.image = _image("Normals for bump", 23, "Non-Color")
+    normal_map = nodes.new("ShaderNodeNormalMap")
+    normal_map.inputs["Strength"].default_value = 0.5
+    links.new(image.outputs["Color"], normal_map.inputs["Color"])
+    links.new(normal_map.outputs["Normal"], nodes["Bump"].inputs["Normal"])
+    return mat
+
+
+@pytest.mark.slow
+def test_bump_after_a_normal_map_matches_cycles(tmp_path):
+    """A Normal Map into the Bump's Normal: the bump perturbs the mapped normal, as Cycles
+    (read before this as the mesh normal, unbumped: 47 % mean)."""
+    point = ("POINT", {"energy": 40.0, "location": (0.3, -0.5, 1.2), "shadow_soft_size": 0.0})
+    build = _plane_scene(_bump_after_normal_map_material, point)
+    mean, p99 = (0.003, 0.015) if _bump_has_filter_width() else (0.02, 0.06)
+    _compare(tmp_path, build, "bump after a normal map", mean, p99)
+
+
 def _bump_has_filter_width() -> bool:
     group = bpy.data.node_groups.new("Bump probe", "ShaderNodeTree")
     try:
