@@ -27,6 +27,9 @@ PRINCIPLED_LUT_NODES = 32
 ACCUMULATE_BATCH = 8
 
 # The sampler units of the surface shader: material images, normal map, shadow atlas, masks.
+# UV maps a material's graphs may name besides the mesh's render (or first named) one: each is
+# a vertex attribute and a varying (uv_1, ...).
+EXTRA_UV_MAPS_MAX = 2
 # Images a material's colour graphs read (units 0 .. MATERIAL_TEXTURES_MAX - 1).
 MATERIAL_TEXTURES_MAX = 4
 SURFACE_SAMPLER_NORMAL_MAP = MATERIAL_TEXTURES_MAX

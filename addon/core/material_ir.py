@@ -191,9 +191,12 @@ class LayerWeight:
 class TexCoord:
     """A Texture Coordinate output as a vector: "UV" (u, v, 0), "OBJECT" (the object-space
     position), "NORMAL" (the object-space shading normal, unit length, as Cycles' tex_coord),
-    "GENERATED" (the position in the mesh's texture space, 0 to 1 over its box)."""
+    "GENERATED" (the position in the mesh's texture space, 0 to 1 over its box). `uv_map`:
+    for "UV", 0 the material's main UV map (v_uv), k > 0 the k-th other UV map it names
+    (MaterialData.extra_uv_maps[k - 1], v_uv_k)."""
 
     output: str
+    uv_map: int = 0
 
 
 @dataclass(frozen=True)
@@ -333,8 +336,19 @@ def uses_generated(expr) -> bool:
 
 def uses_vertex_data(expr) -> bool:
     """Whether `expr` reads what the vertex stage passes besides the uv: the object position,
-    the colour attribute, the Generated coordinate."""
-    return uses_object_position(expr) or uses_vertex_color(expr) or uses_generated(expr)
+    the colour attribute, the Generated coordinate, another UV map."""
+    return (
+        uses_object_position(expr)
+        or uses_vertex_color(expr)
+        or uses_generated(expr)
+        or extra_uv_maps(expr) > 0
+    )
+
+
+def extra_uv_maps(expr) -> int:
+    """How many of the material's other UV maps `expr` needs (the highest index it reads)."""
+    own = expr.uv_map if isinstance(expr, TexCoord) else 0
+    return max([own, *(extra_uv_maps(c) for c in children(expr))])
 
 
 def uses_object_position(expr) -> bool:

@@ -27,6 +27,7 @@ class MeshData:
     bounds_max: np.ndarray
     colors: np.ndarray | None = None  # (corners, 4) float32, a colour attribute, scene-linear
     generated: np.ndarray | None = None  # (corners, 3) float32, in the mesh's texture space
+    extra_uvs: tuple = ()  # ((corners, 2) float32, ...): the materials' other UV maps
 
     @property
     def triangle_count(self) -> int:
@@ -113,6 +114,7 @@ class MaterialData:
     bump_graph: object = None  # a Bump node's Height (scalar material_ir); None: no bump
     bump: tuple = (1.0, 1.0, 1.0)  # its (Strength, Distance negated by Invert, Filter Width)
     uv_map: str | None = None  # None: the mesh's active render UV map
+    extra_uv_maps: tuple = ()  # other UV maps the graphs name (TexCoord.uv_map k: the k-th)
     color_attribute: str | None = None  # read by a graph ("": the render colour attribute)
     needs_generated: bool = False  # a graph reads the Generated texture coordinate
     needs_tangents: bool = False

@@ -25,6 +25,7 @@ from .limits import (
 )
 from .material_ir import (
     PRINCIPLED_GRAPH_INPUTS,
+    extra_uv_maps,
     images,
     uses_generated,
     uses_geometry,
@@ -243,6 +244,11 @@ class SurfaceVariant:
         return self.normal_map and self.normal_map_space == "TANGENT"
 
     @property
+    def extra_uv_maps(self) -> int:
+        """How many of the material's other UV maps the graphs read (vertex inputs uv_k)."""
+        return max([0, *(extra_uv_maps(g) for g in self.graphs if g is not None)])
+
+    @property
     def shadowed(self) -> bool:
         return self.shadow_filter is not None
 
@@ -258,6 +264,8 @@ class SurfaceVariant:
             alpha["LUCENT_GRAPH_VERTEX_COLOR"] = "1"
         if self.generated:
             alpha["LUCENT_GRAPH_GENERATED"] = "1"
+        if self.extra_uv_maps:
+            alpha["LUCENT_EXTRA_UV_MAPS"] = str(self.extra_uv_maps)
         if self.holdout:
             return {
                 "LUCENT_HOLDOUT": "1",
@@ -378,6 +386,7 @@ class SurfaceVariant:
             out.append(("smooth", "VEC4", "v_color"))
         if self.generated:
             out.append(("smooth", "VEC3", "v_generated"))
+        out += [("smooth", "VEC2", f"v_uv_{k}") for k in range(1, self.extra_uv_maps + 1)]
         if self.tangent_space_normal_map:
             out.append(("smooth", "VEC4", "v_tangent"))
         method = self.method
@@ -400,6 +409,7 @@ class SurfaceVariant:
             inputs.append(("VEC4", "color"))
         if self.generated:
             inputs.append(("VEC3", "generated"))
+        inputs += [("VEC2", f"uv_{k}") for k in range(1, self.extra_uv_maps + 1)]
         return inputs
 
     def fragment_outputs(self) -> list:
@@ -410,15 +420,22 @@ class SurfaceVariant:
             return ""
         return fragment_function("float", "material_alpha", self.alpha_graph)
 
+    def _extra_uvs_glsl(self) -> str:
+        if not self.extra_uv_maps:
+            return ""
+        lines = "".join(f"  v_uv_{k} = uv_{k};\n" for k in range(1, self.extra_uv_maps + 1))
+        return f"#ifdef GPU_VERTEX_SHADER\nvoid write_extra_uvs()\n{{\n{lines}}}\n#endif\n"
+
     def generated_glsl(self) -> str:
         if self.holdout:
-            return self._alpha_glsl()
+            return self._extra_uvs_glsl() + self._alpha_glsl()
         diffuse = models.DIFFUSE_MODELS[self.diffuse]
         specular = models.SPECULAR_MODELS[self.specular]
         parts = [
+            self._extra_uvs_glsl(),
             "/* Per unit albedo: BRDF * cos, see diffuse.glsl. */\n"
             "float material_diffuse(vec3 N, vec3 L, vec3 V)\n{\n"
-            f"  return {diffuse.glsl(self.options)};\n}}\n"
+            f"  return {diffuse.glsl(self.options)};\n}}\n",
         ]
         if self.specular == "BLINN_PHONG":
             parts.append(_half_vector_lookup(self.vertex_half_vectors))

@@ -88,6 +88,7 @@ class SnapshotBuilder:
                 any(m.needs_face_normals for m in used),
                 next((m.color_attribute for m in used if m.color_attribute is not None), None),
                 any(m.needs_generated for m in used),
+                next((m.extra_uv_maps for m in used if m.extra_uv_maps), ()),
             )
             # What the materials need from the mesh is part of its key: a material switched
             # to flat shading gets a mesh (and GPU buffers) with face normals.
@@ -101,6 +102,10 @@ class SnapshotBuilder:
             used_keys.add(key)
             if len(mesh_uv_maps[key]) > 1:
                 snap.warnings.append(f"{obj.name}: materials use several UV maps; using one")
+            if len({m.extra_uv_maps for m in used if m.extra_uv_maps}) > 1:
+                snap.warnings.append(
+                    f"{obj.name}: its materials name different other UV maps; using the first's"
+                )
             snap.instances.append(
                 InstanceData(
                     mesh_key=key,
@@ -131,7 +136,15 @@ class SnapshotBuilder:
         return ("object", name, owner, inst.random_id, version)
 
     def _extract(
-        self, obj, key, uv_map, needs_tangents, needs_face_normals, color_attribute, generated
+        self,
+        obj,
+        key,
+        uv_map,
+        needs_tangents,
+        needs_face_normals,
+        color_attribute,
+        generated,
+        extra_uv_maps,
     ):
         cached = self._meshes.get(key)
         if cached is not None:
@@ -142,6 +155,7 @@ class SnapshotBuilder:
             "need_face_normals": needs_face_normals,
             "color_attribute": color_attribute,
             "need_generated": generated,
+            "extra_uv_maps": extra_uv_maps,
         }
         if obj.type == "MESH":
             mesh = extract_mesh(obj.data, key, **options)

@@ -192,10 +192,9 @@ def extract_material(material, textures, warnings) -> MaterialData:
         return data
     data.texture_slots = tuple(reader.slots)
     data.color_attribute = reader.color_attribute
+    data.extra_uv_maps = tuple(reader.uv_maps)
     # Anisotropic lobes turn about Cycles' default tangent, made from the Generated coordinate.
     data.needs_generated = reader.needs_generated or _anisotropic(data)
-    if node.type in _COLOR_INPUTS:
-        data.uv_map = data.uv_map or _image_uv_map(node.inputs[_COLOR_INPUTS[node.type]])
     return data
 
 
@@ -290,16 +289,6 @@ def _alpha_graph(surface, alpha, reader):
     if len(parts) == 1:
         return parts[0]  # the shader clamps the alpha it reads
     return MathOp("MULTIPLY", _clamped(parts[0]), _clamped(parts[1]))
-
-
-def _image_uv_map(socket):
-    """The UV map an Image Texture directly on `socket` names (None: the active one)."""
-    if not socket.is_linked or socket.links[0].from_node.type != "TEX_IMAGE":
-        return None
-    vector = socket.links[0].from_node.inputs.get("Vector")
-    if vector is not None and vector.is_linked and vector.links[0].from_node.type == "UVMAP":
-        return vector.links[0].from_node.uv_map or None
-    return None
 
 
 def _share_base_color(data):

@@ -133,6 +133,7 @@ def extract_mesh(
     need_face_normals=False,
     color_attribute=None,
     need_generated=False,
+    extra_uv_maps=(),
 ) -> MeshData:
     n_vertices, n_corners = len(mesh.vertices), len(mesh.loops)
     n_triangles = len(mesh.loop_triangles)
@@ -154,6 +155,13 @@ def extract_mesh(
             tangents[:, :3] = _get(mesh.loops, "tangent", n_corners, 3, np.float32)
             tangents[:, 3] = _get(mesh.loops, "bitangent_sign", n_corners, 1, np.float32)
 
+    # Other UV maps the materials name; one the mesh lacks reads as zero, as in Cycles.
+    extra_uvs = tuple(
+        _get(mesh.uv_layers[name].uv, "vector", n_corners, 2, np.float32)
+        if name in mesh.uv_layers
+        else np.zeros((n_corners, 2), np.float32)
+        for name in extra_uv_maps
+    )
     face_normals = _corner_face_normals(mesh, n_corners) if need_face_normals else None
     generated = _generated(mesh, positions) if need_generated else None
     colors = None
@@ -181,4 +189,5 @@ def extract_mesh(
         bounds_max=hi.astype(np.float64),
         colors=colors,
         generated=generated,
+        extra_uvs=extra_uvs,
     )

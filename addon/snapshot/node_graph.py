@@ -3,6 +3,7 @@ sources, as a material_ir expression. Reroutes and node groups are followed thro
 Lucent does not evaluate is named in one warning per material and its socket's unlinked
 value is used instead."""
 
+from ..core.limits import EXTRA_UV_MAPS_MAX
 from ..core.material_ir import (
     BLENDS,
     EXTENSIONS,
@@ -48,6 +49,7 @@ class GraphReader:
         self.slots = []  # TextureData keys, in slot order
         self.color_attribute = None  # the colour attribute the graphs read ("": render one)
         self.needs_generated = False  # the graphs read the Generated texture coordinate
+        self.uv_maps = []  # the other UV maps the graphs name, in order (TexCoord.uv_map - 1)
         self._unsupported = set()
 
     def finish(self):
@@ -125,8 +127,8 @@ class GraphReader:
             if output.name != "Object" or node.object is None:  # another object's space: no
                 self.needs_generated |= output.name == "Generated"
                 return TexCoord(output.name.upper())
-        if node.type == "UVMAP" and not node.uv_map:
-            return TexCoord("UV")
+        if node.type == "UVMAP":
+            return self._uv_map(node)
         if node.type == "VECT_MATH" and node.operation in VECTOR_MATH_OPS:
             if node.operation not in VECTOR_MATH_VALUE_OPS:
                 return self._vector_math(node, groups)
@@ -289,6 +291,8 @@ class GraphReader:
             return None, None
         inner_groups = groups
         source, output, groups = found
+        if source.type == "UVMAP" and source.uv_map:
+            return None, self._uv_map(source)  # another UV map: its own attribute
         if source.type == "UVMAP" or (source.type == "TEX_COORD" and output.name == "UV"):
             return None, None
         if source.type == "MAPPING" and source.vector_type == "POINT":
@@ -311,7 +315,21 @@ class GraphReader:
         if found is None or found[0] == "value":
             return False
         source, output, _groups = found
-        return source.type == "UVMAP" or (source.type == "TEX_COORD" and output.name == "UV")
+        unnamed = source.type == "UVMAP" and not source.uv_map
+        return unnamed or (source.type == "TEX_COORD" and output.name == "UV")
+
+    def _uv_map(self, node):
+        """A UV Map node: the material's main UV map where it names none, else that map as
+        the material's k-th other UV map (at most EXTRA_UV_MAPS_MAX; past them the main one,
+        with a warning)."""
+        if not node.uv_map:
+            return TexCoord("UV")
+        if node.uv_map not in self.uv_maps:
+            if len(self.uv_maps) >= EXTRA_UV_MAPS_MAX:
+                self._unsupported.add(f"UV Map {node.uv_map!r} (more than {EXTRA_UV_MAPS_MAX + 1})")
+                return TexCoord("UV")
+            self.uv_maps.append(node.uv_map)
+        return TexCoord("UV", self.uv_maps.index(node.uv_map) + 1)
 
     def _ramp(self, node, output, groups):
         """Cycles bakes a Color Ramp into 256 entries of Blender's own evaluation."""

@@ -737,6 +737,45 @@ def test_bump_matches_cycles(tmp_path, invert):
     _compare(tmp_path, build, f"bump (invert {invert})", mean, p99)
 
 
+def _two_uv_maps_scene(engine):
+    """A plane with a second UV map ("Turned": the first rotated and scaled): Base Color from
+    an image on the second (a UV Map node naming it), Roughness from another on the first
+    (an Image Texture with no vector: the render UV map)."""
+    scene = empty_scene(*SIZE, engine=engine)
+    mat = node_material("Two UV maps")
+    nodes, links = mat.node_tree.nodes, mat.node_tree.links
+    bsdf = nodes["Principled BSDF"]
+    turned = nodes.new("ShaderNodeUVMap")
+    turned.uv_map = "Turned"
+    base = nodes.new("ShaderNodeTexImage")
+    base.image = _image("On the second map", 29)
+    links.new(turned.outputs["UV"], base.inputs["Vector"])
+    links.new(base.outputs["Color"], bsdf.inputs["Base Color"])
+    rough = nodes.new("ShaderNodeTexImage")
+    rough.image = _image("On the first map", 31, "Non-Color")
+    links.new(rough.outputs["Color"], bsdf.inputs["Roughness"])
+    plane = add_plane(size=2.0, material=mat)
+    layers = plane.data.uv_layers
+    first_name = layers.active.name
+    layers.new(name="Turned")
+    # Layer references go stale when a layer is added: look both up again by name.
+    first = layers[first_name]
+    coords = np.empty(len(first.data) * 2, np.float32)
+    first.data.foreach_get("uv", coords)
+    u, v = coords[0::2] - 0.5, coords[1::2] - 0.5
+    coords[0::2], coords[1::2] = 0.5 + 1.7 * (0.8 * u - 0.6 * v), 0.5 + 1.3 * (0.6 * u + 0.8 * v)
+    layers["Turned"].data.foreach_set("uv", coords)
+    layers.active = layers[first_name]
+    layers[first_name].active_render = True
+    return _point_light_from_above(scene, (0.4, -0.6, 1.3), 40.0)
+
+
+@pytest.mark.slow
+def test_a_second_uv_map_matches_cycles(tmp_path):
+    """(Before this, the Base Color image made its map the mesh's only one: 7.0 % mean.)"""
+    _compare(tmp_path, _two_uv_maps_scene, "two UV maps", 0.003, 0.02)
+
+
 def _bump_after_normal_map_material():
     """The Bump above with a tangent-space Normal Map (a random 8-bit image) on its Normal."""
     mat = _bump_material()

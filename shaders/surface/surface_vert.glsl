@@ -8,6 +8,9 @@ void main()
   v_world_position = world.xyz;
   v_normal = normal_matrix * normal;
   v_uv = uv;
+#ifdef LUCENT_EXTRA_UV_MAPS
+  write_extra_uvs(); /* the material's other UV maps (UV Map nodes), generated */
+#endif
 #ifdef LUCENT_GRAPH_GENERATED
   v_generated = generated; /* the Texture Coordinate's Generated */
 #endif

@@ -10,6 +10,7 @@ Kept between frames and redraws by mesh key, so an unchanged mesh is uploaded on
 import gpu
 import numpy as np
 
+from ..limits import EXTRA_UV_MAPS_MAX
 from .keyed_cache import KeyedGpuCache
 
 _ATTRIBUTES = (
@@ -20,6 +21,7 @@ _ATTRIBUTES = (
     ("tangent", 4),
     ("color", 4),
     ("generated", 3),
+    *((f"uv_{k}", 2) for k in range(1, EXTRA_UV_MAPS_MAX + 1)),
 )
 _FORMATS = {}
 
@@ -45,10 +47,12 @@ class GpuMesh:
             "tangent": mesh.tangents,  # MikkTSpace tangent + bitangent sign, for normal maps
             "color": mesh.colors,  # a Color Attribute, where a material reads one
             "generated": mesh.generated,  # texture-space positions, where a material reads them
+            # The materials' other UV maps, where they name any.
+            **{f"uv_{k + 1}": uv for k, uv in enumerate(mesh.extra_uvs)},
         }
         self.vbos = []
         for name, length in _ATTRIBUTES:
-            if data[name] is None:
+            if data.get(name) is None:
                 continue  # face normals, tangents, colours only where a material needs them
             vbo = gpu.types.GPUVertBuf(_vertex_format(name, length), corners)
             vbo.attr_fill(name, data[name])

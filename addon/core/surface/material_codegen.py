@@ -190,6 +190,8 @@ class _Writer:
             )
             return self.let("vec3", f"node_hue_sat_val({color}, {h}, {s}, {v}, {t})")
         if isinstance(expr, TexCoord):
+            if expr.uv_map > 0:
+                return self.let("vec3", f"vec3(v_uv_{expr.uv_map}, 0.0)")
             return self.let("vec3", TEX_COORDS[expr.output])
         if isinstance(expr, VertexColor):
             return self.let("vec3", "v_color.aaa" if expr.alpha else "v_color.rgb")
