@@ -148,7 +148,11 @@ MATERIAL = Std140Block(
         Member("vec4", "principled_coat_tint", comment="rgb"),
         Member("vec4", "principled_emission", comment="rgb radiance, w strength (graph)"),
         Member("vec4", "principled_sheen", comment="x weight, y roughness"),
-        Member("vec4", "principled_inputs", comment="x IOR, y Specular IOR Level, z coat rough"),
+        Member(
+            "vec4",
+            "principled_inputs",
+            comment="x IOR, y Specular IOR Level, z coat rough, w glossy multiscatter",
+        ),
         Member("vec4", "principled_sheen_tint", comment="rgb"),
         Member(
             "vec4",
@@ -196,10 +200,11 @@ def _pack_principled(v, principled):
     v["principled_coat_tint"][:3] = c["coat_tint"]
     v["principled_emission"][:] = (*c["emission"], principled.emission_strength)
     v["principled_sheen"][:2] = (c["sheen_weight"], c["sheen_roughness"])
-    v["principled_inputs"][:3] = (
+    v["principled_inputs"][:] = (
         principled.ior,
         principled.specular_ior_level,
         np.clip(principled.coat_roughness, 0.0, 1.0),
+        float(principled.glossy == "MULTI_GGX"),
     )
     v["principled_sheen_tint"][:3] = np.maximum(principled.sheen_tint[:3], 0.0)
     v["principled_aniso"][:] = (

@@ -93,6 +93,9 @@ class PrincipledData:
     anisotropic: float = 0.0
     anisotropic_rotation: float = 0.0  # turns about N (1 = 360 degrees)
     diffuse_roughness: float = 0.0  # Blender 4.3+; > 0: Cycles' Oren-Nayar
+    # A Glossy BSDF: the only lobe is GGX with a constant Fresnel of the (base) colour, with
+    # Cycles' energy compensation ("MULTI_GGX") or without ("GGX"); None: a Principled BSDF.
+    glossy: str | None = None
 
 
 @dataclass
@@ -115,6 +118,10 @@ class MaterialData:
     bump: tuple = (1.0, 1.0, 1.0)  # its (Strength, Distance negated by Invert, Filter Width)
     uv_map: str | None = None  # None: the mesh's active render UV map
     extra_uv_maps: tuple = ()  # other UV maps the graphs name (TexCoord.uv_map k: the k-th)
+    # A second BSDF mixed or added to this one (a MaterialData with a Principled closure stack
+    # and its graphs), and the two shaders' weights (material_ir scalars); None: one BSDF.
+    second: object = None
+    mix_weights: tuple = ()
     color_attribute: str | None = None  # read by a graph ("": the render colour attribute)
     needs_generated: bool = False  # a graph reads the Generated texture coordinate
     needs_tangents: bool = False

@@ -87,6 +87,10 @@ class SurfaceVariant:
     # a scalar material_ir expression (a Const for an unlinked Alpha). None: opaque.
     alpha: str | None = None
     alpha_graph: object = None
+    # A Mix or Add Shader of two BSDFs: the second one's variant (its closure stack and
+    # graphs) and the two shaders' weights (scalar material_ir graphs).
+    second: "SurfaceVariant | None" = None
+    mix_weights: tuple = ()
 
     def __post_init__(self):
         if len(self.mask_lights) > MASK_LIGHTS_MAX:
@@ -115,6 +119,10 @@ class SurfaceVariant:
         if material.principled is not None:
             from ..reference.principled import principled_lobes
 
+            mix = {}
+            if material.second is not None:
+                second = replace(cls.for_material(material.second), normal_map=False)
+                mix = {"second": second, "mix_weights": tuple(material.mix_weights)}
             lobes = principled_lobes(material.principled)
             if material.metallic_graph is not None and "METAL" not in lobes:
                 lobes = tuple(sorted((*lobes, "METAL")))
@@ -133,6 +141,7 @@ class SurfaceVariant:
                 normal_map_space=material.normal_space,
                 **bump,
                 **alpha,
+                **mix,
             )
         return cls(
             diffuse=material.diffuse_model,
@@ -199,15 +208,30 @@ class SurfaceVariant:
 
     @property
     def graphs(self) -> tuple:
+        """Every graph the shader evaluates (a mixed second shader's and the weights too)."""
+        return (
+            *self.closure_graphs,
+            self.alpha_graph,
+            self.bump_graph,
+            *self.mix_weights,
+            *(self.second.closure_graphs if self.second is not None else ()),
+        )
+
+    @property
+    def closure_graphs(self) -> tuple:
+        """The graphs of this shader's closure stack."""
         return (
             self.base_color_graph,
             self.emission_graph,
             self.roughness_graph,
             self.metallic_graph,
-            self.alpha_graph,
-            self.bump_graph,
             *(graph for _name, graph in self.input_graphs),
         )
+
+    @property
+    def closures(self) -> tuple:
+        """The variants whose Principled closure stacks the shader draws (one, or two mixed)."""
+        return (self,) if self.second is None else (self, self.second)
 
     @property
     def texture_count(self) -> int:
@@ -228,15 +252,16 @@ class SurfaceVariant:
     def generated(self) -> bool:
         """A graph reads the Generated texture coordinate (a vertex input, passed on), or the
         anisotropic lobes turn about the default tangent made from it."""
-        if self.principled is not None and "ANISOTROPIC" in self.principled:
+        if any(c.principled is not None and "ANISOTROPIC" in c.principled for c in self.closures):
             return True
         return any(g is not None and uses_generated(g) for g in self.graphs)
 
     @property
     def per_pixel_tables(self) -> bool:
         """A graph sets the roughness or an IOR: the shader reads Cycles' whole tables."""
-        linked = {name for name, _g in self.input_graphs}
-        return self.roughness_graph is not None or bool(linked & _TABLE_GRAPHS)
+        linked = {name for c in self.closures for name, _g in c.input_graphs}
+        roughness = any(c.roughness_graph is not None for c in self.closures)
+        return roughness or bool(linked & _TABLE_GRAPHS)
 
     @property
     def tangent_space_normal_map(self) -> bool:
@@ -311,6 +336,11 @@ class SurfaceVariant:
             d[f"LUCENT_SHADOW_FILTER_{self.shadow_filter}"] = "1"
             if self.shadow_filter == "PCF":
                 d["LUCENT_SHADOW_PCF_RADIUS"] = str(self.pcf_radius)
+        if self.second is not None:
+            from .surface.mixed_closure import second_closure_defines
+
+            d["LUCENT_MIX_SHADER"] = "1"
+            d.update(second_closure_defines(self.second.defines()))
         if self.light_disc_samples >= 2:
             d["LUCENT_LIGHT_DISC_SAMPLES"] = str(self.light_disc_samples)
         if self.light_kinds is not None:
@@ -336,7 +366,7 @@ class SurfaceVariant:
             files.append("lighting/specular.glsl")
         if self.principled is not None:
             files.append("lighting/principled.glsl")
-            if "SHEEN" in self.principled:
+            if any("SHEEN" in c.principled for c in self.closures):
                 files.append("lighting/sheen.glsl")
         if self.shadowed:
             files += ["shadows/shadow_math.glsl", "shadows/shadows.glsl"]
@@ -356,6 +386,8 @@ class SurfaceVariant:
             blocks += [(1, "LightBlock", "light_block"), (2, "MaterialBlock", "material_block")]
         if self.shadowed:
             blocks.append((3, "ShadowBlock", "shadow_block"))
+        if self.second is not None:
+            blocks.append((4, "MaterialBlock", "material_b_block"))
         return blocks
 
     def samplers(self) -> list:
@@ -461,22 +493,37 @@ class SurfaceVariant:
         if any(g is not None and uses_geometry(g) for g in self.graphs):
             # What Fresnel and Layer Weight read, set by the fragment stage before the graphs.
             parts.append("vec3 graph_N;\nvec3 graph_V;\nbool graph_backfacing;\n")
-        functions = (
-            ("vec3", "material_base_color", self.base_color_graph),
-            ("vec3", "material_emission_color", self.emission_graph),
-            ("float", "material_roughness", self.roughness_graph),
-            ("float", "material_metallic", self.metallic_graph),
-            *((PRINCIPLED_GRAPH_INPUTS[n], f"material_{n}", g) for n, g in self.input_graphs),
-        )
-        for glsl_type, name, graph in functions:
-            if graph is not None:
-                parts.append(fragment_function(glsl_type, name, graph))
+        parts += self._closure_functions("material_")
         if self.per_pixel_tables:
             parts.append(_eavg_function())
+        if self.second is not None:
+            from .surface.mixed_closure import second_closure_glsl
+
+            weight_a, weight_b = self.mix_weights
+            parts.append("float mix_weight_a;\nfloat mix_weight_b;\n")  # set per pixel
+            parts.append(fragment_function("float", "material_mix_weight_a", weight_a))
+            parts.append(fragment_function("float", "material_mix_weight_b", weight_b))
+            parts += self.second._closure_functions("material_b_")
+            parts.append(second_closure_glsl())
         parts.append(self._alpha_glsl())
         if self.bump_graph is not None:
             parts.append(_bump_glsl(self.bump_graph, self.bump))
         return "".join(parts)
+
+    def _closure_functions(self, prefix) -> list:
+        """The closure stack's graph functions, named `prefix` + input."""
+        functions = (
+            ("vec3", "base_color", self.base_color_graph),
+            ("vec3", "emission_color", self.emission_graph),
+            ("float", "roughness", self.roughness_graph),
+            ("float", "metallic", self.metallic_graph),
+            *((PRINCIPLED_GRAPH_INPUTS[n], n, g) for n, g in self.input_graphs),
+        )
+        return [
+            fragment_function(glsl_type, prefix + name, graph)
+            for glsl_type, name, graph in functions
+            if graph is not None
+        ]
 
     def generated_after_glsl(self) -> str:
         """Generated code that needs shading.glsl (placed after it)."""

@@ -232,6 +232,8 @@ def principled_lobes(p) -> tuple:
     """Which lobes a material has (lighter ones are not made, as in Cycles): the variant
     compiles only these."""
     lobes = []
+    if p.glossy is not None:
+        lobes.append("GLOSSY")  # a Glossy BSDF: that lobe alone
     if max(float(p.sheen_weight), 0.0) > WEIGHT_CUTOFF:
         lobes.append("SHEEN")
     if max(float(p.coat_weight), 0.0) > WEIGHT_CUTOFF:
@@ -316,6 +318,7 @@ def prepare(p) -> dict:
         "anisotropic_rotation": float(p.anisotropic_rotation),
         "diffuse_roughness": float(np.clip(p.diffuse_roughness, 0.0, 1.0)),
         "roughness": rough,
+        "glossy": p.glossy,
     }
 
 
@@ -359,6 +362,13 @@ def layers(c, N, V, rough=None, metallic=None, transmission=None) -> dict:
         e = ggx_e_at(r, mu)[..., None]
         e_avg = ggx_eavg_at(r)[..., None]
         s_spec = s_ior_at(r, mu, c["f0_eta"] ** 0.25)[..., None]
+    if c["glossy"] is not None:
+        # A Glossy BSDF (svm/closure.h, CLOSURE_BSDF_MICROFACET_(MULTI_)GGX_ID): the colour is
+        # the closure weight, the Fresnel constant; Multiscatter GGX compensates the energy
+        # with Fss = the colour (bsdf_microfacet_setup_fresnel_constant). Nothing below it.
+        mult = multiscatter(c["base"], e, e_avg)[0] if c["glossy"] == "MULTI_GGX" else 1.0
+        out["glossy"] = c["base"] * w * mult
+        w = np.zeros_like(w)
     if metallic is not None or c["metallic"] > WEIGHT_CUTOFF:
         mult, _dark = multiscatter(c["metal_fss"], e, e_avg)
         out["metal"] = metallic_value * w * mult
@@ -408,6 +418,8 @@ def principled_light(c, N, L, V, rough=None, metallic=None, frame=None):
         ss, cos_hv = ggx_single_scatter_aniso(N, *frame, L, V, alpha_x, alpha_y)
     else:
         ss, cos_hv = ggx_single_scatter(N, L, V, alpha)
+    if "glossy" in lw:
+        specular += lw["glossy"] * ss[..., None]
     if "metal" in lw:
         specular += lw["metal"] * ss[..., None] * fresnel_f82(cos_hv, c["metal_f0"], c["metal_b"])
     if "specular" in lw:

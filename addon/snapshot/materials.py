@@ -11,9 +11,9 @@ from ..core.models import model_setting_names
 from ..core.scene_data import MaterialData, PrincipledData
 from .image_cache import extract_image
 from .node_graph import GraphReader
-from .surface_nodes import resolve_surface
+from .surface_nodes import mix_weights, resolve_surface
 
-_COLOR_INPUTS = {"BSDF_PRINCIPLED": "Base Color", "BSDF_DIFFUSE": "Color"}
+_COLOR_INPUTS = {"BSDF_PRINCIPLED": "Base Color", "BSDF_DIFFUSE": "Color", "BSDF_GLOSSY": "Color"}
 
 
 # The Principled sockets of material_ir.PRINCIPLED_GRAPH_INPUTS.
@@ -135,6 +135,30 @@ def _rough_diffuse(material, node, warnings):
     return PrincipledData(specular_ior_level=0.0, diffuse_roughness=roughness)
 
 
+# Glossy BSDF distributions Lucent draws (Cycles' GGX with and without its energy
+# compensation); the others are drawn as Multiscatter GGX, with a warning.
+_GLOSSY_DISTRIBUTIONS = ("MULTI_GGX", "GGX")
+
+
+def _glossy(material, node, warnings):
+    """A Glossy BSDF: a closure stack of one GGX lobe, Fresnel constant = its Color (the
+    material's base colour), α = Roughness², as Cycles' microfacet closure."""
+    distribution = getattr(node, "distribution", "MULTI_GGX")
+    if distribution not in _GLOSSY_DISTRIBUTIONS:
+        warnings.append(
+            f"material {material.name!r}: Glossy BSDF {distribution} is drawn as Multiscatter GGX"
+        )
+        distribution = "MULTI_GGX"
+    anisotropy = node.inputs.get("Anisotropy")
+    if anisotropy is not None and (anisotropy.is_linked or anisotropy.default_value != 0.0):
+        warnings.append(f"material {material.name!r}: Glossy BSDF Anisotropy is not evaluated")
+    return PrincipledData(
+        roughness=float(node.inputs["Roughness"].default_value),
+        specular_ior_level=0.0,
+        glossy=distribution,
+    )
+
+
 def _lucent_models(data, settings):
     for name in model_setting_names():
         value = getattr(settings, name)
@@ -167,6 +191,11 @@ def extract_material(material, textures, warnings) -> MaterialData:
         data.principled = _principled(material, node, warnings)
     elif node is not None and node.type == "BSDF_DIFFUSE":
         data.principled = _rough_diffuse(material, node, warnings)
+    elif node is not None and node.type == "BSDF_GLOSSY":
+        data.principled = _glossy(material, node, warnings)
+    mixed = not uses_models and surface is not None and surface.second is not None
+    if mixed and data.principled is None:
+        data.principled = PrincipledData(specular_ior_level=0.0)  # a Lambert Diffuse BSDF
     if node is not None and node.type in _COLOR_INPUTS:
         _normal_map(data, material, node, textures, warnings)
     reader = GraphReader(material, textures, warnings)
@@ -177,6 +206,8 @@ def extract_material(material, textures, warnings) -> MaterialData:
     else:
         _bsdf_graphs(data, node, reader)
         _bump(data, node, reader)
+        if mixed:
+            _second_shader(data, material, surface, reader, warnings)
     alpha = node.inputs.get("Alpha") if data.principled is not None else None
     data.alpha_graph = _alpha_graph(surface, alpha, reader)
     reader.finish()
@@ -189,6 +220,7 @@ def extract_material(material, textures, warnings) -> MaterialData:
         data.roughness_graph = data.metallic_graph = data.bump_graph = None
         data.input_graphs = ()
         data.alpha_graph = _alpha_graph(surface, alpha, None)
+        data.second, data.mix_weights = None, ()
         return data
     data.texture_slots = tuple(reader.slots)
     data.color_attribute = reader.color_attribute
@@ -200,7 +232,54 @@ def extract_material(material, textures, warnings) -> MaterialData:
 
 def _anisotropic(data) -> bool:
     graphs = any(name.startswith("anisotropic") for name, _g in data.input_graphs)
-    return data.principled is not None and (data.principled.anisotropic > 0.0 or graphs)
+    own = data.principled is not None and (data.principled.anisotropic > 0.0 or graphs)
+    return own or (data.second is not None and _anisotropic(data.second))
+
+
+def _second_shader(data, material, surface, reader, warnings):
+    """The second BSDF of a Mix or Add Shader: its own Principled closure stack and graphs
+    (images on the same slots), drawn with the first shader's normal, weighed as Cycles
+    weighs the two (surface_nodes.mix_weights). Diffuse Roughness is not mixed (the two
+    Oren-Nayar terms depend on each albedo): both are drawn Lambert, with a warning."""
+    node = surface.second
+    second = MaterialData(key=f"{data.key} (second shader)")
+    if node.type == "BSDF_PRINCIPLED":
+        second.principled = _principled(material, node, warnings)
+    elif node.type == "BSDF_GLOSSY":
+        second.principled = _glossy(material, node, warnings)
+    else:
+        second.principled = _rough_diffuse(material, node, warnings) or PrincipledData(
+            specular_ior_level=0.0
+        )
+    _bsdf_graphs(second, node, reader)
+    if _normal_source(node) != _normal_source(surface.node):
+        warnings.append(
+            f"material {material.name!r}: the second shader's Normal differs from the first's; "
+            "both are drawn with the first's"
+        )
+    alpha = node.inputs.get("Alpha")
+    if alpha is not None and (alpha.is_linked or alpha.default_value < 1.0):
+        warnings.append(f"material {material.name!r}: the second shader's Alpha is not evaluated")
+    rough = [m for m in (data, second) if m.principled.diffuse_roughness > 0.0]
+    rough += [m for m in (data, second) if any(n == "diffuse_roughness" for n, _ in m.input_graphs)]
+    if rough:
+        warnings.append(
+            f"material {material.name!r}: Diffuse Roughness in a mixed shader is drawn as Lambert"
+        )
+        for m in (data, second):
+            m.principled = replace(m.principled, diffuse_roughness=0.0)
+            m.input_graphs = tuple(g for g in m.input_graphs if g[0] != "diffuse_roughness")
+    data.second = second
+    data.mix_weights = mix_weights(surface, reader.scalar)
+
+
+def _normal_source(node):
+    """What feeds a BSDF's Normal (None: unlinked), to tell whether two shaders share it."""
+    socket = node.inputs.get("Normal")
+    if socket is None or not socket.is_linked:
+        return None
+    link = socket.links[0]
+    return (link.from_node.name, link.from_socket.identifier)
 
 
 def _input_graphs(data, node, reader):
@@ -246,6 +325,8 @@ def _bsdf_graphs(data, node, reader):
         data.base_color = tuple(socket.default_value)
         data.base_color_graph = base
     _share_base_color(data)
+    if node.type == "BSDF_GLOSSY" and data.principled is not None:
+        data.roughness_graph = _linked_graph(reader, node.inputs.get("Roughness"))
     if data.principled is None or node.type != "BSDF_PRINCIPLED":
         return
     data.emission_graph = _linked_graph(reader, node.inputs.get("Emission Color"), color=True)

@@ -1,10 +1,14 @@
 """What a material's Surface output is made of, as Lucent evaluates it: one BSDF (Principled,
-Diffuse) or an Emission shader, possibly mixed with a white Transparent BSDF by a Mix Shader.
+Diffuse) or an Emission shader, possibly mixed with a white Transparent BSDF by a Mix Shader,
+or two BSDFs mixed by a Mix Shader or summed by an Add Shader.
 Cycles weighs the two closures by (1 - Fac, Fac), the factor clamped to [0, 1]
-(svm_node_mix_closure), so the mix is the BSDF with a coverage: Fac where the Transparent BSDF
-is the first shader, 1 - Fac where it is the second."""
+(svm_node_mix_closure), so a mix with a Transparent BSDF is the BSDF with a coverage: Fac
+where the Transparent BSDF is the first shader, 1 - Fac where it is the second. An Add Shader
+weighs both by 1 (svm_node_add_closure)."""
 
 from dataclasses import dataclass
+
+from ..core.material_ir import ClampValue, Const, MathOp
 
 WHITE_TOLERANCE = 1e-6  # a Transparent BSDF's colour counts as white within this
 
@@ -14,6 +18,21 @@ class Surface:
     node: object = None  # the BSDF or Emission node; None: nothing Lucent evaluates
     coverage: object = None  # the Mix Shader's Fac socket; None: covered everywhere
     transparent_first: bool = False  # the Transparent BSDF is the Mix Shader's first shader
+    second: object = None  # a second BSDF node, mixed (mix_factor) or added to `node`
+    mix_factor: object = None  # the Mix Shader's Fac socket; None with `second`: an Add Shader
+
+
+# BSDFs two of which may be mixed or added (each drawn as a Principled closure stack).
+MIXABLE = ("BSDF_PRINCIPLED", "BSDF_DIFFUSE", "BSDF_GLOSSY")
+
+
+def mix_weights(surface, scalar):
+    """(weight of the first shader, weight of the second) as material_ir graphs: (1 - Fac,
+    Fac) with Fac clamped, or (1, 1) for an Add Shader. `scalar(socket)` reads a socket."""
+    if surface.mix_factor is None:
+        return Const((1.0,)), Const((1.0,))
+    fac = ClampValue(scalar(surface.mix_factor), Const((0.0,)), Const((1.0,)))
+    return MathOp("SUBTRACT", Const((1.0,)), fac), fac
 
 
 def _linked(socket):
@@ -39,15 +58,21 @@ def resolve_surface(tree, material, warnings) -> Surface:
     outputs = [n for n in tree.nodes if n.type == "OUTPUT_MATERIAL"]
     active = [n for n in outputs if n.is_active_output] or outputs
     node = _linked(active[0].inputs.get("Surface")) if active else None
-    if node is None or node.type != "MIX_SHADER":
+    if node is None or node.type not in ("MIX_SHADER", "ADD_SHADER"):
         return Surface(node)
-    first, second = _linked(node.inputs[1]), _linked(node.inputs[2])
-    for transparent, other, transparent_first in ((first, second, True), (second, first, False)):
-        if _is_white_transparent(transparent) and other is not None:
-            return Surface(other, node.inputs[0], transparent_first)
+    shaders = (1, 2) if node.type == "MIX_SHADER" else (0, 1)
+    first, second = (_linked(node.inputs[k]) for k in shaders)
+    if node.type == "MIX_SHADER":
+        for transparent, other, first_one in ((first, second, True), (second, first, False)):
+            if _is_white_transparent(transparent) and other is not None:
+                return Surface(other, node.inputs[0], first_one)
+    if first is not None and second is not None and {first.type, second.type} <= set(MIXABLE):
+        factor = node.inputs[0] if node.type == "MIX_SHADER" else None
+        return Surface(first, second=second, mix_factor=factor)
     warnings.append(
-        f"material {material.name!r}: a Mix Shader of "
+        f"material {material.name!r}: a {node.bl_label or node.type} of "
         f"{first.type if first else 'nothing'} and {second.type if second else 'nothing'} "
-        "is not evaluated (only a BSDF with a white Transparent BSDF); using the first shader"
+        "is not evaluated (two Principled, Diffuse or Glossy BSDFs, or a BSDF with a white "
+        "Transparent BSDF); using the first shader"
     )
     return Surface(first)

@@ -776,6 +776,104 @@ def test_a_second_uv_map_matches_cycles(tmp_path):
     _compare(tmp_path, _two_uv_maps_scene, "two UV maps", 0.003, 0.02)
 
 
+def _mixed_shaders_material(add):
+    """A Mix Shader (Fac: a Layer Weight's Facing) of a
+    red Diffuse BSDF and a Principled metal with an image Base Color, or an Add Shader of a
+    Diffuse BSDF and a coated Principled BSDF."""
+    mat = node_material(f"Mixed shaders {add}")
+    nodes, links = mat.node_tree.nodes, mat.node_tree.links
+    principled = nodes["Principled BSDF"]
+    diffuse = nodes.new("ShaderNodeBsdfDiffuse")
+    diffuse.inputs["Color"].default_value = (0.7, 0.15, 0.1, 1.0)
+    if add:
+        diffuse.inputs["Color"].default_value = (0.2, 0.3, 0.05, 1.0)
+        principled.inputs["Base Color"].default_value = (0.1, 0.2, 0.5, 1.0)
+        principled.inputs["Coat Weight"].default_value = 0.8
+        principled.inputs["Roughness"].default_value = 0.4
+        mix = nodes.new("ShaderNodeAddShader")
+        links.new(diffuse.outputs[0], mix.inputs[0])
+        links.new(principled.outputs[0], mix.inputs[1])
+    else:
+        image = nodes.new("ShaderNodeTexImage")
+        image.image = _image("Mixed metal", 37)
+        links.new(image.outputs["Color"], principled.inputs["Base Color"])
+        principled.inputs["Metallic"].default_value = 1.0
+        principled.inputs["Roughness"].default_value = 0.3
+        weight = nodes.new("ShaderNodeLayerWeight")
+        weight.inputs["Blend"].default_value = 0.4
+        mix = nodes.new("ShaderNodeMixShader")
+        links.new(weight.outputs["Facing"], mix.inputs["Fac"])
+        links.new(diffuse.outputs[0], mix.inputs[1])
+        links.new(principled.outputs[0], mix.inputs[2])
+    links.new(mix.outputs[0], nodes["Material Output"].inputs["Surface"])
+    return mat
+
+
+def _mixed_scene(add):
+    def build(engine):
+        scene = empty_scene(*SIZE, engine=engine)
+        add_sphere(
+            radius=0.9, segments=64, rings=32, smooth=True, material=_mixed_shaders_material(add)
+        )
+        return _point_light_from_above(scene, (0.8, -1.0, 2.0), 60.0)
+
+    return build
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("add", [False, True])
+def test_mixed_and_added_shaders_match_cycles(tmp_path, add):
+    """Two BSDFs in a Mix Shader (a Layer Weight factor) or an Add Shader: both closure
+    stacks, weighed as Cycles weighs them (before: the first shader alone, 23 % / 80 %)."""
+    _compare(tmp_path, _mixed_scene(add), f"{'added' if add else 'mixed'} shaders", 0.005, 0.03)
+
+
+def _diffuse_glossy_material(distribution):
+    """The classic: a Mix Shader of a Diffuse BSDF and a Glossy BSDF by a Fresnel factor (or,
+    with GGX, a Glossy BSDF whose Color is an image, alone)."""
+    mat = node_material(f"Diffuse and glossy {distribution}")
+    nodes, links = mat.node_tree.nodes, mat.node_tree.links
+    nodes.remove(nodes["Principled BSDF"])
+    glossy = nodes.new("ShaderNodeBsdfGlossy")
+    glossy.distribution = distribution
+    glossy.inputs["Roughness"].default_value = 0.35
+    glossy.inputs["Color"].default_value = (0.9, 0.8, 0.6, 1.0)
+    output = nodes["Material Output"].inputs["Surface"]
+    if distribution == "GGX":
+        image = nodes.new("ShaderNodeTexImage")
+        image.image = _image("Glossy colour", 41)
+        links.new(image.outputs["Color"], glossy.inputs["Color"])
+        links.new(glossy.outputs[0], output)
+        return mat
+    diffuse = nodes.new("ShaderNodeBsdfDiffuse")
+    diffuse.inputs["Color"].default_value = (0.1, 0.35, 0.6, 1.0)
+    fresnel = nodes.new("ShaderNodeFresnel")
+    fresnel.inputs["IOR"].default_value = 1.6
+    mix = nodes.new("ShaderNodeMixShader")
+    links.new(fresnel.outputs[0], mix.inputs["Fac"])
+    links.new(diffuse.outputs[0], mix.inputs[1])
+    links.new(glossy.outputs[0], mix.inputs[2])
+    links.new(mix.outputs[0], output)
+    return mat
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("distribution", ["MULTI_GGX", "GGX"])
+def test_diffuse_and_glossy_bsdfs_match_cycles(tmp_path, distribution):
+    """Glossy BSDF: one GGX lobe whose constant Fresnel is its Color (Multiscatter GGX with
+    Cycles' energy compensation); mixed with a Diffuse BSDF by a Fresnel node. Before this
+    (the first shader alone; a Glossy BSDF drawn as the viewport colour, diffuse): 10 % and
+    978 %."""
+
+    def build(engine):
+        scene = empty_scene(*SIZE, engine=engine)
+        material = _diffuse_glossy_material(distribution)
+        add_sphere(radius=0.9, segments=64, rings=32, smooth=True, material=material)
+        return _point_light_from_above(scene, (0.8, -1.0, 2.0), 60.0)
+
+    _compare(tmp_path, build, f"diffuse and glossy ({distribution})", 0.005, 0.03)
+
+
 def _bump_after_normal_map_material():
     """The Bump above with a tangent-space Normal Map (a random 8-bit image) on its Normal."""
     mat = _bump_material()

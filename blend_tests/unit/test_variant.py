@@ -109,3 +109,48 @@ def test_depth_variants():
     pcf = SurfaceVariant().with_shadows("PCF", 2, ())
     assert pcf.defines()["LUCENT_SHADOW_PCF_RADIUS"] == "2" and pcf.shadowed
     assert SurfaceVariant(holdout=True).with_shadows("PCF", 2, (0,)) == SurfaceVariant(holdout=True)
+
+
+def test_a_mixed_shader_compiles_both_closure_stacks_once_each():
+    """A Mix of two BSDFs: the second stack is principled_material.glsl renamed (its block,
+    graph functions, switches), the weights are graphs, and nothing is defined twice."""
+    from lucent.core.material_ir import MathOp
+    from lucent.core.scene_data import PrincipledData
+    from lucent.core.shader_sources import read_source
+    from lucent.core.surface.mixed_closure import renamed, second_closure_glsl
+
+    image = ImageSample(0, True)
+    second = MaterialData(
+        key="b", principled=PrincipledData(metallic=1.0, coat_weight=0.5), base_color_graph=image
+    )
+    fac = Const((0.3,))
+    material = MaterialData(
+        key="a",
+        principled=PrincipledData(sheen_weight=1.0),
+        second=second,
+        mix_weights=(MathOp("SUBTRACT", Const((1.0,)), fac), fac),
+    )
+    v = SurfaceVariant.for_material(material)
+    d = v.defines()
+    assert d["LUCENT_MIX_SHADER"] == "1"
+    assert "LUCENT_PRINCIPLED_SHEEN" in d and "LUCENT_B_PRINCIPLED_SHEEN" not in d
+    assert {
+        "LUCENT_B_PRINCIPLED_METAL",
+        "LUCENT_B_PRINCIPLED_COAT",
+        "LUCENT_B_BASE_COLOR_GRAPH",
+    } <= set(d)
+    assert "LUCENT_PRINCIPLED_METAL" not in d
+    assert (4, "MaterialBlock", "material_b_block") in v.uniform_blocks()
+    assert v.texture_count == 1  # the second shader's image is a slot of the material
+    glsl = v.generated_glsl()
+    assert glsl.count("vec3 material_b_base_color()") == 1
+    assert "float material_mix_weight_b()" in glsl
+    copy = second_closure_glsl()
+    assert "PrincipledLayersB principled_b_layers(" in copy
+    assert "material_b_block.principled_lut" in copy  # block members keep their names
+    assert "material_block" not in copy and "LUCENT_PRINCIPLED_" not in copy
+    # Renaming is whole-word: the shared functions keep theirs.
+    assert renamed("principled_tangent(x); ggx_e_at(principled_ggx_e)") == (
+        "principled_tangent(x); ggx_e_at(principled_ggx_e)"
+    )
+    assert "principled_layers(" in read_source("lighting/principled_material.glsl")

@@ -2,12 +2,14 @@
  * (principled_layers), then the lobes per light (principled_specular), from the constants
  * and lookup rows addon/core/blocks.py packs (addon/reference/principled.py prepare/layers).
  * Lobes a material does not use are compiled out (LUCENT_PRINCIPLED_SHEEN / _COAT / _METAL /
- * _SPECULAR; _ANISOTROPIC stretches the metal and specular lobes). Needs principled.glsl, the material block and the generated graph functions
+ * _SPECULAR, or _GLOSSY alone for a Glossy BSDF; _ANISOTROPIC stretches the metal and
+ * specular lobes). Needs principled.glsl, the material block and the generated graph functions
  * (with LUCENT_PRINCIPLED_TABLES, the table samplers and ggx_eavg_at); sheen.glsl with
  * LUCENT_PRINCIPLED_SHEEN. */
 
 struct PrincipledLayers {
   vec3 sheen;    /* the sheen's closure weight times its albedo (sheen.glsl) */
+  vec3 glossy;   /* a Glossy BSDF's colour times its energy compensation */
   vec3 coat;     /* each lobe's closure weight times its energy compensation */
   vec3 metal;
   vec3 specular;
@@ -153,6 +155,7 @@ PrincipledLayers principled_layers(vec3 N, vec3 V, vec3 base)
   float mu = clamp(dot(N, V), 0.0, 1.0);
   vec3 weight = vec3(1.0);
   w.sheen = vec3(0.0);
+  w.glossy = vec3(0.0);
   w.coat = vec3(0.0);
   w.metal = vec3(0.0);
   w.specular = vec3(0.0);
@@ -233,6 +236,14 @@ PrincipledLayers principled_layers(vec3 N, vec3 V, vec3 base)
 #ifdef LUCENT_PRINCIPLED_ANISOTROPIC
   w.alpha_xy = anisotropic_alphas(w.alpha, PRINCIPLED_ANISOTROPIC);
 #endif
+#ifdef LUCENT_PRINCIPLED_GLOSSY
+  /* A Glossy BSDF: the colour is the closure weight, the Fresnel constant; Multiscatter GGX
+   * compensates with Fss = the colour. It is the whole closure stack. */
+  w.glossy = base * ((material_block.principled_inputs.w > 0.5) ?
+                         multiscatter_lobe(base, e, e_avg) :
+                         vec3(1.0));
+  weight = vec3(0.0);
+#endif
 #if defined(LUCENT_METALLIC_GRAPH) && defined(GPU_FRAGMENT_SHADER)
   float metallic = clamp(material_metallic(), 0.0, 1.0);
 #else
@@ -305,6 +316,9 @@ vec3 principled_specular(vec3 N, vec3 L, vec3 V)
       N, principled_w.aniso_X, principled_w.aniso_Y, L, V, principled_w.alpha_xy, cos_hv);
 #else
   float ss = ggx_single_scatter(N, L, V, principled_w.alpha, cos_hv);
+#endif
+#ifdef LUCENT_PRINCIPLED_GLOSSY
+  sum += principled_w.glossy * ss;
 #endif
 #ifdef LUCENT_PRINCIPLED_METAL
   sum += principled_w.metal * ss * fresnel_f82(cos_hv, principled_w.metal_f0, principled_w.metal_b);

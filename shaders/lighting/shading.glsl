@@ -30,6 +30,14 @@ struct LightSum {
   vec3 specular; /* sum of material_specular * irradiance */
 };
 
+/* A Mix or Add Shader of two BSDFs: both closure stacks' lobes, weighed (mixed_closure.py). */
+#ifdef LUCENT_MIX_SHADER
+#  define principled_lobes(N, L, V) \
+    (mix_weight_a * principled_specular(N, L, V) + mix_weight_b * principled_b_specular(N, L, V))
+#else
+#  define principled_lobes(N, L, V) principled_specular(N, L, V)
+#endif
+
 /* What a light adds: the models' diffuse and specular per unit albedo and weight, or the
  * Principled BSDF's Lambert cosine and lobes (principled_material.glsl). */
 #if defined(LUCENT_PRINCIPLED) && (defined(LUCENT_NORMAL_MAP) || defined(LUCENT_BUMP))
@@ -39,10 +47,10 @@ vec3 smooth_normal;
 #  define LIGHT_DIFFUSE(N, L, V) \
     (principled_diffuse(N, L, V) * bump_shadowing_term(smooth_normal, N, L, true))
 #  define LIGHT_SPECULAR(N, L, V, T, B, i) \
-    (principled_specular(N, L, V) * bump_shadowing_term(smooth_normal, N, L, false))
+    (principled_lobes(N, L, V) * bump_shadowing_term(smooth_normal, N, L, false))
 #elif defined(LUCENT_PRINCIPLED)
 #  define LIGHT_DIFFUSE(N, L, V) principled_diffuse(N, L, V)
-#  define LIGHT_SPECULAR(N, L, V, T, B, i) principled_specular(N, L, V)
+#  define LIGHT_SPECULAR(N, L, V, T, B, i) principled_lobes(N, L, V)
 #else
 #  define LIGHT_DIFFUSE(N, L, V) material_diffuse(N, L, V)
 #  define LIGHT_SPECULAR(N, L, V, T, B, i) material_specular(N, L, V, T, B, i)

@@ -87,6 +87,20 @@ void main()
 #      ifdef LUCENT_PRINCIPLED_ANISOTROPIC
   principled_anisotropic_frame(geometry_N, N);
 #      endif
+#      ifdef LUCENT_MIX_SHADER
+  /* The second BSDF of a Mix or Add Shader, with the first's normal (mixed_closure.py). */
+  mix_weight_a = material_mix_weight_a();
+  mix_weight_b = material_mix_weight_b();
+#        ifdef LUCENT_B_BASE_COLOR_GRAPH
+  vec3 albedo_b = max(material_b_base_color(), vec3(0.0));
+#        else
+  vec3 albedo_b = max(material_b_block.base_color.rgb, vec3(0.0));
+#        endif
+  principled_b_w = principled_b_layers(N, V, albedo_b);
+#        ifdef LUCENT_B_PRINCIPLED_ANISOTROPIC
+  principled_b_anisotropic_frame(geometry_N, N);
+#        endif
+#      endif
 #    endif
 #    ifdef LUCENT_SHADING_HYBRID
   vec3 diffuse_light = v_diffuse_light;
@@ -110,7 +124,16 @@ void main()
 #  ifdef LUCENT_PRINCIPLED
   /* The layers above the base weigh its diffuse part (and the world's) by the view, and
    * the emission is radiance, dimmed by the coat (svm/closure.h). */
+#    ifdef LUCENT_MIX_SHADER
+  /* Both shaders' diffuse parts see the same (Lambert) light; each its own colour. */
+  vec3 irradiance = material_block.weights.x * (diffuse_light + light_block.ambient_count.rgb);
+  vec3 reflected = mix_weight_a * albedo * principled_w.diffuse +
+                   mix_weight_b * albedo_b * principled_b_w.diffuse;
+  vec3 emitted = mix_weight_a * principled_w.emission + mix_weight_b * principled_b_w.emission;
+  out_color = vec4(irradiance * reflected + specular_light + emitted, alpha);
+#    else
   out_color = vec4(diffuse * principled_w.diffuse + specular_light + principled_w.emission, alpha);
+#    endif
 #  else
   vec3 specular = material_block.weights.y * material_block.specular_color.rgb * specular_light;
   out_color = vec4(diffuse + specular, alpha);

@@ -24,6 +24,7 @@ class PreparedDraw:
     model: list
     normal: list
     material_ubo: object = None  # None: a holdout (no lighting, no material)
+    second_material_ubo: object = None  # a mixed shader's second BSDF (material_b_block)
     textures: tuple = ()  # the material graphs' images, by slot
     normal_texture: object = None
     ggx_tables: tuple = ()  # (ggx_E, gen_schlick_ior_s) textures, for a roughness graph
@@ -33,6 +34,13 @@ class PreparedDraw:
     # A blended surface without Transparency Overlap: its depth first (this DEPTH_ONLY shader,
     # no colour), so only its front layer blends (EEVEE's prepass).
     prepass_shader: object = None
+
+
+def _material_ubo(material_ubos, material):
+    """The material block of `material`, packed once a frame per material."""
+    if material.key not in material_ubos:
+        material_ubos[material.key] = gpu.types.GPUUniformBuf(pack_material(material))
+    return material_ubos[material.key]
 
 
 def surface_shader(renderer, variant: SurfaceVariant):
@@ -57,11 +65,11 @@ def prepare_draws(renderer, snapshot, draw_items) -> list:
         )
         if variant.normal_map:
             normal_texture = renderer.textures.get(snapshot.textures[material.normal_texture])
-        ubo = None
+        ubo = second_ubo = None
         if not variant.holdout:
-            if material.key not in material_ubos:
-                material_ubos[material.key] = gpu.types.GPUUniformBuf(pack_material(material))
-            ubo = material_ubos[material.key]
+            ubo = _material_ubo(material_ubos, material)
+            if variant.second is not None:
+                second_ubo = _material_ubo(material_ubos, material.second)
         model = instance.matrix_world
         try:
             normal_matrix = np.linalg.inv(model[:3, :3]).T
@@ -75,6 +83,7 @@ def prepare_draws(renderer, snapshot, draw_items) -> list:
                 model=gl_matrix(model).tolist(),
                 normal=gl_matrix(normal_matrix).tolist(),
                 material_ubo=ubo,
+                second_material_ubo=second_ubo,
                 textures=textures,
                 normal_texture=normal_texture,
                 ggx_tables=renderer.ggx_tables() if variant.per_pixel_tables else (),
@@ -142,6 +151,8 @@ def draw_surfaces(ctx, draws, frame_ubo, *, shadows=None, masks=()):
             if draw.material_ubo is not None:
                 shader.uniform_float("normal_matrix", draw.normal)
                 shader.uniform_block("material_block", draw.material_ubo)
+                if draw.second_material_ubo is not None:
+                    shader.uniform_block("material_b_block", draw.second_material_ubo)
             for slot, texture in enumerate(draw.textures):
                 shader.uniform_sampler(texture_sampler(slot), texture)
             if draw.ggx_tables:
