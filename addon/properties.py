@@ -139,6 +139,20 @@ def _material_settings_class():
             default=False,
         ),
     }
+    annotations["normal_map_method"] = EnumProperty(
+        name="Normal Map",
+        description="How a tangent-space Normal Map node's normal meets the light",
+        items=(
+            ("PER_PIXEL", "Per Pixel", "The light and view directions per pixel, as Cycles"),
+            (
+                "VERTEX_LIGHT_SPACE",
+                "Per-Vertex Light Space",
+                "Thesis 7.1.3: light and view directions turned into tangent space at the "
+                "vertices and interpolated (the first 4 lights; the rest per pixel)",
+            ),
+        ),
+        default="PER_PIXEL",  # no `configured`: it keeps the material's Principled BSDF
+    )
     choices = (
         ("diffuse_model", "Diffuse", models.DIFFUSE_MODELS, "LAMBERT"),
         ("specular_model", "Specular", models.SPECULAR_MODELS, "NONE"),

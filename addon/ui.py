@@ -175,6 +175,17 @@ class LUCENT_PT_material_settings(MaterialPanel, bpy.types.Panel):
             if material.surface_render_method == "BLENDED":
                 layout.prop(material, "use_transparency_overlap")
         layout.prop(material, "use_transparent_shadow")
+        if hasattr(material, "cycles"):
+            layout.prop(material.cycles, "use_bump_map_correction")
+        if _has_tangent_normal_map(material):
+            layout.prop(material.lucent, "normal_map_method")
+
+
+def _has_tangent_normal_map(material) -> bool:
+    tree = material.node_tree if material.use_nodes else None
+    return tree is not None and any(
+        n.type == "NORMAL_MAP" and n.space == "TANGENT" for n in tree.nodes
+    )
 
 
 CLASSES = (

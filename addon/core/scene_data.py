@@ -114,6 +114,10 @@ class MaterialData:
     normal_texture: str | None = None  # TextureData key of a Normal Map node's image
     normal_strength: float = 1.0
     normal_space: str = "TANGENT"  # the node's space (TANGENT, OBJECT, WORLD, BLENDER_*)
+    normal_map_method: str = "PER_PIXEL"  # or VERTEX_LIGHT_SPACE (thesis 7.1.3)
+    # Cycles' Bump Map Correction (material.cycles): glossy lobes keep their mirror direction
+    # above the triangle (principled.glsl ensure_valid_specular_reflection).
+    bump_map_correction: bool = True
     bump_graph: object = None  # a Bump node's Height (scalar material_ir); None: no bump
     bump: tuple = (1.0, 1.0, 1.0)  # its (Strength, Distance negated by Invert, Filter Width)
     uv_map: str | None = None  # None: the mesh's active render UV map

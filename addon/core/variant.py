@@ -73,6 +73,10 @@ class SurfaceVariant:
     input_graphs: tuple = ()  # ((name, graph), ...): other Principled inputs, per pixel
     normal_map: bool = False  # a Normal Map node perturbs N
     normal_map_space: str = "TANGENT"  # its space (reference/normal_map.py NORMAL_MAP_FLIP)
+    # Thesis 7.1.3: the first VERTEX_HALF_MAX lights' and the view's directions in tangent
+    # space per vertex, interpolated (a tangent-space normal map only).
+    normal_map_vertex_space: bool = False
+    specular_normal_correction: bool = False  # Cycles' Bump Map Correction (Principled)
     bump_graph: object = None  # a Bump node's Height graph perturbs N
     bump: tuple = (1.0, 1.0, 1.0)  # its (Strength, signed Distance, Filter Width), compiled in
     shadow_filter: str | None = None  # None: no shadow maps
@@ -139,6 +143,8 @@ class SurfaceVariant:
                 input_graphs=material.input_graphs,
                 normal_map=material.normal_texture is not None,
                 normal_map_space=material.normal_space,
+                normal_map_vertex_space=_vertex_space(material),
+                specular_normal_correction=material.bump_map_correction,
                 **bump,
                 **alpha,
                 **mix,
@@ -151,6 +157,7 @@ class SurfaceVariant:
             base_color_graph=material.base_color_graph,
             normal_map=material.normal_texture is not None,
             normal_map_space=material.normal_space,
+            normal_map_vertex_space=_vertex_space(material),
             **bump,
             **alpha,
         )
@@ -185,7 +192,8 @@ class SurfaceVariant:
         if self.holdout:
             return self
         variant = self
-        if self.principled is not None and disc_samples >= 2:
+        # The per-vertex light-space normal map keeps the thesis's one direction per light.
+        if self.principled is not None and disc_samples >= 2 and not self.normal_map_vertex_space:
             variant = replace(variant, light_disc_samples=int(disc_samples))
         if not 0 < len(light_kinds) <= STATIC_LIGHTS_MAX:
             return variant
@@ -300,6 +308,8 @@ class SurfaceVariant:
         d = {f"LUCENT_SHADING_{self.shading}": "1", **alpha}
         if self.principled is not None:
             d["LUCENT_PRINCIPLED"] = "1"
+            if self.specular_normal_correction:
+                d["LUCENT_SPECULAR_NORMAL_CORRECTION"] = "1"
             d.update({f"LUCENT_PRINCIPLED_{lobe}": "1" for lobe in self.principled})
         if self.base_color_graph is not None:
             d["LUCENT_BASE_COLOR_GRAPH"] = "1"
@@ -317,6 +327,8 @@ class SurfaceVariant:
             d[f"LUCENT_GRAPH_{name.upper()}"] = "1"
         if self.normal_map:
             d["LUCENT_NORMAL_MAP"] = "1"
+            if self.normal_map_vertex_space:
+                d["LUCENT_NORMAL_MAP_VERTEX_SPACE"] = "1"
             if not self.tangent_space_normal_map:
                 from ..reference.normal_map import NORMAL_MAP_FLIP, OBJECT_SPACES
 
@@ -421,6 +433,9 @@ class SurfaceVariant:
         out += [("smooth", "VEC2", f"v_uv_{k}") for k in range(1, self.extra_uv_maps + 1)]
         if self.tangent_space_normal_map:
             out.append(("smooth", "VEC4", "v_tangent"))
+        if self.normal_map_vertex_space and not self.holdout:
+            out.append(("smooth", "VEC3", "v_view_tangent"))
+            out += [("smooth", "VEC3", f"v_light_tangent_{i}") for i in range(VERTEX_HALF_MAX)]
         method = self.method
         if not self.holdout and method.vertex_diffuse:
             interpolation = "flat" if method.flat else "smooth"
@@ -490,6 +505,7 @@ class SurfaceVariant:
             + "}\n"
         )
         parts.append(_screen_mask_factor(self.mask_lights))
+        parts.append(_brdf_light(self.normal_map_vertex_space))
         if any(g is not None and uses_geometry(g) for g in self.graphs):
             # What Fresnel and Layer Weight read, set by the fragment stage before the graphs.
             parts.append("vec3 graph_N;\nvec3 graph_V;\nbool graph_backfacing;\n")
@@ -527,7 +543,12 @@ class SurfaceVariant:
 
     def generated_after_glsl(self) -> str:
         """Generated code that needs shading.glsl (placed after it)."""
-        return _write_vertex_half_vectors() if self.vertex_half_vectors else ""
+        parts = []
+        if self.vertex_half_vectors:
+            parts.append(_write_vertex_half_vectors())
+        if self.normal_map_vertex_space and not self.holdout:
+            parts.append(_write_tangent_space_lights())
+        return "".join(parts)
 
 
 DEPTH_ONLY = SurfaceVariant(holdout=True)  # depth for shadow volumes and planar receivers
@@ -548,6 +569,44 @@ def _half_vector_lookup(interpolated: bool) -> str:
         )
         body += "#endif\n"
     return f"vec3 light_half_vector(vec3 L, vec3 V, int i)\n{{\n{body}  return half_vector(L, V);\n}}\n"
+
+
+def _vertex_space(material) -> bool:
+    return (
+        material.normal_texture is not None
+        and material.normal_space == "TANGENT"
+        and material.normal_map_method == "VERTEX_LIGHT_SPACE"
+    )
+
+
+def _brdf_light(vertex_space: bool) -> str:
+    """The direction light i reaches the BRDF from: its own, or (thesis 7.1.3) its direction
+    in tangent space interpolated from the vertices, back through this pixel's frame."""
+    body = ""
+    if vertex_space:
+        body = "#ifdef GPU_FRAGMENT_SHADER\n" + "".join(
+            f"  if (i == {k}) {{\n    return tangent_to_world * normalize(v_light_tangent_{k});\n  }}\n"
+            for k in range(VERTEX_HALF_MAX)
+        )
+        body += "#endif\n"
+    frame = "mat3 tangent_to_world; /* set by the fragment stage */\n" if vertex_space else ""
+    return f"{frame}vec3 brdf_light(int i, vec3 L)\n{{\n{body}  return L;\n}}\n"
+
+
+def _write_tangent_space_lights() -> str:
+    lines = "".join(
+        f"  v_light_tangent_{k} = (count > {k}) ? to_tangent * light_direction({k}, P) : vec3(0.0, 0.0, 1.0);\n"
+        for k in range(VERTEX_HALF_MAX)
+    )
+    return (
+        "#ifdef GPU_VERTEX_SHADER\n"
+        "/* Thesis 7.1.3: the view and the first lights' directions in the vertex's tangent\n"
+        " * frame (rows T, B, N), interpolated; per pixel they go back through that pixel's. */\n"
+        "void write_tangent_space_lights(vec3 P, vec3 V, mat3 to_tangent)\n{\n"
+        "  int count = int(light_block.ambient_count.w);\n"
+        "  v_view_tangent = to_tangent * V;\n"
+        f"{lines}}}\n#endif\n"
+    )
 
 
 def _write_vertex_half_vectors() -> str:

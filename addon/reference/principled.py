@@ -160,6 +160,30 @@ def ggx_single_scatter_aniso(N, X, Y, L, V, alpha_x, alpha_y):
     return np.where(ok, value, 0.0), cos_hv
 
 
+def ensure_valid_specular_reflection(Ng, wi, N):
+    """Twin of ensure_valid_specular_reflection (Cycles' bsdf_util.h; wi: the GLSL's I,
+    towards the viewer): N raised towards Ng until the mirror direction of wi leaves at min(0.9 wi.Ng, 0.01) above the surface."""
+    Ng, wi, N = (np.asarray(a, np.float64) for a in (Ng, wi, N))
+    R = 2.0 * _dot(N, wi)[..., None] * N - wi
+    Iz = _dot(wi, Ng)
+    threshold = np.minimum(0.9 * Iz, 0.01)
+    X = N - _dot(N, Ng)[..., None] * Ng
+    len_sq = _dot(X, X)
+    X = np.where((len_sq > 1e-20)[..., None], X / np.sqrt(np.maximum(len_sq, 1e-300))[..., None], N)
+    Ix = _dot(wi, X)
+    a = Ix * Ix + Iz * Iz
+    b = 2.0 * (a + Iz * threshold)
+    c = (threshold + Iz) ** 2
+    root = np.sqrt(np.maximum(b * b - 4.0 * a * c, 0.0))
+    with np.errstate(divide="ignore", invalid="ignore"):  # the GLSL's stable form of the root
+        Nz2 = np.where(Ix < 0.0, 0.25 * (b + root) / a, c / (b + root))
+    raised = (
+        np.sqrt(np.maximum(1.0 - Nz2, 0.0))[..., None] * X
+        + np.sqrt(np.maximum(Nz2, 0.0))[..., None] * Ng
+    )
+    return np.where((_dot(Ng, R) >= threshold)[..., None], N, raised)
+
+
 def multiscatter(fss, e, e_avg):
     """(lobe multiplier, closure weight multiplier) of Cycles' energy compensation for a lobe
     of single-scattering albedo e, average e_avg and average Fresnel fss."""

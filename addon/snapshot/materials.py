@@ -179,6 +179,9 @@ def extract_material(material, textures, warnings) -> MaterialData:
         transparency_overlap=bool(getattr(material, "use_transparency_overlap", True)),
         backface_culling=bool(material.use_backface_culling),
         transparent_shadow=bool(getattr(material, "use_transparent_shadow", True)),
+        bump_map_correction=bool(
+            getattr(getattr(material, "cycles", None), "use_bump_map_correction", True)
+        ),
     )
     tree = material.node_tree if getattr(material, "use_nodes", True) else None
     surface = resolve_surface(tree, material, warnings) if tree is not None else None
@@ -445,5 +448,8 @@ def _normal_map(data, material, node, textures, warnings):
     data.normal_strength = float(strength.default_value) if strength is not None else 1.0
     data.normal_space = source.space
     data.needs_tangents = source.space == "TANGENT"
+    settings = getattr(material, "lucent", None)
+    if settings is not None and source.space == "TANGENT":
+        data.normal_map_method = settings.normal_map_method
     if source.uv_map:
         data.uv_map = data.uv_map or source.uv_map

@@ -167,4 +167,6 @@ def test_the_material_settings_lucent_reads_are_drawn_for_lucent():
     drawn = []
     panel.draw(SimpleNamespace(layout=_Recorder(drawn)), SimpleNamespace(material=material))
     read = {"use_backface_culling", "surface_render_method", "use_transparency_overlap"}
-    assert read | {"use_transparent_shadow"} == set(drawn)
+    # Cycles' Bump Map Correction (the glossy lobes' normal) and, with a tangent-space
+    # Normal Map node, the normal map method (none here).
+    assert read | {"use_transparent_shadow", "use_bump_map_correction"} == set(drawn)

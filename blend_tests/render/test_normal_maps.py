@@ -8,45 +8,21 @@ import bpy
 import numpy as np
 import pytest
 
-from devkit.builders import add_camera, add_light, add_plane, empty_scene, node_material
+from devkit.builders import add_camera, add_light, add_plane, empty_scene
 from devkit.comparison_scene import render_against_cycles
+from devkit.normal_map_scene import normal_image, normal_mapped_material, vertex_space_scene
 
 SIZE = (96, 32)
 
 
-def _normal_image():
-    rng = np.random.default_rng(5)
-    image = bpy.data.images.new("Normals", 4, 4, alpha=True)
-    # Before the pixels: changing a generated image's colour space regenerates its pixels.
-    image.colorspace_settings.name = "Non-Color"
-    pixels = np.ones((4, 4, 4))
-    pixels[..., :2] = rng.uniform(0.25, 0.75, (4, 4, 2))
-    pixels[..., 2] = rng.uniform(0.7, 1.0, (4, 4))
-    image.pixels.foreach_set(pixels.astype(np.float32).ravel())
-    return image
-
-
-def _material(image, strength):
-    mat = node_material(f"NormalMapped {strength}")
-    nodes, links = mat.node_tree.nodes, mat.node_tree.links
-    bsdf = nodes["Principled BSDF"]
-    bsdf.inputs["Base Color"].default_value = (0.7, 0.7, 0.7, 1.0)
-    bsdf.inputs["Specular IOR Level"].default_value = 0.0
-    tex = nodes.new("ShaderNodeTexImage")
-    tex.image = image
-    normal_map = nodes.new("ShaderNodeNormalMap")
-    normal_map.inputs["Strength"].default_value = strength
-    links.new(tex.outputs["Color"], normal_map.inputs["Color"])
-    links.new(normal_map.outputs["Normal"], bsdf.inputs["Normal"])
-    return mat
-
-
 def _scene(engine):
     scene = empty_scene(*SIZE, engine=engine)
-    image = _normal_image()
+    image = normal_image()
     for i, (strength, mirrored) in enumerate(((1.0, False), (1.0, True), (0.6, False))):
         plane = add_plane(
-            size=1.8, material=_material(image, strength), location=(2.0 * (i - 1), 0, 0)
+            size=1.8,
+            material=normal_mapped_material(image, strength),
+            location=(2.0 * (i - 1), 0, 0),
         )
         plane.name = f"plane {i}"
         if mirrored:
@@ -81,7 +57,7 @@ def test_normal_maps_match_cycles(tmp_path):
 
 
 def _space_material(image, space, strength):
-    mat = _material(image, strength)
+    mat = normal_mapped_material(image, strength)
     mat.name = f"NormalMapped {space} {strength}"
     mat.node_tree.nodes["Normal Map"].space = space
     return mat
@@ -91,7 +67,7 @@ def _spaces_scene(engine):
     """Object, Blender-object (y and z flipped) and world space, on planes rotated and scaled
     (the object spaces go through the normal matrix), one at strength 0.5."""
     scene = empty_scene(*SIZE, engine=engine)
-    image = _normal_image()
+    image = normal_image()
     cases = (("OBJECT", 1.0), ("BLENDER_OBJECT", 1.0), ("WORLD", 0.5))
     for i, (space, strength) in enumerate(cases):
         plane = add_plane(
@@ -118,3 +94,46 @@ def test_object_and_world_space_normal_maps_match_cycles(tmp_path):
         f"p99 {100 * np.percentile(err, 99):.3f} %"
     )
     assert err.mean() < 0.002 and np.percentile(err, 99) < 0.01, (err.mean(), err.max())
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(
+    bpy.app.version < (4, 5, 0),
+    reason="Blender 4.2's Cycles blends normal-map Strength the older way",
+    strict=True,
+)
+def test_per_vertex_light_space_normal_mapping_against_per_pixel(tmp_path):
+    """The thesis's per-vertex light-space variant differs from per pixel by the
+    interpolation of the light's and view's tangent-space directions: measured against
+    Cycles and against Lucent per pixel, on a sphere of 32 and 8 segments."""
+    from devkit.render_io import render_passes
+
+    errors = {}
+    for segments in (32, 8):
+        cycles, per_pixel, covered = render_against_cycles(
+            vertex_space_scene("PER_PIXEL", segments), tmp_path
+        )
+        scene = vertex_space_scene("VERTEX_LIGHT_SPACE", segments)("LUCENT")
+        scene.lucent.aa_samples = 1
+        vertex = render_passes(scene, tmp_path, "vertex")["Combined"]
+        ref = cycles[..., :3][covered]
+        mean = ref.mean()
+        errors[segments] = (
+            np.abs(per_pixel[..., :3][covered] - ref).mean() / mean,
+            np.abs(vertex[..., :3][covered] - ref).mean() / mean,
+            np.abs(vertex[..., :3][covered] - per_pixel[..., :3][covered]).mean() / mean,
+        )
+    print(
+        "per-vertex light space: "
+        + "; ".join(
+            f"{s} segments: per pixel vs Cycles {100 * a:.3f} %, per vertex vs Cycles "
+            f"{100 * b:.3f} %, per vertex vs per pixel {100 * c:.3f} %"
+            for s, (a, b, c) in errors.items()
+        )
+    )
+    # Measured: 32 segments 0.064 / 0.77 / 0.73 %, 8 segments 0.51 / 11.8 / 11.4 %; per
+    # pixel without Cycles' Bump Map Correction of the glossy normal 0.75 % and 1.30 %.
+    for per_pixel_err, _vertex_err, _between in errors.values():
+        assert per_pixel_err < 0.008  # per pixel: Cycles' normal map
+    assert 0.002 < errors[32][2] < 0.02 and errors[32][1] < 0.02  # close on a fine mesh
+    assert errors[8][2] > 5 * errors[32][2]  # coarse triangles interpolate larger turns

@@ -195,3 +195,34 @@ def test_per_pixel_dielectric_matches_its_twin():
     )
     assert_matches("eta", out[:, 0], expected[:, 0], groups=np.round(p[:, 0], 4))
     assert_matches("F0(eta), Fss, tinted F0", out[:, 1:], expected[:, 1:])
+
+
+def test_ensure_valid_specular_reflection_matches_its_twin():
+    """Cycles' Bump Map Correction on the GPU: shading normals tilted up to ~70 degrees from
+    the triangle's, views down to grazing; the raised normal's reflection is above the surface."""
+    rng = np.random.default_rng(47)
+    n = 16384
+    Ng = unit(rng.normal(size=(n, 3)))
+    N = unit(Ng + rng.normal(size=(n, 3)) * rng.choice([0.05, 0.5, 2.0], (n, 1)))
+    N = np.where((np.sum(N * Ng, 1) < 0)[:, None], -N, N)
+    wi = unit(rng.normal(size=(n, 3)))
+    wi = np.where((np.sum(wi * Ng, 1) < 0)[:, None], -wi, wi)
+    wi[:300] = unit(wi[:300] - np.sum(wi[:300] * Ng[:300], 1)[:, None] * Ng[:300] * 0.999)
+    x = {k: f32(v) for k, v in dict(Ng=Ng, N=N, I=wi).items()}
+    out = run_on_gpu(
+        lambda: probe(
+            LIB, "result = vec4(ensure_valid_specular_reflection(Ng.xyz, I.xyz, N.xyz), 0.0);", x
+        )
+    )
+    Ng, N, wi = (x[k].astype(np.float64) for k in ("Ng", "N", "I"))
+    expected = twin.ensure_valid_specular_reflection(Ng, wi, N)
+    # Views within ~3 degrees of the triangle (wi.Ng < 0.05) make the quartic's root
+    # ill-conditioned in float32 (b^2 - 4ac cancels): there the GPU is held to 1e-3 instead.
+    conditioned = np.sum(wi * Ng, 1) > 0.05
+    assert_matches("ensure_valid_specular_reflection", out[conditioned, :3], expected[conditioned])
+    assert np.abs(out[~conditioned, :3] - expected[~conditioned]).max() < 1e-3
+    R = 2.0 * np.sum(expected * wi, 1)[:, None] * expected - wi
+    threshold = np.minimum(0.9 * np.sum(wi * Ng, 1), 0.01)
+    assert (np.sum(R * Ng, 1) >= threshold - 1e-6).all()
+    changed = np.abs(expected - N).max(1) > 1e-12
+    assert 500 < changed.sum() < n - 500  # the sweep has both kinds

@@ -205,6 +205,37 @@ vec3 oren_nayar_cos(vec3 N, vec3 L, vec3 V, float sigma, vec3 multiscatter)
   return nl * (vec3(ab.x + ab.y * t) + multiscatter * loss_l);
 }
 
+/* Cycles' ensure_valid_specular_reflection (kernel/closure/bsdf_util.h): where the mirror
+ * direction of I about the shading normal N would go below the geometric surface Ng, N is
+ * raised towards Ng just enough that it leaves at `threshold` above it (a quartic in N.z
+ * with one valid root). Used by the glossy lobes with Bump Map Correction (twin: same name). */
+vec3 ensure_valid_specular_reflection(vec3 Ng, vec3 I, vec3 N)
+{
+  vec3 R = 2.0 * dot(N, I) * N - I;
+  float Iz = dot(I, Ng);
+  float threshold = min(0.9 * Iz, 0.01);
+  if (dot(Ng, R) >= threshold) {
+    return N;
+  }
+  vec3 X = N - dot(N, Ng) * Ng;
+  float len_sq = dot(X, X);
+  X = (len_sq > LUCENT_MIN_LEN_SQ) ? X * inversesqrt(len_sq) : N;
+  float Ix = dot(I, X);
+  float a = Ix * Ix + Iz * Iz;
+  float b = 2.0 * (a + Iz * threshold);
+  float c = (threshold + Iz) * (threshold + Iz);
+  float root = sqrt(max(b * b - 4.0 * a * c, 0.0));
+  /* Cycles' (b - root) / 4a for Ix >= 0, written c / (b + root) (the same in exact
+   * arithmetic): b - root cancels in float32 where 4ac is small. */
+  float Nz2 = (Ix < 0.0) ? 0.25 * (b + root) / a : c / (b + root);
+  return sqrt(max(1.0 - Nz2, 0.0)) * X + sqrt(max(Nz2, 0.0)) * Ng;
+}
+
+/* The normal the glossy lobes (coat, metal, specular, a Glossy BSDF) see: the shading normal,
+ * or with Bump Map Correction the one ensure_valid_specular_reflection gives. Set by the
+ * fragment stage before the layers (shared by a mixed shader's two closure stacks). */
+vec3 principled_specular_N;
+
 /* Cycles' energy compensation (microfacet_ggx_preserve_energy): x the lobe multiplier, the
  * closure weight multiplier (what layering subtracts) is x * e. */
 vec3 multiscatter_lobe(vec3 fss, float e, float e_avg)

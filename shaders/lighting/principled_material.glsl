@@ -152,7 +152,8 @@ void principled_anisotropic_frame(vec3 smooth_N, vec3 N)
 PrincipledLayers principled_layers(vec3 N, vec3 V, vec3 base)
 {
   PrincipledLayers w;
-  float mu = clamp(dot(N, V), 0.0, 1.0);
+  /* The glossy lobes' tables and layering at their own normal (principled_specular_N). */
+  float mu = clamp(dot(principled_specular_N, V), 0.0, 1.0);
   vec3 weight = vec3(1.0);
   w.sheen = vec3(0.0);
   w.glossy = vec3(0.0);
@@ -308,14 +309,19 @@ vec3 principled_specular(vec3 N, vec3 L, vec3 V)
                                          principled_w.sheen_ab.x, principled_w.sheen_ab.y);
 #endif
 #ifdef LUCENT_PRINCIPLED_COAT
-  float coat_ss = ggx_single_scatter(N, L, V, principled_w.coat_alpha, cos_hv);
+  float coat_ss = ggx_single_scatter(principled_specular_N, L, V, principled_w.coat_alpha, cos_hv);
   sum += principled_w.coat * coat_ss * fresnel_dielectric(cos_hv, principled_w.coat_ior);
 #endif
 #ifdef LUCENT_PRINCIPLED_ANISOTROPIC
-  float ss = ggx_single_scatter_aniso(
-      N, principled_w.aniso_X, principled_w.aniso_Y, L, V, principled_w.alpha_xy, cos_hv);
+  float ss = ggx_single_scatter_aniso(principled_specular_N,
+                                      principled_w.aniso_X,
+                                      principled_w.aniso_Y,
+                                      L,
+                                      V,
+                                      principled_w.alpha_xy,
+                                      cos_hv);
 #else
-  float ss = ggx_single_scatter(N, L, V, principled_w.alpha, cos_hv);
+  float ss = ggx_single_scatter(principled_specular_N, L, V, principled_w.alpha, cos_hv);
 #endif
 #ifdef LUCENT_PRINCIPLED_GLOSSY
   sum += principled_w.glossy * ss;

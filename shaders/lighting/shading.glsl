@@ -47,7 +47,7 @@ vec3 smooth_normal;
 #  define LIGHT_DIFFUSE(N, L, V) \
     (principled_diffuse(N, L, V) * bump_shadowing_term(smooth_normal, N, L, true))
 #  define LIGHT_SPECULAR(N, L, V, T, B, i) \
-    (principled_lobes(N, L, V) * bump_shadowing_term(smooth_normal, N, L, false))
+    (principled_lobes(N, L, V) * bump_shadowing_term(smooth_normal, principled_specular_N, L, false))
 #elif defined(LUCENT_PRINCIPLED)
 #  define LIGHT_DIFFUSE(N, L, V) principled_diffuse(N, L, V)
 #  define LIGHT_SPECULAR(N, L, V, T, B, i) principled_lobes(N, L, V)
@@ -104,11 +104,12 @@ vec3 light_specular(int i, int kind, vec3 P, vec3 N, vec3 L, vec3 V, vec3 T, vec
                                  spot_frame, \
                                  P); \
     s.irradiance *= shadow_factor(i, P, N, s.L); \
+    vec3 brdf_L = brdf_light(i, s.L); /* generated: s.L, or thesis 7.1.3's */ \
     if (want_diffuse) { \
-      sum.diffuse += LIGHT_DIFFUSE(N, s.L, V) * s.irradiance; \
+      sum.diffuse += LIGHT_DIFFUSE(N, brdf_L, V) * s.irradiance; \
     } \
     if (want_specular) { \
-      sum.specular += light_specular(i, kind, P, N, s.L, V, T, B) * s.irradiance; \
+      sum.specular += light_specular(i, kind, P, N, brdf_L, V, T, B) * s.irradiance; \
     } \
   }
 

@@ -80,12 +80,31 @@ void main()
   N = bumped;
 #    endif
   vec3 V = view_direction(v_world_position);
+#    ifdef LUCENT_NORMAL_MAP_VERTEX_SPACE
+  /* Thesis 7.1.3: the view (and, in brdf_light, the first lights) from tangent space,
+   * interpolated between the vertices, back through this pixel's frame. */
+  {
+    vec3 Np = safe_normalize(v_normal);
+    vec3 Tp = safe_normalize(v_tangent.xyz - Np * dot(Np, v_tangent.xyz));
+    tangent_to_world = mat3(Tp, v_tangent.w * cross(Np, Tp), Np);
+    V = tangent_to_world * normalize(v_view_tangent);
+  }
+#    endif
   vec3 T, B;
   material_tangent_frame(N, T, B);
 #    ifdef LUCENT_PRINCIPLED
+#      ifdef LUCENT_SPECULAR_NORMAL_CORRECTION
+  /* Cycles' Bump Map Correction: the glossy lobes' normal keeps their mirror direction
+   * above the triangle (its normal from the position's derivatives, towards the viewer). */
+  vec3 Ng = safe_normalize(cross(dFdx(v_world_position), dFdy(v_world_position)));
+  Ng = (dot(Ng, V) < 0.0) ? -Ng : Ng;
+  principled_specular_N = ensure_valid_specular_reflection(Ng, V, N);
+#      else
+  principled_specular_N = N;
+#      endif
   principled_w = principled_layers(N, V, albedo);
 #      ifdef LUCENT_PRINCIPLED_ANISOTROPIC
-  principled_anisotropic_frame(geometry_N, N);
+  principled_anisotropic_frame(geometry_N, principled_specular_N);
 #      endif
 #      ifdef LUCENT_MIX_SHADER
   /* The second BSDF of a Mix or Add Shader, with the first's normal (mixed_closure.py). */
@@ -98,7 +117,7 @@ void main()
 #        endif
   principled_b_w = principled_b_layers(N, V, albedo_b);
 #        ifdef LUCENT_B_PRINCIPLED_ANISOTROPIC
-  principled_b_anisotropic_frame(geometry_N, N);
+  principled_b_anisotropic_frame(geometry_N, principled_specular_N);
 #        endif
 #      endif
 #    endif

@@ -25,6 +25,14 @@ void main()
    * mirroring transform flips the bitangent, as in Blender. */
   float mirrored = (determinant(mat3(model_matrix)) < 0.0) ? -1.0 : 1.0;
   v_tangent = vec4(mat3(model_matrix) * tangent.xyz, tangent.w * mirrored);
+#  if defined(LUCENT_NORMAL_MAP_VERTEX_SPACE) && !defined(LUCENT_HOLDOUT)
+  {
+    vec3 Nv = safe_normalize(v_normal);
+    vec3 Tv = safe_normalize(v_tangent.xyz - Nv * dot(Nv, v_tangent.xyz));
+    vec3 Bv = v_tangent.w * cross(Nv, Tv);
+    write_tangent_space_lights(world.xyz, view_direction(world.xyz), transpose(mat3(Tv, Bv, Nv)));
+  }
+#  endif
 #endif
 #ifdef LUCENT_CAMERA_DEPTH
   v_depth = -(frame_block.view_matrix * world).z;
