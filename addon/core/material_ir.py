@@ -191,7 +191,10 @@ class LayerWeight:
 class TexCoord:
     """A Texture Coordinate output as a vector: "UV" (u, v, 0), "OBJECT" (the object-space
     position), "NORMAL" (the object-space shading normal, unit length, as Cycles' tex_coord),
-    "GENERATED" (the position in the mesh's texture space, 0 to 1 over its box). `uv_map`:
+    "GENERATED" (the position in the mesh's texture space, 0 to 1 over its box), "CAMERA"
+    (the position in Cycles' camera space: x right, y up, z the depth in front), "WINDOW"
+    (the frame's normalised x, y from the bottom left, 0), "REFLECTION" (the view's mirror
+    direction about the shading normal, world space). `uv_map`:
     for "UV", 0 the material's main UV map (v_uv), k > 0 the k-th other UV map it names
     (MaterialData.extra_uv_maps[k - 1], v_uv_k)."""
 
@@ -244,6 +247,14 @@ class VectorAverage:
 
 
 GEOMETRY_NODES = (Fresnel, LayerWeight)  # read the normal and the view direction
+# Texture Coordinate outputs that read the shading normal, the view or the camera (only the
+# surface shader has them, as the geometry nodes' normal and view).
+VIEW_TEX_COORDS = (
+    TexCoord("NORMAL"),
+    TexCoord("CAMERA"),
+    TexCoord("WINDOW"),
+    TexCoord("REFLECTION"),
+)
 
 
 @dataclass(frozen=True)
@@ -322,7 +333,7 @@ def images(expr) -> list:
 def uses_geometry(expr) -> bool:
     """Whether `expr` reads the normal or the view direction (Fresnel, Layer Weight, the
     Texture Coordinate's Normal)."""
-    own = isinstance(expr, GEOMETRY_NODES) or expr == TexCoord("NORMAL")
+    own = isinstance(expr, GEOMETRY_NODES) or expr in VIEW_TEX_COORDS
     return own or any(uses_geometry(c) for c in children(expr))
 
 

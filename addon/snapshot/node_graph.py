@@ -38,7 +38,8 @@ from ..core.material_ir import (
 from .image_cache import extract_image
 
 MISSING_IMAGE_COLOR = (1.0, 0.0, 1.0)  # Blender's colour for an image it cannot load
-TEX_COORD_OUTPUTS = ("UV", "OBJECT", "NORMAL", "GENERATED")  # the Texture Coordinate's, read
+# The Texture Coordinate's outputs Lucent reads.
+TEX_COORD_OUTPUTS = ("UV", "OBJECT", "NORMAL", "GENERATED", "CAMERA", "WINDOW", "REFLECTION")
 
 
 class GraphReader:

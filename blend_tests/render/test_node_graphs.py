@@ -874,6 +874,43 @@ def test_diffuse_and_glossy_bsdfs_match_cycles(tmp_path, distribution):
     _compare(tmp_path, build, f"diffuse and glossy ({distribution})", 0.005, 0.03)
 
 
+def _view_coordinates_scene(engine):
+    """Texture Coordinate Camera, Window and Reflection: an image at the Window coordinate
+    into Base Color, Emission from the absolute Reflection vector, Roughness from the
+    Camera-space depth, on a sphere seen in perspective."""
+    scene = empty_scene(*SIZE, engine=engine)
+    mat = node_material("View coordinates")
+    nodes, links = mat.node_tree.nodes, mat.node_tree.links
+    bsdf = nodes["Principled BSDF"]
+    coords = nodes.new("ShaderNodeTexCoord")
+    image = nodes.new("ShaderNodeTexImage")
+    image.image = _image("At the window", 43)
+    links.new(coords.outputs["Window"], image.inputs["Vector"])
+    links.new(image.outputs["Color"], bsdf.inputs["Base Color"])
+    absolute = nodes.new("ShaderNodeVectorMath")
+    absolute.operation = "ABSOLUTE"
+    links.new(coords.outputs["Reflection"], absolute.inputs[0])
+    links.new(absolute.outputs[0], bsdf.inputs["Emission Color"])
+    bsdf.inputs["Emission Strength"].default_value = 0.3
+    split, depth = nodes.new("ShaderNodeSeparateXYZ"), nodes.new("ShaderNodeMapRange")
+    depth.inputs["From Min"].default_value, depth.inputs["From Max"].default_value = 3.5, 5.0
+    links.new(coords.outputs["Camera"], split.inputs[0])
+    links.new(split.outputs["Z"], depth.inputs["Value"])
+    links.new(depth.outputs["Result"], bsdf.inputs["Roughness"])
+    add_sphere(radius=0.9, segments=64, rings=32, smooth=True, material=mat)
+    add_light("POINT", energy=60.0, location=(0.8, -1.0, 2.0), shadow_soft_size=0.0)
+    camera = add_camera(location=(0.3, -0.4, 4.5), ortho_scale=2.0)
+    camera.data.type = "PERSP"
+    camera.data.lens = 60.0
+    return scene
+
+
+@pytest.mark.slow
+def test_camera_window_and_reflection_coordinates_match_cycles(tmp_path):
+    """(Before, each was read as its unlinked value with a warning: 78 % mean.)"""
+    _compare(tmp_path, _view_coordinates_scene, "camera, window, reflection", 0.005, 0.03)
+
+
 def _bump_after_normal_map_material():
     """The Bump above with a tangent-space Normal Map (a random 8-bit image) on its Normal."""
     mat = _bump_material()

@@ -42,6 +42,9 @@ TEX_COORDS = {
     "OBJECT": "v_object_position",
     "NORMAL": "safe_normalize(transpose(mat3(model_matrix)) * graph_N)",
     "GENERATED": "v_generated",  # a vertex input, from the mesh's texture space
+    # Cycles' camera space looks along +z (Blender's view space along -z).
+    "CAMERA": "(vec3(1.0, 1.0, -1.0) * (frame_block.view_matrix * vec4(v_world_position, 1.0)).xyz)",
+    "REFLECTION": "reflect(-graph_V, graph_N)",  # Cycles: 2 (N.I) N - I, world space
 }
 
 
@@ -192,6 +195,13 @@ class _Writer:
         if isinstance(expr, TexCoord):
             if expr.uv_map > 0:
                 return self.let("vec3", f"vec3(v_uv_{expr.uv_map}, 0.0)")
+            if expr.output == "WINDOW":
+                # Cycles' camera_world_to_ndc: 0 to 1 over the frame from the bottom left, at
+                # this sample's (jittered) projection.
+                clip = self.let(
+                    "vec4", "frame_block.view_projection_matrix * vec4(v_world_position, 1.0)"
+                )
+                return self.let("vec3", f"vec3({clip}.xy / {clip}.w * 0.5 + 0.5, 0.0)")
             return self.let("vec3", TEX_COORDS[expr.output])
         if isinstance(expr, VertexColor):
             return self.let("vec3", "v_color.aaa" if expr.alpha else "v_color.rgb")
