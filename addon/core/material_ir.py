@@ -239,6 +239,22 @@ class VectorMath:
     scale: object  # scalar, for SCALE
 
 
+MAPPING_TYPES = ("POINT", "TEXTURE", "VECTOR", "NORMAL")
+
+
+@dataclass(frozen=True)
+class Mapping:
+    """The Mapping node of any vector, its Location, Rotation (XYZ Euler, radians) and Scale
+    vector expressions (Cycles' svm_mapping). A constant Mapping (Point) of the UV in front of
+    an Image Texture is folded into ImageSample.uv_rows instead."""
+
+    kind: str  # MAPPING_TYPES
+    vector: object
+    location: object
+    rotation: object
+    scale: object
+
+
 @dataclass(frozen=True)
 class VectorAverage:
     """A vector read by a float socket: (x + y + z) / 3, Cycles' CONVERT_VF."""
@@ -324,10 +340,9 @@ def children(expr) -> list:
 
 
 def images(expr) -> list:
-    """The ImageSample nodes of `expr`, depth first."""
-    if isinstance(expr, ImageSample):
-        return [expr]
-    return [image for child in children(expr) for image in images(child)]
+    """The ImageSample nodes of `expr`, depth first (an image's vector may read others)."""
+    own = [expr] if isinstance(expr, ImageSample) else []
+    return own + [image for child in children(expr) for image in images(child)]
 
 
 def uses_geometry(expr) -> bool:

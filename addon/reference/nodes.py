@@ -265,3 +265,35 @@ def node_vector_math(op, a, b, scale=1.0) -> np.ndarray:
         "DISTANCE": lambda: np.linalg.norm(a - b, axis=-1),
     }
     return simple[op]()
+
+
+def euler_to_matrix(e) -> np.ndarray:
+    """Twin of euler_to_matrix: XYZ Euler (Blender's), R = Rz Ry Rx, (..., 3, 3)."""
+    e = np.asarray(e, np.float64)
+    cx, cy, cz = (np.cos(e[..., k]) for k in range(3))
+    sx, sy, sz = (np.sin(e[..., k]) for k in range(3))
+    rows = [
+        [cy * cz, sy * sx * cz - cx * sz, sy * cx * cz + sx * sz],
+        [cy * sz, sy * sx * sz + cx * cz, sy * cx * sz - sx * cz],
+        [-sy, cy * sx, cy * cx],
+    ]
+    return np.stack([np.stack(r, -1) for r in rows], -2)
+
+
+def node_mapping(kind, v, location, rotation, scale) -> np.ndarray:
+    """Twin of node_mapping (Cycles' svm_mapping), kind in material_ir.MAPPING_TYPES."""
+    v, location, scale = (np.asarray(a, np.float64) for a in (v, location, scale))
+    R = euler_to_matrix(rotation)
+
+    def safe_div(a, b):
+        return np.where(b != 0.0, a / np.where(b != 0.0, b, 1.0), 0.0)
+
+    if kind == "POINT":
+        return np.einsum("...ij,...j->...i", R, v * scale) + location
+    if kind == "TEXTURE":
+        return safe_div(np.einsum("...ji,...j->...i", R, v - location), scale)
+    if kind == "VECTOR":
+        return np.einsum("...ij,...j->...i", R, v * scale)
+    from .guards import safe_normalize
+
+    return safe_normalize(np.einsum("...ij,...j->...i", R, safe_div(v, scale)))

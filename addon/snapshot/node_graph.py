@@ -8,6 +8,7 @@ from ..core.material_ir import (
     BLENDS,
     EXTENSIONS,
     INTERPOLATIONS,
+    MAPPING_TYPES,
     MATH_OPS,
     VECTOR_MATH_OPS,
     VECTOR_MATH_VALUE_OPS,
@@ -25,6 +26,7 @@ from ..core.material_ir import (
     Invert,
     LayerWeight,
     Luminance,
+    Mapping,
     MapRange,
     MathOp,
     Mix,
@@ -130,6 +132,11 @@ class GraphReader:
                 return TexCoord(output.name.upper())
         if node.type == "UVMAP":
             return self._uv_map(node)
+        if node.type == "MAPPING" and node.vector_type in MAPPING_TYPES:
+            # By identifier: Vector and Normal types hide "Location" from name lookup.
+            by_id = {s.identifier: s for s in node.inputs}
+            parts = ("Vector", "Location", "Rotation", "Scale")
+            return Mapping(node.vector_type, *(self.color(by_id[k], groups) for k in parts))
         if node.type == "VECT_MATH" and node.operation in VECTOR_MATH_OPS:
             if node.operation not in VECTOR_MATH_VALUE_OPS:
                 return self._vector_math(node, groups)
@@ -306,10 +313,7 @@ class GraphReader:
                     location, rotation, scale = (tuple(s.default_value) for s in settings)
                     m = Matrix.LocRotScale(location, Euler(rotation, "XYZ"), scale)
                     return tuple(tuple(m[row]) for row in range(2)), None
-        if source.type != "MAPPING":
-            return None, self.color(vector, inner_groups)
-        self._unsupported.add(f"{source.bl_label or source.type} → Image Texture Vector")
-        return None, None
+        return None, self.color(vector, inner_groups)  # any other vector (a general Mapping)
 
     def _is_uv(self, socket, groups):
         found = self._source(socket, groups)

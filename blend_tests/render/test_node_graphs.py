@@ -911,6 +911,47 @@ def test_camera_window_and_reflection_coordinates_match_cycles(tmp_path):
     _compare(tmp_path, _view_coordinates_scene, "camera, window, reflection", 0.005, 0.03)
 
 
+def _general_mapping_scene(engine):
+    """Mapping nodes Lucent could not fold into the UV: a Texture-type Mapping of the Object
+    coordinate whose Location is linked (an image's colour) into an Image Texture, and a
+    Normal-type Mapping of the Normal coordinate, rotated and scaled, into Emission."""
+    scene = empty_scene(*SIZE, engine=engine)
+    mat = node_material("General mapping")
+    nodes, links = mat.node_tree.nodes, mat.node_tree.links
+    bsdf = nodes["Principled BSDF"]
+    coords = nodes.new("ShaderNodeTexCoord")
+    offset = nodes.new("ShaderNodeTexImage")
+    offset.image = _image("Offsets", 45, "Non-Color")
+    textured = nodes.new("ShaderNodeMapping")
+    textured.vector_type = "TEXTURE"
+    textured.inputs["Rotation"].default_value = (0.2, -0.3, 0.9)
+    textured.inputs["Scale"].default_value = (1.5, 0.7, 1.0)
+    links.new(coords.outputs["Object"], textured.inputs["Vector"])
+    links.new(offset.outputs["Color"], textured.inputs["Location"])
+    image = nodes.new("ShaderNodeTexImage")
+    image.image = _image("Mapped", 47)
+    links.new(textured.outputs["Vector"], image.inputs["Vector"])
+    links.new(image.outputs["Color"], bsdf.inputs["Base Color"])
+    turned = nodes.new("ShaderNodeMapping")
+    turned.vector_type = "NORMAL"
+    turned.inputs["Rotation"].default_value = (0.5, 0.1, -0.4)
+    turned.inputs["Scale"].default_value = (1.0, 2.0, 0.5)
+    absolute = nodes.new("ShaderNodeVectorMath")
+    absolute.operation = "ABSOLUTE"
+    links.new(coords.outputs["Normal"], turned.inputs["Vector"])
+    links.new(turned.outputs["Vector"], absolute.inputs[0])
+    links.new(absolute.outputs[0], bsdf.inputs["Emission Color"])
+    bsdf.inputs["Emission Strength"].default_value = 0.3
+    add_sphere(radius=0.9, segments=64, rings=32, smooth=True, material=mat)
+    return _point_light_from_above(scene, (0.8, -1.0, 2.0), 60.0)
+
+
+@pytest.mark.slow
+def test_general_mapping_matches_cycles(tmp_path):
+    """(Before, such a Mapping was not evaluated: 70 % mean.)"""
+    _compare(tmp_path, _general_mapping_scene, "general mapping", 0.005, 0.03)
+
+
 def _bump_after_normal_map_material():
     """The Bump above with a tangent-space Normal Map (a random 8-bit image) on its Normal."""
     mat = _bump_material()

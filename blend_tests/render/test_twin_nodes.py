@@ -139,3 +139,30 @@ def test_vector_math_matches_its_twin():
         twin = node_vector_math(op, a64[:, :3], b64[:, :3], t64)
         got = out[op][:, 0] if op in VECTOR_MATH_VALUE_OPS else out[op][:, :3]
         assert_matches(f"vector math {op}", got, twin)
+
+
+def test_mapping_matches_its_twin():
+    """Every Mapping type on 10^4 random vectors, locations, rotations (beyond +-pi) and
+    scales (zeros included, for the safe division)."""
+    from lucent.core.material_ir import MAPPING_TYPES
+    from lucent.reference.nodes import euler_to_matrix, node_mapping
+
+    rng = np.random.default_rng(35)
+    n = 10000
+    v, loc = rng.uniform(-2.0, 2.0, (n, 3)), rng.uniform(-2.0, 2.0, (n, 3))
+    rot, scale = rng.uniform(-4.0, 4.0, (n, 3)), rng.uniform(-2.0, 2.0, (n, 3))
+    scale[:100, rng.integers(0, 3, 100)] = 0.0
+    x = {k: f32(a) for k, a in dict(v=v, loc=loc, rot=rot, scale=scale).items()}
+    bodies = {
+        kind: f"result = vec4(node_mapping({k}, v.xyz, loc.xyz, rot.xyz, scale.xyz), 0.0);"
+        for k, kind in enumerate(MAPPING_TYPES)
+    }
+    out = run_on_gpu(lambda: {k: probe(("guards.glsl", *LIB), b, x) for k, b in bodies.items()})
+    v, loc, rot, scale = (x[k].astype(np.float64)[:, :3] for k in ("v", "loc", "rot", "scale"))
+    for kind in MAPPING_TYPES:
+        assert_matches(f"mapping {kind}", out[kind][:, :3], node_mapping(kind, v, loc, rot, scale))
+    # Blender's Euler convention: the matrix of mathutils' Euler((a, b, c), "XYZ").
+    rx = np.array([[1, 0, 0], [0, np.cos(0.3), -np.sin(0.3)], [0, np.sin(0.3), np.cos(0.3)]])
+    ry = np.array([[np.cos(0.5), 0, np.sin(0.5)], [0, 1, 0], [-np.sin(0.5), 0, np.cos(0.5)]])
+    rz = np.array([[np.cos(0.7), -np.sin(0.7), 0], [np.sin(0.7), np.cos(0.7), 0], [0, 0, 1]])
+    np.testing.assert_allclose(euler_to_matrix(np.array([0.3, 0.5, 0.7])), rz @ ry @ rx)

@@ -305,3 +305,37 @@ float node_vector_math_value(int op, vec3 a, vec3 b)
   }
   return distance(a, b);
 }
+
+/* Cycles' euler_to_transform: XYZ Euler angles (Blender's), R = Rz Ry Rx. */
+mat3 euler_to_matrix(vec3 e)
+{
+  float cx = cos(e.x), cy = cos(e.y), cz = cos(e.z);
+  float sx = sin(e.x), sy = sin(e.y), sz = sin(e.z);
+  /* Columns. */
+  return mat3(vec3(cy * cz, cy * sz, -sy),
+              vec3(sy * sx * cz - cx * sz, sy * sx * sz + cx * cz, cy * sx),
+              vec3(sy * cx * cz + sx * sz, sy * cx * sz - sx * cz, cy * cx));
+}
+
+/* Cycles' svm_mapping: 0 POINT, 1 TEXTURE, 2 VECTOR, 3 NORMAL (material_ir.MAPPING_TYPES);
+ * Cycles' safe_divide (0 where the scale is 0) and safe_normalize. */
+vec3 node_mapping(int kind, vec3 v, vec3 location, vec3 rotation, vec3 scale)
+{
+  mat3 R = euler_to_matrix(rotation);
+  if (kind == 0) {
+    return R * (v * scale) + location;
+  }
+  if (kind == 1) {
+    vec3 w = transpose(R) * (v - location);
+    return vec3(scale.x != 0.0 ? w.x / scale.x : 0.0,
+                scale.y != 0.0 ? w.y / scale.y : 0.0,
+                scale.z != 0.0 ? w.z / scale.z : 0.0);
+  }
+  if (kind == 2) {
+    return R * (v * scale);
+  }
+  vec3 d = vec3(scale.x != 0.0 ? v.x / scale.x : 0.0,
+                scale.y != 0.0 ? v.y / scale.y : 0.0,
+                scale.z != 0.0 ? v.z / scale.z : 0.0);
+  return safe_normalize(R * d);
+}

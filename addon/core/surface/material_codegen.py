@@ -7,6 +7,7 @@ from dataclasses import replace
 from ..material_ir import (
     BLENDS,
     EXTENSIONS,
+    MAPPING_TYPES,
     MATH_OPS,
     VECTOR_MATH_OPS,
     VECTOR_MATH_VALUE_OPS,
@@ -24,6 +25,7 @@ from ..material_ir import (
     Invert,
     LayerWeight,
     Luminance,
+    Mapping,
     MapRange,
     MathOp,
     Mix,
@@ -205,6 +207,12 @@ class _Writer:
             return self.let("vec3", TEX_COORDS[expr.output])
         if isinstance(expr, VertexColor):
             return self.let("vec3", "v_color.aaa" if expr.alpha else "v_color.rgb")
+        if isinstance(expr, Mapping):
+            args = ", ".join(
+                self.color(x) for x in (expr.vector, expr.location, expr.rotation, expr.scale)
+            )
+            kind = MAPPING_TYPES.index(expr.kind)
+            return self.let("vec3", f"node_mapping({kind}, {args})")
         if isinstance(expr, VectorMath) and expr.op not in VECTOR_MATH_VALUE_OPS:
             a, b, scale = self.color(expr.a), self.color(expr.b), self.scalar(expr.scale)
             op = VECTOR_MATH_OPS.index(expr.op)
