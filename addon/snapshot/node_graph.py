@@ -152,7 +152,7 @@ class GraphReader:
             return Gamma(
                 self.color(node.inputs["Color"], groups), self.scalar(node.inputs["Gamma"], groups)
             )
-        if node.type == "CURVE_RGB":
+        if node.type in ("CURVE_RGB", "CURVE_VEC"):
             return self._curves(node, groups)
         if node.type == "HUE_SAT":
             return HueSatVal(
@@ -349,16 +349,19 @@ class GraphReader:
 
     def _curves(self, node, groups):
         """Cycles' curvemapping_color_to_array: 256 samples over the x range of all four
-        curves, each channel's curve applied to the combined curve's value."""
+        curves, each channel's curve applied to the combined curve's value; for Vector Curves
+        (curvemapping_to_array) the X, Y, Z curves alone, the same lookup (svm_node_curves)."""
         mapping = node.mapping
         min_x, max_x = _curves_range(mapping)
         curves = mapping.curves
+        vector = node.type == "CURVE_VEC"
         table = []
         for i in range(256):
-            combined = mapping.evaluate(curves[3], min_x + i / 255.0 * (max_x - min_x))
-            table.append(tuple(mapping.evaluate(curves[k], combined) for k in range(3)))
+            x = min_x + i / 255.0 * (max_x - min_x)
+            inner = x if vector else mapping.evaluate(curves[3], x)
+            table.append(tuple(mapping.evaluate(curves[k], inner) for k in range(3)))
         return RGBCurves(
-            self.color(node.inputs["Color"], groups),
+            self.color(node.inputs["Vector" if vector else "Color"], groups),
             self.scalar(node.inputs["Fac"], groups),
             tuple(table),
             float(min_x),

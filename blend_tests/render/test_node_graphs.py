@@ -325,7 +325,45 @@ def _float_curve_material(extend):
     return mat
 
 
-CURVE_MATERIALS = {"rgb curves": _curves_material, "float curve": _float_curve_material}
+def _vector_curves_material(extend):
+    """An image's colour mapped to [-1, 1] (Vector Math Scale and Add) through Vector Curves
+    (X lifted, Y an S, Z lowered; ends inside the range, so `extend` decides), factor 0.8,
+    then back to [0, 1] into Base Color."""
+    mat = node_material(f"Vector curves {extend}")
+    nodes, links = mat.node_tree.nodes, mat.node_tree.links
+
+    def affine(socket, scale, offset):
+        scaled, shifted = nodes.new("ShaderNodeVectorMath"), nodes.new("ShaderNodeVectorMath")
+        scaled.operation, shifted.operation = "SCALE", "ADD"
+        scaled.inputs["Scale"].default_value = scale
+        shifted.inputs[1].default_value = (offset, offset, offset)
+        links.new(socket, scaled.inputs[0])
+        links.new(scaled.outputs[0], shifted.inputs[0])
+        return shifted.outputs[0]
+
+    image = nodes.new("ShaderNodeTexImage")
+    image.image = _image("Vector curved", 11)
+    curves = nodes.new("ShaderNodeVectorCurve")
+    mapping = curves.mapping
+    mapping.extend = extend
+    for k, curve in enumerate(mapping.curves):
+        curve.points[0].location = (-0.6, -0.8 + 0.2 * k)
+        curve.points[1].location = (0.7, 0.9 - 0.3 * k)
+    mapping.curves[0].points.new(0.0, 0.4)
+    mapping.curves[1].points.new(-0.2, -0.5)
+    mapping.curves[1].points.new(0.3, 0.6)
+    mapping.update()
+    curves.inputs["Fac"].default_value = 0.8
+    links.new(affine(image.outputs["Color"], 2.0, -1.0), curves.inputs["Vector"])
+    links.new(affine(curves.outputs[0], 0.5, 0.5), nodes["Principled BSDF"].inputs["Base Color"])
+    return mat
+
+
+CURVE_MATERIALS = {
+    "rgb curves": _curves_material,
+    "float curve": _float_curve_material,
+    "vector curves": _vector_curves_material,
+}
 
 
 @pytest.mark.slow

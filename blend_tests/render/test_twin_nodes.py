@@ -21,7 +21,7 @@ from lucent.reference.nodes import (
     rgb_to_gray,
 )
 
-LIB = ("nodes.glsl",)
+LIB = ("guards.glsl", "nodes.glsl")
 
 
 def test_colour_nodes_match_their_twin():
@@ -157,7 +157,7 @@ def test_mapping_matches_its_twin():
         kind: f"result = vec4(node_mapping({k}, v.xyz, loc.xyz, rot.xyz, scale.xyz), 0.0);"
         for k, kind in enumerate(MAPPING_TYPES)
     }
-    out = run_on_gpu(lambda: {k: probe(("guards.glsl", *LIB), b, x) for k, b in bodies.items()})
+    out = run_on_gpu(lambda: {k: probe(LIB, b, x) for k, b in bodies.items()})
     v, loc, rot, scale = (x[k].astype(np.float64)[:, :3] for k in ("v", "loc", "rot", "scale"))
     for kind in MAPPING_TYPES:
         assert_matches(f"mapping {kind}", out[kind][:, :3], node_mapping(kind, v, loc, rot, scale))

@@ -1,5 +1,6 @@
 /* Blender's colour nodes as Cycles evaluates them (kernel/svm/color_util.h, svm_mix.h,
- * svm_invert.h, svm_gamma.h). Float64 twin: addon/reference/nodes.py. */
+ * svm_invert.h, svm_gamma.h, svm_mapping.h, ...). Float64 twin: addon/reference/nodes.py.
+ * Needs guards.glsl (safe_normalize).  */
 
 vec3 node_mix_blend(int blend, float t, vec3 a, vec3 b)
 {
