@@ -56,9 +56,12 @@ def _veil(method, overlap=True, mix_shader=False):
     return mat
 
 
-def _build(engine, method, shadow=False):
+def _build(engine, method, shadow=False, planar=False):
     scene = empty_scene(*SIZE, engine=engine)
-    add_plane(size=3.0, material=diffuse_material("Ground", (0.1, 0.5, 0.9)))
+    ground = add_plane(size=3.0, material=diffuse_material("Ground", (0.1, 0.5, 0.9)))
+    if planar:  # Lucent's planar shadows onto the ground (thesis 7.2.1)
+        scene.lucent.shadow_method = "PLANAR"
+        ground.lucent.shadow_receiver = True
     veil = _veil(method.removesuffix(" MIX"), mix_shader=method.endswith(" MIX"))
     add_plane(size=1.6, location=(0.0, 0.0, 0.5), material=veil)
     sun = add_light("SUN", energy=2.0, rotation=(0.4, 0.2, 0.0), angle=0.0)
@@ -67,10 +70,10 @@ def _build(engine, method, shadow=False):
     return scene
 
 
-def _render(tmp_path, method, shadow=False):
+def _render(tmp_path, method, shadow=False, planar=False):
     cycles = setup_cycles(_build("CYCLES", method, shadow), CYCLES_SAMPLES)
     reference = render_passes(cycles, tmp_path, "cycles")["Combined"][..., :3]
-    scene = _build("LUCENT", method, shadow)
+    scene = _build("LUCENT", method, shadow, planar)
     scene.lucent.aa_samples = LUCENT_SAMPLES
     scene.render.filter_size = 0.01  # pixel centres, as Cycles' 0.01 px Gaussian above
     scene.view_layers[0].use_pass_z = True
@@ -107,18 +110,26 @@ def test_alpha_composites_as_in_cycles(tmp_path, method):
 
 
 @pytest.mark.slow
-def test_transparent_shadows_match_cycles(tmp_path):
+@pytest.mark.parametrize("planar", [False, True])
+def test_transparent_shadows_match_cycles(tmp_path, planar):
     """The veil's shadow on the ground lets 1 - alpha of the sun through, as in Cycles: the
-    shadow map holds a dithered fraction alpha of the veil's texels, which PCF averages. The
-    rest is the shadow map's edge against Cycles' exact one (opaque shadows: 28.8 %)."""
-    reference, passes = _render(tmp_path, "DITHERED", shadow=True)
+    shadow map holds a dithered fraction alpha of the veil's texels, which PCF averages (the
+    rest is the map's edge against Cycles' exact one; opaque shadows: 28.8 %); a planar
+    shadow keeps a hashed fraction alpha of the flattened veil per AA sample (opaque, as
+    before: 30 % mean, 30 % bias)."""
+    reference, passes = _render(tmp_path, "DITHERED", shadow=True, planar=planar)
     lucent = passes["Combined"][..., :3]
     inside = np.zeros(SIZE[::-1], bool)
     inside[2:-2, 2:-2] = True
     err = np.abs(lucent[inside] - reference[inside]) / reference[inside].mean()
     bias = abs(lucent[inside].mean() - reference[inside].mean()) / reference[inside].mean()
-    print(f"transparent shadow vs Cycles: mean {100 * err.mean():.3f} %, bias {100 * bias:.3f} %")
-    assert err.mean() < 0.05 and bias < 0.01
+    label = "planar" if planar else "map"
+    print(
+        f"transparent {label} shadow vs Cycles: mean {100 * err.mean():.3f} %, bias {100 * bias:.3f} %"
+    )
+    # Measured: map 4.5 % mean, 0.06 % bias; planar 9.3 %, 0.16 % (its hard edge and two
+    # hashed layers, the veil and its shadow, each stratified over the 32 samples).
+    assert err.mean() < (0.12 if planar else 0.05) and bias < 0.01
 
 
 def test_backface_culling_hides_the_back_of_a_surface(scene, tmp_path):

@@ -11,5 +11,8 @@ void main()
   float p_dot_l = dot(plane, light);
   vec4 flattened = p_dot_l * world - light * dot(plane, world);
   v_side = dot(plane, world) / p_dot_l;
+#ifdef LUCENT_CASTER_ALPHA
+  v_uv = uv;
+#endif
   gl_Position = planar_pass.view_projection * flattened;
 }

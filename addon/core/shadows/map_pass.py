@@ -14,16 +14,14 @@ from ..culling import visible_mask
 from ..errors import LucentError
 from ..gpu.layer_framebuffer import layer_framebuffer
 from ..graph.gpu_passes import GpuPass
-from ..material_ir import images, uses_geometry, uses_vertex_data
 from ..shader_sources import join_sources
-from ..surface.material_codegen import fragment_function, texture_sampler
-from ..variant import GRAPH_LIBRARY
+from .caster_alpha import add_alpha_inputs, bind_caster_alpha, caster_alpha, caster_textures
 from .map_plan import SHADOW_ATLAS
 
 
 def shadow_pass_info(alpha_graph=None) -> gpu.types.GPUShaderCreateInfo:
     """The caster shader; with `alpha_graph` (a caster's Principled Alpha, material_ir), one
-    that writes the fraction alpha of its texels (shadows/shadow_alpha.glsl)."""
+    that writes the fraction alpha of its texels (caster_alpha.py)."""
     iface = gpu.types.GPUStageInterfaceInfo("lucent_shadow_iface")
     iface.smooth("VEC3", "v_shadow_world")
     info = gpu.types.GPUShaderCreateInfo()
@@ -31,39 +29,14 @@ def shadow_pass_info(alpha_graph=None) -> gpu.types.GPUShaderCreateInfo:
     info.push_constant("MAT4", "model_matrix")
     library, generated = [], ""
     if alpha_graph is not None:
-        iface.smooth("VEC2", "v_uv")
-        info.define("LUCENT_CASTER_ALPHA", "1")
-        info.define("MIP_LOD_BIAS", "0.0")  # one shadow map, no samples to average
-        info.vertex_in(1, "VEC2", "uv")
-        info.push_constant("INT", "alpha_seed")
-        for slot in range(max((i.slot for i in images(alpha_graph)), default=-1) + 1):
-            info.sampler(slot, "FLOAT_2D", texture_sampler(slot))
-        library = [*GRAPH_LIBRARY, "shadows/shadow_alpha.glsl"]
-        generated = fragment_function("float", "material_alpha", alpha_graph)
+        library, generated = add_alpha_inputs(info, iface, alpha_graph, "shadows/shadow_alpha.glsl")
     info.vertex_out(iface)
     info.typedef_source(SHADOW_PASS.typedef())
     info.uniform_buf(0, "ShadowPassBlock", "shadow_pass")
     info.fragment_out(0, "FLOAT", "out_distance")
     info.vertex_source(join_sources(["shadows/shadow_depth_vert.glsl"]))
-    info.fragment_source(
-        join_sources(library, generated, ["shadows/shadow_depth_frag.glsl"])
-        if alpha_graph is not None
-        else join_sources(["shadows/shadow_depth_frag.glsl"])
-    )
+    info.fragment_source(join_sources(library, generated, ["shadows/shadow_depth_frag.glsl"]))
     return info
-
-
-def caster_alpha(snapshot, instance, slot):
-    """The alpha graph slot `slot` of `instance` casts its shadow with, and the texture keys
-    its image slots name (None, (): an opaque caster)."""
-    key = instance.materials[slot] if slot < len(instance.materials) else None
-    material = snapshot.materials.get(key)
-    if material is None or material.alpha_graph is None or not material.transparent_shadow:
-        return None, ()
-    graph = material.alpha_graph
-    if uses_geometry(graph) or uses_vertex_data(graph):
-        return None, ()  # the caster shader has no normal, view or vertex data: opaque
-    return material.alpha_graph, material.texture_slots
 
 
 def layout_signature(snapshot, layout) -> tuple:
@@ -139,10 +112,7 @@ class ShadowMapPass(GpuPass):
     def _caster_shader(self, ctx, alpha, slots):
         """(shader, textures) of a caster's alpha (None: the opaque caster shader)."""
         shader = self.renderer.shaders.get(("shadow_pass", alpha), lambda: shadow_pass_info(alpha))
-        if alpha is None:
-            return shader, ()
-        textures = ctx.snapshot.textures
-        return shader, tuple(self.renderer.textures.get(textures[key]) for key in slots)
+        return shader, caster_textures(self.renderer, ctx.snapshot, slots)
 
     def _draw_layer(self, ctx, layer):
         snapshot = ctx.snapshot
@@ -174,9 +144,7 @@ class ShadowMapPass(GpuPass):
                         current = shader
                     shader.uniform_float("model_matrix", model)
                     if alpha is not None:
-                        shader.uniform_int("alpha_seed", caster)
-                        for k, texture in enumerate(textures):
-                            shader.uniform_sampler(texture_sampler(k), texture)
+                        bind_caster_alpha(shader, caster, textures)
                     batch.draw(shader)
                     ctx.draw_calls += 1
         finally:
