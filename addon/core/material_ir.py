@@ -37,6 +37,9 @@ class ImageSample:
     # Any other vector on the Vector input (Cycles' flat projection reads its x, y); None: UV.
     vector: object = None
     interpolation: str = "Linear"  # INTERPOLATIONS: Linear is trilinear with mipmaps
+    # PROJECTIONS: FLAT reads the vector's x, y; SPHERE and TUBE Cycles' map_to_sphere /
+    # map_to_tube of it (remapped from the 0..1 box to -1..1), at the full-size level.
+    projection: str = "FLAT"
     extension: str = "REPEAT"  # EXTENSIONS
 
 
@@ -240,6 +243,7 @@ class VectorMath:
 
 
 MAPPING_TYPES = ("POINT", "TEXTURE", "VECTOR", "NORMAL")
+PROJECTIONS = ("FLAT", "SPHERE", "TUBE")
 
 
 @dataclass(frozen=True)

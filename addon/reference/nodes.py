@@ -297,3 +297,26 @@ def node_mapping(kind, v, location, rotation, scale) -> np.ndarray:
     from .guards import safe_normalize
 
     return safe_normalize(np.einsum("...ij,...j->...i", R, safe_div(v, scale)))
+
+
+def node_map_to_sphere(co) -> np.ndarray:
+    """Twin of node_map_to_sphere (Cycles' texco_remap_square and map_to_sphere)."""
+    co = (np.asarray(co, np.float64) - 0.5) * 2.0
+    length = np.linalg.norm(co, axis=-1)
+    on_axis = (co[..., 0] == 0.0) & (co[..., 1] == 0.0)
+    u = np.where(on_axis, 0.0, 0.5 - np.arctan2(co[..., 0], co[..., 1]) / (2.0 * np.pi))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        v = 1.0 - np.arccos(np.clip(co[..., 2] / length, -1.0, 1.0)) / np.pi
+    zero = length <= 0.0
+    return np.stack([np.where(zero, 0.0, u), np.where(zero, 0.0, v)], -1)
+
+
+def node_map_to_tube(co) -> np.ndarray:
+    """Twin of node_map_to_tube (Cycles' texco_remap_square and map_to_tube)."""
+    co = (np.asarray(co, np.float64) - 0.5) * 2.0
+    length = np.hypot(co[..., 0], co[..., 1])
+    safe = np.where(length > 0.0, length, 1.0)
+    u = (1.0 - np.arctan2(co[..., 0] / safe, co[..., 1] / safe) / np.pi) * 0.5
+    v = (co[..., 2] + 1.0) * 0.5
+    zero = length <= 0.0
+    return np.stack([np.where(zero, 0.0, u), np.where(zero, 0.0, v)], -1)

@@ -10,6 +10,7 @@ from ..core.material_ir import (
     INTERPOLATIONS,
     MAPPING_TYPES,
     MATH_OPS,
+    PROJECTIONS,
     VECTOR_MATH_OPS,
     VECTOR_MATH_VALUE_OPS,
     BrightContrast,
@@ -274,8 +275,12 @@ class GraphReader:
             self._unsupported.add(f"{node.interpolation} / {extension} (Linear, Repeat used)")
         interpolation = interpolation if interpolation in INTERPOLATIONS else "Linear"
         extension = extension if extension in EXTENSIONS else "REPEAT"
-        if node.projection != "FLAT":
+        projection = node.projection if node.projection in PROJECTIONS else "FLAT"
+        if node.projection != projection:
             self._unsupported.add(f"Image Texture projection {node.projection} (Flat used)")
+        if projection != "FLAT" and vector is None:
+            # Sphere and Tube map a vector: the UV (rows folded in) where none is linked.
+            vector, rows = TexCoord("UV"), None
         return ImageSample(
             index,
             texture.srgb,
@@ -285,6 +290,7 @@ class GraphReader:
             vector=vector,
             interpolation=interpolation,
             extension=extension,
+            projection=projection,
         )
 
     def _uv_rows(self, node, groups):

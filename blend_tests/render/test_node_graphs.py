@@ -990,6 +990,34 @@ def test_general_mapping_matches_cycles(tmp_path):
     _compare(tmp_path, _general_mapping_scene, "general mapping", 0.005, 0.03)
 
 
+def _projected_scene(engine):
+    """An image projected by the Image Texture's Sphere projection from the Generated
+    coordinate into Base Color, another by its Tube projection from the Object coordinate
+    into Emission, on a rotated sphere."""
+    scene = empty_scene(*SIZE, engine=engine)
+    mat = node_material("Projected")
+    nodes, links = mat.node_tree.nodes, mat.node_tree.links
+    bsdf = nodes["Principled BSDF"]
+    coords = nodes.new("ShaderNodeTexCoord")
+    sphere, tube = nodes.new("ShaderNodeTexImage"), nodes.new("ShaderNodeTexImage")
+    sphere.image, tube.image = _image("Sphere projected", 49), _image("Tube projected", 51)
+    sphere.projection, tube.projection = "SPHERE", "TUBE"
+    links.new(coords.outputs["Generated"], sphere.inputs["Vector"])
+    links.new(coords.outputs["Object"], tube.inputs["Vector"])
+    links.new(sphere.outputs["Color"], bsdf.inputs["Base Color"])
+    links.new(tube.outputs["Color"], bsdf.inputs["Emission Color"])
+    bsdf.inputs["Emission Strength"].default_value = 0.3
+    ball = add_sphere(radius=0.9, segments=64, rings=32, smooth=True, material=mat)
+    ball.rotation_euler = (0.4, 0.2, 0.6)
+    return _point_light_from_above(scene, (0.8, -1.0, 2.0), 60.0)
+
+
+@pytest.mark.slow
+def test_sphere_and_tube_projections_match_cycles(tmp_path):
+    """(Flat, as before: 48 % mean.)"""
+    _compare(tmp_path, _projected_scene, "sphere and tube projections", 0.005, 0.05)
+
+
 def _bump_after_normal_map_material():
     """The Bump above with a tangent-space Normal Map (a random 8-bit image) on its Normal."""
     mat = _bump_material()

@@ -166,3 +166,28 @@ def test_mapping_matches_its_twin():
     ry = np.array([[np.cos(0.5), 0, np.sin(0.5)], [0, 1, 0], [-np.sin(0.5), 0, np.cos(0.5)]])
     rz = np.array([[np.cos(0.7), -np.sin(0.7), 0], [np.sin(0.7), np.cos(0.7), 0], [0, 0, 1]])
     np.testing.assert_allclose(euler_to_matrix(np.array([0.3, 0.5, 0.7])), rz @ ry @ rx)
+
+
+def test_sphere_and_tube_projections_match_their_twin():
+    """The Image Texture's Sphere and Tube projections on random vectors, the axis and the
+    centre (where Cycles returns 0) included."""
+    from lucent.reference.nodes import node_map_to_sphere, node_map_to_tube
+
+    rng = np.random.default_rng(39)
+    co = rng.uniform(-1.0, 2.0, (10000, 3))
+    co[:50] = 0.5  # the centre
+    co[50:100, :2] = 0.5  # on the axis
+    x = {"co": f32(co)}
+    bodies = {
+        "sphere": "result = vec4(node_map_to_sphere(co.xyz), 0.0, 0.0);",
+        "tube": "result = vec4(node_map_to_tube(co.xyz), 0.0, 0.0);",
+    }
+    out = run_on_gpu(lambda: {k: probe(LIB, b, x) for k, b in bodies.items()})
+    co = x["co"].astype(np.float64)[:, :3]
+    regular = np.arange(len(co)) >= 100
+    # Off the seam (where atan2 jumps by a whole turn, float32 may land on either side).
+    seam = np.abs(np.arctan2((co[:, 0] - 0.5), (co[:, 1] - 0.5))) > np.pi - 1e-4
+    for name, twin in (("sphere", node_map_to_sphere(co)), ("tube", node_map_to_tube(co))):
+        ok = regular & ~seam
+        assert_matches(f"map to {name}", out[name][ok, :2], twin[ok])
+        assert np.isfinite(out[name]).all()

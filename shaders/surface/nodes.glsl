@@ -340,3 +340,27 @@ vec3 node_mapping(int kind, vec3 v, vec3 location, vec3 rotation, vec3 scale)
                 scale.z != 0.0 ? v.z / scale.z : 0.0);
   return safe_normalize(R * d);
 }
+
+/* The Image Texture's Sphere and Tube projections (Cycles' texco_remap_square, then
+ * map_to_sphere / map_to_tube): the vector moved from the 0..1 box to -1..1, its longitude
+ * and latitude (Sphere) or longitude and height (Tube). */
+vec2 node_map_to_sphere(vec3 co)
+{
+  co = (co - 0.5) * 2.0;
+  float len = length(co);
+  if (len <= 0.0) {
+    return vec2(0.0);
+  }
+  float u = (co.x == 0.0 && co.y == 0.0) ? 0.0 : 0.5 - atan(co.x, co.y) / (2.0 * LUCENT_PI);
+  return vec2(u, 1.0 - acos(clamp(co.z / len, -1.0, 1.0)) / LUCENT_PI);
+}
+
+vec2 node_map_to_tube(vec3 co)
+{
+  co = (co - 0.5) * 2.0;
+  float len = sqrt(co.x * co.x + co.y * co.y);
+  if (len <= 0.0) {
+    return vec2(0.0);
+  }
+  return vec2((1.0 - atan(co.x / len, co.y / len) / LUCENT_PI) * 0.5, (co.z + 1.0) * 0.5);
+}

@@ -149,17 +149,24 @@ class _Writer:
         """Cycles' svm_image_texture: filtered (trilinear where minified: Cycles' many samples
         a pixel average the texels it covers), unassociated, then sRGB-decoded."""
         uv = "v_uv"
-        if expr.vector is not None:  # Cycles' flat projection: the vector's x and y
+        if expr.vector is not None and expr.projection == "FLAT":  # the vector's x and y
             uv = self.let("vec2", f"{self.color(expr.vector)}.xy")
         elif expr.uv_rows is not None:
             rows = [f"vec4({', '.join(_float(v) for v in row)})" for row in expr.uv_rows]
             point = "vec4(v_uv, 0.0, 1.0)"
             uv = self.let("vec2", f"vec2(dot({rows[0]}, {point}), dot({rows[1]}, {point}))")
+        if expr.projection != "FLAT":
+            # The seam of the angle would take the coarsest level: the full-size one, as Cycles
+            # (which has no mipmaps) and EEVEE (which turns them off here) read it.
+            function = "node_map_to_sphere" if expr.projection == "SPHERE" else "node_map_to_tube"
+            uv = self.let("vec2", f"{function}({self.color(expr.vector)})")
         sampler, extension = texture_sampler(expr.slot), EXTENSIONS.index(expr.extension)
         if expr.interpolation == "Closest":
             texel = f"texture_atlas_closest({sampler}, {uv}, {extension})"
         elif expr.interpolation == "Cubic":
             texel = f"texture_atlas_cubic({sampler}, {uv}, {extension})"
+        elif expr.projection != "FLAT":
+            texel = f"texture_lod_linear({sampler}, {uv}, 0.0, {extension})"
         else:
             texel = f"texture_mip_linear({sampler}, {uv}, MIP_LOD_BIAS, {extension})"
         if expr.unassociate:
