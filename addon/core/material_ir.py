@@ -38,8 +38,10 @@ class ImageSample:
     vector: object = None
     interpolation: str = "Linear"  # INTERPOLATIONS: Linear is trilinear with mipmaps
     # PROJECTIONS: FLAT reads the vector's x, y; SPHERE and TUBE Cycles' map_to_sphere /
-    # map_to_tube of it (remapped from the 0..1 box to -1..1), at the full-size level.
+    # map_to_tube of it (remapped from the 0..1 box to -1..1), at the full-size level; BOX
+    # three planar lookups weighed by the object-space normal (it reads the normal).
     projection: str = "FLAT"
+    box_blend: float = 0.0  # BOX: Cycles' Blend between the three planar projections
     extension: str = "REPEAT"  # EXTENSIONS
 
 
@@ -243,7 +245,7 @@ class VectorMath:
 
 
 MAPPING_TYPES = ("POINT", "TEXTURE", "VECTOR", "NORMAL")
-PROJECTIONS = ("FLAT", "SPHERE", "TUBE")
+PROJECTIONS = ("FLAT", "SPHERE", "TUBE", "BOX")
 
 
 @dataclass(frozen=True)
@@ -353,6 +355,7 @@ def uses_geometry(expr) -> bool:
     """Whether `expr` reads the normal or the view direction (Fresnel, Layer Weight, the
     Texture Coordinate's Normal)."""
     own = isinstance(expr, GEOMETRY_NODES) or expr in VIEW_TEX_COORDS
+    own = own or (isinstance(expr, ImageSample) and expr.projection == "BOX")
     return own or any(uses_geometry(c) for c in children(expr))
 
 

@@ -320,3 +320,43 @@ def node_map_to_tube(co) -> np.ndarray:
     v = (co[..., 2] + 1.0) * 0.5
     zero = length <= 0.0
     return np.stack([np.where(zero, 0.0, u), np.where(zero, 0.0, v)], -1)
+
+
+def node_box_weights(N, blend) -> np.ndarray:
+    """Twin of node_box_weights (Cycles' svm_node_tex_image_box)."""
+    N = np.abs(np.asarray(N, np.float64))
+    N = N / np.maximum(N.sum(-1, keepdims=True), 1e-30)
+    x, y, z = N[..., 0], N[..., 1], N[..., 2]
+    limit = 0.5 * (1.0 + blend)
+    w = np.zeros(N.shape)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cx = (x > limit * (x + y)) & (x > limit * (x + z))
+        cy = ~cx & (y > limit * (x + y)) & (y > limit * (y + z))
+        cz = ~cx & ~cy & (z > limit * (x + z)) & (z > limit * (y + z))
+        rest = ~(cx | cy | cz)
+        w[cx, 0], w[cy, 1], w[cz, 2] = 1.0, 1.0, 1.0
+        if blend > 0.0:
+            e1 = rest & (z < (1.0 - limit) * (y + x))
+            e2 = rest & ~e1 & (x < (1.0 - limit) * (y + z))
+            e3 = rest & ~e1 & ~e2 & (y < (1.0 - limit) * (x + z))
+            mid = rest & ~e1 & ~e2 & ~e3
+            a = np.clip((x / (x + y) - 0.5 * (1.0 - blend)) / blend, 0.0, 1.0)
+            w[e1, 0], w[e1, 1] = a[e1], 1.0 - a[e1]
+            b = np.clip((y / (y + z) - 0.5 * (1.0 - blend)) / blend, 0.0, 1.0)
+            w[e2, 1], w[e2, 2] = b[e2], 1.0 - b[e2]
+            c = np.clip((x / (x + z) - 0.5 * (1.0 - blend)) / blend, 0.0, 1.0)
+            w[e3, 0], w[e3, 2] = c[e3], 1.0 - c[e3]
+            w[mid] = ((2.0 - limit) * N[mid] + (limit - 1.0)) / (2.0 * limit - 1.0)
+        else:
+            w[rest, 0] = 1.0
+    return w
+
+
+def node_box_uv(axis, co, N) -> np.ndarray:
+    """Twin of node_box_uv."""
+    co, N = np.asarray(co, np.float64), np.asarray(N, np.float64)
+    if axis == 0:
+        return np.stack([np.where(N[..., 0] < 0.0, 1.0 - co[..., 1], co[..., 1]), co[..., 2]], -1)
+    if axis == 1:
+        return np.stack([np.where(N[..., 1] > 0.0, 1.0 - co[..., 0], co[..., 0]), co[..., 2]], -1)
+    return np.stack([np.where(N[..., 2] > 0.0, 1.0 - co[..., 1], co[..., 1]), co[..., 0]], -1)

@@ -279,7 +279,7 @@ class GraphReader:
         if node.projection != projection:
             self._unsupported.add(f"Image Texture projection {node.projection} (Flat used)")
         if projection != "FLAT" and vector is None:
-            # Sphere and Tube map a vector: the UV (rows folded in) where none is linked.
+            # Sphere, Tube and Box map a vector: the UV (rows folded in) where none is linked.
             vector, rows = TexCoord("UV"), None
         return ImageSample(
             index,
@@ -291,6 +291,7 @@ class GraphReader:
             interpolation=interpolation,
             extension=extension,
             projection=projection,
+            box_blend=float(node.projection_blend) if projection == "BOX" else 0.0,
         )
 
     def _uv_rows(self, node, groups):

@@ -1018,6 +1018,28 @@ def test_sphere_and_tube_projections_match_cycles(tmp_path):
     _compare(tmp_path, _projected_scene, "sphere and tube projections", 0.005, 0.05)
 
 
+def _box_scene(engine):
+    """An image by the Image Texture's Box projection (Blend 0.3) of the Object coordinate
+    into Base Color, on a rotated sphere (every zone of the blend shows)."""
+    scene = empty_scene(*SIZE, engine=engine)
+    mat = node_material("Boxed")
+    nodes, links = mat.node_tree.nodes, mat.node_tree.links
+    image = nodes.new("ShaderNodeTexImage")
+    image.image = _image("Box projected", 55)
+    image.projection, image.projection_blend = "BOX", 0.3
+    links.new(nodes.new("ShaderNodeTexCoord").outputs["Object"], image.inputs["Vector"])
+    links.new(image.outputs["Color"], nodes["Principled BSDF"].inputs["Base Color"])
+    ball = add_sphere(radius=0.9, segments=64, rings=32, smooth=True, material=mat)
+    ball.rotation_euler = (0.4, 0.2, 0.6)
+    return _point_light_from_above(scene, (0.8, -1.0, 2.0), 60.0)
+
+
+@pytest.mark.slow
+def test_box_projection_matches_cycles(tmp_path):
+    """(Flat, as before: 59 % mean.)"""
+    _compare(tmp_path, _box_scene, "box projection", 0.005, 0.05)
+
+
 def _bump_after_normal_map_material():
     """The Bump above with a tangent-space Normal Map (a random 8-bit image) on its Normal."""
     mat = _bump_material()

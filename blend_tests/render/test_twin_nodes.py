@@ -191,3 +191,34 @@ def test_sphere_and_tube_projections_match_their_twin():
         ok = regular & ~seam
         assert_matches(f"map to {name}", out[name][ok, :2], twin[ok])
         assert np.isfinite(out[name]).all()
+
+
+def test_box_projection_matches_its_twin():
+    """The Box projection's weights (every zone: corners, edges, the middle, blend 0 and 1)
+    and its three uvs, on random normals."""
+    from lucent.reference.nodes import node_box_uv, node_box_weights
+
+    rng = np.random.default_rng(53)
+    n = 10000
+    N = unit(rng.normal(size=(n, 3)))
+    co = rng.uniform(-1.0, 2.0, (n, 3))
+    blend = rng.choice([0.0, 0.25, 0.6, 1.0], n)
+    x = {"N": f32(N), "co": f32(co), "b": f32(blend[:, None])}
+    bodies = {
+        "weights": "result = vec4(node_box_weights(N.xyz, b.x), 0.0);",
+        **{
+            f"uv{k}": f"result = vec4(node_box_uv({k}, co.xyz, N.xyz), 0.0, 0.0);" for k in range(3)
+        },
+    }
+    out = run_on_gpu(lambda: {k: probe(LIB, b, x) for k, b in bodies.items()})
+    N, co, blend = x["N"].astype(np.float64)[:, :3], x["co"].astype(np.float64)[:, :3], x["b"][:, 0]
+    weights = np.zeros((n, 3))
+    for b in np.unique(blend):
+        at = blend == b
+        weights[at] = node_box_weights(N[at], float(b))
+    # Zone borders: float32 may pick the neighbouring zone, whose weights agree there only
+    # to the rounding of the test itself.
+    assert np.mean(np.abs(out["weights"][:, :3] - weights).max(1) < 1e-4) > 0.995
+    assert np.allclose(weights.sum(1), 1.0) and (weights >= 0).all()
+    for k in range(3):
+        assert_matches(f"box uv {k}", out[f"uv{k}"][:, :2], node_box_uv(k, co, N))

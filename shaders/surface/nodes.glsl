@@ -364,3 +364,58 @@ vec2 node_map_to_tube(vec3 co)
   }
   return vec2((1.0 - atan(co.x / len, co.y / len) / LUCENT_PI) * 0.5, (co.z + 1.0) * 0.5);
 }
+
+/* The Image Texture's Box projection (Cycles' svm_node_tex_image_box): weights of the three
+ * planar projections from the object-space normal N (made |N| / (|x| + |y| + |z|), the
+ * barycentric coordinates of a triangle whose corners are the cube's faces): one texture in
+ * the corners, two blended along the edges, three in the middle, by Blend. */
+vec3 node_box_weights(vec3 N, float blend)
+{
+  N = abs(N);
+  N /= max(N.x + N.y + N.z, 1e-30);
+  vec3 weight = vec3(0.0);
+  float limit = 0.5 * (1.0 + blend);
+  if (N.x > limit * (N.x + N.y) && N.x > limit * (N.x + N.z)) {
+    weight.x = 1.0;
+  }
+  else if (N.y > limit * (N.x + N.y) && N.y > limit * (N.y + N.z)) {
+    weight.y = 1.0;
+  }
+  else if (N.z > limit * (N.x + N.z) && N.z > limit * (N.y + N.z)) {
+    weight.z = 1.0;
+  }
+  else if (blend > 0.0) {
+    if (N.z < (1.0 - limit) * (N.y + N.x)) {
+      weight.x = clamp((N.x / (N.x + N.y) - 0.5 * (1.0 - blend)) / blend, 0.0, 1.0);
+      weight.y = 1.0 - weight.x;
+    }
+    else if (N.x < (1.0 - limit) * (N.y + N.z)) {
+      weight.y = clamp((N.y / (N.y + N.z) - 0.5 * (1.0 - blend)) / blend, 0.0, 1.0);
+      weight.z = 1.0 - weight.y;
+    }
+    else if (N.y < (1.0 - limit) * (N.x + N.z)) {
+      weight.x = clamp((N.x / (N.x + N.z) - 0.5 * (1.0 - blend)) / blend, 0.0, 1.0);
+      weight.z = 1.0 - weight.x;
+    }
+    else {
+      weight = ((2.0 - limit) * N + (limit - 1.0)) / (2.0 * limit - 1.0);
+    }
+  }
+  else {
+    weight.x = 1.0; /* Cycles' fallback: one side */
+  }
+  return weight;
+}
+
+/* The uv of projection `axis` (0 x, 1 y, 2 z) of the vector co, mirrored by the normal's side
+ * so that no face is flipped (Cycles' choice). */
+vec2 node_box_uv(int axis, vec3 co, vec3 N)
+{
+  if (axis == 0) {
+    return vec2((N.x < 0.0) ? 1.0 - co.y : co.y, co.z);
+  }
+  if (axis == 1) {
+    return vec2((N.y > 0.0) ? 1.0 - co.x : co.x, co.z);
+  }
+  return vec2((N.z > 0.0) ? 1.0 - co.y : co.y, co.x);
+}

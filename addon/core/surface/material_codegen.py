@@ -147,7 +147,19 @@ class _Writer:
 
     def _write_sample(self, expr: ImageSample) -> str:
         """Cycles' svm_image_texture: filtered (trilinear where minified: Cycles' many samples
-        a pixel average the texels it covers), unassociated, then sRGB-decoded."""
+        a pixel average the texels it covers), unassociated, then sRGB-decoded; for the Box
+        projection, three such lookups weighed (svm_node_tex_image_box)."""
+        if expr.projection == "BOX":
+            co = self.color(expr.vector)
+            normal = self.let("vec3", TEX_COORDS["NORMAL"])  # object space, as Cycles
+            weights = self.let("vec3", f"node_box_weights({normal}, {_float(expr.box_blend)})")
+            # Every lookup, whatever its weight: their derivatives need uniform control flow.
+            lookups = [
+                self._texel(expr, self.let("vec2", f"node_box_uv({k}, {co}, {normal})"))
+                for k in range(3)
+            ]
+            terms = " + ".join(f"{weights}.{c} * {t}" for c, t in zip("xyz", lookups, strict=True))
+            return self.let("vec4", terms)
         uv = "v_uv"
         if expr.vector is not None and expr.projection == "FLAT":  # the vector's x and y
             uv = self.let("vec2", f"{self.color(expr.vector)}.xy")
@@ -155,17 +167,21 @@ class _Writer:
             rows = [f"vec4({', '.join(_float(v) for v in row)})" for row in expr.uv_rows]
             point = "vec4(v_uv, 0.0, 1.0)"
             uv = self.let("vec2", f"vec2(dot({rows[0]}, {point}), dot({rows[1]}, {point}))")
-        if expr.projection != "FLAT":
+        if expr.projection in ("SPHERE", "TUBE"):
             # The seam of the angle would take the coarsest level: the full-size one, as Cycles
             # (which has no mipmaps) and EEVEE (which turns them off here) read it.
             function = "node_map_to_sphere" if expr.projection == "SPHERE" else "node_map_to_tube"
             uv = self.let("vec2", f"{function}({self.color(expr.vector)})")
+        return self._texel(expr, uv)
+
+    def _texel(self, expr: ImageSample, uv: str) -> str:
+        """One decoded texel of `expr`'s image at `uv`."""
         sampler, extension = texture_sampler(expr.slot), EXTENSIONS.index(expr.extension)
         if expr.interpolation == "Closest":
             texel = f"texture_atlas_closest({sampler}, {uv}, {extension})"
         elif expr.interpolation == "Cubic":
             texel = f"texture_atlas_cubic({sampler}, {uv}, {extension})"
-        elif expr.projection != "FLAT":
+        elif expr.projection in ("SPHERE", "TUBE"):
             texel = f"texture_lod_linear({sampler}, {uv}, 0.0, {extension})"
         else:
             texel = f"texture_mip_linear({sampler}, {uv}, MIP_LOD_BIAS, {extension})"
