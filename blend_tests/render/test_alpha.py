@@ -10,6 +10,7 @@ import pytest
 
 from devkit.builders import (
     add_camera,
+    add_cube,
     add_light,
     add_plane,
     diffuse_material,
@@ -56,24 +57,28 @@ def _veil(method, overlap=True, mix_shader=False):
     return mat
 
 
-def _build(engine, method, shadow=False, planar=False):
+def _build(engine, method, shadow=False, planar=False, volume=False):
     scene = empty_scene(*SIZE, engine=engine)
     ground = add_plane(size=3.0, material=diffuse_material("Ground", (0.1, 0.5, 0.9)))
     if planar:  # Lucent's planar shadows onto the ground (thesis 7.2.1)
         scene.lucent.shadow_method = "PLANAR"
         ground.lucent.shadow_receiver = True
     veil = _veil(method.removesuffix(" MIX"), mix_shader=method.endswith(" MIX"))
-    add_plane(size=1.6, location=(0.0, 0.0, 0.5), material=veil)
+    if volume:  # shadow volumes, and a closed caster: a flat box of the veil's material
+        scene.lucent.shadow_method = "VOLUME"
+        add_cube(size=1.0, location=(0.0, 0.0, 0.5), scale=(1.6, 1.6, 0.02), material=veil)
+    else:
+        add_plane(size=1.6, location=(0.0, 0.0, 0.5), material=veil)
     sun = add_light("SUN", energy=2.0, rotation=(0.4, 0.2, 0.0), angle=0.0)
     sun.data.use_shadow = shadow
     add_camera(location=(0, 0, 5), ortho_scale=2.0)
     return scene
 
 
-def _render(tmp_path, method, shadow=False, planar=False):
-    cycles = setup_cycles(_build("CYCLES", method, shadow), CYCLES_SAMPLES)
+def _render(tmp_path, method, shadow=False, planar=False, volume=False):
+    cycles = setup_cycles(_build("CYCLES", method, shadow, volume=volume), CYCLES_SAMPLES)
     reference = render_passes(cycles, tmp_path, "cycles")["Combined"][..., :3]
-    scene = _build("LUCENT", method, shadow, planar)
+    scene = _build("LUCENT", method, shadow, planar, volume)
     scene.lucent.aa_samples = LUCENT_SAMPLES
     scene.render.filter_size = 0.01  # pixel centres, as Cycles' 0.01 px Gaussian above
     scene.view_layers[0].use_pass_z = True
@@ -181,3 +186,23 @@ def test_the_material_settings_lucent_reads_are_drawn_for_lucent():
     # Cycles' Bump Map Correction (the glossy lobes' normal) and, with a tangent-space
     # Normal Map node, the normal map method (none here).
     assert read | {"use_transparent_shadow", "use_bump_map_correction"} == set(drawn)
+
+
+@pytest.mark.slow
+def test_transparent_closed_casters_under_shadow_volumes_cast_through_the_map(tmp_path, capfd):
+    """A shadow volume lets no light through, so a closed transparent caster (a flat box of
+    the veil's material) casts through the dithered shadow map, with a warning. Measured
+    13.6 % mean, 0.9 % bias (two dithered layers, the top and bottom faces, in PCF); drawn as
+    an opaque volume, as before, 20.7 %, bias 7.7 %."""
+    reference, passes = _render(tmp_path, "DITHERED", shadow=True, volume=True)
+    out = capfd.readouterr()
+    assert "let no light through a transparent caster" in out.out + out.err
+    lucent = passes["Combined"][..., :3]
+    inside = np.zeros(SIZE[::-1], bool)
+    inside[2:-2, 2:-2] = True
+    err = np.abs(lucent[inside] - reference[inside]) / reference[inside].mean()
+    bias = abs(lucent[inside].mean() - reference[inside].mean()) / reference[inside].mean()
+    print(
+        f"transparent box under volumes vs Cycles: mean {100 * err.mean():.3f} %, bias {100 * bias:.3f} %"
+    )
+    assert err.mean() < 0.16 and bias < 0.02

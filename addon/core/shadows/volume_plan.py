@@ -13,6 +13,7 @@ import numpy as np
 
 from ..graph.frame_graph import PassNode
 from ..limits import MASK_LIGHTS_MAX
+from .caster_alpha import caster_alpha
 from .screen_masks import plan_mask_pass
 from .volume_geometry import (
     edge_adjacency,
@@ -47,15 +48,26 @@ def _mesh_topology(mesh):
     return topology
 
 
+def _transparent(snapshot, instance) -> bool:
+    return any(
+        caster_alpha(snapshot, instance, slot)[0] is not None
+        for slot in range(len(instance.materials))
+    )
+
+
 def plan_volumes(snapshot, is_orthographic: bool, scene_radius: float) -> VolumePlan:
     plan = VolumePlan()
     casters = [i for i, inst in enumerate(snapshot.instances) if inst.casts_shadow]
     if not casters:
         return plan
+    # A transparent caster lets 1 - alpha through, which a volume (all or nothing) cannot:
+    # it casts through the shadow map, dithered (caster_alpha.py), as an open one does.
+    transparent = {i for i in casters if _transparent(snapshot, snapshot.instances[i])}
     closed = [
         i
         for i in casters
-        if _mesh_topology(snapshot.meshes[snapshot.instances[i].mesh_key])[2].closed
+        if i not in transparent
+        and _mesh_topology(snapshot.meshes[snapshot.instances[i].mesh_key])[2].closed
     ]
     open_casters = [i for i in casters if i not in set(closed)]
     # An orthographic camera cannot draw vertices at infinity: extrude far enough instead.
@@ -78,12 +90,17 @@ def plan_volumes(snapshot, is_orthographic: bool, scene_radius: float) -> Volume
         plan.volumes[index] = volumes
         if open_casters:
             plan.map_casters[index] = open_casters
-    if open_casters:
-        names = sorted({snapshot.instances[i].name for i in open_casters})
-        plan.warnings.append(
-            "shadow volumes need closed casters; "
-            f"{', '.join(names[:3])}{' …' if len(names) > 3 else ''} cast through shadow maps"
-        )
+    opaque_open = [i for i in open_casters if i not in transparent]
+    for group, reason in (
+        (opaque_open, "need closed casters"),
+        (transparent, "let no light through a transparent caster"),
+    ):
+        if group:
+            names = sorted({snapshot.instances[i].name for i in group})
+            plan.warnings.append(
+                f"shadow volumes {reason}; "
+                f"{', '.join(names[:3])}{' …' if len(names) > 3 else ''} cast through shadow maps"
+            )
     if len([i for i in plan.map_casters if i not in plan.volumes]) and closed:
         plan.warnings.append(
             f"shadow volumes for at most {MASK_LIGHTS_MAX} lights; the rest use shadow maps"
