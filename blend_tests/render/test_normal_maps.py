@@ -137,3 +137,37 @@ def test_per_vertex_light_space_normal_mapping_against_per_pixel(tmp_path):
         assert per_pixel_err < 0.008  # per pixel: Cycles' normal map
     assert 0.002 < errors[32][2] < 0.02 and errors[32][1] < 0.02  # close on a fine mesh
     assert errors[8][2] > 5 * errors[32][2]  # coarse triangles interpolate larger turns
+
+
+def _coated_scene(engine):
+    """A normal-mapped, coated Principled BSDF (the Coat Normal unlinked) on a sphere under a
+    point light: the coat sees the smooth normal, the base the mapped one, as in Cycles."""
+    from devkit.builders import add_sphere
+
+    scene = empty_scene(64, 64, engine=engine)
+    mat = normal_mapped_material(normal_image(), 1.0)
+    bsdf = mat.node_tree.nodes["Principled BSDF"]
+    bsdf.inputs["Specular IOR Level"].default_value = 0.5
+    bsdf.inputs["Roughness"].default_value = 0.5
+    bsdf.inputs["Coat Weight"].default_value = 1.0
+    bsdf.inputs["Coat Roughness"].default_value = 0.15
+    add_sphere(radius=1.0, segments=64, rings=32, smooth=True, material=mat)
+    add_light("POINT", energy=40.0, location=(0.9, -1.1, 1.4), shadow_soft_size=0.0)
+    add_camera(location=(0, 0, 6), ortho_scale=2.4)
+    return scene
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(
+    bpy.app.version < (4, 5, 0),
+    reason="Blender 4.2's Cycles blends normal-map Strength the older way",
+    strict=True,
+)
+def test_the_coat_of_a_normal_mapped_material_keeps_the_smooth_normal(tmp_path):
+    """Cycles connects an unlinked Coat Normal to the smooth shading normal, not to the
+    BSDF's Normal. Measured 0.035 % (with the coat on the mapped normal, as before: 9.4 %)."""
+    cycles, lucent, covered = render_against_cycles(_coated_scene, tmp_path)
+    ref = cycles[..., :3][covered]
+    err = np.abs(lucent[..., :3][covered] - ref) / ref.mean()
+    print(f"coated normal map vs Cycles: mean {100 * err.mean():.3f} %")
+    assert err.mean() < 0.002

@@ -235,6 +235,9 @@ vec3 ensure_valid_specular_reflection(vec3 Ng, vec3 I, vec3 N)
  * or with Bump Map Correction the one ensure_valid_specular_reflection gives. Set by the
  * fragment stage before the layers (shared by a mixed shader's two closure stacks). */
 vec3 principled_specular_N;
+/* The coat's normal: Cycles' Coat Normal unlinked is the shading normal before normal and
+ * bump mapping (sd->N), not the BSDF's Normal; with Bump Map Correction as the lobes' above. */
+vec3 principled_coat_N;
 
 /* Cycles' energy compensation (microfacet_ggx_preserve_energy): x the lobe multiplier, the
  * closure weight multiplier (what layering subtracts) is x * e. */

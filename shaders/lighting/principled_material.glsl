@@ -23,7 +23,8 @@ struct PrincipledLayers {
   vec3 f0t;
   float coat_alpha; /* the coat's (per pixel where a graph sets its roughness or IOR) */
   float coat_ior;
-  vec2 sheen_ab; /* the sheen LTC's a, b at this view, in the frame (sheen_T, sheen_B, N) */
+  vec2 sheen_ab; /* the sheen LTC's a, b at this view, in the frame (sheen_T, sheen_B, sheen_N) */
+  vec3 sheen_N;  /* Cycles: N mixed towards the coat's normal by the coat weight */
   vec3 sheen_T;
   vec3 sheen_B;
   vec2 alpha_xy; /* anisotropic: alpha along aniso_X, aniso_Y (principled_anisotropic_frame) */
@@ -162,18 +163,20 @@ PrincipledLayers principled_layers(vec3 N, vec3 V, vec3 base)
   w.specular = vec3(0.0);
 #ifdef LUCENT_PRINCIPLED_SHEEN
   {
-    /* The first layer (its normal: N, the coat's normal being N here). */
-    vec3 ltc = sheen_ltc(dot(N, V), PRINCIPLED_SHEEN_ROUGHNESS);
+    /* The first layer; its normal N mixed towards the coat's by the coat weight. */
+    w.sheen_N = safe_normalize(mix(N, principled_coat_N, clamp(PRINCIPLED_COAT_WEIGHT, 0.0, 1.0)));
+    vec3 ltc = sheen_ltc(dot(w.sheen_N, V), PRINCIPLED_SHEEN_ROUGHNESS);
     vec3 tinted = PRINCIPLED_SHEEN_WEIGHT * PRINCIPLED_SHEEN_TINT * ltc.z;
     w.sheen = tinted;
     w.sheen_ab = ltc.xy;
-    sheen_frame(N, V, w.sheen_T, w.sheen_B);
+    sheen_frame(w.sheen_N, V, w.sheen_T, w.sheen_B);
     weight *= clamp(1.0 - max(tinted.r, max(tinted.g, tinted.b)), 0.0, 1.0);
   }
 #endif
 #ifdef LUCENT_PRINCIPLED_COAT
   {
     float coat_weight = PRINCIPLED_COAT_WEIGHT;
+    float mu = clamp(dot(principled_coat_N, V), 0.0, 1.0); /* the coat's own normal */
 #  ifdef PRINCIPLED_COAT_PER_PIXEL
     /* Cycles' whole tables at this pixel's coat roughness and IOR. */
     float coat_rough = PRINCIPLED_COAT_ROUGHNESS;
@@ -299,18 +302,29 @@ float principled_diffuse(vec3 N, vec3 L, vec3 V)
 }
 #endif
 
+/* Cycles' bump shadowing term of a lobe of normal lobe_N (normal_map.glsl), where a normal
+ * map or bump tilts the normals; `diffuse` for the sheen, which Cycles counts as diffuse. */
+#if defined(LUCENT_NORMAL_MAP) || defined(LUCENT_BUMP)
+#  define PRINCIPLED_BUMP_TERM(lobe_N, L, diffuse) \
+    bump_shadowing_term(smooth_normal, lobe_N, L, diffuse)
+#else
+#  define PRINCIPLED_BUMP_TERM(lobe_N, L, diffuse) 1.0
+#endif
+
 /* The coat, metal and dielectric specular lobes for light from L, per unit irradiance. */
 vec3 principled_specular(vec3 N, vec3 L, vec3 V)
 {
   vec3 sum = vec3(0.0);
   float cos_hv;
 #ifdef LUCENT_PRINCIPLED_SHEEN
-  sum += principled_w.sheen * sheen_lobe(N, principled_w.sheen_T, principled_w.sheen_B, L,
-                                         principled_w.sheen_ab.x, principled_w.sheen_ab.y);
+  sum += principled_w.sheen * PRINCIPLED_BUMP_TERM(principled_w.sheen_N, L, true) *
+         sheen_lobe(principled_w.sheen_N, principled_w.sheen_T, principled_w.sheen_B, L,
+                    principled_w.sheen_ab.x, principled_w.sheen_ab.y);
 #endif
 #ifdef LUCENT_PRINCIPLED_COAT
-  float coat_ss = ggx_single_scatter(principled_specular_N, L, V, principled_w.coat_alpha, cos_hv);
-  sum += principled_w.coat * coat_ss * fresnel_dielectric(cos_hv, principled_w.coat_ior);
+  float coat_ss = ggx_single_scatter(principled_coat_N, L, V, principled_w.coat_alpha, cos_hv);
+  sum += principled_w.coat * coat_ss * fresnel_dielectric(cos_hv, principled_w.coat_ior) *
+         PRINCIPLED_BUMP_TERM(principled_coat_N, L, false);
 #endif
 #ifdef LUCENT_PRINCIPLED_ANISOTROPIC
   float ss = ggx_single_scatter_aniso(principled_specular_N,
@@ -323,6 +337,7 @@ vec3 principled_specular(vec3 N, vec3 L, vec3 V)
 #else
   float ss = ggx_single_scatter(principled_specular_N, L, V, principled_w.alpha, cos_hv);
 #endif
+  ss *= PRINCIPLED_BUMP_TERM(principled_specular_N, L, false);
 #ifdef LUCENT_PRINCIPLED_GLOSSY
   sum += principled_w.glossy * ss;
 #endif

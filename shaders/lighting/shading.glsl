@@ -41,13 +41,11 @@ struct LightSum {
 /* What a light adds: the models' diffuse and specular per unit albedo and weight, or the
  * Principled BSDF's Lambert cosine and lobes (principled_material.glsl). */
 #if defined(LUCENT_PRINCIPLED) && (defined(LUCENT_NORMAL_MAP) || defined(LUCENT_BUMP))
-/* Cycles' bump shadowing against the smooth normal (normal_map.glsl), set by the fragment
- * stage before sum_lights. */
-vec3 smooth_normal;
+/* Cycles' bump shadowing against the smooth normal (normal_map.glsl), each lobe with its own
+ * normal (principled_material.glsl applies the glossy lobes'). */
 #  define LIGHT_DIFFUSE(N, L, V) \
     (principled_diffuse(N, L, V) * bump_shadowing_term(smooth_normal, N, L, true))
-#  define LIGHT_SPECULAR(N, L, V, T, B, i) \
-    (principled_lobes(N, L, V) * bump_shadowing_term(smooth_normal, principled_specular_N, L, false))
+#  define LIGHT_SPECULAR(N, L, V, T, B, i) principled_lobes(N, L, V)
 #elif defined(LUCENT_PRINCIPLED)
 #  define LIGHT_DIFFUSE(N, L, V) principled_diffuse(N, L, V)
 #  define LIGHT_SPECULAR(N, L, V, T, B, i) principled_lobes(N, L, V)

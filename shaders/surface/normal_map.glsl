@@ -27,6 +27,10 @@ vec3 normal_map_object(vec3 N, mat3 to_world, vec3 flip, vec3 color, float stren
   return (dot(mapped, mapped) > 0.0) ? mapped : N;
 }
 
+/* The shading normal before normal or bump mapping, which the term below compares against;
+ * set by the fragment stage before the lights. */
+vec3 smooth_normal;
+
 /* Cycles' bump_shadowing_term (kernel/closure/bsdf.h; Conty Estevez, Lecocq and Stein 2019,
  * "A Microfacet-Based Shadowing Function to Solve the Bump Terminator Problem"): light from
  * behind the smooth surface Ns that the mapped normal N would still see gives nothing, and a

@@ -99,8 +99,10 @@ void main()
   vec3 Ng = safe_normalize(cross(dFdx(v_world_position), dFdy(v_world_position)));
   Ng = (dot(Ng, V) < 0.0) ? -Ng : Ng;
   principled_specular_N = ensure_valid_specular_reflection(Ng, V, N);
+  principled_coat_N = ensure_valid_specular_reflection(Ng, V, geometry_N);
 #      else
   principled_specular_N = N;
+  principled_coat_N = geometry_N;
 #      endif
   principled_w = principled_layers(N, V, albedo);
 #      ifdef LUCENT_PRINCIPLED_ANISOTROPIC
