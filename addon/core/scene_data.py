@@ -118,6 +118,7 @@ class MaterialData:
     # Cycles' Bump Map Correction (material.cycles): glossy lobes keep their mirror direction
     # above the triangle (principled.glsl ensure_valid_specular_reflection).
     bump_map_correction: bool = True
+    anisotropic_tangent: str = "RADIAL_Z"  # the Principled Tangent's (variant.ANISOTROPIC_TANGENTS)
     bump_graph: object = None  # a Bump node's Height (scalar material_ir); None: no bump
     bump: tuple = (1.0, 1.0, 1.0)  # its (Strength, Distance negated by Invert, Filter Width)
     uv_map: str | None = None  # None: the mesh's active render UV map

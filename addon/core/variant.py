@@ -56,6 +56,8 @@ _LOBES_OF_GRAPHS = {
 # Linked Principled inputs that read Cycles' whole tables per pixel (as a Roughness graph).
 _TABLE_GRAPHS = {"ior", "specular_ior_level", "coat_roughness", "coat_ior"}
 ALPHA_MODES = (None, "HASHED", "BLENDED")
+# The Tangent node's directions Lucent draws, in LUCENT_ANISOTROPIC_TANGENT's order.
+ANISOTROPIC_TANGENTS = ("RADIAL_Z", "RADIAL_X", "RADIAL_Y", "UV_MAP")
 
 
 @dataclass(frozen=True)
@@ -77,6 +79,9 @@ class SurfaceVariant:
     # space per vertex, interpolated (a tangent-space normal map only).
     normal_map_vertex_space: bool = False
     specular_normal_correction: bool = False  # Cycles' Bump Map Correction (Principled)
+    # The anisotropic lobes' tangent: a Tangent node's ANISOTROPIC_TANGENTS entry ("RADIAL_Z",
+    # Cycles' default, or RADIAL_X / RADIAL_Y, or UV_MAP: the mesh's MikkTSpace tangent).
+    anisotropic_tangent: str = "RADIAL_Z"
     bump_graph: object = None  # a Bump node's Height graph perturbs N
     bump: tuple = (1.0, 1.0, 1.0)  # its (Strength, signed Distance, Filter Width), compiled in
     shadow_filter: str | None = None  # None: no shadow maps
@@ -145,6 +150,7 @@ class SurfaceVariant:
                 normal_map_space=material.normal_space,
                 normal_map_vertex_space=_vertex_space(material),
                 specular_normal_correction=material.bump_map_correction,
+                anisotropic_tangent=material.anisotropic_tangent,
                 **bump,
                 **alpha,
                 **mix,
@@ -260,7 +266,7 @@ class SurfaceVariant:
     def generated(self) -> bool:
         """A graph reads the Generated texture coordinate (a vertex input, passed on), or the
         anisotropic lobes turn about the default tangent made from it."""
-        if any(c.principled is not None and "ANISOTROPIC" in c.principled for c in self.closures):
+        if self.anisotropic:
             return True
         return any(g is not None and uses_generated(g) for g in self.graphs)
 
@@ -275,6 +281,19 @@ class SurfaceVariant:
     def tangent_space_normal_map(self) -> bool:
         """The normal map reads the mesh's MikkTSpace tangents (a vertex input)."""
         return self.normal_map and self.normal_map_space == "TANGENT"
+
+    @property
+    def anisotropic(self) -> bool:
+        return any(
+            c.principled is not None and "ANISOTROPIC" in c.principled for c in self.closures
+        )
+
+    @property
+    def tangent_attribute(self) -> bool:
+        """The mesh's MikkTSpace tangents are a vertex input (a tangent-space normal map, or
+        the anisotropic lobes along a UV map's tangent)."""
+        uv_tangent = self.anisotropic and self.anisotropic_tangent == "UV_MAP"
+        return self.tangent_space_normal_map or (uv_tangent and not self.holdout)
 
     @property
     def extra_uv_maps(self) -> int:
@@ -353,6 +372,12 @@ class SurfaceVariant:
 
             d["LUCENT_MIX_SHADER"] = "1"
             d.update(second_closure_defines(self.second.defines()))
+        if self.anisotropic and not self.holdout:
+            d["LUCENT_ANISOTROPIC_TANGENT"] = str(
+                ANISOTROPIC_TANGENTS.index(self.anisotropic_tangent)
+            )
+            if self.tangent_attribute:
+                d["LUCENT_TANGENT_ATTRIBUTE"] = "1"
         if self.light_disc_samples >= 2:
             d["LUCENT_LIGHT_DISC_SAMPLES"] = str(self.light_disc_samples)
         if self.light_kinds is not None:
@@ -431,7 +456,7 @@ class SurfaceVariant:
         if self.generated:
             out.append(("smooth", "VEC3", "v_generated"))
         out += [("smooth", "VEC2", f"v_uv_{k}") for k in range(1, self.extra_uv_maps + 1)]
-        if self.tangent_space_normal_map:
+        if self.tangent_attribute:
             out.append(("smooth", "VEC4", "v_tangent"))
         if self.normal_map_vertex_space and not self.holdout:
             out.append(("smooth", "VEC3", "v_view_tangent"))
@@ -450,7 +475,7 @@ class SurfaceVariant:
         inputs = [("VEC3", "position"), ("VEC3", "normal"), ("VEC2", "uv")]
         if self.shading == "FLAT" and not self.holdout:
             inputs.append(("VEC3", "face_normal"))
-        if self.tangent_space_normal_map and not self.holdout:
+        if self.tangent_attribute and not self.holdout:
             inputs.append(("VEC4", "tangent"))
         if self.vertex_color:
             inputs.append(("VEC4", "color"))

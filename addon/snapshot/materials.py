@@ -90,6 +90,8 @@ def _principled(material, node, warnings) -> PrincipledData:
         "Alpha",
         *GRAPH_INPUT_SOCKETS.values(),
     )
+    if _tangent_node(node) is not None:
+        graphs = (*graphs, "Tangent")  # _anisotropic_tangent reads it
     linked = [s.name for s in node.inputs if s.is_linked and s.name not in graphs]
     ignored = [n for n, d in _UNSUPPORTED_INPUTS.items() if abs(_value(node, n, d) - d) > 1e-6]
     if linked or ignored:
@@ -285,6 +287,30 @@ def _normal_source(node):
     return (link.from_node.name, link.from_socket.identifier)
 
 
+def _tangent_node(node):
+    """The Tangent node on a Principled BSDF's Tangent input, else None."""
+    socket = node.inputs.get("Tangent")
+    if socket is None or not socket.is_linked:
+        return None
+    source = socket.links[0].from_node
+    return source if source.type == "TANGENT" else None
+
+
+def _anisotropic_tangent(data, node):
+    """The Tangent node's direction (variant.ANISOTROPIC_TANGENTS): radial about an axis of
+    the Generated coordinate, or a UV map's MikkTSpace tangent (the mesh's tangents, on that
+    map)."""
+    tangent = _tangent_node(node)
+    if tangent is None:
+        return
+    if tangent.direction_type == "UV_MAP":
+        data.anisotropic_tangent = "UV_MAP"
+        data.needs_tangents = True
+        data.uv_map = data.uv_map or (tangent.uv_map or None)
+    else:
+        data.anisotropic_tangent = f"RADIAL_{tangent.axis}"
+
+
 def _input_graphs(data, node, reader):
     """The other linked Principled inputs as per-pixel graphs. A linked Emission Strength
     multiplies the Emission Color in the shader, so that colour becomes a graph (a constant
@@ -334,6 +360,7 @@ def _bsdf_graphs(data, node, reader):
         return
     data.emission_graph = _linked_graph(reader, node.inputs.get("Emission Color"), color=True)
     _input_graphs(data, node, reader)
+    _anisotropic_tangent(data, node)
     data.roughness_graph = _linked_graph(reader, node.inputs.get("Roughness"))
     data.metallic_graph = _linked_graph(reader, node.inputs.get("Metallic"))
 

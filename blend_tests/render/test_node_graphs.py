@@ -1040,6 +1040,39 @@ def test_box_projection_matches_cycles(tmp_path):
     _compare(tmp_path, _box_scene, "box projection", 0.005, 0.05)
 
 
+def _tangent_scene(direction):
+    """An anisotropic metal whose Tangent is a Tangent node: radial about the X axis, or a UV
+    map's tangent, on a rotated sphere under a point light."""
+
+    def build(engine):
+        scene = empty_scene(*SIZE, engine=engine)
+        mat = node_material(f"Tangent {direction}")
+        nodes, links = mat.node_tree.nodes, mat.node_tree.links
+        bsdf = nodes["Principled BSDF"]
+        bsdf.inputs["Base Color"].default_value = (0.9, 0.8, 0.7, 1.0)
+        bsdf.inputs["Metallic"].default_value = 1.0
+        bsdf.inputs["Roughness"].default_value = 0.35
+        bsdf.inputs["Anisotropic"].default_value = 0.9
+        tangent = nodes.new("ShaderNodeTangent")
+        if direction == "UV_MAP":
+            tangent.direction_type = "UV_MAP"
+        else:
+            tangent.direction_type, tangent.axis = "RADIAL", "X"
+        links.new(tangent.outputs[0], bsdf.inputs["Tangent"])
+        ball = add_sphere(radius=0.9, segments=64, rings=32, smooth=True, material=mat)
+        ball.rotation_euler = (0.4, 0.2, 0.6)
+        return _point_light_from_above(scene, (0.8, -1.0, 2.0), 60.0)
+
+    return build
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("direction", ["RADIAL_X", "UV_MAP"])
+def test_tangent_node_matches_cycles(tmp_path, direction):
+    """(Before, Cycles' default tangent, radial about Z, for both: 84 % and 1.4 %.)"""
+    _compare(tmp_path, _tangent_scene(direction), f"tangent {direction}", 0.005, 0.05)
+
+
 def _bump_after_normal_map_material():
     """The Bump above with a tangent-space Normal Map (a random 8-bit image) on its Normal."""
     mat = _bump_material()

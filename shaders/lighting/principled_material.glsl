@@ -140,11 +140,22 @@ float principled_lut(float mu, int component, int nodes)
 #endif
 
 #if defined(LUCENT_PRINCIPLED_ANISOTROPIC) && defined(GPU_FRAGMENT_SHADER)
-/* The anisotropic lobes' frame at this pixel: Cycles' default tangent from the Generated
- * coordinate (principled.glsl principled_tangent); smooth_N before normal or bump mapping. */
+/* The anisotropic lobes' frame at this pixel (principled.glsl principled_tangent): Cycles'
+ * Tangent node radial about the object's Z (its default), X or Y axis from the Generated
+ * coordinate through the normal matrix (svm_node_tangent), or a UV map's tangent
+ * (LUCENT_ANISOTROPIC_TANGENT 0 Z, 1 X, 2 Y, 3 UV map); smooth_N before normal mapping. */
 void principled_anisotropic_frame(vec3 smooth_N, vec3 N)
 {
-  vec3 radial = normal_matrix * vec3(0.5 - v_generated.y, v_generated.x - 0.5, 0.0);
+  vec3 g = v_generated - 0.5;
+#  if LUCENT_ANISOTROPIC_TANGENT == 3
+  vec3 radial = v_tangent.xyz;
+#  elif LUCENT_ANISOTROPIC_TANGENT == 1
+  vec3 radial = normal_matrix * vec3(0.0, -g.z, g.y);
+#  elif LUCENT_ANISOTROPIC_TANGENT == 2
+  vec3 radial = normal_matrix * vec3(-g.z, 0.0, g.x);
+#  else
+  vec3 radial = normal_matrix * vec3(-g.y, g.x, 0.0);
+#  endif
   principled_tangent(
       smooth_N, N, radial, PRINCIPLED_ANISOTROPIC_ROTATION, principled_w.aniso_X, principled_w.aniso_Y);
 }
