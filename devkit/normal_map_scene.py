@@ -35,17 +35,18 @@ def normal_mapped_material(image, strength):
     return mat
 
 
-def vertex_space_scene(method, segments=32):
-    """A normal-mapped sphere (Principled, a little specular) under a point light close by,
-    where the light's direction turns across each triangle: per pixel or, thesis 7.1.3, in
-    tangent space per vertex."""
+def vertex_space_scene(method, segments=32, inputs=None):
+    """A normal-mapped sphere (Principled, a little specular, and any other `inputs`) under a
+    point light close by, where the light's direction turns across each triangle: per pixel
+    or, thesis 7.1.3, in tangent space per vertex."""
 
     def build(engine):
         scene = empty_scene(64, 64, engine=engine)
         mat = normal_mapped_material(normal_image(), 1.0)
         bsdf = mat.node_tree.nodes["Principled BSDF"]
-        bsdf.inputs["Specular IOR Level"].default_value = 0.5
-        bsdf.inputs["Roughness"].default_value = 0.4
+        settings = {"Specular IOR Level": 0.5, "Roughness": 0.4, **(inputs or {})}
+        for name, value in settings.items():
+            bsdf.inputs[name].default_value = value
         mat.lucent.normal_map_method = method
         add_sphere(radius=1.0, segments=segments, rings=segments // 2, smooth=True, material=mat)
         add_light("POINT", energy=40.0, location=(0.9, -1.1, 1.4), shadow_soft_size=0.0)

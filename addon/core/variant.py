@@ -618,33 +618,34 @@ def _brdf_light(vertex_space: bool) -> str:
     return f"{frame}vec3 brdf_light(int i, vec3 L)\n{{\n{body}  return L;\n}}\n"
 
 
-def _write_tangent_space_lights() -> str:
-    lines = "".join(
-        f"  v_light_tangent_{k} = (count > {k}) ? to_tangent * light_direction({k}, P) : vec3(0.0, 0.0, 1.0);\n"
-        for k in range(VERTEX_HALF_MAX)
-    )
+def _per_light_vertex_function(comment, signature, first_line, assignment) -> str:
+    """A vertex-stage function writing one varying per light up to VERTEX_HALF_MAX (lights
+    past the block's count get a default): `assignment` formatted with k."""
+    lines = "".join(assignment.format(k=k) for k in range(VERTEX_HALF_MAX))
     return (
-        "#ifdef GPU_VERTEX_SHADER\n"
-        "/* Thesis 7.1.3: the view and the first lights' directions in the vertex's tangent\n"
-        " * frame (rows T, B, N), interpolated; per pixel they go back through that pixel's. */\n"
-        "void write_tangent_space_lights(vec3 P, vec3 V, mat3 to_tangent)\n{\n"
+        f"#ifdef GPU_VERTEX_SHADER\n{comment}void {signature}\n{{\n"
         "  int count = int(light_block.ambient_count.w);\n"
-        "  v_view_tangent = to_tangent * V;\n"
-        f"{lines}}}\n#endif\n"
+        f"{first_line}{lines}}}\n#endif\n"
+    )
+
+
+def _write_tangent_space_lights() -> str:
+    return _per_light_vertex_function(
+        "/* Thesis 7.1.3: the view and the first lights' directions in the vertex's tangent\n"
+        " * frame (rows T, B, N), interpolated; per pixel they go back through that pixel's. */\n",
+        "write_tangent_space_lights(vec3 P, vec3 V, mat3 to_tangent)",
+        "  v_view_tangent = to_tangent * V;\n",
+        "  v_light_tangent_{k} = (count > {k}) ? to_tangent * light_direction({k}, P) : "
+        "vec3(0.0, 0.0, 1.0);\n",
     )
 
 
 def _write_vertex_half_vectors() -> str:
-    lines = "".join(
-        f"  v_half_{k} = (count > {k}) ? half_vector(light_direction({k}, P), V) : vec3(0.0);\n"
-        for k in range(VERTEX_HALF_MAX)
-    )
-    return (
-        "#ifdef GPU_VERTEX_SHADER\n"
-        "/* Thesis 6.6.2: H per vertex, interpolated (normalised again per pixel). */\n"
-        "void write_vertex_half_vectors(vec3 P, vec3 V)\n{\n"
-        "  int count = int(light_block.ambient_count.w);\n"
-        f"{lines}}}\n#endif\n"
+    return _per_light_vertex_function(
+        "/* Thesis 6.6.2: H per vertex, interpolated (normalised again per pixel). */\n",
+        "write_vertex_half_vectors(vec3 P, vec3 V)",
+        "",
+        "  v_half_{k} = (count > {k}) ? half_vector(light_direction({k}, P), V) : vec3(0.0);\n",
     )
 
 

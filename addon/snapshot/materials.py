@@ -34,23 +34,11 @@ GRAPH_INPUT_SOCKETS = {
     "coat_roughness": "Coat Roughness",
     "coat_ior": "Coat IOR",
 }
+# PrincipledData fields read from the node's unlinked values (Emission apart: colour x strength).
 _PRINCIPLED_INPUTS = {
     "metallic": "Metallic",
     "roughness": "Roughness",
-    "ior": "IOR",
-    "specular_ior_level": "Specular IOR Level",
-    "specular_tint": "Specular Tint",
-    "transmission": "Transmission Weight",
-    "coat_weight": "Coat Weight",
-    "coat_roughness": "Coat Roughness",
-    "coat_ior": "Coat IOR",
-    "coat_tint": "Coat Tint",
-    "sheen_weight": "Sheen Weight",
-    "sheen_roughness": "Sheen Roughness",
-    "sheen_tint": "Sheen Tint",
-    "anisotropic": "Anisotropic",
-    "anisotropic_rotation": "Anisotropic Rotation",
-    "diffuse_roughness": "Diffuse Roughness",
+    **{k: v for k, v in GRAPH_INPUT_SOCKETS.items() if k != "emission_strength"},
 }
 # Inputs Lucent does not evaluate yet (docs/MATERIALS.md): a value other than the default is
 # named in a warning.

@@ -139,22 +139,11 @@ def test_per_vertex_light_space_normal_mapping_against_per_pixel(tmp_path):
     assert errors[8][2] > 5 * errors[32][2]  # coarse triangles interpolate larger turns
 
 
-def _coated_scene(engine):
-    """A normal-mapped, coated Principled BSDF (the Coat Normal unlinked) on a sphere under a
-    point light: the coat sees the smooth normal, the base the mapped one, as in Cycles."""
-    from devkit.builders import add_sphere
-
-    scene = empty_scene(64, 64, engine=engine)
-    mat = normal_mapped_material(normal_image(), 1.0)
-    bsdf = mat.node_tree.nodes["Principled BSDF"]
-    bsdf.inputs["Specular IOR Level"].default_value = 0.5
-    bsdf.inputs["Roughness"].default_value = 0.5
-    bsdf.inputs["Coat Weight"].default_value = 1.0
-    bsdf.inputs["Coat Roughness"].default_value = 0.15
-    add_sphere(radius=1.0, segments=64, rings=32, smooth=True, material=mat)
-    add_light("POINT", energy=40.0, location=(0.9, -1.1, 1.4), shadow_soft_size=0.0)
-    add_camera(location=(0, 0, 6), ortho_scale=2.4)
-    return scene
+# A normal-mapped, coated Principled BSDF (the Coat Normal unlinked): the coat sees the smooth
+# normal, the base the mapped one, as in Cycles.
+_coated_scene = vertex_space_scene(
+    "PER_PIXEL", 64, {"Roughness": 0.5, "Coat Weight": 1.0, "Coat Roughness": 0.15}
+)
 
 
 @pytest.mark.slow
