@@ -13,6 +13,12 @@ from devkit.comparison_scene import render_against_cycles
 from devkit.normal_map_scene import normal_image, normal_mapped_material, vertex_space_scene
 
 SIZE = (96, 32)
+# Blender 4.2's Cycles blends a normal map's Strength the older way (world space).
+CYCLES_4_5_NORMAL_MAPS = pytest.mark.xfail(
+    bpy.app.version < (4, 5, 0),
+    reason="Blender 4.2's Cycles blends normal-map Strength the older way",
+    strict=True,
+)
 
 
 def _scene(engine):
@@ -97,11 +103,7 @@ def test_object_and_world_space_normal_maps_match_cycles(tmp_path):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(
-    bpy.app.version < (4, 5, 0),
-    reason="Blender 4.2's Cycles blends normal-map Strength the older way",
-    strict=True,
-)
+@CYCLES_4_5_NORMAL_MAPS
 def test_per_vertex_light_space_normal_mapping_against_per_pixel(tmp_path):
     """The thesis's per-vertex light-space variant differs from per pixel by the
     interpolation of the light's and view's tangent-space directions: measured against
@@ -147,11 +149,7 @@ _coated_scene = vertex_space_scene(
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(
-    bpy.app.version < (4, 5, 0),
-    reason="Blender 4.2's Cycles blends normal-map Strength the older way",
-    strict=True,
-)
+@CYCLES_4_5_NORMAL_MAPS
 def test_the_coat_of_a_normal_mapped_material_keeps_the_smooth_normal(tmp_path):
     """Cycles connects an unlinked Coat Normal to the smooth shading normal, not to the
     BSDF's Normal. Measured 0.035 % (with the coat on the mapped normal, as before: 9.4 %)."""
