@@ -13,10 +13,12 @@ from devkit.comparison_scene import render_against_cycles
 from devkit.normal_map_scene import normal_image, normal_mapped_material, vertex_space_scene
 
 SIZE = (96, 32)
-# Blender 4.2's Cycles blends a normal map's Strength the older way (world space).
+# Blender 4.2's Cycles blends a normal map's Strength the older way (world space) and has the
+# older bump terminator term (docs/MATERIALS.md); Lucent follows 4.5 and 5.0.
 CYCLES_4_5_NORMAL_MAPS = pytest.mark.xfail(
     bpy.app.version < (4, 5, 0),
-    reason="Blender 4.2's Cycles blends normal-map Strength the older way",
+    reason="Blender 4.2's Cycles blends normal-map Strength and shadows the bump terminator "
+    "the older way",
     strict=True,
 )
 
@@ -90,6 +92,7 @@ def _spaces_scene(engine):
 
 
 @pytest.mark.slow
+@CYCLES_4_5_NORMAL_MAPS
 def test_object_and_world_space_normal_maps_match_cycles(tmp_path):
     """Drawn with the mesh normal instead (before this was built) it measured 70 % mean."""
     cycles, lucent, covered = render_against_cycles(_spaces_scene, tmp_path)
