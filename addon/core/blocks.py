@@ -107,7 +107,10 @@ LIGHTS = Std140Block(
 )
 
 
-def pack_lights(lights, ambient) -> np.ndarray:
+def pack_lights(lights, ambient, disc_samples=0) -> np.ndarray:
+    """The frame's lights; `disc_samples`: directions the glossy lobes take over each sized
+    light's disc (lights.glsl light_disc_direction), a count the shader reads at run time so
+    its loop compiles once (unrolled per light, it multiplied the compile time 12-fold)."""
     if len(lights) > MAX_LIGHTS:
         raise ValueError(f"{len(lights)} lights, at most {MAX_LIGHTS} per frame")
     v = LIGHTS.zeros()
@@ -117,9 +120,11 @@ def pack_lights(lights, ambient) -> np.ndarray:
         v["axis"][i, :3] = light.axis
         v["axis"][i, 3] = light.soft_radius_sq
         v["intensity"][i, :3] = light.intensity
-        # z: the disc (or a sun's cone) glossy lobes integrate over, w: 1 for a soft disc.
-        soft = light.soft_radius_sq > 0.0
-        v["shape"][i] = (light.spot_cos_half, light.spot_smooth, light_size(light), float(soft))
+        # z: the disc (or a sun's cone) glossy lobes integrate over, w: its directions (a soft
+        # disc is the one with axis.w = radius^2 > 0).
+        size = light_size(light)
+        count = disc_samples if size > 0.0 else 0
+        v["shape"][i] = (light.spot_cos_half, light.spot_smooth, size, float(count))
         v["spot_x"][i, :3], v["spot_y"][i, :3], v["spot_z"][i, :3] = light.spot_frame
     v["ambient_count"][:3] = ambient
     v["ambient_count"][3] = len(lights)

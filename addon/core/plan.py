@@ -19,8 +19,8 @@ from .aa_pattern import sample_offsets
 from .blocks import KIND_CODES
 from .culling import visible_mask
 from .graph.frame_graph import FrameGraph
+from .light_discs import needs_light_discs
 from .limits import MAX_SHADOW_LAYERS
-from .scene_data import light_size
 from .shadows.map_plan import (
     SHADOW_ATLAS,
     ShadowLayout,
@@ -49,6 +49,7 @@ class FramePlan:
     warnings: list = field(default_factory=list)
     texture_drops: dict = field(default_factory=dict)  # texture key -> mip levels left out
     texture_bytes: int = 0  # GPU memory of the frame's image atlases
+    light_disc_samples: int = 0  # glossy directions over each sized light (0: none sized)
 
     @property
     def mask_lights(self) -> list:
@@ -110,9 +111,10 @@ def plan_frame_data(snapshot, camera, settings) -> FramePlan:
     _shadow_plans(frame, snapshot, camera, settings, seen)
     mapped = bool(frame.shadows.layers)
     light_kinds = tuple(KIND_CODES[light.kind] for light in snapshot.lights)
-    # Glossy lobes integrate over the lights' discs only where a light has a size.
-    sized = any(light_size(light) > 0.0 for light in snapshot.lights)
+    # Glossy lobes integrate over the lights' discs only where one is big enough to matter.
+    sized = needs_light_discs(snapshot, seen)
     disc_samples = settings.light_size_samples if sized else 0
+    frame.light_disc_samples = disc_samples
     mask_lights = frame.mask_lights
 
     def variant_for(index, material):

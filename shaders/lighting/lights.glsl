@@ -76,6 +76,12 @@ LightSample light_sample(int kind,
  * sample its own).
  * Float64 twin: addon/reference/lights.py light_disc_direction. */
 #define LUCENT_GOLDEN_ANGLE 2.39996322972865332
+/* A disc whose angular radius is below this fraction of the narrowest lobe's GGX alpha is
+ * lit from its centre: the centre's error grows as (angular radius / alpha)^2, measured
+ * ~0.55 % at 0.33 (a 0.25 m light at 8.4 m on gold, docs/MATERIALS.md "Light size"), so
+ * ~0.2 % at 0.2; a sun of Blender's default 0.53 degrees on rough materials would otherwise
+ * pay the quadrature for nothing. Per pixel here, per frame in core/light_discs.py. */
+#define LUCENT_LIGHT_DISC_MIN_RATIO 0.2
 
 /* An orthonormal frame about unit n (Duff et al. 2017, "Building an Orthonormal Basis,
  * Revisited": no division by a vanishing length). */

@@ -55,17 +55,42 @@ struct LightSum {
 #endif
 
 #if defined(LUCENT_PRINCIPLED) && defined(LUCENT_LIGHT_DISC_SAMPLES)
+/* The GGX alpha of the sharpest glossy lobe at this pixel (a mixed shader's two stacks). */
+float principled_narrowest_alpha()
+{
+  float alpha = principled_w.alpha;
+#  ifdef LUCENT_PRINCIPLED_COAT
+  alpha = min(alpha, principled_w.coat_alpha);
+#  endif
+#  ifdef LUCENT_MIX_SHADER
+  alpha = min(alpha, principled_b_w.alpha);
+#    ifdef LUCENT_B_PRINCIPLED_COAT
+  alpha = min(alpha, principled_b_w.coat_alpha);
+#    endif
+#  endif
+  return alpha;
+}
+
 /* Glossy light from light i's disc (lights.glsl light_disc_direction), per unit irradiance;
- * a light with no size (or an area light) from its centre. */
+ * a light with no size (or an area light) from its centre. The count of directions comes from
+ * the light block, so the loop compiles once per light rather than unrolled. */
 vec3 light_specular(int i, int kind, vec3 P, vec3 N, vec3 L, vec3 V, vec3 T, vec3 B)
 {
   float radius = light_block.shape[i].z;
-  if (radius <= 0.0 || kind == LIGHT_AREA) {
+  int count = int(light_block.shape[i].w);
+  /* The disc's angular radius against the narrowest glossy lobe's: far below it, the centre
+   * is the integral (lights.glsl LUCENT_LIGHT_DISC_MIN_RATIO). */
+  vec3 d = light_block.position_kind[i].xyz - P;
+  float angular = (kind == LIGHT_SUN) ? radius :
+                                        radius * inversesqrt(max(dot(d, d), LUCENT_MIN_DIST_SQ));
+  if (count < 2 || kind == LIGHT_AREA ||
+      angular < LUCENT_LIGHT_DISC_MIN_RATIO * principled_narrowest_alpha())
+  {
     return LIGHT_SPECULAR(N, L, V, T, B, i);
   }
   /* Each AA sample turns the spiral: the samples together cover the disc more densely. */
   float jitter = (frame_block.sample_info.x + 0.5) / max(frame_block.sample_info.y, 1.0);
-  bool soft = light_block.shape[i].w > 0.5;
+  bool soft = light_block.axis[i].w > 0.0;
   vec3 sum = vec3(0.0);
   for (int k = 0; k < LUCENT_LIGHT_DISC_SAMPLES; k++) {
     float weight;

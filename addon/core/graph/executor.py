@@ -55,7 +55,11 @@ class FrameContext:
 
     @cached_property
     def light_ubo(self):
-        return gpu.types.GPUUniformBuf(pack_lights(self.snapshot.lights, self.snapshot.world_color))
+        return gpu.types.GPUUniformBuf(
+            pack_lights(
+                self.snapshot.lights, self.snapshot.world_color, self.frame.light_disc_samples
+            )
+        )
 
     @cached_property
     def shadows(self):
