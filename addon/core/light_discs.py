@@ -9,6 +9,7 @@ import numpy as np
 
 from ..reference.guards import load_defines
 from .scene_data import light_size
+from .shadows.map_plan import world_boxes
 
 LIGHT_DISC_MIN_RATIO = load_defines("lights.glsl", prefix="LUCENT_LIGHT_DISC")[
     "LUCENT_LIGHT_DISC_MIN_RATIO"
@@ -53,15 +54,8 @@ def needs_light_discs(snapshot, seen) -> bool:
     alpha = narrowest_alpha(snapshot.materials[k] for k in keys if k in snapshot.materials)
     if not np.isfinite(alpha):
         return False  # no glossy lobe in sight
-    corners = np.array([[x, y, z, 1.0] for x in (0, 1) for y in (0, 1) for z in (0, 1)])
-    lows, highs = [], []
-    for inst in instances:
-        mesh = snapshot.meshes[inst.mesh_key]
-        box = mesh.bounds_min + corners[:, :3] * (mesh.bounds_max - mesh.bounds_min)
-        world = (inst.matrix_world @ np.c_[box, np.ones(8)].T).T[:, :3]
-        lows.append(world.min(axis=0))
-        highs.append(world.max(axis=0))
-    lows, highs = np.array(lows), np.array(highs)
+    boxes = world_boxes(snapshot, indices)  # (n, 8, 3) corners
+    lows, highs = boxes.min(axis=1), boxes.max(axis=1)
     for light in sized:
         angular = light_size(light)
         if light.kind != "SUN":

@@ -9,6 +9,7 @@ functions return f * cos(N, L). Arrays broadcast over a leading axis.
 import numpy as np
 
 from .guards import PI, load_defines, safe_normalize
+from .lights import orthonormal_frame
 from .sheen import sheen_frame, sheen_lobe, sheen_ltc
 
 # Cycles' BSDF_ROUGHNESS_SQ_THRESH: a lobe with alpha_x * alpha_y at or below it is a mirror,
@@ -132,8 +133,7 @@ def principled_tangent(smooth_N, N, radial, rotation):
     T = rotate_around_axis(T, N, 2.0 * PI * np.asarray(rotation, np.float64))
     Y = np.cross(N, T)
     length = np.linalg.norm(Y, axis=-1, keepdims=True)
-    helper = np.where(np.abs(N[..., :1]) < 0.9, [1.0, 0.0, 0.0], [0.0, 1.0, 0.0])
-    fallback = safe_normalize(np.cross(N, helper))
+    fallback = orthonormal_frame(N)[0]
     Y = np.where(length > TANGENT_MIN_LEN, Y / np.maximum(length, 1e-300), fallback)
     return np.cross(Y, N), Y
 

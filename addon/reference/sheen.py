@@ -12,6 +12,7 @@ docs/MATERIALS.md). Conventions as in principled.py: unit N, L, V; f * cos(N, L)
 import numpy as np
 
 from .guards import PI, load_defines
+from .lights import orthonormal_frame
 
 # The guards, read from sheen.glsl (explained there): Cycles' roughness floor (the fits'
 # albedo Gaussian narrows as roughness -> 0) and the LTC scale / albedo below which Cycles
@@ -48,9 +49,7 @@ def sheen_frame(N, V):
     N, V = np.asarray(N, np.float64), np.asarray(V, np.float64)
     B = np.cross(N, V)
     length = np.linalg.norm(B, axis=-1, keepdims=True)
-    helper = np.where(np.abs(N[..., :1]) < 0.9, [1.0, 0.0, 0.0], [0.0, 1.0, 0.0])
-    fallback = np.cross(N, helper)
-    fallback /= np.linalg.norm(fallback, axis=-1, keepdims=True)
+    fallback = orthonormal_frame(N)[0]
     B = np.where(length * length > 1e-18, B / np.maximum(length, 1e-300), fallback)
     return np.cross(B, N), B
 

@@ -293,16 +293,19 @@ def _curves_material(extend):
     return mat
 
 
-def _channel_graph(name, seed):
+def _channel_graph(name, seed, into_base_color=True):
     """A material whose Base Color is a Combine Color and an 8-bit image split into its
-    channels: (material, nodes, links, the Separate Color, the Combine Color)."""
+    channels: (material, nodes, links, the Separate Color, the Combine Color); with
+    `into_base_color` False the Combine Color feeds nothing yet (the Base Color keeps its
+    value)."""
     mat = node_material(name)
     nodes, links = mat.node_tree.nodes, mat.node_tree.links
     image = nodes.new("ShaderNodeTexImage")
     image.image = _image(f"{name} image", seed)
     split, join = nodes.new("ShaderNodeSeparateColor"), nodes.new("ShaderNodeCombineColor")
     links.new(image.outputs["Color"], split.inputs[0])
-    links.new(join.outputs[0], nodes["Principled BSDF"].inputs["Base Color"])
+    if into_base_color:
+        links.new(join.outputs[0], nodes["Principled BSDF"].inputs["Base Color"])
     return mat, nodes, links, split, join
 
 
@@ -522,7 +525,9 @@ def test_emission_shader_matches_cycles(tmp_path):
 def _principled_inputs_material(with_transmission):
     """Coat Weight, Coat Tint and Emission Strength (and Transmission Weight) from an image's
     channels, per pixel."""
-    mat, nodes, links, split, join = _channel_graph(f"Inputs {with_transmission}", 13)
+    mat, nodes, links, split, join = _channel_graph(
+        f"Inputs {with_transmission}", 13, into_base_color=False
+    )
     bsdf = nodes["Principled BSDF"]
     links.new(split.outputs[0], bsdf.inputs["Coat Weight"])
     links.new(join.outputs[0], bsdf.inputs["Coat Tint"])
@@ -535,9 +540,6 @@ def _principled_inputs_material(with_transmission):
     bsdf.inputs["Coat Roughness"].default_value = 0.3
     if with_transmission:
         links.new(split.outputs[2], bsdf.inputs["Transmission Weight"])
-    # Base Color stays as the socket's value: unlink the Combine Color from it.
-    for link in list(bsdf.inputs["Base Color"].links):
-        links.remove(link)
     return mat
 
 
@@ -551,7 +553,7 @@ def test_other_principled_inputs_per_pixel_match_cycles(tmp_path):
 def _ior_inputs_material():
     """IOR, Specular IOR Level, Specular Tint, Coat Roughness and Coat IOR from an image's
     channels (through Map Range where the socket's range is not [0, 1]), per pixel."""
-    mat, nodes, links, split, join = _channel_graph("IOR inputs", 19)
+    mat, nodes, links, split, join = _channel_graph("IOR inputs", 19, into_base_color=False)
     bsdf = nodes["Principled BSDF"]
 
     def ranged(output, low, high):
@@ -572,8 +574,6 @@ def _ior_inputs_material():
     bsdf.inputs["Roughness"].default_value = 0.3
     bsdf.inputs["Metallic"].default_value = 0.3
     bsdf.inputs["Coat Weight"].default_value = 0.6
-    for link in list(bsdf.inputs["Base Color"].links):
-        links.remove(link)
     return mat
 
 
@@ -590,7 +590,9 @@ def _sheen_and_anisotropy_material():
     from an image's channels and a Sheen Tint from them, per pixel, on a half metal: the
     anisotropic lobes turn about Cycles' default tangent (radial about the object's Z, from
     the Generated coordinate), which on a plane is a circle about its centre."""
-    mat, nodes, links, split, join = _channel_graph("Sheen and anisotropy", 17)
+    mat, nodes, links, split, join = _channel_graph(
+        "Sheen and anisotropy", 17, into_base_color=False
+    )
     bsdf = nodes["Principled BSDF"]
     links.new(split.outputs[0], bsdf.inputs["Sheen Weight"])
     links.new(split.outputs[1], bsdf.inputs["Anisotropic"])
@@ -605,8 +607,6 @@ def _sheen_and_anisotropy_material():
     bsdf.inputs["Metallic"].default_value = 0.5
     bsdf.inputs["Roughness"].default_value = 0.35
     bsdf.inputs["Sheen Roughness"].default_value = 0.4
-    for link in list(bsdf.inputs["Base Color"].links):
-        links.remove(link)
     return mat
 
 

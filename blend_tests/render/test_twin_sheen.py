@@ -9,7 +9,7 @@ from devkit.gpu_probe import probe, run_on_gpu
 from devkit.twin_checks import assert_matches, f32, unit
 from lucent.reference import sheen as twin
 
-LIB = ("guards.glsl", "sheen.glsl")
+LIB = ("guards.glsl", "lights.glsl", "sheen.glsl")
 
 
 def _inputs(n=16384, seed=23):

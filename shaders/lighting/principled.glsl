@@ -1,7 +1,7 @@
 /* Cycles' Principled BSDF (v2, Blender 4.2+) for light from one direction, as Cycles
  * evaluates it (intern/cycles/kernel/closure/bsdf_microfacet.h, bsdf_util.h, svm/closure.h).
  * Float64 twin: addon/reference/principled.py (same names). V towards the viewer, L towards
- * the light; lobes return f * cos(N, L). Needs guards.glsl. */
+ * the light; lobes return f * cos(N, L). Needs guards.glsl and lights.glsl (orthonormal_frame). */
 
 /* Cycles' BSDF_ROUGHNESS_SQ_THRESH: a lobe with alpha^2 at or below it is a mirror, which a
  * light from one direction never hits (addon/reference/principled.py SINGULAR_ALPHA_SQ). */
@@ -123,7 +123,8 @@ void principled_tangent(vec3 smooth_N, vec3 N, vec3 radial, float rotation, out 
     Y /= len;
   }
   else {
-    Y = safe_normalize(cross(N, (abs(N.x) < 0.9) ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0)));
+    vec3 unused;
+    orthonormal_frame(N, Y, unused); /* lights.glsl */
   }
   X = cross(Y, N);
 }

@@ -2,7 +2,7 @@
  * Zeltner, Burley and Chiang's microfiber sheen (SIGGRAPH 2022), a linearly transformed
  * cosine. Cycles reads its coefficients and albedo from a 32 x 32 table; these are the
  * paper's rational fits of the same quantities. Float64 twin: addon/reference/sheen.py.
- * Needs guards.glsl. */
+ * Needs guards.glsl and lights.glsl (orthonormal_frame). */
 
 /* Cycles' bsdf_sheen_setup clamps the roughness to [1e-3, 1] (twin: SHEEN_MIN_ROUGHNESS). */
 #define LUCENT_SHEEN_MIN_ROUGHNESS 1e-3
@@ -35,7 +35,8 @@ void sheen_frame(vec3 N, vec3 V, out vec3 T, out vec3 B)
     B *= inversesqrt(len_sq);
   }
   else {
-    B = normalize(cross(N, (abs(N.x) < 0.9) ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0)));
+    vec3 unused;
+    orthonormal_frame(N, B, unused); /* lights.glsl */
   }
   T = cross(B, N);
 }

@@ -90,7 +90,9 @@ class PlanarMaskPass(GpuPass):
 
     def _draw_casters(self, ctx, casters, ubo, frame_ubo, depth):
         """Every caster flattened onto one plane: an opaque slot by one shader, a transparent
-        one (caster_alpha.py) by its alpha's."""
+        one (caster_alpha.py) by its alpha's; a shader is bound once for the draws in a row
+        that use it, as in map_pass."""
+        current = None
         for index, instance, gpu_mesh in casters:
             model = gl_matrix(instance.matrix_world).tolist()
             for slot, batch, _count in gpu_mesh.batches:
@@ -98,12 +100,15 @@ class PlanarMaskPass(GpuPass):
                 shader = self.renderer.shaders.get(
                     ("planar_shadow", alpha), lambda alpha=alpha: planar_pass_info(alpha)
                 )
-                shader.bind()
-                shader.uniform_sampler("receiver_depth", depth)
-                shader.uniform_block("planar_pass", ubo)
+                if shader is not current:
+                    shader.bind()
+                    shader.uniform_sampler("receiver_depth", depth)
+                    shader.uniform_block("planar_pass", ubo)
+                    if alpha is not None:
+                        shader.uniform_block("frame_block", frame_ubo)
+                    current = shader
                 shader.uniform_float("model_matrix", model)
                 if alpha is not None:
-                    shader.uniform_block("frame_block", frame_ubo)
                     textures = caster_textures(self.renderer, ctx.snapshot, slots)
                     # Its own seed: the same as the caster's surface would drop the shadow's
                     # fragments exactly where the camera sees through the caster.
