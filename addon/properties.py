@@ -48,9 +48,14 @@ class LucentSceneSettings(bpy.types.PropertyGroup):
             ("NONE", "None", "One comparison per pixel: hard, aliased edges"),
             ("PCF", "PCF", "Percentage-closer filtering over a square kernel"),
             ("POISSON", "Poisson", "16 Poisson-disc comparisons"),
-            ("PCSS", "PCSS", "Penumbra from the light's radius (radius 0: hard shadows)"),
+            (
+                "PCSS",
+                "PCSS",
+                "Penumbra from the light's size: its radius, an area light's size, a sun's angle "
+                "(radius 0: hard shadows)",
+            ),
         ),
-        default="PCF",
+        default="PCSS",
     )
     shadow_map_size: EnumProperty(
         name="Map Size",

@@ -105,10 +105,12 @@ class LUCENT_PT_light_shadow(LucentPanel, bpy.types.Panel):
         layout.active = light.use_shadow
         if light.type == "SUN":
             layout.prop(light, "angle", text="Angle (PCSS penumbra)")
+        elif light.type == "AREA":
+            layout.label(text="Penumbra from the light's size (PCSS)", icon="INFO")
         else:
             layout.prop(light, "shadow_soft_size", text="Radius (PCSS penumbra)")
         if context.scene.lucent.shadow_filter != "PCSS":
-            layout.label(text="The radius softens shadows with the PCSS filter", icon="INFO")
+            layout.label(text="The light's size softens shadows with the PCSS filter", icon="INFO")
 
 
 class LUCENT_PT_object_shadows(LucentPanel, bpy.types.Panel):

@@ -72,6 +72,52 @@ LIGHT_CASES = {
 }
 
 
+# Area lights of each shape (Cycles integrates them exactly; so does Lucent, see
+# shaders/lighting/area_lights.glsl): near and large (the receivers within a size of them),
+# tilted so the horizon of part of the scene cuts them, and non-uniform.
+AREA_CASES = {
+    "square_near": (
+        {"kind": "AREA", "energy": 200.0, "location": (0.3, -0.2, 1.8), "size": 2.0},
+        256,
+    ),
+    "rectangle_tilted": (
+        {
+            "kind": "AREA",
+            "energy": 300.0,
+            "location": (1.8, -1.2, 1.2),
+            "rotation": degrees(40, 35, 0),
+            "shape": "RECTANGLE",
+            "size": 2.5,
+            "size_y": 0.8,
+        },
+        256,
+    ),
+    "disk": (
+        {
+            "kind": "AREA",
+            "energy": 200.0,
+            "location": (0.3, -0.2, 1.8),
+            "shape": "DISK",
+            "size": 1.8,
+        },
+        256,
+    ),
+    "ellipse_scaled": (
+        {
+            "kind": "AREA",
+            "energy": 200.0,
+            "location": (-0.5, 0.5, 2.0),
+            "rotation": degrees(20, 0, 30),
+            "scale": (1.0, 1.6, 1.0),
+            "shape": "ELLIPSE",
+            "size": 2.2,
+            "size_y": 0.6,
+        },
+        256,
+    ),
+}
+
+
 # -- scenes ----------------------------------------------------------------------------------
 
 
@@ -115,6 +161,11 @@ def build_scene(engine, light=None, world=None, size=SIZE, objects="all", shadow
             obj.scale = scale
         # Shading alone unless `shadows`: then visibility is compared too.
         obj.data.use_shadow = shadows
+        if kind == "AREA" and not shadows and engine == "CYCLES":
+            # Cycles' BSDF-sampled rays that reach an area light are occluded by geometry
+            # whatever use_shadow says (measured: a sphere darkened an unshadowed floor by
+            # 0.5 %, 5 % in the comparison scene); light sampling alone honours it.
+            obj.data.cycles.use_multiple_importance_sampling = False
     if world is not None:
         set_world_color(scene, *world)
     scene.view_layers[0].use_pass_z = True

@@ -132,7 +132,10 @@ def principled_material(name, inputs):
     return mat
 
 
-def build_scene(engine, size=SIZE, spheres=SPHERES, light_radius=0.0):
+def build_scene(engine, size=SIZE, spheres=SPHERES, light_radius=0.0, area_light=None):
+    """The spheres in a row under a point light (`light_radius`) and a sun, or under one
+    area light (`area_light`: its shape settings, e.g. {"shape": "DISK", "size": 3.0}) where
+    the point light was, facing the row's centre."""
     scene = empty_scene(*size, engine=engine)
     names = list(spheres)
     for i, name in enumerate(names):
@@ -151,8 +154,12 @@ def build_scene(engine, size=SIZE, spheres=SPHERES, light_radius=0.0):
             # Nor do rays from the other spheres see it (max bounces 0 still counts a glossy
             # or diffuse ray that hits an emitter as direct light).
             sphere.visible_diffuse = sphere.visible_glossy = False
-    add_light("POINT", energy=3000.0, location=(-3.0, -6.0, 5.0), shadow_soft_size=light_radius)
-    add_light("SUN", energy=1.5, rotation=(math.radians(50), 0.0, math.radians(-40)), angle=0.0)
+    if area_light is not None:
+        light = add_light("AREA", energy=6000.0, location=(-3.0, -6.0, 5.0), **area_light)
+        light.rotation_euler = look_at_rotation(light.location, (0.0, 0.0, 0.0))
+    else:
+        add_light("POINT", energy=3000.0, location=(-3.0, -6.0, 5.0), shadow_soft_size=light_radius)
+        add_light("SUN", energy=1.5, rotation=(math.radians(50), 0.0, math.radians(-40)), angle=0.0)
     location = (0.0, -16.0, 0.0)
     camera = add_camera(location=location, rotation=look_at_rotation(location, (0, 0, 0)))
     camera.data.type = "ORTHO"

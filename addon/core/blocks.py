@@ -126,6 +126,9 @@ def pack_lights(lights, ambient, disc_samples=0) -> np.ndarray:
         count = disc_samples if size > 0.0 else 0
         v["shape"][i] = (light.spot_cos_half, light.spot_smooth, size, float(count))
         v["spot_x"][i, :3], v["spot_y"][i, :3], v["spot_z"][i, :3] = light.spot_frame
+        if light.kind == "AREA":  # its emitter (shading.glsl area_light_sample)
+            v["spot_x"][i, :3], v["spot_y"][i, :3] = light.half_x, light.half_y
+            v["spot_z"][i, :3] = (float(light.ellipse), light.area, 0.0)
     v["ambient_count"][:3] = ambient
     v["ambient_count"][3] = len(lights)
     return LIGHTS.pack(v)

@@ -197,15 +197,23 @@ class LightData:
     radius: float = 0.0
     soft_radius_sq: float = 0.0  # radius^2 when Blender's soft falloff applies, else 0
     angular_radius: float = 0.0  # sun: tan(angle / 2), the PCSS penumbra per unit distance
+    # An area light's half extents (world: its local x and y times half its scaled size) and
+    # shape (shaders/lighting/area_lights.glsl); `radius` is then the disc of equal area's.
+    half_x: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    half_y: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    ellipse: bool = False
     casts_shadow: bool = True
     name: str = ""
 
+    @property
+    def area(self) -> float:
+        size = float(np.linalg.norm(self.half_x) * np.linalg.norm(self.half_y))
+        return size * (np.pi if self.ellipse else 4.0)
+
 
 def light_size(light) -> float:
-    """The disc (a sun: tan of its half angle) glossy lobes integrate over; 0 for area lights,
-    which are lit from their centre (issue 9)."""
-    if light.kind == "AREA":
-        return 0.0
+    """The disc (a sun: tan of its half angle; an area light: the disc of its area) glossy
+    lobes integrate over."""
     return light.angular_radius if light.kind == "SUN" else light.radius
 
 
@@ -227,7 +235,7 @@ class RenderSettings:
     film_transparent: bool = False
     use_depth_pass: bool = False
     shadow_method: str = "MAP"
-    shadow_filter: str = "PCF"  # NONE | PCF | POISSON | PCSS
+    shadow_filter: str = "PCSS"  # NONE | PCF | POISSON | PCSS
     shadow_map_size: int = 2048
     shadow_kernel_radius: float = 1.0  # PCF: (2r+1)^2 texels; Poisson: disc radius in texels
     # Bias in texels at the receiver (shadows.glsl); defaults measured in docs/SHADOWS.md.

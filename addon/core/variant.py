@@ -43,6 +43,7 @@ SURFACE_FRAGMENT_LIBRARY = (
     "common/guards.glsl",
     "common/hash.glsl",
     "lighting/lights.glsl",
+    "lighting/area_lights.glsl",
     "lighting/diffuse.glsl",
     "common/texture_sampling.glsl",
 )
@@ -436,6 +437,8 @@ class SurfaceVariant:
             files.append("surface/normal_map.glsl")
         if self.specular != "NONE":
             files.append("lighting/specular.glsl")
+        if self.principled is not None or self.world != "NONE":
+            files.append("lighting/ggx_sampling.glsl")
         if self.principled is not None:
             files.append("lighting/principled.glsl")
             if any("SHEEN" in c.principled for c in self.closures):

@@ -1,5 +1,5 @@
 """Float64 twins of shaders/shadow_math.glsl: cube_face, shadow_offset_point,
-shadow_depth_bias and pcss_penumbra, with the same guards (vectorised over leading axes).
+shadow_tan_theta, shadow_depth_bias and pcss_penumbra, with the same guards (vectorised over leading axes).
 LUCENT_SHADOW_MAX_TAN is parsed from the GLSL so the twin cannot drift from the shader.
 """
 
@@ -39,10 +39,13 @@ def shadow_offset_point(P, N, L, texel, normal_offset) -> np.ndarray:
     return np.asarray(P, np.float64) + towards * amount[..., None]
 
 
-def shadow_depth_bias(N, L, texel, bias_constant, bias_slope) -> np.ndarray:
+def shadow_tan_theta(N, L) -> np.ndarray:
     NoL, sin_theta = _angles(N, L)
-    tan_theta = np.minimum(sin_theta / np.maximum(NoL, MIN_LEN_SQ), MAX_TAN)
-    return np.asarray(texel, np.float64) * (bias_constant + bias_slope * tan_theta)
+    return np.minimum(sin_theta / np.maximum(NoL, MIN_LEN_SQ), MAX_TAN)
+
+
+def shadow_depth_bias(N, L, texel, bias_constant, bias_slope) -> np.ndarray:
+    return np.asarray(texel, np.float64) * (bias_constant + bias_slope * shadow_tan_theta(N, L))
 
 
 def pcss_penumbra(receiver, blocker, light_radius, perspective) -> np.ndarray:

@@ -1,5 +1,7 @@
 """Walks depsgraph.object_instances once and fills a SceneSnapshot."""
 
+import math
+
 import numpy as np
 
 from ..core.scene_data import InstanceData, RenderSettings, SceneSnapshot
@@ -67,6 +69,11 @@ class SnapshotBuilder:
                 light = extract_light(obj.data, inst.matrix_world, obj.name)
                 if light is not None:
                     snap.lights.append(light)
+                if (
+                    obj.data.type == "AREA"
+                    and getattr(obj.data, "spread", math.pi) < math.pi - 1e-4
+                ):
+                    snap.warnings.append(f"{obj.name}: an area light's Spread is read as 180 deg")
                 continue
             if obj.type not in MESH_LIKE or not inst.show_self:
                 continue

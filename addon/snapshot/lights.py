@@ -44,4 +44,15 @@ def extract_light(light, matrix_world, name="") -> LightData | None:
     if light.type == "SPOT":
         data.spot_cos_half, data.spot_smooth = spot_cone(light.spot_size, light.spot_blend)
         data.spot_frame = rotation.T / scale[:, None]
+    if light.type == "AREA":
+        _area_shape(data, light, rotation, scale)
     return data
+
+
+def _area_shape(data, light, rotation, scale):
+    """The emitter as Cycles sees it: its local x and y scaled, half its size each way."""
+    size_y = light.size_y if light.shape in ("RECTANGLE", "ELLIPSE") else light.size
+    data.half_x = rotation[:, 0] * (0.5 * light.size * scale[0])
+    data.half_y = rotation[:, 1] * (0.5 * size_y * scale[1])
+    data.ellipse = light.shape in ("DISK", "ELLIPSE")
+    data.radius = math.sqrt(data.area / math.pi)  # PCSS and the glossy test: the equal disc

@@ -65,3 +65,33 @@ def test_glossy_highlights_of_a_large_light_match_cycles(tmp_path):
     report = ", ".join(f"{k} {100 * v:.2f} %" for k, v in errors.items())
     assert np.mean(list(errors.values())) <= MEAN_TARGET, report
     assert max(errors.values()) <= 0.02, report
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    "area",
+    [{"shape": "SQUARE", "size": 3.0}, {"shape": "RECTANGLE", "size": 4.0, "size_y": 0.5}],
+    ids=["square_3m", "strip_4x0.5m"],
+)
+def test_glossy_lobes_under_an_area_light_match_cycles(area, tmp_path):
+    """The basic spheres under one large area light 8.4 m away: the lobes integrated over the
+    emitter (light points and lobe directions, multiple importance sampling; Light Size
+    Samples 16 over 8 AA samples). Measured at 192 x 44: mean 0.58 / 0.51 %, gold 1.8 %
+    (EEVEE 1.85 / 1.94 %, its steel 6.7 %); lit along Phi alone (Light Size Samples 1) gold
+    was 34 %."""
+    from devkit.render_io import render_passes
+
+    size = (192, 44)
+    cycles = ps.render_cycles(tmp_path, samples=256, size=size, area_light=area)
+    scene = ps.build_scene("LUCENT", size=size, area_light=area)
+    scene.lucent.aa_samples = 8
+    scene.lucent.light_size_samples = 16
+    scene.render.filter_size = 0.0
+    lucent = render_passes(scene, tmp_path, "lucent_area")
+    names = list(ps.SPHERES)
+    errors = ps.per_sphere_errors(
+        lucent["Combined"], cycles["Combined"], ps.index_pass(cycles), names
+    )
+    report = ", ".join(f"{k} {100 * v:.2f} %" for k, v in errors.items())
+    assert np.mean(list(errors.values())) <= 0.01, report
+    assert max(errors.values()) <= 0.03, report

@@ -9,7 +9,7 @@ from devkit.gpu_probe import probe, run_on_gpu
 from devkit.twin_checks import assert_matches, f32, unit
 from lucent.reference import principled as twin
 
-LIB = ("guards.glsl", "lights.glsl", "principled.glsl")
+LIB = ("guards.glsl", "lights.glsl", "ggx_sampling.glsl", "principled.glsl")
 
 
 def _inputs(n=16384, seed=11):

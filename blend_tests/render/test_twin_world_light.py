@@ -12,7 +12,13 @@ from lucent.core.mip_chain import box_levels, pack_atlas
 from lucent.reference import nodes as node_twin
 from lucent.reference import world_light as twin
 
-LIB = ("guards.glsl", "lights.glsl", "texture_sampling.glsl", "world_light.glsl")
+LIB = (
+    "guards.glsl",
+    "lights.glsl",
+    "texture_sampling.glsl",
+    "ggx_sampling.glsl",
+    "world_light.glsl",
+)
 NODE_LIB = ("guards.glsl", "texture_sampling.glsl", "nodes.glsl")
 
 

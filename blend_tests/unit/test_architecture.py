@@ -26,6 +26,7 @@ BLENDER = {"bpy", "gpu", "gpu_extras", "bmesh", "mathutils"}
 TWINNED = (
     "guards",
     "lights",
+    "area_lights",
     "diffuse",
     "specular",
     "texture_sampling",

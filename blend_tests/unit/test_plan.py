@@ -80,7 +80,7 @@ def test_shadowed_multi_light_frame():
     assert all("shadow_atlas" in n.reads for n in surfaces)
     assert graph.targets["shadow_atlas"].persistent
     variant = graph.frame.draws[0].variant
-    assert variant.shadow_filter == "PCF" and variant.light_kinds == (0, 1, 0)
+    assert variant.shadow_filter == "PCSS" and variant.light_kinds == (0, 1, 0)
 
 
 def test_shadow_volumes_count_once_per_sample_before_its_surfaces():

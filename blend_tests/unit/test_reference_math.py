@@ -251,6 +251,9 @@ def _light(kind, i):
         spot_smooth=0.01 * i,
         spot_frame=rotation.T / np.array([1.0, 2.0, 0.5])[:, None],
         soft_radius_sq=0.04 * i,
+        half_x=rotation[:, 0] * 0.5 * (i + 1),
+        half_y=rotation[:, 1] * 0.25,
+        ellipse=i % 2 == 1,
     )
 
 
@@ -278,8 +281,16 @@ def test_pack_lights_matches_the_std140_typedef():
         np.testing.assert_array_equal(
             member("shape", i)[:2], np.array([light.spot_cos_half, light.spot_smooth], f32)
         )
+        rows = light.spot_frame
+        if light.kind == "AREA":  # its emitter instead (shading.glsl area_light_sample)
+            rows = [light.half_x, light.half_y, (float(light.ellipse), light.area, 0.0)]
+            assert light.area == pytest.approx(
+                (np.pi if light.ellipse else 4.0)
+                * np.linalg.norm(light.half_x)
+                * np.linalg.norm(light.half_y)
+            )
         for row, name in enumerate(("spot_x", "spot_y", "spot_z")):
-            np.testing.assert_array_equal(member(name, i)[:3], light.spot_frame[row].astype(f32))
+            np.testing.assert_array_equal(member(name, i)[:3], np.asarray(rows[row], f32))
     # Unused slots are zero, so a stale light can never be read.
     for name in [m.name for m in blocks.LIGHTS.members if m.count]:
         for i in range(len(lights), MAX_LIGHTS):

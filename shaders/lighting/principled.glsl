@@ -64,12 +64,6 @@ vec3 fresnel_f82(float cos_i, vec3 f0, vec3 b)
   return clamp(f0 + (1.0 - f0) * s5 - b * cos_i * s5 * s, 0.0, 1.0);
 }
 
-float ggx_lambda(float cos_n, float alpha2)
-{
-  float c2 = max(cos_n * cos_n, 1e-30);
-  return 0.5 * (sqrt(1.0 + alpha2 * max(1.0 / c2 - 1.0, 0.0)) - 1.0);
-}
-
 /* D * G2 / (4 cos(N,V)) with F = 1 (height-correlated Smith), i.e. the lobe times cos(N,L);
  * writes H.V for the Fresnel term. */
 float ggx_single_scatter(vec3 N, vec3 L, vec3 V, float alpha, out float cos_hv)

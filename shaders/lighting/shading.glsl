@@ -25,6 +25,37 @@ float shadow_factor(int i, vec3 P, vec3 N, vec3 L)
   return lit;
 }
 
+/* Light i as a LightSample: L along Phi and the irradiance L_e |Phi|, so that the diffuse
+ * closure's cosine, max(N.L, 0), makes it E = L_e Phi.N (exact for Lambert; other diffuse
+ * models and the bump terms are taken along Phi). An emitter of area 0 is its centre.
+ * `solid_angle` keeps |Phi| for the glossy quadrature (area_light_specular). */
+LightSample area_light_sample(int i, vec3 P, vec3 N)
+{
+  float area = light_block.spot_z[i].y;
+  if (area <= 0.0) {
+    return light_sample(LIGHT_AREA,
+                        light_block.position_kind[i].xyz,
+                        light_block.axis[i].xyz,
+                        0.0,
+                        light_block.intensity[i].rgb,
+                        light_block.shape[i],
+                        mat3(1.0),
+                        P);
+  }
+  vec3 phi = area_vector_irradiance(P,
+                                    N,
+                                    light_block.position_kind[i].xyz,
+                                    light_block.spot_x[i].xyz,
+                                    light_block.spot_y[i].xyz,
+                                    light_block.spot_z[i].x > 0.5);
+  LightSample s;
+  s.L = safe_normalize(phi);
+  s.solid_angle = length(phi);
+  /* The block's intensity is on-axis intensity L_e * area. */
+  s.irradiance = light_block.intensity[i].rgb * (s.solid_angle / area);
+  return s;
+}
+
 struct LightSum {
   vec3 diffuse;  /* sum of material_diffuse * irradiance */
   vec3 specular; /* sum of material_specular * irradiance */
@@ -72,10 +103,65 @@ float principled_narrowest_alpha()
   return alpha;
 }
 
+/* R2, the plastic number's low-discrepancy sequence (Roberts 2018): point k of any run of it
+ * fills [0, 1)^2 evenly, so the AA samples taking successive runs cover the emitter together. */
+#define LUCENT_R2 vec2(0.75487766624669276, 0.56984029099805327)
+
+/* Glossy light from area light i per unit irradiance (of `solid_angle` = |Phi|): the lobes
+ * integrated over the emitter by multiple importance sampling (Veach 1995, balance heuristic)
+ * of `count` points uniform on its area and `count` directions of the narrowest lobe's
+ * visible normals (ggx_sampling.glsl) that hit it; either alone fails somewhere (a sharp
+ * lobe's highlight on a big light, a rough lobe's tail on a small one). */
+vec3 area_light_specular(int i, vec3 P, vec3 N, vec3 V, vec3 T, vec3 B, float solid_angle, int count)
+{
+  vec3 center = light_block.position_kind[i].xyz;
+  vec3 half_x = light_block.spot_x[i].xyz, half_y = light_block.spot_y[i].xyz;
+  vec3 axis = light_block.axis[i].xyz;
+  bool ellipse = light_block.spot_z[i].x > 0.5;
+  float area = light_block.spot_z[i].y;
+  /* A mirror's lobe (alpha 0) reflects nothing from any light (principled.glsl
+   * LUCENT_SINGULAR_ALPHA_SQ); the sampled lobe is kept finite. */
+  float alpha = max(principled_narrowest_alpha(), 1e-3);
+  vec3 tx, ty;
+  orthonormal_frame(N, tx, ty);
+  vec3 Vl = vec3(dot(V, tx), dot(V, ty), dot(V, N));
+  float first = frame_block.sample_info.x * float(count);
+  /* Each pixel shifts the sequence (Cranley-Patterson, the same for all its AA samples, so
+   * theirs stay one stratified run): neighbours' errors differ, no pattern across a highlight. */
+  vec2 shift = vec2(0.0);
+#ifdef GPU_FRAGMENT_SHADER
+  shift = vec2(pcg3d(uvec3(uvec2(gl_FragCoord.xy), uint(i))).xy) * 2.3283064365386963e-10;
+#endif
+  vec3 sum = vec3(0.0);
+  for (int k = 0; k < count; k++) {
+    vec2 u = fract(0.5 + (first + float(k)) * LUCENT_R2 + shift);
+    /* A point of the emitter: density d^2 / (A cos) in solid angle. */
+    vec3 w = area_light_point(center, half_x, half_y, ellipse, u) - P;
+    float d2 = max(dot(w, w), LUCENT_MIN_DIST_SQ);
+    vec3 Lk = w * inversesqrt(d2);
+    float cos_light = -dot(axis, Lk);
+    if (cos_light > 0.0 && dot(N, Lk) > 0.0) {
+      float pdf_light = d2 / (area * cos_light);
+      sum += LIGHT_SPECULAR(N, Lk, V, T, B, i) / (pdf_light + ggx_vndf_pdf(N, V, Lk, alpha));
+    }
+    /* A direction of the lobe, the same u turned by half a period. */
+    vec3 h = ggx_vndf_sample(Vl, alpha, fract(u.yx + 0.5));
+    vec3 H = h.x * tx + h.y * ty + h.z * N;
+    vec3 Lb = reflect(-V, H);
+    float t;
+    if (dot(N, Lb) > 0.0 && area_light_hit(P, Lb, center, half_x, half_y, axis, ellipse, t)) {
+      float pdf_light = t * t / (area * -dot(axis, Lb));
+      sum += LIGHT_SPECULAR(N, Lb, V, T, B, i) / (pdf_light + ggx_vndf_pdf(N, V, Lb, alpha));
+    }
+  }
+  return (solid_angle > 0.0) ? sum / (float(count) * solid_angle) : vec3(0.0);
+}
+
 /* Glossy light from light i's disc (lights.glsl light_disc_direction), per unit irradiance;
- * a light with no size (or an area light) from its centre. The count of directions comes from
- * the light block, so the loop compiles once per light rather than unrolled. */
-vec3 light_specular(int i, int kind, vec3 P, vec3 N, vec3 L, vec3 V, vec3 T, vec3 B)
+ * an area light over its emitter (area_light_specular); a light with no size from its
+ * centre. The count of directions comes from the light block, so the loop compiles once per
+ * light rather than unrolled. */
+vec3 light_specular(int i, int kind, vec3 P, vec3 N, vec3 L, vec3 V, vec3 T, vec3 B, float solid_angle)
 {
   float radius = light_block.shape[i].z;
   int count = int(light_block.shape[i].w);
@@ -84,10 +170,11 @@ vec3 light_specular(int i, int kind, vec3 P, vec3 N, vec3 L, vec3 V, vec3 T, vec
   vec3 d = light_block.position_kind[i].xyz - P;
   float angular = (kind == LIGHT_SUN) ? radius :
                                         radius * inversesqrt(max(dot(d, d), LUCENT_MIN_DIST_SQ));
-  if (count < 2 || kind == LIGHT_AREA ||
-      angular < LUCENT_LIGHT_DISC_MIN_RATIO * principled_narrowest_alpha())
-  {
+  if (count < 2 || angular < LUCENT_LIGHT_DISC_MIN_RATIO * principled_narrowest_alpha()) {
     return LIGHT_SPECULAR(N, L, V, T, B, i);
+  }
+  if (kind == LIGHT_AREA) {
+    return area_light_specular(i, P, N, V, T, B, solid_angle, count);
   }
   /* Each AA sample turns the spiral: the samples together cover the disc more densely. */
   float jitter = (frame_block.sample_info.x + 0.5) / max(frame_block.sample_info.y, 1.0);
@@ -110,7 +197,7 @@ vec3 light_specular(int i, int kind, vec3 P, vec3 N, vec3 L, vec3 V, vec3 T, vec
   return sum;
 }
 #else
-#  define light_specular(i, kind, P, N, L, V, T, B) LIGHT_SPECULAR(N, L, V, T, B, i)
+#  define light_specular(i, kind, P, N, L, V, T, B, solid_angle) LIGHT_SPECULAR(N, L, V, T, B, i)
 #endif
 
 /* Light i of the block; `kind` is a constant where the list is unrolled. */
@@ -119,21 +206,27 @@ vec3 light_specular(int i, int kind, vec3 P, vec3 N, vec3 L, vec3 V, vec3 T, vec
     /* mat3 from rows: GLSL constructs by columns, so transpose. */ \
     mat3 spot_frame = transpose( \
         mat3(light_block.spot_x[i].xyz, light_block.spot_y[i].xyz, light_block.spot_z[i].xyz)); \
-    LightSample s = light_sample(kind, \
-                                 light_block.position_kind[i].xyz, \
-                                 light_block.axis[i].xyz, \
-                                 light_block.axis[i].w, \
-                                 light_block.intensity[i].rgb, \
-                                 light_block.shape[i], \
-                                 spot_frame, \
-                                 P); \
+    LightSample s; \
+    if (kind == LIGHT_AREA) { \
+      s = area_light_sample(i, P, N); \
+    } \
+    else { \
+      s = light_sample(kind, \
+                       light_block.position_kind[i].xyz, \
+                       light_block.axis[i].xyz, \
+                       light_block.axis[i].w, \
+                       light_block.intensity[i].rgb, \
+                       light_block.shape[i], \
+                       spot_frame, \
+                       P); \
+    } \
     s.irradiance *= shadow_factor(i, P, N, s.L); \
     vec3 brdf_L = brdf_light(i, s.L); /* generated: s.L, or thesis 7.1.3's */ \
     if (want_diffuse) { \
       sum.diffuse += LIGHT_DIFFUSE(N, brdf_L, V) * s.irradiance; \
     } \
     if (want_specular) { \
-      sum.specular += light_specular(i, kind, P, N, brdf_L, V, T, B) * s.irradiance; \
+      sum.specular += light_specular(i, kind, P, N, brdf_L, V, T, B, s.solid_angle) * s.irradiance; \
     } \
   }
 

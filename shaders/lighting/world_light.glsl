@@ -48,45 +48,10 @@ vec3 equirect_lod_linear(sampler2D atlas, vec3 d, float lod)
   return (t > 0.0) ? mix(c, equirect_level_linear(atlas, d, size0, k + 1), t) : c;
 }
 
-/* Van der Corput's radical inverse of i in base 2 (the Hammersley set's second coordinate). */
-float radical_inverse(uint i)
-{
-  i = (i << 16u) | (i >> 16u);
-  i = ((i & 0x55555555u) << 1u) | ((i & 0xAAAAAAAAu) >> 1u);
-  i = ((i & 0x33333333u) << 2u) | ((i & 0xCCCCCCCCu) >> 2u);
-  i = ((i & 0x0F0F0F0Fu) << 4u) | ((i & 0xF0F0F0F0u) >> 4u);
-  i = ((i & 0x00FF00FFu) << 8u) | ((i & 0xFF00FF00u) >> 8u);
-  return float(i) * 2.3283064365386963e-10;
-}
-
 /* The lobe samples' level-of-detail bias (Krivanek and Colbert 2008 use +1): on the bundled
  * HDRIs at 256 directions a pixel, 0 was noisier (a small bright sun or lamp: 22 % against
  * 14 % on gold under sunrise), +2 blurrier (studio 14 % against 7 %). */
 #define WORLD_LOBE_LOD_BIAS 1.0
-/* A GGX visible normal about +z for the local view Vl (Heitz 2018, "Sampling the GGX
- * Distribution of Visible Normals"; twin: principled_tables.vndf_samples). */
-vec3 ggx_vndf_sample(vec3 Vl, float alpha, vec2 u)
-{
-  vec3 Vh = normalize(vec3(alpha * Vl.x, alpha * Vl.y, Vl.z));
-  float lensq = Vh.x * Vh.x + Vh.y * Vh.y;
-  vec3 T1 = (lensq > 1e-7) ? vec3(-Vh.y, Vh.x, 0.0) * inversesqrt(lensq) : vec3(1.0, 0.0, 0.0);
-  vec3 T2 = cross(Vh, T1);
-  float r = sqrt(u.x);
-  float phi = 2.0 * LUCENT_PI * u.y;
-  float t1 = r * cos(phi);
-  float s = 0.5 * (1.0 + Vh.z);
-  float t2 = (1.0 - s) * sqrt(max(1.0 - t1 * t1, 0.0)) + s * r * sin(phi);
-  vec3 Nh = t1 * T1 + t2 * T2 + sqrt(max(0.0, 1.0 - t1 * t1 - t2 * t2)) * Vh;
-  return normalize(vec3(alpha * Nh.x, alpha * Nh.y, max(0.0, Nh.z)));
-}
-
-/* Smith's Lambda of GGX at cosine c (height-correlated masking, as principled.glsl). */
-float world_ggx_lambda(float c, float alpha2)
-{
-  float c2 = max(c * c, 1e-12);
-  return 0.5 * (sqrt(1.0 + alpha2 * max(1.0 / c2 - 1.0, 0.0)) - 1.0);
-}
-
 /* The world's radiance averaged over a GGX lobe's reflected light (F = 1): count directions
  * l of the lobe's visible normals at view V about N (Hammersley points shifted by `shift`),
  * each weighted by G2 / G1 as the lobe's albedo E is, each read from the source's mip level
@@ -106,7 +71,7 @@ vec3 world_lobe_radiance_at(
   Vl = normalize(Vl);
   float a = max(alpha, 1e-4);
   float a2 = a * a;
-  float lambda_v = world_ggx_lambda(Vl.z, a2);
+  float lambda_v = ggx_lambda(Vl.z, a2);
   ivec2 size0 = mip_base_size(radiance);
   float top = float(mip_level_count(size0) - 1);
   float texel_omega = 2.0 * LUCENT_PI * LUCENT_PI / float(size0.x * size0.y);
@@ -119,7 +84,7 @@ vec3 world_lobe_radiance_at(
     if (ll.z <= 0.0) {
       continue;
     }
-    float w = (1.0 + lambda_v) / (1.0 + lambda_v + world_ggx_lambda(ll.z, a2));
+    float w = (1.0 + lambda_v) / (1.0 + lambda_v + ggx_lambda(ll.z, a2));
     /* pdf(l) = D(h) G1(v) / (4 cos v) */
     float t = h.z * h.z * (a2 - 1.0) + 1.0;
     float pdf = a2 / (LUCENT_PI * t * t) / (1.0 + lambda_v) / (4.0 * Vl.z);

@@ -26,12 +26,20 @@ vec3 shadow_offset_point(vec3 P, vec3 N, vec3 L, float texel, float normal_offse
   return P + towards_light * (normal_offset * texel * sin_theta);
 }
 
-float shadow_depth_bias(vec3 N, vec3 L, float texel, float bias_constant, float bias_slope)
+/* tan(theta) of N against L (|N.L|), capped at LUCENT_SHADOW_MAX_TAN: how much nearer the
+ * light the receiver's plane comes per unit of distance across the map. PCSS's wide kernels
+ * bias each tap by it (shadows.glsl shadow_poisson), or a sloped or curved receiver finds
+ * itself as a blocker, acne that grows with the light's size. */
+float shadow_tan_theta(vec3 N, vec3 L)
 {
   float NoL = clamp(abs(dot(N, L)), 0.0, 1.0);
   float sin_theta = sqrt(max(1.0 - NoL * NoL, 0.0));
-  float tan_theta = min(sin_theta / max(NoL, LUCENT_MIN_LEN_SQ), LUCENT_SHADOW_MAX_TAN);
-  return texel * (bias_constant + bias_slope * tan_theta);
+  return min(sin_theta / max(NoL, LUCENT_MIN_LEN_SQ), LUCENT_SHADOW_MAX_TAN);
+}
+
+float shadow_depth_bias(vec3 N, vec3 L, float texel, float bias_constant, float bias_slope)
+{
+  return texel * (bias_constant + bias_slope * shadow_tan_theta(N, L));
 }
 
 /* PCSS (Fernando 2005), similar triangles: the penumbra width in world units behind a blocker
@@ -42,4 +50,5 @@ float pcss_penumbra(float receiver, float blocker, float light_radius, bool pers
   float gap = max(receiver - blocker, 0.0);
   return perspective ? gap * light_radius / max(blocker, LUCENT_MIN_DIST_SQ) : gap * light_radius;
 }
+
 

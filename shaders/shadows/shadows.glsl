@@ -3,11 +3,13 @@
  * block and the `shadow_atlas` sampler (an R32F array of linear distances, see
  * addon/core/shadows/map_plan.py). One filter is compiled in: LUCENT_SHADOW_FILTER_NONE, _PCF
  * (a (2r+1)^2 texel box, Reeves et al. 1987), _POISSON (16 Poisson-disc taps) or _PCSS
- * (Fernando 2005: blocker search, penumbra from the light's radius, then Poisson). */
+ * (Fernando 2005: blocker search, penumbra from the light's size, then a disc of taps). */
 
 #define LUCENT_SHADOW_CLEAR 1e30 /* what an empty layer holds: no caster, lit */
-/* PCSS kernels are capped (texels) so a huge light cannot make a frame arbitrarily slow. */
-#define LUCENT_SHADOW_MAX_KERNEL 24.0
+/* PCSS kernels are capped (texels): their taps are a fixed count, so the cap bounds the reach
+ * (and the texture cache's misses), not the work. 24 hardened every penumbra wider than 24
+ * texels (a 0.6 m light's over a 1 m gap: 140 texels at 2048); 512 covers a map's quarter. */
+#define LUCENT_SHADOW_MAX_KERNEL 512.0
 
 const vec2 poisson_disc[16] = vec2[16](vec2(-0.94201624, -0.39906216),
                                        vec2(0.94558609, -0.76890725),
@@ -68,12 +70,54 @@ float shadow_compare(vec2 texel, int layer, float receiver)
 
 /* A rotation of the disc per map texel (a hash of its position), so neighbouring texels use
  * different taps: 16 fixed taps alone quantise a penumbra into 17 repeating bands (measured in
- * docs/SHADOWS.md); rotated, the banding becomes fine noise that AA samples average. */
+ * docs/SHADOWS.md); rotated, the banding becomes fine noise. Each AA sample turns it further
+ * by the golden ratio of a turn, so a pixel's samples average different taps, not one set
+ * eight times (its static noise was most of PCSS's error in a penumbra). */
 mat2 shadow_disc_rotation(vec2 texel)
 {
-  float angle = 6.28318530718 * fract(52.9829189 * fract(dot(floor(texel), vec2(0.06711056, 0.00583715))));
+  float turn = fract(52.9829189 * fract(dot(floor(texel), vec2(0.06711056, 0.00583715))) +
+                     0.61803398875 * frame_block.sample_info.x);
+  float angle = 6.28318530718 * turn;
   float c = cos(angle), s = sin(angle);
   return mat2(c, s, -s, c);
+}
+
+/* PCSS's taps: 16 on Vogel's spiral, r = sqrt((k + 1/2) / 16) at k golden angles
+ * (2.39996...), uniform over the unit disc as a light's disc is. PCSS's filter is the light's
+ * footprint through the blocker plane, so its taps must cover a disc evenly: the classic 16
+ * Poisson taps fill [-1, 1]^2 (rms radius 0.92 against the disc's 0.71) and widened every
+ * penumbra by 30 %. 16 to search and 16 to filter: 8 + 8 took a 960 x 540 frame from 0.98 to
+ * 0.62 s but the error from 11.1 / 11.7 % to 12.1 / 14.0 % (docs/SHADOWS.md). */
+#define LUCENT_PCSS_TAPS 16
+const vec2 vogel_disc[16] = vec2[16](vec2(0.17677670, 0.00000000),
+                                     vec2(-0.22577219, 0.20682582),
+                                     vec2(0.03455805, -0.39377118),
+                                     vec2(0.28457122, 0.37117276),
+                                     vec2(-0.52222319, -0.09237393),
+                                     vec2(0.49469539, -0.31468471),
+                                     vec2(-0.16546593, 0.61552500),
+                                     vec2(-0.31556147, -0.60759440),
+                                     vec2(0.68464216, 0.25003022),
+                                     vec2(-0.71225609, 0.29400896),
+                                     vec2(0.34335450, -0.73372862),
+                                     vec2(0.25373024, 0.80893199),
+                                     vec2(-0.76474589, -0.44318588),
+                                     vec2(0.89713398, -0.19723239),
+                                     vec2(-0.54750690, 0.77877223),
+                                     vec2(-0.12648677, -0.97608970));
+
+/* PCSS's filter: the fraction of its taps over a disc of `radius` texels that see past the
+ * receiver, each biased by its distance times `slope` (the receiver's depth change per texel,
+ * texel * tan(theta), shadow_math.glsl shadow_tan_theta). */
+float shadow_pcss_filter(vec2 texel, int layer, float receiver, float radius, float slope)
+{
+  mat2 rotation = shadow_disc_rotation(texel);
+  float lit = 0.0;
+  for (int k = 0; k < LUCENT_PCSS_TAPS; k++) {
+    vec2 offset = rotation * vogel_disc[k] * radius;
+    lit += shadow_compare(texel + offset, layer, receiver - length(offset) * slope);
+  }
+  return lit / float(LUCENT_PCSS_TAPS);
 }
 
 float shadow_poisson(vec2 texel, int layer, float receiver, float radius)
@@ -86,7 +130,8 @@ float shadow_poisson(vec2 texel, int layer, float receiver, float radius)
   return lit / 16.0;
 }
 
-float shadow_filter(vec2 texel, int layer, float receiver, float texel_world, float light_radius)
+float shadow_filter(
+    vec2 texel, int layer, float receiver, float texel_world, float light_radius, float tan_theta)
 {
 #if defined(LUCENT_SHADOW_FILTER_PCF)
   /* The kernel radius is a compile-time constant, so the loops unroll. */
@@ -101,29 +146,37 @@ float shadow_filter(vec2 texel, int layer, float receiver, float texel_world, fl
 #elif defined(LUCENT_SHADOW_FILTER_POISSON)
   return shadow_poisson(texel, layer, receiver, shadow_block.filter_params.x);
 #elif defined(LUCENT_SHADOW_FILTER_PCSS)
+  float slope = texel_world * tan_theta;
   if (light_radius <= 0.0) {
-    return shadow_compare(texel, layer, receiver); /* a point light: hard shadows */
+    /* A light of no size: hard shadows, their edges filtered over a texel's disc. */
+    return shadow_pcss_filter(texel, layer, receiver, 1.0, slope);
   }
   /* Blocker search over the light's footprint, in texels at the receiver. */
   float search = min(light_radius / texel_world, LUCENT_SHADOW_MAX_KERNEL);
-  float blockers = 0.0, blocker_sum = 0.0;
+  float blockers = 0.0, blocker_sum = 0.0, blocker_max = 0.0;
   ivec2 last = ivec2(int(shadow_block.bias.w) - 1);
-  for (int k = 0; k < 16; k++) {
-    ivec2 t = clamp(ivec2(floor(texel + poisson_disc[k] * search)), ivec2(0), last);
+  mat2 rotation = shadow_disc_rotation(texel);
+  for (int k = 0; k < LUCENT_PCSS_TAPS; k++) {
+    vec2 offset = rotation * vogel_disc[k] * search;
+    ivec2 t = clamp(ivec2(floor(texel + offset)), ivec2(0), last);
     float d = texelFetch(shadow_atlas, ivec3(t, layer), 0).r;
-    if (d < receiver) {
+    if (d < receiver - length(offset) * slope) {
       blockers += 1.0;
       blocker_sum += d;
+      blocker_max = max(blocker_max, d);
     }
   }
   if (blockers == 0.0) {
     return 1.0;
   }
-  float blocker = blocker_sum / blockers;
+  /* The farthest blocker, not their mean (Fernando's): a curved blocker's silhouette, which
+   * casts the edge, is its farthest point the search sees; the mean of a sphere's front
+   * widened its penumbra 1.8-fold (measured: 14.6 % against 11.1 %, docs/SHADOWS.md). */
+  float blocker = blocker_max;
   bool perspective = shadow_block.layer_origin[layer].w > 0.5;
   float penumbra = pcss_penumbra(receiver, blocker, light_radius, perspective);
-  return shadow_poisson(texel, layer, receiver,
-                        clamp(penumbra / texel_world, 0.5, LUCENT_SHADOW_MAX_KERNEL));
+  return shadow_pcss_filter(
+      texel, layer, receiver, clamp(penumbra / texel_world, 0.5, LUCENT_SHADOW_MAX_KERNEL), slope);
 #else
   return shadow_compare(texel, layer, receiver);
 #endif
@@ -152,5 +205,10 @@ float light_shadow(int light, vec3 P, vec3 N, vec3 L)
   float receiver = shadow_distance(layer, Po) -
                    shadow_depth_bias(N, L, texel, shadow_block.bias.x, shadow_block.bias.y);
   vec2 texel_pos = (ndc * 0.5 + 0.5) * shadow_block.bias.w;
-  return shadow_filter(texel_pos, layer, receiver, texel, shadow_block.light_layers[light].z);
+  return shadow_filter(texel_pos,
+                       layer,
+                       receiver,
+                       texel,
+                       shadow_block.light_layers[light].z,
+                       shadow_tan_theta(N, L));
 }

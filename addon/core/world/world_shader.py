@@ -59,6 +59,7 @@ def prefilter_info() -> gpu.types.GPUShaderCreateInfo:
                 "common/guards.glsl",
                 "lighting/lights.glsl",
                 "common/texture_sampling.glsl",
+                "lighting/ggx_sampling.glsl",
                 "lighting/world_light.glsl",
                 "world/prefilter_frag.glsl",
             ]

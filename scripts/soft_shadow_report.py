@@ -1,0 +1,75 @@
+"""Soft shadows against Cycles inside the shadowed region (devkit/soft_shadow_scene.py), for
+Lucent's filters and EEVEE, and the surface pass's time per filter:
+
+    .venv/bin/python scripts/soft_shadow_report.py              # 1024 spp reference
+    .venv/bin/python scripts/soft_shadow_report.py --samples 256
+
+Prints the Markdown table of docs/SHADOWS.md "Soft shadows".
+"""
+
+import argparse
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path[:0] = [str(ROOT)]
+
+import bpy  # noqa: E402
+
+from devkit.load import load_lucent  # noqa: E402
+
+load_lucent()
+
+from devkit import soft_shadow_scene as soft  # noqa: E402
+from devkit.builders import EEVEE  # noqa: E402
+
+FILTERS = ("PCF", "POISSON", "PCSS")
+
+
+def frame_seconds(case, shadow_filter, size=(960, 540), repeats=3) -> float:
+    """Best warm final render of the case at `size`, 8 AA samples."""
+    folder = Path(tempfile.mkdtemp())
+    soft.render_engine(folder, case, size=(64, 48), shadow_filter=shadow_filter)
+    scene = bpy.context.scene
+    scene.render.resolution_x, scene.render.resolution_y = size
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        bpy.ops.render.render(write_still=False)
+        times.append(time.perf_counter() - start)
+    return min(times[1:]) if len(times) > 1 else times[0]
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--samples", type=int, default=1024)
+    args = parser.parse_args()
+    folder = Path(tempfile.mkdtemp())
+    header = "| case | " + " | ".join(f"Lucent {f}" for f in FILTERS) + " | EEVEE |"
+    rows, times = [], []
+    for case in soft.CASES:
+        reference, region = soft.cycles_reference(folder, case, args.samples)
+        errors = [
+            soft.region_error(soft.render_engine(folder, case, shadow_filter=f), reference, region)
+            for f in FILTERS
+        ]
+        eevee = soft.region_error(soft.render_engine(folder, case, EEVEE), reference, region)
+        cells = " | ".join(f"{100 * e:.1f} %" for e in [*errors, eevee])
+        rows.append(f"| {case} ({int(region.sum())} px) | {cells} |")
+        times.append(
+            f"| {case} | " + " | ".join(f"{frame_seconds(case, f):.3f} s" for f in FILTERS) + " |"
+        )
+    print(f"Cycles {args.samples} spp, max bounces 0; mean |dY| / mean Y in the shadowed region\n")
+    print(header)
+    print("|---|" + "---:|" * (len(FILTERS) + 1))
+    print("\n".join(rows))
+    print("\nWarm final render, 960 x 540, 8 AA samples\n")
+    print("| case | " + " | ".join(FILTERS) + " |")
+    print("|---|" + "---:|" * len(FILTERS))
+    print("\n".join(times))
+
+
+if __name__ == "__main__":
+    main()
