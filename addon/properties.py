@@ -12,6 +12,7 @@ from bpy.props import (
 
 from .core import models
 from .property_updates import configured
+from .snapshot.world_look import STUDIO_HDRIS, preload_look
 
 
 class LucentSceneSettings(bpy.types.PropertyGroup):
@@ -80,6 +81,30 @@ class LucentSceneSettings(bpy.types.PropertyGroup):
         default=16,
         min=0,
         max=256,
+    )
+    world_look: EnumProperty(
+        name="World",
+        description="Light the frame with the scene's world, or with one of Blender's bundled "
+        "studio HDRIs as EEVEE's Material Preview does (the scene's world is left unchanged)",
+        items=[("SCENE", "Scene World", "The scene's own world")]
+        + [(n, n.title(), f"Blender's bundled {n}.exr") for n in STUDIO_HDRIS],
+        default="SCENE",
+        update=preload_look,
+    )
+    world_look_rotation: FloatProperty(
+        name="Rotation",
+        description="The studio HDRI turned about Z",
+        default=0.0,
+        subtype="ANGLE",
+    )
+    world_look_strength: FloatProperty(
+        name="Strength", description="The studio HDRI's strength", default=1.0, min=0.0
+    )
+    world_look_background: BoolProperty(
+        name="Show Background",
+        description="Draw the studio HDRI behind the scene (off: it lights the scene only and "
+        "the film is empty there)",
+        default=True,
     )
     texture_budget_mb: IntProperty(
         name="Texture Budget",

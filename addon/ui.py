@@ -50,6 +50,24 @@ class LUCENT_PT_sampling(LucentPanel, bpy.types.Panel):
         layout.prop(props, "texture_budget_mb", text="Texture Budget (MiB)")
 
 
+class LUCENT_PT_world_look(LucentPanel, bpy.types.Panel):
+    """The material-preview look: a bundled studio HDRI instead of the scene's world."""
+
+    bl_label = "Material Preview Look"
+    bl_options = {"DEFAULT_CLOSED"}
+
+    def draw(self, context):
+        layout = self.layout
+        layout.use_property_split = True
+        props = context.scene.lucent
+        layout.prop(props, "world_look")
+        column = layout.column()
+        column.active = props.world_look != "SCENE"
+        column.prop(props, "world_look_rotation")
+        column.prop(props, "world_look_strength")
+        column.prop(props, "world_look_background")
+
+
 class LUCENT_PT_film(LucentPanel, bpy.types.Panel):
     bl_label = "Film"
 
@@ -212,6 +230,7 @@ class LUCENT_PT_world_visibility(LucentPanel, bpy.types.Panel):
 
 CLASSES = (
     LUCENT_PT_sampling,
+    LUCENT_PT_world_look,
     LUCENT_PT_film,
     LUCENT_PT_shadows,
     LUCENT_PT_light_shadow,

@@ -9,6 +9,7 @@ from .lights import extract_light
 from .materials import extract_material
 from .meshes import extract_mesh
 from .world import extract_world
+from .world_look import look_world
 
 MESH_LIKE = {"MESH", "CURVE", "SURFACE", "FONT", "META"}
 
@@ -129,7 +130,10 @@ class SnapshotBuilder:
         for key in set(self._meshes) - used_keys:
             del self._meshes[key]
         snap.materials = materials
-        snap.world = extract_world(depsgraph.scene.world, snap.textures, snap.warnings)
+        scene = depsgraph.scene
+        snap.world = look_world(scene.lucent, snap.textures, snap.warnings) or extract_world(
+            scene.world, snap.textures, snap.warnings
+        )
         return snap
 
     def _mesh_key(self, inst, obj) -> tuple:

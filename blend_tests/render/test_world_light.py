@@ -209,3 +209,56 @@ def test_a_world_lucent_cannot_read_gives_a_warning_and_a_finite_frame(tmp_path,
     out = capfd.readouterr()
     assert ("Sky Texture" if kind == "sky" else "'gone'") in out.out + out.err
     assert np.all(np.isfinite(lucent))
+
+
+def test_material_preview_look_lights_like_that_hdri_as_the_world(tmp_path):
+    """A bundled studio HDRI chosen in Material Preview Look, turned and scaled, renders
+    exactly what the same HDRI set up as the scene's world (Environment Texture, Mapping,
+    Background) renders; the scene's world is not touched, the image is a hidden datablock with
+    no users (never saved), Show Background off leaves the film empty there, and the panel
+    draws the settings it reads."""
+    from types import SimpleNamespace
+
+    import lucent.ui as ui
+
+    scene = hdri_spheres_scene("studio", spheres=("lambert", "gold"), size=(40, 40))("LUCENT")
+    scene.lucent.aa_samples = 2
+    tree = scene.world.node_tree
+    before = sorted((n.name, n.bl_idname) for n in tree.nodes), len(tree.links)
+    worlds, images = len(bpy.data.worlds), {i.name for i in bpy.data.images}
+    scene.lucent.world_look = "forest"
+    scene.lucent.world_look_rotation = math.radians(60.0)
+    scene.lucent.world_look_strength = 1.5
+    look = render_passes(scene, tmp_path, "look")["Combined"]
+    assert (sorted((n.name, n.bl_idname) for n in tree.nodes), len(tree.links)) == before
+    assert len(bpy.data.worlds) == worlds
+    (added,) = {i.name for i in bpy.data.images} - images - {"Render Result"}
+    assert added.startswith(".") and bpy.data.images[added].users == 0
+    scene.lucent.world_look_background = False
+    hidden = render_passes(scene, tmp_path, "hidden")["Combined"]
+    seen = hidden[..., 3] > 0.0
+    assert 0 < seen.sum() < seen.size and np.all(hidden[~seen] == 0.0)
+    inside = hidden[..., 3] == 1.0  # the spheres' covered pixels: their light is the same
+    assert inside.sum() > 500
+    np.testing.assert_allclose(hidden[inside], look[inside], rtol=1e-6, atol=1e-7)
+
+    scene.lucent.world_look = "SCENE"
+    for node in [n for n in tree.nodes if n.type == "TEX_ENVIRONMENT"]:
+        tree.nodes.remove(node)
+    set_world_hdri(scene, "forest", strength=1.5, rotation_z=60.0)
+    world = render_passes(scene, tmp_path, "world")["Combined"]
+    np.testing.assert_allclose(look, world, rtol=1e-6, atol=1e-7)
+    assert np.abs(look - render_passes(scene, tmp_path, "w")["Combined"]).max() == 0.0
+
+    drawn = []
+    props = scene.lucent
+    ui.LUCENT_PT_world_look.draw(
+        SimpleNamespace(layout=PanelRecorder(drawn)), SimpleNamespace(scene=scene)
+    )
+    assert drawn == [
+        "world_look",
+        "world_look_rotation",
+        "world_look_strength",
+        "world_look_background",
+    ], drawn
+    assert props.world_look == "SCENE"
