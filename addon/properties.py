@@ -82,6 +82,13 @@ class LucentSceneSettings(bpy.types.PropertyGroup):
         min=0,
         max=256,
     )
+    world_occlusion: BoolProperty(
+        name="Ambient Occlusion",
+        description="Darken the world's light where nearby geometry hides the sky (GTAO from "
+        "each render sample's depth, within the world's AO Distance); skipped when the world "
+        "is black. Time against error: docs/WORLD.md",
+        default=True,
+    )
     world_look: EnumProperty(
         name="World",
         description="Light the frame with the scene's world, or with one of Blender's bundled "

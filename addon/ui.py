@@ -228,6 +228,27 @@ class LUCENT_PT_world_visibility(LucentPanel, bpy.types.Panel):
         layout.prop(context.world.cycles_visibility, "camera")
 
 
+class LUCENT_PT_world_occlusion(LucentPanel, bpy.types.Panel):
+    """The occlusion of the world's light (GTAO) and the distance it searches, the world's
+    own AO Distance (world.light_settings.distance)."""
+
+    bl_label = "Ambient Occlusion"
+    bl_context = "world"
+
+    @classmethod
+    def poll(cls, context):
+        return super().poll(context) and context.world is not None
+
+    def draw_header(self, context):
+        self.layout.prop(context.scene.lucent, "world_occlusion", text="")
+
+    def draw(self, context):
+        layout = self.layout
+        layout.use_property_split = True
+        layout.active = context.scene.lucent.world_occlusion
+        layout.prop(context.world.light_settings, "distance")
+
+
 CLASSES = (
     LUCENT_PT_sampling,
     LUCENT_PT_world_look,
@@ -238,6 +259,7 @@ CLASSES = (
     LUCENT_PT_material_models,
     LUCENT_PT_material_settings,
     LUCENT_PT_world_visibility,
+    LUCENT_PT_world_occlusion,
 )
 
 

@@ -33,6 +33,7 @@ from .shadows.volume_plan import VolumePlan, plan_volume_masks, plan_volumes
 from .surface.surface_plan import plan_camera_depth, plan_draws, plan_sample
 from .texture_budget import plan_texture_levels
 from .variant import SurfaceVariant
+from .world.occlusion_plan import occlusion_slot, plan_world_occlusion
 from .world.world_nodes import WORLD_IRRADIANCE, WORLD_SPECULAR
 from .world.world_plan import plan_world_light, world_light_mode
 
@@ -54,6 +55,7 @@ class FramePlan:
     light_disc_samples: int = 0  # glossy directions over each sized light (0: none sized)
     world: str = "NONE"  # how surfaces see the world (world_plan.world_light_mode)
     world_lobe_samples: int = 0  # MAP: glossy directions per lobe (0: the split sum)
+    world_occlusion: int = -1  # the mask sampler slot of the world's occlusion (-1: none)
 
     @property
     def mask_lights(self) -> list:
@@ -122,6 +124,7 @@ def plan_frame_data(snapshot, camera, settings) -> FramePlan:
     frame.world = world_light_mode(snapshot)
     frame.world_lobe_samples = settings.world_lobe_samples if frame.world == "MAP" else 0
     mask_lights = frame.mask_lights
+    frame.world_occlusion = occlusion_slot(frame, settings, bool(seen.any()))
 
     def variant_for(index, material):
         variant = SurfaceVariant.for_material(material)
@@ -133,7 +136,7 @@ def plan_frame_data(snapshot, camera, settings) -> FramePlan:
                 mask_lights,
             )
         return variant.with_lights(light_kinds, disc_samples).with_world(
-            frame.world, frame.world_lobe_samples
+            frame.world, frame.world_lobe_samples, frame.world_occlusion
         )
 
     frame.draws = plan_draws(snapshot, seen, camera, variant_for)
@@ -151,7 +154,7 @@ def plan_frame_data(snapshot, camera, settings) -> FramePlan:
 # Planning rules, in the order their passes run. Each is `rule(graph, frame, settings)`
 # (SAMPLE_RULES also get the sample index; a mask rule returns the masks it writes).
 FRAME_RULES = (plan_world_light, plan_shadow_maps, plan_camera_depth)
-MASK_RULES = (plan_volume_masks, plan_planar_masks)
+MASK_RULES = (plan_volume_masks, plan_planar_masks, plan_world_occlusion)
 POST_RULES = ()
 
 

@@ -245,6 +245,7 @@ class RenderSettings:
     texture_budget_mb: int = 2048  # GPU memory for image textures (mip atlases)
     light_size_samples: int = 4  # glossy lobes over each sized light's disc (lights.glsl)
     world_lobe_samples: int = 16  # glossy lobes over an HDRI world (0: the split sum)
+    world_occlusion: bool = True  # screen-space occlusion of the world's light (GTAO)
 
 
 @dataclass
@@ -256,6 +257,7 @@ class WorldData:
     graph: object = None
     texture_slots: tuple = ()  # TextureData keys, in the graph's slot order
     camera_visible: bool = True  # Cycles' world ray visibility (cycles_visibility.camera)
+    occlusion_distance: float = 10.0  # world.light_settings.distance: the AO search radius
 
     @property
     def is_black(self) -> bool:

@@ -101,6 +101,7 @@ class SurfaceVariant:
     shadow_filter: str | None = None  # None: no shadow maps
     pcf_radius: int = 0
     mask_lights: tuple = ()  # light index of each screen-space shadow mask, in sampler order
+    world_occlusion: int = -1  # mask sampler slot of the world light's visibility (-1: none)
     light_kinds: tuple | None = None  # unrolled light list: each light's kind code
     principled: tuple | None = None  # Cycles' Principled BSDF with these lobes, not the models
     # Directions per light its glossy lobes integrate over the light's disc (0: its centre).
@@ -227,13 +228,17 @@ class SurfaceVariant:
             return variant
         return replace(variant, light_kinds=tuple(light_kinds))
 
-    def with_world(self, world: str, lobe_samples: int = 0) -> "SurfaceVariant":
+    def with_world(
+        self, world: str, lobe_samples: int = 0, occlusion: int = -1
+    ) -> "SurfaceVariant":
         """Lit by the world as the frame has it (a holdout is not lit); a MAP world's glossy
-        lobes over `lobe_samples` directions each (0: the split sum)."""
+        lobes over `lobe_samples` directions each (0: the split sum); its light occluded by
+        the screen-space visibility in mask sampler slot `occlusion` (-1: not occluded)."""
         if self.holdout:
             return self
         samples = int(lobe_samples) if world == "MAP" and self.principled is not None else 0
-        return replace(self, world=world, world_lobe_samples=samples)
+        occluded = int(occlusion) if world != "NONE" else -1
+        return replace(self, world=world, world_lobe_samples=samples, world_occlusion=occluded)
 
     # -- what the shader is made of -------------------------------------------------------
 
@@ -416,6 +421,8 @@ class SurfaceVariant:
             d[f"LUCENT_WORLD_{self.world}"] = "1"
             if self.world_lobe_samples > 0:
                 d["LUCENT_WORLD_LOBE_SAMPLES"] = str(self.world_lobe_samples)
+            if self.world_occlusion >= 0:
+                d["LUCENT_WORLD_OCCLUSION"] = "1"
         if self.light_kinds is not None:
             d["LUCENT_STATIC_LIGHTS"] = "1"
             d["LUCENT_LIGHT_LIST"] = " ".join(
@@ -445,6 +452,8 @@ class SurfaceVariant:
                 files.append("lighting/sheen.glsl")
         if self.world != "NONE":
             files.append("lighting/world_light.glsl")
+        if self.world_occlusion >= 0:
+            files.append("lighting/occlusion.glsl")
         if self.shadowed:
             files += ["shadows/shadow_math.glsl", "shadows/shadows.glsl"]
         return files
@@ -488,6 +497,9 @@ class SurfaceVariant:
             out.append((SURFACE_SAMPLER_SHADOW_ATLAS, "FLOAT_2D_ARRAY", "shadow_atlas"))
         for slot in range(len(self.mask_lights)):
             out.append((SURFACE_SAMPLER_FIRST_MASK + slot, "FLOAT_2D", mask_sampler(slot)))
+        if self.world_occlusion >= 0:
+            slot = SURFACE_SAMPLER_FIRST_MASK + self.world_occlusion
+            out.append((slot, "FLOAT_2D", "world_occlusion"))
         return out
 
     def varyings(self) -> list:

@@ -29,6 +29,7 @@ def render_settings(scene, view_layer, *, viewport=False) -> RenderSettings:
         shadow_bias_slope=props.shadow_bias_slope,
         shadow_normal_offset=props.shadow_normal_offset,
         texture_budget_mb=int(props.texture_budget_mb),
+        world_occlusion=bool(props.world_occlusion),
         light_size_samples=int(props.light_size_samples),
         world_lobe_samples=int(props.world_lobe_samples),
     )
@@ -134,6 +135,9 @@ class SnapshotBuilder:
         snap.world = look_world(scene.lucent, snap.textures, snap.warnings) or extract_world(
             scene.world, snap.textures, snap.warnings
         )
+        settings = getattr(scene.world, "light_settings", None)
+        if settings is not None:
+            snap.world.occlusion_distance = float(settings.distance)
         return snap
 
     def _mesh_key(self, inst, obj) -> tuple:

@@ -4,6 +4,7 @@ world directly); the world seen behind the scene (Mapping rotation, Mix of backg
 transparent film, camera visibility); the maps made once per world; the prefiltered levels
 against their float64 twin; a constant world's light on the glossy lobes."""
 
+import json
 import math
 
 import bpy
@@ -262,3 +263,61 @@ def test_material_preview_look_lights_like_that_hdri_as_the_world(tmp_path):
         "world_look_background",
     ], drawn
     assert props.world_look == "SCENE"
+
+
+def test_world_light_is_occluded_near_contacts(tmp_path, monkeypatch):
+    """A Lambert sphere and cube on a plane under a grey world and a point light against
+    Cycles: with Ambient Occlusion (the default) the error falls to under half of what it is
+    without, where the world lights every point as if nothing hid the sky (measured at 192 x
+    128: 13.1 % -> 4.0 % mean, docs/WORLD.md "Occlusion"). One occlusion pass a frame; none
+    when it is off or the world is black."""
+    from devkit.comparison_scene import (
+        LIGHT_CASES,
+        build_scene,
+        comparison_mask,
+        normal_pass,
+        relative_error_stats,
+        render_cycles,
+    )
+
+    monkeypatch.setenv("LUCENT_STATS", str(tmp_path / "stats.jsonl"))
+    kw = dict(light=LIGHT_CASES["point"][0], shadows=True, size=(144, 96))
+    grey = dict(world=((0.3, 0.3, 0.3), 1.0), **kw)
+    cycles = render_cycles(tmp_path, 128, **grey)
+    mask = comparison_mask(cycles["Combined"], cycles["Depth"], normal_pass(cycles))
+
+    def lucent(occlusion, **scene_kw):
+        scene = build_scene("LUCENT", **scene_kw)
+        scene.lucent.aa_samples = 4
+        scene.render.filter_size = 0.0
+        scene.lucent.world_occlusion = occlusion
+        image = render_passes(scene, tmp_path, "lucent")["Combined"]
+        lines = (tmp_path / "stats.jsonl").read_text().splitlines()
+        passes = [p["name"] for p in json.loads(lines[-1])["passes"]]
+        return image, [name for name in passes if name.startswith("world_occlusion")]
+
+    occluded, passes = lucent(True, **grey)
+    assert passes == ["world_occlusion"]
+    open_sky, passes = lucent(False, **grey)
+    assert passes == []
+    _black, passes = lucent(True, **kw)  # no world: nothing to occlude
+    assert passes == []
+    with_ao = relative_error_stats(occluded, cycles["Combined"], mask)["mean"]
+    without = relative_error_stats(open_sky, cycles["Combined"], mask)["mean"]
+    assert with_ao <= 0.5 * without and with_ao <= 0.06, (with_ao, without)
+    assert np.isfinite(occluded).all() and (occluded >= 0).all()
+
+
+def test_occlusion_panel_draws_what_lucent_reads():
+    from types import SimpleNamespace
+
+    import lucent.ui as ui
+
+    scene = empty_scene(8, 8)
+    panel = ui.LUCENT_PT_world_occlusion
+    assert "LUCENT" in panel.COMPAT_ENGINES and panel.bl_context == "world"
+    context = SimpleNamespace(world=scene.world, scene=scene)
+    header, body = [], []
+    panel.draw_header(SimpleNamespace(layout=PanelRecorder(header)), context)
+    panel.draw(SimpleNamespace(layout=PanelRecorder(body)), context)
+    assert header == ["world_occlusion"] and body == ["distance"]

@@ -36,6 +36,7 @@ TWINNED = (
     "nodes",
     "sheen",
     "world_light",
+    "occlusion",
 )
 # Twins' support modules, which have no shader of their own.
 TWIN_SUPPORT = {"principled_tables"}

@@ -144,11 +144,23 @@ void main()
   vec3 world_N = N;
 #    endif
   vec3 world_diffuse = world_irradiance(world_N) / LUCENT_PI;
+  /* What nearby geometry leaves of it (this sample's GTAO, occlusion.glsl); the glossy lobes'
+   * share by the specular occlusion at the sharpest lobe's roughness. */
+  float world_visible = 1.0, world_glossy_visible = 1.0;
+#    ifdef LUCENT_WORLD_OCCLUSION
+  world_visible = texelFetch(world_occlusion, ivec2(gl_FragCoord.xy), 0).r;
+#      ifdef LUCENT_PRINCIPLED
+  world_glossy_visible = specular_occlusion(dot(world_N, V), world_visible,
+                                            sqrt(principled_w.alpha));
+#      endif
+#    endif
+  world_diffuse *= world_visible;
 #    ifdef LUCENT_PRINCIPLED
 #      ifdef LUCENT_MIX_SHADER
-  specular_light += mix_weight_a * principled_world(V) + mix_weight_b * principled_b_world(V);
+  specular_light += world_glossy_visible *
+                    (mix_weight_a * principled_world(V) + mix_weight_b * principled_b_world(V));
 #      else
-  specular_light += principled_world(V);
+  specular_light += world_glossy_visible * principled_world(V);
 #      endif
 #    endif
 #  else

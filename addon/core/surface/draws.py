@@ -143,7 +143,8 @@ def _bind_world(ctx, shader, variant):
 
 def draw_surfaces(ctx, draws, frame_ubo, *, shadows=None, masks=()):
     """Draw `draws` with depth test and writes. `shadows`: (ShadowBlock ubo, atlas) for
-    variants that read shadow maps; `masks`: the screen-space shadow masks, in slot order."""
+    variants that read shadow maps; `masks`: the screen-space shadow masks, in slot order, and
+    the world light's visibility after them where the frame occludes it."""
     gpu.state.depth_test_set("LESS_EQUAL")
     gpu.state.depth_mask_set(True)
     current = None
@@ -166,6 +167,8 @@ def draw_surfaces(ctx, draws, frame_ubo, *, shadows=None, masks=()):
                     shader.uniform_sampler("shadow_atlas", shadows[1])
                 for slot in range(len(variant.mask_lights)):
                     shader.uniform_sampler(mask_sampler(slot), masks[slot])
+                if variant.world_occlusion >= 0:  # after the frame's shadow masks
+                    shader.uniform_sampler("world_occlusion", masks[variant.world_occlusion])
                 _bind_world(ctx, shader, variant)
                 current = shader
             shader.uniform_float("model_matrix", draw.model)

@@ -1,0 +1,88 @@
+/* The world light's occlusion at each pixel, from the frame's depth at the pixel centres: GTAO
+ * (Jimenez et al. 2016), the cosine-weighted visibility of the hemisphere about the normal
+ * through LUCENT_AO_DIRECTIONS slices, each searched for its two horizons over
+ * LUCENT_AO_STEPS depth samples a side within `occlusion_params.x` (the world's AO
+ * distance, world units); the slices turn per pixel. Needs guards.glsl and occlusion.glsl.
+ * In: scene_depth, projection / inverse_projection (the camera's), occlusion_params
+ * (x distance, y 0, z 1 orthographic). */
+
+/* The view-space position under pixel p (clamped to the frame). */
+vec3 occlusion_view_position(ivec2 p, ivec2 size)
+{
+  p = clamp(p, ivec2(0), size - 1);
+  float depth = texelFetch(scene_depth, p, 0).r;
+  vec2 ndc = (vec2(p) + 0.5) / vec2(size) * 2.0 - 1.0;
+  vec4 v = inverse_projection * vec4(ndc, depth * 2.0 - 1.0, 1.0);
+  return v.xyz / v.w;
+}
+
+void main()
+{
+  ivec2 size = textureSize(scene_depth, 0);
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  if (texelFetch(scene_depth, pixel, 0).r >= 1.0) {
+    out_occlusion = 1.0; /* no surface: nothing to occlude */
+    return;
+  }
+  vec3 P = occlusion_view_position(pixel, size);
+  /* The normal of the depth itself, from the nearer neighbour on each axis (so a silhouette
+   * does not bend it). */
+  vec3 l = occlusion_view_position(pixel - ivec2(1, 0), size);
+  vec3 r = occlusion_view_position(pixel + ivec2(1, 0), size);
+  vec3 d = occlusion_view_position(pixel - ivec2(0, 1), size);
+  vec3 u = occlusion_view_position(pixel + ivec2(0, 1), size);
+  vec3 dx = (abs(r.z - P.z) < abs(P.z - l.z)) ? r - P : P - l;
+  vec3 dy = (abs(u.z - P.z) < abs(P.z - d.z)) ? u - P : P - d;
+  bool orthographic = occlusion_params.z > 0.5;
+  vec3 V = orthographic ? vec3(0.0, 0.0, 1.0) : safe_normalize(-P);
+  vec3 N = safe_normalize(cross(dx, dy));
+  if (dot(N, V) < 0.0) {
+    N = -N;
+  }
+  float radius = occlusion_params.x;
+  float pixels_per_unit = 0.5 * float(size.x) * abs(projection[0][0]) /
+                          (orthographic ? 1.0 : max(-P.z, LUCENT_MIN_LEN_SQ));
+  float radius_px = min(radius * pixels_per_unit, LUCENT_AO_MAX_PIXELS);
+  if (radius_px < 1.0) {
+    out_occlusion = 1.0;
+    return;
+  }
+  float noise = fract(52.9829189 * fract(dot(gl_FragCoord.xy, vec2(0.06711056, 0.00583715))));
+  float turn = fract(noise + 0.61803398875 * occlusion_params.y);
+  float jitter = fract(noise * 9.0 + 0.75487766624669276 * occlusion_params.y);
+  float visibility = 0.0;
+  for (int k = 0; k < LUCENT_AO_DIRECTIONS; k++) {
+    float phi = LUCENT_PI * (float(k) + turn) / float(LUCENT_AO_DIRECTIONS);
+    vec2 dir = vec2(cos(phi), sin(phi));
+    /* The slice through V along dir: angles from V, positive towards `side`. */
+    vec3 side = safe_normalize(vec3(dir, 0.0) - dot(vec3(dir, 0.0), V) * V);
+    vec3 axis = cross(side, V);
+    vec3 n_proj = N - axis * dot(N, axis);
+    float n_len = length(n_proj);
+    float n = atan(dot(n_proj, side), dot(n_proj, V));
+    float h[2];
+    for (int s = 0; s < 2; s++) {
+      float sign_s = (s == 0) ? -1.0 : 1.0;
+      float best = -1.0; /* the horizon's cosine from V: -1 is none */
+      for (int j = 0; j < LUCENT_AO_STEPS; j++) {
+        float t = (float(j) + jitter) / float(LUCENT_AO_STEPS);
+        vec2 offset = sign_s * dir * max(t * radius_px, float(j + 1));
+        vec3 w = occlusion_view_position(pixel + ivec2(round(offset)), size) - P;
+        float dist_sq = dot(w, w);
+        float inv_dist = inversesqrt(max(dist_sq, LUCENT_MIN_LEN_SQ));
+        /* Occluders fade out towards the distance (quadratically), as Cycles' AO distance;
+         * those within LUCENT_AO_TANGENT_BIAS of the tangent plane are the surface itself
+         * (the depth buffer's rounding lifts a plane by that much). */
+        float falloff = clamp(10.0 * (1.0 - dist_sq / (radius * radius)), 0.0, 1.0);
+        if (dot(w, N) * inv_dist > LUCENT_AO_TANGENT_BIAS) {
+          best = max(best, mix(-1.0, dot(w, V) * inv_dist, falloff));
+        }
+      }
+      h[s] = sign_s * acos(clamp(best, -1.0, 1.0));
+    }
+    float h1 = n + max(h[0] - n, -0.5 * LUCENT_PI);
+    float h2 = n + min(h[1] - n, 0.5 * LUCENT_PI);
+    visibility += n_len * gtao_slice_visibility(h1, h2, n);
+  }
+  out_occlusion = clamp(visibility / float(LUCENT_AO_DIRECTIONS), 0.0, 1.0);
+}
