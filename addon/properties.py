@@ -205,6 +205,12 @@ def _material_settings_class():
         ("specular_model", "Specular", models.SPECULAR_MODELS, "NONE"),
         ("shading_method", "Shading", models.SHADING_METHODS, "PER_PIXEL"),
     )
+    annotations["environment_mapping"] = EnumProperty(
+        name="Environment",
+        items=[(k, label, text) for k, (label, text) in models.ENVIRONMENT_MAPPINGS.items()],
+        default="NONE",
+        update=configured,
+    )
     for name, label, table, default in choices:
         annotations[name] = EnumProperty(
             name=label, items=models.enum_items(table), default=default, update=configured

@@ -151,7 +151,9 @@ class LUCENT_PT_object_shadows(LucentPanel, bpy.types.Panel):
 def visible_material_parameters(settings) -> list:
     """The settings the Lucent material panel draws, in order (tested without a UI): the
     chosen models' parameters only (core/models.py)."""
-    return models.visible_parameters(settings.diffuse_model, settings.specular_model)
+    return models.visible_parameters(
+        settings.diffuse_model, settings.specular_model, settings.environment_mapping
+    )
 
 
 class MaterialPanel(LucentPanel):

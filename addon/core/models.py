@@ -129,6 +129,27 @@ PARAMETERS = {
             {},
             ("anisotropy_direction", 0),
         ),
+        _float(
+            "reflectivity",
+            "Reflectivity",
+            "The share of the world's radiance the environment mapping reflects",
+            0.5,
+            ("surface_detail", 2),
+            min=0.0,
+            max=1.0,
+        ),
+        _float(
+            "embm_scale",
+            "dU/dV Scale",
+            "EMBM's bump matrix (a uniform scale): the environment map's texture offset per "
+            "unit of the normal map's tangent-space slope (1/pi matches a mirror at the "
+            "equator seen head-on)",
+            0.3183,
+            ("surface_detail", 3),
+            min=0.0,
+            soft_max=1.0,
+            max=10.0,
+        ),
         _option(
             "ward_exact",
             "Exact Exponent",
@@ -327,18 +348,40 @@ def enum_items(table) -> tuple:
     return tuple((m.id, m.label, m.description) for m in table.values())
 
 
-def visible_parameters(diffuse: str, specular: str) -> list:
+# Environment mapping of the thesis models (thesis 7.1.2): the world's radiance along the
+# mirror direction, perturbed by the normal map per pixel (REFLECT) or by EMBM's dU/dV offset
+# of the environment map's coordinates (EMBM).
+ENVIRONMENT_MAPPINGS = {
+    "NONE": ("None", "No environment reflection"),
+    "REFLECT": (
+        "Per-Pixel Normal",
+        "The world along the mirror direction about the normal-mapped normal",
+    ),
+    "EMBM": (
+        "EMBM (dU/dV)",
+        "Thesis 7.1.2: the world's map read at the unperturbed mirror direction's coordinates "
+        "offset by the normal map's slope times dU/dV Scale",
+    ),
+}
+
+
+def visible_parameters(diffuse: str, specular: str, environment: str = "NONE") -> list:
     """The material settings a panel draws for these models, in order."""
     names = ["diffuse_model", *DIFFUSE_MODELS[diffuse].parameters, "diffuse_weight"]
     names.append("specular_model")
     if specular != "NONE":
         names += ["specular_color", "specular_weight", *SPECULAR_MODELS[specular].parameters]
+    names.append("environment_mapping")
+    if environment != "NONE":
+        names.append("reflectivity")
+    if environment == "EMBM":
+        names.append("embm_scale")
     return [*names, "shading_method"]
 
 
 def model_setting_names() -> tuple:
     """Every `material.lucent` setting a MaterialData copies: the choices, then the parameters."""
-    return ("diffuse_model", "specular_model", "shading_method", *PARAMETERS)
+    return ("diffuse_model", "specular_model", "shading_method", "environment_mapping", *PARAMETERS)
 
 
 def active_options(material) -> frozenset:

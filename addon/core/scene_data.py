@@ -156,6 +156,9 @@ class MaterialData:
     ward_exact: bool = True  # False: the thesis's cheaper anisotropic exponent
     energy_normalized: bool = False
     per_vertex_half_vector: bool = False  # True: the thesis's interpolated Blinn-Phong H
+    environment_mapping: str = "NONE"  # models.ENVIRONMENT_MAPPINGS
+    reflectivity: float = 0.5
+    embm_scale: float = 0.3183
     principled: PrincipledData | None = None  # set: Cycles' Principled BSDF, not the models
     # The Principled Alpha (a scalar material_ir expression; None: opaque) and how it renders:
     # "HASHED" (the material's Render Method Dithered) or "BLENDED".

@@ -102,6 +102,9 @@ class SurfaceVariant:
     pcf_radius: int = 0
     mask_lights: tuple = ()  # light index of each screen-space shadow mask, in sampler order
     world_occlusion: int = -1  # mask sampler slot of the world light's visibility (-1: none)
+    # A thesis-model surface's environment mapping (models.ENVIRONMENT_MAPPINGS), read from
+    # the world's maps: it needs a world (with_world drops it otherwise).
+    environment_mapping: str = "NONE"
     light_kinds: tuple | None = None  # unrolled light list: each light's kind code
     principled: tuple | None = None  # Cycles' Principled BSDF with these lobes, not the models
     # Directions per light its glossy lobes integrate over the light's disc (0: its centre).
@@ -185,6 +188,10 @@ class SurfaceVariant:
             normal_map=material.normal_texture is not None,
             normal_map_space=material.normal_space,
             normal_map_vertex_space=_vertex_space(material),
+            # Per pixel only: Gouraud and flat shading have no pixel normal to reflect about.
+            environment_mapping=material.environment_mapping
+            if models.SHADING_METHODS[material.shading_method].per_pixel_normal
+            else "NONE",
             **bump,
             **alpha,
         )
@@ -238,7 +245,14 @@ class SurfaceVariant:
             return self
         samples = int(lobe_samples) if world == "MAP" and self.principled is not None else 0
         occluded = int(occlusion) if world != "NONE" else -1
-        return replace(self, world=world, world_lobe_samples=samples, world_occlusion=occluded)
+        environment = self.environment_mapping if world != "NONE" else "NONE"
+        return replace(
+            self,
+            world=world,
+            world_lobe_samples=samples,
+            world_occlusion=occluded,
+            environment_mapping=environment,
+        )
 
     # -- what the shader is made of -------------------------------------------------------
 
@@ -423,6 +437,8 @@ class SurfaceVariant:
                 d["LUCENT_WORLD_LOBE_SAMPLES"] = str(self.world_lobe_samples)
             if self.world_occlusion >= 0:
                 d["LUCENT_WORLD_OCCLUSION"] = "1"
+            if self.environment_mapping != "NONE":
+                d[f"LUCENT_ENVIRONMENT_{self.environment_mapping}"] = "1"
         if self.light_kinds is not None:
             d["LUCENT_STATIC_LIGHTS"] = "1"
             d["LUCENT_LIGHT_LIST"] = " ".join(
@@ -454,6 +470,8 @@ class SurfaceVariant:
             files.append("lighting/world_light.glsl")
         if self.world_occlusion >= 0:
             files.append("lighting/occlusion.glsl")
+        if self.environment_mapping != "NONE":
+            files.append("lighting/environment_bump.glsl")
         if self.shadowed:
             files += ["shadows/shadow_math.glsl", "shadows/shadows.glsl"]
         return files

@@ -184,3 +184,42 @@ def test_a_linked_coat_normal_matches_cycles(tmp_path, kind):
     err = np.abs(lucent[..., :3][covered] - ref) / ref.mean()
     print(f"coat normal {kind} vs Cycles: mean {100 * err.mean():.3f} %")
     assert err.mean() < 0.003
+
+
+@pytest.mark.slow
+def test_environment_mapping_of_a_bumped_mirror(tmp_path):
+    """Thesis 7.1.2 on a normal-mapped mirror sphere under the forest HDRI against Cycles'
+    exact reflection (Glossy, roughness 0): the per-pixel form reflects about the mapped
+    normal (measured 1.12 % at 96 x 96), EMBM's dU/dV offset of the smooth reflection's map
+    coordinates reads far from it (126 % at the default scale 1/pi; 143 % with scale 0, the
+    smooth mirror: docs/SURFACE_DETAIL.md "EMBM"); with a zero scale EMBM is exactly the smooth
+    reflection; Gouraud shading, with no pixel normal, reflects nothing."""
+    from devkit.comparison_scene import setup_cycles
+    from devkit.embm_scene import embm_scene
+    from devkit.principled_scene import index_pass, luminance, sphere_masks
+    from devkit.render_io import render_passes
+
+    cycles = render_passes(setup_cycles(embm_scene("CYCLES"), 16), tmp_path, "cycles")
+    inside = sphere_masks(index_pass(cycles), 1, erode=2)[0]
+    reference = luminance(cycles["Combined"])[inside]
+
+    def lucent(environment, **kw):
+        scene = embm_scene("LUCENT", environment, **kw)
+        scene.lucent.aa_samples = 1
+        return render_passes(scene, tmp_path, "lucent")["Combined"]
+
+    def error(image):
+        return np.abs(luminance(image)[inside] - reference).mean() / reference.mean()
+
+    per_pixel = lucent("REFLECT")
+    dudv = lucent("EMBM")
+    assert error(per_pixel) <= 0.02, error(per_pixel)
+    assert error(dudv) > 5 * error(per_pixel)
+    smooth = lucent("REFLECT", bumped=False)
+    np.testing.assert_allclose(lucent("EMBM", scale=0.0), smooth, rtol=1e-5, atol=1e-6)
+    assert not np.allclose(dudv, smooth, rtol=1e-2)
+    bpy.data.materials["Mirror"].lucent.shading_method = "GOURAUD"
+    scene = bpy.context.scene
+    scene.lucent.aa_samples = 1
+    gouraud = render_passes(scene, tmp_path, "gouraud")["Combined"]
+    assert luminance(gouraud)[inside].max() == 0.0

@@ -37,6 +37,7 @@ TWINNED = (
     "sheen",
     "world_light",
     "occlusion",
+    "environment_bump",
 )
 # Twins' support modules, which have no shader of their own.
 TWIN_SUPPORT = {"principled_tables"}

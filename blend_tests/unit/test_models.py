@@ -36,8 +36,12 @@ def test_enum_items_and_panel_lists_come_from_the_tables():
         "diffuse_model",
         "diffuse_weight",
         "specular_model",
+        "environment_mapping",
         "shading_method",
     ]
+    embm = models.visible_parameters("LAMBERT", "NONE", "EMBM")
+    assert embm[3:6] == ["environment_mapping", "reflectivity", "embm_scale"]
+    assert "embm_scale" not in models.visible_parameters("LAMBERT", "NONE", "REFLECT")
     shown = models.visible_parameters("MINNAERT", "WARD_ANISO")
     assert {"minnaert_m", "ward_sigma_x", "ward_sigma_y", "anisotropy_direction"} <= set(shown)
     assert set(models.model_setting_names()) >= set(models.PARAMETERS)
@@ -49,5 +53,13 @@ def test_material_data_has_every_setting_with_the_same_default():
     data = MaterialData("x")
     for name in models.model_setting_names():
         assert hasattr(data, name), name
-    for name in ("minnaert_m", "exponent", "ward_sigma", "ward_exact", "energy_normalized"):
+    for name in (
+        "minnaert_m",
+        "exponent",
+        "ward_sigma",
+        "ward_exact",
+        "energy_normalized",
+        "reflectivity",
+        "embm_scale",
+    ):
         assert getattr(data, name) == models.PARAMETERS[name].default, name

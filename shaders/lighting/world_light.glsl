@@ -135,10 +135,22 @@ vec3 world_prefiltered(vec3 r, float roughness)
   return mix(equirect_level_linear(world_specular, r, size0, k),
              equirect_level_linear(world_specular, r, size0, k + 1), t);
 }
+
+/* The world's radiance at equirectangular coordinates uv, unfiltered (the bake itself; u
+ * wraps, v stops at the poles): the thesis models' environment mapping (environment_bump.glsl). */
+vec3 world_radiance_at(vec2 uv)
+{
+  return equirect_rect_linear(world_specular, uv, ivec2(0), mip_base_size(world_specular)).rgb;
+}
 #elif defined(LUCENT_WORLD_CONSTANT)
 vec3 world_irradiance(vec3 n)
 {
   return LUCENT_PI * light_block.ambient_count.rgb;
+}
+
+vec3 world_radiance_at(vec2 uv)
+{
+  return light_block.ambient_count.rgb;
 }
 
 #  define WORLD_GLOSSY(N, V, alpha) light_block.ambient_count.rgb

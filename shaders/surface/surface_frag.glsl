@@ -188,6 +188,22 @@ void main()
 #    endif
 #  else
   vec3 specular = material_block.weights.y * material_block.specular_color.rgb * specular_light;
+#    if defined(LUCENT_ENVIRONMENT_REFLECT) || defined(LUCENT_ENVIRONMENT_EMBM)
+  /* Thesis 7.1.2 (environment_bump.glsl): the world along the mirror direction, by the
+   * normal-mapped normal per pixel or EMBM's dU/dV offset of the smooth one's coordinates. */
+#      ifdef LUCENT_ENVIRONMENT_EMBM
+  vec2 slope = vec2(0.0);
+#        ifdef LUCENT_NORMAL_MAP
+  slope = material_block.surface_detail.x *
+          (2.0 * texture_lod_linear_repeat(normal_texture, v_uv, 0.0).rg - 1.0);
+#        endif
+  vec2 environment_uv = embm_dudv_uv(reflect(-V, geometry_N), slope,
+                                     material_block.surface_detail.w);
+#      else
+  vec2 environment_uv = equirect_uv(reflect(-V, N));
+#      endif
+  specular += material_block.surface_detail.z * world_radiance_at(environment_uv);
+#    endif
   out_color = vec4(diffuse + specular, alpha);
 #  endif
 #endif

@@ -50,7 +50,10 @@ void main()
   float noise = fract(52.9829189 * fract(dot(gl_FragCoord.xy, vec2(0.06711056, 0.00583715))));
   float turn = fract(noise + 0.61803398875 * occlusion_params.y);
   float jitter = fract(noise * 9.0 + 0.75487766624669276 * occlusion_params.y);
-  float visibility = 0.0;
+  /* Normalised by the open sky's sum over the same slices: only the integral over every slice
+   * angle is exactly 1 (occlusion.glsl), a few slices' mean is not (3.5e-4 off on a convex
+   * sphere with 6), and an unoccluded surface must keep all of its world light. */
+  float visibility = 0.0, open_sky = 0.0;
   for (int k = 0; k < LUCENT_AO_DIRECTIONS; k++) {
     float phi = LUCENT_PI * (float(k) + turn) / float(LUCENT_AO_DIRECTIONS);
     vec2 dir = vec2(cos(phi), sin(phi));
@@ -83,6 +86,7 @@ void main()
     float h1 = n + max(h[0] - n, -0.5 * LUCENT_PI);
     float h2 = n + min(h[1] - n, 0.5 * LUCENT_PI);
     visibility += n_len * gtao_slice_visibility(h1, h2, n);
+    open_sky += n_len * gtao_slice_visibility(n - 0.5 * LUCENT_PI, n + 0.5 * LUCENT_PI, n);
   }
-  out_occlusion = clamp(visibility / float(LUCENT_AO_DIRECTIONS), 0.0, 1.0);
+  out_occlusion = (open_sky > 0.0) ? clamp(visibility / open_sky, 0.0, 1.0) : 1.0;
 }

@@ -1,0 +1,99 @@
+"""The world light's occlusion against Cycles (docs/WORLD.md "Occlusion"): the issue's
+grey-world scene (devkit/comparison_scene.py: a Lambert sphere and cube on a plane, a point
+light, a world of 0.3) without and with Ambient Occlusion, EEVEE beside them, the visibility
+per object, and the warm 960 x 540 frame:
+
+    .venv/bin/python scripts/occlusion_report.py [--samples 512]
+"""
+
+import argparse
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path[:0] = [str(ROOT)]
+
+import bpy  # noqa: E402
+import numpy as np  # noqa: E402
+
+from devkit.load import load_lucent  # noqa: E402
+
+load_lucent()
+
+from devkit.builders import EEVEE  # noqa: E402
+from devkit.comparison_scene import (  # noqa: E402
+    LIGHT_CASES,
+    build_scene,
+    comparison_mask,
+    normal_pass,
+    relative_error_stats,
+    render_cycles,
+)
+from devkit.render_io import render_passes  # noqa: E402
+
+SIZE = (192, 128)
+GREY = ((0.3, 0.3, 0.3), 1.0)
+
+
+def lucent(folder, occlusion, size=SIZE, **kw):
+    scene = build_scene("LUCENT", size=size, **kw)
+    scene.lucent.aa_samples = 8
+    scene.render.filter_size = 0.0
+    scene.lucent.world_occlusion = occlusion
+    return render_passes(scene, folder, "lucent")["Combined"]
+
+
+def frame_seconds(occlusion, repeats=3) -> float:
+    scene = build_scene(
+        "LUCENT", light=LIGHT_CASES["point"][0], world=GREY, shadows=True, size=(960, 540)
+    )
+    scene.lucent.aa_samples = 8
+    scene.lucent.world_occlusion = occlusion
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        bpy.ops.render.render(write_still=False)
+        times.append(time.perf_counter() - start)
+    return min(times[1:])
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--samples", type=int, default=512)
+    args = parser.parse_args()
+    folder = Path(tempfile.mkdtemp())
+    kw = dict(light=LIGHT_CASES["point"][0], world=GREY, shadows=True)
+    cycles = render_cycles(folder, args.samples, size=SIZE, **kw)
+    mask = comparison_mask(cycles["Combined"], cycles["Depth"], normal_pass(cycles))
+    print("| | mean | p95 | warm 960 x 540 frame |\n|---|---:|---:|---:|")
+    for label, occlusion in (("no occlusion", False), ("Ambient Occlusion", True)):
+        stats = relative_error_stats(lucent(folder, occlusion, **kw), cycles["Combined"], mask)
+        print(
+            f"| Lucent, {label} | {100 * stats['mean']:.1f} % | {100 * stats['p95']:.1f} % "
+            f"| {frame_seconds(occlusion):.2f} s |"
+        )
+    scene = build_scene(EEVEE, size=SIZE, **kw)
+    scene.render.filter_size = 0.0
+    scene.eevee.taa_render_samples = 64
+    stats = relative_error_stats(
+        render_passes(scene, folder, "eevee")["Combined"], cycles["Combined"], mask
+    )
+    print(f"| EEVEE | {100 * stats['mean']:.1f} % | {100 * stats['p95']:.1f} % | |")
+    # The visibility alone: the grey world without the lamp, over Lucent's unoccluded render.
+    world_only = dict(light=None, world=GREY, shadows=True)
+    truth = render_cycles(folder, args.samples, size=SIZE, **world_only)
+    index = truth["Object Index"]
+    index = np.rint(index[..., 0] if index.ndim == 3 else index)
+    y = {k: lucent(folder, k, **world_only)[..., :3].sum(-1) for k in (False, True)}
+    true_vis = truth["Combined"][..., :3].sum(-1) / y[False]
+    gtao = y[True] / y[False]
+    mask = comparison_mask(truth["Combined"], truth["Depth"], normal_pass(truth))
+    for name, i in (("ground", 0), ("cube", 1), ("sphere", 2)):
+        m = mask & (index == i)
+        print(f"visibility {name}: Cycles {true_vis[m].mean():.3f}, GTAO {gtao[m].mean():.3f}")
+
+
+if __name__ == "__main__":
+    main()
