@@ -8,16 +8,15 @@
 import argparse
 import sys
 import tempfile
-import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path[:0] = [str(ROOT)]
 
-import bpy  # noqa: E402
 import numpy as np  # noqa: E402
 
 from devkit.load import load_lucent  # noqa: E402
+from devkit.timing import warm_render_seconds  # noqa: E402
 
 load_lucent()
 
@@ -43,12 +42,7 @@ def frame_seconds(area, count, repeats=3) -> float:
     scene = ps.build_scene("LUCENT", size=(960, 540), area_light=area)
     scene.lucent.aa_samples = 8
     scene.lucent.light_size_samples = count
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        bpy.ops.render.render(write_still=False)
-        times.append(time.perf_counter() - start)
-    return min(times[1:])
+    return warm_render_seconds(repeats)
 
 
 def main():

@@ -10,7 +10,6 @@ Prints the Markdown table of docs/SHADOWS.md "Soft shadows".
 import argparse
 import sys
 import tempfile
-import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -19,6 +18,7 @@ sys.path[:0] = [str(ROOT)]
 import bpy  # noqa: E402
 
 from devkit.load import load_lucent  # noqa: E402
+from devkit.timing import warm_render_seconds  # noqa: E402
 
 load_lucent()
 
@@ -34,12 +34,7 @@ def frame_seconds(case, shadow_filter, size=(960, 540), repeats=3) -> float:
     soft.render_engine(folder, case, size=(64, 48), shadow_filter=shadow_filter)
     scene = bpy.context.scene
     scene.render.resolution_x, scene.render.resolution_y = size
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        bpy.ops.render.render(write_still=False)
-        times.append(time.perf_counter() - start)
-    return min(times[1:]) if len(times) > 1 else times[0]
+    return warm_render_seconds(repeats)
 
 
 def main():
