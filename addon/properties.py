@@ -11,8 +11,8 @@ from bpy.props import (
 )
 
 from .core import models
-from .property_updates import configured
-from .snapshot.world_look import STUDIO_HDRIS, preload_look
+from .property_updates import configured, look_chosen
+from .snapshot.world_look import STUDIO_HDRIS
 
 
 class LucentSceneSettings(bpy.types.PropertyGroup):
@@ -96,7 +96,7 @@ class LucentSceneSettings(bpy.types.PropertyGroup):
         items=[("SCENE", "Scene World", "The scene's own world")]
         + [(n, n.title(), f"Blender's bundled {n}.exr") for n in STUDIO_HDRIS],
         default="SCENE",
-        update=preload_look,
+        update=look_chosen,
     )
     world_look_rotation: FloatProperty(
         name="Rotation",

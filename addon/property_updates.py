@@ -14,3 +14,12 @@ def configured(self, _context):
     material's, instead of the mapping from its Principled BSDF."""
     if not self.use_lucent_settings:
         self.use_lucent_settings = True
+
+
+def look_chosen(self, _context):
+    """A Material Preview Look picked: its HDRI loaded now, in the UI's thread, so that a
+    viewport redraw finds it (snapshot/world_look.py; imported here, not at the top, so this
+    module's globals stay free of bpy)."""
+    from .snapshot.world_look import preload_look
+
+    preload_look(self)

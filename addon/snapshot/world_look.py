@@ -38,9 +38,8 @@ def _look_image(name: str):
     return image
 
 
-def preload_look(props, _context=None):
-    """The look's image loaded when the setting changes (the UI's thread), so a viewport
-    redraw finds it (world_look's update)."""
+def preload_look(props):
+    """The look's image loaded when the setting changes (property_updates.look_chosen)."""
     if props.world_look != "SCENE":
         try:
             _look_image(props.world_look)

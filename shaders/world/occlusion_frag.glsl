@@ -3,8 +3,8 @@
  * through LUCENT_AO_DIRECTIONS slices, each searched for its two horizons over
  * LUCENT_AO_STEPS depth samples a side within `occlusion_params.x` (the world's AO
  * distance, world units); the slices turn per pixel. Needs guards.glsl and occlusion.glsl.
- * In: scene_depth, projection / inverse_projection (the camera's), occlusion_params
- * (x distance, y 0, z 1 orthographic). */
+ * In: scene_depth, inverse_projection (the camera's), occlusion_params (x distance, y 1
+ * orthographic, z the projection's x scale, projection[0][0]). */
 
 /* The view-space position under pixel p (clamped to the frame). */
 vec3 occlusion_view_position(ivec2 p, ivec2 size)
@@ -33,14 +33,14 @@ void main()
   vec3 u = occlusion_view_position(pixel + ivec2(0, 1), size);
   vec3 dx = (abs(r.z - P.z) < abs(P.z - l.z)) ? r - P : P - l;
   vec3 dy = (abs(u.z - P.z) < abs(P.z - d.z)) ? u - P : P - d;
-  bool orthographic = occlusion_params.z > 0.5;
+  bool orthographic = occlusion_params.y > 0.5;
   vec3 V = orthographic ? vec3(0.0, 0.0, 1.0) : safe_normalize(-P);
   vec3 N = safe_normalize(cross(dx, dy));
   if (dot(N, V) < 0.0) {
     N = -N;
   }
   float radius = occlusion_params.x;
-  float pixels_per_unit = 0.5 * float(size.x) * abs(projection[0][0]) /
+  float pixels_per_unit = 0.5 * float(size.x) * occlusion_params.z /
                           (orthographic ? 1.0 : max(-P.z, LUCENT_MIN_LEN_SQ));
   float radius_px = min(radius * pixels_per_unit, LUCENT_AO_MAX_PIXELS);
   if (radius_px < 1.0) {
@@ -48,8 +48,8 @@ void main()
     return;
   }
   float noise = fract(52.9829189 * fract(dot(gl_FragCoord.xy, vec2(0.06711056, 0.00583715))));
-  float turn = fract(noise + 0.61803398875 * occlusion_params.y);
-  float jitter = fract(noise * 9.0 + 0.75487766624669276 * occlusion_params.y);
+  float turn = noise;
+  float jitter = fract(noise * 9.0);
   /* Normalised by the open sky's sum over the same slices: only the integral over every slice
    * angle is exactly 1 (occlusion.glsl), a few slices' mean is not (3.5e-4 off on a convex
    * sphere with 6), and an unoccluded surface must keep all of its world light. */

@@ -30,7 +30,7 @@ def occlusion_info() -> gpu.types.GPUShaderCreateInfo:
     fullscreen_vertex_stage(info)
     for name, value in AO_DEFINES.items():
         info.define(name, value)
-    info.push_constant("MAT4", "projection")
+    # 96 bytes: Blender guarantees 128 of push constants (two matrices and a vector warned).
     info.push_constant("MAT4", "inverse_projection")
     info.push_constant("VEC4", "occlusion_params")
     info.sampler(0, "DEPTH_2D", "scene_depth")
@@ -61,14 +61,13 @@ class WorldOcclusionPass(GpuPass):
             gpu.state.depth_test_set("NONE")
             gpu.state.blend_set("NONE")
             shader.bind()
-            shader.uniform_float("projection", gl_matrix(projection).tolist())
             shader.uniform_float(
                 "inverse_projection", gl_matrix(np.linalg.inv(projection)).tolist()
             )
             distance = float(ctx.snapshot.world.occlusion_distance)
             shader.uniform_float(
                 "occlusion_params",
-                (distance, float(node.sample or 0), float(camera.is_orthographic), 0.0),
+                (distance, float(camera.is_orthographic), float(abs(projection[0, 0])), 0.0),
             )
             shader.uniform_sampler("scene_depth", ctx.texture(OCCLUSION_DEPTH))
             self.renderer.fullscreen_triangle(shader).draw(shader)
