@@ -85,9 +85,10 @@ class LucentSceneSettings(bpy.types.PropertyGroup):
     world_occlusion: BoolProperty(
         name="Ambient Occlusion",
         description="Darken the world's light where nearby geometry hides the sky (GTAO from "
-        "each render sample's depth, within the world's AO Distance); skipped when the world "
-        "is black. Time against error: docs/WORLD.md",
-        default=True,
+        "the frame's depth, within the world's AO Distance); skipped when the world is "
+        "black. Off by default: it costs a 960x540 frame about a quarter of a second on a CPU "
+        "GPU (docs/WORLD.md)",
+        default=False,
     )
     world_look: EnumProperty(
         name="World",

@@ -76,8 +76,8 @@ def hdri_spheres_scene(hdri="studio", spheres=tuple(SPHERES), size=(64, 64), rot
             location=(0, -10, 0), rotation=(math.pi / 2, 0, 0), ortho_scale=3.0 * len(spheres)
         )
         if engine == "LUCENT":
-            # Lucent's occlusion reads the depth, not the objects' ray visibility: it would
-            # see the neighbours Cycles' rays pass through (docs/WORLD.md "Occlusion").
+            # Lucent's occlusion (off by default) reads the depth, not the objects' ray
+            # visibility: it would see the neighbours Cycles' rays pass through.
             scene.lucent.world_occlusion = False
         return scene
 

@@ -248,7 +248,7 @@ class RenderSettings:
     texture_budget_mb: int = 2048  # GPU memory for image textures (mip atlases)
     light_size_samples: int = 4  # glossy lobes over each sized light's disc (lights.glsl)
     world_lobe_samples: int = 16  # glossy lobes over an HDRI world (0: the split sum)
-    world_occlusion: bool = True  # screen-space occlusion of the world's light (GTAO)
+    world_occlusion: bool = False  # screen-space occlusion of the world's light (GTAO)
 
 
 @dataclass

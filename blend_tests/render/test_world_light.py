@@ -267,7 +267,7 @@ def test_material_preview_look_lights_like_that_hdri_as_the_world(tmp_path):
 
 def test_world_light_is_occluded_near_contacts(tmp_path, monkeypatch):
     """A Lambert sphere and cube on a plane under a grey world and a point light against
-    Cycles: with Ambient Occlusion (the default) the error falls to under half of what it is
+    Cycles: with Ambient Occlusion (off by default: its cost) the error falls under half of what it is
     without, where the world lights every point as if nothing hid the sky (measured at 192 x
     128: 13.1 % -> 4.0 % mean, docs/WORLD.md "Occlusion"). One occlusion pass a frame; none
     when it is off or the world is black."""
