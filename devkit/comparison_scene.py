@@ -199,9 +199,15 @@ def render_cycles(folder, samples, pixel_filter="POINT", **scene_kw):
     return render_passes(scene, folder, "cycles")
 
 
-def render_lucent(folder, aa_samples=1, **scene_kw):
+def render_lucent(folder, aa_samples=1, filter_size=None, lucent=None, **scene_kw):
+    """Lucent's render of build_scene(**scene_kw); `filter_size`: the pixel filter's (None:
+    Blender's default), `lucent`: other scene.lucent settings by name."""
     scene = build_scene("LUCENT", **scene_kw)
     scene.lucent.aa_samples = aa_samples
+    if filter_size is not None:
+        scene.render.filter_size = filter_size
+    for name, value in (lucent or {}).items():
+        setattr(scene.lucent, name, value)
     return render_passes(scene, folder, "lucent")
 
 

@@ -8,7 +8,7 @@ and scripts/soft_shadow_report.py (docs/SHADOWS.md "Soft shadows").
 
 import numpy as np
 
-from devkit.comparison_scene import build_scene, render_cycles
+from devkit.comparison_scene import build_scene, render_cycles, render_lucent
 from devkit.render_io import render_passes
 
 SIZE = (192, 128)
@@ -47,16 +47,14 @@ def cycles_reference(folder, case, samples, size=SIZE):
 
 
 def render_engine(folder, case, engine="LUCENT", size=SIZE, **lucent):
-    """`engine`'s render of the case with shadows, unfiltered like the reference (Lucent's
-    settings from `lucent`: shadow_filter, aa_samples...)."""
-    scene = build_scene(engine, light=CASES[case], shadows=True, size=size)
-    scene.render.filter_size = 0.0
+    """`engine`'s render of the case with shadows, unfiltered like the reference (8 AA samples;
+    Lucent's other settings from `lucent`: shadow_filter...)."""
+    kw = dict(light=CASES[case], shadows=True, size=size)
     if engine == "LUCENT":
-        scene.lucent.aa_samples = 8
-        for key, value in lucent.items():
-            setattr(scene.lucent, key, value)
-    else:
-        scene.eevee.taa_render_samples = 64
+        return render_lucent(folder, 8, 0.0, lucent, **kw)["Combined"]
+    scene = build_scene(engine, **kw)
+    scene.render.filter_size = 0.0
+    scene.eevee.taa_render_samples = 64
     return render_passes(scene, folder, engine.lower())["Combined"]
 
 

@@ -29,6 +29,7 @@ from devkit.comparison_scene import (  # noqa: E402
     normal_pass,
     relative_error_stats,
     render_cycles,
+    render_lucent,
 )
 from devkit.render_io import render_passes  # noqa: E402
 
@@ -37,11 +38,8 @@ GREY = ((0.3, 0.3, 0.3), 1.0)
 
 
 def lucent(folder, occlusion, size=SIZE, **kw):
-    scene = build_scene("LUCENT", size=size, **kw)
-    scene.lucent.aa_samples = 8
-    scene.render.filter_size = 0.0
-    scene.lucent.world_occlusion = occlusion
-    return render_passes(scene, folder, "lucent")["Combined"]
+    settings = {"world_occlusion": occlusion}
+    return render_lucent(folder, 8, 0.0, settings, size=size, **kw)["Combined"]
 
 
 def frame_seconds(occlusion, repeats=3) -> float:

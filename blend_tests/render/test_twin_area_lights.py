@@ -121,7 +121,7 @@ def test_area_light_hit_gpu_matches_geometry():
     target = center + local[:, :1] * half_x + local[:, 1:] * half_y
     front = rng.uniform(size=n) < 0.85
     P = center + np.where(front[:, None], 1.0, -1.0) * axis * rng.uniform(0.2, 5.0, (n, 1))
-    P += rng.normal(scale=0.5, size=(n, 3)) - axis * 0.0
+    P += rng.normal(scale=0.5, size=(n, 3))
     L = unit(target - P)
     inputs = {
         "P": P,

@@ -273,11 +273,11 @@ def test_world_light_is_occluded_near_contacts(tmp_path, monkeypatch):
     when it is off or the world is black."""
     from devkit.comparison_scene import (
         LIGHT_CASES,
-        build_scene,
         comparison_mask,
         normal_pass,
         relative_error_stats,
         render_cycles,
+        render_lucent,
     )
 
     monkeypatch.setenv("LUCENT_STATS", str(tmp_path / "stats.jsonl"))
@@ -287,11 +287,8 @@ def test_world_light_is_occluded_near_contacts(tmp_path, monkeypatch):
     mask = comparison_mask(cycles["Combined"], cycles["Depth"], normal_pass(cycles))
 
     def lucent(occlusion, **scene_kw):
-        scene = build_scene("LUCENT", **scene_kw)
-        scene.lucent.aa_samples = 4
-        scene.render.filter_size = 0.0
-        scene.lucent.world_occlusion = occlusion
-        image = render_passes(scene, tmp_path, "lucent")["Combined"]
+        settings = {"world_occlusion": occlusion}
+        image = render_lucent(tmp_path, 4, 0.0, settings, **scene_kw)["Combined"]
         lines = (tmp_path / "stats.jsonl").read_text().splitlines()
         passes = [p["name"] for p in json.loads(lines[-1])["passes"]]
         return image, [name for name in passes if name.startswith("world_occlusion")]

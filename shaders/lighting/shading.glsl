@@ -25,34 +25,49 @@ float shadow_factor(int i, vec3 P, vec3 N, vec3 L)
   return lit;
 }
 
+/* Area light i's emitter, as pack_lights (addon/core/blocks.py) stores it. */
+struct AreaEmitter {
+  vec3 center;
+  vec3 half_x; /* its local x and y times half its scaled size */
+  vec3 half_y;
+  vec3 axis; /* the side it lights */
+  bool ellipse;
+  float area;
+};
+
+AreaEmitter area_emitter(int i)
+{
+  return AreaEmitter(light_block.position_kind[i].xyz,
+                     light_block.spot_x[i].xyz,
+                     light_block.spot_y[i].xyz,
+                     light_block.axis[i].xyz,
+                     light_block.spot_z[i].x > 0.5,
+                     light_block.spot_z[i].y);
+}
+
 /* Light i as a LightSample: L along Phi and the irradiance L_e |Phi|, so that the diffuse
  * closure's cosine, max(N.L, 0), makes it E = L_e Phi.N (exact for Lambert; other diffuse
  * models and the bump terms are taken along Phi). An emitter of area 0 is its centre.
  * `solid_angle` keeps |Phi| for the glossy quadrature (area_light_specular). */
 LightSample area_light_sample(int i, vec3 P, vec3 N)
 {
-  float area = light_block.spot_z[i].y;
-  if (area <= 0.0) {
+  AreaEmitter e = area_emitter(i);
+  if (e.area <= 0.0) {
     return light_sample(LIGHT_AREA,
-                        light_block.position_kind[i].xyz,
-                        light_block.axis[i].xyz,
+                        e.center,
+                        e.axis,
                         0.0,
                         light_block.intensity[i].rgb,
                         light_block.shape[i],
                         mat3(1.0),
                         P);
   }
-  vec3 phi = area_vector_irradiance(P,
-                                    N,
-                                    light_block.position_kind[i].xyz,
-                                    light_block.spot_x[i].xyz,
-                                    light_block.spot_y[i].xyz,
-                                    light_block.spot_z[i].x > 0.5);
+  vec3 phi = area_vector_irradiance(P, N, e.center, e.half_x, e.half_y, e.ellipse);
   LightSample s;
   s.L = safe_normalize(phi);
   s.solid_angle = length(phi);
   /* The block's intensity is on-axis intensity L_e * area. */
-  s.irradiance = light_block.intensity[i].rgb * (s.solid_angle / area);
+  s.irradiance = light_block.intensity[i].rgb * (s.solid_angle / e.area);
   return s;
 }
 
@@ -114,11 +129,7 @@ float principled_narrowest_alpha()
  * lobe's highlight on a big light, a rough lobe's tail on a small one). */
 vec3 area_light_specular(int i, vec3 P, vec3 N, vec3 V, vec3 T, vec3 B, float solid_angle, int count)
 {
-  vec3 center = light_block.position_kind[i].xyz;
-  vec3 half_x = light_block.spot_x[i].xyz, half_y = light_block.spot_y[i].xyz;
-  vec3 axis = light_block.axis[i].xyz;
-  bool ellipse = light_block.spot_z[i].x > 0.5;
-  float area = light_block.spot_z[i].y;
+  AreaEmitter e = area_emitter(i);
   /* A mirror's lobe (alpha 0) reflects nothing from any light (principled.glsl
    * LUCENT_SINGULAR_ALPHA_SQ); the sampled lobe is kept finite. */
   float alpha = max(principled_narrowest_alpha(), 1e-3);
@@ -136,12 +147,12 @@ vec3 area_light_specular(int i, vec3 P, vec3 N, vec3 V, vec3 T, vec3 B, float so
   for (int k = 0; k < count; k++) {
     vec2 u = fract(0.5 + (first + float(k)) * LUCENT_R2 + shift);
     /* A point of the emitter: density d^2 / (A cos) in solid angle. */
-    vec3 w = area_light_point(center, half_x, half_y, ellipse, u) - P;
+    vec3 w = area_light_point(e.center, e.half_x, e.half_y, e.ellipse, u) - P;
     float d2 = max(dot(w, w), LUCENT_MIN_DIST_SQ);
     vec3 Lk = w * inversesqrt(d2);
-    float cos_light = -dot(axis, Lk);
+    float cos_light = -dot(e.axis, Lk);
     if (cos_light > 0.0 && dot(N, Lk) > 0.0) {
-      float pdf_light = d2 / (area * cos_light);
+      float pdf_light = d2 / (e.area * cos_light);
       sum += LIGHT_SPECULAR(N, Lk, V, T, B, i) / (pdf_light + ggx_vndf_pdf(N, V, Lk, alpha));
     }
     /* A direction of the lobe, the same u turned by half a period. */
@@ -149,8 +160,9 @@ vec3 area_light_specular(int i, vec3 P, vec3 N, vec3 V, vec3 T, vec3 B, float so
     vec3 H = h.x * tx + h.y * ty + h.z * N;
     vec3 Lb = reflect(-V, H);
     float t;
-    if (dot(N, Lb) > 0.0 && area_light_hit(P, Lb, center, half_x, half_y, axis, ellipse, t)) {
-      float pdf_light = t * t / (area * -dot(axis, Lb));
+    if (dot(N, Lb) > 0.0 &&
+        area_light_hit(P, Lb, e.center, e.half_x, e.half_y, e.axis, e.ellipse, t)) {
+      float pdf_light = t * t / (e.area * -dot(e.axis, Lb));
       sum += LIGHT_SPECULAR(N, Lb, V, T, B, i) / (pdf_light + ggx_vndf_pdf(N, V, Lb, alpha));
     }
   }

@@ -28,7 +28,7 @@ vec3 shadow_offset_point(vec3 P, vec3 N, vec3 L, float texel, float normal_offse
 
 /* tan(theta) of N against L (|N.L|), capped at LUCENT_SHADOW_MAX_TAN: how much nearer the
  * light the receiver's plane comes per unit of distance across the map. PCSS's wide kernels
- * bias each tap by it (shadows.glsl shadow_poisson), or a sloped or curved receiver finds
+ * bias each tap by it (shadows.glsl shadow_disc_filter), or a sloped or curved receiver finds
  * itself as a blocker, acne that grows with the light's size. */
 float shadow_tan_theta(vec3 N, vec3 L)
 {

@@ -88,7 +88,7 @@ mat2 shadow_disc_rotation(vec2 texel)
  * Poisson taps fill [-1, 1]^2 (rms radius 0.92 against the disc's 0.71) and widened every
  * penumbra by 30 %. 16 to search and 16 to filter: 8 + 8 took a 960 x 540 frame from 0.98 to
  * 0.62 s but the error from 11.1 / 11.7 % to 12.1 / 14.0 % (docs/SHADOWS.md). */
-#define LUCENT_PCSS_TAPS 16
+#define LUCENT_SHADOW_DISC_TAPS 16
 const vec2 vogel_disc[16] = vec2[16](vec2(0.17677670, 0.00000000),
                                      vec2(-0.22577219, 0.20682582),
                                      vec2(0.03455805, -0.39377118),
@@ -106,28 +106,19 @@ const vec2 vogel_disc[16] = vec2[16](vec2(0.17677670, 0.00000000),
                                      vec2(-0.54750690, 0.77877223),
                                      vec2(-0.12648677, -0.97608970));
 
-/* PCSS's filter: the fraction of its taps over a disc of `radius` texels that see past the
- * receiver, each biased by its distance times `slope` (the receiver's depth change per texel,
- * texel * tan(theta), shadow_math.glsl shadow_tan_theta). */
-float shadow_pcss_filter(vec2 texel, int layer, float receiver, float radius, float slope)
+/* The fraction of 16 taps over a disc of `radius` texels, turned per texel and AA sample,
+ * that see past the receiver: PCSS's (`vogel`: the uniform disc), each biased by its distance
+ * times `slope` (the receiver's depth change per texel, texel * tan(theta), shadow_math.glsl
+ * shadow_tan_theta), or the POISSON filter's classic set with `slope` 0. */
+float shadow_disc_filter(vec2 texel, int layer, float receiver, float radius, float slope, bool vogel)
 {
   mat2 rotation = shadow_disc_rotation(texel);
   float lit = 0.0;
-  for (int k = 0; k < LUCENT_PCSS_TAPS; k++) {
-    vec2 offset = rotation * vogel_disc[k] * radius;
+  for (int k = 0; k < LUCENT_SHADOW_DISC_TAPS; k++) {
+    vec2 offset = rotation * (vogel ? vogel_disc[k] : poisson_disc[k]) * radius;
     lit += shadow_compare(texel + offset, layer, receiver - length(offset) * slope);
   }
-  return lit / float(LUCENT_PCSS_TAPS);
-}
-
-float shadow_poisson(vec2 texel, int layer, float receiver, float radius)
-{
-  mat2 rotation = shadow_disc_rotation(texel);
-  float lit = 0.0;
-  for (int k = 0; k < 16; k++) {
-    lit += shadow_compare(texel + rotation * poisson_disc[k] * radius, layer, receiver);
-  }
-  return lit / 16.0;
+  return lit / float(LUCENT_SHADOW_DISC_TAPS);
 }
 
 float shadow_filter(
@@ -144,19 +135,19 @@ float shadow_filter(
   }
   return lit / float((2 * r + 1) * (2 * r + 1));
 #elif defined(LUCENT_SHADOW_FILTER_POISSON)
-  return shadow_poisson(texel, layer, receiver, shadow_block.filter_params.x);
+  return shadow_disc_filter(texel, layer, receiver, shadow_block.filter_params.x, 0.0, false);
 #elif defined(LUCENT_SHADOW_FILTER_PCSS)
   float slope = texel_world * tan_theta;
   if (light_radius <= 0.0) {
     /* A light of no size: hard shadows, their edges filtered over a texel's disc. */
-    return shadow_pcss_filter(texel, layer, receiver, 1.0, slope);
+    return shadow_disc_filter(texel, layer, receiver, 1.0, slope, true);
   }
   /* Blocker search over the light's footprint, in texels at the receiver. */
   float search = min(light_radius / texel_world, LUCENT_SHADOW_MAX_KERNEL);
   float blockers = 0.0, blocker_sum = 0.0, blocker_max = 0.0;
   ivec2 last = ivec2(int(shadow_block.bias.w) - 1);
   mat2 rotation = shadow_disc_rotation(texel);
-  for (int k = 0; k < LUCENT_PCSS_TAPS; k++) {
+  for (int k = 0; k < LUCENT_SHADOW_DISC_TAPS; k++) {
     vec2 offset = rotation * vogel_disc[k] * search;
     ivec2 t = clamp(ivec2(floor(texel + offset)), ivec2(0), last);
     float d = texelFetch(shadow_atlas, ivec3(t, layer), 0).r;
@@ -175,8 +166,12 @@ float shadow_filter(
   float blocker = blocker_max;
   bool perspective = shadow_block.layer_origin[layer].w > 0.5;
   float penumbra = pcss_penumbra(receiver, blocker, light_radius, perspective);
-  return shadow_pcss_filter(
-      texel, layer, receiver, clamp(penumbra / texel_world, 0.5, LUCENT_SHADOW_MAX_KERNEL), slope);
+  return shadow_disc_filter(texel,
+                            layer,
+                            receiver,
+                            clamp(penumbra / texel_world, 0.5, LUCENT_SHADOW_MAX_KERNEL),
+                            slope,
+                            true);
 #else
   return shadow_compare(texel, layer, receiver);
 #endif

@@ -36,8 +36,8 @@ void main()
   vec3 geometry_N = N; /* before normal and bump mapping */
 #    ifdef LUCENT_NORMAL_MAP
   /* The Normal Map node in its space (variant.py _normal_map_defines, normal_map.glsl). */
-  vec3 mapped = LUCENT_NORMAL_MAP_MAPPED(texture_lod_linear_repeat(normal_texture, v_uv, 0.0).rgb,
-                                         material_block.surface_detail.x);
+  vec3 normal_texel = texture_lod_linear_repeat(normal_texture, v_uv, 0.0).rgb;
+  vec3 mapped = LUCENT_NORMAL_MAP_MAPPED(normal_texel, material_block.surface_detail.x);
 #      ifdef LUCENT_PRINCIPLED
   smooth_normal = N;
 #      endif
@@ -144,8 +144,8 @@ void main()
   vec3 world_N = N;
 #    endif
   vec3 world_diffuse = world_irradiance(world_N) / LUCENT_PI;
-  /* What nearby geometry leaves of it (this sample's GTAO, occlusion.glsl); the glossy lobes'
-   * share by the specular occlusion at the sharpest lobe's roughness. */
+  /* What nearby geometry leaves of it (the frame's GTAO, occlusion.glsl); the glossy lobes'
+   * share by the specular occlusion at the base lobe's roughness. */
   float world_visible = 1.0, world_glossy_visible = 1.0;
 #    ifdef LUCENT_WORLD_OCCLUSION
   world_visible = texelFetch(world_occlusion, ivec2(gl_FragCoord.xy), 0).r;
@@ -194,8 +194,7 @@ void main()
 #      ifdef LUCENT_ENVIRONMENT_EMBM
   vec2 slope = vec2(0.0);
 #        ifdef LUCENT_NORMAL_MAP
-  slope = material_block.surface_detail.x *
-          (2.0 * texture_lod_linear_repeat(normal_texture, v_uv, 0.0).rg - 1.0);
+  slope = material_block.surface_detail.x * (2.0 * normal_texel.rg - 1.0);
 #        endif
   vec2 environment_uv = embm_dudv_uv(reflect(-V, geometry_N), slope,
                                      material_block.surface_detail.w);

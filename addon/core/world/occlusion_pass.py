@@ -5,7 +5,6 @@ pixel centres (the surfaces' depth-only draws), then GTAO over it
 import gpu
 import numpy as np
 
-from ..aa_pattern import jitter_projection
 from ..blocks import gl_matrix
 from ..gpu.fullscreen import fullscreen_vertex_stage
 from ..graph.gpu_passes import GpuPass
@@ -15,8 +14,9 @@ from ..surface.sample_camera import sample_frame
 from ..variant import DEPTH_ONLY
 from .occlusion_plan import OCCLUSION_DEPTH, WORLD_OCCLUSION
 
-# Slices a pixel searches (turned per pixel), depth samples per side of each, the farthest a search reaches on screen (pixels), and the sine of the
-# elevation above the tangent plane below which a depth sample is the surface itself.
+# Slices a pixel searches (turned per pixel), depth samples per side of each, the farthest a
+# search reaches on screen (pixels), and the sine of the elevation above the tangent plane below
+# which a depth sample is the surface itself.
 AO_DEFINES = {
     "LUCENT_AO_DIRECTIONS": "6",
     "LUCENT_AO_STEPS": "8",
@@ -45,11 +45,9 @@ class WorldOcclusionPass(GpuPass):
     kind = "world_occlusion"
 
     def execute(self, node, ctx):
-        _view_projection, frame_ubo = sample_frame(ctx, node)
+        _view_projection, frame_ubo = sample_frame(ctx, node)  # at the pixel centres
         graph, camera = ctx.graph, ctx.camera
-        projection = jitter_projection(
-            camera.projection_matrix, node.offset, graph.width, graph.height
-        )
+        projection = np.asarray(camera.projection_matrix, dtype=np.float64)
         depth_fb = ctx.framebuffer(depth=OCCLUSION_DEPTH)
         with depth_fb.bind():
             depth_fb.clear(depth=1.0)

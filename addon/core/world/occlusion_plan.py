@@ -14,7 +14,7 @@ from ..graph.frame_graph import PassNode, TargetSpec
 from ..limits import MASK_LIGHTS_MAX
 
 WORLD_OCCLUSION = "world_occlusion"  # R32F visibility, 1 open
-OCCLUSION_DEPTH = "occlusion_depth"  # this sample's depth, which the GTAO pass reads
+OCCLUSION_DEPTH = "occlusion_depth"  # the frame's depth at the pixel centres, for GTAO
 
 
 @dataclass(frozen=True, kw_only=True)
