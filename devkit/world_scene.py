@@ -3,14 +3,21 @@ one of Blender's bundled HDRIs (datafiles/studiolights/world) as the world, thro
 Environment Texture, a Mapping's Z rotation and a Strength, lighting Principled spheres."""
 
 import math
+from pathlib import Path
 
 import bpy
 
-from lucent.snapshot.world_look import STUDIO_HDRIS, studio_hdri_path
-
 from .builders import add_camera, add_sphere, empty_scene, node_material
 
-__all__ = ["STUDIO_HDRIS", "studio_hdri_path"]  # Blender's bundled HDRIs, as Lucent names them
+# The same names and folder as lucent.snapshot.world_look's, kept here so that these scene
+# builders need no Lucent package loaded (a check of the installed extension builds its scene
+# with them; devkit/builders.py is free of it likewise).
+STUDIO_HDRIS = ("city", "courtyard", "forest", "interior", "night", "studio", "sunrise", "sunset")
+
+
+def hdri_path(name) -> str:
+    folder = Path(bpy.utils.system_resource("DATAFILES", path="studiolights/world"))
+    return str(folder / f"{name}.exr")
 
 
 def set_world_hdri(scene, name, strength=1.0, rotation_z=0.0):
@@ -19,7 +26,7 @@ def set_world_hdri(scene, name, strength=1.0, rotation_z=0.0):
     nodes, links = tree.nodes, tree.links
     background = nodes["Background"]
     env = nodes.new("ShaderNodeTexEnvironment")
-    env.image = bpy.data.images.load(str(studio_hdri_path(name)), check_existing=True)
+    env.image = bpy.data.images.load(hdri_path(name), check_existing=True)
     background.inputs["Strength"].default_value = strength
     links.new(env.outputs["Color"], background.inputs["Color"])
     if rotation_z:

@@ -136,12 +136,12 @@ def _bake_2k(runs, tmp):
 def _sh_table(hdris):
     import bpy
 
-    from devkit.world_scene import studio_hdri_path
+    from devkit.world_scene import hdri_path
     from lucent.reference import world_light as wl
 
     lines = ["| HDRI | order 1 | order 2 | order 3 | order 4 |", "|---|---|---|---|---|"]
     for hdri in hdris:
-        image = bpy.data.images.load(str(studio_hdri_path(hdri)), check_existing=True)
+        image = bpy.data.images.load(hdri_path(hdri), check_existing=True)
         w, h = image.size
         pixels = np.empty(w * h * 4, np.float32)
         image.pixels.foreach_get(pixels)

@@ -318,3 +318,15 @@ def test_occlusion_panel_draws_what_lucent_reads():
     panel.draw_header(SimpleNamespace(layout=PanelRecorder(header)), context)
     panel.draw(SimpleNamespace(layout=PanelRecorder(body)), context)
     assert header == ["world_occlusion"] and body == ["distance"]
+
+
+def test_devkit_names_the_bundled_hdris_as_lucent_does():
+    """devkit/world_scene.py keeps its own copy (its builders need no Lucent package loaded):
+    the same names, the same files, every one of them present."""
+    from devkit import world_scene
+    from lucent.snapshot import world_look
+
+    assert world_scene.STUDIO_HDRIS == world_look.STUDIO_HDRIS
+    for name in world_look.STUDIO_HDRIS:
+        path = world_look.studio_hdri_path(name)
+        assert world_scene.hdri_path(name) == str(path) and path.is_file()
