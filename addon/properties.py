@@ -90,6 +90,16 @@ class LucentSceneSettings(bpy.types.PropertyGroup):
         "GPU (docs/WORLD.md)",
         default=False,
     )
+    world_suns: IntProperty(
+        name="Lights",
+        description="At most how many regions of the world above the Sun Threshold become "
+        "lights (each a sun with the Sun's Angle and Shadow): the brightest texel's, then "
+        "compact ones holding at least 1 % of the world's light (an interior's lamps, the "
+        "moon). 1: EEVEE's one sun. Each costs a shadowed light (docs/WORLD.md)",
+        default=4,
+        min=1,
+        max=8,
+    )
     world_look: EnumProperty(
         name="World",
         description="Light the frame with the scene's world, or with one of Blender's bundled "
@@ -107,6 +117,15 @@ class LucentSceneSettings(bpy.types.PropertyGroup):
     )
     world_look_strength: FloatProperty(
         name="Strength", description="The studio HDRI's strength", default=1.0, min=0.0
+    )
+    world_look_blur: FloatProperty(
+        name="Blur",
+        description="Blur the studio HDRI behind the scene (its light is unchanged), as "
+        "EEVEE's Material Preview does: 1 reads it at its coarsest mip level",
+        default=0.0,
+        min=0.0,
+        max=1.0,
+        subtype="FACTOR",
     )
     world_look_background: BoolProperty(
         name="Show Background",

@@ -66,6 +66,9 @@ class LUCENT_PT_world_look(LucentPanel, bpy.types.Panel):
         column.prop(props, "world_look_rotation")
         column.prop(props, "world_look_strength")
         column.prop(props, "world_look_background")
+        blur = column.column()
+        blur.active = props.world_look_background
+        blur.prop(props, "world_look_blur")
 
 
 class LUCENT_PT_film(LucentPanel, bpy.types.Panel):
@@ -251,6 +254,31 @@ class LUCENT_PT_world_occlusion(LucentPanel, bpy.types.Panel):
         layout.prop(context.world.light_settings, "distance")
 
 
+class LUCENT_PT_world_sun(LucentPanel, bpy.types.Panel):
+    """A bright sun inside the world taken out as a shadowed light (core/world/world_sun.py):
+    Blender's own World > Sun settings (EEVEE's panel sits under light probe settings Lucent
+    does not have), and how many regions become lights."""
+
+    bl_label = "Sun"
+    bl_context = "world"
+
+    @classmethod
+    def poll(cls, context):
+        world = context.world
+        return super().poll(context) and world is not None and hasattr(world, "sun_threshold")
+
+    def draw(self, context):
+        layout = self.layout
+        layout.use_property_split = True
+        world = context.world
+        layout.prop(world, "sun_threshold", text="Threshold")
+        column = layout.column()
+        column.active = world.sun_threshold > 0.0
+        column.prop(context.scene.lucent, "world_suns")
+        column.prop(world, "sun_angle", text="Angle")
+        column.prop(world, "use_sun_shadow", text="Shadow")
+
+
 CLASSES = (
     LUCENT_PT_sampling,
     LUCENT_PT_world_look,
@@ -262,6 +290,7 @@ CLASSES = (
     LUCENT_PT_material_settings,
     LUCENT_PT_world_visibility,
     LUCENT_PT_world_occlusion,
+    LUCENT_PT_world_sun,
 )
 
 

@@ -3,7 +3,7 @@ Samples, 0 = the split sum), per bundled HDRI, against Cycles; the diffuse irrad
 spherical-harmonic orders against the exact convolution; the bake's cost.
 
     .venv/bin/python scripts/world_report.py [--hdris forest,city,...] [--samples 0,4,16,64]
-        [--cycles-samples 1024] [--aa 16] [--eevee] [--time-size 960x540] [--runs 5]
+        [--suns 1] [--cycles-samples 1024] [--aa 16] [--eevee] [--time-size 960x540] [--runs 5]
 
 Error: devkit/world_scene.py's Principled spheres (Lambert, rough, glossy, gold, steel,
 coated; each invisible to the others' rays) under the HDRI alone, against Cycles (max bounces
@@ -28,7 +28,7 @@ import numpy as np  # noqa: E402
 from devkit.load import load_lucent  # noqa: E402
 
 
-def _errors(hdri, counts, cycles_samples, aa, eevee, tmp):
+def _errors(hdri, counts, suns, cycles_samples, aa, eevee, tmp):
     import bpy
 
     from devkit.builders import EEVEE
@@ -43,14 +43,16 @@ def _errors(hdri, counts, cycles_samples, aa, eevee, tmp):
     index = cycles["Object Index"]
     rows = {}
     for count in counts:
-        scene = build("LUCENT")
-        scene.lucent.aa_samples = aa
-        scene.lucent.world_lobe_samples = count
-        scene.render.filter_size = 0.0
-        out = render_passes(scene, tmp, f"lucent_{count}")
-        rows[f"Lucent {count}"] = per_sphere_errors(
-            out["Combined"], cycles["Combined"], index, names
-        )
+        for sun_count in suns:
+            scene = build("LUCENT")
+            scene.lucent.aa_samples = aa
+            scene.lucent.world_lobe_samples = count
+            scene.world.sun_threshold = 10.0 if sun_count else 0.0
+            scene.lucent.world_suns = max(sun_count, 1)
+            scene.render.filter_size = 0.0
+            out = render_passes(scene, tmp, f"lucent_{count}_{sun_count}")
+            label = f"Lucent {count}" + (f", {sun_count} suns" if len(suns) > 1 else "")
+            rows[label] = per_sphere_errors(out["Combined"], cycles["Combined"], index, names)
     if eevee:
         scene = build(EEVEE)
         scene.eevee.taa_render_samples = 64
@@ -85,7 +87,8 @@ def _timing(size, runs, counts, tmp):
     world = fr.final_renderer().pass_for("world_light")
     bakes = []
     for _ in range(runs):
-        world.free()  # the maps made again, the shaders kept
+        world.free()  # the bake and maps made again, the shaders kept
+        fr.final_renderer().world_bake.free()
         bakes.append(frame())
     bake = statistics.median(bakes) - warm[counts[-1]]
     tree = scene.world.node_tree
@@ -124,6 +127,7 @@ def _bake_2k(runs, tmp):
         first = []
         for _ in range(runs):
             world.free()
+            fr.final_renderer().world_bake.free()
             start = time.perf_counter()
             bpy.ops.render.render()
             first.append(time.perf_counter() - start)
@@ -162,6 +166,11 @@ def main(argv):
         "--hdris", default="city,courtyard,forest,interior,night,studio,sunrise,sunset"
     )
     parser.add_argument("--samples", default="0,16,64")
+    parser.add_argument(
+        "--suns",
+        default="1",
+        help="World > Sun > Lights values at the default threshold 10 (0: threshold 0, no sun)",
+    )
     parser.add_argument("--cycles-samples", type=int, default=1024)
     parser.add_argument("--aa", type=int, default=16)
     parser.add_argument("--eevee", action="store_true")
@@ -171,9 +180,10 @@ def main(argv):
     load_lucent()
     counts = [int(c) for c in args.samples.split(",")]
     hdris = args.hdris.split(",")
+    suns = [int(t) for t in args.suns.split(",")]
     with tempfile.TemporaryDirectory() as tmp:
         for hdri in hdris:
-            names, rows = _errors(hdri, counts, args.cycles_samples, args.aa, args.eevee, tmp)
+            names, rows = _errors(hdri, counts, suns, args.cycles_samples, args.aa, args.eevee, tmp)
             print(f"\n{hdri} (Cycles {args.cycles_samples} spp, Lucent {args.aa} AA)")
             print("| | " + " | ".join(names) + " | mean |")
             print("|---" * (len(names) + 2) + "|")

@@ -18,6 +18,7 @@ from .graph.executor import FrameContext, execute
 from .graph.gpu_passes import load_passes
 from .graph.targets import TargetPool
 from .plan import plan_frame
+from .world.world_bake import WorldBake
 
 
 @dataclass
@@ -53,6 +54,7 @@ class Renderer:
         self._ggx_tables = None
         self._metal_albedo_table = None
         self._fullscreen = None
+        self.world_bake = WorldBake(self)
 
     def ggx_tables(self):
         """Cycles' GGX tables as textures, made the first time a material needs them."""
@@ -84,6 +86,7 @@ class Renderer:
             gpu_pass.free()
         self._passes.clear()
         self._ggx_tables = self._metal_albedo_table = self._fullscreen = None
+        self.world_bake.free()
         self.targets.free()
         self.shaders.clear()
         self.meshes.clear()
@@ -93,7 +96,10 @@ class Renderer:
         """Render `snapshot` from `camera`; returns a FrameOutput (GPU textures + stats)."""
         start = time.perf_counter()
         compiled_before = self.shaders.compiled_count
+        # The world's bake comes first: a sun taken out of it is one of the frame's lights.
+        snapshot, sun_warnings = self.world_bake.with_sun(snapshot, settings)
         graph = plan_frame(snapshot, camera, settings)
+        graph.frame.warnings.extend(sun_warnings)
         self.targets.prepare(graph)
         ctx = FrameContext(self, graph, snapshot, camera, settings)
         frame = graph.frame

@@ -4,6 +4,7 @@ Built from Blender's depsgraph by `addon/snapshot/`, consumed by the renderer co
 boundary plain is what lets F12, `blender -b` and the viewport share one renderer.
 """
 
+import dataclasses
 import zlib
 from dataclasses import dataclass, field
 from functools import cached_property
@@ -249,6 +250,7 @@ class RenderSettings:
     light_size_samples: int = 4  # glossy lobes over each sized light's disc (lights.glsl)
     world_lobe_samples: int = 16  # glossy lobes over an HDRI world (0: the split sum)
     world_occlusion: bool = False  # screen-space occlusion of the world's light (GTAO)
+    world_suns: int = 4  # the world's brightest regions taken out as suns (world_sun.py)
 
 
 @dataclass
@@ -260,7 +262,15 @@ class WorldData:
     graph: object = None
     texture_slots: tuple = ()  # TextureData keys, in the graph's slot order
     camera_visible: bool = True  # Cycles' world ray visibility (cycles_visibility.camera)
+    # Camera rays read the images this far down their mip chains (0 sharp, 1 the coarsest
+    # level): the Material Preview Look's Blur; its light is unchanged.
+    background_blur: float = 0.0
     occlusion_distance: float = 10.0  # world.light_settings.distance: the AO search radius
+    # The sun taken out of the graph's bake as a light (core/world/world_sun.py): Blender's
+    # world.sun_threshold (0: none), sun_angle (its diameter) and use_sun_shadow.
+    sun_threshold: float = 0.0
+    sun_angle: float = 0.0
+    sun_shadow: bool = True
 
     @property
     def is_black(self) -> bool:
@@ -276,6 +286,10 @@ class SceneSnapshot:
     lights: list = field(default_factory=list)  # [LightData]
     world: "WorldData" = field(default_factory=lambda: WorldData(color=np.zeros(3)))
     warnings: list = field(default_factory=list)
+
+    def replace(self, **changes) -> "SceneSnapshot":
+        """A copy with `changes` (the same meshes, materials and images)."""
+        return dataclasses.replace(self, **changes)
 
     @property
     def world_color(self) -> np.ndarray:

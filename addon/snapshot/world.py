@@ -44,6 +44,9 @@ def extract_world(world, textures, warnings) -> WorldData:
         graph=graph,
         texture_slots=tuple(reader.slots),
         camera_visible=camera,
+        sun_threshold=max(float(getattr(world, "sun_threshold", 0.0)), 0.0),
+        sun_angle=float(getattr(world, "sun_angle", 0.0)),
+        sun_shadow=bool(getattr(world, "use_sun_shadow", True)),
     )
 
 

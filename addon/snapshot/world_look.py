@@ -72,9 +72,21 @@ def look_world(props, textures, warnings) -> WorldData | None:
     graph = VectorMath(
         "SCALE", radiance, Const((0.0, 0.0, 0.0)), Const((float(props.world_look_strength),))
     )
+    # Its sun taken out as a new world's would be (Blender's defaults of the World > Sun
+    # settings): the look lights as that HDRI does as the scene's world.
+    defaults = bpy.types.World.bl_rna.properties
     return WorldData(
         color=np.zeros(3),
         graph=graph,
         texture_slots=(texture.key,),
         camera_visible=bool(props.world_look_background),
+        background_blur=float(props.world_look_blur),
+        sun_threshold=_default(defaults, "sun_threshold", 0.0),
+        sun_angle=_default(defaults, "sun_angle", 0.0),
+        sun_shadow=bool(_default(defaults, "use_sun_shadow", True)),
     )
+
+
+def _default(properties, name, fallback):
+    prop = properties.get(name)
+    return prop.default if prop is not None else fallback

@@ -17,7 +17,8 @@ from devkit.principled_scene import per_sphere_errors, sphere_masks
 from devkit.render_io import render_passes
 from devkit.world_scene import SPHERES, hdri_spheres_scene, render_world_pair, set_world_hdri
 from lucent.core.mip_chain import box_levels, level_origin
-from lucent.core.world.world_pass import BAKE_SIZE, PREFILTER_SOURCE_LEVELS
+from lucent.core.world.world_bake import BAKE_SIZE
+from lucent.core.world.world_pass import PREFILTER_SOURCE_LEVELS
 from lucent.final_render import final_renderer
 from lucent.reference import world_light as twin
 
@@ -261,8 +262,33 @@ def test_material_preview_look_lights_like_that_hdri_as_the_world(tmp_path):
         "world_look_rotation",
         "world_look_strength",
         "world_look_background",
+        "world_look_blur",
     ], drawn
     assert props.world_look == "SCENE"
+
+
+def test_the_looks_blur_smooths_the_background_not_the_light(tmp_path):
+    """Blur reads the look's HDRI down its mip chain for camera rays only: the background's
+    neighbouring pixels differ less than half as much at 0.6, the sphere's pixels are equal."""
+    scene = _background_scene()("LUCENT")
+    scene.lucent.aa_samples = 1
+    scene.lucent.world_look = "forest"
+    scene.lucent.world_look_background = False
+    alpha = render_passes(scene, tmp_path, "coverage")["Combined"][..., 3]
+    covered, sky = alpha == 1.0, alpha == 0.0
+    assert covered.sum() > 150 and sky.sum() > 2000
+    scene.lucent.world_look_background = True
+    sharp = render_passes(scene, tmp_path, "sharp")["Combined"]
+    scene.lucent.world_look_blur = 0.6
+    blurred = render_passes(scene, tmp_path, "blurred")["Combined"]
+    np.testing.assert_array_equal(blurred[covered], sharp[covered])
+
+    def roughness(image):  # mean luminance step between horizontal neighbours of the sky
+        y = image[..., :3] @ np.array([0.2126, 0.7152, 0.0722])
+        both = sky[:, 1:] & sky[:, :-1]
+        return np.abs(np.diff(y, axis=1))[both].mean()
+
+    assert roughness(blurred) < 0.5 * roughness(sharp), (roughness(blurred), roughness(sharp))
 
 
 def test_world_light_is_occluded_near_contacts(tmp_path, monkeypatch):

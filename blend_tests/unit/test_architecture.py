@@ -19,6 +19,7 @@ GPU_MODULES = {
     "surface/sample_camera.py",
     "surface/surface_shader.py",
     "world/background.py",
+    "world/world_bake.py",  # the renderer's bake before planning (its suns are lights)
     "world/world_shader.py",
 }
 BLENDER = {"bpy", "gpu", "gpu_extras", "bmesh", "mathutils"}

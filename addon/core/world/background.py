@@ -31,6 +31,7 @@ def draw_background(ctx, view_projection):
         "world_viewport", (0.0, 0.0, float(ctx.graph.width), float(ctx.graph.height))
     )
     shader.uniform_float("world_ray_matrix", gl_matrix(np.linalg.inv(view_projection)).tolist())
+    shader.uniform_float("world_background_blur", float(world.background_blur))
     for slot, texture in enumerate(textures):
         shader.uniform_sampler(f"material_texture_{slot}", texture)
     ctx.renderer.fullscreen_triangle(shader).draw(shader)

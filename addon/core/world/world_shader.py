@@ -33,6 +33,12 @@ def world_color_info(graph, texture_count: int, bake: bool) -> gpu.types.GPUShad
         )
     else:
         info.push_constant("MAT4", "world_ray_matrix")
+        info.push_constant("FLOAT", "world_background_blur")
+        # The look's Blur: a share of the image's mip levels (0 sharp, as Cycles' camera rays).
+        info.define(
+            "ENVIRONMENT_LOD(image)",
+            "world_background_blur * log2(float(mip_base_size(image).x))",
+        )
     for slot in range(texture_count):
         info.sampler(slot, "FLOAT_2D", texture_sampler(slot))
     info.fragment_source(
