@@ -90,6 +90,26 @@ class LucentSceneSettings(bpy.types.PropertyGroup):
         "GPU (docs/WORLD.md)",
         default=False,
     )
+    world_occlusion_method: EnumProperty(
+        name="Method",
+        description="How the world's light is occluded",
+        items=(
+            (
+                "SCREEN",
+                "Screen Space",
+                "GTAO from the frame's depth within the AO Distance: sees only what the camera "
+                "sees",
+            ),
+            (
+                "SKY_MAPS",
+                "Sky Maps",
+                "Depth maps of the whole scene from 64 directions, read at each pixel: the "
+                "geometry's own visibility of the sky at any distance (the maps are kept while "
+                "no object changes; an object's change draws them again)",
+            ),
+        ),
+        default="SKY_MAPS",
+    )
     world_suns: IntProperty(
         name="Lights",
         description="At most how many regions of the world above the Sun Threshold become "

@@ -250,8 +250,11 @@ class LUCENT_PT_world_occlusion(LucentPanel, bpy.types.Panel):
     def draw(self, context):
         layout = self.layout
         layout.use_property_split = True
-        layout.active = context.scene.lucent.world_occlusion
-        layout.prop(context.world.light_settings, "distance")
+        props = context.scene.lucent
+        layout.active = props.world_occlusion
+        layout.prop(props, "world_occlusion_method")
+        if props.world_occlusion_method == "SCREEN":  # the sky maps search the whole scene
+            layout.prop(context.world.light_settings, "distance")
 
 
 class LUCENT_PT_world_sun(LucentPanel, bpy.types.Panel):

@@ -59,6 +59,10 @@ def mirror_material(image, environment="REFLECT", scale=1.0 / math.pi):
 def embm_scene(engine, environment="REFLECT", bumped=True, scale=1.0 / math.pi, size=(96, 96)):
     scene = empty_scene(*size, engine=engine)
     set_world_hdri(scene, "forest")
+    # Environment mapping reads the world's maps, which hold what a sun taken out of the HDRI
+    # leaves (the sun is then a light, reflected by the lighting model's highlight): the
+    # thesis's lookup is measured against the whole environment.
+    scene.world.sun_threshold = 0.0
     image = bump_normal_image() if bumped else None
     sphere = add_sphere(
         radius=1.0,

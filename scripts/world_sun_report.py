@@ -1,6 +1,6 @@
 """Suns inside HDRIs: the shadows of a bundled outdoor HDRI's sun against Cycles, with and
-without the sun taken out of the world as a light (world.sun_threshold), with Lucent's
-occlusion of the rest of the world's light, and EEVEE's.
+without the sun taken out of the world as a light (world.sun_threshold), with each of Lucent's
+occlusions of the rest of the world's light, and EEVEE's.
 
     .venv/bin/python scripts/world_sun_report.py [--hdris city,sunrise,forest]
         [--cycles-samples 1024] [--eevee] [--time interior,night,city]
@@ -21,11 +21,14 @@ sys.path.insert(0, str(ROOT))
 
 from devkit.load import load_lucent  # noqa: E402
 
+SKY = dict(world_occlusion=True, world_occlusion_method="SKY_MAPS")
+SCREEN = dict(world_occlusion=True, world_occlusion_method="SCREEN")
 ROWS = {
     "Lucent, no sun (threshold 0)": dict(threshold=0.0),
-    "Lucent, occlusion, no sun": dict(threshold=0.0, world_occlusion=True),
+    "Lucent, Sky Maps occlusion, no sun": dict(threshold=0.0, **SKY),
     "Lucent, sun (threshold 10, the default)": dict(threshold=10.0),
-    "Lucent, sun + occlusion": dict(threshold=10.0, world_occlusion=True),
+    "Lucent, sun + Screen Space occlusion": dict(threshold=10.0, **SCREEN),
+    "Lucent, sun + Sky Maps occlusion": dict(threshold=10.0, **SKY),
 }
 
 

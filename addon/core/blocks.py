@@ -10,7 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import models
-from .limits import MAX_LIGHTS, MAX_SHADOW_LAYERS, PRINCIPLED_LUT_NODES
+from .limits import MAX_LIGHTS, MAX_SHADOW_LAYERS, PRINCIPLED_LUT_NODES, SKY_DIRECTIONS
 from .scene_data import light_size
 
 _WIDTH = {"vec4": 4, "mat4": 16}
@@ -295,6 +295,31 @@ def pack_shadow_pass(layer) -> np.ndarray:
             "axis": (*layer.axis, 0.0),
         }
     )
+
+
+# -- the world occlusion's sky maps (shaders/world/sky_occlusion_frag.glsl) -------------------
+
+SKY = Std140Block(
+    "SkyBlock",
+    (
+        Member("mat4", "view_to_world", comment="the camera's view space to world"),
+        Member("mat4", "view_projection", SKY_DIRECTIONS, "world -> each map's clip space"),
+        Member("vec4", "axis", SKY_DIRECTIONS, "xyz along the light, w texel size (world)"),
+        Member("vec4", "direction", SKY_DIRECTIONS, "xyz towards the sky, w share of light"),
+    ),
+)
+
+
+def pack_sky(view_to_world, layout, shares) -> np.ndarray:
+    """The block of `layout` (sky_plan.SkyLayout) with each direction's share of the world's
+    light (`shares`, summing to 1)."""
+    v = SKY.zeros()
+    v["view_to_world"] = gl_matrix(view_to_world)
+    for k, layer in enumerate(layout.layers):
+        v["view_projection"][k] = gl_matrix(layer.view_projection)
+        v["axis"][k] = (*layer.axis, layer.texel_scale)
+        v["direction"][k] = (*layout.directions[k], shares[k])
+    return SKY.pack(v)
 
 
 # -- planar projected shadows (shaders/shadows/planar_shadow_*.glsl) --------------------------

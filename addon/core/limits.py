@@ -16,6 +16,8 @@ VERTEX_HALF_MAX = 4
 MAX_SHADOW_LAYERS = 48
 # Sun cascades per light (ShadowBlock.cascade_far holds one vec4 of far depths per light).
 MAX_CASCADES = 4
+# Directions of the world occlusion's sky maps (SkyBlock arrays; core/world/sky_plan.py).
+SKY_DIRECTIONS = 64
 # Lights shadowed through screen-space masks (shadow volumes, planar shadows): one sampler each.
 MASK_LIGHTS_MAX = 4
 

@@ -34,6 +34,7 @@ from .surface.surface_plan import plan_camera_depth, plan_draws, plan_sample
 from .texture_budget import plan_texture_levels
 from .variant import SurfaceVariant
 from .world.occlusion_plan import occlusion_slot, plan_world_occlusion
+from .world.sky_plan import SkyLayout, plan_sky
 from .world.world_nodes import WORLD_IRRADIANCE, WORLD_SPECULAR
 from .world.world_plan import plan_world_light, world_light_mode
 
@@ -56,6 +57,7 @@ class FramePlan:
     world: str = "NONE"  # how surfaces see the world (world_plan.world_light_mode)
     world_lobe_samples: int = 0  # MAP: glossy directions per lobe (0: the split sum)
     world_occlusion: int = -1  # the mask sampler slot of the world's occlusion (-1: none)
+    sky: SkyLayout = None  # the occlusion's sky maps (method SKY_MAPS), or None: GTAO
 
     @property
     def mask_lights(self) -> list:
@@ -125,6 +127,8 @@ def plan_frame_data(snapshot, camera, settings) -> FramePlan:
     frame.world_lobe_samples = settings.world_lobe_samples if frame.world == "MAP" else 0
     mask_lights = frame.mask_lights
     frame.world_occlusion = occlusion_slot(frame, settings, bool(seen.any()))
+    if frame.world_occlusion >= 0 and settings.world_occlusion_method == "SKY_MAPS":
+        frame.sky = plan_sky(snapshot, np.flatnonzero(seen))
 
     def variant_for(index, material):
         variant = SurfaceVariant.for_material(material)

@@ -249,7 +249,8 @@ class RenderSettings:
     texture_budget_mb: int = 2048  # GPU memory for image textures (mip atlases)
     light_size_samples: int = 4  # glossy lobes over each sized light's disc (lights.glsl)
     world_lobe_samples: int = 16  # glossy lobes over an HDRI world (0: the split sum)
-    world_occlusion: bool = False  # screen-space occlusion of the world's light (GTAO)
+    world_occlusion: bool = False  # occlusion of the world's light
+    world_occlusion_method: str = "SKY_MAPS"  # SKY_MAPS (world/sky_plan.py) | SCREEN (GTAO)
     world_suns: int = 4  # the world's brightest regions taken out as suns (world_sun.py)
 
 

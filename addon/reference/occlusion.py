@@ -1,5 +1,6 @@
-"""Float64 twins of shaders/lighting/occlusion.glsl: GTAO's slice visibility and the specular
-occlusion, vectorised; `slice_visibility_integral` is the integral the former closes."""
+"""Float64 twins of shaders/lighting/occlusion.glsl: GTAO's slice visibility, the sky maps'
+direction weight and the specular occlusion, vectorised; `slice_visibility_integral` is the
+integral the first closes, `sky_visibility` the weighted mean the sky maps' pass takes."""
 
 import numpy as np
 
@@ -27,3 +28,18 @@ def specular_occlusion(NoV, ao, roughness) -> np.ndarray:
     NoV, ao, roughness = (np.asarray(a, np.float64) for a in (NoV, ao, roughness))
     base = np.clip(NoV, 0.0, 1.0) + np.clip(ao, 0.0, 1.0)
     return np.clip(base ** np.exp2(-16.0 * roughness - 1.0) - 1.0 + ao, 0.0, 1.0)
+
+
+def sky_direction_weight(N, towards_sky, share) -> np.ndarray:
+    N, d = np.asarray(N, np.float64), np.asarray(towards_sky, np.float64)
+    return np.asarray(share, np.float64) * np.maximum(np.sum(N * d, axis=-1), 0.0)
+
+
+def sky_visibility(N, directions, shares, lit) -> np.ndarray:
+    """(points,) the world light's visibility at normals N (points, 3) from each direction's
+    lit fraction `lit` (points, directions): the mean weighted by sky_direction_weight, 1
+    where no direction is above the surface (as sky_occlusion_frag.glsl)."""
+    w = sky_direction_weight(N[:, None, :], directions[None], shares[None])
+    total = w.sum(axis=1)
+    seen = (w * lit).sum(axis=1)
+    return np.where(total > 0.0, np.clip(seen / np.where(total > 0.0, total, 1.0), 0.0, 1.0), 1.0)

@@ -30,6 +30,7 @@ def render_settings(scene, view_layer, *, viewport=False) -> RenderSettings:
         shadow_normal_offset=props.shadow_normal_offset,
         texture_budget_mb=int(props.texture_budget_mb),
         world_occlusion=bool(props.world_occlusion),
+        world_occlusion_method=props.world_occlusion_method,
         world_suns=int(props.world_suns),
         light_size_samples=int(props.light_size_samples),
         world_lobe_samples=int(props.world_lobe_samples),

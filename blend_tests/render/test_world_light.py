@@ -12,6 +12,14 @@ import numpy as np
 import pytest
 
 from devkit.builders import add_camera, add_sphere, empty_scene, node_material, set_world_color
+from devkit.comparison_scene import (
+    LIGHT_CASES,
+    comparison_mask,
+    normal_pass,
+    relative_error_stats,
+    render_cycles,
+    render_lucent,
+)
 from devkit.panels import PanelRecorder
 from devkit.principled_scene import per_sphere_errors, sphere_masks
 from devkit.render_io import render_passes
@@ -297,15 +305,6 @@ def test_world_light_is_occluded_near_contacts(tmp_path, monkeypatch):
     without, where the world lights every point as if nothing hid the sky (measured at 192 x
     128: 13.1 % -> 4.0 % mean, docs/WORLD.md "Occlusion"). One occlusion pass a frame; none
     when it is off or the world is black."""
-    from devkit.comparison_scene import (
-        LIGHT_CASES,
-        comparison_mask,
-        normal_pass,
-        relative_error_stats,
-        render_cycles,
-        render_lucent,
-    )
-
     monkeypatch.setenv("LUCENT_STATS", str(tmp_path / "stats.jsonl"))
     kw = dict(light=LIGHT_CASES["point"][0], shadows=True, size=(144, 96))
     grey = dict(world=((0.3, 0.3, 0.3), 1.0), **kw)
@@ -313,7 +312,7 @@ def test_world_light_is_occluded_near_contacts(tmp_path, monkeypatch):
     mask = comparison_mask(cycles["Combined"], cycles["Depth"], normal_pass(cycles))
 
     def lucent(occlusion, **scene_kw):
-        settings = {"world_occlusion": occlusion}
+        settings = {"world_occlusion": occlusion, "world_occlusion_method": "SCREEN"}
         image = render_lucent(tmp_path, 4, 0.0, settings, **scene_kw)["Combined"]
         lines = (tmp_path / "stats.jsonl").read_text().splitlines()
         passes = [p["name"] for p in json.loads(lines[-1])["passes"]]
@@ -331,6 +330,28 @@ def test_world_light_is_occluded_near_contacts(tmp_path, monkeypatch):
     assert np.isfinite(occluded).all() and (occluded >= 0).all()
 
 
+@pytest.mark.slow
+def test_sky_maps_occlude_the_world_light_as_cycles(tmp_path, monkeypatch):
+    """The same scene with Sky Maps (depth maps of the scene from 64 directions): the issue's
+    targets, mean <= 2 %, p95 <= 6 % (measured 1.25 / 3.80 % against Cycles 256 spp, 8 AA;
+    Screen Space 3.70 / 15.3 %); a second frame reuses the maps (their passes skipped)."""
+    monkeypatch.setenv("LUCENT_STATS", str(tmp_path / "stats.jsonl"))
+    kw = dict(light=LIGHT_CASES["point"][0], world=((0.3, 0.3, 0.3), 1.0), shadows=True)
+    kw["size"] = (144, 96)
+    cycles = render_cycles(tmp_path, 256, **kw)
+    mask = comparison_mask(cycles["Combined"], cycles["Depth"], normal_pass(cycles))
+    settings = {"world_occlusion": True, "world_occlusion_method": "SKY_MAPS"}
+    image = render_lucent(tmp_path, 8, 0.0, settings, **kw)["Combined"]
+    stats = relative_error_stats(image, cycles["Combined"], mask)
+    print(f"sky maps: mean {100 * stats['mean']:.2f} %, p95 {100 * stats['p95']:.2f} %")
+    assert stats["mean"] <= 0.02 and stats["p95"] <= 0.06
+    assert np.isfinite(image).all()
+    render_lucent(tmp_path, 1, 0.0, settings, **kw)
+    frame = json.loads((tmp_path / "stats.jsonl").read_text().splitlines()[-1])
+    skipped = [p["name"] for p in frame["skipped"] if p["name"].startswith("sky[")]
+    assert len(skipped) == 64 and not [p for p in frame["passes"] if p["name"].startswith("sky[")]
+
+
 def test_occlusion_panel_draws_what_lucent_reads():
     from types import SimpleNamespace
 
@@ -343,7 +364,11 @@ def test_occlusion_panel_draws_what_lucent_reads():
     header, body = [], []
     panel.draw_header(SimpleNamespace(layout=PanelRecorder(header)), context)
     panel.draw(SimpleNamespace(layout=PanelRecorder(body)), context)
-    assert header == ["world_occlusion"] and body == ["distance"]
+    assert header == ["world_occlusion"] and body == ["world_occlusion_method"]  # Sky Maps
+    scene.lucent.world_occlusion_method = "SCREEN"
+    body.clear()
+    panel.draw(SimpleNamespace(layout=PanelRecorder(body)), context)
+    assert body == ["world_occlusion_method", "distance"]
 
 
 def test_devkit_names_the_bundled_hdris_as_lucent_does():

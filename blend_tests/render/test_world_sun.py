@@ -23,15 +23,15 @@ from lucent.final_render import final_renderer
 @pytest.mark.slow
 def test_an_hdris_sun_casts_shadows_like_cycles(tmp_path):
     """Inside Cycles' shadowed region (city HDRI, Cycles 256 spp): with the sun taken out
-    (threshold 10, Blender's default) and Lucent's occlusion of the rest, measured 6.1 %;
-    without the sun, occlusion alone, 12.2 % (docs/WORLD.md for more HDRIs)."""
+    (threshold 10, Blender's default) and Lucent's occlusion (Sky Maps) of the rest, measured
+    2.6 %; without the sun, occlusion alone, 5.2 % (docs/WORLD.md for more HDRIs)."""
     reference, region = cycles_reference(tmp_path, "city", 256)
     assert region.sum() > 500
     with_sun = render_engine(tmp_path, "city", world_occlusion=True)
     without = render_engine(tmp_path, "city", threshold=0.0, world_occlusion=True)
     shadowed, unshadowed = (region_error(x, reference, region) for x in (with_sun, without))
     print(f"shadowed region: sun {100 * shadowed:.1f} %, no sun {100 * unshadowed:.1f} %")
-    assert shadowed < 0.09 and shadowed < 0.7 * unshadowed
+    assert shadowed < 0.05 and shadowed < 0.7 * unshadowed
     assert np.all(np.isfinite(with_sun))
 
 

@@ -195,3 +195,36 @@ def test_diagram_draws_every_edge():
         syn.demo_snapshot([syn.sun_light()]), syn.camera(), syn.settings(aa_samples=1)
     ).diagram()
     assert shadowed.count("-- shadow_atlas -->") == 1 and "Combined" in shadowed
+
+
+def test_sky_maps_are_planned_before_the_occlusion_and_fit_the_scene():
+    """World occlusion by Sky Maps: one map node per direction, then the occlusion node that
+    reads their atlas; every caster's and receiver's box inside each map's clip volume. Screen
+    Space plans none, nor does a black world."""
+    from lucent.core.limits import SKY_DIRECTIONS
+    from lucent.core.scene_data import WorldData
+    from lucent.core.shadows.map_plan import world_boxes
+    from lucent.core.world.sky_plan import SKY_ATLAS
+
+    snapshot = syn.demo_snapshot([syn.point_light((2, -2, 4))])
+    snapshot.world = WorldData(color=np.array([0.3, 0.3, 0.3]))
+    kw = dict(aa_samples=2, world_occlusion=True)
+    graph = plan_frame(
+        snapshot, syn.camera(), syn.settings(world_occlusion_method="SKY_MAPS", **kw)
+    )
+    sky = [n for n in graph.nodes if n.kind == "sky_map"]
+    occlusion = next(n for n in graph.nodes if n.kind == "world_occlusion")
+    assert len(sky) == SKY_DIRECTIONS and SKY_ATLAS in occlusion.reads
+    assert graph.nodes.index(sky[-1]) < graph.nodes.index(occlusion)
+    corners = world_boxes(snapshot, range(len(snapshot.instances))).reshape(-1, 3)
+    homogeneous = np.concatenate([corners, np.ones((len(corners), 1))], axis=1)
+    for layer in graph.frame.sky.layers:
+        clip = homogeneous @ layer.view_projection.T
+        assert np.all(np.abs(clip[:, :3] / clip[:, 3:]) <= 1.0 + 1e-9)
+    screen = plan_frame(snapshot, syn.camera(), syn.settings(world_occlusion_method="SCREEN", **kw))
+    assert not [n for n in screen.nodes if n.kind == "sky_map"] and screen.frame.sky is None
+    snapshot.world = WorldData(color=np.zeros(3))
+    black = plan_frame(
+        snapshot, syn.camera(), syn.settings(world_occlusion_method="SKY_MAPS", **kw)
+    )
+    assert not [n for n in black.nodes if n.kind in ("sky_map", "world_occlusion")]

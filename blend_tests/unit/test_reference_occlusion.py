@@ -51,3 +51,36 @@ def test_specular_occlusion_limits():
     ao = np.linspace(0.0, 1.0, 21)
     values = specular_occlusion(0.5, ao, 0.5)
     assert np.all(np.diff(values) >= 0.0) and np.all((values >= 0.0) & (values <= 1.0))
+
+
+def test_sky_directions_cover_the_sphere_evenly():
+    """The sky maps' Fibonacci directions: unit, no two alike, their mean ~0, and every
+    hemisphere holds about half of them (cosine weights of an open sky sum to ~pi/4 each)."""
+    from lucent.core.world.sky_plan import sky_directions
+
+    d = sky_directions()
+    np.testing.assert_allclose(np.linalg.norm(d, axis=1), 1.0, rtol=1e-12)
+    assert np.linalg.norm(d.mean(axis=0)) < 0.02
+    gram = d @ d.T - 2.0 * np.eye(len(d))
+    assert gram.max() < 0.97  # no two closer than ~14 degrees
+    rng = np.random.default_rng(5)
+    for n in rng.normal(size=(50, 3)):
+        n /= np.linalg.norm(n)
+        above = (d @ n > 0.0).mean()
+        assert abs(above - 0.5) < 0.1
+
+
+def test_sky_visibility_is_the_weighted_mean_of_lit_directions():
+    from lucent.core.world.sky_plan import sky_directions
+    from lucent.reference.occlusion import sky_visibility
+
+    d = sky_directions()
+    shares = np.full(len(d), 1.0 / len(d))
+    N = np.array([[0.0, 0.0, 1.0]] * 3)
+    lit = np.stack([np.ones(len(d)), np.zeros(len(d)), (d[:, 2] > 0.5).astype(float)])
+    v = sky_visibility(N, d, shares, lit)
+    w = np.maximum(d[:, 2], 0.0)
+    np.testing.assert_allclose(v, [1.0, 0.0, (w * (d[:, 2] > 0.5)).sum() / w.sum()], rtol=1e-12)
+    # Weighted by the light: a sky whose light is all in the lit directions is fully visible.
+    bright = np.where(d[:, 2] > 0.5, 1.0, 0.0)
+    np.testing.assert_allclose(sky_visibility(N[:1], d, bright, lit[2:]), [1.0], rtol=1e-12)

@@ -14,6 +14,14 @@ float gtao_slice_visibility(float h1, float h2, float n)
          0.25 * (-cos(2.0 * h2 - n) + cos_n + 2.0 * h2 * sin_n);
 }
 
+/* A sky map direction's weight in a surface's world light (shaders/world/sky_occlusion_frag.glsl):
+ * its share of the world's light (the light of its cell of the sphere) times its cosine to the
+ * normal; the visibility is the weighted mean of the directions' lit fractions. */
+float sky_direction_weight(vec3 N, vec3 towards_sky, float share)
+{
+  return share * max(dot(N, towards_sky), 0.0);
+}
+
 /* How much of a glossy lobe's world light an ambient visibility `ao` leaves at view cosine
  * NoV and roughness r: clamp((NoV + ao)^(2^(-16 r - 1)) - 1 + ao, 0, 1). The exponent is > 0
  * and the base >= 0, so pow is defined everywhere. */

@@ -2,43 +2,22 @@
  * (Jimenez et al. 2016), the cosine-weighted visibility of the hemisphere about the normal
  * through LUCENT_AO_DIRECTIONS slices, each searched for its two horizons over
  * LUCENT_AO_STEPS depth samples a side within `occlusion_params.x` (the world's AO
- * distance, world units); the slices turn per pixel. Needs guards.glsl and occlusion.glsl.
+ * distance, world units); the slices turn per pixel. Needs guards.glsl, occlusion.glsl and
+ * depth_geometry.glsl.
  * In: scene_depth, inverse_projection (the camera's), occlusion_params (x distance, y 1
  * orthographic, z the projection's x scale, projection[0][0]). */
-
-/* The view-space position under pixel p (clamped to the frame). */
-vec3 occlusion_view_position(ivec2 p, ivec2 size)
-{
-  p = clamp(p, ivec2(0), size - 1);
-  float depth = texelFetch(scene_depth, p, 0).r;
-  vec2 ndc = (vec2(p) + 0.5) / vec2(size) * 2.0 - 1.0;
-  vec4 v = inverse_projection * vec4(ndc, depth * 2.0 - 1.0, 1.0);
-  return v.xyz / v.w;
-}
 
 void main()
 {
   ivec2 size = textureSize(scene_depth, 0);
   ivec2 pixel = ivec2(gl_FragCoord.xy);
-  if (texelFetch(scene_depth, pixel, 0).r >= 1.0) {
+  vec3 P, V;
+  if (!occlusion_surface(pixel, size, P, V)) {
     out_occlusion = 1.0; /* no surface: nothing to occlude */
     return;
   }
-  vec3 P = occlusion_view_position(pixel, size);
-  /* The normal of the depth itself, from the nearer neighbour on each axis (so a silhouette
-   * does not bend it). */
-  vec3 l = occlusion_view_position(pixel - ivec2(1, 0), size);
-  vec3 r = occlusion_view_position(pixel + ivec2(1, 0), size);
-  vec3 d = occlusion_view_position(pixel - ivec2(0, 1), size);
-  vec3 u = occlusion_view_position(pixel + ivec2(0, 1), size);
-  vec3 dx = (abs(r.z - P.z) < abs(P.z - l.z)) ? r - P : P - l;
-  vec3 dy = (abs(u.z - P.z) < abs(P.z - d.z)) ? u - P : P - d;
   bool orthographic = occlusion_params.y > 0.5;
-  vec3 V = orthographic ? vec3(0.0, 0.0, 1.0) : safe_normalize(-P);
-  vec3 N = safe_normalize(cross(dx, dy));
-  if (dot(N, V) < 0.0) {
-    N = -N;
-  }
+  vec3 N = occlusion_view_normal(pixel, size, P, V);
   float radius = occlusion_params.x;
   float pixels_per_unit = 0.5 * float(size.x) * occlusion_params.z /
                           (orthographic ? 1.0 : max(-P.z, LUCENT_MIN_LEN_SQ));

@@ -66,6 +66,11 @@ def layout_signature(snapshot, layout) -> tuple:
 
 class ShadowMapPass(GpuPass):
     kind = "shadow_map"
+    target = SHADOW_ATLAS  # the atlas this pass provides
+
+    def layout(self, ctx):
+        """The ShadowLayout-like plan of the layers (size, layers, skipped_faces)."""
+        return ctx.frame.shadows
 
     def __init__(self, renderer):
         super().__init__(renderer)
@@ -92,13 +97,13 @@ class ShadowMapPass(GpuPass):
             self._signature = None
 
     def execute(self, node, ctx):
-        layout = ctx.frame.shadows
+        layout = self.layout(ctx)
         if node.layer == 0:
             self._ensure(layout.size, max(len(layout.layers), 1))
             signature = layout_signature(ctx.snapshot, layout)
             self._reused = signature == self._signature
             self._signature = signature
-        ctx.provide(SHADOW_ATLAS, self.atlas)
+        ctx.provide(self.target, self.atlas)
         if self._reused:
             return ctx.skip(node, "the atlas already holds these maps")
         fb = layer_framebuffer(self._depth, self.atlas, node.layer)

@@ -1,6 +1,7 @@
 """Whether and how a frame occludes its world light (issue 9, point 4; pure: planning reads
 it, occlusion_pass.py runs it): once a frame, before the first AA sample, a depth pass at the
-pixel centres and a GTAO pass into a screen-space visibility that every sample's surfaces
+pixel centres and a GTAO pass (or, method Sky Maps, the sky maps of sky_plan.py read at each
+pixel's point) into a screen-space visibility that every sample's surfaces
 multiply the world's light by, in the screen-mask sampler slot after the shadow masks. Only
 where the world lights anything, some surface is drawn and the setting is on.
 
@@ -12,6 +13,7 @@ from dataclasses import dataclass
 
 from ..graph.frame_graph import PassNode, TargetSpec
 from ..limits import MASK_LIGHTS_MAX
+from .sky_plan import SKY_ATLAS, plan_sky_maps
 
 WORLD_OCCLUSION = "world_occlusion"  # R32F visibility, 1 open
 OCCLUSION_DEPTH = "occlusion_depth"  # the frame's depth at the pixel centres, for GTAO
@@ -44,11 +46,18 @@ def plan_world_occlusion(graph, frame, settings, sample) -> tuple:
     if frame.world_occlusion < 0 or not frame.draws:
         return ()
     if sample == 0:
+        reads = ()
+        if frame.sky is not None:
+            plan_sky_maps(graph, frame)
+            reads = (SKY_ATLAS,)
         graph.declare(OCCLUSION_DEPTH, TargetSpec("DEPTH_COMPONENT32F"))
         graph.declare(WORLD_OCCLUSION, TargetSpec("R32F"))
         graph.add(
             WorldOcclusionNode(
-                name="world_occlusion", writes=(OCCLUSION_DEPTH, WORLD_OCCLUSION), sample=0
+                name="world_occlusion",
+                reads=reads,
+                writes=(OCCLUSION_DEPTH, WORLD_OCCLUSION),
+                sample=0,
             )
         )
     return (WORLD_OCCLUSION,)
