@@ -201,6 +201,10 @@ class LUCENT_PT_material_settings(MaterialPanel, bpy.types.Panel):
             if material.surface_render_method == "BLENDED":
                 layout.prop(material, "use_transparency_overlap")
         layout.prop(material, "use_transparent_shadow")
+        if hasattr(material, "displacement_method"):  # a Displacement output (displacement.py)
+            layout.prop(material, "displacement_method", text="Displacement")
+            if material.displacement_method != "BUMP":
+                layout.label(text="Drawn as Bump Only: no geometry is displaced", icon="ERROR")
         if hasattr(material, "cycles"):
             layout.prop(material.cycles, "use_bump_map_correction")
         if _has_tangent_normal_map(material):

@@ -14,3 +14,6 @@ class PanelRecorder:
 
     def column(self, **_kw):
         return self
+
+    def label(self, text="", **_kw):
+        self.drawn.append(f"label:{text}")

@@ -128,7 +128,9 @@ def plan_frame_data(snapshot, camera, settings) -> FramePlan:
     mask_lights = frame.mask_lights
     frame.world_occlusion = occlusion_slot(frame, settings, bool(seen.any()))
     if frame.world_occlusion >= 0 and settings.world_occlusion_method == "SKY_MAPS":
-        frame.sky = plan_sky(snapshot, np.flatnonzero(seen))
+        frame.sky = plan_sky(snapshot)
+        if frame.sky is None:
+            frame.world_occlusion = -1  # nothing casts shadows: nothing occludes the sky
 
     def variant_for(index, material):
         variant = SurfaceVariant.for_material(material)

@@ -131,7 +131,9 @@ class MaterialData:
     bump_map_correction: bool = True
     anisotropic_tangent: str = "RADIAL_Z"  # the Principled Tangent's (variant.ANISOTROPIC_TANGENTS)
     bump_graph: object = None  # a Bump node's Height (scalar material_ir); None: no bump
-    bump: tuple = (1.0, 1.0, 1.0)  # its (Strength, Distance negated by Invert, Filter Width)
+    # its (Strength, Distance negated by Invert, Filter Width[, in object space: a
+    # Displacement node's, its distance scaled with the object])
+    bump: tuple = (1.0, 1.0, 1.0)
     uv_map: str | None = None  # None: the mesh's active render UV map
     extra_uv_maps: tuple = ()  # other UV maps the graphs name (TexCoord.uv_map k: the k-th)
     # A second BSDF mixed or added to this one (a MaterialData with a Principled closure stack

@@ -97,7 +97,8 @@ class SurfaceVariant:
     # Cycles' default, or RADIAL_X / RADIAL_Y, or UV_MAP: the mesh's MikkTSpace tangent).
     anisotropic_tangent: str = "RADIAL_Z"
     bump_graph: object = None  # a Bump node's Height graph perturbs N
-    bump: tuple = (1.0, 1.0, 1.0)  # its (Strength, signed Distance, Filter Width), compiled in
+    # its (Strength, signed Distance, Filter Width[, object space]), compiled in
+    bump: tuple = (1.0, 1.0, 1.0)
     shadow_filter: str | None = None  # None: no shadow maps
     pcf_radius: int = 0
     mask_lights: tuple = ()  # light index of each screen-space shadow mask, in sampler order
@@ -766,7 +767,8 @@ def _bump_glsl(graph, bump) -> str:
     """The Bump node's height as a function of the position it is read at (the uv and object
     position the graphs read, renamed to arguments), and its constants: Cycles evaluates the
     height at P and at P + filter width x dP (svm_node_set_bump), and so does the shader."""
-    strength, distance, width = (repr(float(v)) for v in bump)
+    strength, distance, width = (repr(float(v)) for v in bump[:3])
+    object_space = "true" if len(bump) > 3 and bump[3] else "false"
     height = fragment_function("float", "material_bump_height", graph)
     height = height.replace(
         "material_bump_height()", "material_bump_height(vec2 at_uv, vec3 at_object)"
@@ -777,6 +779,7 @@ def _bump_glsl(graph, bump) -> str:
         f"const float LUCENT_BUMP_STRENGTH = {strength};\n"
         f"const float LUCENT_BUMP_DISTANCE = {distance};\n"
         f"const float LUCENT_BUMP_FILTER_WIDTH = {width};\n"
+        f"const bool LUCENT_BUMP_OBJECT_SPACE = {object_space};\n"
     )
 
 

@@ -9,6 +9,7 @@ from ..core.limits import MATERIAL_TEXTURES_MAX
 from ..core.material_ir import PRINCIPLED_GRAPH_INPUTS, ClampValue, Const, MathOp
 from ..core.models import model_setting_names
 from ..core.scene_data import MaterialData, PrincipledData
+from .displacement import read_displacement
 from .image_cache import extract_image
 from .node_graph import GraphReader
 from .surface_nodes import mix_weights, resolve_surface
@@ -202,6 +203,7 @@ def extract_material(material, textures, warnings) -> MaterialData:
     else:
         _bsdf_graphs(data, node, reader)
         _bump(data, node, reader)
+        read_displacement(data, material, tree, reader, warnings)
         if mixed:
             _second_shader(data, material, surface, reader, warnings)
     alpha = node.inputs.get("Alpha") if data.principled is not None else None

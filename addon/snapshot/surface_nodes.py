@@ -54,10 +54,16 @@ def _is_white_transparent(node) -> bool:
     )
 
 
-def resolve_surface(tree, material, warnings) -> Surface:
+def material_output(tree):
+    """The tree's active Material Output (the first one where none is active), or None."""
     outputs = [n for n in tree.nodes if n.type == "OUTPUT_MATERIAL"]
     active = [n for n in outputs if n.is_active_output] or outputs
-    node = linked_node(active[0].inputs.get("Surface")) if active else None
+    return active[0] if active else None
+
+
+def resolve_surface(tree, material, warnings) -> Surface:
+    output = material_output(tree)
+    node = linked_node(output.inputs.get("Surface")) if output is not None else None
     if node is None or node.type not in ("MIX_SHADER", "ADD_SHADER"):
         return Surface(node)
     shaders = (1, 2) if node.type == "MIX_SHADER" else (0, 1)

@@ -169,9 +169,15 @@ def test_the_material_settings_lucent_reads_are_drawn_for_lucent():
     drawn = []
     panel.draw(SimpleNamespace(layout=PanelRecorder(drawn)), SimpleNamespace(material=material))
     read = {"use_backface_culling", "surface_render_method", "use_transparency_overlap"}
-    # Cycles' Bump Map Correction (the glossy lobes' normal) and, with a tangent-space
-    # Normal Map node, the normal map method (none here).
-    assert read | {"use_transparent_shadow", "use_bump_map_correction"} == set(drawn)
+    # Cycles' Bump Map Correction (the glossy lobes' normal), the Displacement method (a
+    # Displacement output's bump) and, with a tangent-space Normal Map node, the normal map
+    # method (none here).
+    read |= {"use_transparent_shadow", "use_bump_map_correction", "displacement_method"}
+    assert read == set(drawn), drawn
+    material.displacement_method = "DISPLACEMENT"  # not rendered here: the panel says so
+    drawn.clear()
+    panel.draw(SimpleNamespace(layout=PanelRecorder(drawn)), SimpleNamespace(material=material))
+    assert any(name.startswith("label:") for name in drawn), drawn
 
 
 @pytest.mark.slow

@@ -740,11 +740,9 @@ def test_color_attribute_matches_cycles(tmp_path):
     _compare(tmp_path, _vertex_color_scene, "color attribute", 0.005, 0.03)
 
 
-def _bump_material(invert=False):
-    """A Bump node whose Height is a smooth wave of the object position (Sine of Separate
-    XYZ's X times 6, plus a fraction of Y), Strength 0.8, Distance 0.15."""
-    mat = node_material(f"Bumpy {invert}")
-    nodes, links = mat.node_tree.nodes, mat.node_tree.links
+def _wave_height(nodes, links):
+    """A smooth wave of the object position (Sine of Separate XYZ's X times 6, plus Y): the
+    output socket."""
     coords, split = nodes.new("ShaderNodeTexCoord"), nodes.new("ShaderNodeSeparateXYZ")
     scale, sine, add = (nodes.new("ShaderNodeMath") for _ in range(3))
     scale.operation, sine.operation, add.operation = "MULTIPLY", "SINE", "ADD"
@@ -754,11 +752,19 @@ def _bump_material(invert=False):
     links.new(scale.outputs[0], sine.inputs[0])
     links.new(sine.outputs[0], add.inputs[0])
     links.new(split.outputs["Y"], add.inputs[1])
+    return add.outputs[0]
+
+
+def _bump_material(invert=False):
+    """A Bump node whose Height is _wave_height, Strength 0.8, Distance 0.15."""
+    mat = node_material(f"Bumpy {invert}")
+    nodes, links = mat.node_tree.nodes, mat.node_tree.links
+    height = _wave_height(nodes, links)
     bump = nodes.new("ShaderNodeBump")
     bump.inputs["Strength"].default_value = 0.8
     bump.inputs["Distance"].default_value = 0.15
     bump.invert = invert
-    links.new(add.outputs[0], bump.inputs["Height"])
+    links.new(height, bump.inputs["Height"])
     links.new(bump.outputs[0], nodes["Principled BSDF"].inputs["Normal"])
     return mat
 
@@ -773,6 +779,61 @@ def test_bump_matches_cycles(tmp_path, invert):
     build = _plane_scene(lambda: _bump_material(invert), point)
     mean, p99 = (0.003, 0.01) if _bump_has_filter_width() else (0.02, 0.06)
     _compare(tmp_path, build, f"bump (invert {invert})", mean, p99)
+
+
+def _displacement_material(method="BUMP"):
+    """_wave_height into a Displacement node (Midlevel 0.3, Scale 0.12) on the Material
+    Output's Displacement, the material's Displacement method `method`."""
+    mat = node_material(f"Displaced {method}")
+    nodes, links = mat.node_tree.nodes, mat.node_tree.links
+    displacement = nodes.new("ShaderNodeDisplacement")
+    displacement.inputs["Midlevel"].default_value = 0.3
+    displacement.inputs["Scale"].default_value = 0.12
+    links.new(_wave_height(nodes, links), displacement.inputs["Height"])
+    links.new(displacement.outputs[0], nodes["Material Output"].inputs["Displacement"])
+    mat.displacement_method = method
+    return mat
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("scale, space", [(1.0, "OBJECT"), (2.0, "OBJECT"), (2.0, "WORLD")])
+def test_displacement_as_bump_matches_cycles(tmp_path, scale, space):
+    """A Displacement node on the Material Output with Bump Only (Blender's default): Cycles
+    bumps the shading normal with the offset (Height - Midlevel) x Scale, and so does Lucent
+    (a Bump of Strength 1, Distance 1, Filter Width 0.1; in object space, the node's default,
+    the distance times the object's scale). Measured mean 0.42 / 0.44 / 0.13 % (scale 1,
+    scale 2 in object and in world space; the object's scale ignored: 14 %; Filter Width 1:
+    3.4 %); before, the output was ignored: 25.9 %, p99 82 %."""
+    point = ("POINT", {"energy": 40.0, "location": (0.3, -0.5, 1.2), "shadow_soft_size": 0.0})
+
+    def material():
+        mat = _displacement_material()
+        mat.node_tree.nodes["Displacement"].space = space
+        return mat
+
+    def build(engine):
+        scene = empty_scene(*SIZE, engine=engine)
+        plane = add_plane(size=2.0 / scale, material=material())
+        plane.scale = (scale, scale, scale)
+        add_light(point[0], **point[1])
+        add_camera(location=(0, 0, 5), ortho_scale=2.0)
+        return scene
+
+    mean, p99 = (0.007, 0.025) if _bump_has_filter_width() else (0.03, 0.08)
+    _compare(tmp_path, build, f"displacement as bump ({space}, scale {scale})", mean, p99)
+
+
+def test_true_displacement_is_a_warning_and_a_bump():
+    """Displacement Only moves Cycles' geometry, not Lucent's: the render says so and bumps."""
+    from lucent.snapshot.materials import extract_material
+
+    warnings = []
+    data = extract_material(_displacement_material("DISPLACEMENT"), {}, warnings)
+    assert data.bump_graph is not None and data.bump[:2] == (1.0, 1.0)
+    assert any("not displaced" in w for w in warnings), warnings
+    warnings.clear()
+    assert extract_material(_displacement_material("BUMP"), {}, warnings).bump_graph is not None
+    assert warnings == []
 
 
 def _two_uv_maps_scene(engine):

@@ -18,6 +18,7 @@ ALL = (
     blocks.SHADOW,
     blocks.SHADOW_PASS,
     blocks.PLANAR_PASS,
+    blocks.SKY,
 )
 
 

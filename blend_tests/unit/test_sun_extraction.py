@@ -121,7 +121,7 @@ def test_broad_regions_past_the_first_stay_in_the_maps():
     assert len(suns) == 1 and suns[0].irradiance[0] > 1.0  # the sun alone
     glow = sky[..., 0] == 30.0
     np.testing.assert_array_equal(rest[glow], sky[glow])
-    # The brightest texel's region is the sun however broad (as EEVEE's).
+    # The brightest texel's region is the sun however wide, while concentrated (as EEVEE's).
     (glow_sun,), _ = extract_suns(_sky(GLOW), 10.0, count=4)
     assert glow_sun.spread > COMPACT_SPREAD
 
@@ -133,3 +133,34 @@ def test_a_coloured_sun_keeps_its_colour_and_the_map_its_hue():
     inside = sky[..., 0] == 900.0
     np.testing.assert_allclose(rest[inside], [[20.0, 10.0, 2.0]] * int(inside.sum()))
     assert np.all(np.isfinite(rest)) and sun.spread > 0.0
+
+
+@pytest.mark.parametrize(
+    "bright",
+    [
+        np.ones((HEIGHT, WIDTH), bool),  # the whole sky past the threshold
+        texel_directions(WIDTH, HEIGHT)[..., 2] > 0.0,  # the upper hemisphere
+    ],
+)
+def test_broad_bright_light_stays_in_the_maps(bright):
+    """A region no surface sees whole would lose light as a sun (a light along S is exact only
+    where the whole region is above the surface): it stays in the maps, unchanged."""
+    sky = np.where(bright[..., None], 2.0, 0.5) * np.ones((HEIGHT, WIDTH, 3))
+    suns, rest = extract_suns(sky, 1.0, count=4)
+    assert suns == []
+    np.testing.assert_array_equal(rest, sky)
+
+
+def test_a_big_bake_finds_the_sun_texel_for_texel():
+    """A 2048 x 1024 bake (sampled lobes of a 2K HDRI): every texel of the sun's disc and no
+    other is taken out."""
+    big_w, big_h = 2048, 1024
+    dirs = texel_directions(big_w, big_h)
+    d = np.asarray(SUN[0]) / np.linalg.norm(SUN[0])
+    sky = np.full((big_h, big_w, 3), 0.5)
+    sky[dirs @ d > np.cos(np.radians(1.0))] = 900.0
+    (sun,), rest = extract_suns(sky, 10.0)
+    assert rest.max() <= 10.0 + 1e-12
+    inside = sky[..., 0] == 900.0
+    omega = texel_solid_angles(big_w, big_h)[inside]
+    np.testing.assert_allclose(sun.solid_angle, omega.sum(), rtol=1e-12)

@@ -55,13 +55,19 @@ void main()
   float h_c = material_bump_height(v_uv, bump_at);
   float h_x = material_bump_height(v_uv + w * dFdx(v_uv), bump_at + w * dFdx(bump_at));
   float h_y = material_bump_height(v_uv + w * dFdy(v_uv), bump_at + w * dFdy(bump_at));
+  /* In object space (a Displacement node's default, as Cycles' use_object_space), a uniform
+   * scale s makes the bump's distance s times longer: the object's scale, det^(1/3). */
+  float bump_distance = LUCENT_BUMP_DISTANCE;
+  if (LUCENT_BUMP_OBJECT_SPACE) {
+    bump_distance *= pow(abs(determinant(mat3(model_matrix))), 1.0 / 3.0);
+  }
   vec3 bumped = bump_normal(N,
                             dFdx(v_world_position),
                             dFdy(v_world_position),
                             (h_x - h_c) / w,
                             (h_y - h_c) / w,
                             LUCENT_BUMP_STRENGTH,
-                            LUCENT_BUMP_DISTANCE);
+                            bump_distance);
 #      if defined(LUCENT_PRINCIPLED) && !defined(LUCENT_NORMAL_MAP)
   smooth_normal = N;
 #      endif

@@ -5,8 +5,8 @@ what the camera does not (the ground under a sphere, the back of an object, what
 screen), so the visibility is that of the scene's geometry, as Cycles' world rays see it,
 up to the directions' count and the maps' texels.
 
-The directions are a Fibonacci sphere; each map is fit to the bounds of the frame's casters
-and drawn receivers, one layer of an R32F array (the shadow atlas's format and caster pass),
+The directions are a Fibonacci sphere; each map is fit to the bounds of every instance (the
+camera's moves change nothing), one layer of an R32F array (the shadow atlas's format and caster pass),
 kept between frames while no caster changes (ShadowMapPass's signature).
 """
 
@@ -42,14 +42,13 @@ class SkyLayout:
     skipped_faces: dict = field(default_factory=dict)  # none (ShadowMapPass reads it)
 
 
-def plan_sky(snapshot, seen) -> SkyLayout | None:
-    """The maps' layout over the casters and the drawn instances `seen` (indices)."""
+def plan_sky(snapshot) -> SkyLayout | None:
+    """The maps' layout over every instance's bounds (not only those in view: the maps do not
+    change as the camera moves), None where nothing casts shadows."""
     casters = tuple(i for i, inst in enumerate(snapshot.instances) if inst.casts_shadow)
-    if not casters or not len(seen):
+    if not casters:
         return None
-    points = np.concatenate(
-        [world_boxes(snapshot, casters).reshape(-1, 3), world_boxes(snapshot, seen).reshape(-1, 3)]
-    )
+    points = world_boxes(snapshot, range(len(snapshot.instances))).reshape(-1, 3)
     directions = sky_directions()
     layout = SkyLayout(SKY_MAP_SIZE, directions)
     for k, towards_sky in enumerate(directions):

@@ -51,16 +51,15 @@ class WorldBake:
         world = snapshot.world
         if world.graph is None or not snapshot.instances:
             return snapshot, []
+        self.prepare(snapshot, settings)
         room = max(MAX_LIGHTS - len(snapshot.lights), 0)
-        count = min(settings.world_suns, room)
-        self.prepare(snapshot, settings, world.sun_threshold if count else 0.0, count)
-        warnings = []
-        if count < settings.world_suns and world.sun_threshold > 0.0:
+        suns, warnings = self.suns[:room], []
+        if len(self.suns) > room:
             warnings.append(
-                f"{settings.world_suns - count} of the world's suns stay in its maps (no "
-                f"shadows): a frame has at most {MAX_LIGHTS} lights"
+                f"{len(self.suns) - room} of the world's suns cast no light: a frame has at "
+                f"most {MAX_LIGHTS} lights (the world's maps no longer hold their light)"
             )
-        if not self.suns:
+        if not suns:
             return snapshot, warnings
         lights = [
             LightData(
@@ -74,19 +73,21 @@ class WorldBake:
                 casts_shadow=world.sun_shadow,
                 name=SUN_NAME if k == 0 else f"{SUN_NAME} {k + 1}",
             )
-            for k, sun in enumerate(self.suns)
+            for k, sun in enumerate(suns)
         ]
         return snapshot.replace(lights=[*snapshot.lights, *lights]), warnings
 
-    def prepare(self, snapshot, settings, threshold: float, count: int):
-        """Bake the world where its graph, images or levels, or the suns' threshold or `count`
-        changed."""
+    def prepare(self, snapshot, settings):
+        """Bake the world where its graph, images or levels, or the suns' threshold or count
+        (World > Sun > Lights) changed."""
         world = snapshot.world
         drops, _, _ = plan_texture_levels(
             list(snapshot.textures.values()), settings.texture_budget_mb * 2**20
         )
         sampled = settings.world_lobe_samples > 0
         levels = tuple(drops.get(k, 0) for k in world.texture_slots)
+        threshold = world.sun_threshold
+        count = settings.world_suns if threshold > 0.0 else 0
         key = (world.graph, world.texture_slots, levels, sampled, threshold, count)
         if key == self.key:
             return

@@ -71,8 +71,10 @@ class WorldLightPass(GpuPass):
         self.irradiance = irradiance
         source = float_texture(pack_atlas(box_levels(_with_alpha(radiance)), np.float32))
         if ctx.frame.world_lobe_samples > 0:
-            # The lobes sample the bake's mip chain themselves: no prefiltered levels.
-            self.specular_atlas, self._fb = None, None
+            # The lobes sample the bake's mip chain themselves: no prefiltered levels (the
+            # framebuffer is the executor's to wait on when it times the pass).
+            self.specular_atlas = None
+            self._fb = gpu.types.GPUFrameBuffer(color_slots=(source,))
             return float_texture(_with_alpha(irradiance)), source
         # The split sum: the bake at level 0 of the atlas, its prefiltered levels beside it.
         rows, columns = atlas_shape(width, height)

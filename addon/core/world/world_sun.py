@@ -33,28 +33,48 @@ class WorldSun:
     power: np.ndarray  # (3,) sum of the excess L dw (the light it takes out of the maps)
 
 
-def _grow(region, mask):
-    """`region` grown by one texel (8 neighbours; wraps around in longitude), kept in `mask`."""
-    grown = region.copy()
-    rows = np.zeros_like(region)
+# A light along S is kept only for a region concentrated within a cap of this half-angle
+# (MIN_CONCENTRATION below: a uniform cap of half-angle a has a mean cosine (1 + cos a) / 2,
+# >= 0.95), so a flood fill that reaches twice that far from its seed has found light too broad
+# to be a sun and stops there.
+CAP_HALF_ANGLE = float(np.arccos(0.9))
+
+
+def _dilate(region) -> np.ndarray:
+    """`region` grown by one texel (8 neighbours), within its own array."""
+    rows = region.copy()
     rows[1:] |= region[:-1]
     rows[:-1] |= region[1:]
-    rows |= region
-    for shift in (-1, 0, 1):
-        grown |= np.roll(rows, shift, axis=1)
-    return grown & mask
+    grown = rows.copy()
+    grown[:, 1:] |= rows[:, :-1]
+    grown[:, :-1] |= rows[:, 1:]
+    return grown
 
 
-def connected_region(mask, seed) -> np.ndarray:
-    """The texels of `mask` connected to `seed` (row, column): grown a texel at a time, so
-    the loop runs as many times as the region is wide."""
+def connected_region(mask, seed, max_steps=None) -> tuple:
+    """(the texels of `mask` connected to `seed` (row, column; 8 neighbours, across the
+    longitude seam), whether the fill closed): it stops, open, `max_steps` texels from the
+    seed. The map is turned so the seed's column is the middle one and the fill works in the
+    region's bounding box grown a texel at a time: a compact region costs next to nothing."""
+    height, width = mask.shape
+    shift = width // 2 - seed[1]
+    turned = np.roll(mask, shift, axis=1)
     region = np.zeros_like(mask)
-    region[seed] = True
-    while True:
-        grown = _grow(region, mask)
-        if np.array_equal(grown, region):
-            return region
-        region = grown
+    row, column = seed[0], width // 2
+    region[row, column] = True
+    lo, hi = (row, column), (row + 1, column + 1)
+    closed, steps = False, 0
+    while max_steps is None or steps < max_steps:
+        r0, c0 = max(lo[0] - 1, 0), max(lo[1] - 1, 0)
+        r1, c1 = min(hi[0] + 1, height), min(hi[1] + 1, width)
+        window = region[r0:r1, c0:c1]
+        grown = _dilate(window) & turned[r0:r1, c0:c1]
+        if np.array_equal(grown, window):
+            closed = True
+            break
+        region[r0:r1, c0:c1] = grown
+        lo, hi, steps = (r0, c0), (r1, c1), steps + 1
+    return np.roll(region, -shift, axis=1), closed
 
 
 # Past the brightest texel's region (the sun), a region becomes a light only if its excess
@@ -66,6 +86,12 @@ COMPACT_SPREAD = np.radians(1.0)
 # world's whole light (sum of L dw): a lamp one texel wide would cost a light (its shadows)
 # for no visible light (the courtyard HDRI's brightest region holds 0.1 %).
 MIN_SHARE = 0.01
+# ... and only if its light is concentrated: |S| over its excess (the mean cosine of its texels
+# to its direction, luminance-weighted) at least this, a cap of up to ~26 degrees. A light
+# along S is exact only for surfaces that see the whole region; a broad one (a bright
+# hemisphere, a whole sky past a low threshold) would lose the light of every surface that
+# sees part of it, so it stays in the maps.
+MIN_CONCENTRATION = 0.95
 # Regions looked at for `count` lights, at most (each costs a flood fill of the map).
 CANDIDATES_PER_SUN = 4
 
@@ -83,13 +109,18 @@ def extract_suns(radiance, threshold: float, count: int = 1):
     height, width = peak.shape
     row_omega = texel_solid_angles(width, height)[:, 0]
     whole = float(((rgb @ np.asarray(LUMA_COEFFICIENTS)) * row_omega[:, None]).sum())
+    max_steps = int(np.ceil(2.0 * CAP_HALF_ANGLE / np.pi * height))  # rows span pi
     suns, clamped = [], rgb.copy()
     for candidate in range(count * CANDIDATES_PER_SUN):
         if len(suns) >= count or not above.any():
             break
         seed = np.unravel_index(np.argmax(np.where(above, peak, -1.0)), peak.shape)
-        region = connected_region(above, seed)
+        region, closed = connected_region(above, seed, max_steps)
         above &= ~region
+        if not closed:
+            # Broad light past the threshold: the maps keep it, and the search ends (the rest
+            # of such a world is as bright; a capped fill costs ~50 ms at 1024 x 512).
+            break
         rows, columns = np.nonzero(region)
         dirs = equirectangular_to_direction((columns + 0.5) / width, (rows + 0.5) / height)
         sun = _region_sun(rgb[rows, columns], threshold, row_omega[rows], dirs)
@@ -102,8 +133,11 @@ def extract_suns(radiance, threshold: float, count: int = 1):
 
 
 def _worth_a_light(sun, whole, brightest) -> bool:
-    share = (sun.power @ np.asarray(LUMA_COEFFICIENTS)) / max(whole, 1e-30)
-    return share >= MIN_SHARE and (brightest or sun.spread <= COMPACT_SPREAD)
+    power = float(sun.power @ np.asarray(LUMA_COEFFICIENTS))
+    share = power / max(whole, 1e-30)
+    concentration = float(sun.irradiance @ np.asarray(LUMA_COEFFICIENTS)) / max(power, 1e-30)
+    compact = brightest or sun.spread <= COMPACT_SPREAD
+    return share >= MIN_SHARE and concentration >= MIN_CONCENTRATION and compact
 
 
 def _region_sun(rgb, threshold, omega, dirs):

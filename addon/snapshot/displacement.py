@@ -1,0 +1,53 @@
+"""The Material Output's Displacement as Cycles renders it with the material's Displacement
+method Bump Only (Blender's default, `material.displacement_method`): a Displacement node's
+offset (Height - Midlevel) x Scale along the normal bumps the shading normal, as Cycles'
+bump_from_displacement does (a Bump of Strength 1 and Distance 1 on the offset, whose normal
+every closure reads). The other methods move Cycles' geometry, which Lucent does not: a
+warning, and the bump alone. Docs: docs/SURFACE_DETAIL.md "Displacement as bump"."""
+
+import bpy
+
+from ..core.material_ir import Const, MathOp
+from .surface_nodes import linked_node, material_output
+
+
+def displacement_filter_width() -> float:
+    """The share of the pixel's footprint Cycles' bump from displacement steps: the Bump
+    node's default Filter Width, 0.1, where it has one (Blender 4.4+); a whole differential
+    before (as Lucent's Bump reads Blender 4.2's)."""
+    return 0.1 if bpy.app.version >= (4, 4, 0) else 1.0
+
+
+def read_displacement(data, material, tree, reader, warnings):
+    """Set `data.bump_graph` and `data.bump` from the Displacement output, where it is used."""
+    output = material_output(tree)
+    node = linked_node(output.inputs.get("Displacement")) if output is not None else None
+    if node is None:
+        return
+    name = material.name
+    if node.type != "DISPLACEMENT":
+        warnings.append(
+            f"material {name!r}: a {node.bl_label or node.type} on the Displacement output is "
+            "not evaluated (a Displacement node is); drawn without displacement"
+        )
+        return
+    if data.bump_graph is not None or data.normal_texture is not None:
+        warnings.append(
+            f"material {name!r}: its Displacement is not combined with the BSDF's own Normal "
+            "(a Bump or Normal Map); drawn with the Normal only"
+        )
+        return
+    if node.inputs["Normal"].is_linked:
+        warnings.append(f"material {name!r}: the Displacement node's Normal is read as unlinked")
+    parts = [reader.scalar(node.inputs[k]) for k in ("Height", "Midlevel", "Scale")]
+    if all(isinstance(x, Const) for x in parts):
+        return  # a constant offset moves the surface and bumps nothing
+    offset = MathOp("MULTIPLY", MathOp("SUBTRACT", parts[0], parts[1]), parts[2])
+    method = getattr(material, "displacement_method", "BUMP")
+    if method != "BUMP":
+        warnings.append(
+            f"material {name!r}: Displacement method {method}: the geometry is not displaced "
+            "here; its displacement bumps the normal (as Bump Only)"
+        )
+    data.bump_graph = offset
+    data.bump = (1.0, 1.0, displacement_filter_width(), node.space == "OBJECT")
