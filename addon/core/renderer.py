@@ -97,7 +97,9 @@ class Renderer:
         start = time.perf_counter()
         compiled_before = self.shaders.compiled_count
         # The world's bake comes first: a sun taken out of it is one of the frame's lights.
+        bakes_before = self.world_bake.count
         snapshot, sun_warnings = self.world_bake.with_sun(snapshot, settings)
+        bake_ms = 1000.0 * (time.perf_counter() - start)
         graph = plan_frame(snapshot, camera, settings)
         graph.frame.warnings.extend(sun_warnings)
         self.targets.prepare(graph)
@@ -126,6 +128,9 @@ class Renderer:
             "shader_variants_compiled": self.shaders.compiled_count - compiled_before,
             "targets": {k: list(v) for k, v in self.targets.allocated().items()},
             "texture_mib": round(frame.texture_bytes / 2**20, 3),
+            # The world's bake before planning (0 when it was kept) and the suns it gave.
+            "world_bake_ms": round(bake_ms, 3) if self.world_bake.count > bakes_before else 0.0,
+            "world_suns": len(self.world_bake.suns) if snapshot.world.graph is not None else 0,
             "total_ms": 1000.0 * (time.perf_counter() - start),
         }
         return FrameOutput(graph=graph, context=ctx, stats=stats, cancelled=cancelled)

@@ -77,6 +77,8 @@ def test_the_sun_is_baked_once_and_casts_shadow_maps(tmp_path, monkeypatch):
     scene.world.sun_angle = 0.05  # the light's shape, not the bake's
     _frame_passes(scene, tmp_path, "angle")
     assert bake.count == made
+    stats = json.loads((tmp_path / "stats.jsonl").read_text().splitlines()[-1])
+    assert stats["world_suns"] == 1 and stats["world_bake_ms"] == 0.0  # kept, not made
     scene.world.use_sun_shadow = False
     assert _shadow_maps(_frame_passes(scene, tmp_path, "no_shadow")) == 0
     scene.world.sun_threshold = 0.0
