@@ -204,7 +204,7 @@ class LUCENT_PT_material_settings(MaterialPanel, bpy.types.Panel):
         if hasattr(material, "displacement_method"):  # a Displacement output (displacement.py)
             layout.prop(material, "displacement_method", text="Displacement")
             if material.displacement_method != "BUMP":
-                layout.label(text="Drawn as Bump Only: no geometry is displaced", icon="ERROR")
+                layout.label(text="Relief by parallax mapping: the mesh is not moved", icon="INFO")
         if hasattr(material, "cycles"):
             layout.prop(material.cycles, "use_bump_map_correction")
         if _has_tangent_normal_map(material):

@@ -57,6 +57,19 @@ def node_material(name):
     return mat
 
 
+def math_node(tree, operation, a, b=0.0):
+    """A Math node of `operation` on `a` and `b` (floats or output sockets) in `tree`: its
+    output socket."""
+    node = tree.nodes.new("ShaderNodeMath")
+    node.operation = operation
+    for k, value in enumerate((a, b)):
+        if isinstance(value, float):
+            node.inputs[k].default_value = value
+        else:
+            tree.links.new(value, node.inputs[k])
+    return node.outputs[0]
+
+
 def diffuse_material(name="Diffuse", color=(0.8, 0.8, 0.8), principled=False):
     mat = bpy.data.materials.new(name)
     mat.use_nodes = True
@@ -103,11 +116,12 @@ def mesh_object(
     return obj
 
 
-def add_plane(size=2.0, **kw):
+def add_plane(size=2.0, segments=1, **kw):
+    """A square of `size` in the XY plane, `segments` quads along each side."""
     return mesh_object(
         kw.pop("name", "Plane"),
         lambda bm: bmesh.ops.create_grid(
-            bm, x_segments=1, y_segments=1, size=size / 2, calc_uvs=True
+            bm, x_segments=segments, y_segments=segments, size=size / 2, calc_uvs=True
         ),
         **kw,
     )

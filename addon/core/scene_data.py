@@ -134,6 +134,9 @@ class MaterialData:
     # its (Strength, Distance negated by Invert, Filter Width[, in object space: a
     # Displacement node's, its distance scaled with the object])
     bump: tuple = (1.0, 1.0, 1.0)
+    # The bump height's (lowest, highest) offset in world units where a Displacement moves
+    # Cycles' geometry: its relief drawn by parallax occlusion mapping; (): bumped only.
+    parallax: tuple = ()
     uv_map: str | None = None  # None: the mesh's active render UV map
     extra_uv_maps: tuple = ()  # other UV maps the graphs name (TexCoord.uv_map k: the k-th)
     # A second BSDF mixed or added to this one (a MaterialData with a Principled closure stack

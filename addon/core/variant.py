@@ -99,6 +99,9 @@ class SurfaceVariant:
     bump_graph: object = None  # a Bump node's Height graph perturbs N
     # its (Strength, signed Distance, Filter Width[, object space]), compiled in
     bump: tuple = (1.0, 1.0, 1.0)
+    # The bump height's (lowest, highest) offset in world units where the relief is drawn by
+    # parallax occlusion mapping (shaders/surface/parallax.glsl); (): the surface as it is.
+    parallax: tuple = ()
     shadow_filter: str | None = None  # None: no shadow maps
     pcf_radius: int = 0
     mask_lights: tuple = ()  # light index of each screen-space shadow mask, in sampler order
@@ -148,6 +151,7 @@ class SurfaceVariant:
         bump = {"bump_graph": material.bump_graph}
         if material.bump_graph is not None:
             bump["bump"] = tuple(material.bump)
+            bump["parallax"] = tuple(material.parallax)
         if material.principled is not None:
             from ..reference.principled import principled_lobes
 
@@ -303,6 +307,28 @@ class SurfaceVariant:
         return max(slots) + 1 if slots else 0
 
     @property
+    def parallax_mapped(self) -> bool:
+        """The relief is drawn by parallax occlusion mapping (a colour pass's surface only)."""
+        return bool(self.parallax) and self.bump_graph is not None and not self.holdout
+
+    def parallax_prelude(self) -> str:
+        """Before every source of a parallax-mapped variant: the mesh's uv (and object
+        position) varyings renamed, and in the fragment stage `v_uv` / `v_object_position`
+        the displaced point's (the mesh's plus parallax_displace's offsets), so that every
+        graph reads the relief where the view ray meets it."""
+        if not self.parallax_mapped:
+            return ""
+        names = ["uv"] + (["object_position"] if self.object_position else [])
+        fragment = "".join(
+            f"{'vec2' if n == 'uv' else 'vec3'} lucent_parallax_{n} = "
+            f"{'vec2' if n == 'uv' else 'vec3'}(0.0);\n"
+            f"#define v_{n} (v_{n}_mesh + lucent_parallax_{n})\n"
+            for n in names
+        )
+        vertex = "".join(f"#define v_{n} v_{n}_mesh\n" for n in names)
+        return f"#ifdef GPU_FRAGMENT_SHADER\n{fragment}#else\n{vertex}#endif\n"
+
+    @property
     def object_position(self) -> bool:
         """A graph reads the object-space position (the vertex stage passes it on)."""
         return any(g is not None and uses_object_position(g) for g in self.graphs)
@@ -412,6 +438,11 @@ class SurfaceVariant:
             d.update(_normal_map_defines("LUCENT_COAT_NORMAL_MAP", self.coat_normal_space))
         if self.bump_graph is not None:
             d["LUCENT_BUMP"] = "1"
+        if self.parallax_mapped:
+            low, high = self.parallax
+            d["LUCENT_PARALLAX"] = "1"
+            d["LUCENT_PARALLAX_LOW"] = repr(float(low))
+            d["LUCENT_PARALLAX_HIGH"] = repr(float(high))
         if self.vertex_half_vectors:
             d["LUCENT_VERTEX_HALF_VECTOR"] = "1"
         if self.shadowed:
@@ -482,7 +513,8 @@ class SurfaceVariant:
         if self.holdout:
             return []
         material = ["lighting/principled_material.glsl"] if self.principled is not None else []
-        return [*material, "lighting/shading.glsl"]
+        parallax = ["surface/parallax.glsl"] if self.parallax_mapped else []
+        return [*material, "lighting/shading.glsl", *parallax]
 
     def uniform_blocks(self) -> list:
         """(binding, struct, name)."""
@@ -524,11 +556,12 @@ class SurfaceVariant:
     def varyings(self) -> list:
         """(interpolation, type, name) from the vertex to the fragment stage."""
         out = [("smooth", "VEC3", "v_world_position"), ("smooth", "VEC3", "v_normal")]
-        out.append(("smooth", "VEC2", "v_uv"))
+        mesh = "_mesh" if self.parallax_mapped else ""  # parallax_prelude's names
+        out.append(("smooth", "VEC2", f"v_uv{mesh}"))
         if self.camera_depth:
             out.append(("smooth", "FLOAT", "v_depth"))
         if self.object_position:
-            out.append(("smooth", "VEC3", "v_object_position"))
+            out.append(("smooth", "VEC3", f"v_object_position{mesh}"))
         if self.vertex_color:
             out.append(("smooth", "VEC4", "v_color"))
         if self.generated:

@@ -7,7 +7,15 @@ import bpy
 import numpy as np
 import pytest
 
-from devkit.builders import add_camera, add_light, add_plane, add_sphere, empty_scene, node_material
+from devkit.builders import (
+    add_camera,
+    add_light,
+    add_plane,
+    add_sphere,
+    empty_scene,
+    math_node,
+    node_material,
+)
 from devkit.comparison_scene import render_against_cycles
 from devkit.render_io import render_passes
 
@@ -418,14 +426,7 @@ def _math_material():
     mat, nodes, links, split, join = _channel_graph("Math", 11)
 
     def math(operation, a, b=0.0):
-        node = nodes.new("ShaderNodeMath")
-        node.operation = operation
-        for k, value in enumerate((a, b)):
-            if isinstance(value, float):
-                node.inputs[k].default_value = value
-            else:
-                links.new(value, node.inputs[k])
-        return node.outputs[0]
+        return math_node(mat.node_tree, operation, a, b)
 
     links.new(math("SQRT", split.outputs[0]), join.inputs[0])
     links.new(math("SINE", math("MULTIPLY", split.outputs[1], 3.0)), join.inputs[1])
@@ -823,17 +824,25 @@ def test_displacement_as_bump_matches_cycles(tmp_path, scale, space):
     _compare(tmp_path, build, f"displacement as bump ({space}, scale {scale})", mean, p99)
 
 
-def test_true_displacement_is_a_warning_and_a_bump():
-    """Displacement Only moves Cycles' geometry, not Lucent's: the render says so and bumps."""
+def test_true_displacement_is_parallax_mapped():
+    """Displacement Only moves Cycles' geometry: Lucent marks the relief's range for parallax
+    occlusion mapping ((0 - Midlevel) x Scale to (1 - Midlevel) x Scale) over the same bump;
+    with a linked Scale (its range unknown) it bumps only and says so. Bump Only: no range."""
     from lucent.snapshot.materials import extract_material
 
     warnings = []
     data = extract_material(_displacement_material("DISPLACEMENT"), {}, warnings)
     assert data.bump_graph is not None and data.bump[:2] == (1.0, 1.0)
-    assert any("not displaced" in w for w in warnings), warnings
-    warnings.clear()
-    assert extract_material(_displacement_material("BUMP"), {}, warnings).bump_graph is not None
+    np.testing.assert_allclose(data.parallax, (-0.3 * 0.12, 0.7 * 0.12))
     assert warnings == []
+    mat = _displacement_material("DISPLACEMENT")
+    nodes, links = mat.node_tree.nodes, mat.node_tree.links
+    links.new(_wave_height(nodes, links), nodes["Displacement"].inputs["Scale"])
+    linked = extract_material(mat, {}, warnings)
+    assert linked.parallax == () and any("bumps the normal" in w for w in warnings), warnings
+    warnings.clear()
+    bumped = extract_material(_displacement_material("BUMP"), {}, warnings)
+    assert bumped.bump_graph is not None and bumped.parallax == () and warnings == []
 
 
 def _two_uv_maps_scene(engine):

@@ -7,7 +7,7 @@ import pytest
 
 from lucent.core import limits
 from lucent.core import variant as variant_module
-from lucent.core.material_ir import Const, ImageSample, Mix
+from lucent.core.material_ir import Const, ImageSample, MathOp, Mix, TexCoord
 from lucent.core.scene_data import MaterialData
 from lucent.core.variant import CAMERA_DEPTH, SurfaceVariant, accumulate_glsl
 
@@ -154,3 +154,21 @@ def test_a_mixed_shader_compiles_both_closure_stacks_once_each():
         "principled_tangent(x); ggx_e_at(principled_ggx_e)"
     )
     assert "principled_layers(" in read_source("lighting/principled_material.glsl")
+
+
+def test_parallax_mapping_renames_the_uv_and_marches_before_the_graphs():
+    """A Displacement that Cycles moves (MaterialData.parallax): the mesh's uv varying is
+    v_uv_mesh, every graph's v_uv the displaced point's, parallax.glsl after the generated
+    height; a bumped-only material keeps v_uv and has none of it."""
+    height = MathOp("MULTIPLY", TexCoord("UV"), Const((0.1,)))
+    bumped = MaterialData("bumped", bump_graph=height, bump=(1.0, 1.0, 0.1))
+    mapped = MaterialData("mapped", bump_graph=height, bump=(1.0, 1.0, 0.1), parallax=(-0.05, 0.05))
+    plain, pom = (SurfaceVariant.for_material(m) for m in (bumped, mapped))
+    assert "LUCENT_PARALLAX" not in plain.defines() and plain.parallax_prelude() == ""
+    assert ("smooth", "VEC2", "v_uv") in plain.varyings()
+    d = pom.defines()
+    assert d["LUCENT_PARALLAX"] == "1"
+    assert (float(d["LUCENT_PARALLAX_LOW"]), float(d["LUCENT_PARALLAX_HIGH"])) == (-0.05, 0.05)
+    assert ("smooth", "VEC2", "v_uv_mesh") in pom.varyings()
+    assert "#define v_uv (v_uv_mesh + lucent_parallax_uv)" in pom.parallax_prelude()
+    assert pom.after_generated()[-1] == "surface/parallax.glsl"

@@ -2,6 +2,9 @@
  * interpolated from the vertex stage), plus the world as constant ambient. */
 void main()
 {
+#ifdef LUCENT_PARALLAX
+  parallax_displace(); /* every graph below reads the point where the view meets the relief */
+#endif
 #ifdef LUCENT_GRAPH_GEOMETRY
   /* Fresnel and Layer Weight nodes: the shading normal (the side the camera sees) and V. */
   graph_backfacing = !gl_FrontFacing;
@@ -51,10 +54,23 @@ void main()
 #      else
   vec3 bump_at = vec3(0.0);
 #      endif
+  /* The steps follow the pixel's footprint on the mesh (also under parallax mapping, whose
+   * displaced point moves faster than the mesh's across the pixel). */
+#      ifdef LUCENT_PARALLAX
+  vec2 bump_uv_dx = dFdx(v_uv_mesh), bump_uv_dy = dFdy(v_uv_mesh);
+#        ifdef LUCENT_GRAPH_OBJECT_POSITION
+  vec3 bump_at_dx = dFdx(v_object_position_mesh), bump_at_dy = dFdy(v_object_position_mesh);
+#        else
+  vec3 bump_at_dx = vec3(0.0), bump_at_dy = vec3(0.0);
+#        endif
+#      else
+  vec2 bump_uv_dx = dFdx(v_uv), bump_uv_dy = dFdy(v_uv);
+  vec3 bump_at_dx = dFdx(bump_at), bump_at_dy = dFdy(bump_at);
+#      endif
   float w = LUCENT_BUMP_FILTER_WIDTH;
   float h_c = material_bump_height(v_uv, bump_at);
-  float h_x = material_bump_height(v_uv + w * dFdx(v_uv), bump_at + w * dFdx(bump_at));
-  float h_y = material_bump_height(v_uv + w * dFdy(v_uv), bump_at + w * dFdy(bump_at));
+  float h_x = material_bump_height(v_uv + w * bump_uv_dx, bump_at + w * bump_at_dx);
+  float h_y = material_bump_height(v_uv + w * bump_uv_dy, bump_at + w * bump_at_dy);
   /* In object space (a Displacement node's default, as Cycles' use_object_space), a uniform
    * scale s makes the bump's distance s times longer: the object's scale, det^(1/3). */
   float bump_distance = LUCENT_BUMP_DISTANCE;

@@ -47,12 +47,14 @@ def surface_info(variant: SurfaceVariant) -> gpu.types.GPUShaderCreateInfo:
         info.fragment_out(location, glsl_type, name)
     library, after = variant.library(), variant.after_generated()
     generated, generated_after = variant.generated_glsl(), variant.generated_after_glsl()
+    prelude = variant.parallax_prelude()
     for stage, main in (
         (info.vertex_source, "surface_vert"),
         (info.fragment_source, "surface_frag"),
     ):
         stage(
-            join_sources(library, generated, [*after], generated_after)
+            prelude
+            + join_sources(library, generated, [*after], generated_after)
             + join_sources([f"surface/{main}.glsl"])
         )
     return info

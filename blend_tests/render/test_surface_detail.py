@@ -1,0 +1,61 @@
+"""Surface detail against Cycles (issue 10): a Displacement that Cycles moves for real
+(Displacement Only) drawn by parallax occlusion mapping on the flat mesh
+(devkit/relief_scene.py); a zero Scale is the flat surface exactly; grazing views stay finite."""
+
+import math
+
+import numpy as np
+import pytest
+
+from devkit.comparison_scene import setup_cycles
+from devkit.relief_scene import build
+from devkit.render_io import render_passes
+
+LUMA = np.array([0.2126, 0.7152, 0.0722])
+
+
+def _lucent(folder, name, method="DISPLACEMENT", **kw):
+    scene = build("LUCENT", method, **kw)
+    scene.lucent.aa_samples = 8
+    scene.render.filter_size = 0.0
+    return scene, render_passes(scene, folder, name)["Combined"]
+
+
+@pytest.mark.slow
+def test_parallax_occlusion_puts_the_relief_where_cycles_displaces_it(tmp_path):
+    """Mean |dY| / mean Y against Cycles' displaced 256 x 256 grid (64 spp): measured POM
+    7.6 %, the same offset as a bump (Bump Only) 15.4 %. What is left: the relief's own
+    shadows (not cast yet) and its silhouette at the plane's edge."""
+    cycles = render_passes(setup_cycles(build("CYCLES"), 64), tmp_path, "cycles")["Combined"]
+    reference = cycles[..., :3] @ LUMA
+
+    def error(image):
+        return float(np.abs(image[..., :3] @ LUMA - reference).mean() / reference.mean())
+
+    _s, pom = _lucent(tmp_path, "pom")
+    _s, bump = _lucent(tmp_path, "bump", method="BUMP")
+    print(f"POM {100 * error(pom):.1f} %, bump {100 * error(bump):.1f} %")
+    assert error(pom) < 0.10 and error(pom) < 0.6 * error(bump)
+    assert np.all(np.isfinite(pom))
+
+
+def test_a_zero_scale_is_the_flat_surface(tmp_path):
+    scene, _image = _lucent(tmp_path, "setup")
+    scene.lucent.aa_samples = 2
+    material = scene.objects["Plane"].data.materials[0]
+    material.node_tree.nodes["Displacement"].inputs["Scale"].default_value = 0.0
+    flat_scale = render_passes(scene, tmp_path, "zero")["Combined"]
+    output = material.node_tree.nodes["Material Output"].inputs["Displacement"]
+    material.node_tree.links.remove(output.links[0])
+    flat = render_passes(scene, tmp_path, "flat")["Combined"]
+    np.testing.assert_allclose(flat_scale, flat, rtol=1e-5, atol=1e-6)
+
+
+def test_grazing_views_stay_finite(tmp_path):
+    scene, _image = _lucent(tmp_path, "setup", size=(64, 48))
+    camera = scene.camera
+    camera.location = (0.0, -3.0, 0.06)
+    camera.rotation_euler = (math.radians(89.0), 0.0, 0.0)
+    scene.lucent.aa_samples = 2
+    image = render_passes(scene, tmp_path, "grazing")["Combined"]
+    assert np.all(np.isfinite(image)) and image[..., 3].max() == 1.0

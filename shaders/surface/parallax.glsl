@@ -1,0 +1,100 @@
+/* Parallax occlusion mapping (thesis 7.1.5; Tatarchuk 2006) of the material's displacement,
+ * with Blender's semantics: the surface moved outward along N by material_bump_height (its
+ * Displacement node's (Height - Midlevel) x Scale, world units, between LUCENT_PARALLAX_LOW
+ * and LUCENT_PARALLAX_HIGH). The view ray through this fragment is marched from the relief's
+ * top down to its bottom in LUCENT_PARALLAX_MIN_STEPS (head on) to LUCENT_PARALLAX_MAX_STEPS
+ * (grazing) steps, then LUCENT_PARALLAX_SECANT_STEPS secant steps refine the first crossing
+ * (Risser 2007). The uv (and object position) the ray covers per unit of its length come from
+ * the pixel's derivatives (no tangents needed): uv = M w for an in-plane world offset w, M
+ * the pseudo-inverse of dP/d(screen) times d(uv)/d(screen). Float64 twin of the search:
+ * devkit/parallax_truth.py pom_hit. Needs guards.glsl, shading.glsl (view_direction), the
+ * generated material_bump_height and parallax_prelude's lucent_parallax_* offsets. */
+
+#ifdef GPU_FRAGMENT_SHADER /* derivatives */
+
+#define LUCENT_PARALLAX_MIN_STEPS 8
+#define LUCENT_PARALLAX_MAX_STEPS 32
+#define LUCENT_PARALLAX_SECANT_STEPS 3
+/* Views closer to the tangent plane than this cosine march as if at it (the ray's length in
+ * the relief, height / cos, stays bounded). */
+#define LUCENT_PARALLAX_MIN_COS 0.05
+
+/* The ray's height over the relief's at distance t along it (> 0: above the surface). Every
+ * call reads the height graph, whose image lookups take derivatives: callers call it in
+ * uniform control flow. */
+float parallax_gap(float t, float cos_view, vec2 uv_step, vec3 object_step)
+{
+#ifdef LUCENT_GRAPH_OBJECT_POSITION
+  vec3 object_at = v_object_position_mesh + t * object_step;
+#else
+  vec3 object_at = vec3(0.0);
+#endif
+  return -t * cos_view - material_bump_height(v_uv_mesh + t * uv_step, object_at);
+}
+
+void parallax_displace()
+{
+  vec3 P = v_world_position;
+  vec3 N = gl_FrontFacing ? safe_normalize(v_normal) : -safe_normalize(v_normal);
+  vec3 V = view_direction(P);
+  float cos_view = max(dot(N, V), LUCENT_PARALLAX_MIN_COS);
+  /* The ray's in-plane step per unit length (it goes along -V): N cos - V. */
+  vec3 w = N * dot(N, V) - V;
+  vec3 dPdx = dFdx(P), dPdy = dFdy(P);
+  float a = dot(dPdx, dPdx), b = dot(dPdx, dPdy), c = dot(dPdy, dPdy);
+  float det = a * c - b * b;
+  float sx = 0.0, sy = 0.0;
+  if (det > LUCENT_MIN_LEN_SQ * max(a * c, LUCENT_MIN_LEN_SQ)) {
+    float wx = dot(dPdx, w), wy = dot(dPdy, w);
+    sx = (c * wx - b * wy) / det;
+    sy = (a * wy - b * wx) / det;
+  }
+  vec2 uv_step = sx * dFdx(v_uv_mesh) + sy * dFdy(v_uv_mesh);
+#ifdef LUCENT_GRAPH_OBJECT_POSITION
+  vec3 object_step = sx * dFdx(v_object_position_mesh) + sy * dFdy(v_object_position_mesh);
+#else
+  vec3 object_step = vec3(0.0);
+#endif
+  float t0 = -LUCENT_PARALLAX_HIGH / cos_view, t1 = -LUCENT_PARALLAX_LOW / cos_view;
+  float count = floor(mix(float(LUCENT_PARALLAX_MAX_STEPS),
+                          float(LUCENT_PARALLAX_MIN_STEPS),
+                          clamp(dot(N, V), 0.0, 1.0)) +
+                      0.5);
+  float above = t0, below = t1;
+  bool found = false;
+  for (int i = 1; i <= LUCENT_PARALLAX_MAX_STEPS; i++) {
+    float t = t0 + (t1 - t0) * min(float(i) / count, 1.0);
+    float g = parallax_gap(t, cos_view, uv_step, object_step);
+    bool marching = float(i) <= count && !found;
+    if (marching && g <= 0.0) {
+      below = t;
+      found = true;
+    }
+    else if (marching) {
+      above = t;
+    }
+  }
+  float g_above = parallax_gap(above, cos_view, uv_step, object_step);
+  float g_below = parallax_gap(below, cos_view, uv_step, object_step);
+  for (int k = 0; k < LUCENT_PARALLAX_SECANT_STEPS; k++) {
+    float d = g_above - g_below;
+    float m = (abs(d) > 0.0) ? above + (below - above) * g_above / d : above;
+    float g = parallax_gap(m, cos_view, uv_step, object_step);
+    if (g > 0.0) {
+      above = m;
+      g_above = g;
+    }
+    else {
+      below = m;
+      g_below = g;
+    }
+  }
+  float d = g_above - g_below;
+  float t = (abs(d) > 0.0) ? above + (below - above) * g_above / d : above;
+  lucent_parallax_uv = t * uv_step;
+#ifdef LUCENT_GRAPH_OBJECT_POSITION
+  lucent_parallax_object_position = t * object_step;
+#endif
+}
+
+#endif /* GPU_FRAGMENT_SHADER */
