@@ -1,6 +1,7 @@
 """Surface detail against Cycles (issue 10): a Displacement that Cycles moves for real
-(Displacement Only) drawn by parallax occlusion mapping on the flat mesh
-(devkit/relief_scene.py); a zero Scale is the flat surface exactly; grazing views stay finite."""
+(Displacement Only) drawn by parallax occlusion mapping on the flat mesh, with the relief's
+own shadows (devkit/relief_scene.py); a zero Scale is the flat surface exactly; grazing views
+stay finite."""
 
 import math
 
@@ -24,8 +25,8 @@ def _lucent(folder, name, method="DISPLACEMENT", **kw):
 @pytest.mark.slow
 def test_parallax_occlusion_puts_the_relief_where_cycles_displaces_it(tmp_path):
     """Mean |dY| / mean Y against Cycles' displaced 256 x 256 grid (64 spp): measured POM
-    7.6 %, the same offset as a bump (Bump Only) 15.4 %. What is left: the relief's own
-    shadows (not cast yet) and its silhouette at the plane's edge."""
+    with its self-shadows 5.7 % (7.6 % without them), the same offset as a bump (Bump Only)
+    15.4 %. What is left: the relief's silhouette at the plane's edge."""
     cycles = render_passes(setup_cycles(build("CYCLES"), 64), tmp_path, "cycles")["Combined"]
     reference = cycles[..., :3] @ LUMA
 
@@ -35,7 +36,7 @@ def test_parallax_occlusion_puts_the_relief_where_cycles_displaces_it(tmp_path):
     _s, pom = _lucent(tmp_path, "pom")
     _s, bump = _lucent(tmp_path, "bump", method="BUMP")
     print(f"POM {100 * error(pom):.1f} %, bump {100 * error(bump):.1f} %")
-    assert error(pom) < 0.10 and error(pom) < 0.6 * error(bump)
+    assert error(pom) < 0.08 and error(pom) < 0.5 * error(bump)
     assert np.all(np.isfinite(pom))
 
 

@@ -13,8 +13,13 @@ vec3 view_direction(vec3 P)
              -frame_block.camera_forward.xyz;
 }
 
+#if defined(LUCENT_PARALLAX) && defined(GPU_FRAGMENT_SHADER)
+float parallax_shadow(vec3 L); /* surface/parallax.glsl: a parallax-mapped relief's own shadow */
+#endif
+
 /* Fraction of light i reaching P: shadows.glsl's lookup where the frame has shadow maps, times
- * the screen-space masks of shadow volumes and planar shadows (generated per variant). */
+ * the screen-space masks of shadow volumes and planar shadows (generated per variant), times
+ * a parallax-mapped relief's own shadow. */
 float shadow_factor(int i, vec3 P, vec3 N, vec3 L)
 {
   float lit = 1.0;
@@ -22,6 +27,9 @@ float shadow_factor(int i, vec3 P, vec3 N, vec3 L)
   lit = light_shadow(i, P, N, L);
 #endif
   lit *= screen_mask_factor(i);
+#if defined(LUCENT_PARALLAX) && defined(GPU_FRAGMENT_SHADER)
+  lit *= parallax_shadow(L);
+#endif
   return lit;
 }
 

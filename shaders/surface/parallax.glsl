@@ -7,8 +7,10 @@
  * (Risser 2007). The uv (and object position) the ray covers per unit of its length come from
  * the pixel's derivatives (no tangents needed): uv = M w for an in-plane world offset w, M
  * the pseudo-inverse of dP/d(screen) times d(uv)/d(screen). Float64 twin of the search:
- * devkit/parallax_truth.py pom_hit. Needs guards.glsl, shading.glsl (view_direction), the
- * generated material_bump_height and parallax_prelude's lucent_parallax_* offsets. */
+ * devkit/parallax_truth.py pom_hit. parallax_shadow is the relief's shadow towards a light
+ * (shading.glsl shadow_factor multiplies it in). Needs guards.glsl, shading.glsl
+ * (view_direction), the generated material_bump_height and parallax_prelude's
+ * lucent_parallax_* offsets. */
 
 #ifdef GPU_FRAGMENT_SHADER /* derivatives */
 
@@ -18,6 +20,38 @@
 /* Views closer to the tangent plane than this cosine march as if at it (the ray's length in
  * the relief, height / cos, stays bounded). */
 #define LUCENT_PARALLAX_MIN_COS 0.05
+#define LUCENT_PARALLAX_SHADOW_STEPS 16
+/* The self-shadow's edge: lit fades to shadowed as the surface rises this share of the
+ * relief's height over the ray to the light (a hard shadow of a small sun, without its steps'
+ * stair-steps). */
+#define LUCENT_PARALLAX_SHADOW_SOFTNESS 0.02
+
+/* The displaced point parallax_displace found, for parallax_shadow: its uv and object
+ * position (the mesh's), height, the surface's normal and the pixel's derivatives. */
+vec2 parallax_hit_uv;
+vec3 parallax_hit_object;
+float parallax_hit_height;
+vec3 parallax_N, parallax_dPdx, parallax_dPdy;
+vec4 parallax_gram; /* a, b, c, det of the derivatives' Gram matrix */
+
+/* The uv and object position steps of an in-plane world direction w (the pseudo-inverse of
+ * the pixel's dP/dscreen times its duv/dscreen). */
+void parallax_steps(vec3 w, out vec2 uv_step, out vec3 object_step)
+{
+  float a = parallax_gram.x, b = parallax_gram.y, c = parallax_gram.z, det = parallax_gram.w;
+  float sx = 0.0, sy = 0.0;
+  if (det > LUCENT_MIN_LEN_SQ * max(a * c, LUCENT_MIN_LEN_SQ)) {
+    float wx = dot(parallax_dPdx, w), wy = dot(parallax_dPdy, w);
+    sx = (c * wx - b * wy) / det;
+    sy = (a * wy - b * wx) / det;
+  }
+  uv_step = sx * dFdx(v_uv_mesh) + sy * dFdy(v_uv_mesh);
+#ifdef LUCENT_GRAPH_OBJECT_POSITION
+  object_step = sx * dFdx(v_object_position_mesh) + sy * dFdy(v_object_position_mesh);
+#else
+  object_step = vec3(0.0);
+#endif
+}
 
 /* The ray's height over the relief's at distance t along it (> 0: above the surface). Every
  * call reads the height graph, whose image lookups take derivatives: callers call it in
@@ -40,21 +74,15 @@ void parallax_displace()
   float cos_view = max(dot(N, V), LUCENT_PARALLAX_MIN_COS);
   /* The ray's in-plane step per unit length (it goes along -V): N cos - V. */
   vec3 w = N * dot(N, V) - V;
-  vec3 dPdx = dFdx(P), dPdy = dFdy(P);
-  float a = dot(dPdx, dPdx), b = dot(dPdx, dPdy), c = dot(dPdy, dPdy);
-  float det = a * c - b * b;
-  float sx = 0.0, sy = 0.0;
-  if (det > LUCENT_MIN_LEN_SQ * max(a * c, LUCENT_MIN_LEN_SQ)) {
-    float wx = dot(dPdx, w), wy = dot(dPdy, w);
-    sx = (c * wx - b * wy) / det;
-    sy = (a * wy - b * wx) / det;
-  }
-  vec2 uv_step = sx * dFdx(v_uv_mesh) + sy * dFdy(v_uv_mesh);
-#ifdef LUCENT_GRAPH_OBJECT_POSITION
-  vec3 object_step = sx * dFdx(v_object_position_mesh) + sy * dFdy(v_object_position_mesh);
-#else
-  vec3 object_step = vec3(0.0);
-#endif
+  parallax_N = N;
+  parallax_dPdx = dFdx(P);
+  parallax_dPdy = dFdy(P);
+  float a = dot(parallax_dPdx, parallax_dPdx), b = dot(parallax_dPdx, parallax_dPdy);
+  float c = dot(parallax_dPdy, parallax_dPdy);
+  parallax_gram = vec4(a, b, c, a * c - b * b);
+  vec2 uv_step;
+  vec3 object_step;
+  parallax_steps(w, uv_step, object_step);
   float t0 = -LUCENT_PARALLAX_HIGH / cos_view, t1 = -LUCENT_PARALLAX_LOW / cos_view;
   float count = floor(mix(float(LUCENT_PARALLAX_MAX_STEPS),
                           float(LUCENT_PARALLAX_MIN_STEPS),
@@ -95,6 +123,37 @@ void parallax_displace()
 #ifdef LUCENT_GRAPH_OBJECT_POSITION
   lucent_parallax_object_position = t * object_step;
 #endif
+  parallax_hit_uv = v_uv_mesh + t * uv_step;
+#ifdef LUCENT_GRAPH_OBJECT_POSITION
+  parallax_hit_object = v_object_position_mesh + t * object_step;
+#else
+  parallax_hit_object = vec3(0.0);
+#endif
+  parallax_hit_height = -t * cos_view;
+}
+
+/* How much of a light along L the relief lets reach the displaced point (its self-shadow):
+ * LUCENT_PARALLAX_SHADOW_STEPS samples from the point towards the light up to the relief's
+ * top; lit unless the surface rises over the ray, the shadow's edge softened over
+ * LUCENT_PARALLAX_SHADOW_SOFTNESS of the relief's height. Every sample is read (its image
+ * lookups take derivatives): no early exit. */
+float parallax_shadow(vec3 L)
+{
+  float cos_l = dot(parallax_N, L);
+  float rise = max(cos_l, LUCENT_PARALLAX_MIN_COS);
+  vec2 uv_step;
+  vec3 object_step;
+  parallax_steps(L - parallax_N * cos_l, uv_step, object_step);
+  float t_max = max(LUCENT_PARALLAX_HIGH - parallax_hit_height, 0.0) / rise;
+  float above = 0.0; /* the most the surface rises over the ray */
+  for (int j = 1; j <= LUCENT_PARALLAX_SHADOW_STEPS; j++) {
+    float t = t_max * float(j) / float(LUCENT_PARALLAX_SHADOW_STEPS);
+    float surface = material_bump_height(parallax_hit_uv + t * uv_step,
+                                         parallax_hit_object + t * object_step);
+    above = max(above, surface - (parallax_hit_height + t * rise));
+  }
+  float soft = LUCENT_PARALLAX_SHADOW_SOFTNESS * (LUCENT_PARALLAX_HIGH - LUCENT_PARALLAX_LOW);
+  return (cos_l > 0.0) ? 1.0 - smoothstep(0.0, max(soft, LUCENT_MIN_LEN_SQ), above) : 1.0;
 }
 
 #endif /* GPU_FRAGMENT_SHADER */
