@@ -1,6 +1,5 @@
 """Parallax occlusion mapping's ground truth in float64 (issue 10, point 4; thesis 7.1.5,
-Tatarchuk 2006), before its shader: where a view
-ray meets a height field over a flat surface, with Blender's semantics (the surface displaced
+Tatarchuk 2006): where a view ray meets a height field over a flat surface, with Blender's semantics (the surface displaced
 outward by (Height - Midlevel) x Scale along its normal, so relief rises above the mesh where
 Height > Midlevel and sinks below it elsewhere).
 
@@ -8,57 +7,24 @@ Tangent space: the surface is z = 0, uv in [0, 1) spans `size` world units on ea
 height image (rows bottom-up, wrapped) is read bilinearly. A ray comes in along -V (V towards
 the eye, V.z > 0) through the base point uv0, and meets the displaced surface where its height
 above z = 0 equals h(uv). `exact_hit` marches densely and bisects (the ground truth);
-`pom_hit` is the real-time search: a linear march whose step count follows the view angle,
-then secant steps between the last two samples (Risser 2007), as the shader will run it (it
-moves to addon/reference/ as the shader's twin when that lands).
+the real-time search is lucent.reference.parallax.pom_hit, the shader's twin.
 """
 
 import numpy as np
 
-# The real-time search's defaults (docs/SURFACE_DETAIL.md: mean UV error at most a quarter
-# texel up to 70 degrees from the normal on a 256 x 256 height image).
-POM_MIN_STEPS = 8
-POM_MAX_STEPS = 32
-POM_SECANT_STEPS = 3
-
-
-def bilinear(height, uv) -> np.ndarray:
-    """(n,) the height image (rows bottom-up, repeating) at uv (n, 2), texel centres at
-    (i + 0.5) / size."""
-    h, w = height.shape
-    x = uv[:, 0] * w - 0.5
-    y = uv[:, 1] * h - 0.5
-    x0, y0 = np.floor(x), np.floor(y)
-    fx, fy = x - x0, y - y0
-    x0, y0 = x0.astype(np.int64) % w, y0.astype(np.int64) % h
-    x1, y1 = (x0 + 1) % w, (y0 + 1) % h
-    top = height[y0, x0] * (1 - fx) + height[y0, x1] * fx
-    bottom = height[y1, x0] * (1 - fx) + height[y1, x1] * fx
-    return top * (1 - fy) + bottom * fy
-
-
-def _ray(uv0, V, size, t):
-    """Points of the rays at parameter t (n,) or (n, k): (uv, height above the base)."""
-    D = -V  # into the surface
-    uv = uv0[..., None, :] + np.asarray(t)[..., None] * D[..., None, :2] / size
-    return uv, np.asarray(t) * D[..., None, 2]
-
-
-def _range(height, midlevel, scale):
-    lo, hi = (float(height.min()) - midlevel) * scale, (float(height.max()) - midlevel) * scale
-    return min(lo, hi), max(lo, hi)
+from lucent.reference.parallax import bilinear, ray_point, relief_range
 
 
 def exact_hit(height, uv0, V, midlevel, scale, size, steps=4096, bisections=40) -> np.ndarray:
     """(n, 2) the uv where each ray first meets the displaced surface: a dense march from the
     relief's top to its bottom, then bisection of the crossing."""
     V = np.asarray(V, np.float64)
-    lo, hi = _range(height, midlevel, scale)
+    lo, hi = relief_range(height, midlevel, scale)
     cos = V[:, 2]
     t0, t1 = -hi / cos, -lo / cos  # the ray's height -t cos runs from hi to lo
     s = np.linspace(0.0, 1.0, steps + 1)
     t = t0[:, None] + (t1 - t0)[:, None] * s[None]
-    uv, ray_h = _ray(uv0, V, size, t)
+    uv, ray_h = ray_point(uv0, V, size, t)
     n = len(uv0)
     surf = bilinear(height, uv.reshape(-1, 2)).reshape(n, -1)
     below = ray_h <= (surf - midlevel) * scale
@@ -66,63 +32,7 @@ def exact_hit(height, uv0, V, midlevel, scale, size, steps=4096, bisections=40) 
     a, b = t[np.arange(n), np.maximum(first - 1, 0)], t[np.arange(n), first]
     for _ in range(bisections):
         m = 0.5 * (a + b)
-        uv_m, h_m = _ray(uv0, V, size, m[:, None])
+        uv_m, h_m = ray_point(uv0, V, size, m[:, None])
         under = h_m[:, 0] <= (bilinear(height, uv_m[:, 0]) - midlevel) * scale
         a, b = np.where(under, a, m), np.where(under, m, b)
-    return _ray(uv0, V, size, (0.5 * (a + b))[:, None])[0][:, 0]
-
-
-def pom_steps(cos_view, min_steps=POM_MIN_STEPS, max_steps=POM_MAX_STEPS) -> np.ndarray:
-    """The linear march's step count: max_steps at grazing views, min_steps head on."""
-    return np.rint(min_steps + (max_steps - min_steps) * (1.0 - np.clip(cos_view, 0.0, 1.0)))
-
-
-def pom_hit(
-    height,
-    uv0,
-    V,
-    midlevel,
-    scale,
-    size,
-    min_steps=POM_MIN_STEPS,
-    max_steps=POM_MAX_STEPS,
-    secant_steps=POM_SECANT_STEPS,
-) -> np.ndarray:
-    """(n, 2) the real-time search's uv: pom_steps linear steps from the relief's top down to
-    its bottom, the first sample under the surface and the one before it, then secant steps
-    between them (each keeping the side of the crossing)."""
-    V = np.asarray(V, np.float64)
-    lo, hi = _range(height, midlevel, scale)
-    if hi - lo <= 0.0:
-        return np.array(uv0, np.float64)  # a flat field: the surface itself
-    cos = V[:, 2]
-    t0, t1 = -hi / cos, -lo / cos
-    count = pom_steps(cos, min_steps, max_steps)
-    n = len(uv0)
-    a, b = t0.copy(), t1.copy()  # the last sample above, the first below
-    found = np.zeros(n, bool)
-    for i in range(1, int(max_steps) + 1):
-        active = (i <= count) & ~found
-        t = t0 + (t1 - t0) * np.minimum(i / np.maximum(count, 1), 1.0)
-        uv, ray_h = _ray(uv0, V, size, t[:, None])
-        under = ray_h[:, 0] <= (bilinear(height, uv[:, 0]) - midlevel) * scale
-        hit = active & under
-        b = np.where(hit, t, b)
-        found |= hit
-        a = np.where(active & ~under, t, a)
-
-    def gap(t):  # the ray's height over the surface's: > 0 above
-        uv, ray_h = _ray(uv0, V, size, t[:, None])
-        return ray_h[:, 0] - (bilinear(height, uv[:, 0]) - midlevel) * scale
-
-    ga, gb = gap(a), gap(b)
-    for _ in range(secant_steps):
-        denom = ga - gb
-        m = np.where(np.abs(denom) > 0.0, a + (b - a) * ga / np.where(denom != 0, denom, 1), a)
-        gm = gap(m)
-        above = gm > 0.0
-        a, ga = np.where(above, m, a), np.where(above, gm, ga)
-        b, gb = np.where(above, b, m), np.where(above, gb, gm)
-    denom = ga - gb
-    t = np.where(np.abs(denom) > 0.0, a + (b - a) * ga / np.where(denom != 0, denom, 1), a)
-    return _ray(uv0, V, size, t[:, None])[0][:, 0]
+    return ray_point(uv0, V, size, (0.5 * (a + b))[:, None])[0][:, 0]

@@ -43,6 +43,7 @@ SMOKE_TESTS = (
     "blend_tests/render/test_world_light.py",
     "blend_tests/render/test_world_sun.py",
     "blend_tests/render/test_surface_detail.py",
+    "blend_tests/render/test_twin_parallax.py",
     "blend_tests/render/test_twin_world_light.py",
     "blend_tests/render/test_cycles_agreement.py",
     "blend_tests/render/test_twin_area_lights.py",

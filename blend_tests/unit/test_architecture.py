@@ -39,6 +39,7 @@ TWINNED = (
     "world_light",
     "occlusion",
     "environment_bump",
+    "parallax",
 )
 # Twins' support modules, which have no shader of their own.
 TWIN_SUPPORT = {"principled_tables"}

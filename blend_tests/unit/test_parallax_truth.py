@@ -1,4 +1,5 @@
-"""Parallax occlusion mapping's real-time search (devkit/parallax_truth.py) against the ground truth: the real-time
+"""Parallax occlusion mapping's real-time search (lucent.reference.parallax, the shader's twin)
+against the ground truth (devkit/parallax_truth.py): the real-time
 search (linear march by view angle, secant steps) within a quarter texel of the dense march
 and bisection on the same bilinear height field up to 70 degrees from the normal; plain
 parallax with offset limiting beside it; a zero scale is no mapping; grazing views stay
@@ -7,13 +8,8 @@ finite within the step bound. No bpy, no GPU (issue 10, point 4)."""
 import numpy as np
 import pytest
 
-from devkit.parallax_truth import (
-    POM_MAX_STEPS,
-    bilinear,
-    exact_hit,
-    pom_hit,
-    pom_steps,
-)
+from devkit.parallax_truth import exact_hit
+from lucent.reference.parallax import POM_MAX_STEPS, bilinear, pom_hit, pom_steps
 
 SIZE_PX = 256
 PLANE = 1.0  # world units the uv square spans
