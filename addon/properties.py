@@ -240,6 +240,33 @@ def _material_settings_class():
         ),
         default="PER_PIXEL",  # no `configured`: it keeps the material's Principled BSDF
     )
+    annotations["surface_mapping"] = EnumProperty(
+        name="Surface Mapping",
+        description="How the material's Displacement output is drawn (docs/SURFACE_DETAIL.md)",
+        items=(
+            (
+                "AUTO",
+                "Auto",
+                "As Cycles renders its Displacement method: Bump Only as a bump, a displacement "
+                "by parallax occlusion mapping",
+            ),
+            ("NONE", "None", "The Displacement output is not drawn"),
+            ("BUMP", "Bump", "The displacement bumps the normal"),
+            (
+                "PARALLAX",
+                "Parallax",
+                "Thesis 7.1.4: the uv moved by the height at the pixel along the view (offset "
+                "limiting), one lookup; the bump gives the normal",
+            ),
+            (
+                "POM",
+                "Parallax Occlusion",
+                "Thesis 7.1.5: the view ray marched through the relief (8 to 32 steps and 3 "
+                "secant steps), with its own shadows",
+            ),
+        ),
+        default="AUTO",
+    )
     choices = (
         ("diffuse_model", "Diffuse", models.DIFFUSE_MODELS, "LAMBERT"),
         ("specular_model", "Specular", models.SPECULAR_MODELS, "NONE"),

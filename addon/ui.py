@@ -203,7 +203,9 @@ class LUCENT_PT_material_settings(MaterialPanel, bpy.types.Panel):
         layout.prop(material, "use_transparent_shadow")
         if hasattr(material, "displacement_method"):  # a Displacement output (displacement.py)
             layout.prop(material, "displacement_method", text="Displacement")
-            if material.displacement_method != "BUMP":
+            layout.prop(material.lucent, "surface_mapping")
+            auto = material.lucent.surface_mapping == "AUTO"
+            if auto and material.displacement_method != "BUMP":
                 layout.label(text="Relief by parallax mapping: the mesh is not moved", icon="INFO")
         if hasattr(material, "cycles"):
             layout.prop(material.cycles, "use_bump_map_correction")

@@ -99,8 +99,9 @@ class SurfaceVariant:
     bump_graph: object = None  # a Bump node's Height graph perturbs N
     # its (Strength, signed Distance, Filter Width[, object space]), compiled in
     bump: tuple = (1.0, 1.0, 1.0)
-    # The bump height's (lowest, highest) offset in world units where the relief is drawn by
-    # parallax occlusion mapping (shaders/surface/parallax.glsl); (): the surface as it is.
+    # The bump height's (lowest, highest) offset in world units and the mode (POM, or PARALLAX:
+    # offset limiting) where the relief is drawn by parallax mapping
+    # (shaders/surface/parallax.glsl); (): the surface as it is.
     parallax: tuple = ()
     shadow_filter: str | None = None  # None: no shadow maps
     pcf_radius: int = 0
@@ -151,7 +152,8 @@ class SurfaceVariant:
         bump = {"bump_graph": material.bump_graph}
         if material.bump_graph is not None:
             bump["bump"] = tuple(material.bump)
-            bump["parallax"] = tuple(material.parallax)
+            if material.parallax:
+                bump["parallax"] = (*material.parallax, material.parallax_mode)
         if material.principled is not None:
             from ..reference.principled import principled_lobes
 
@@ -439,8 +441,10 @@ class SurfaceVariant:
         if self.bump_graph is not None:
             d["LUCENT_BUMP"] = "1"
         if self.parallax_mapped:
-            low, high = self.parallax
+            low, high = self.parallax[:2]
             d["LUCENT_PARALLAX"] = "1"
+            if self.parallax[2:] == ("PARALLAX",):
+                d["LUCENT_PARALLAX_OFFSET_LIMITING"] = "1"
             d["LUCENT_PARALLAX_LOW"] = repr(float(low))
             d["LUCENT_PARALLAX_HIGH"] = repr(float(high))
         if self.vertex_half_vectors:

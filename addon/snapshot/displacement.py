@@ -3,7 +3,8 @@ method Bump Only (Blender's default, `material.displacement_method`): a Displace
 offset (Height - Midlevel) x Scale along the normal bumps the shading normal, as Cycles'
 bump_from_displacement does (a Bump of Strength 1 and Distance 1 on the offset, whose normal
 every closure reads). The other methods move Cycles' geometry; Lucent draws that relief by
-parallax occlusion mapping (shaders/surface/parallax.glsl) over the same bump. Docs:
+parallax occlusion mapping (shaders/surface/parallax.glsl) over the same bump. Material →
+Settings → Surface Mapping (material.lucent.surface_mapping) overrides the choice. Docs:
 docs/SURFACE_DETAIL.md "Displacement as bump", "Parallax occlusion mapping"."""
 
 import bpy
@@ -45,18 +46,22 @@ def read_displacement(data, material, tree, reader, warnings):
         return  # a constant offset moves the surface and bumps nothing
     offset = MathOp("MULTIPLY", MathOp("SUBTRACT", parts[0], parts[1]), parts[2])
     method = getattr(material, "displacement_method", "BUMP")
+    mapping = getattr(getattr(material, "lucent", None), "surface_mapping", "AUTO")
+    if mapping == "NONE":
+        return
     data.bump_graph = offset
-    if method != "BUMP":
+    if mapping == "AUTO":
+        mapping = "BUMP" if method == "BUMP" else "POM"
+    if mapping in ("PARALLAX", "POM"):
         midlevel, scale = parts[1], parts[2]
         if isinstance(midlevel, Const) and isinstance(scale, Const):
-            # Where Cycles moves the geometry, the relief is drawn by parallax occlusion
-            # mapping, its Height read as lying in [0, 1] (an image's).
+            # The relief's range, its Height read as lying in [0, 1] (an image's).
             m, k = float(midlevel.value[0]), float(scale.value[0])
             data.parallax = tuple(sorted(((0.0 - m) * k, (1.0 - m) * k)))
+            data.parallax_mode = mapping
         else:
             warnings.append(
-                f"material {name!r}: Displacement method {method} with a linked Midlevel or "
-                "Scale: the geometry is not displaced here; its displacement bumps the normal "
-                "(as Bump Only)"
+                f"material {name!r}: its Displacement's Midlevel or Scale is linked: its "
+                "range is unknown, so it bumps the normal only (no parallax)"
             )
     data.bump = (1.0, 1.0, displacement_filter_width(), node.space == "OBJECT")

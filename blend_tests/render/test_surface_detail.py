@@ -40,6 +40,27 @@ def test_parallax_occlusion_puts_the_relief_where_cycles_displaces_it(tmp_path):
     assert np.all(np.isfinite(pom))
 
 
+@pytest.mark.slow
+def test_surface_mapping_chooses_how_the_displacement_is_drawn(tmp_path):
+    """Material > Settings > Surface Mapping on the same scene: None ignores the output (as
+    before Lucent read it), Bump and Parallax (thesis 7.1.4, one lookup) lie between, POM is
+    what Auto picks for Displacement Only. Measured 61.5 / 15.4 / 17.5 / 5.7 %."""
+    cycles = render_passes(setup_cycles(build("CYCLES"), 64), tmp_path, "cycles")["Combined"]
+    reference = cycles[..., :3] @ LUMA
+    errors = {}
+    for mode in ("NONE", "BUMP", "PARALLAX", "POM", "AUTO"):
+        scene = build("LUCENT")
+        scene.lucent.aa_samples = 4
+        scene.render.filter_size = 0.0
+        scene.objects["Plane"].data.materials[0].lucent.surface_mapping = mode
+        image = render_passes(scene, tmp_path, mode)["Combined"][..., :3] @ LUMA
+        errors[mode] = float(np.abs(image - reference).mean() / reference.mean())
+    print({k: f"{100 * v:.1f} %" for k, v in errors.items()})
+    assert errors["AUTO"] == errors["POM"]
+    assert errors["POM"] < errors["BUMP"] < errors["NONE"]
+    assert errors["POM"] < errors["PARALLAX"] < errors["NONE"]
+
+
 def test_a_zero_scale_is_the_flat_surface(tmp_path):
     scene, _image = _lucent(tmp_path, "setup")
     scene.lucent.aa_samples = 2

@@ -7,7 +7,8 @@
  * (Risser 2007). The uv (and object position) the ray covers per unit of its length come from
  * the pixel's derivatives (no tangents needed): uv = M w for an in-plane world offset w, M
  * the pseudo-inverse of dP/d(screen) times d(uv)/d(screen). Float64 twin of the search:
- * devkit/parallax_truth.py pom_hit. parallax_shadow is the relief's shadow towards a light
+ * addon/reference/parallax.py pom_hit. With LUCENT_PARALLAX_OFFSET_LIMITING, plain parallax
+ * mapping (thesis 7.1.4) instead: one lookup. parallax_shadow is the relief's shadow towards a light
  * (shading.glsl shadow_factor multiplies it in). Needs guards.glsl, shading.glsl
  * (view_direction), the generated material_bump_height and parallax_prelude's
  * lucent_parallax_* offsets. */
@@ -83,6 +84,11 @@ void parallax_displace()
   vec2 uv_step;
   vec3 object_step;
   parallax_steps(w, uv_step, object_step);
+#ifdef LUCENT_PARALLAX_OFFSET_LIMITING
+  /* Thesis 7.1.4: the height at the mesh's point, along the view without the 1 / cos (offset
+   * limiting: the offset never passes the relief's height). */
+  float t = parallax_gap(0.0, cos_view, uv_step, object_step); /* -h: towards the eye */
+#else
   float t0 = -LUCENT_PARALLAX_HIGH / cos_view, t1 = -LUCENT_PARALLAX_LOW / cos_view;
   float count = floor(mix(float(LUCENT_PARALLAX_MAX_STEPS),
                           float(LUCENT_PARALLAX_MIN_STEPS),
@@ -119,6 +125,7 @@ void parallax_displace()
   }
   float d = g_above - g_below;
   float t = (abs(d) > 0.0) ? above + (below - above) * g_above / d : above;
+#endif
   lucent_parallax_uv = t * uv_step;
 #ifdef LUCENT_GRAPH_OBJECT_POSITION
   lucent_parallax_object_position = t * object_step;
@@ -129,7 +136,11 @@ void parallax_displace()
 #else
   parallax_hit_object = vec3(0.0);
 #endif
+#ifdef LUCENT_PARALLAX_OFFSET_LIMITING
+  parallax_hit_height = -t; /* the height read at the mesh's point */
+#else
   parallax_hit_height = -t * cos_view;
+#endif
 }
 
 /* How much of a light along L the relief lets reach the displaced point (its self-shadow):
