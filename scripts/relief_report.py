@@ -3,7 +3,10 @@ mapping"): devkit/relief_scene.py's plane drawn by parallax occlusion mapping (D
 Only) and as a bump (Bump Only), mean |dY| / mean Y against Cycles displacing its 256 x 256
 grid, and the warm 960 x 540 frame of each (8 AA), in this process.
 
-    .venv/bin/python scripts/relief_report.py [--cycles-samples 64]
+    .venv/bin/python scripts/relief_report.py [--cycles-samples 64] [--gallery PNG]
+
+--gallery: the thesis's figure on this scene (Cycles' real displacement; Lucent's Surface
+Mapping None, Bump, Parallax, Parallax Occlusion) side by side, 384 x 256 each.
 """
 
 import argparse
@@ -22,11 +25,53 @@ LUMA = np.array([0.2126, 0.7152, 0.0722])
 METHODS = {"parallax occlusion (Displacement Only)": "DISPLACEMENT", "bump (Bump Only)": "BUMP"}
 
 
+GALLERY = (("None", "NONE"), ("Bump", "BUMP"), ("Parallax", "PARALLAX"), ("POM", "POM"))
+
+
+def _gallery(path, cycles_samples, tmp):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from devkit.comparison_scene import setup_cycles
+    from devkit.display import to_display_bytes
+    from devkit.relief_scene import build
+    from devkit.render_io import render_passes
+
+    size = (384, 256)
+    cycles = setup_cycles(build("CYCLES", size=size), cycles_samples)
+    panels = [("Cycles (displaced)", render_passes(cycles, tmp, "g_cycles")["Combined"])]
+    for label, mode in GALLERY:
+        scene = build("LUCENT", size=size)
+        scene.lucent.aa_samples = 16
+        scene.objects["Plane"].data.materials[0].lucent.surface_mapping = mode
+        panels.append((f"Lucent {label}", render_passes(scene, tmp, f"g_{mode}")["Combined"]))
+    gap, label_h = 6, 26
+    width = len(panels) * (size[0] + gap) - gap
+    image = np.full((size[1] + label_h, width, 3), 255, np.uint8)
+    for k, (_label, rgb) in enumerate(panels):
+        x0 = k * (size[0] + gap)
+        image[label_h:, x0 : x0 + size[0]] = to_display_bytes(rgb[..., :3])
+    dpi = 100
+    fig = plt.figure(figsize=(width / dpi, image.shape[0] / dpi), dpi=dpi)
+    fig.figimage(image, 0, 0)
+    for k, (label, _rgb) in enumerate(panels):
+        fig.text((k * (size[0] + gap) + 6) / width, 1 - 18 / image.shape[0], label, fontsize=11)
+    fig.savefig(path, dpi=dpi)
+    print(f"gallery: {path}")
+
+
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--cycles-samples", type=int, default=64)
+    parser.add_argument("--gallery", default=None)
     args = parser.parse_args(argv)
     load_lucent()
+    if args.gallery:
+        with tempfile.TemporaryDirectory() as tmp:
+            _gallery(args.gallery, args.cycles_samples, tmp)
+        return
     import bpy
 
     from devkit.comparison_scene import setup_cycles
