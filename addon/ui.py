@@ -240,8 +240,8 @@ class LUCENT_PT_world_visibility(LucentPanel, bpy.types.Panel):
 
 
 class LUCENT_PT_world_occlusion(LucentPanel, bpy.types.Panel):
-    """The occlusion of the world's light (GTAO) and the distance it searches, the world's
-    own AO Distance (world.light_settings.distance)."""
+    """The occlusion of the world's light: its method (sky maps, or screen-space GTAO within
+    the world's own AO Distance, world.light_settings.distance, drawn for that method only)."""
 
     bl_label = "Ambient Occlusion"
     bl_context = "world"

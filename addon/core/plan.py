@@ -112,7 +112,14 @@ def _shadow_plans(frame, snapshot, camera, settings, seen):
         )
 
 
-def plan_frame_data(snapshot, camera, settings) -> FramePlan:
+def texture_levels(snapshot, settings) -> tuple:
+    """({texture key: mip levels left out}, GPU bytes, warnings) at the scene's texture budget:
+    the renderer's, once a frame (the world's bake reads its images at these levels too)."""
+    return plan_texture_levels(list(snapshot.textures.values()), settings.texture_budget_mb * 2**20)
+
+
+def plan_frame_data(snapshot, camera, settings, levels=None) -> FramePlan:
+    """`levels`: texture_levels(snapshot, settings), where the caller has them already."""
     frame = FramePlan()
     visible, seen = _visible(snapshot, camera)
     frame.culled_count = int((~visible).sum())
@@ -150,9 +157,8 @@ def plan_frame_data(snapshot, camera, settings) -> FramePlan:
     # Nothing to draw: every AA sample would be the same flat background, so one.
     samples = max(1, int(settings.aa_samples)) if frame.draws else 1
     frame.sample_offsets = sample_offsets(samples, settings.filter_size)
-    frame.texture_drops, frame.texture_bytes, budget_warnings = plan_texture_levels(
-        list(snapshot.textures.values()), settings.texture_budget_mb * 2**20
-    )
+    levels = levels if levels is not None else texture_levels(snapshot, settings)
+    frame.texture_drops, frame.texture_bytes, budget_warnings = levels
     frame.warnings.extend(budget_warnings)
     return frame
 
@@ -164,8 +170,8 @@ MASK_RULES = (plan_volume_masks, plan_planar_masks, plan_world_occlusion)
 POST_RULES = ()
 
 
-def plan_frame(snapshot, camera, settings) -> FrameGraph:
-    frame = plan_frame_data(snapshot, camera, settings)
+def plan_frame(snapshot, camera, settings, levels=None) -> FrameGraph:
+    frame = plan_frame_data(snapshot, camera, settings, levels)
     samples = len(frame.sample_offsets)
     graph = FrameGraph(width=camera.width, height=camera.height, samples=samples, frame=frame)
     for rule in FRAME_RULES:

@@ -17,7 +17,7 @@ from .gpu.textures import GpuTextureCache, make_ggx_tables, make_metal_albedo_ta
 from .graph.executor import FrameContext, execute
 from .graph.gpu_passes import load_passes
 from .graph.targets import TargetPool
-from .plan import plan_frame
+from .plan import plan_frame, texture_levels
 from .world.world_bake import WorldBake
 
 
@@ -97,10 +97,11 @@ class Renderer:
         start = time.perf_counter()
         compiled_before = self.shaders.compiled_count
         # The world's bake comes first: a sun taken out of it is one of the frame's lights.
+        levels = texture_levels(snapshot, settings)
         bakes_before = self.world_bake.count
-        snapshot, sun_warnings = self.world_bake.with_sun(snapshot, settings)
+        snapshot, sun_warnings = self.world_bake.with_sun(snapshot, settings, levels[0])
         bake_ms = 1000.0 * (time.perf_counter() - start)
-        graph = plan_frame(snapshot, camera, settings)
+        graph = plan_frame(snapshot, camera, settings, levels)
         graph.frame.warnings.extend(sun_warnings)
         self.targets.prepare(graph)
         ctx = FrameContext(self, graph, snapshot, camera, settings)
@@ -130,7 +131,7 @@ class Renderer:
             "texture_mib": round(frame.texture_bytes / 2**20, 3),
             # The world's bake before planning (0 when it was kept) and the suns it gave.
             "world_bake_ms": round(bake_ms, 3) if self.world_bake.count > bakes_before else 0.0,
-            "world_suns": len(self.world_bake.suns) if snapshot.world.graph is not None else 0,
+            "world_suns": self.world_bake.lights_made,
             "total_ms": 1000.0 * (time.perf_counter() - start),
         }
         return FrameOutput(graph=graph, context=ctx, stats=stats, cancelled=cancelled)

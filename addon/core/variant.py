@@ -320,12 +320,10 @@ class SurfaceVariant:
         graph reads the relief where the view ray meets it."""
         if not self.parallax_mapped:
             return ""
-        names = ["uv"] + (["object_position"] if self.object_position else [])
+        names = {"uv": "vec2"} | ({"object_position": "vec3"} if self.object_position else {})
         fragment = "".join(
-            f"{'vec2' if n == 'uv' else 'vec3'} lucent_parallax_{n} = "
-            f"{'vec2' if n == 'uv' else 'vec3'}(0.0);\n"
-            f"#define v_{n} (v_{n}_mesh + lucent_parallax_{n})\n"
-            for n in names
+            f"{t} lucent_parallax_{n} = {t}(0.0);\n#define v_{n} (v_{n}_mesh + lucent_parallax_{n})\n"
+            for n, t in names.items()
         )
         vertex = "".join(f"#define v_{n} v_{n}_mesh\n" for n in names)
         return f"#ifdef GPU_FRAGMENT_SHADER\n{fragment}#else\n{vertex}#endif\n"

@@ -27,13 +27,16 @@
  * stair-steps). */
 #define LUCENT_PARALLAX_SHADOW_SOFTNESS 0.02
 
-/* The displaced point parallax_displace found, for parallax_shadow: its uv and object
- * position (the mesh's), height, the surface's normal and the pixel's derivatives. */
+/* What parallax_displace finds once a pixel, for parallax_shadow's marches towards each light:
+ * the displaced point's uv and object position (the mesh's), height, the surface's normal
+ * and the pixel's derivatives. */
 vec2 parallax_hit_uv;
 vec3 parallax_hit_object;
 float parallax_hit_height;
 vec3 parallax_N, parallax_dPdx, parallax_dPdy;
 vec4 parallax_gram; /* a, b, c, det of the derivatives' Gram matrix */
+vec2 parallax_duv_dx, parallax_duv_dy; /* the mesh's uv and object position per pixel */
+vec3 parallax_dobject_dx, parallax_dobject_dy;
 
 /* The uv and object position steps of an in-plane world direction w (the pseudo-inverse of
  * the pixel's dP/dscreen times its duv/dscreen). */
@@ -46,12 +49,8 @@ void parallax_steps(vec3 w, out vec2 uv_step, out vec3 object_step)
     sx = (c * wx - b * wy) / det;
     sy = (a * wy - b * wx) / det;
   }
-  uv_step = sx * dFdx(v_uv_mesh) + sy * dFdy(v_uv_mesh);
-#ifdef LUCENT_GRAPH_OBJECT_POSITION
-  object_step = sx * dFdx(v_object_position_mesh) + sy * dFdy(v_object_position_mesh);
-#else
-  object_step = vec3(0.0);
-#endif
+  uv_step = sx * parallax_duv_dx + sy * parallax_duv_dy;
+  object_step = sx * parallax_dobject_dx + sy * parallax_dobject_dy;
 }
 
 /* The ray's height over the relief's at distance t along it (> 0: above the surface). Every
@@ -81,6 +80,14 @@ void parallax_displace()
   float a = dot(parallax_dPdx, parallax_dPdx), b = dot(parallax_dPdx, parallax_dPdy);
   float c = dot(parallax_dPdy, parallax_dPdy);
   parallax_gram = vec4(a, b, c, a * c - b * b);
+  parallax_duv_dx = dFdx(v_uv_mesh);
+  parallax_duv_dy = dFdy(v_uv_mesh);
+#ifdef LUCENT_GRAPH_OBJECT_POSITION
+  parallax_dobject_dx = dFdx(v_object_position_mesh);
+  parallax_dobject_dy = dFdy(v_object_position_mesh);
+#else
+  parallax_dobject_dx = parallax_dobject_dy = vec3(0.0);
+#endif
   vec2 uv_step;
   vec3 object_step;
   parallax_steps(w, uv_step, object_step);

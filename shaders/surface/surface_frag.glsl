@@ -57,12 +57,8 @@ void main()
   /* The steps follow the pixel's footprint on the mesh (also under parallax mapping, whose
    * displaced point moves faster than the mesh's across the pixel). */
 #      ifdef LUCENT_PARALLAX
-  vec2 bump_uv_dx = dFdx(v_uv_mesh), bump_uv_dy = dFdy(v_uv_mesh);
-#        ifdef LUCENT_GRAPH_OBJECT_POSITION
-  vec3 bump_at_dx = dFdx(v_object_position_mesh), bump_at_dy = dFdy(v_object_position_mesh);
-#        else
-  vec3 bump_at_dx = vec3(0.0), bump_at_dy = vec3(0.0);
-#        endif
+  vec2 bump_uv_dx = parallax_duv_dx, bump_uv_dy = parallax_duv_dy;
+  vec3 bump_at_dx = parallax_dobject_dx, bump_at_dy = parallax_dobject_dy;
 #      else
   vec2 bump_uv_dx = dFdx(v_uv), bump_uv_dy = dFdy(v_uv);
   vec3 bump_at_dx = dFdx(bump_at), bump_at_dy = dFdy(bump_at);

@@ -75,7 +75,7 @@ class WorldOcclusionPass(GpuPass):
 
     def _sky_block(self, ctx):
         bake = ctx.renderer.world_bake
-        radiance = bake.radiance if ctx.snapshot.world.graph is not None else None
+        radiance = bake.coarse_radiance() if ctx.snapshot.world.graph is not None else None
         key = bake.key if radiance is not None else None
         if self._shares[1] is None or self._shares[0] != key:
             self._shares = (key, sky_shares(ctx.frame.sky.directions, radiance))

@@ -4,7 +4,7 @@ shares of the world's light the occlusion pass weighs the directions by."""
 
 import numpy as np
 
-from ...reference.world_light import box_downsample, texel_directions, texel_solid_angles
+from ...reference.world_light import texel_directions, texel_solid_angles
 from ..material_ir import LUMA_COEFFICIENTS
 from ..shadows.map_pass import ShadowMapPass
 from .sky_plan import SKY_ATLAS
@@ -20,11 +20,10 @@ class SkyMapPass(ShadowMapPass):
 
 def sky_shares(directions, radiance) -> np.ndarray:
     """Each direction's share of the world's light: the light (luminance times solid angle) of
-    the bake's texels nearest to it, its cell of the sphere; equal cells' areas where the world
-    is a constant (`radiance` None)."""
+    the texels of `radiance` (the bake averaged down: a direction's cell of ~0.2 sr holds ~130
+    of its texels) nearest to it; equal cells' areas where the world is a constant (None)."""
     if radiance is None:
         return np.full(len(directions), 1.0 / len(directions))
-    radiance = box_downsample(radiance, 128, 64)  # cells of ~0.2 sr hold ~130 texels each
     height, width = radiance.shape[:2]
     light = (radiance[..., :3] @ np.asarray(LUMA_COEFFICIENTS)) * texel_solid_angles(width, height)
     nearest = np.argmax(texel_directions(width, height).reshape(-1, 3) @ directions.T, axis=1)

@@ -9,16 +9,18 @@ import math
 import gpu
 import numpy as np
 
+from ...reference.world_light import box_downsample
 from ..gpu.readback import read_texture
 from ..limits import MAX_LIGHTS, SAMPLED_BAKE_MAX_WIDTH
 from ..scene_data import LightData
-from ..texture_budget import plan_texture_levels
 from .world_shader import world_color_info
 from .world_sun import extract_suns
 
 # The split sum's bake: 512 x 256 texels (0.7 degrees), finer than its sharpest prefiltered
 # level needs (camera rays read the images themselves).
 BAKE_SIZE = (512, 256)
+# The bake averaged down for the exact cosine convolution and the sky maps' shares.
+COARSE_SIZE = (128, 64)
 SUN_NAME = "world sun"
 
 
@@ -40,18 +42,29 @@ class WorldBake:
         self.radiance = None  # (height, width, 3) float64, the sun's excess taken out
         self.suns = []  # [world_sun.WorldSun], brightest first
         self.count = 0  # bakes made (tests, stats)
+        self.lights_made = 0  # suns the last frame got as lights (stats)
+        self._coarse = None  # radiance averaged down to COARSE_SIZE, made when first asked
 
     def free(self):
-        self.key = self.radiance = None
+        self.key = self.radiance = self._coarse = None
         self.suns = []
 
-    def with_sun(self, snapshot, settings) -> tuple:
-        """(`snapshot` with the world's suns among its lights where any are taken out, warnings).
-        The snapshot is copied, not changed: the viewport keeps it between frames."""
+    def coarse_radiance(self) -> np.ndarray:
+        """`radiance` averaged down to COARSE_SIZE (solid-angle weighted): what the irradiance
+        map convolves and the sky maps' shares are summed from, once per bake."""
+        if self._coarse is None:
+            self._coarse = box_downsample(self.radiance, *COARSE_SIZE)
+        return self._coarse
+
+    def with_sun(self, snapshot, settings, drops) -> tuple:
+        """(`snapshot` with the world's suns among its lights where any are taken out, warnings);
+        `drops`: the frame's texture levels (plan.texture_levels). The snapshot is copied, not
+        changed: the viewport keeps it between frames."""
         world = snapshot.world
+        self.lights_made = 0
         if world.graph is None or not snapshot.instances:
             return snapshot, []
-        self.prepare(snapshot, settings)
+        self.prepare(snapshot, settings, drops)
         room = max(MAX_LIGHTS - len(snapshot.lights), 0)
         suns, warnings = self.suns[:room], []
         if len(self.suns) > room:
@@ -59,6 +72,7 @@ class WorldBake:
                 f"{len(self.suns) - room} of the world's suns cast no light: a frame has at "
                 f"most {MAX_LIGHTS} lights (the world's maps no longer hold their light)"
             )
+        self.lights_made = len(suns)
         if not suns:
             return snapshot, warnings
         lights = [
@@ -77,13 +91,10 @@ class WorldBake:
         ]
         return snapshot.replace(lights=[*snapshot.lights, *lights]), warnings
 
-    def prepare(self, snapshot, settings):
-        """Bake the world where its graph, images or levels, or the suns' threshold or count
-        (World > Sun > Lights) changed."""
+    def prepare(self, snapshot, settings, drops):
+        """Bake the world where its graph, images or their levels (`drops`), or the suns'
+        threshold or count (World > Sun > Lights) changed."""
         world = snapshot.world
-        drops, _, _ = plan_texture_levels(
-            list(snapshot.textures.values()), settings.texture_budget_mb * 2**20
-        )
         sampled = settings.world_lobe_samples > 0
         levels = tuple(drops.get(k, 0) for k in world.texture_slots)
         threshold = world.sun_threshold
@@ -91,7 +102,7 @@ class WorldBake:
         key = (world.graph, world.texture_slots, levels, sampled, threshold, count)
         if key == self.key:
             return
-        self.radiance = None
+        self.radiance = self._coarse = None
         self.renderer.textures.drops = drops
         radiance = self._bake(world, snapshot.textures, sampled)
         self.suns, self.radiance = extract_suns(radiance, threshold, count)

@@ -7,7 +7,7 @@ it), once per environment:
   k / (WORLD_SPECULAR_LEVELS - 1), each half the size of the one above (mip_chain.py's layout),
   rendered on the GPU from the bake's mip chain;
 - the irradiance map: the exact cosine convolution of the bake averaged down to 128 x 64
-  (reference/world_light.py, float64), 64 x 32 texels.
+  (world_bake.COARSE_SIZE; reference/world_light.py, float64), 64 x 32 texels.
 Kept until the bake changes, so a warm frame only binds them."""
 
 import gpu
@@ -15,7 +15,6 @@ import numpy as np
 
 from ...reference.world_light import (
     WORLD_SPECULAR_LEVELS,
-    box_downsample,
     irradiance_map,
 )
 from ..gpu.readback import read_texture
@@ -25,7 +24,6 @@ from ..mip_chain import atlas_shape, box_levels, level_origin, pack_atlas
 from .world_nodes import WORLD_IRRADIANCE, WORLD_SPECULAR
 from .world_shader import PREFILTER_SAMPLES, prefilter_info
 
-IRRADIANCE_SOURCE = (128, 64)  # the bake averaged down before the exact convolution
 IRRADIANCE_SIZE = (64, 32)
 # The wide lobes' exact sums: level k of the atlas from every texel of this level of the
 # bake's mip chain (texels about a quarter of the lobe's width: alpha 0.36 / 0.64 / 1 over
@@ -56,7 +54,7 @@ class WorldLightPass(GpuPass):
         cached = bake.key == self._key
         if not cached:
             self._maps = None
-            self._maps = self._make(bake.radiance, ctx)
+            self._maps = self._make(bake, ctx)
             self._key = bake.key
             self.bake_count += 1
         ctx.provide(WORLD_IRRADIANCE, self._maps[0])
@@ -65,11 +63,13 @@ class WorldLightPass(GpuPass):
             return ctx.skip(node, "the world has not changed")
         return self._fb
 
-    def _make(self, radiance, ctx):
+    def _make(self, bake, ctx):
+        radiance = bake.radiance
         height, width = radiance.shape[:2]
-        irradiance = irradiance_map(box_downsample(radiance, *IRRADIANCE_SOURCE), *IRRADIANCE_SIZE)
+        irradiance = irradiance_map(bake.coarse_radiance(), *IRRADIANCE_SIZE)
         self.irradiance = irradiance
-        source = float_texture(pack_atlas(box_levels(_with_alpha(radiance)), np.float32))
+        rgba = _with_alpha(radiance)
+        source = float_texture(pack_atlas(box_levels(rgba), np.float32))
         if ctx.frame.world_lobe_samples > 0:
             # The lobes sample the bake's mip chain themselves: no prefiltered levels (the
             # framebuffer is the executor's to wait on when it times the pass).
@@ -79,7 +79,7 @@ class WorldLightPass(GpuPass):
         # The split sum: the bake at level 0 of the atlas, its prefiltered levels beside it.
         rows, columns = atlas_shape(width, height)
         level0 = np.zeros((rows, columns, 4))
-        level0[:height, :width] = _with_alpha(radiance)
+        level0[:height, :width] = rgba
         atlas = float_texture(level0)
         self._fb = fb = gpu.types.GPUFrameBuffer(color_slots=(atlas,))
         prefilter = ctx.renderer.shaders.get(("world_prefilter",), prefilter_info)
