@@ -216,6 +216,65 @@ def _model_property(parameter):
     return FloatVectorProperty(size=3, default=parameter.default, subtype=subtype, **common)
 
 
+def _parallax_settings() -> dict:
+    """Material > Settings under a parallax Surface Mapping (core/surface/parallax_options.py;
+    the defaults are the shader's)."""
+    from .core.surface.parallax_options import ParallaxOptions
+
+    d = ParallaxOptions()
+    steps = {"min": 1, "soft_max": 64, "max": 256}
+    return {
+        "parallax_min_steps": IntProperty(
+            name="Min Steps",
+            description="The relief's march steps for a view along the normal",
+            default=d.min_steps,
+            **steps,
+        ),
+        "parallax_max_steps": IntProperty(
+            name="Max Steps",
+            description="The march steps at grazing views (at least Min Steps)",
+            default=d.max_steps,
+            **steps,
+        ),
+        "parallax_refinement": IntProperty(
+            name="Refinement",
+            description="Secant steps refining the march's crossing",
+            default=d.refinement,
+            min=0,
+            max=16,
+        ),
+        "parallax_self_shadows": EnumProperty(
+            name="Self-Shadows",
+            description="The relief's own shadows towards each light",
+            items=(
+                ("NONE", "None", "The relief casts no shadow on itself"),
+                ("HARD", "Hard", "A point light's shadows, whatever the light's size"),
+                (
+                    "SOFT",
+                    "Soft",
+                    "The share of the light's disc (a sun's Angle, a light's Radius) the relief "
+                    "leaves in view",
+                ),
+            ),
+            default=d.self_shadows,
+        ),
+        "parallax_shadow_steps": IntProperty(
+            name="Shadow Steps",
+            description="Samples of the height towards each light",
+            default=d.shadow_steps,
+            min=1,
+            soft_max=64,
+            max=256,
+        ),
+        "parallax_clip_uv": BoolProperty(
+            name="Clip to UV Bounds",
+            description="A silhouette: drop pixels whose view ray leaves the UV square 0-1 "
+            "(for a mesh unwrapped once over its image)",
+            default=d.clip_uv,
+        ),
+    }
+
+
 def _material_settings_class():
     """material.lucent: the choice of models and every parameter, all from core/models.py."""
     annotations = {
@@ -261,12 +320,19 @@ def _material_settings_class():
             (
                 "POM",
                 "Parallax Occlusion",
-                "Thesis 7.1.5: the view ray marched through the relief (8 to 32 steps and 3 "
-                "secant steps), with its own shadows",
+                "Thesis 7.1.5: the view ray marched through the relief (Min to Max Steps and "
+                "the Refinement's secant steps), with its own shadows",
+            ),
+            (
+                "EMBOSS",
+                "Emboss",
+                "Thesis 7.1.1: the height's difference towards each light lights the diffuse "
+                "(the normal and the speculars stay)",
             ),
         ),
         default="AUTO",
     )
+    annotations.update(_parallax_settings())
     choices = (
         ("diffuse_model", "Diffuse", models.DIFFUSE_MODELS, "LAMBERT"),
         ("specular_model", "Specular", models.SPECULAR_MODELS, "NONE"),

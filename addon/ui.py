@@ -204,13 +204,29 @@ class LUCENT_PT_material_settings(MaterialPanel, bpy.types.Panel):
         if hasattr(material, "displacement_method"):  # a Displacement output (displacement.py)
             layout.prop(material, "displacement_method", text="Displacement")
             layout.prop(material.lucent, "surface_mapping")
-            auto = material.lucent.surface_mapping == "AUTO"
-            if auto and material.displacement_method != "BUMP":
+            mapping = material.lucent.surface_mapping
+            if mapping == "AUTO" and material.displacement_method != "BUMP":
                 layout.label(text="Relief by parallax mapping: the mesh is not moved", icon="INFO")
+                mapping = "POM"
+            _draw_parallax_settings(layout, material.lucent, mapping)
         if hasattr(material, "cycles"):
             layout.prop(material.cycles, "use_bump_map_correction")
         if _has_tangent_normal_map(material):
             layout.prop(material.lucent, "normal_map_method")
+
+
+def _draw_parallax_settings(layout, settings, mapping):
+    """What the chosen Surface Mapping reads (core/surface/parallax_options.py)."""
+    if mapping == "POM":
+        column = layout.column(align=True)
+        column.prop(settings, "parallax_min_steps")
+        column.prop(settings, "parallax_max_steps")
+        column.prop(settings, "parallax_refinement")
+    if mapping in ("POM", "PARALLAX"):
+        layout.prop(settings, "parallax_self_shadows")
+        if settings.parallax_self_shadows != "NONE":
+            layout.prop(settings, "parallax_shadow_steps")
+        layout.prop(settings, "parallax_clip_uv")
 
 
 def _has_tangent_normal_map(material) -> bool:

@@ -50,9 +50,15 @@ def relief_material(method="DISPLACEMENT"):
     return mat
 
 
-def build(engine, method="DISPLACEMENT", size=SIZE):
+def build(engine, method="DISPLACEMENT", size=SIZE, sun_angle=0.0):
+    """`sun_angle`: the sun's Angle in degrees (0: a point at infinity, hard shadows)."""
     scene = empty_scene(*size, engine=engine)
     add_plane(size=2.0, segments=256, material=relief_material(method))
-    add_light("SUN", energy=3.0, rotation=(math.radians(70), 0.0, math.radians(60)), angle=0.0)
+    add_light(
+        "SUN",
+        energy=3.0,
+        rotation=(math.radians(70), 0.0, math.radians(60)),
+        angle=math.radians(sun_angle),
+    )
     add_camera(location=(0.0, -1.9, 1.1), rotation=(math.radians(60), 0.0, 0.0), lens=40)
     return scene

@@ -137,7 +137,7 @@ class MaterialData:
     # The bump height's (lowest, highest) offset in world units where a Displacement moves
     # Cycles' geometry: its relief drawn by parallax occlusion mapping; (): bumped only.
     parallax: tuple = ()
-    parallax_mode: str = "POM"  # POM (the ray marched) or PARALLAX (offset limiting)
+    parallax_options: object = None  # a surface.parallax_options.ParallaxOptions where parallax
     uv_map: str | None = None  # None: the mesh's active render UV map
     extra_uv_maps: tuple = ()  # other UV maps the graphs name (TexCoord.uv_map k: the k-th)
     # A second BSDF mixed or added to this one (a MaterialData with a Principled closure stack

@@ -99,8 +99,8 @@ class SurfaceVariant:
     bump_graph: object = None  # a Bump node's Height graph perturbs N
     # its (Strength, signed Distance, Filter Width[, object space]), compiled in
     bump: tuple = (1.0, 1.0, 1.0)
-    # The bump height's (lowest, highest) offset in world units and the mode (POM, or PARALLAX:
-    # offset limiting) where the relief is drawn by parallax mapping
+    # The bump height's (lowest, highest) offset in world units and how the relief is drawn
+    # (a surface.parallax_options.ParallaxOptions) where it is parallax-mapped
     # (shaders/surface/parallax.glsl); (): the surface as it is.
     parallax: tuple = ()
     shadow_filter: str | None = None  # None: no shadow maps
@@ -153,7 +153,10 @@ class SurfaceVariant:
         if material.bump_graph is not None:
             bump["bump"] = tuple(material.bump)
             if material.parallax:
-                bump["parallax"] = (*material.parallax, material.parallax_mode)
+                from .surface.parallax_options import ParallaxOptions
+
+                options = material.parallax_options or ParallaxOptions()
+                bump["parallax"] = (*material.parallax, options)
         if material.principled is not None:
             from ..reference.principled import principled_lobes
 
@@ -313,6 +316,12 @@ class SurfaceVariant:
         """The relief is drawn by parallax occlusion mapping (a colour pass's surface only)."""
         return bool(self.parallax) and self.bump_graph is not None and not self.holdout
 
+    @property
+    def writes_parallax_depth(self) -> bool:
+        """The relief's displaced point gives the fragment's depth (POM and parallax; emboss
+        leaves the surface where it is)."""
+        return self.parallax_mapped and self.parallax[2].mode != "EMBOSS"
+
     def parallax_prelude(self) -> str:
         """Before every source of a parallax-mapped variant: the mesh's uv (and object
         position) varyings renamed, and in the fragment stage `v_uv` / `v_object_position`
@@ -325,6 +334,8 @@ class SurfaceVariant:
             f"{t} lucent_parallax_{n} = {t}(0.0);\n#define v_{n} (v_{n}_mesh + lucent_parallax_{n})\n"
             for n, t in names.items()
         )
+        # The mesh's uv per pixel: the graphs' image lookups take it as their gradient.
+        fragment += "vec2 parallax_duv_dx, parallax_duv_dy;\n"
         vertex = "".join(f"#define v_{n} v_{n}_mesh\n" for n in names)
         return f"#ifdef GPU_FRAGMENT_SHADER\n{fragment}#else\n{vertex}#endif\n"
 
@@ -439,10 +450,9 @@ class SurfaceVariant:
         if self.bump_graph is not None:
             d["LUCENT_BUMP"] = "1"
         if self.parallax_mapped:
-            low, high = self.parallax[:2]
+            low, high, options = self.parallax
             d["LUCENT_PARALLAX"] = "1"
-            if self.parallax[2:] == ("PARALLAX",):
-                d["LUCENT_PARALLAX_OFFSET_LIMITING"] = "1"
+            d.update(options.defines())
             d["LUCENT_PARALLAX_LOW"] = repr(float(low))
             d["LUCENT_PARALLAX_HIGH"] = repr(float(high))
         if self.vertex_half_vectors:

@@ -14,13 +14,18 @@ to.
 
 import numpy as np
 
+from . import guards as _guards
 from .guards import load_defines
 
 _DEFINES = load_defines("parallax.glsl", prefix="LUCENT_PARALLAX_")
 POM_MIN_STEPS = int(_DEFINES["LUCENT_PARALLAX_MIN_STEPS"])
 POM_MAX_STEPS = int(_DEFINES["LUCENT_PARALLAX_MAX_STEPS"])
 POM_SECANT_STEPS = int(_DEFINES["LUCENT_PARALLAX_SECANT_STEPS"])
+SHADOW_STEPS = int(_DEFINES["LUCENT_PARALLAX_SHADOW_STEPS"])
 MIN_COS = float(_DEFINES["LUCENT_PARALLAX_MIN_COS"])
+SHADOW_SOFTNESS = float(_DEFINES["LUCENT_PARALLAX_SHADOW_SOFTNESS"])
+MIN_SPREAD = float(_DEFINES["LUCENT_PARALLAX_MIN_SPREAD"])
+MIN_LEN_SQ = _guards.MIN_LEN_SQ
 
 
 def bilinear(height, uv) -> np.ndarray:
@@ -108,3 +113,61 @@ def pom_hit(
     denom = ga - gb
     t = np.where(np.abs(denom) > 0.0, a + (b - a) * ga / np.where(denom != 0, denom, 1), a)
     return ray_point(uv0, V, size, t[:, None])[0][:, 0]
+
+
+def disc_fraction_above(x) -> np.ndarray:
+    """Twin of disc_fraction_above: the share of a unit disc above the line at height x."""
+    c = np.clip(np.asarray(x, np.float64), -1.0, 1.0)
+    return (np.arccos(c) - c * np.sqrt(np.maximum(1.0 - c * c, 0.0))) / np.pi
+
+
+def _smoothstep(e0, e1, x):
+    t = np.clip((x - e0) / (e1 - e0), 0.0, 1.0)
+    return t * t * (3.0 - 2.0 * t)
+
+
+def relief_shadow(
+    height,
+    uv,
+    hit_height,
+    L,
+    midlevel,
+    scale,
+    size,
+    spread=0.0,
+    soft=True,
+    steps=SHADOW_STEPS,
+    low_high=None,
+) -> np.ndarray:
+    """Twin of parallax_shadow: (n,) how much of a light along L (n, 3; tangent space, z the
+    normal) reaches the relief's point at uv (n, 2), hit_height (n,) above the mesh; `spread`
+    the tan of the light's angular radius (soft: the share of its disc above the horizon)."""
+    L = np.asarray(L, np.float64)
+    lo, hi = relief_range(height, midlevel, scale) if low_high is None else low_high
+    cos_l = L[:, 2]
+    rise = np.maximum(cos_l, MIN_COS)
+    sin_l = np.sqrt(np.maximum(1.0 - rise * rise, 0.0))
+    step = L[:, :2] / size  # the in-plane part of L per unit length, in uv
+    t_max = np.maximum(hi - hit_height, 0.0) / rise
+    above = np.zeros(len(uv))
+    horizon = np.full(len(uv), -1e30)
+    for j in range(1, steps + 1):
+        t = t_max * j / steps
+        surface = (bilinear(height, uv + t[:, None] * step) - midlevel) * scale
+        gap = surface - (hit_height + t * rise)
+        above = np.maximum(above, gap)
+        horizon = np.maximum(horizon, gap * sin_l / np.maximum(t + gap * rise, MIN_LEN_SQ))
+    spread = np.broadcast_to(np.asarray(spread, np.float64), above.shape)
+    width = max(SHADOW_SOFTNESS * (hi - lo), MIN_LEN_SQ)
+    hard = 1.0 - _smoothstep(0.0, width, above)
+    lit = np.where(soft & (spread > MIN_SPREAD), disc_fraction_above(horizon / spread), hard)
+    return np.where(cos_l > 0.0, lit, 1.0)
+
+
+def emboss_diffuse_scale(n_dot_l, height_here, height_shifted, footprint) -> np.ndarray:
+    """Twin of parallax_emboss: the diffuse light's scale, (N.L + (h - h_shifted) / d) / N.L
+    (N.L floored at MIN_COS in the quotient, the sum at 0), h_shifted the height d along the
+    light's in-plane direction L - N (N.L)."""
+    n_dot_l = np.asarray(n_dot_l, np.float64)
+    slope = (np.asarray(height_here) - height_shifted) / np.maximum(footprint, MIN_LEN_SQ)
+    return np.maximum(n_dot_l + slope, 0.0) / np.maximum(n_dot_l, MIN_COS)

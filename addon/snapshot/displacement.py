@@ -10,6 +10,7 @@ docs/SURFACE_DETAIL.md "Displacement as bump", "Parallax occlusion mapping"."""
 import bpy
 
 from ..core.material_ir import Const, MathOp
+from ..core.surface.parallax_options import PARALLAX_MODES, read_parallax_options
 from .surface_nodes import linked_node, material_output
 
 
@@ -52,13 +53,15 @@ def read_displacement(data, material, tree, reader, warnings):
     data.bump_graph = offset
     if mapping == "AUTO":
         mapping = "BUMP" if method == "BUMP" else "POM"
-    if mapping in ("PARALLAX", "POM"):
+    if mapping in PARALLAX_MODES:
         midlevel, scale = parts[1], parts[2]
         if isinstance(midlevel, Const) and isinstance(scale, Const):
             # The relief's range, its Height read as lying in [0, 1] (an image's).
             m, k = float(midlevel.value[0]), float(scale.value[0])
             data.parallax = tuple(sorted(((0.0 - m) * k, (1.0 - m) * k)))
-            data.parallax_mode = mapping
+            data.parallax_options = read_parallax_options(
+                getattr(material, "lucent", None), mapping
+            )
         else:
             warnings.append(
                 f"material {name!r}: its Displacement's Midlevel or Scale is linked: its "

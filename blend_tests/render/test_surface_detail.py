@@ -61,6 +61,25 @@ def test_surface_mapping_chooses_how_the_displacement_is_drawn(tmp_path):
     assert errors["POM"] < errors["PARALLAX"] < errors["NONE"]
 
 
+@pytest.mark.slow
+def test_soft_self_shadows_follow_the_suns_angle(tmp_path):
+    """A 10 degree sun: Self-Shadows Soft (the share of its disc above the relief's horizon)
+    against Hard, Cycles' displaced grid the reference. Measured 5.9 % against 7.2 % (none:
+    7.6 %; at 25 degrees 8.8 / 10.2 / 9.3 %)."""
+    cycles = setup_cycles(build("CYCLES", sun_angle=10.0), 64)
+    reference = render_passes(cycles, tmp_path, "cycles")["Combined"][..., :3] @ LUMA
+    errors = {}
+    for mode in ("HARD", "SOFT"):
+        scene = build("LUCENT", sun_angle=10.0)
+        scene.lucent.aa_samples = 8
+        scene.render.filter_size = 0.0
+        scene.objects["Plane"].data.materials[0].lucent.parallax_self_shadows = mode
+        image = render_passes(scene, tmp_path, mode)["Combined"][..., :3] @ LUMA
+        errors[mode] = float(np.abs(image - reference).mean() / reference.mean())
+    print({k: f"{100 * v:.2f} %" for k, v in errors.items()})
+    assert errors["SOFT"] < 0.9 * errors["HARD"] and errors["SOFT"] < 0.07
+
+
 def test_a_zero_scale_is_the_flat_surface(tmp_path):
     scene, _image = _lucent(tmp_path, "setup")
     scene.lucent.aa_samples = 2

@@ -13,7 +13,7 @@ def test_a_shared_sub_expression_is_generated_once():
     alpha = ImageSample(slot=0, srgb=True, alpha=True)
     expr = Mix("MULTIPLY", alpha, image, image)
     glsl = color_function("material_base_color", expr)
-    assert glsl.count("texture_mip_linear(") == 1 and glsl.count("srgb_to_linear(") == 1
+    assert glsl.count("texture_uv_mip_linear(") == 1 and glsl.count("srgb_to_linear(") == 1
     assert glsl.count(".aaa") == 0 and ".a;" in glsl  # the factor reads the same sample
 
 

@@ -79,3 +79,36 @@ def test_grazing_views_stay_finite_within_the_step_bound():
     assert np.all(pom_steps(V[:, 2]) <= POM_MAX_STEPS)
     got = pom_hit(_height(), rng.uniform(0, 1, (30, 2)), V, MIDLEVEL, SCALE, PLANE)
     assert np.all(np.isfinite(got))
+
+
+def test_a_lights_disc_over_the_horizon():
+    """disc_fraction_above: all of the disc below its edge, half at its centre, none above,
+    and a circular segment between (float64 against a 200 001-point sum)."""
+    from lucent.reference.parallax import disc_fraction_above
+
+    np.testing.assert_allclose(disc_fraction_above([-2.0, -1.0, 0.0, 1.0, 3.0]), [1, 1, 0.5, 0, 0])
+    y = np.linspace(-1, 1, 200001)
+    chord = 2 * np.sqrt(1 - y * y)
+    for x in (-0.7, -0.2, 0.45):
+        above = np.sum(np.where(y > x, chord, 0.0)) * (y[1] - y[0]) / np.pi
+        assert abs(disc_fraction_above(x) - above) < 1e-5  # the sum: 2e-6
+
+
+def test_soft_self_shadows_of_a_vanishing_light_are_the_hard_ones():
+    """relief_shadow: a light narrower than MIN_SPREAD casts the hard shadow; a wide one
+    lights part of the hard shadow and darkens part of the lit region (its penumbra)."""
+    from lucent.reference.parallax import MIN_SPREAD, relief_shadow
+
+    height = _height()
+    rng = np.random.default_rng(3)
+    uv = rng.random((2000, 2))
+    hit_height = (bilinear(height, uv) - 0.5) * 0.1
+    L = np.tile([0.0, np.cos(np.radians(15)), np.sin(np.radians(15))], (len(uv), 1))
+    args = (height, uv, hit_height, L, 0.5, 0.1, 1.0)
+    hard = relief_shadow(*args, soft=False)
+    narrow = relief_shadow(*args, spread=0.5 * MIN_SPREAD, soft=True)
+    wide = relief_shadow(*args, spread=np.tan(np.radians(8)), soft=True)
+    np.testing.assert_array_equal(narrow, hard)
+    assert 0.05 < np.mean(hard < 0.5) < 0.95
+    assert np.any((hard < 0.01) & (wide > 0.05)) and np.any((hard > 0.99) & (wide < 0.95))
+    assert np.all((wide >= 0.0) & (wide <= 1.0))

@@ -183,15 +183,34 @@ vec4 texture_atlas_cubic(sampler2D atlas, vec2 uv, int extension)
  * each sample's footprint is a pixel's divided by sqrt(samples), see surface_shader.py). */
 #ifdef GPU_FRAGMENT_SHADER
 #  define MIP_MIN_FOOTPRINT2 1e-20
-vec4 texture_mip_linear(sampler2D atlas, vec2 uv, float lod_bias, int extension)
+/* Trilinear with explicit gradients: uv's change across the pixel, duv_dx and duv_dy. */
+vec4 texture_grad_linear(sampler2D atlas, vec2 uv, vec2 duv_dx, vec2 duv_dy, float lod_bias, int extension)
 {
   vec2 size0 = vec2(mip_base_size(atlas));
-  vec2 dx = dFdx(uv) * size0;
-  vec2 dy = dFdy(uv) * size0;
+  vec2 dx = duv_dx * size0;
+  vec2 dy = duv_dy * size0;
   float rho2 = max(dot(dx, dx), dot(dy, dy));
   return texture_lod_linear(
       atlas, uv, 0.5 * log2(max(rho2, MIP_MIN_FOOTPRINT2)) + lod_bias, extension);
 }
+
+vec4 texture_mip_linear(sampler2D atlas, vec2 uv, float lod_bias, int extension)
+{
+  return texture_grad_linear(atlas, uv, dFdx(uv), dFdy(uv), lod_bias, extension);
+}
+
+/* A lookup at uv = J v_uv + c (the mesh's uv through an affine Mapping, J a mat2). Under
+ * parallax mapping (surface/parallax.glsl) its gradients are J times the mesh's uv per pixel:
+ * the displaced uv jumps where the view ray passes from one ridge to the next, and its own
+ * derivatives there would read a blurred level along each such edge. Otherwise uv's own. */
+#  ifdef LUCENT_PARALLAX
+#    define texture_uv_mip_linear(atlas, uv, J, lod_bias, extension) \
+      texture_grad_linear( \
+          atlas, uv, (J) * parallax_duv_dx, (J) * parallax_duv_dy, lod_bias, extension)
+#  else
+#    define texture_uv_mip_linear(atlas, uv, J, lod_bias, extension) \
+      texture_mip_linear(atlas, uv, lod_bias, extension)
+#  endif
 #endif
 
 /* Cycles' equirectangular mapping (equirectangular_to_direction and its inverse): u = 0.5 -

@@ -14,7 +14,16 @@ vec3 view_direction(vec3 P)
 }
 
 #if defined(LUCENT_PARALLAX) && defined(GPU_FRAGMENT_SHADER)
-float parallax_shadow(vec3 L); /* surface/parallax.glsl: a parallax-mapped relief's own shadow */
+/* surface/parallax.glsl: a parallax-mapped relief's own shadow, a light's angular size */
+float parallax_shadow(vec3 L, float spread);
+float parallax_light_spread(int i, vec3 P);
+#endif
+/* Emboss bump mapping (surface/parallax.glsl, thesis 7.1.1) scales each light's diffuse. */
+#if defined(LUCENT_PARALLAX_EMBOSS) && defined(GPU_FRAGMENT_SHADER)
+float parallax_emboss(vec3 L);
+#  define LIGHT_EMBOSS(L) parallax_emboss(L)
+#else
+#  define LIGHT_EMBOSS(L) 1.0
 #endif
 
 /* Fraction of light i reaching P: shadows.glsl's lookup where the frame has shadow maps, times
@@ -28,7 +37,7 @@ float shadow_factor(int i, vec3 P, vec3 N, vec3 L)
 #endif
   lit *= screen_mask_factor(i);
 #if defined(LUCENT_PARALLAX) && defined(GPU_FRAGMENT_SHADER)
-  lit *= parallax_shadow(L);
+  lit *= parallax_shadow(L, parallax_light_spread(i, P));
 #endif
   return lit;
 }
@@ -243,7 +252,7 @@ vec3 light_specular(int i, int kind, vec3 P, vec3 N, vec3 L, vec3 V, vec3 T, vec
     s.irradiance *= shadow_factor(i, P, N, s.L); \
     vec3 brdf_L = brdf_light(i, s.L); /* generated: s.L, or thesis 7.1.3's */ \
     if (want_diffuse) { \
-      sum.diffuse += LIGHT_DIFFUSE(N, brdf_L, V) * s.irradiance; \
+      sum.diffuse += LIGHT_DIFFUSE(N, brdf_L, V) * (s.irradiance * LIGHT_EMBOSS(s.L)); \
     } \
     if (want_specular) { \
       sum.specular += light_specular(i, kind, P, N, brdf_L, V, T, B, s.solid_angle) * s.irradiance; \

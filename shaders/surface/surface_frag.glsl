@@ -46,7 +46,10 @@ void main()
 #      endif
   N = (dot(mapped, mapped) > 0.0) ? mapped : N;
 #    endif
-#    ifdef LUCENT_BUMP
+#    if defined(LUCENT_PARALLAX_EMBOSS) && defined(LUCENT_PRINCIPLED) && !defined(LUCENT_NORMAL_MAP)
+  smooth_normal = N; /* emboss keeps the normal (its height lights the diffuse, shading.glsl) */
+#    endif
+#    if defined(LUCENT_BUMP) && !defined(LUCENT_PARALLAX_EMBOSS)
   /* The Bump node: the height at this point and a filter width along each of the pixel's
    * position differentials (as Cycles), the differences scaled back to a whole pixel. */
 #      ifdef LUCENT_GRAPH_OBJECT_POSITION
@@ -227,6 +230,11 @@ void main()
 #ifdef LUCENT_ALPHA_HASHED
   if (!alpha_kept) {
     discard;
+  }
+#endif
+#ifdef LUCENT_PARALLAX
+  if (parallax_clipped) {
+    discard; /* LUCENT_PARALLAX_CLIP_UV: the ray left the uv square (a silhouette) */
   }
 #endif
 }

@@ -161,13 +161,15 @@ class _Writer:
             ]
             terms = " + ".join(f"{weights}.{c} * {t}" for c, t in zip("xyz", lookups, strict=True))
             return self.let("vec4", terms)
-        uv = "v_uv"
+        uv, jacobian = "v_uv", "mat2(1.0)"  # the lookup's uv and its d uv / d v_uv
         if expr.vector is not None and expr.projection == "FLAT":  # the vector's x and y
-            uv = self.let("vec2", f"{self.color(expr.vector)}.xy")
+            uv, jacobian = self.let("vec2", f"{self.color(expr.vector)}.xy"), None
         elif expr.uv_rows is not None:
             rows = [f"vec4({', '.join(_float(v) for v in row)})" for row in expr.uv_rows]
             point = "vec4(v_uv, 0.0, 1.0)"
             uv = self.let("vec2", f"vec2(dot({rows[0]}, {point}), dot({rows[1]}, {point}))")
+            (a, b, *_r0), (c, d, *_r1) = expr.uv_rows[:2]
+            jacobian = f"mat2({_float(a)}, {_float(c)}, {_float(b)}, {_float(d)})"  # by columns
         if expr.projection in ENVIRONMENT_PROJECTIONS:
             # A direction: Cycles' direction_to_equirectangular / _mirrorball, at the level of
             # detail the world shader sets (ENVIRONMENT_LOD(image): the bake's texel size; 0 for
@@ -183,10 +185,12 @@ class _Writer:
             # (which has no mipmaps) and EEVEE (which turns them off here) read it.
             function = "node_map_to_sphere" if expr.projection == "SPHERE" else "node_map_to_tube"
             uv = self.let("vec2", f"{function}({self.color(expr.vector)})")
-        return self._texel(expr, uv)
+        return self._texel(expr, uv, jacobian)
 
-    def _texel(self, expr: ImageSample, uv: str) -> str:
-        """One decoded texel of `expr`'s image at `uv`."""
+    def _texel(self, expr: ImageSample, uv: str, jacobian: str | None = None) -> str:
+        """One decoded texel of `expr`'s image at `uv` (`jacobian`: d uv / d v_uv, a mat2, where
+        uv is an affine map of the mesh's: its mips then follow the mesh's uv, which parallax
+        mapping keeps smooth; texture_sampling.glsl texture_uv_mip_linear)."""
         sampler, extension = texture_sampler(expr.slot), EXTENSIONS.index(expr.extension)
         if expr.interpolation == "Closest":
             texel = f"texture_atlas_closest({sampler}, {uv}, {extension})"
@@ -196,6 +200,8 @@ class _Writer:
             texel = f"texture_lod_linear({sampler}, {uv}, 0.0, {extension})"
         elif expr.projection in ENVIRONMENT_PROJECTIONS:
             texel = f"texture_lod_linear({sampler}, {uv}, ENVIRONMENT_LOD({sampler}), {extension})"
+        elif jacobian is not None:
+            texel = f"texture_uv_mip_linear({sampler}, {uv}, {jacobian}, MIP_LOD_BIAS, {extension})"
         else:
             texel = f"texture_mip_linear({sampler}, {uv}, MIP_LOD_BIAS, {extension})"
         if expr.unassociate:

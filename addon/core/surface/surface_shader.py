@@ -45,6 +45,9 @@ def surface_info(variant: SurfaceVariant) -> gpu.types.GPUShaderCreateInfo:
         info.sampler(unit, sampler_type, name)
     for location, (glsl_type, name) in enumerate(variant.fragment_outputs()):
         info.fragment_out(location, glsl_type, name)
+    if variant.writes_parallax_depth and hasattr(info, "depth_write"):  # Blender 4.5+
+        info.depth_write("ANY")
+        info.define("LUCENT_PARALLAX_DEPTH", "1")  # parallax.glsl: the displaced point's depth
     library, after = variant.library(), variant.after_generated()
     generated, generated_after = variant.generated_glsl(), variant.generated_after_glsl()
     prelude = variant.parallax_prelude()
