@@ -2,9 +2,13 @@
 material's Displacement (a Displacement node: Height 0.5 + 0.5 sin(12 x) cos(7 y) of the object
 position, Midlevel 0.5, Scale 0.1) Cycles moves for real with Displacement Only; seen at 60
 degrees from its normal under a low sun. Lucent draws the same material on the same flat mesh
-by parallax occlusion mapping (Displacement Only) or as a bump (Bump Only)."""
+by parallax occlusion mapping (Displacement Only) or as a bump (Bump Only). With
+`height_texels`, the same height baked into an image of that size and read by its UV."""
 
 import math
+
+import bpy
+import numpy as np
 
 from devkit.builders import (
     add_camera,
@@ -17,8 +21,25 @@ from devkit.builders import (
 SIZE = (192, 128)
 
 
-def relief_material(method="DISPLACEMENT"):
-    mat = node_material(f"Relief {method}")
+def relief_height(x, y):
+    """The relief's Height at object position (x, y) of the 2 m plane."""
+    return 0.5 + 0.5 * np.sin(12.0 * x) * np.cos(7.0 * y)
+
+
+def _height_image(texels):
+    """relief_height at the texel centres of the plane's uv ((x + 1) / 2), a float image."""
+    uv = (np.arange(texels) + 0.5) / texels
+    y, x = np.meshgrid(2.0 * uv - 1.0, 2.0 * uv - 1.0, indexing="ij")  # rows bottom-up
+    image = bpy.data.images.new(f"relief height {texels}", texels, texels, float_buffer=True)
+    image.colorspace_settings.name = "Non-Color"
+    pixels = np.ones((texels, texels, 4), np.float32)
+    pixels[..., :3] = relief_height(x, y)[..., None]
+    image.pixels.foreach_set(pixels.ravel())
+    return image
+
+
+def relief_material(method="DISPLACEMENT", height_texels=None):
+    mat = node_material(f"Relief {method} {height_texels}")
     nodes, links = mat.node_tree.nodes, mat.node_tree.links
     coords, split = nodes.new("ShaderNodeTexCoord"), nodes.new("ShaderNodeSeparateXYZ")
     links.new(coords.outputs["Object"], split.inputs[0])
@@ -38,6 +59,11 @@ def relief_material(method="DISPLACEMENT"):
     height = math_node(
         "ADD", math_node("MULTIPLY", math_node("MULTIPLY", wave_x, wave_y), 0.5), 0.5
     )
+    if height_texels is not None:
+        texture = nodes.new("ShaderNodeTexImage")
+        texture.image = _height_image(height_texels)
+        texture.extension = "EXTEND"
+        height = texture.outputs["Color"]
     displacement = nodes.new("ShaderNodeDisplacement")
     displacement.inputs["Midlevel"].default_value = 0.5
     displacement.inputs["Scale"].default_value = 0.1
@@ -50,10 +76,10 @@ def relief_material(method="DISPLACEMENT"):
     return mat
 
 
-def build(engine, method="DISPLACEMENT", size=SIZE, sun_angle=0.0):
+def build(engine, method="DISPLACEMENT", size=SIZE, sun_angle=0.0, height_texels=None):
     """`sun_angle`: the sun's Angle in degrees (0: a point at infinity, hard shadows)."""
     scene = empty_scene(*size, engine=engine)
-    add_plane(size=2.0, segments=256, material=relief_material(method))
+    add_plane(size=2.0, segments=256, material=relief_material(method, height_texels))
     add_light(
         "SUN",
         energy=3.0,

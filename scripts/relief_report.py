@@ -6,7 +6,7 @@ grid, and the warm 960 x 540 frame of each (8 AA), in this process.
     .venv/bin/python scripts/relief_report.py [--cycles-samples 64] [--gallery PNG]
 
 --gallery: the thesis's figure on this scene (Cycles' real displacement; Lucent's Surface
-Mapping None, Bump, Parallax, Parallax Occlusion) side by side, 384 x 256 each.
+Mapping None, Emboss, Bump, Parallax, Parallax Occlusion) side by side, 384 x 256 each.
 """
 
 import argparse
@@ -25,7 +25,13 @@ LUMA = np.array([0.2126, 0.7152, 0.0722])
 METHODS = {"parallax occlusion (Displacement Only)": "DISPLACEMENT", "bump (Bump Only)": "BUMP"}
 
 
-GALLERY = (("None", "NONE"), ("Bump", "BUMP"), ("Parallax", "PARALLAX"), ("POM", "POM"))
+GALLERY = (
+    ("None", "NONE"),
+    ("Emboss", "EMBOSS"),
+    ("Bump", "BUMP"),
+    ("Parallax", "PARALLAX"),
+    ("POM", "POM"),
+)
 
 
 def _gallery(path, cycles_samples, tmp):

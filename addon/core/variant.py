@@ -317,6 +317,15 @@ class SurfaceVariant:
         return bool(self.parallax) and self.bump_graph is not None and not self.holdout
 
     @property
+    def parallax_early_exit(self) -> bool:
+        """The relief's marches may stop early (parallax.glsl): no image lookup of its height
+        takes implicit derivatives (those need the quad's fragments in step). Lookups of the
+        mesh's uv, or an affine map of it, take explicit ones; Closest and Cubic take none."""
+        return self.parallax_mapped and not any(
+            _implicit_derivatives(i) for i in images(self.bump_graph)
+        )
+
+    @property
     def writes_parallax_depth(self) -> bool:
         """The relief's displaced point gives the fragment's depth (POM and parallax; emboss
         leaves the surface where it is)."""
@@ -453,6 +462,8 @@ class SurfaceVariant:
             low, high, options = self.parallax
             d["LUCENT_PARALLAX"] = "1"
             d.update(options.defines())
+            if self.parallax_early_exit:
+                d["LUCENT_PARALLAX_EARLY_EXIT"] = "1"
             d["LUCENT_PARALLAX_LOW"] = repr(float(low))
             d["LUCENT_PARALLAX_HIGH"] = repr(float(high))
         if self.vertex_half_vectors:
@@ -842,3 +853,12 @@ def _eavg_function() -> str:
         f"  int j = min(i + 1, {len(GGX_EAVG) - 1});\n"
         "  return lut_mix(LUCENT_GGX_EAVG[i], LUCENT_GGX_EAVG[j], x - float(i));\n}\n"
     )
+
+
+def _implicit_derivatives(image) -> bool:
+    """Whether an ImageSample's lookup takes its uv's own derivatives (material_codegen.py
+    _texel: trilinear of a vector's x, y or of the Box projection; the mesh's uv, or an affine
+    map of it, takes explicit ones, texture_uv_mip_linear)."""
+    if image.interpolation in ("Closest", "Cubic") or image.projection != "FLAT":
+        return image.projection == "BOX" and image.interpolation not in ("Closest", "Cubic")
+    return image.vector is not None

@@ -172,3 +172,27 @@ def test_parallax_mapping_renames_the_uv_and_marches_before_the_graphs():
     assert ("smooth", "VEC2", "v_uv_mesh") in pom.varyings()
     assert "#define v_uv (v_uv_mesh + lucent_parallax_uv)" in pom.parallax_prelude()
     assert pom.after_generated()[-1] == "surface/parallax.glsl"
+
+
+def test_the_relief_march_stops_early_unless_a_lookup_takes_implicit_derivatives():
+    """parallax_early_exit: a height from the mesh's UV (explicit gradients) or a procedure
+    lets the marches stop; an image read at another vector's x, y (its own derivatives) does
+    not."""
+    from lucent.core.material_ir import ImageSample
+
+    def variant(height):
+        data = MaterialData("m", bump_graph=height, bump=(1.0, 1.0, 0.1), parallax=(-0.05, 0.05))
+        return SurfaceVariant.for_material(data)
+
+    by_uv = variant(ImageSample(slot=0, srgb=False))
+    by_vector = variant(ImageSample(slot=0, srgb=False, vector=TexCoord("OBJECT")))
+    closest = variant(
+        ImageSample(slot=0, srgb=False, vector=TexCoord("OBJECT"), interpolation="Closest")
+    )
+    procedure = variant(MathOp("MULTIPLY", TexCoord("UV"), Const((0.1,))))
+    assert (
+        by_uv.parallax_early_exit and procedure.parallax_early_exit and closest.parallax_early_exit
+    )
+    assert not by_vector.parallax_early_exit
+    assert "LUCENT_PARALLAX_EARLY_EXIT" in by_uv.defines()
+    assert "LUCENT_PARALLAX_EARLY_EXIT" not in by_vector.defines()

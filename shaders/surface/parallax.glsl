@@ -129,6 +129,23 @@ void parallax_displace()
                           clamp(dot(N, V), 0.0, 1.0)) +
                       0.5);
   float above = t0, below = t1;
+#  ifdef LUCENT_PARALLAX_EARLY_EXIT
+  /* The height graph takes no implicit derivatives (variant.py parallax_early_exit): the
+   * march stops at its step count or at the first sample under the surface. */
+  for (int i = 1; i <= LUCENT_PARALLAX_MAX_STEPS; i++) {
+    if (float(i) > count) {
+      break;
+    }
+    float t = t0 + (t1 - t0) * float(i) / count;
+    if (parallax_gap(t, cos_view, uv_step, object_step) <= 0.0) {
+      below = t;
+      break;
+    }
+    above = t;
+  }
+#  else
+  /* Every sample is read, whatever the pixel's count: an image lookup in the height graph
+   * takes derivatives, which need the quad's fragments in step. */
   bool found = false;
   for (int i = 1; i <= LUCENT_PARALLAX_MAX_STEPS; i++) {
     float t = t0 + (t1 - t0) * min(float(i) / count, 1.0);
@@ -142,6 +159,7 @@ void parallax_displace()
       above = t;
     }
   }
+#  endif
   float g_above = parallax_gap(above, cos_view, uv_step, object_step);
   float g_below = parallax_gap(below, cos_view, uv_step, object_step);
   for (int k = 0; k < LUCENT_PARALLAX_SECANT_STEPS; k++) {
@@ -213,8 +231,8 @@ float parallax_light_spread(int i, vec3 P)
  * towards the light up to the relief's top. Hard: lit unless the surface rises over the ray,
  * the edge softened over LUCENT_PARALLAX_SHADOW_SOFTNESS of the relief's height. Soft: the
  * share of the light's disc above the relief's horizon (the highest elevation of the surface
- * over the ray, as seen from the point). Every sample is read (its image lookups take
- * derivatives): no early exit. */
+ * over the ray, as seen from the point). Every sample is read where the height graph's
+ * image lookups take derivatives; otherwise the march stops once the light is all hidden. */
 float parallax_shadow(vec3 L, float spread)
 {
 #if defined(LUCENT_PARALLAX_SHADOWS_HARD) || defined(LUCENT_PARALLAX_SHADOWS_SOFT)
@@ -225,6 +243,13 @@ float parallax_shadow(vec3 L, float spread)
   vec3 object_step;
   parallax_steps(L - parallax_N * cos_l, uv_step, object_step);
   float t_max = max(LUCENT_PARALLAX_HIGH - parallax_hit_height, 0.0) / rise;
+  float width = max(LUCENT_PARALLAX_SHADOW_SOFTNESS * (LUCENT_PARALLAX_HIGH - LUCENT_PARALLAX_LOW),
+                    LUCENT_MIN_LEN_SQ); /* the hard shadow's edge */
+#  ifdef LUCENT_PARALLAX_SHADOWS_SOFT
+  bool disc = spread > LUCENT_PARALLAX_MIN_SPREAD;
+#  else
+  bool disc = false;
+#  endif
   float above = 0.0;      /* the most the surface rises over the ray */
   float horizon = -1e30;  /* the tan of its highest elevation over the ray */
   for (int j = 1; j <= LUCENT_PARALLAX_SHADOW_STEPS; j++) {
@@ -235,17 +260,16 @@ float parallax_shadow(vec3 L, float spread)
     above = max(above, gap);
     /* The surface's point is gap sin across the ray and t + gap cos along it. */
     horizon = max(horizon, gap * sin_l / max(t + gap * rise, LUCENT_MIN_LEN_SQ));
+#  ifdef LUCENT_PARALLAX_EARLY_EXIT
+    if (disc ? horizon >= spread : above >= width) {
+      break; /* all hidden: the rest cannot light it */
+    }
+#  endif
   }
   if (cos_l <= 0.0) {
     return 1.0; /* the BSDF's cosine has it */
   }
-#  ifdef LUCENT_PARALLAX_SHADOWS_SOFT
-  if (spread > LUCENT_PARALLAX_MIN_SPREAD) {
-    return disc_fraction_above(horizon / spread);
-  }
-#  endif
-  float soft = LUCENT_PARALLAX_SHADOW_SOFTNESS * (LUCENT_PARALLAX_HIGH - LUCENT_PARALLAX_LOW);
-  return 1.0 - smoothstep(0.0, max(soft, LUCENT_MIN_LEN_SQ), above);
+  return disc ? disc_fraction_above(horizon / spread) : 1.0 - smoothstep(0.0, width, above);
 #else
   return 1.0;
 #endif
