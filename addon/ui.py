@@ -21,6 +21,8 @@ BLENDER_PANELS = (
     "WORLD_PT_context_world",
     "RENDER_PT_color_management",
     "RENDER_PT_color_management_curves",
+    "DATA_PT_camera_dof",  # depth of field (core/camera_lens.py)
+    "DATA_PT_camera_dof_aperture",
 )
 
 
@@ -329,14 +331,25 @@ def _blender_panels():
     return [p for p in panels if p is not None and hasattr(p, "COMPAT_ENGINES")]
 
 
+def _draw_dof_note(self, context):
+    """Under Blender's Depth of Field panel: how Lucent draws it (core/camera_lens.py)."""
+    if context.engine == ENGINE and context.camera.dof.use_dof:
+        samples = context.scene.lucent.aa_samples
+        self.layout.label(text=f"Lucent: the lens sampled once per render sample ({samples})")
+
+
 def register():
     for cls in CLASSES:
         bpy.utils.register_class(cls)
     for panel in _blender_panels():
         panel.COMPAT_ENGINES.add(ENGINE)
+    if hasattr(bpy.types, "DATA_PT_camera_dof"):
+        bpy.types.DATA_PT_camera_dof.append(_draw_dof_note)
 
 
 def unregister():
+    if hasattr(bpy.types, "DATA_PT_camera_dof"):
+        bpy.types.DATA_PT_camera_dof.remove(_draw_dof_note)
     for panel in _blender_panels():
         panel.COMPAT_ENGINES.discard(ENGINE)
     for cls in reversed(CLASSES):

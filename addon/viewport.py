@@ -3,6 +3,7 @@ transform. Everything but the final blit is in `render_view`, which tests call w
 stand-in region (width, height) and region data (view_matrix, window_matrix)."""
 
 import weakref
+from dataclasses import replace
 
 import gpu
 from gpu_extras.presets import draw_texture_2d
@@ -10,7 +11,7 @@ from gpu_extras.presets import draw_texture_2d
 from .core.renderer import Renderer
 from .snapshot import SnapshotBuilder
 from .snapshot.builder import render_settings
-from .snapshot.camera import camera_from_view
+from .snapshot.camera import camera_from_view, camera_lens
 
 # Every live session, so unregister (at exit: before Blender shuts the GPU down) can free
 # their GPU objects; a session dropped earlier frees them through garbage collection.
@@ -43,6 +44,10 @@ class ViewportSession:
         camera = camera_from_view(
             region_data.view_matrix, region_data.window_matrix, region.width, region.height
         )
+        scene_camera = depsgraph.scene.camera
+        if getattr(region_data, "view_perspective", "") == "CAMERA" and scene_camera is not None:
+            # Through the camera: its depth of field too (as EEVEE's viewport).
+            camera = replace(camera, lens=camera_lens(scene_camera.evaluated_get(depsgraph)))
         return self.renderer.render(self.snapshot, camera, self.settings)
 
     def free(self):

@@ -15,6 +15,18 @@ import numpy as np
 from lucent.reference.parallax import bilinear, ray_point, relief_range
 
 
+def smooth_height(texels=256) -> np.ndarray:
+    """A smooth height image in [0, 1], `texels` squared: a few waves of different directions
+    and lengths (the unit tests' and scripts/parallax_report.py's)."""
+    y, x = np.mgrid[0:texels, 0:texels] / texels
+    f = (
+        np.sin(2 * np.pi * (3 * x + y))
+        + 0.6 * np.sin(2 * np.pi * (5 * y - 2 * x) + 1.0)
+        + 0.3 * np.sin(2 * np.pi * (9 * x + 7 * y) + 2.0)
+    )
+    return (f - f.min()) / (f.max() - f.min())
+
+
 def exact_hit(height, uv0, V, midlevel, scale, size, steps=4096, bisections=40) -> np.ndarray:
     """(n, 2) the uv where each ray first meets the displaced surface: a dense march from the
     relief's top to its bottom, then bisection of the crossing."""

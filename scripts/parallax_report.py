@@ -38,17 +38,6 @@ CAMERA_ANGLES = (30, 60, 80)
 PLANE, MIDLEVEL, SCALE = 1.0, 0.5, 0.1
 
 
-def _height(texels):
-    """The unit tests' smooth height image (test_parallax_truth.py) at `texels` squared."""
-    y, x = np.mgrid[0:texels, 0:texels] / texels
-    f = (
-        np.sin(2 * np.pi * (3 * x + y))
-        + 0.6 * np.sin(2 * np.pi * (5 * y - 2 * x) + 1.0)
-        + 0.3 * np.sin(2 * np.pi * (9 * x + 7 * y) + 2.0)
-    )
-    return (f - f.min()) / (f.max() - f.min())
-
-
 def _views(angle_deg, count):
     """The unit test's rays (the same seeds): base points, then views `angle_deg` off N."""
     rng = np.random.default_rng(int(angle_deg) + 1)
@@ -61,12 +50,12 @@ def _views(angle_deg, count):
 
 def search_errors():
     """{(texels, search or 'parallax', angle): mean texel error against exact_hit}."""
-    from devkit.parallax_truth import exact_hit
+    from devkit.parallax_truth import exact_hit, smooth_height
     from lucent.reference.parallax import pom_hit
 
     out = {}
     for texels in TEXTURE_SIZES:
-        height = _height(texels)
+        height = smooth_height(texels)
         for angle in ANGLES:
             uv0, V = _views(angle, 400)
             truth = exact_hit(height, uv0, V, MIDLEVEL, SCALE, PLANE)
@@ -123,6 +112,7 @@ def frame_rows(cycles_samples, tmp):
     configs = [("search", s, 256, 60) for s in SEARCHES]
     configs += [("texture", (8, 32, 3), t, 60) for t in TEXTURE_SIZES if t != 256]
     configs += [("view", (8, 32, 3), 256, a) for a in CAMERA_ANGLES if a != 60]
+    configs += [("no self-shadows", (8, 32, 3), 256, 60)]
     configs += [("bump", None, 256, a) for a in CAMERA_ANGLES]
     references, rows = {}, []
     for what, search, texels, angle in configs:
@@ -133,13 +123,14 @@ def frame_rows(cycles_samples, tmp):
             references[key] = image[..., :3] @ LUMA
             bpy.ops.wm.read_homefile(use_empty=True)
         reference = references[key]
-        scene = _build(build, "LUCENT", texels, angle, search)
+        shadows = "NONE" if what == "no self-shadows" else "SOFT"
+        scene = _build(build, "LUCENT", texels, angle, search, shadows=shadows)
         scene.lucent.aa_samples = 8
         scene.render.filter_size = 0.0
         image = render_passes(scene, tmp, f"l{len(rows)}")["Combined"][..., :3] @ LUMA
         error = float(np.abs(image - reference).mean() / reference.mean())
         bpy.ops.wm.read_homefile(use_empty=True)
-        scene = _build(build, "LUCENT", texels, angle, search, size=(960, 540))
+        scene = _build(build, "LUCENT", texels, angle, search, size=(960, 540), shadows=shadows)
         scene.lucent.aa_samples = 8
         seconds = warm_render_seconds(3)
         bpy.ops.wm.read_homefile(use_empty=True)
@@ -150,9 +141,10 @@ def frame_rows(cycles_samples, tmp):
     return rows
 
 
-def _build(build, engine, texels, angle, search=(8, 32, 3), size=None):
+def _build(build, engine, texels, angle, search=(8, 32, 3), size=None, shadows="SOFT"):
     """The relief scene with its height in a `texels` image, the camera `angle` off the normal
-    at the same distance from the plane's centre; `search` None: Bump Only."""
+    at the same distance from the plane's centre; `search` None: Bump Only; `shadows`: the
+    relief's Self-Shadows."""
     method = "BUMP" if search is None else "DISPLACEMENT"
     kw = {} if size is None else {"size": size}
     scene = build(engine, method, height_texels=texels, **kw)
@@ -166,6 +158,7 @@ def _build(build, engine, texels, angle, search=(8, 32, 3), size=None):
         settings.parallax_min_steps, settings.parallax_max_steps, settings.parallax_refinement = (
             search
         )
+        settings.parallax_self_shadows = shadows
     return scene
 
 
@@ -191,18 +184,21 @@ def plot(path, errors, rows):
         label = "parallax" if search == "parallax" else _label(search)
         left.plot(ANGLES, [errors[256, search, a] for a in ANGLES], marker="o", label=label)
     left.axhline(0.25, color="grey", linestyle=":", label="issue's 0.25 texel")
-    left.set_yscale("log")
+    left.set_yscale("symlog", linthresh=1e-3)  # exact hits (0) stay on the plot
+    left.set_ylim(bottom=0.0)
     left.set_xlabel("view angle from the normal (°)")
     left.set_ylabel("mean UV error (texels of 256²)")
     left.set_title("search vs ground truth (float64)")
     left.legend(fontsize=7)
-    for what, marker in (("search", "o"), ("texture", "s"), ("bump", "x")):
+    kinds = (("search", "o"), ("texture", "s"), ("no self-shadows", "^"), ("bump", "x"))
+    for what, marker in kinds:
         pts = [(r[5], 100 * r[4], r) for r in rows if r[0] == what and r[3] == 60]
         if pts:
             right.scatter([p[0] for p in pts], [p[1] for p in pts], marker=marker, label=what)
-            for x, y, r in pts:
+            for k, (x, y, r) in enumerate(pts):
                 text = "bump" if r[1] is None else f"{_label(r[1])} {r[2]}²"
-                right.annotate(text, (x, y), fontsize=6, xytext=(3, 3), textcoords="offset points")
+                offset = (3, 4 + 9 * (k % 3)) if what == "search" else (3, -10)
+                right.annotate(text, (x, y), fontsize=6, xytext=offset, textcoords="offset points")
     right.set_xlabel("warm 960 × 540 frame (s, llvmpipe)")
     right.set_ylabel("error vs Cycles' displacement (%)")
     right.set_title("relief scene, 60° view")

@@ -236,6 +236,7 @@ class CameraData:
     width: int
     height: int
     is_orthographic: bool = False
+    lens: object = None  # a camera_lens.LensData: depth of field; None: a pinhole
 
 
 @dataclass

@@ -3,6 +3,7 @@ orthographic scale and pixel aspect exactly as EEVEE and Cycles use them."""
 
 import numpy as np
 
+from ..core.camera_lens import lens_from_dof
 from ..core.errors import LucentError
 from ..core.scene_data import CameraData
 
@@ -52,7 +53,34 @@ def camera_from_object(depsgraph, camera_object, width, height, rect=None) -> Ca
         width=rect[2],
         height=rect[3],
         is_orthographic=camera_object.data.type == "ORTHO",
+        lens=camera_lens(camera_object),
     )
+
+
+def camera_lens(camera_object):
+    """The camera's depth of field (Object Data > Depth of Field), as Cycles reads it."""
+    data = camera_object.data
+    dof = getattr(data, "dof", None)
+    if dof is None or not dof.use_dof or data.type == "PANO":
+        return None
+    return lens_from_dof(dof, data.lens, data.type == "ORTHO", focus_distance(camera_object))
+
+
+def focus_distance(camera_object) -> float:
+    """Cycles' blender_camera_focal_distance: the Focus Object's (or its Focus Bone's) distance
+    along the view axis, else the Focus Distance."""
+    dof = camera_object.data.dof
+    target = dof.focus_object
+    if target is None:
+        return float(dof.focus_distance)
+    matrix = target.matrix_world
+    point = matrix.translation
+    bone = getattr(dof, "focus_subtarget", "")
+    if bone and target.pose is not None and bone in target.pose.bones:
+        point = matrix @ target.pose.bones[bone].head
+    camera = camera_object.matrix_world.normalized()
+    view_axis = -np.array(camera.col[2][:3])
+    return abs(float(np.dot(view_axis, np.array(point - camera.translation))))
 
 
 def camera_from_view(view_matrix, window_matrix, width, height) -> CameraData:

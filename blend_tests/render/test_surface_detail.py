@@ -22,6 +22,22 @@ def _lucent(folder, name, method="DISPLACEMENT", **kw):
     return scene, render_passes(scene, folder, name)["Combined"]
 
 
+def _errors_by_setting(folder, setting, values, aa_samples, **scene):
+    """{value: mean |dY| / mean Y against Cycles' displaced grid (64 spp)} with the relief's
+    material.lucent `setting` at each value."""
+    cycles = render_passes(setup_cycles(build("CYCLES", **scene), 64), folder, "cycles")
+    reference = cycles["Combined"][..., :3] @ LUMA
+    errors = {}
+    for value in values:
+        lucent = build("LUCENT", **scene)
+        lucent.lucent.aa_samples = aa_samples
+        lucent.render.filter_size = 0.0
+        setattr(lucent.objects["Plane"].data.materials[0].lucent, setting, value)
+        image = render_passes(lucent, folder, value)["Combined"][..., :3] @ LUMA
+        errors[value] = float(np.abs(image - reference).mean() / reference.mean())
+    return errors
+
+
 @pytest.mark.slow
 def test_parallax_occlusion_puts_the_relief_where_cycles_displaces_it(tmp_path):
     """Mean |dY| / mean Y against Cycles' displaced 256 x 256 grid (64 spp): measured POM
@@ -45,16 +61,8 @@ def test_surface_mapping_chooses_how_the_displacement_is_drawn(tmp_path):
     """Material > Settings > Surface Mapping on the same scene: None ignores the output (as
     before Lucent read it), Bump and Parallax (thesis 7.1.4, one lookup) lie between, POM is
     what Auto picks for Displacement Only. Measured 61.5 / 15.4 / 17.5 / 5.7 %."""
-    cycles = render_passes(setup_cycles(build("CYCLES"), 64), tmp_path, "cycles")["Combined"]
-    reference = cycles[..., :3] @ LUMA
-    errors = {}
-    for mode in ("NONE", "BUMP", "PARALLAX", "POM", "AUTO"):
-        scene = build("LUCENT")
-        scene.lucent.aa_samples = 4
-        scene.render.filter_size = 0.0
-        scene.objects["Plane"].data.materials[0].lucent.surface_mapping = mode
-        image = render_passes(scene, tmp_path, mode)["Combined"][..., :3] @ LUMA
-        errors[mode] = float(np.abs(image - reference).mean() / reference.mean())
+    modes = ("NONE", "BUMP", "PARALLAX", "POM", "AUTO")
+    errors = _errors_by_setting(tmp_path, "surface_mapping", modes, aa_samples=4)
     print({k: f"{100 * v:.1f} %" for k, v in errors.items()})
     assert errors["AUTO"] == errors["POM"]
     assert errors["POM"] < errors["BUMP"] < errors["NONE"]
@@ -66,16 +74,9 @@ def test_soft_self_shadows_follow_the_suns_angle(tmp_path):
     """A 10 degree sun: Self-Shadows Soft (the share of its disc above the relief's horizon)
     against Hard, Cycles' displaced grid the reference. Measured 5.9 % against 7.2 % (none:
     7.6 %; at 25 degrees 8.8 / 10.2 / 9.3 %)."""
-    cycles = setup_cycles(build("CYCLES", sun_angle=10.0), 64)
-    reference = render_passes(cycles, tmp_path, "cycles")["Combined"][..., :3] @ LUMA
-    errors = {}
-    for mode in ("HARD", "SOFT"):
-        scene = build("LUCENT", sun_angle=10.0)
-        scene.lucent.aa_samples = 8
-        scene.render.filter_size = 0.0
-        scene.objects["Plane"].data.materials[0].lucent.parallax_self_shadows = mode
-        image = render_passes(scene, tmp_path, mode)["Combined"][..., :3] @ LUMA
-        errors[mode] = float(np.abs(image - reference).mean() / reference.mean())
+    errors = _errors_by_setting(
+        tmp_path, "parallax_self_shadows", ("HARD", "SOFT"), aa_samples=8, sun_angle=10.0
+    )
     print({k: f"{100 * v:.2f} %" for k, v in errors.items()})
     assert errors["SOFT"] < 0.9 * errors["HARD"] and errors["SOFT"] < 0.07
 

@@ -116,3 +116,46 @@ def test_clip_to_uv_bounds_gives_the_relief_a_silhouette(tmp_path):
     print(f"coverage error: straight edge {errors[False]:.4f}, clipped {errors[True]:.4f}")
     assert alpha[True].sum() < alpha[False].sum()
     assert errors[True] < 0.8 * errors[False]
+
+
+@pytest.mark.parametrize(
+    ("mapping", "method", "shown"),
+    [
+        ("AUTO", "BUMP", []),
+        ("BUMP", "DISPLACEMENT", []),
+        ("EMBOSS", "DISPLACEMENT", []),
+        (
+            "PARALLAX",
+            "DISPLACEMENT",
+            ["parallax_self_shadows", "parallax_shadow_steps", "parallax_clip_uv"],
+        ),
+        (
+            "AUTO",
+            "DISPLACEMENT",
+            [
+                "parallax_min_steps",
+                "parallax_max_steps",
+                "parallax_refinement",
+                "parallax_self_shadows",
+                "parallax_shadow_steps",
+                "parallax_clip_uv",
+            ],
+        ),
+    ],
+)
+def test_material_settings_show_what_the_mapping_reads(mapping, method, shown):
+    """Material > Settings draws the parallax settings the chosen mapping reads, and no
+    other (Auto on a displacement is Parallax Occlusion)."""
+    from types import SimpleNamespace
+
+    import lucent.ui as ui
+    from devkit.panels import PanelRecorder
+
+    material = _ramp_material(f"panel {mapping} {method}", mapping, method)
+    body = []
+    ui.LUCENT_PT_material_settings.draw(
+        SimpleNamespace(layout=PanelRecorder(body)), SimpleNamespace(material=material)
+    )
+    drawn = [k for k in body if k.startswith("parallax_")]
+    assert drawn == shown
+    assert "surface_mapping" in body and "displacement_method" in body

@@ -20,6 +20,7 @@ class ViewportStandInEngine(bpy.types.RenderEngine):
     bl_idname = "LUCENT_VIEWPORT_TEST"
     bl_label = "Lucent viewport path (test)"
     bl_use_gpu_context = True
+    view_perspective = "CAMERA"  # looking through the scene's camera, or "PERSP"
 
     def render(self, depsgraph):
         scene = depsgraph.scene
@@ -29,6 +30,7 @@ class ViewportStandInEngine(bpy.types.RenderEngine):
         region_data = SimpleNamespace(
             view_matrix=camera.matrix_world.normalized().inverted(),
             window_matrix=camera.calc_matrix_camera(depsgraph, x=width, y=height),
+            view_perspective=ViewportStandInEngine.view_perspective,
         )
         session = ViewportSession()
         session.update(depsgraph)
@@ -60,3 +62,28 @@ def test_viewport_path_renders_what_f12_renders(scene, tmp_path, viewport_engine
     viewport = render_passes(scene, tmp_path, "viewport")["Combined"]
     assert f12[..., 3].min() == 1.0 and f12[..., 0].std() > 0.01  # a real, varied image
     np.testing.assert_allclose(viewport, f12, rtol=1e-5, atol=1e-6)
+
+
+@pytest.mark.parametrize("perspective", ["CAMERA", "PERSP"])
+def test_the_viewport_has_the_cameras_depth_of_field_through_it(
+    tmp_path, viewport_engine, perspective
+):
+    """Through the camera the viewport draws its depth of field as F12 does; in a free view
+    (the same matrices, not the camera's view) a pinhole, as EEVEE's viewport."""
+    from devkit.dof_scene import build
+
+    scene = build("LUCENT", size=(64, 40))
+    scene.lucent.aa_samples = scene.lucent.viewport_aa_samples = 8
+    f12 = render_passes(scene, tmp_path, "f12")["Combined"]
+    scene.camera.data.dof.use_dof = False
+    pinhole = render_passes(scene, tmp_path, "pinhole")["Combined"]
+    scene.camera.data.dof.use_dof = True
+    scene.render.engine = viewport_engine
+    ViewportStandInEngine.view_perspective = perspective
+    try:
+        viewport = render_passes(scene, tmp_path, "viewport")["Combined"]
+    finally:
+        ViewportStandInEngine.view_perspective = "CAMERA"
+    assert np.abs(f12 - pinhole).max() > 0.05  # the blur shows
+    expected = f12 if perspective == "CAMERA" else pinhole
+    np.testing.assert_allclose(viewport, expected, rtol=1e-5, atol=1e-6)

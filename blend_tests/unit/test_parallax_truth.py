@@ -8,7 +8,7 @@ finite within the step bound. No bpy, no GPU (issue 10, point 4)."""
 import numpy as np
 import pytest
 
-from devkit.parallax_truth import exact_hit
+from devkit.parallax_truth import exact_hit, smooth_height
 from lucent.reference.parallax import POM_MAX_STEPS, bilinear, pom_hit, pom_steps
 
 SIZE_PX = 256
@@ -17,14 +17,7 @@ MIDLEVEL, SCALE = 0.5, 0.1  # relief on a 1 m plane, half above the mesh
 
 
 def _height():
-    """A smooth height image in [0, 1]: a few waves of different directions and lengths."""
-    y, x = np.mgrid[0:SIZE_PX, 0:SIZE_PX] / SIZE_PX
-    f = (
-        np.sin(2 * np.pi * (3 * x + y))
-        + 0.6 * np.sin(2 * np.pi * (5 * y - 2 * x) + 1.0)
-        + 0.3 * np.sin(2 * np.pi * (9 * x + 7 * y) + 2.0)
-    )
-    return (f - f.min()) / (f.max() - f.min())
+    return smooth_height(SIZE_PX)
 
 
 def _views(angle_deg, count, rng):

@@ -1,22 +1,45 @@
 """The camera of one AA sample, as every per-sample pass draws with it (the surfaces, the
-depth under shadow volumes and under planar shadows): the sub-pixel jitter, and the sample's
-index in the frame block, which hashed alpha reads so that all of a sample's passes drop the
-same fragments."""
+depth under shadow volumes and under planar shadows): the sub-pixel jitter, the point of the
+lens it sees through where the camera has depth of field (core/camera_lens.py), and the
+sample's index in the frame block, which hashed alpha reads so that all of a sample's passes
+drop the same fragments."""
+
+from dataclasses import replace
+from functools import lru_cache
 
 import gpu
 
 from ..aa_pattern import jitter_projection
 from ..blocks import pack_frame
+from ..camera_lens import aperture_offsets, lens_view_projection
+
+
+@lru_cache(maxsize=16)
+def _lens_offsets(lens, count):
+    return aperture_offsets(lens, count)
+
+
+def sample_camera(camera, sample: int, samples: int):
+    """The camera as render sample `sample` of `samples` sees: moved to its point of the lens
+    (depth of field), or as it is."""
+    if camera.lens is None:
+        return camera
+    offset = _lens_offsets(camera.lens, max(samples, 1))[sample % max(samples, 1)]
+    view, projection = lens_view_projection(
+        camera.view_matrix, camera.projection_matrix, offset, camera.lens.focus_distance
+    )
+    return replace(camera, view_matrix=view, projection_matrix=projection)
 
 
 def sample_frame(ctx, node, projection_transform=None):
     """(view-projection matrix, FrameBlock ubo) of `node`'s AA sample. `projection_transform`:
     applied to the jittered projection first (shadow volumes move the far plane away)."""
-    camera, graph = ctx.camera, ctx.graph
+    graph = ctx.graph
+    sample = node.sample or 0
+    camera = sample_camera(ctx.camera, sample, graph.samples)
     projection = jitter_projection(camera.projection_matrix, node.offset, graph.width, graph.height)
     if projection_transform is not None:
         projection = projection_transform(projection)
     view_projection = projection @ camera.view_matrix
-    sample = node.sample or 0
     block = pack_frame(camera, view_projection, sample, max(graph.samples, 1))
     return view_projection, gpu.types.GPUUniformBuf(block)

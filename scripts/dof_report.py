@@ -1,0 +1,74 @@
+"""Depth of field against Cycles (docs/POST_PROCESSING.md "Depth of field"): devkit/dof_scene.py
+(f/1.4, spheres before and behind the focus) rendered by Cycles (direct light, the reference),
+Lucent's jittered aperture at several render-sample counts, and EEVEE, mean |dY| / mean Y
+against Cycles, and each one's warm frame, all in this process; then the same without depth of
+field (what its blur is worth).
+
+    .venv/bin/python scripts/dof_report.py [--cycles-samples 1024] [--size 128x80]
+"""
+
+import argparse
+import sys
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+import numpy as np  # noqa: E402
+
+from devkit.load import load_lucent  # noqa: E402
+
+LUMA = np.array([0.2126, 0.7152, 0.0722])
+LUCENT_SAMPLES = (16, 64, 256)
+
+
+def main(argv):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--cycles-samples", type=int, default=1024)
+    parser.add_argument("--size", default="128x80")
+    args = parser.parse_args(argv)
+    size = tuple(int(v) for v in args.size.split("x"))
+    load_lucent()
+    import bpy
+
+    from devkit.builders import eevee_engine
+    from devkit.comparison_scene import setup_cycles
+    from devkit.dof_scene import build
+    from devkit.render_io import render_passes
+    from devkit.timing import warm_render_seconds
+
+    def luma(scene, name, tmp):
+        image = render_passes(scene, tmp, name)["Combined"][..., :3] @ LUMA
+        return image, warm_render_seconds(2)
+
+    with tempfile.TemporaryDirectory() as tmp:
+        reference, cycles_s = luma(
+            setup_cycles(build("CYCLES", size), args.cycles_samples), "c", tmp
+        )
+        bpy.ops.wm.read_homefile(use_empty=True)
+        rows = []
+        for samples in LUCENT_SAMPLES:
+            scene = build("LUCENT", size)
+            scene.lucent.aa_samples = samples
+            scene.render.filter_size = 0.0
+            rows.append(
+                (f"Lucent, jittered aperture, {samples} samples", *luma(scene, f"l{samples}", tmp))
+            )
+            bpy.ops.wm.read_homefile(use_empty=True)
+        scene = build(eevee_engine(), size)
+        scene.eevee.taa_render_samples = 64
+        rows.append(("EEVEE, 64 samples", *luma(scene, "e", tmp)))
+        bpy.ops.wm.read_homefile(use_empty=True)
+        scene = build("LUCENT", size, use_dof=False)
+        scene.lucent.aa_samples = 16
+        rows.append(("Lucent without depth of field", *luma(scene, "n", tmp)))
+        print(f"\nCycles {args.cycles_samples} spp, {size[0]} x {size[1]}: {cycles_s:.2f} s\n")
+        print("| renderer | error vs Cycles | warm frame |\n|---|---:|---:|")
+        for label, image, seconds in rows:
+            error = np.abs(image - reference).mean() / reference.mean()
+            print(f"| {label} | {100 * error:.2f} % | {seconds:.3f} s |")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
