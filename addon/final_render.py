@@ -1,9 +1,11 @@
 """F12, `blender -b … -f` and bpy renders: snapshot, render, write the passes."""
 
 import time
+from dataclasses import replace
 
 import numpy as np
 
+from .core.motion_blur import MotionStep, frame_and_subframe, motion_steps
 from .core.renderer import Renderer
 from .snapshot import SnapshotBuilder
 from .snapshot.builder import render_settings
@@ -35,38 +37,61 @@ def render_frame(engine, depsgraph):
     view_layer = depsgraph.view_layer_eval
     width, height = render_size(scene.render)
     rect = border_rect(scene.render, width, height)
-    camera_object = scene.camera.evaluated_get(depsgraph) if scene.camera else None
-    camera = camera_from_object(depsgraph, camera_object, width, height, rect)
     settings = render_settings(scene, view_layer)
-
-    t = time.perf_counter()
-    snapshot = SnapshotBuilder().build(depsgraph)
-    snapshot_ms = 1000.0 * (time.perf_counter() - t)
-    for warning in snapshot.warnings:
+    steps, warnings = frame_motion_steps(scene, settings.aa_samples)
+    for warning in warnings:
         engine.report({"WARNING"}, f"Lucent: {warning}")
-
-    renderer = final_renderer()
-    # Mesh keys hold evaluated-data pointers, valid within one depsgraph only: a later render
-    # may reuse an address for other geometry, so final renders upload afresh (shaders stay).
-    renderer.meshes.clear()  # (shadow maps are kept: they compare geometry by checksum)
+    frame = scene.frame_current
+    color = depth = output = None
+    snapshot_ms = readback_ms = 0.0
+    reported = set()
+    depth_step = min(range(len(steps)), key=lambda i: abs(steps[i].offset))  # nearest the frame
     engine.update_stats("", "Lucent | rendering")
-    output = renderer.render(
-        snapshot,
-        camera,
-        settings,
-        progress=engine.update_progress,
-        should_stop=engine.test_break,
-        sync=stats_path() is not None,
-    )
-    if output.cancelled:
-        return
+    try:
+        for k, step in enumerate(steps):
+            if len(steps) > 1:  # the scene at this step's time (Cycles' motion sync does so)
+                engine.frame_set(*frame_and_subframe(frame, step.offset))
+            camera_object = scene.camera.evaluated_get(depsgraph) if scene.camera else None
+            camera = camera_from_object(depsgraph, camera_object, width, height, rect)
+            t = time.perf_counter()
+            snapshot = SnapshotBuilder().build(depsgraph)
+            snapshot_ms += 1000.0 * (time.perf_counter() - t)
+            for warning in snapshot.warnings:
+                if warning not in reported:
+                    reported.add(warning)
+                    engine.report({"WARNING"}, f"Lucent: {warning}")
+            renderer = final_renderer()
+            # Mesh keys hold evaluated-data pointers, valid within one depsgraph evaluation
+            # only: a later one may reuse an address for other geometry, so each upload is
+            # afresh (shaders stay; shadow maps compare geometry by checksum).
+            renderer.meshes.clear()
+            output = renderer.render(
+                snapshot,
+                camera,
+                replace(
+                    settings,
+                    aa_samples=step.samples,
+                    sample_base=sum(s.samples for s in steps[:k]),
+                    sample_total=sum(s.samples for s in steps),
+                ),
+                progress=lambda f, k=k: engine.update_progress((k + f) / len(steps)),
+                should_stop=engine.test_break,
+                sync=stats_path() is not None,
+            )
+            if output.cancelled:
+                return
+            t = time.perf_counter()
+            step_color = output.read_color().astype(np.float64)
+            color = step.weight * step_color if color is None else color + step.weight * step_color
+            if settings.use_depth_pass and k == depth_step:
+                depth = output.read_depth()
+            readback_ms += 1000.0 * (time.perf_counter() - t)
+    finally:
+        if len(steps) > 1:
+            engine.frame_set(frame, 0.0)  # the user's scene as it was
     for warning in output.plan.warnings:
         engine.report({"WARNING"}, f"Lucent: {warning}")
-
-    t = time.perf_counter()
-    color = output.read_color()
-    depth = output.read_depth() if settings.use_depth_pass else None
-    readback_ms = 1000.0 * (time.perf_counter() - t)
+    color = color.astype(np.float32)
 
     t = time.perf_counter()
     # Blender's result is already the border rectangle: its coordinates start at the border.
@@ -89,7 +114,32 @@ def render_frame(engine, depsgraph):
         {"name": "write_result", "ms": write_ms},
     ]
     stats["total_ms"] = 1000.0 * (time.perf_counter() - start)
-    stats["frame"] = scene.frame_current
+    stats["frame"] = frame
+    stats["motion_steps"] = len(steps)
     stats["plan"] = output.graph.describe()
     engine.update_stats("", f"Lucent | {stats['plan']} | {stats['total_ms']:.0f} ms")
     append_stats(stats)
+
+
+def frame_motion_steps(scene, samples: int):
+    """(the frame's MotionSteps, warnings): one step at the frame without Motion Blur."""
+    render = scene.render
+    if not render.use_motion_blur or render.motion_blur_shutter <= 0.0:
+        return [MotionStep(0.0, max(int(samples), 1), 1.0)], []
+    curve_mapping = render.motion_blur_shutter_curve
+    curve_mapping.initialize()
+    curve = curve_mapping.curves[0]
+    steps = motion_steps(
+        samples,
+        render.motion_blur_shutter,
+        render.motion_blur_position,
+        scene.lucent.motion_blur_steps,
+        curve=lambda x: curve_mapping.evaluate(curve, x),
+    )
+    warnings = []
+    if len(steps) < 4:
+        warnings.append(
+            f"motion blur over {len(steps)} time step(s): raise Render Samples for a smoother "
+            "blur (each step takes its share of them)"
+        )
+    return steps, warnings

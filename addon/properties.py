@@ -110,6 +110,16 @@ class LucentSceneSettings(bpy.types.PropertyGroup):
         ),
         default="SKY_MAPS",
     )
+    motion_blur_steps: IntProperty(
+        name="Steps",
+        description="At most how many times within the shutter the scene is evaluated and "
+        "drawn, the Render Samples shared among them (core/motion_blur.py; "
+        "docs/POST_PROCESSING.md)",
+        default=16,
+        min=1,
+        soft_max=64,
+        max=1024,
+    )
     world_suns: IntProperty(
         name="Lights",
         description="At most how many regions of the world above the Sun Threshold become "

@@ -52,6 +52,39 @@ class LUCENT_PT_sampling(LucentPanel, bpy.types.Panel):
         layout.prop(props, "texture_budget_mb", text="Texture Budget (MiB)")
 
 
+class LUCENT_PT_motion_blur(LucentPanel, bpy.types.Panel):
+    """Blender's Motion Blur settings as Lucent reads them (core/motion_blur.py): the shutter's
+    interval and curve, and how many times in it the scene is drawn."""
+
+    bl_label = "Motion Blur"
+    bl_options = {"DEFAULT_CLOSED"}
+
+    def draw_header(self, context):
+        self.layout.prop(context.scene.render, "use_motion_blur", text="")
+
+    def draw(self, context):
+        layout = self.layout
+        layout.use_property_split = True
+        render = context.scene.render
+        layout.active = render.use_motion_blur
+        column = layout.column()
+        column.prop(render, "motion_blur_position", text="Position")
+        column.prop(render, "motion_blur_shutter")
+        column.prop(context.scene.lucent, "motion_blur_steps")
+        layout.label(text="Final renders only: the viewport draws the frame's instant", icon="INFO")
+
+
+class LUCENT_PT_motion_blur_curve(LucentPanel, bpy.types.Panel):
+    bl_label = "Shutter Curve"
+    bl_parent_id = "LUCENT_PT_motion_blur"
+    bl_options = {"DEFAULT_CLOSED"}
+
+    def draw(self, context):
+        render = context.scene.render
+        self.layout.active = render.use_motion_blur
+        self.layout.template_curve_mapping(render, "motion_blur_shutter_curve")
+
+
 class LUCENT_PT_world_look(LucentPanel, bpy.types.Panel):
     """The material-preview look: a bundled studio HDRI instead of the scene's world."""
 
@@ -308,6 +341,8 @@ class LUCENT_PT_world_sun(LucentPanel, bpy.types.Panel):
 
 CLASSES = (
     LUCENT_PT_sampling,
+    LUCENT_PT_motion_blur,
+    LUCENT_PT_motion_blur_curve,
     LUCENT_PT_world_look,
     LUCENT_PT_film,
     LUCENT_PT_shadows,
@@ -334,8 +369,11 @@ def _blender_panels():
 def _draw_dof_note(self, context):
     """Under Blender's Depth of Field panel: how Lucent draws it (core/camera_lens.py)."""
     if context.engine == ENGINE and context.camera.dof.use_dof:
-        samples = context.scene.lucent.aa_samples
-        self.layout.label(text=f"Lucent: the lens sampled once per render sample ({samples})")
+        props = context.scene.lucent
+        self.layout.label(
+            text=f"Lucent: a lens point per sample ({props.aa_samples} render, "
+            f"{props.viewport_aa_samples} viewport)"
+        )
 
 
 def register():

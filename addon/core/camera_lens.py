@@ -64,12 +64,19 @@ def aperture_unit_points(count: int) -> np.ndarray:
 def aperture_offsets(lens: LensData, count: int) -> np.ndarray:
     """(count, 2) camera-space points of the aperture, one a render sample: Cycles'
     camera_sample_aperture (the uniform disc by the concentric map, or regular_polygon_sample)
-    of stratified points, x divided by the Ratio, times the radius."""
-    rand = aperture_unit_points(count)
+    of stratified points, x divided by the Ratio, times the radius. Their mean is the lens's
+    centre, so nothing out of focus moves: the disc's points come in opposite pairs (one
+    sample: the centre; an odd count adds it), a polygon's (not symmetric through its centre
+    for an odd count of blades) are moved by minus their mean, at most a few % of the radius
+    past its edge at 8 samples, none as they grow."""
+    count = max(int(count), 1)
     if lens.blades >= 3:
-        points = regular_polygon_sample(lens.blades, lens.rotation, rand)
+        points = regular_polygon_sample(lens.blades, lens.rotation, aperture_unit_points(count))
+        points -= points.mean(axis=0)
     else:
-        points = concentric_disc(rand)
+        half = concentric_disc(aperture_unit_points(count // 2)) if count >= 2 else np.zeros((0, 2))
+        centre = np.zeros((count % 2, 2))
+        points = np.concatenate([centre, half, -half])
     points[:, 0] /= lens.ratio
     return points * lens.aperture_radius
 

@@ -242,6 +242,10 @@ class CameraData:
 @dataclass
 class RenderSettings:
     aa_samples: int = 8
+    # A frame drawn in parts (motion blur's time steps): this part's first sample's index in
+    # the frame, and the frame's samples (0: aa_samples); surface/sample_camera.py.
+    sample_base: int = 0
+    sample_total: int = 0
     filter_size: float = 1.5  # Blender's pixel filter width, in pixels
     film_transparent: bool = False
     use_depth_pass: bool = False

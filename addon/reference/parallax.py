@@ -148,7 +148,10 @@ def relief_shadow(
     rise = np.maximum(cos_l, MIN_COS)
     sin_l = np.sqrt(np.maximum(1.0 - rise * rise, 0.0))
     step = L[:, :2] / size  # the in-plane part of L per unit length, in uv
-    t_max = np.maximum(hi - hit_height, 0.0) / rise
+    spread = np.broadcast_to(np.asarray(spread, np.float64), rise.shape)
+    disc = soft & (spread > MIN_SPREAD)
+    climb = np.where(disc, np.maximum(rise - spread * sin_l, MIN_COS), rise)
+    t_max = np.maximum(hi - hit_height, 0.0) / climb
     above = np.zeros(len(uv))
     horizon = np.full(len(uv), -1e30)
     for j in range(1, steps + 1):
@@ -157,10 +160,9 @@ def relief_shadow(
         gap = surface - (hit_height + t * rise)
         above = np.maximum(above, gap)
         horizon = np.maximum(horizon, gap * sin_l / np.maximum(t + gap * rise, MIN_LEN_SQ))
-    spread = np.broadcast_to(np.asarray(spread, np.float64), above.shape)
     width = max(SHADOW_SOFTNESS * (hi - lo), MIN_LEN_SQ)
     hard = 1.0 - _smoothstep(0.0, width, above)
-    lit = np.where(soft & (spread > MIN_SPREAD), disc_fraction_above(horizon / spread), hard)
+    lit = np.where(disc, disc_fraction_above(horizon / np.where(disc, spread, 1.0)), hard)
     return np.where(cos_l > 0.0, lit, 1.0)
 
 

@@ -53,6 +53,12 @@ def read_displacement(data, material, tree, reader, warnings):
     data.bump_graph = offset
     if mapping == "AUTO":
         mapping = "BUMP" if method == "BUMP" else "POM"
+    if mapping == "EMBOSS" and _vertex_diffuse(material):
+        warnings.append(
+            f"material {name!r}: Emboss lights the diffuse per pixel, and its Shading computes "
+            "the diffuse per vertex: drawn as a bump"
+        )
+        mapping = "BUMP"
     if mapping in PARALLAX_MODES:
         midlevel, scale = parts[1], parts[2]
         if isinstance(midlevel, Const) and isinstance(scale, Const):
@@ -68,3 +74,12 @@ def read_displacement(data, material, tree, reader, warnings):
                 "range is unknown, so it bumps the normal only (no parallax)"
             )
     data.bump = (1.0, 1.0, displacement_filter_width(), node.space == "OBJECT")
+
+
+def _vertex_diffuse(material) -> bool:
+    """Whether the material's Lucent Shading (Flat, Gouraud, Hybrid) lights the diffuse in
+    the vertex stage (emboss needs it per pixel)."""
+    from ..core.models import SHADING_METHODS
+
+    method = getattr(getattr(material, "lucent", None), "shading_method", "PER_PIXEL")
+    return SHADING_METHODS[method].vertex_diffuse if method in SHADING_METHODS else False

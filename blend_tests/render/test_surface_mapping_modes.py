@@ -93,6 +93,19 @@ def test_emboss_lights_the_diffuse_by_the_heights_slope(tmp_path):
     np.testing.assert_allclose(ratio, bump / none, rtol=5e-3)
 
 
+def test_emboss_with_vertex_diffuse_is_drawn_as_a_bump():
+    """Emboss lights the diffuse per pixel: a Gouraud material says so and is bumped."""
+    from lucent.snapshot import SnapshotBuilder
+
+    scene = _ramp_scene("EMBOSS")
+    material = scene.objects["Plane"].data.materials[0]
+    material.lucent.shading_method = "GOURAUD"
+    snapshot = SnapshotBuilder().build(bpy.context.evaluated_depsgraph_get())
+    data = next(m for m in snapshot.materials.values() if m.bump_graph is not None)
+    assert data.bump_graph is not None and data.parallax == ()
+    assert any("Emboss lights the diffuse per pixel" in w for w in snapshot.warnings)
+
+
 @pytest.mark.slow
 def test_clip_to_uv_bounds_gives_the_relief_a_silhouette(tmp_path):
     """The relief scene's plane seen over its far edge: with Clip to UV Bounds the rays that

@@ -41,9 +41,10 @@ def test_blades_give_cycles_polygon_and_ratio_squeezes_x():
     # Inside the pentagon on the unit circle whose edges face 0.3 + 2 pi k / 5 (Cycles'
     # triangles, centre and corners at +-pi / 5, turned by Rotation + k 2 pi / 5).
     sector = np.mod(angle + math.pi / 5, 2 * math.pi / 5) - math.pi / 5
-    assert np.all(np.linalg.norm(points, axis=1) * np.cos(sector) <= math.cos(math.pi / 5) + 1e-9)
+    # (Centred by their mean: within 0.5 % of the radius of it at 512 points.)
+    assert np.all(np.linalg.norm(points, axis=1) * np.cos(sector) <= math.cos(math.pi / 5) + 5e-3)
     assert np.linalg.norm(points, axis=1).max() > 0.9  # it reaches the corners
-    squeezed = aperture_offsets(LensData(1.0, 3.0, ratio=2.0), 256)
+    squeezed = aperture_offsets(LensData(1.0, 3.0, ratio=2.0), 1024)
     np.testing.assert_allclose(np.abs(squeezed[:, 0]).max(), 0.5, atol=0.02)
     np.testing.assert_allclose(np.abs(squeezed[:, 1]).max(), 1.0, atol=0.02)
 
@@ -66,3 +67,15 @@ def test_the_plane_in_focus_stays_and_a_point_elsewhere_moves_by_the_coc():
             assert shift > 1.0
         else:
             assert shift < 1e-9 and expected == 0.0
+
+
+def test_the_lens_points_are_centred_at_any_count():
+    """Nothing out of focus moves: the points' mean is the lens's centre, one sample is the
+    centre itself (a pinhole), for the disc and for an odd count of blades."""
+    for blades in (0, 5):
+        lens = LensData(aperture_radius=0.03, focus_distance=2.0, blades=blades)
+        for count in (1, 2, 3, 8, 9, 64):
+            points = aperture_offsets(lens, count)
+            assert points.shape == (count, 2)
+            np.testing.assert_allclose(points.mean(axis=0), 0.0, atol=1e-15)
+        np.testing.assert_array_equal(aperture_offsets(lens, 1), [[0.0, 0.0]])

@@ -34,3 +34,25 @@ def test_each_technique_has_its_defines():
 def test_bad_settings_are_refused(bad):
     with pytest.raises(ValueError):
         ParallaxOptions(**bad)
+
+
+def test_only_what_the_mapping_reads_is_taken():
+    """A setting the panel hides for the mapping never changes its shader."""
+    from types import SimpleNamespace
+
+    from lucent.core.surface.parallax_options import read_parallax_options
+
+    settings = SimpleNamespace(
+        parallax_min_steps=3,
+        parallax_max_steps=5,
+        parallax_refinement=0,
+        parallax_self_shadows="NONE",
+        parallax_shadow_steps=7,
+        parallax_clip_uv=True,
+    )
+    pom = read_parallax_options(settings, "POM")
+    assert (pom.min_steps, pom.max_steps, pom.refinement, pom.clip_uv) == (3, 5, 0, True)
+    assert pom.shadow_steps == ParallaxOptions().shadow_steps  # no shadows: their steps unread
+    parallax = read_parallax_options(settings, "PARALLAX")
+    assert parallax == ParallaxOptions(mode="PARALLAX", self_shadows="NONE", clip_uv=True)
+    assert read_parallax_options(settings, "EMBOSS") == ParallaxOptions(mode="EMBOSS")

@@ -242,7 +242,6 @@ float parallax_shadow(vec3 L, float spread)
   vec2 uv_step;
   vec3 object_step;
   parallax_steps(L - parallax_N * cos_l, uv_step, object_step);
-  float t_max = max(LUCENT_PARALLAX_HIGH - parallax_hit_height, 0.0) / rise;
   float width = max(LUCENT_PARALLAX_SHADOW_SOFTNESS * (LUCENT_PARALLAX_HIGH - LUCENT_PARALLAX_LOW),
                     LUCENT_MIN_LEN_SQ); /* the hard shadow's edge */
 #  ifdef LUCENT_PARALLAX_SHADOWS_SOFT
@@ -250,6 +249,10 @@ float parallax_shadow(vec3 L, float spread)
 #  else
   bool disc = false;
 #  endif
+  /* Up to where the ray leaves the relief's top: the central ray's, or for a disc its lowest
+   * ray's (rising by about rise - spread sin), which the relief further on can still hide. */
+  float climb = disc ? max(rise - spread * sin_l, LUCENT_PARALLAX_MIN_COS) : rise;
+  float t_max = max(LUCENT_PARALLAX_HIGH - parallax_hit_height, 0.0) / climb;
   float above = 0.0;      /* the most the surface rises over the ray */
   float horizon = -1e30;  /* the tan of its highest elevation over the ray */
   for (int j = 1; j <= LUCENT_PARALLAX_SHADOW_STEPS; j++) {

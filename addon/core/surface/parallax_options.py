@@ -4,7 +4,7 @@ technique, the search's step counts, its self-shadows and silhouette, from Mater
 and each field that changes the shader is one of its defines. The defaults are the shader's
 own (parallax.glsl's #defines, read by the float64 twin, reference/parallax.py)."""
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from ...reference.parallax import (
     POM_MAX_STEPS,
@@ -57,16 +57,25 @@ class ParallaxOptions:
 
 
 def read_parallax_options(settings, mode: str) -> ParallaxOptions:
-    """`settings`: a material's `lucent` property group (None: the defaults)."""
-    if settings is None:
-        return ParallaxOptions(mode=mode)
-    low = int(settings.parallax_min_steps)
-    return ParallaxOptions(
-        mode=mode,
-        min_steps=low,
-        max_steps=max(int(settings.parallax_max_steps), low),
-        refinement=int(settings.parallax_refinement),
-        self_shadows=settings.parallax_self_shadows,
-        shadow_steps=int(settings.parallax_shadow_steps),
+    """`settings`: a material's `lucent` property group (None: the defaults). Only what the
+    mode reads is taken (what the panel shows for it), so a hidden setting never makes
+    another shader."""
+    default = ParallaxOptions(mode=mode)
+    if settings is None or mode == "EMBOSS":  # emboss reads none of them
+        return default
+    options = default
+    if mode == "POM":  # the search's settings (plain parallax makes one lookup)
+        low = int(settings.parallax_min_steps)
+        options = replace(
+            options,
+            min_steps=low,
+            max_steps=max(int(settings.parallax_max_steps), low),
+            refinement=int(settings.parallax_refinement),
+        )
+    shadows = settings.parallax_self_shadows
+    return replace(
+        options,
+        self_shadows=shadows,
+        shadow_steps=int(settings.parallax_shadow_steps) if shadows != "NONE" else SHADOW_STEPS,
         clip_uv=bool(settings.parallax_clip_uv),
     )

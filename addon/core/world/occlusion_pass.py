@@ -83,7 +83,8 @@ class WorldOcclusionPass(GpuPass):
         return gpu.types.GPUUniformBuf(pack_sky(view_to_world, ctx.frame.sky, self._shares[1]))
 
     def execute(self, node, ctx):
-        _view_projection, frame_ubo = sample_frame(ctx, node)  # at the pixel centres
+        # At the pixel centres and the lens's centre: one mask for all the frame's samples.
+        _view_projection, frame_ubo = sample_frame(ctx, node, through_lens=False)
         graph, camera = ctx.graph, ctx.camera
         projection = np.asarray(camera.projection_matrix, dtype=np.float64)
         depth_fb = ctx.framebuffer(depth=OCCLUSION_DEPTH)

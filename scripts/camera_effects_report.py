@@ -1,13 +1,15 @@
-"""Depth of field against Cycles (docs/POST_PROCESSING.md "Depth of field"): devkit/dof_scene.py
-(f/1.4, spheres before and behind the focus) rendered by Cycles (direct light, the reference),
-Lucent's jittered aperture at several render-sample counts, and EEVEE, mean |dY| / mean Y
-against Cycles, and each one's warm frame, all in this process; then the same without depth of
-field (what its blur is worth).
+"""The camera's effects against Cycles (docs/POST_PROCESSING.md): depth of field
+(devkit/dof_scene.py: f/1.4, spheres before and behind the focus) or motion blur
+(devkit/motion_scene.py: a sphere crossing the frame within the shutter), rendered by Cycles
+(direct light, the reference), Lucent at several render-sample counts and EEVEE; mean
+|dY| / mean Y against Cycles and each one's warm frame, all in this process; then Lucent
+without the effect (what it is worth).
 
-    .venv/bin/python scripts/dof_report.py [--cycles-samples 1024] [--size 128x80]
+    .venv/bin/python scripts/camera_effects_report.py dof|motion [--cycles-samples 1024]
 """
 
 import argparse
+import importlib
 import sys
 import tempfile
 from pathlib import Path
@@ -21,22 +23,29 @@ from devkit.load import load_lucent  # noqa: E402
 
 LUMA = np.array([0.2126, 0.7152, 0.0722])
 LUCENT_SAMPLES = (16, 64, 256)
+# effect: (its devkit scene module, the build switch that turns it off, what Lucent does)
+EFFECTS = {
+    "dof": ("dof_scene", "use_dof", "jittered aperture"),
+    "motion": ("motion_scene", "use_motion_blur", "16 shutter steps"),
+}
 
 
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("effect", choices=sorted(EFFECTS))
     parser.add_argument("--cycles-samples", type=int, default=1024)
-    parser.add_argument("--size", default="128x80")
     args = parser.parse_args(argv)
-    size = tuple(int(v) for v in args.size.split("x"))
     load_lucent()
     import bpy
 
     from devkit.builders import eevee_engine
     from devkit.comparison_scene import setup_cycles
-    from devkit.dof_scene import build
     from devkit.render_io import render_passes
     from devkit.timing import warm_render_seconds
+
+    module, switch, label = EFFECTS[args.effect]
+    build = importlib.import_module(f"devkit.{module}").build
+    size = importlib.import_module(f"devkit.{module}").SIZE
 
     def luma(scene, name, tmp):
         image = render_passes(scene, tmp, name)["Combined"][..., :3] @ LUMA
@@ -60,9 +69,10 @@ def main(argv):
         scene.eevee.taa_render_samples = 64
         rows.append(("EEVEE, 64 samples", *luma(scene, "e", tmp)))
         bpy.ops.wm.read_homefile(use_empty=True)
-        scene = build("LUCENT", size, use_dof=False)
-        scene.lucent.aa_samples = 16
-        rows.append(("Lucent without depth of field", *luma(scene, "n", tmp)))
+        scene = build("LUCENT", size, **{switch: False})
+        scene.lucent.aa_samples = 64
+        scene.render.filter_size = 0.0
+        rows.append((f"Lucent without {args.effect}", *luma(scene, "n", tmp)))
         print(f"\nCycles {args.cycles_samples} spp, {size[0]} x {size[1]}: {cycles_s:.2f} s\n")
         print("| renderer | error vs Cycles | warm frame |\n|---|---:|---:|")
         for label, image, seconds in rows:
