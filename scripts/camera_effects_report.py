@@ -43,7 +43,7 @@ def main(argv):
     from devkit.render_io import render_passes
     from devkit.timing import warm_render_seconds
 
-    module, switch, label = EFFECTS[args.effect]
+    module, switch, what = EFFECTS[args.effect]
     build = importlib.import_module(f"devkit.{module}").build
     size = importlib.import_module(f"devkit.{module}").SIZE
 
@@ -61,9 +61,7 @@ def main(argv):
             scene = build("LUCENT", size)
             scene.lucent.aa_samples = samples
             scene.render.filter_size = 0.0
-            rows.append(
-                (f"Lucent, jittered aperture, {samples} samples", *luma(scene, f"l{samples}", tmp))
-            )
+            rows.append((f"Lucent, {what}, {samples} samples", *luma(scene, f"l{samples}", tmp)))
             bpy.ops.wm.read_homefile(use_empty=True)
         scene = build(eevee_engine(), size)
         scene.eevee.taa_render_samples = 64
