@@ -23,7 +23,8 @@ PINNED = ("numpy==1.26.4", "pytest==9.2.0", "OpenEXR==3.5.3")
 # The smoke subset: the bpy-free layer, the installed extension, output and errors, shadows
 # of each method, materials and lighting models, the viewport path, the batch script, and the
 # Principled BSDF, node graphs, normal maps, alpha, mipmaps, the world's light, its occlusion
-# and area lights, the world's suns and parallax-mapped relief against that version's Cycles.
+# and area lights, the world's suns, parallax-mapped relief and its settings (the depth write
+# Blender 4.2 lacks), depth of field and motion blur against that version's Cycles.
 SMOKE_TESTS = (
     "blend_tests/unit",
     "blend_tests/render/test_extension_install.py",
@@ -44,6 +45,9 @@ SMOKE_TESTS = (
     "blend_tests/render/test_world_sun.py",
     "blend_tests/render/test_surface_detail.py",
     "blend_tests/render/test_twin_parallax.py",
+    "blend_tests/render/test_surface_mapping_modes.py",
+    "blend_tests/render/test_depth_of_field.py",
+    "blend_tests/render/test_motion_blur.py",
     "blend_tests/render/test_twin_world_light.py",
     "blend_tests/render/test_cycles_agreement.py",
     "blend_tests/render/test_twin_area_lights.py",
