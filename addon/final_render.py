@@ -9,7 +9,7 @@ from .core.motion_blur import MotionStep, frame_and_subframe, motion_steps
 from .core.renderer import Renderer
 from .snapshot import SnapshotBuilder
 from .snapshot.builder import render_settings
-from .snapshot.camera import border_rect, camera_from_object, render_size
+from .snapshot.camera import border_rect, camera_from_object, camera_lens, render_size
 from .stats_log import append_stats, stats_path
 
 # Shaders and buffers live in Blender's render GPU context, which persists between renders,
@@ -42,7 +42,7 @@ def render_frame(engine, depsgraph):
     for warning in warnings:
         engine.report({"WARNING"}, f"Lucent: {warning}")
     frame = scene.frame_current
-    color = depth = output = None
+    color = depth = output = merged = None
     snapshot_ms = readback_ms = 0.0
     reported = set()
     depth_step = min(range(len(steps)), key=lambda i: abs(steps[i].offset))  # nearest the frame
@@ -80,6 +80,7 @@ def render_frame(engine, depsgraph):
             )
             if output.cancelled:
                 return
+            merged = _merge_step_stats(merged, output.stats)
             t = time.perf_counter()
             step_color = output.read_color().astype(np.float64)
             color = step.weight * step_color if color is None else color + step.weight * step_color
@@ -106,7 +107,7 @@ def render_frame(engine, depsgraph):
         engine.end_result(result)
     write_ms = 1000.0 * (time.perf_counter() - t)
 
-    stats = output.stats
+    stats = merged
     stats["passes"] = [
         {"name": "snapshot", "ms": snapshot_ms},
         *stats["passes"],
@@ -115,10 +116,22 @@ def render_frame(engine, depsgraph):
     ]
     stats["total_ms"] = 1000.0 * (time.perf_counter() - start)
     stats["frame"] = frame
-    stats["motion_steps"] = len(steps)
+    stats["motion_steps"] = len(steps)  # 1: no motion blur
+    stats["depth_of_field"] = scene.camera is not None and camera_lens(scene.camera) is not None
     stats["plan"] = output.graph.describe()
     engine.update_stats("", f"Lucent | {stats['plan']} | {stats['total_ms']:.0f} ms")
     append_stats(stats)
+
+
+def _merge_step_stats(merged, stats):
+    """One frame's stats from its motion steps': the passes of every step in order, the
+    counts summed (a frame without motion blur: its one render's)."""
+    if merged is None:
+        return dict(stats, passes=list(stats["passes"]))
+    merged["passes"] += stats["passes"]
+    for key in ("samples", "draw_calls", "triangles", "shader_variants_compiled", "world_bake_ms"):
+        merged[key] += stats[key]
+    return merged
 
 
 def frame_motion_steps(scene, samples: int):

@@ -93,3 +93,21 @@ def test_the_motion_blur_panel_draws_what_lucent_reads():
     assert body[3:] == ["label:Final renders only: the viewport draws the frame's instant"]
     assert "LUCENT" in ui.LUCENT_PT_motion_blur.COMPAT_ENGINES
     assert bpy.context.scene.render.use_motion_blur
+
+
+def test_the_stats_show_the_steps_and_nothing_without(tmp_path, monkeypatch):
+    """Motion blur's steps in the stats (every step's passes, the frame's samples); without it
+    one step and the passes of one render (disabled effects add no pass)."""
+    import json
+
+    stats_file = tmp_path / "stats.jsonl"
+    monkeypatch.setenv("LUCENT_STATS", str(stats_file))
+    _lucent(tmp_path, "blurred", samples=8)
+    _lucent(tmp_path, "sharp", samples=8, use_motion_blur=False)
+    blurred, sharp = (json.loads(line) for line in stats_file.read_text().splitlines())
+    assert (blurred["motion_steps"], blurred["samples"]) == (8, 8)
+    assert (sharp["motion_steps"], sharp["samples"]) == (1, 8)
+    assert not blurred["depth_of_field"] and not sharp["depth_of_field"]
+    surfaces = [sum(p["name"].startswith("surface") for p in s["passes"]) for s in (blurred, sharp)]
+    assert surfaces == [8, 8]  # a surface pass a sample either way
+    assert sum(p["name"] == "snapshot" for p in sharp["passes"]) == 1
