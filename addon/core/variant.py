@@ -36,7 +36,7 @@ from .material_ir import (
     uses_object_position,
     uses_vertex_color,
 )
-from .surface.material_codegen import fragment_function, texture_sampler
+from .surface.material_codegen import fragment_function, height_function, texture_sampler
 
 # The shaders/ files the per-pixel surface shader builds on (the probe tests compile these).
 SURFACE_FRAGMENT_LIBRARY = (
@@ -825,7 +825,7 @@ def _bump_glsl(graph, bump) -> str:
     height at P and at P + filter width x dP (svm_node_set_bump), and so does the shader."""
     strength, distance, width = (repr(float(v)) for v in bump[:3])
     object_space = "true" if len(bump) > 3 and bump[3] else "false"
-    height = fragment_function("float", "material_bump_height", graph)
+    height = height_function("material_bump_height", graph)
     height = height.replace(
         "material_bump_height()", "material_bump_height(vec2 at_uv, vec3 at_object)"
     )

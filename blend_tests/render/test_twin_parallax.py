@@ -141,9 +141,9 @@ def test_parallax_gpu_matches_twin(tmp_path):
         f"p90 {np.percentile(err, 90):.4f}, max {err.max():.3f}"
     )
     assert inside.sum() > 2000 and moved.mean() > 1.0  # the relief really moves the uv
-    # Measured median < 1e-4, p90 0.007, max 0.46 texel (4.7 before the lookups took the
-    # mesh's uv gradients: a blurred mip level along the relief's steps moved their heights),
-    # float32 against float64 either side of a crossing the ray grazes.
+    # Measured: max < 1e-3 texel with the height read at the level of the mesh's footprint
+    # (level 0 here); 0.46 with its trilinear lookups, 4.7 with the displaced uv's own
+    # derivatives (a blurred level along the relief's steps moved their heights).
     assert np.median(err) < 0.01 and np.percentile(err, 90) < 0.05
     assert np.mean(err > 0.5) < 0.03
 
@@ -188,7 +188,8 @@ def test_relief_shadows_gpu_match_twin(tmp_path):
             f"{np.mean(twin[keep] < 0.5):.3f}; |GPU - twin| median {np.median(err):.4f}, "
             f"p90 {np.percentile(err, 90):.4f}, mean {err.mean():.4f}"
         )
-        # Measured: 24 / 25 % of the pixels shadowed, GPU and twin; median 0, mean 0.0012.
+        # Measured: 24 / 25 % of the pixels shadowed, GPU and twin; mean |difference| < 1e-4
+        # (0.0012 while the height's lookups were trilinear).
         assert 0.05 < np.mean(twin[keep] < 0.5) < 0.95  # the relief shadows itself in part
         assert np.median(err) < 0.01 and err.mean() < 0.01
 

@@ -194,6 +194,29 @@ vec4 texture_grad_linear(sampler2D atlas, vec2 uv, vec2 duv_dx, vec2 duv_dy, flo
       atlas, uv, 0.5 * log2(max(rho2, MIP_MIN_FOOTPRINT2)) + lod_bias, extension);
 }
 
+/* (origin, size) in the atlas of the level nearest to the level of detail of gradients
+ * duv_dx, duv_dy (texture_rect_linear reads it): a parallax-mapped height's lookups take it
+ * once a pixel (material_codegen.py height_function). */
+ivec4 texture_level_rect(sampler2D atlas, vec2 duv_dx, vec2 duv_dy, float lod_bias)
+{
+  ivec2 size0 = mip_base_size(atlas);
+  vec2 dx = duv_dx * vec2(size0);
+  vec2 dy = duv_dy * vec2(size0);
+  float rho2 = max(dot(dx, dx), dot(dy, dy));
+  float top = float(mip_level_count(size0) - 1);
+  int k = int(floor(clamp(0.5 * log2(max(rho2, MIP_MIN_FOOTPRINT2)) + lod_bias, 0.0, top) + 0.5));
+  ivec2 origin = ivec2(0);
+  ivec2 size = size0;
+  if (k > 0) {
+    origin.x = size0.x;
+    for (int j = 1; j < k; j++) {
+      origin.y += size0.y >> j;
+    }
+    size = size0 >> k;
+  }
+  return ivec4(origin, size);
+}
+
 vec4 texture_mip_linear(sampler2D atlas, vec2 uv, float lod_bias, int extension)
 {
   return texture_grad_linear(atlas, uv, dFdx(uv), dFdy(uv), lod_bias, extension);

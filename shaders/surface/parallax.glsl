@@ -24,12 +24,14 @@
 
 #ifdef GPU_FRAGMENT_SHADER /* derivatives */
 
-/* The defaults of Material > Settings (parallax_options.py sets them per material). */
+/* The defaults of Material > Settings (parallax_options.py sets them per material). Shadow
+ * steps: 8, not 16, measured on the relief scene with a 256^2 height image: +0.05 points of
+ * error against Cycles for 16 % of the frame (docs/SURFACE_DETAIL.md). */
 #ifndef LUCENT_PARALLAX_MIN_STEPS
 #  define LUCENT_PARALLAX_MIN_STEPS 8
 #  define LUCENT_PARALLAX_MAX_STEPS 32
 #  define LUCENT_PARALLAX_SECANT_STEPS 3
-#  define LUCENT_PARALLAX_SHADOW_STEPS 16
+#  define LUCENT_PARALLAX_SHADOW_STEPS 8
 #endif
 /* Views closer to the tangent plane than this cosine march as if at it (the ray's length in
  * the relief, height / cos, stays bounded). */
@@ -96,6 +98,7 @@ void parallax_frame(vec3 P, vec3 N)
   parallax_footprint = sqrt(0.5 * (a + c));
   parallax_duv_dx = dFdx(v_uv_mesh);
   parallax_duv_dy = dFdy(v_uv_mesh);
+  parallax_height_levels(); /* the height's image levels for this pixel (height_function) */
 #ifdef LUCENT_GRAPH_OBJECT_POSITION
   parallax_dobject_dx = dFdx(v_object_position_mesh);
   parallax_dobject_dy = dFdy(v_object_position_mesh);

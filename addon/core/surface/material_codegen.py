@@ -65,6 +65,9 @@ class _Writer:
         self.globals = []  # constant tables (Color Ramps), declared before the function
         self.count = 0
         self.prefix = prefix
+        # A height read by parallax marches (height_function): its image lookups of the
+        # mesh's uv, (sampler, jacobian) each, read at a level fixed once a pixel.
+        self.height_sites = None
         self._done = {}  # (kind, expression) -> its GLSL: a node feeding two sockets runs once
 
     def scalar(self, expr) -> str:
@@ -200,6 +203,10 @@ class _Writer:
             texel = f"texture_lod_linear({sampler}, {uv}, 0.0, {extension})"
         elif expr.projection in ENVIRONMENT_PROJECTIONS:
             texel = f"texture_lod_linear({sampler}, {uv}, ENVIRONMENT_LOD({sampler}), {extension})"
+        elif jacobian is not None and self.height_sites is not None:
+            site = len(self.height_sites)
+            self.height_sites.append((sampler, jacobian))
+            texel = f"PARALLAX_HEIGHT_LOOKUP({site}, {sampler}, {uv}, {extension})"
         elif jacobian is not None:
             texel = f"texture_uv_mip_linear({sampler}, {uv}, {jacobian}, MIP_LOD_BIAS, {extension})"
         else:
@@ -372,3 +379,32 @@ def fragment_function(glsl_type: str, name: str, expr) -> str:
     read fragment inputs (derivatives, the facing)."""
     write = color_function if glsl_type == "vec3" else scalar_function
     return f"#ifdef GPU_FRAGMENT_SHADER\n{write(name, expr)}#endif\n"
+
+
+def height_function(name: str, expr) -> str:
+    """`float name()` of a height the parallax marches read (surface/parallax.glsl) 30 to 50
+    times a pixel, in the fragment stage. Its image lookups of the mesh's uv read, under
+    LUCENT_PARALLAX, the level of detail of the mesh's footprint nearest to it, found once a
+    pixel by `parallax_height_levels()` (parallax_frame calls it): the level-of-detail
+    arithmetic of a lookup took most of its time on llvmpipe (docs/SURFACE_DETAIL.md).
+    Elsewhere (a bump) they are the trilinear lookups of every graph."""
+    writer = _Writer(name)
+    writer.height_sites = []
+    function = _function(writer, "float", name, writer.scalar(expr))
+    sites = writer.height_sites
+    levels = "".join(
+        f"  parallax_level[{k}] = texture_level_rect({sampler}, ({jacobian}) * parallax_duv_dx, "
+        f"({jacobian}) * parallax_duv_dy, MIP_LOD_BIAS);\n"
+        for k, (sampler, jacobian) in enumerate(sites)
+    )
+    return (
+        "#ifdef GPU_FRAGMENT_SHADER\n#ifdef LUCENT_PARALLAX\n"
+        f"ivec4 parallax_level[{max(len(sites), 1)}]; /* (origin, size) of each lookup's level */\n"
+        f"void parallax_height_levels()\n{{\n{levels}}}\n"
+        "#  define PARALLAX_HEIGHT_LOOKUP(site, atlas, uv, extension) \\\n"
+        "    texture_rect_linear(atlas, uv, parallax_level[site].xy, parallax_level[site].zw, extension)\n"
+        "#else\n"
+        "#  define PARALLAX_HEIGHT_LOOKUP(site, atlas, uv, extension) \\\n"
+        "    texture_mip_linear(atlas, uv, MIP_LOD_BIAS, extension)\n"
+        f"#endif\n{function}#undef PARALLAX_HEIGHT_LOOKUP\n#endif\n"
+    )
