@@ -60,7 +60,7 @@ def test_parallax_occlusion_puts_the_relief_where_cycles_displaces_it(tmp_path):
 def test_surface_mapping_chooses_how_the_displacement_is_drawn(tmp_path):
     """Material > Settings > Surface Mapping on the same scene: None ignores the output (as
     before Lucent read it), Bump and Parallax (thesis 7.1.4, one lookup) lie between, POM is
-    what Auto picks for Displacement Only. Measured 61.5 / 15.4 / 17.5 / 5.7 %."""
+    what Auto picks for Displacement Only. Measured 61.5 / 15.4 / 14.9 / 5.7 %."""
     modes = ("NONE", "BUMP", "PARALLAX", "POM", "AUTO")
     errors = _errors_by_setting(tmp_path, "surface_mapping", modes, aa_samples=4)
     print({k: f"{100 * v:.1f} %" for k, v in errors.items()})
@@ -72,8 +72,8 @@ def test_surface_mapping_chooses_how_the_displacement_is_drawn(tmp_path):
 @pytest.mark.slow
 def test_soft_self_shadows_follow_the_suns_angle(tmp_path):
     """A 10 degree sun: Self-Shadows Soft (the share of its disc above the relief's horizon)
-    against Hard, Cycles' displaced grid the reference. Measured 5.9 % against 7.2 % (none:
-    7.6 %; at 25 degrees 8.8 / 10.2 / 9.3 %)."""
+    against Hard, Cycles' displaced grid the reference. Measured 5.8 % against 7.2 % (none:
+    7.6 %)."""
     errors = _errors_by_setting(
         tmp_path, "parallax_self_shadows", ("HARD", "SOFT"), aa_samples=8, sun_angle=10.0
     )

@@ -188,7 +188,7 @@ def test_relief_shadows_gpu_match_twin(tmp_path):
             f"{np.mean(twin[keep] < 0.5):.3f}; |GPU - twin| median {np.median(err):.4f}, "
             f"p90 {np.percentile(err, 90):.4f}, mean {err.mean():.4f}"
         )
-        # Measured: 24 / 25 % of the pixels shadowed, GPU and twin; mean |difference| < 1e-4
+        # Measured: 23 / 24 % of the pixels shadowed, GPU and twin; mean |difference| < 1e-4
         # (0.0012 while the height's lookups were trilinear).
         assert 0.05 < np.mean(twin[keep] < 0.5) < 0.95  # the relief shadows itself in part
         assert np.median(err) < 0.01 and err.mean() < 0.01
