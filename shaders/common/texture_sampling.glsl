@@ -133,8 +133,8 @@ int mip_level_count(ivec2 size0)
   return findMSB(max(min(size0.x, size0.y), 1)) + 1;
 }
 
-/* Level k's bilinear lookup (within its rectangle of the atlas). */
-vec4 texture_level_linear(sampler2D atlas, vec2 uv, ivec2 size0, int k, int extension)
+/* Level k's rectangle of the atlas: (origin, size). */
+ivec4 mip_level_rect(ivec2 size0, int k)
 {
   ivec2 origin = ivec2(0);
   ivec2 size = size0;
@@ -145,7 +145,14 @@ vec4 texture_level_linear(sampler2D atlas, vec2 uv, ivec2 size0, int k, int exte
     }
     size = size0 >> k;
   }
-  return texture_rect_linear(atlas, uv, origin, size, extension);
+  return ivec4(origin, size);
+}
+
+/* Level k's bilinear lookup (within its rectangle of the atlas). */
+vec4 texture_level_linear(sampler2D atlas, vec2 uv, ivec2 size0, int k, int extension)
+{
+  ivec4 rect = mip_level_rect(size0, k);
+  return texture_rect_linear(atlas, uv, rect.xy, rect.zw, extension);
 }
 
 /* Trilinear at a given level of detail (lod <= 0: level 0 alone, as without mipmaps). */
@@ -205,16 +212,7 @@ ivec4 texture_level_rect(sampler2D atlas, vec2 duv_dx, vec2 duv_dy, float lod_bi
   float rho2 = max(dot(dx, dx), dot(dy, dy));
   float top = float(mip_level_count(size0) - 1);
   int k = int(floor(clamp(0.5 * log2(max(rho2, MIP_MIN_FOOTPRINT2)) + lod_bias, 0.0, top) + 0.5));
-  ivec2 origin = ivec2(0);
-  ivec2 size = size0;
-  if (k > 0) {
-    origin.x = size0.x;
-    for (int j = 1; j < k; j++) {
-      origin.y += size0.y >> j;
-    }
-    size = size0 >> k;
-  }
-  return ivec4(origin, size);
+  return mip_level_rect(size0, k);
 }
 
 vec4 texture_mip_linear(sampler2D atlas, vec2 uv, float lod_bias, int extension)
