@@ -9,7 +9,7 @@ from .core.motion_blur import MotionStep, frame_and_subframe, motion_steps
 from .core.renderer import Renderer
 from .snapshot import SnapshotBuilder
 from .snapshot.builder import render_settings
-from .snapshot.camera import border_rect, camera_from_object, camera_lens, render_size
+from .snapshot.camera import border_rect, camera_from_object, render_size
 from .stats_log import append_stats, stats_path
 
 # Shaders and buffers live in Blender's render GPU context, which persists between renders,
@@ -46,6 +46,7 @@ def render_frame(engine, depsgraph):
     snapshot_ms = readback_ms = 0.0
     reported = set()
     depth_step = min(range(len(steps)), key=lambda i: abs(steps[i].offset))  # nearest the frame
+    total_samples = sum(s.samples for s in steps)
     engine.update_stats("", "Lucent | rendering")
     try:
         for k, step in enumerate(steps):
@@ -72,7 +73,7 @@ def render_frame(engine, depsgraph):
                     settings,
                     aa_samples=step.samples,
                     sample_base=sum(s.samples for s in steps[:k]),
-                    sample_total=sum(s.samples for s in steps),
+                    sample_total=total_samples,
                 ),
                 progress=lambda f, k=k: engine.update_progress((k + f) / len(steps)),
                 should_stop=engine.test_break,
@@ -117,7 +118,7 @@ def render_frame(engine, depsgraph):
     stats["total_ms"] = 1000.0 * (time.perf_counter() - start)
     stats["frame"] = frame
     stats["motion_steps"] = len(steps)  # 1: no motion blur
-    stats["depth_of_field"] = scene.camera is not None and camera_lens(scene.camera) is not None
+    stats["depth_of_field"] = camera.lens is not None
     stats["plan"] = output.graph.describe()
     engine.update_stats("", f"Lucent | {stats['plan']} | {stats['total_ms']:.0f} ms")
     append_stats(stats)

@@ -87,9 +87,8 @@ def concentric_disc(rand) -> np.ndarray:
     x, y = a[:, 0], a[:, 1]
     first = np.abs(x) > np.abs(y)
     r = np.where(first, x, y)
-    safe = np.where(r == 0.0, 1.0, r)
-    phi = np.where(first, (math.pi / 4) * y / np.where(x == 0, 1, x), 0.0)
-    phi = np.where(first, phi, (math.pi / 2) - (math.pi / 4) * x / safe)
+    safe_x, safe_y = np.where(x == 0.0, 1.0, x), np.where(y == 0.0, 1.0, y)
+    phi = np.where(first, (math.pi / 4) * y / safe_x, (math.pi / 2) - (math.pi / 4) * x / safe_y)
     return np.stack([r * np.cos(phi), r * np.sin(phi)], axis=1)
 
 

@@ -36,7 +36,12 @@ from .material_ir import (
     uses_object_position,
     uses_vertex_color,
 )
-from .surface.material_codegen import fragment_function, height_function, texture_sampler
+from .surface.material_codegen import (
+    fragment_function,
+    height_function,
+    takes_implicit_derivatives,
+    texture_sampler,
+)
 
 # The shaders/ files the per-pixel surface shader builds on (the probe tests compile these).
 SURFACE_FRAGMENT_LIBRARY = (
@@ -322,7 +327,7 @@ class SurfaceVariant:
         takes implicit derivatives (those need the quad's fragments in step). Lookups of the
         mesh's uv, or an affine map of it, take explicit ones; Closest and Cubic take none."""
         return self.parallax_mapped and not any(
-            _implicit_derivatives(i) for i in images(self.bump_graph)
+            takes_implicit_derivatives(i) for i in images(self.bump_graph)
         )
 
     @property
@@ -853,12 +858,3 @@ def _eavg_function() -> str:
         f"  int j = min(i + 1, {len(GGX_EAVG) - 1});\n"
         "  return lut_mix(LUCENT_GGX_EAVG[i], LUCENT_GGX_EAVG[j], x - float(i));\n}\n"
     )
-
-
-def _implicit_derivatives(image) -> bool:
-    """Whether an ImageSample's lookup takes its uv's own derivatives (material_codegen.py
-    _texel: trilinear of a vector's x, y or of the Box projection; the mesh's uv, or an affine
-    map of it, takes explicit ones, texture_uv_mip_linear)."""
-    if image.interpolation in ("Closest", "Cubic") or image.projection != "FLAT":
-        return image.projection == "BOX" and image.interpolation not in ("Closest", "Cubic")
-    return image.vector is not None

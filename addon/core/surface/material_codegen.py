@@ -51,6 +51,16 @@ TEX_COORDS = {
 }
 
 
+def takes_implicit_derivatives(image) -> bool:
+    """Whether an ImageSample's lookup takes its uv's own derivatives (_sample and _texel
+    below: trilinear of a vector's x, y or of the Box projection; the mesh's uv, or an affine
+    map of it, takes explicit ones, texture_uv_mip_linear; Closest, Cubic, Sphere, Tube and
+    the environment projections none). Parallax marches may stop early only without them."""
+    if image.interpolation in ("Closest", "Cubic") or image.projection != "FLAT":
+        return image.projection == "BOX" and image.interpolation not in ("Closest", "Cubic")
+    return image.vector is not None
+
+
 def texture_sampler(slot: int) -> str:
     return f"material_texture_{slot}"
 

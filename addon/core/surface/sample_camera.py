@@ -51,8 +51,6 @@ def sample_frame(ctx, node, projection_transform=None, *, through_lens=True):
     graph = ctx.graph
     sample, samples = frame_sample(ctx, node)
     camera = sample_camera(ctx.camera, sample, samples) if through_lens else ctx.camera
-    if not through_lens:
-        camera = replace(camera, lens=None)
     projection = jitter_projection(camera.projection_matrix, node.offset, graph.width, graph.height)
     if projection_transform is not None:
         projection = projection_transform(projection)
