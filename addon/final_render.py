@@ -6,6 +6,7 @@ from dataclasses import replace
 import numpy as np
 
 from .core.motion_blur import MotionStep, frame_and_subframe, motion_steps
+from .core.post.post_options import post_enabled
 from .core.renderer import Renderer
 from .snapshot import SnapshotBuilder
 from .snapshot.builder import render_settings
@@ -47,6 +48,13 @@ def render_frame(engine, depsgraph):
     reported = set()
     depth_step = min(range(len(steps)), key=lambda i: abs(steps[i].offset))  # nearest the frame
     total_samples = sum(s.samples for s in steps)
+    # A frame drawn in steps post-processes their sum once (bloom of the blurred frame).
+    post_after_steps = len(steps) > 1 and post_enabled(settings)
+    step_settings = (
+        replace(settings, bloom=None, auto_exposure=None, color_grade="NONE")
+        if post_after_steps
+        else settings
+    )
     engine.update_stats("", "Lucent | rendering")
     try:
         for k, step in enumerate(steps):
@@ -70,7 +78,7 @@ def render_frame(engine, depsgraph):
                 snapshot,
                 camera,
                 replace(
-                    settings,
+                    step_settings,
                     aa_samples=step.samples,
                     sample_base=sum(s.samples for s in steps[:k]),
                     sample_total=total_samples,
@@ -93,6 +101,12 @@ def render_frame(engine, depsgraph):
             engine.frame_set(frame, 0.0)  # the user's scene as it was
     for warning in output.plan.warnings:
         engine.report({"WARNING"}, f"Lucent: {warning}")
+    if post_after_steps:
+        color, post_timings, exposure_ev = final_renderer().post_process(
+            color.astype(np.float32), settings, sync=stats_path() is not None
+        )
+        merged["passes"] += post_timings
+        merged["exposure_ev"] = exposure_ev
     color = color.astype(np.float32)
 
     t = time.perf_counter()

@@ -11,6 +11,7 @@ from bpy.props import (
 )
 
 from .core import models
+from .post_properties import post_settings
 from .property_updates import configured, look_chosen
 from .snapshot.world_look import STUDIO_HDRIS
 
@@ -114,7 +115,7 @@ class LucentSceneSettings(bpy.types.PropertyGroup):
         name="Steps",
         description="At most how many times within the shutter the scene is evaluated and "
         "drawn, the Render Samples shared among them (core/motion_blur.py; "
-        "docs/POST_PROCESSING.md)",
+        "docs/POST.md)",
         default=16,
         min=1,
         soft_max=64,
@@ -377,6 +378,8 @@ class LucentObjectSettings(bpy.types.PropertyGroup):
         default=False,
     )
 
+
+LucentSceneSettings.__annotations__.update(post_settings())
 
 CLASSES = (LucentSceneSettings, LucentMaterialSettings, LucentObjectSettings)
 

@@ -32,7 +32,7 @@ def build(engine, size=SIZE, shutter=0.5, position="CENTER", use_motion_blur=Tru
     for frame, x in ((1, -SPEED), (3, SPEED)):
         sphere.location = (x, 0.0, 0.0)
         sphere.keyframe_insert("location", frame=frame)
-    for fcurve in _fcurves(sphere):
+    for fcurve in fcurves_of(sphere):
         for key in fcurve.keyframe_points:
             key.interpolation = "LINEAR"
     still = diffuse_material("Still", (0.3, 0.5, 0.8))
@@ -48,7 +48,7 @@ def build(engine, size=SIZE, shutter=0.5, position="CENTER", use_motion_blur=Tru
     return scene
 
 
-def _fcurves(obj):
+def fcurves_of(obj):
     """The object's location F-curves (Blender 5.0 keeps them in the action's layers)."""
     action = obj.animation_data.action
     curves = getattr(action, "fcurves", None)

@@ -1,4 +1,4 @@
-"""The camera's effects against Cycles (docs/POST_PROCESSING.md): depth of field
+"""The camera's effects against Cycles (docs/POST.md): depth of field
 (devkit/dof_scene.py: f/1.4, spheres before and behind the focus) or motion blur
 (devkit/motion_scene.py: a sphere crossing the frame within the shutter), rendered by Cycles
 (direct light, the reference), Lucent at several render-sample counts and EEVEE; mean

@@ -21,6 +21,7 @@ from .culling import visible_mask
 from .graph.frame_graph import FrameGraph
 from .light_discs import needs_light_discs
 from .limits import MAX_SHADOW_LAYERS
+from .post.post_plan import plan_post
 from .shadows.map_plan import (
     SHADOW_ATLAS,
     ShadowLayout,
@@ -167,7 +168,7 @@ def plan_frame_data(snapshot, camera, settings, levels=None) -> FramePlan:
 # (SAMPLE_RULES also get the sample index; a mask rule returns the masks it writes).
 FRAME_RULES = (plan_world_light, plan_shadow_maps, plan_camera_depth)
 MASK_RULES = (plan_volume_masks, plan_planar_masks, plan_world_occlusion)
-POST_RULES = ()
+POST_RULES = (plan_post,)
 
 
 def plan_frame(snapshot, camera, settings, levels=None) -> FrameGraph:

@@ -13,11 +13,17 @@ from .gpu.fullscreen import fullscreen_batch
 from .gpu.meshes import GpuMeshCache
 from .gpu.readback import read_texture
 from .gpu.shader_cache import ShaderCache
-from .gpu.textures import GpuTextureCache, make_ggx_tables, make_metal_albedo_table
+from .gpu.textures import (
+    GpuTextureCache,
+    float_texture,
+    make_ggx_tables,
+    make_metal_albedo_table,
+)
 from .graph.executor import FrameContext, execute
 from .graph.gpu_passes import load_passes
 from .graph.targets import TargetPool
 from .plan import plan_frame, texture_levels
+from .post.post_plan import POST_INPUT, plan_post_graph
 from .world.world_bake import WorldBake
 
 
@@ -132,6 +138,18 @@ class Renderer:
             # The world's bake before planning (0 when it was kept) and the suns it gave.
             "world_bake_ms": round(bake_ms, 3) if self.world_bake.count > bakes_before else 0.0,
             "world_suns": self.world_bake.lights_made,
+            "exposure_ev": ctx.exposure_ev,  # None: no auto exposure
             "total_ms": 1000.0 * (time.perf_counter() - start),
         }
         return FrameOutput(graph=graph, context=ctx, stats=stats, cancelled=cancelled)
+
+    def post_process(self, color, settings, *, sync=False):
+        """The post passes over a colour drawn in parts ((height, width, 4), rows bottom-up:
+        the sum of a frame's motion steps); returns (colour, [{"name", "ms"}], exposure_ev)."""
+        height, width = color.shape[:2]
+        graph = plan_post_graph(width, height, settings)
+        self.targets.prepare(graph)
+        ctx = FrameContext(self, graph, None, None, settings)
+        ctx.provide(POST_INPUT, float_texture(color))
+        _cancelled, timings = execute(graph, ctx, self.pass_for, sync=sync)
+        return read_texture(ctx.texture(graph.color_output), 4), timings, ctx.exposure_ev

@@ -263,6 +263,10 @@ class RenderSettings:
     world_occlusion: bool = False  # occlusion of the world's light
     world_occlusion_method: str = "SKY_MAPS"  # SKY_MAPS (world/sky_plan.py) | SCREEN (GTAO)
     world_suns: int = 4  # the world's brightest regions taken out as suns (world_sun.py)
+    # Post-processing (core/post/): None or "NONE" where off, so a frame plans no pass for it.
+    bloom: object = None  # post_options.BloomOptions
+    auto_exposure: object = None  # post_options.ExposureOptions
+    color_grade: str = "NONE"  # NONE | GREYSCALE | SEPIA
 
 
 @dataclass

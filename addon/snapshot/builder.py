@@ -4,6 +4,7 @@ import math
 
 import numpy as np
 
+from ..core.post.post_options import read_bloom, read_exposure
 from ..core.scene_data import InstanceData, RenderSettings, SceneSnapshot
 from .lights import extract_light
 from .materials import extract_material
@@ -34,6 +35,9 @@ def render_settings(scene, view_layer, *, viewport=False) -> RenderSettings:
         world_suns=int(props.world_suns),
         light_size_samples=int(props.light_size_samples),
         world_lobe_samples=int(props.world_lobe_samples),
+        bloom=read_bloom(props),
+        auto_exposure=read_exposure(props),
+        color_grade=props.color_grade,
     )
 
 

@@ -87,3 +87,17 @@ def test_the_viewport_has_the_cameras_depth_of_field_through_it(
     assert np.abs(f12 - pinhole).max() > 0.05  # the blur shows
     expected = f12 if perspective == "CAMERA" else pinhole
     np.testing.assert_allclose(viewport, expected, rtol=1e-5, atol=1e-6)
+
+
+def test_the_viewport_draws_the_post_effects_as_f12(tmp_path, viewport_engine):
+    """Bloom, auto exposure and a grade: the viewport's frame is F12's (issue 11, point 6)."""
+    from devkit.post_scene import build
+
+    scene = build()
+    scene.lucent.aa_samples = scene.lucent.viewport_aa_samples = 2
+    scene.lucent.bloom = scene.lucent.auto_exposure = True
+    scene.lucent.color_grade = "SEPIA"
+    f12 = render_passes(scene, tmp_path, "f12")["Combined"]
+    scene.render.engine = viewport_engine
+    viewport = render_passes(scene, tmp_path, "viewport")["Combined"]
+    np.testing.assert_allclose(viewport, f12, rtol=1e-5, atol=1e-6)

@@ -21,9 +21,11 @@ GPU_MODULES = {
     "world/background.py",
     "world/world_bake.py",  # the renderer's bake before planning (its suns are lights)
     "world/world_shader.py",
+    "post/post_shaders.py",
 }
 BLENDER = {"bpy", "gpu", "gpu_extras", "bmesh", "mathutils"}
-# Shader libraries that compute light, each with a float64 twin (addon/reference/X.py).
+# Shader libraries that compute light, and the post effects' stages (X_*.glsl), each with a
+# float64 twin (addon/reference/X.py).
 TWINNED = (
     "guards",
     "lights",
@@ -40,6 +42,8 @@ TWINNED = (
     "occlusion",
     "environment_bump",
     "parallax",
+    "bloom",  # shaders/post/bloom_*.glsl: an effect's stages share its twin
+    "exposure",
 )
 # Twins' support modules, which have no shader of their own.
 TWIN_SUPPORT = {"principled_tables"}
@@ -129,7 +133,7 @@ def test_one_naming_rule_from_shader_to_twin_to_test():
     }
     assert twins == set(TWINNED)
     for name in TWINNED:
-        assert name in shaders, name
+        assert name in shaders or any(s.startswith(f"{name}_") for s in shaders), name
         assert (ROOT / "blend_tests" / "render" / f"test_twin_{name}.py").is_file(), name
 
 

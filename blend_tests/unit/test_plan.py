@@ -183,7 +183,7 @@ def test_a_post_rule_adds_a_pass_with_one_function(monkeypatch):
     monkeypatch.setattr(plan, "POST_RULES", (plan_bloom,))
     graph = plan.plan_frame(syn.demo_snapshot(), syn.camera(), syn.settings(aa_samples=2))
     assert names(graph)[-2:] == ["accumulate[0]", "bloom"] and graph.color_output == "bloomed"
-    assert FRAME_RULES and MASK_RULES and POST_RULES == ()
+    assert FRAME_RULES and MASK_RULES and [r.__name__ for r in POST_RULES] == ["plan_post"]
 
 
 def test_diagram_draws_every_edge():

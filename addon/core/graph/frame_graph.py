@@ -20,6 +20,7 @@ class GraphError(ValueError):
 class TargetSpec:
     format: str  # a GPUTexture format: RGBA32F, R32F, DEPTH_COMPONENT32F
     persistent: bool = False  # kept by the pass that writes it between frames, not the pool
+    size: tuple | None = None  # (width, height); None: the frame's (post-processing's smaller)
 
     @property
     def is_depth(self) -> bool:

@@ -22,23 +22,29 @@ class TargetPool:
                 f"of {limit} px; lower the resolution or its percentage"
             )
         self._graph = graph
-        size = (graph.width, graph.height)
-        wanted = {name: spec.format for name, spec in graph.targets.items() if not spec.persistent}
+        wanted = {
+            name: (self._size(spec), spec.format)
+            for name, spec in graph.targets.items()
+            if not spec.persistent
+        }
         stale = [
             name
             for name, (old_size, fmt, _tex) in self._textures.items()
-            if wanted.get(name) != fmt or old_size != size
+            if wanted.get(name) != (old_size, fmt)
         ]
         for name in stale:
             del self._textures[name]
         if stale:
             self._framebuffers.clear()
 
+    def _size(self, spec) -> tuple:
+        return spec.size if spec.size is not None else (self._graph.width, self._graph.height)
+
     def texture(self, name):
         made = self._textures.get(name)
         if made is None:
-            graph = self._graph
-            size, fmt = (graph.width, graph.height), graph.targets[name].format
+            spec = self._graph.targets[name]
+            size, fmt = self._size(spec), spec.format
             try:
                 texture = gpu.types.GPUTexture(size, format=fmt)
             except Exception as exc:  # Blender raises a plain Exception when allocation fails

@@ -1,0 +1,1 @@
+"""Post-processing: the passes after the frame's samples (bloom, exposure, grading)."""

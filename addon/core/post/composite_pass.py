@@ -1,0 +1,63 @@
+"""The frame's last pass (post_plan.py CompositeNode; shaders/post/composite_frag.glsl): the
+bloom added, the metered exposure applied, the colour graded."""
+
+from ..graph.gpu_passes import GpuPass
+from .post_plan import BLOOM_HIGHLIGHTS
+from .post_shaders import draw_post, post_info
+
+
+def composite_defines(node) -> list:
+    defines = []
+    bloom = node.bloom
+    if bloom is not None:
+        defines.append((f"LUCENT_BLOOM_{bloom.method}", "1"))
+        if bloom.method == "DUAL" and bloom.scatter:
+            defines.append(("LUCENT_BLOOM_SCATTER", "1"))
+    if node.grade != "NONE":
+        defines.append((f"LUCENT_GRADE_{node.grade}", "1"))
+    return defines
+
+
+class CompositePass(GpuPass):
+    kind = "post_composite"
+
+    def execute(self, node, ctx):
+        bloom = node.bloom
+        scatter = bloom is not None and bloom.method == "DUAL" and bloom.scatter
+        samplers = ["frame_color"]
+        if bloom is not None:
+            samplers.append("bloom_image")
+        if scatter:
+            samplers.append("bloom_highlights")
+        defines = composite_defines(node)
+
+        def bind(shader):
+            scale = 2.0**ctx.exposure_ev if node.metered else 1.0
+            if bloom is None:
+                shader.uniform_float("post_params", (scale, 0.0, 0.0, 1.0))
+            else:
+                tint = tuple(bloom.strength * c for c in bloom.tint)
+                shader.uniform_float("bloom_tint", (*tint, 0.0))
+                levels = 1.0 / max(node.bloom_levels, 1)
+                params = (scale, bloom.strength, bloom.threshold, levels)
+                shader.uniform_float("post_params", params)
+                shader.uniform_sampler("bloom_image", ctx.texture(node.bloom_image))
+                if bloom.method == "DUAL":
+                    shader.uniform_int("frame_offset", node.bloom_offset)
+            shader.uniform_sampler("frame_color", ctx.texture(node.reads[0]))
+            if scatter:
+                shader.uniform_sampler("bloom_highlights", ctx.texture(BLOOM_HIGHLIGHTS))
+
+        return draw_post(
+            self,
+            ctx,
+            node,
+            ("post_composite", tuple(defines)),
+            lambda: post_info(
+                "composite_frag.glsl",
+                samplers,
+                defines=defines,
+                push=[("VEC4", "bloom_tint"), ("VEC4", "post_params"), ("IVEC2", "frame_offset")],
+            ),
+            bind,
+        )

@@ -1,0 +1,89 @@
+"""What the post-processing passes read (pure Python): the settings as the frame's planning
+sees them, only those of the effects that are on (docs/POST.md)."""
+
+from dataclasses import dataclass
+
+BLOOM_METHODS = ("DUAL", "THESIS")
+GRADES = ("NONE", "GREYSCALE", "SEPIA")
+
+
+@dataclass(frozen=True)
+class BloomOptions:
+    """DUAL: the 13-tap chain (reference/bloom.py dual_bloom); THESIS: the 1/16 box and 7 x 7
+    Gaussian of thesis 7.3.3. Threshold and Strength both read; Knee, Clamp, Size and Scatter
+    the dual chain only; kernel_2d the thesis chain only."""
+
+    method: str = "DUAL"
+    threshold: float = 1.0  # brightness max(r, g, b) above which light blooms (B2: THESIS)
+    strength: float = 0.1  # share of the highlights spread (S2: THESIS)
+    tint: tuple = (1.0, 1.0, 1.0)
+    knee: float = 0.5  # the soft threshold's half-width, in thresholds
+    maximum: float = 0.0  # brightness clamp of the highlights (0: none)
+    size: float = 0.5  # the chain's reach, as a share of the frame's smaller side
+    scatter: bool = True  # take the spread light out where it was (the frame's light kept)
+    kernel_2d: bool = False  # the 49-tap pass instead of two 7-tap ones (the same image)
+
+
+@dataclass(frozen=True)
+class ExposureOptions:
+    """Auto exposure from the frame's own log luminance (reference/exposure.py): the mean of
+    log2 luminance between two percentiles is brought to middle grey, plus compensation,
+    within [min_ev, max_ev]."""
+
+    low_percent: float = 10.0
+    high_percent: float = 90.0
+    compensation: float = 0.0  # EV added to the metered exposure
+    min_ev: float = -10.0
+    max_ev: float = 10.0
+
+
+def post_enabled(settings) -> bool:
+    return (
+        settings.bloom is not None
+        or settings.auto_exposure is not None
+        or settings.color_grade != "NONE"
+    )
+
+
+# Each option's scene.lucent property and how its value becomes the option's, and which
+# options each method reads: the one rule both read_bloom and the panel (ui_post.py) follow.
+BLOOM_PROPERTIES = {
+    "threshold": ("bloom_threshold", float),
+    "knee": ("bloom_knee", float),
+    "maximum": ("bloom_clamp", float),
+    "strength": ("bloom_strength", float),
+    "size": ("bloom_size", float),
+    "tint": ("bloom_tint", lambda v: tuple(float(c) for c in v)),
+    "scatter": ("bloom_blend", lambda v: v == "SCATTER"),
+    "kernel_2d": ("bloom_kernel", lambda v: v == "FULL_2D"),
+}
+BLOOM_METHOD_OPTIONS = {
+    "DUAL": ("threshold", "knee", "maximum", "strength", "size", "tint", "scatter"),
+    "THESIS": ("threshold", "strength", "tint", "kernel_2d"),
+}
+
+
+def bloom_properties(method: str) -> list:
+    """The scene.lucent properties `method` reads, in panel order."""
+    return [BLOOM_PROPERTIES[option][0] for option in BLOOM_METHOD_OPTIONS[method]]
+
+
+def read_bloom(props):
+    """BloomOptions from scene.lucent (only what its method reads), or None when off."""
+    if not props.bloom:
+        return None
+    method = props.bloom_method
+    values = {}
+    for option in BLOOM_METHOD_OPTIONS[method]:
+        name, convert = BLOOM_PROPERTIES[option]
+        values[option] = convert(getattr(props, name))
+    return BloomOptions(method=method, **values)
+
+
+def read_exposure(props):
+    """ExposureOptions from scene.lucent, or None when auto exposure is off."""
+    if not props.auto_exposure:
+        return None
+    low, high = sorted((float(props.exposure_low_percent), float(props.exposure_high_percent)))
+    low_ev, high_ev = sorted((float(props.exposure_min_ev), float(props.exposure_max_ev)))
+    return ExposureOptions(low, high, float(props.exposure_compensation), low_ev, high_ev)

@@ -1,0 +1,155 @@
+"""scene.lucent's post-processing settings (read by core/post/post_options.py; drawn by
+ui_post.py). Defaults: Blender's Glare node "Bloom" (threshold 1, size 0.5) where it has the
+setting; legacy EEVEE's knee 0.5; Unreal's metering percentiles 10 / 90 (docs/POST.md)."""
+
+from bpy.props import BoolProperty, EnumProperty, FloatProperty, FloatVectorProperty
+
+
+def post_settings() -> dict:
+    return {
+        "bloom": BoolProperty(
+            name="Bloom",
+            description="Spread the light above a threshold around it (docs/POST.md)",
+            default=False,
+        ),
+        "bloom_method": EnumProperty(
+            name="Method",
+            items=(
+                (
+                    "DUAL",
+                    "Dual Filter",
+                    "A 13-tap downsample chain with Karis' average against fireflies and tent "
+                    "upsamples (Jimenez 2014, as the compositor's Glare Bloom): its light does "
+                    "not depend on the Size",
+                ),
+                (
+                    "THESIS",
+                    "Thesis",
+                    "The thesis's chain (7.3.3): 1/16 of the area, a 7 x 7 Gaussian, the "
+                    "blurred image above the threshold added",
+                ),
+            ),
+            default="DUAL",
+        ),
+        "bloom_threshold": FloatProperty(
+            name="Threshold",
+            description="Brightness (the largest of red, green, blue) above which light blooms",
+            default=1.0,
+            min=0.0,
+            soft_max=10.0,
+        ),
+        "bloom_knee": FloatProperty(
+            name="Knee",
+            description="Softness of the threshold: the bloom fades in over this share of it "
+            "on either side",
+            default=0.5,
+            min=0.0,
+            max=1.0,
+            subtype="FACTOR",
+        ),
+        "bloom_clamp": FloatProperty(
+            name="Clamp",
+            description="Highest brightness a pixel adds to the bloom (0: no clamp)",
+            default=0.0,
+            min=0.0,
+            soft_max=100.0,
+        ),
+        "bloom_strength": FloatProperty(
+            name="Strength",
+            description="Share of the light above the threshold that blooms",
+            default=0.1,
+            min=0.0,
+            soft_max=1.0,
+            max=10.0,
+        ),
+        "bloom_size": FloatProperty(
+            name="Size",
+            description="How far the bloom reaches, as a share of the frame's smaller side "
+            "(the chain's levels: log2 of it in pixels)",
+            default=0.5,
+            min=0.0,
+            max=1.0,
+            subtype="FACTOR",
+        ),
+        "bloom_tint": FloatVectorProperty(
+            name="Tint",
+            size=3,
+            default=(1.0, 1.0, 1.0),
+            min=0.0,
+            subtype="COLOR",
+        ),
+        "bloom_blend": EnumProperty(
+            name="Blend",
+            items=(
+                (
+                    "SCATTER",
+                    "Scatter",
+                    "The blooming light is taken from where it was and spread: the frame's "
+                    "light is kept",
+                ),
+                ("ADD", "Add", "The bloom is added on top, as the compositor's Glare node"),
+            ),
+            default="SCATTER",
+        ),
+        "bloom_kernel": EnumProperty(
+            name="Kernel",
+            items=(
+                ("SEPARABLE", "Separable", "Two 7-tap passes (the thesis's way; the same image)"),
+                ("FULL_2D", "7 x 7", "One 49-tap pass"),
+            ),
+            default="SEPARABLE",
+        ),
+        "auto_exposure": BoolProperty(
+            name="Auto Exposure",
+            description="Expose each frame from its own luminance, before the view transform "
+            "(a still frame and each frame of an animation on its own: farm-safe)",
+            default=False,
+        ),
+        "exposure_low_percent": FloatProperty(
+            name="Low Percent",
+            description="The darkest pixels left out of the metering",
+            default=10.0,
+            min=0.0,
+            max=100.0,
+            subtype="PERCENTAGE",
+        ),
+        "exposure_high_percent": FloatProperty(
+            name="High Percent",
+            description="Pixels up to this brightness percentile are metered",
+            default=90.0,
+            min=0.0,
+            max=100.0,
+            subtype="PERCENTAGE",
+        ),
+        "exposure_compensation": FloatProperty(
+            name="Compensation",
+            description="Stops added to the metered exposure",
+            default=0.0,
+            soft_min=-5.0,
+            soft_max=5.0,
+        ),
+        "exposure_min_ev": FloatProperty(
+            name="Min",
+            description="The lowest exposure the meter may choose, in stops",
+            default=-10.0,
+            soft_min=-20.0,
+            soft_max=20.0,
+        ),
+        "exposure_max_ev": FloatProperty(
+            name="Max",
+            description="The highest exposure the meter may choose, in stops",
+            default=10.0,
+            soft_min=-20.0,
+            soft_max=20.0,
+        ),
+        "color_grade": EnumProperty(
+            name="Color Grade",
+            description="A tone applied to the exposed frame before the view transform",
+            items=(
+                ("NONE", "None", ""),
+                ("GREYSCALE", "Greyscale", "Luminance only (Rec. 709 weights)"),
+                ("SEPIA", "Sepia", "The classic sepia tone"),
+            ),
+            default="NONE",
+        ),
+    }

@@ -1,0 +1,32 @@
+/* The frame's last pass (twins: reference/bloom.py composite_*, reference/exposure.py): the
+ * bloom added, the exposure applied, the colour graded; scene-linear still (Blender's view
+ * transform follows). bloom_tint = strength * tint; post_params = (exposure scale, scatter
+ * strength, thesis threshold, 1 / the dual chain's length); frame_offset: the frame's place on
+ * the dual chain's canvas. */
+/* The classic sepia tone (as photo editors' "sepia" filter), rows r', g', b' of the matrix; twin:
+ * reference/exposure.py SEPIA. GLSL's mat3 takes columns. */
+const mat3 LUCENT_SEPIA = transpose(mat3(0.393, 0.769, 0.189, 0.349, 0.686, 0.168, 0.272, 0.534, 0.131));
+
+void main()
+{
+  ivec2 texel = ivec2(gl_FragCoord.xy);
+  vec4 color = texelFetch(frame_color, texel, 0);
+#if defined(LUCENT_BLOOM_DUAL)
+  vec3 bloom = upsample_tent(bloom_image, gl_FragCoord.xy + vec2(frame_offset), 2.0).rgb *
+               post_params.w;
+  color.rgb += bloom_tint.rgb * bloom;
+#  ifdef LUCENT_BLOOM_SCATTER
+  color.rgb -= post_params.y * texelFetch(bloom_highlights, texel + frame_offset, 0).rgb;
+#  endif
+#elif defined(LUCENT_BLOOM_THESIS)
+  vec3 glow = bilinear_clamped(bloom_image, gl_FragCoord.xy / 4.0).rgb;
+  color.rgb += bloom_tint.rgb * max(glow - post_params.z, 0.0);
+#endif
+  color.rgb *= post_params.x;
+#if defined(LUCENT_GRADE_GREYSCALE)
+  color.rgb = vec3(dot(color.rgb, LUCENT_LUMINANCE));
+#elif defined(LUCENT_GRADE_SEPIA)
+  color.rgb = LUCENT_SEPIA * color.rgb;
+#endif
+  out_color = color;
+}
