@@ -40,6 +40,8 @@ def render_frame(engine, depsgraph):
     rect = border_rect(scene.render, width, height)
     settings = render_settings(scene, view_layer)
     steps, warnings = frame_motion_steps(scene, settings.aa_samples)
+    if len(steps) > 1 and settings.outline is not None:
+        warnings.append("outlines are not drawn with motion blur (they need one instant)")
     for warning in warnings:
         engine.report({"WARNING"}, f"Lucent: {warning}")
     frame = scene.frame_current
@@ -51,7 +53,7 @@ def render_frame(engine, depsgraph):
     # A frame drawn in steps post-processes their sum once (bloom of the blurred frame).
     post_after_steps = len(steps) > 1 and post_enabled(settings)
     step_settings = (
-        replace(settings, bloom=None, auto_exposure=None, color_grade="NONE")
+        replace(settings, bloom=None, auto_exposure=None, color_grade="NONE", outline=None)
         if post_after_steps
         else settings
     )

@@ -2,7 +2,13 @@
 ui_post.py). Defaults: Blender's Glare node "Bloom" (threshold 1, size 0.5) where it has the
 setting; legacy EEVEE's knee 0.5; Unreal's metering percentiles 10 / 90 (docs/POST.md)."""
 
-from bpy.props import BoolProperty, EnumProperty, FloatProperty, FloatVectorProperty
+from bpy.props import (
+    BoolProperty,
+    EnumProperty,
+    FloatProperty,
+    FloatVectorProperty,
+    IntProperty,
+)
 
 
 def post_settings() -> dict:
@@ -141,6 +147,105 @@ def post_settings() -> dict:
             default=10.0,
             soft_min=-20.0,
             soft_max=20.0,
+        ),
+        "outline": BoolProperty(
+            name="Outlines",
+            description="Lines where the geometry changes: between objects, at silhouettes "
+            "and folds, at creases (docs/POST.md)",
+            default=False,
+        ),
+        "outline_width": FloatProperty(
+            name="Width",
+            description="Line width in pixels",
+            default=1.5,
+            min=0.5,
+            soft_max=8.0,
+            max=16.0,
+            subtype="PIXEL",
+        ),
+        "outline_color": FloatVectorProperty(
+            name="Color", size=3, default=(0.0, 0.0, 0.0), min=0.0, subtype="COLOR"
+        ),
+        "outline_objects": BoolProperty(
+            name="Objects", description="Lines between objects and the background", default=True
+        ),
+        "outline_depth": BoolProperty(
+            name="Depth",
+            description="Lines where a surface's depth jumps off its tangent plane "
+            "(silhouettes, folds)",
+            default=True,
+        ),
+        "outline_depth_threshold": FloatProperty(
+            name="Depth Threshold",
+            description="The jump, as a share of the depth, that makes a line",
+            default=0.02,
+            min=0.0001,
+            soft_max=0.2,
+        ),
+        "outline_creases": BoolProperty(
+            name="Creases", description="Lines where the normal turns sharply", default=True
+        ),
+        "outline_crease_angle": FloatProperty(
+            name="Crease Angle",
+            description="Normals further apart than this make a line",
+            default=0.7853981633974483,
+            min=0.0,
+            max=3.141592653589793,
+            subtype="ANGLE",
+        ),
+        "dof_method": EnumProperty(
+            name="Method",
+            description="How the camera's depth of field is drawn",
+            items=(
+                (
+                    "ACCUMULATE",
+                    "Accumulate",
+                    "Each render sample through another point of the lens: exact as the samples "
+                    "grow (a sample each)",
+                ),
+                (
+                    "GATHER",
+                    "Gather",
+                    "One frame through the lens's centre, blurred by each pixel's circle of "
+                    "confusion in a foreground and a background layer: fast, approximate at "
+                    "occlusion edges",
+                ),
+            ),
+            default="ACCUMULATE",
+        ),
+        "dof_gather_points": IntProperty(
+            name="Points",
+            description="Points of the aperture each pixel gathers",
+            default=48,
+            min=4,
+            soft_max=256,
+            max=1024,
+        ),
+        "dof_max_size": FloatProperty(
+            name="Max Size",
+            description="The largest circle of confusion gathered, in pixels (larger blurs "
+            "are clamped to it)",
+            default=32.0,
+            min=1.0,
+            soft_max=128.0,
+            max=512.0,
+            subtype="PIXEL",
+        ),
+        "motion_trail": BoolProperty(
+            name="Viewport Trail",
+            description="Thesis 7.3.1's motion blur for animation preview in the viewport: "
+            "each redraw mixes in the previous one (not in final renders)",
+            default=False,
+        ),
+        "motion_trail_time": FloatProperty(
+            name="Trail Time",
+            description="The trail's time constant: a redraw's weight falls to 1/e after this "
+            "long, at the scene's frame rate",
+            default=0.05,
+            min=0.0,
+            soft_max=1.0,
+            subtype="TIME_ABSOLUTE",
+            unit="TIME_ABSOLUTE",
         ),
         "color_grade": EnumProperty(
             name="Color Grade",

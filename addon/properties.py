@@ -296,6 +296,15 @@ def _material_settings_class():
             default=False,
         ),
     }
+    annotations["cel_bands"] = IntProperty(
+        name="Cel Bands",
+        description="NPR: each light's diffuse light in this many flat tones, from dark to "
+        "lit, whatever the lighting model (0 or 1: smooth; docs/POST.md)",
+        default=0,
+        min=0,
+        soft_max=8,
+        max=64,
+    )
     annotations["normal_map_method"] = EnumProperty(
         name="Normal Map",
         description="How a tangent-space Normal Map node's normal meets the light",

@@ -236,6 +236,7 @@ class LUCENT_PT_material_settings(MaterialPanel, bpy.types.Panel):
             if material.surface_render_method == "BLENDED":
                 layout.prop(material, "use_transparency_overlap")
         layout.prop(material, "use_transparent_shadow")
+        layout.prop(material.lucent, "cel_bands")
         if hasattr(material, "displacement_method"):  # a Displacement output (displacement.py)
             layout.prop(material, "displacement_method", text="Displacement")
             layout.prop(material.lucent, "surface_mapping")
@@ -367,11 +368,20 @@ def _blender_panels():
 
 
 def _draw_dof_note(self, context):
-    """Under Blender's Depth of Field panel: how Lucent draws it (core/camera_lens.py)."""
-    if context.engine == ENGINE and context.camera.dof.use_dof:
-        props = context.scene.lucent
-        self.layout.label(
-            text=f"Lucent: a lens point per sample ({props.aa_samples} render, "
+    """Under Blender's Depth of Field panel: how Lucent draws it (core/camera_lens.py, or
+    gathered: core/post/dof_pass.py) and what that reads."""
+    if context.engine != ENGINE or not context.camera.dof.use_dof:
+        return
+    props = context.scene.lucent
+    layout = self.layout
+    layout.use_property_split = True
+    layout.prop(props, "dof_method", text="Lucent")
+    if props.dof_method == "GATHER":
+        layout.prop(props, "dof_gather_points")
+        layout.prop(props, "dof_max_size")
+    else:
+        layout.label(
+            text=f"A lens point per sample ({props.aa_samples} render, "
             f"{props.viewport_aa_samples} viewport)"
         )
 

@@ -57,7 +57,59 @@ class LUCENT_PT_color_grade(LucentPanel, bpy.types.Panel):
         self.layout.prop(context.scene.lucent, "color_grade")
 
 
-CLASSES = (LUCENT_PT_bloom, LUCENT_PT_exposure, LUCENT_PT_color_grade)
+class LUCENT_PT_outline(LucentPanel, bpy.types.Panel):
+    bl_label = "Outlines"
+    bl_options = {"DEFAULT_CLOSED"}
+
+    def draw_header(self, context):
+        self.layout.prop(context.scene.lucent, "outline", text="")
+
+    def draw(self, context):
+        layout = self.layout
+        layout.use_property_split = True
+        props = context.scene.lucent
+        layout.active = props.outline
+        layout.prop(props, "outline_width")
+        layout.prop(props, "outline_color")
+        column = layout.column(heading="Lines")
+        column.prop(props, "outline_objects")
+        column.prop(props, "outline_depth")
+        threshold = column.column()
+        threshold.active = props.outline_depth
+        threshold.prop(props, "outline_depth_threshold")
+        column.prop(props, "outline_creases")
+        angle = column.column()
+        angle.active = props.outline_creases
+        angle.prop(props, "outline_crease_angle")
+        if context.scene.render.use_motion_blur:
+            layout.label(text="Not drawn with motion blur", icon="INFO")
+
+
+class LUCENT_PT_viewport_trail(LucentPanel, bpy.types.Panel):
+    """Thesis 7.3.1's exponential motion blur, for animation preview in the viewport."""
+
+    bl_label = "Viewport Trail"
+    bl_options = {"DEFAULT_CLOSED"}
+
+    def draw_header(self, context):
+        self.layout.prop(context.scene.lucent, "motion_trail", text="")
+
+    def draw(self, context):
+        layout = self.layout
+        layout.use_property_split = True
+        props = context.scene.lucent
+        layout.active = props.motion_trail
+        layout.prop(props, "motion_trail_time")
+        layout.label(text="Viewport only: final renders use Motion Blur", icon="INFO")
+
+
+CLASSES = (
+    LUCENT_PT_bloom,
+    LUCENT_PT_exposure,
+    LUCENT_PT_color_grade,
+    LUCENT_PT_outline,
+    LUCENT_PT_viewport_trail,
+)
 
 
 def register():

@@ -63,6 +63,15 @@ def main(argv):
             scene.render.filter_size = 0.0
             rows.append((f"Lucent, {what}, {samples} samples", *luma(scene, f"l{samples}", tmp)))
             bpy.ops.wm.read_homefile(use_empty=True)
+        if args.effect == "dof":  # the real-time mode: one pinhole frame, gathered
+            for samples in (1, 8):
+                scene = build("LUCENT", size)
+                scene.lucent.aa_samples = samples
+                scene.lucent.dof_method = "GATHER"
+                scene.render.filter_size = 0.0
+                label = f"Lucent, gathered, {samples} samples"
+                rows.append((label, *luma(scene, f"g{samples}", tmp)))
+                bpy.ops.wm.read_homefile(use_empty=True)
         scene = build(eevee_engine(), size)
         scene.eevee.taa_render_samples = 64
         rows.append(("EEVEE, 64 samples", *luma(scene, "e", tmp)))

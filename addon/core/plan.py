@@ -59,6 +59,9 @@ class FramePlan:
     world_lobe_samples: int = 0  # MAP: glossy directions per lobe (0: the split sum)
     world_occlusion: int = -1  # the mask sampler slot of the world's occlusion (-1: none)
     sky: SkyLayout = None  # the occlusion's sky maps (method SKY_MAPS), or None: GTAO
+    # The camera's lens where its depth of field is gathered (post/post_plan.py): the samples
+    # then look through the lens's centre.
+    dof_lens: object = None
 
     @property
     def mask_lights(self) -> list:
@@ -122,6 +125,7 @@ def texture_levels(snapshot, settings) -> tuple:
 def plan_frame_data(snapshot, camera, settings, levels=None) -> FramePlan:
     """`levels`: texture_levels(snapshot, settings), where the caller has them already."""
     frame = FramePlan()
+    frame.dof_lens = camera.lens if settings.dof_gather is not None else None
     visible, seen = _visible(snapshot, camera)
     frame.culled_count = int((~visible).sum())
     _shadow_plans(frame, snapshot, camera, settings, seen)

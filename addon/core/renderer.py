@@ -7,7 +7,7 @@ Blender's GPU backend exists (engine.unregister does it at exit).
 
 import importlib
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from .gpu.fullscreen import fullscreen_batch
 from .gpu.meshes import GpuMeshCache
@@ -109,6 +109,8 @@ class Renderer:
         bake_ms = 1000.0 * (time.perf_counter() - start)
         graph = plan_frame(snapshot, camera, settings, levels)
         graph.frame.warnings.extend(sun_warnings)
+        if graph.frame.dof_lens is not None:  # gathered: every sample through the lens's centre
+            camera = replace(camera, lens=None)
         self.targets.prepare(graph)
         ctx = FrameContext(self, graph, snapshot, camera, settings)
         frame = graph.frame
@@ -139,6 +141,7 @@ class Renderer:
             "world_bake_ms": round(bake_ms, 3) if self.world_bake.count > bakes_before else 0.0,
             "world_suns": self.world_bake.lights_made,
             "exposure_ev": ctx.exposure_ev,  # None: no auto exposure
+            "dof_gather_px": ctx.dof_radius,  # None: no gathered depth of field
             "total_ms": 1000.0 * (time.perf_counter() - start),
         }
         return FrameOutput(graph=graph, context=ctx, stats=stats, cancelled=cancelled)

@@ -174,6 +174,7 @@ class MaterialData:
     transparency_overlap: bool = True  # blended: False draws only the object's front layer
     backface_culling: bool = False  # the material's Backface Culling (camera)
     transparent_shadow: bool = True  # its alpha lets light through shadow maps
+    cel_bands: int = 0  # NPR (material.lucent.cel_bands): each light's diffuse in tones; 0 off
 
     @property
     def needs_face_normals(self) -> bool:
@@ -267,6 +268,9 @@ class RenderSettings:
     bloom: object = None  # post_options.BloomOptions
     auto_exposure: object = None  # post_options.ExposureOptions
     color_grade: str = "NONE"  # NONE | GREYSCALE | SEPIA
+    outline: object = None  # post_options.OutlineOptions
+    dof_gather: object = None  # post_options.DofGatherOptions: gathered, not accumulated
+    trail_alpha: float = 0.0  # the viewport's motion trail: the history's weight (0: none)
 
 
 @dataclass

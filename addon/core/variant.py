@@ -80,6 +80,9 @@ ANISOTROPIC_TANGENTS = ("RADIAL_Z", "RADIAL_X", "RADIAL_Y", "UV_MAP")
 class SurfaceVariant:
     holdout: bool = False  # no lighting: zero colour (holdouts, depth-only draws)
     camera_depth: bool = False  # writes camera depth (the Z pass) instead of colour
+    # Writes the outlines' geometry (view normal and depth, the object) instead of colour.
+    geometry_buffer: bool = False
+    cel_bands: int = 0  # NPR: each light's diffuse response in this many tones (0: smooth)
     diffuse: str = "LAMBERT"
     specular: str = "NONE"
     shading: str = "PER_PIXEL"
@@ -150,6 +153,11 @@ class SurfaceVariant:
     @classmethod
     def for_material(cls, material) -> "SurfaceVariant":
         """Exactly the models and inputs `material` (a MaterialData) uses."""
+        variant = cls._models_of(material)
+        return replace(variant, cel_bands=material.cel_bands) if material.cel_bands else variant
+
+    @classmethod
+    def _models_of(cls, material) -> "SurfaceVariant":
         alpha = {
             "alpha": material.alpha_mode if material.alpha_graph is not None else None,
             "alpha_graph": material.alpha_graph,
@@ -429,9 +437,12 @@ class SurfaceVariant:
             return {
                 "LUCENT_HOLDOUT": "1",
                 **({"LUCENT_CAMERA_DEPTH": "1"} if self.camera_depth else {}),
+                **({"LUCENT_GEOMETRY_BUFFER": "1"} if self.geometry_buffer else {}),
                 **alpha,
             }
         d = {f"LUCENT_SHADING_{self.shading}": "1", **alpha}
+        if self.cel_bands:
+            d["LUCENT_CEL_BANDS"] = str(self.cel_bands)
         if self.principled is not None:
             d["LUCENT_PRINCIPLED"] = "1"
             if self.specular_normal_correction:
@@ -534,6 +545,8 @@ class SurfaceVariant:
             files.append("lighting/environment_bump.glsl")
         if self.shadowed:
             files += ["shadows/shadow_math.glsl", "shadows/shadows.glsl"]
+        if self.cel_bands:
+            files.append("lighting/cel.glsl")
         return files
 
     def after_generated(self) -> list:
@@ -586,7 +599,7 @@ class SurfaceVariant:
         out = [("smooth", "VEC3", "v_world_position"), ("smooth", "VEC3", "v_normal")]
         mesh = "_mesh" if self.parallax_mapped else ""  # parallax_prelude's names
         out.append(("smooth", "VEC2", f"v_uv{mesh}"))
-        if self.camera_depth:
+        if self.camera_depth or self.geometry_buffer:
             out.append(("smooth", "FLOAT", "v_depth"))
         if self.object_position:
             out.append(("smooth", "VEC3", f"v_object_position{mesh}"))
@@ -624,6 +637,8 @@ class SurfaceVariant:
         return inputs
 
     def fragment_outputs(self) -> list:
+        if self.geometry_buffer:
+            return [("VEC4", "out_geometry"), ("FLOAT", "out_object")]
         return [("FLOAT", "out_depth")] if self.camera_depth else [("VEC4", "out_color")]
 
     def _alpha_glsl(self) -> str:
@@ -717,6 +732,7 @@ class SurfaceVariant:
 
 DEPTH_ONLY = SurfaceVariant(holdout=True)  # depth for shadow volumes and planar receivers
 CAMERA_DEPTH = SurfaceVariant(holdout=True, camera_depth=True)  # the Z pass
+GEOMETRY_BUFFER = SurfaceVariant(holdout=True, geometry_buffer=True)  # the outlines' input
 
 
 def mask_sampler(slot: int) -> str:

@@ -4,7 +4,12 @@ import math
 
 import numpy as np
 
-from ..core.post.post_options import read_bloom, read_exposure
+from ..core.post.post_options import (
+    read_bloom,
+    read_dof_gather,
+    read_exposure,
+    read_outline,
+)
 from ..core.scene_data import InstanceData, RenderSettings, SceneSnapshot
 from .lights import extract_light
 from .materials import extract_material
@@ -38,7 +43,20 @@ def render_settings(scene, view_layer, *, viewport=False) -> RenderSettings:
         bloom=read_bloom(props),
         auto_exposure=read_exposure(props),
         color_grade=props.color_grade,
+        outline=read_outline(props),
+        dof_gather=read_dof_gather(props),
+        trail_alpha=_trail_alpha(scene) if viewport else 0.0,
     )
+
+
+def _trail_alpha(scene) -> float:
+    """The viewport's motion trail per redraw at the scene's frame rate (trail_pass.py)."""
+    from ..core.post.trail_pass import trail_alpha
+
+    if not scene.lucent.motion_trail:
+        return 0.0
+    fps = scene.render.fps / max(scene.render.fps_base, 1e-6)
+    return trail_alpha(float(scene.lucent.motion_trail_time), fps)
 
 
 def _holdout(obj, view_layer) -> bool:

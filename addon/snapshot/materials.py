@@ -180,6 +180,9 @@ def extract_material(material, textures, warnings) -> MaterialData:
     node = surface.node if surface is not None else None
     settings = getattr(material, "lucent", None)
     uses_models = settings is not None and settings.use_lucent_settings
+    if settings is not None:
+        bands = int(settings.cel_bands)
+        data.cel_bands = bands if bands >= 2 else 0  # one tone is no band: smooth
     if uses_models:
         _lucent_models(data, settings)
     elif node is not None and node.type == "BSDF_PRINCIPLED":

@@ -173,7 +173,7 @@ def test_the_material_settings_lucent_reads_are_drawn_for_lucent():
     # Displacement output's bump) and, with a tangent-space Normal Map node, the normal map
     # method (none here).
     read |= {"use_transparent_shadow", "use_bump_map_correction", "displacement_method"}
-    read |= {"surface_mapping"}
+    read |= {"surface_mapping", "cel_bands"}  # cel bands: snapshot/materials.py, NPR
     assert read == set(drawn), drawn
     material.displacement_method = "DISPLACEMENT"  # not rendered here: the panel says so
     drawn.clear()

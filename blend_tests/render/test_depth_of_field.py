@@ -124,4 +124,11 @@ def test_blenders_depth_of_field_panels_show_for_lucent():
     context = SimpleNamespace(engine="LUCENT", camera=camera.data, scene=scene)
     ui._draw_dof_note(SimpleNamespace(layout=PanelRecorder(body)), context)
     viewport = scene.lucent.viewport_aa_samples
-    assert body == [f"label:Lucent: a lens point per sample (16 render, {viewport} viewport)"]
+    assert body == [
+        "dof_method",
+        f"label:A lens point per sample (16 render, {viewport} viewport)",
+    ]
+    scene.lucent.dof_method = "GATHER"  # what the gather reads instead
+    body.clear()
+    ui._draw_dof_note(SimpleNamespace(layout=PanelRecorder(body)), context)
+    assert body == ["dof_method", "dof_gather_points", "dof_max_size"]

@@ -6,6 +6,7 @@ disabled effects plan no pass (the viewport: test_viewport_path.py)."""
 import json
 
 import numpy as np
+import pytest
 
 from devkit.post_scene import build
 from devkit.render_io import render_passes
@@ -180,3 +181,50 @@ def test_the_panels_show_what_each_method_reads():
             setattr(props, name, old)
     for panel in ui_post.CLASSES:
         assert "LUCENT" in panel.COMPAT_ENGINES
+
+
+def test_the_viewport_trail_mixes_in_the_previous_redraw():
+    """Thesis 7.3.1 in the viewport: a redraw is alpha times the last result plus (1 - alpha)
+    times its own frame, alpha = exp(-1 / (fps time)); the first redraw is its own frame; final
+    renders have no trail."""
+    import math
+    from types import SimpleNamespace
+
+    import bpy
+
+    from devkit.gpu_probe import run_on_gpu
+    from lucent.snapshot.builder import render_settings
+    from lucent.viewport import ViewportSession
+
+    scene = build(size=(64, 36))
+    scene.lucent.motion_trail, scene.lucent.motion_trail_time = True, 0.1
+    scene.lucent.viewport_aa_samples = 1
+    scene.render.fps, scene.render.fps_base = 24, 1.0
+    alpha = math.exp(-1.0 / 2.4)
+    view_layer = bpy.context.view_layer
+    assert render_settings(scene, view_layer, viewport=True).trail_alpha == pytest.approx(alpha)
+    assert render_settings(scene, view_layer).trail_alpha == 0.0
+    sessions = [ViewportSession(), ViewportSession()]
+
+    def draw(session):
+        depsgraph = bpy.context.evaluated_depsgraph_get()
+        camera = scene.camera.evaluated_get(depsgraph)
+        region = SimpleNamespace(width=64, height=36)
+        region_data = SimpleNamespace(
+            view_matrix=camera.matrix_world.normalized().inverted(),
+            window_matrix=camera.calc_matrix_camera(depsgraph, x=64, y=36),
+        )
+        session.update(depsgraph)
+        return session.render_view(depsgraph, region, region_data).read_color()
+
+    try:
+        first = run_on_gpu(lambda: draw(sessions[0]))
+        bright = next(o for o in scene.objects if o.active_material.name == "Bright")
+        bright.location.x += 0.8
+        view_layer.update()
+        second = run_on_gpu(lambda: draw(sessions[0]))
+        alone = run_on_gpu(lambda: draw(sessions[1]))  # the moved scene's first redraw
+    finally:
+        run_on_gpu(lambda: [s.free() for s in sessions])
+    assert np.abs(alone - first).max() > 1.0  # it did move
+    np.testing.assert_allclose(second, alpha * first + (1 - alpha) * alone, atol=1e-4)

@@ -44,6 +44,9 @@ TWINNED = (
     "parallax",
     "bloom",  # shaders/post/bloom_*.glsl: an effect's stages share its twin
     "exposure",
+    "outline",
+    "cel",
+    "dof_gather",
 )
 # Twins' support modules, which have no shader of their own.
 TWIN_SUPPORT = {"principled_tables"}

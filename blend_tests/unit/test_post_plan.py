@@ -56,3 +56,30 @@ def test_the_post_only_graph_starts_from_its_input():
     graph = plan_post_graph(64, 48, syn.settings(color_grade="GREYSCALE"))
     assert [n.name for n in graph.nodes] == ["post_composite"]
     assert graph.nodes[0].reads == (POST_INPUT,) and graph.targets[POST_INPUT].persistent
+
+
+def test_a_gathered_depth_of_field_draws_the_samples_through_the_lens_centre():
+    """With a lens and the gather: the camera depth (planned here without a Depth pass), the
+    gather over the accumulated colour; the frame keeps the lens for it."""
+    from dataclasses import replace
+
+    from lucent.core.camera_lens import LensData
+    from lucent.core.post.post_options import DofGatherOptions
+
+    lens = LensData(aperture_radius=0.02, focus_distance=3.0)
+    camera = replace(syn.camera(), lens=lens)
+    settings = syn.settings(aa_samples=2, dof_gather=DofGatherOptions())
+    graph = plan_frame(syn.demo_snapshot(), camera, settings)
+    assert graph.frame.dof_lens == lens and graph.color_output == "dof_color"
+    names = [n.name for n in graph.nodes]
+    assert names[-2:] == ["dof_depth", "dof_gather"]
+    assert graph.nodes[-1].reads == ("accumulation", "z_pass")
+    # Without the gather, the lens is the samples' (accumulation): no post pass.
+    plain = plan_frame(syn.demo_snapshot(), camera, syn.settings(aa_samples=2))
+    assert plain.frame.dof_lens is None and plain.color_output == "accumulation"
+
+
+def test_the_trail_comes_last_and_is_kept_by_its_pass():
+    graph = _graph(trail_alpha=0.5, color_grade="SEPIA")
+    assert [n.name for n in graph.nodes][-2:] == ["post_composite", "trail"]
+    assert graph.targets["trail_color"].persistent and graph.color_output == "trail_color"

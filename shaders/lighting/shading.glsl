@@ -229,6 +229,14 @@ vec3 light_specular(int i, int kind, vec3 P, vec3 N, vec3 L, vec3 V, vec3 T, vec
 #  define light_specular(i, kind, P, N, L, V, T, B, solid_angle) LIGHT_SPECULAR(N, L, V, T, B, i)
 #endif
 
+/* A light's diffuse response times its shadow, or with cel bands (cel.glsl) the banded one. */
+#ifdef LUCENT_CEL_BANDS
+#  define LIGHT_CEL(response, N, V, lit) \
+    cel_response(vec3(response), vec3(LIGHT_DIFFUSE(N, N, V)), lit)
+#else
+#  define LIGHT_CEL(response, N, V, lit) ((response) * (lit))
+#endif
+
 /* Light i of the block; `kind` is a constant where the list is unrolled. */
 #define LUCENT_LIGHT(i, kind) \
   { \
@@ -249,11 +257,13 @@ vec3 light_specular(int i, int kind, vec3 P, vec3 N, vec3 L, vec3 V, vec3 T, vec
                        spot_frame, \
                        P); \
     } \
-    s.irradiance *= shadow_factor(i, P, N, s.L); \
+    float lit = shadow_factor(i, P, N, s.L); \
     vec3 brdf_L = brdf_light(i, s.L); /* generated: s.L, or thesis 7.1.3's */ \
     if (want_diffuse) { \
-      sum.diffuse += LIGHT_DIFFUSE(N, brdf_L, V) * (s.irradiance * LIGHT_EMBOSS(s.L)); \
+      sum.diffuse += LIGHT_CEL(LIGHT_DIFFUSE(N, brdf_L, V), N, V, lit) * \
+                     (s.irradiance * LIGHT_EMBOSS(s.L)); \
     } \
+    s.irradiance *= lit; \
     if (want_specular) { \
       sum.specular += light_specular(i, kind, P, N, brdf_L, V, T, B, s.solid_angle) * s.irradiance; \
     } \

@@ -1,6 +1,6 @@
 /* The frame's last pass (twins: reference/bloom.py composite_*, reference/exposure.py): the
  * bloom added, the exposure applied, the colour graded; scene-linear still (Blender's view
- * transform follows). bloom_tint = strength * tint; post_params = (exposure scale, scatter
+ * transform follows); the outlines over it. bloom_tint = strength * tint; post_params = (exposure scale, scatter
  * strength, thesis threshold, 1 / the dual chain's length); frame_offset: the frame's place on
  * the dual chain's canvas. */
 /* The classic sepia tone (as photo editors' "sepia" filter), rows r', g', b' of the matrix; twin:
@@ -27,6 +27,10 @@ void main()
   color.rgb = vec3(dot(color.rgb, LUCENT_LUMINANCE));
 #elif defined(LUCENT_GRADE_SEPIA)
   color.rgb = LUCENT_SEPIA * color.rgb;
+#endif
+#ifdef LUCENT_OUTLINE
+  /* The lines over the finished colour, their own colour unexposed (outline_frag.glsl). */
+  color.rgb = mix(color.rgb, outline_color.rgb, texelFetch(outline_mask, texel, 0).r);
 #endif
   out_color = color;
 }

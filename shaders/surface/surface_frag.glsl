@@ -18,6 +18,12 @@ void main()
 #endif
 #if defined(LUCENT_CAMERA_DEPTH)
   out_depth = v_depth; /* the Z pass: camera depth at pixel centres, no colour */
+#elif defined(LUCENT_GEOMETRY_BUFFER)
+  /* The outlines' input (shaders/post/outline_frag.glsl): the view-space normal of the side
+   * the camera sees, the camera depth, the object. */
+  vec3 Nw = gl_FrontFacing ? safe_normalize(v_normal) : -safe_normalize(v_normal);
+  out_geometry = vec4(mat3(frame_block.view_matrix) * Nw, v_depth);
+  out_object = float(object_id);
 #elif defined(LUCENT_HOLDOUT)
   out_color = vec4(0.0);
 #else

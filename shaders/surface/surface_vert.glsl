@@ -34,7 +34,7 @@ void main()
   }
 #  endif
 #endif
-#ifdef LUCENT_CAMERA_DEPTH
+#if defined(LUCENT_CAMERA_DEPTH) || defined(LUCENT_GEOMETRY_BUFFER)
   v_depth = -(frame_block.view_matrix * world).z;
 #endif
 #if defined(LUCENT_SHADING_GOURAUD) || defined(LUCENT_SHADING_HYBRID) || \

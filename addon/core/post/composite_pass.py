@@ -2,7 +2,7 @@
 bloom added, the metered exposure applied, the colour graded."""
 
 from ..graph.gpu_passes import GpuPass
-from .post_plan import BLOOM_HIGHLIGHTS
+from .post_plan import BLOOM_HIGHLIGHTS, OUTLINE_MASK
 from .post_shaders import draw_post, post_info
 
 
@@ -15,6 +15,8 @@ def composite_defines(node) -> list:
             defines.append(("LUCENT_BLOOM_SCATTER", "1"))
     if node.grade != "NONE":
         defines.append((f"LUCENT_GRADE_{node.grade}", "1"))
+    if node.outline is not None:
+        defines.append(("LUCENT_OUTLINE", "1"))
     return defines
 
 
@@ -29,6 +31,8 @@ class CompositePass(GpuPass):
             samplers.append("bloom_image")
         if scatter:
             samplers.append("bloom_highlights")
+        if node.outline is not None:
+            samplers.append("outline_mask")
         defines = composite_defines(node)
 
         def bind(shader):
@@ -47,6 +51,9 @@ class CompositePass(GpuPass):
             shader.uniform_sampler("frame_color", ctx.texture(node.reads[0]))
             if scatter:
                 shader.uniform_sampler("bloom_highlights", ctx.texture(BLOOM_HIGHLIGHTS))
+            if node.outline is not None:
+                shader.uniform_float("outline_color", (*node.outline.color, 1.0))
+                shader.uniform_sampler("outline_mask", ctx.texture(OUTLINE_MASK))
 
         return draw_post(
             self,
@@ -57,7 +64,12 @@ class CompositePass(GpuPass):
                 "composite_frag.glsl",
                 samplers,
                 defines=defines,
-                push=[("VEC4", "bloom_tint"), ("VEC4", "post_params"), ("IVEC2", "frame_offset")],
+                push=[
+                    ("VEC4", "bloom_tint"),
+                    ("VEC4", "post_params"),
+                    ("IVEC2", "frame_offset"),
+                    ("VEC4", "outline_color"),
+                ],
             ),
             bind,
         )

@@ -37,12 +37,44 @@ class ExposureOptions:
     max_ev: float = 10.0
 
 
+@dataclass(frozen=True)
+class OutlineOptions:
+    """Lines where the geometry changes (reference/outline.py): between objects (and the
+    background), at a surface's folds and silhouettes (depth off its tangent plane by more
+    than depth_threshold of the depth), at creases (normals more than crease_angle apart)."""
+
+    width: float = 1.5  # pixels
+    color: tuple = (0.0, 0.0, 0.0)
+    objects: bool = True
+    depth: bool = True
+    creases: bool = True
+    crease_angle: float = 0.7853981633974483  # radians (45 degrees)
+    depth_threshold: float = 0.02
+
+
+@dataclass(frozen=True)
+class DofGatherOptions:
+    """Depth of field gathered from one pinhole frame (reference/dof_gather.py) instead of
+    the jittered aperture: `points` of the aperture's shape per pixel, out to `max_size` px."""
+
+    points: int = 48
+    max_size: float = 32.0  # the largest circle of confusion gathered, in pixels
+
+
 def post_enabled(settings) -> bool:
     return (
         settings.bloom is not None
         or settings.auto_exposure is not None
         or settings.color_grade != "NONE"
+        or settings.outline is not None
     )
+
+
+def read_dof_gather(props):
+    """DofGatherOptions where the camera's depth of field is gathered, else None."""
+    if props.dof_method != "GATHER":
+        return None
+    return DofGatherOptions(int(props.dof_gather_points), float(props.dof_max_size))
 
 
 # Each option's scene.lucent property and how its value becomes the option's, and which
@@ -87,3 +119,18 @@ def read_exposure(props):
     low, high = sorted((float(props.exposure_low_percent), float(props.exposure_high_percent)))
     low_ev, high_ev = sorted((float(props.exposure_min_ev), float(props.exposure_max_ev)))
     return ExposureOptions(low, high, float(props.exposure_compensation), low_ev, high_ev)
+
+
+def read_outline(props):
+    """OutlineOptions from scene.lucent, or None when outlines are off."""
+    if not props.outline:
+        return None
+    return OutlineOptions(
+        width=float(props.outline_width),
+        color=tuple(float(c) for c in props.outline_color),
+        objects=bool(props.outline_objects),
+        depth=bool(props.outline_depth),
+        creases=bool(props.outline_creases),
+        crease_angle=float(props.outline_crease_angle),
+        depth_threshold=float(props.outline_depth_threshold),
+    )

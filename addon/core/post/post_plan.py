@@ -7,6 +7,7 @@ from dataclasses import dataclass
 
 from ...reference.bloom import chain_length, dual_canvas
 from ..graph.frame_graph import FrameGraph, PassNode, TargetSpec
+from ..surface.surface_plan import SCENE_DEPTH, Z_PASS, CameraDepthNode
 from .post_options import post_enabled
 
 POST_COLOR = "post_color"  # the frame's colour after post-processing
@@ -16,6 +17,12 @@ BLOOM_BOX = "bloom_box"  # the thesis chain's 1/16 image
 BLOOM_ACROSS = "bloom_across"  # its horizontal blur
 BLOOM_BLURRED = "bloom_blurred"
 EXPOSURE_METER = "exposure_meter"
+OUTLINE_GEOMETRY = "outline_geometry"  # view normal, depth (surface_frag LUCENT_GEOMETRY_BUFFER)
+OUTLINE_OBJECTS = "outline_objects"  # the instance under each pixel centre (-1: none)
+OUTLINE_DEPTH = "outline_depth"
+OUTLINE_MASK = "outline_mask"
+DOF_COLOR = "dof_color"  # the frame after the gathered depth of field
+TRAIL_COLOR = "trail_color"  # the viewport's trail: the trail pass keeps its results
 
 
 def bloom_down(level: int) -> str:
@@ -72,6 +79,37 @@ class ExposureMeterNode(PassNode):
 
 
 @dataclass(frozen=True, kw_only=True)
+class OutlineGeometryNode(PassNode):
+    """The surfaces' geometry buffer at the pixel centres, from the lens's centre."""
+
+    kind = "outline_geometry"
+    offset: tuple = (0.0, 0.0)  # the pixel centres (surface/sample_camera.py)
+
+
+@dataclass(frozen=True, kw_only=True)
+class OutlineNode(PassNode):
+    kind = "outline"
+    options: object  # post_options.OutlineOptions
+
+
+@dataclass(frozen=True, kw_only=True)
+class DofGatherNode(PassNode):
+    """The camera's depth of field gathered from reads[0] (colour) and reads[1] (depth)."""
+
+    kind = "dof_gather"
+    lens: object  # camera_lens.LensData
+    options: object  # post_options.DofGatherOptions
+
+
+@dataclass(frozen=True, kw_only=True)
+class TrailNode(PassNode):
+    """The viewport's exponential trail over reads[0] (trail_pass.py)."""
+
+    kind = "trail"
+    alpha: float
+
+
+@dataclass(frozen=True, kw_only=True)
 class CompositeNode(PassNode):
     """reads[0] is the frame's colour; the bloom's image (and highlights) and the meter follow."""
 
@@ -82,6 +120,7 @@ class CompositeNode(PassNode):
     bloom_offset: tuple = (0, 0)  # the frame's place on the dual chain's canvas
     metered: bool = False
     grade: str = "NONE"
+    outline: object = None  # post_options.OutlineOptions (its colour), with OUTLINE_MASK read
 
 
 def _rgba(size) -> TargetSpec:
@@ -155,10 +194,69 @@ def _plan_thesis(graph, source, bloom) -> tuple:
     return BLOOM_BLURRED, 0, (0, 0), (BLOOM_BLURRED,)
 
 
+def _plan_outline(graph, outline):
+    graph.declare(OUTLINE_GEOMETRY, TargetSpec("RGBA32F"))
+    graph.declare(OUTLINE_OBJECTS, TargetSpec("R32F"))
+    graph.declare(OUTLINE_DEPTH, TargetSpec("DEPTH_COMPONENT32F"))
+    graph.declare(OUTLINE_MASK, TargetSpec("R32F"))
+    graph.add(
+        OutlineGeometryNode(
+            name="outline_geometry", writes=(OUTLINE_GEOMETRY, OUTLINE_OBJECTS, OUTLINE_DEPTH)
+        )
+    )
+    graph.add(
+        OutlineNode(
+            name="outline",
+            reads=(OUTLINE_GEOMETRY, OUTLINE_OBJECTS),
+            writes=(OUTLINE_MASK,),
+            options=outline,
+        )
+    )
+
+
+def _plan_dof_gather(graph, lens, options):
+    """The gathered depth of field: camera depth at the pixel centres (the Z pass's, planned
+    here when the view layer did not ask for it), then the gather."""
+    if Z_PASS not in graph.targets:
+        graph.declare(Z_PASS, TargetSpec("R32F"))
+        graph.declare(SCENE_DEPTH, TargetSpec("DEPTH_COMPONENT32F"))
+        graph.add(CameraDepthNode(name="dof_depth", writes=(Z_PASS, SCENE_DEPTH)))
+    graph.declare(DOF_COLOR, TargetSpec("RGBA32F"))
+    graph.add(
+        DofGatherNode(
+            name="dof_gather",
+            reads=(graph.color_output, Z_PASS),
+            writes=(DOF_COLOR,),
+            lens=lens,
+            options=options,
+        )
+    )
+    graph.color_output = DOF_COLOR
+
+
 def plan_post(graph, frame, settings):
-    """POST_RULE: the effects that are on, from graph.color_output into POST_COLOR."""
-    if not post_enabled(settings):
-        return
+    """POST_RULE: the effects that are on, from graph.color_output into POST_COLOR (the
+    gathered depth of field first: it belongs to each motion step, the others to the sum)."""
+    lens = frame.dof_lens if frame is not None else None
+    if lens is not None:
+        _plan_dof_gather(graph, lens, settings.dof_gather)
+    if post_enabled(settings):
+        _plan_effects(graph, frame, settings)
+    if settings.trail_alpha > 0.0:  # the viewport's: last, over the finished frame
+        graph.declare(TRAIL_COLOR, TargetSpec("RGBA32F", persistent=True))
+        graph.add(
+            TrailNode(
+                name="trail",
+                reads=(graph.color_output,),
+                writes=(TRAIL_COLOR,),
+                alpha=settings.trail_alpha,
+            )
+        )
+        graph.color_output = TRAIL_COLOR
+
+
+def _plan_effects(graph, frame, settings):
+    """Bloom, exposure, outlines and grade, into the composite."""
     source = graph.color_output
     reads = [source]
     bloom, image, levels, offset = settings.bloom, "", 0, (0, 0)
@@ -176,6 +274,10 @@ def plan_post(graph, frame, settings):
             )
         )
         reads.append(EXPOSURE_METER)
+    outline = settings.outline if frame is not None else None  # a post-only graph has no draws
+    if outline is not None:
+        _plan_outline(graph, outline)
+        reads.append(OUTLINE_MASK)
     graph.declare(POST_COLOR, TargetSpec("RGBA32F"))
     graph.add(
         CompositeNode(
@@ -188,6 +290,7 @@ def plan_post(graph, frame, settings):
             bloom_offset=offset,
             metered=exposure is not None,
             grade=settings.color_grade,
+            outline=outline,
         )
     )
     graph.color_output = POST_COLOR

@@ -19,7 +19,9 @@ def post_info(main, samplers, *, defines=(), push=(), out=("VEC4", "out_color"))
     for unit, name in enumerate(samplers):
         info.sampler(unit, "FLOAT_2D", name)
     info.fragment_out(0, *out)
-    info.fragment_source(join_sources(["post/post_sampling.glsl", f"post/{main}"]))
+    info.fragment_source(
+        join_sources(["common/guards.glsl", "post/post_sampling.glsl", f"post/{main}"])
+    )
     return info
 
 

@@ -172,6 +172,9 @@ def draw_surfaces(ctx, draws, frame_ubo, *, shadows=None, masks=()):
                 _bind_world(ctx, shader, variant)
                 current = shader
             shader.uniform_float("model_matrix", draw.model)
+            if variant.geometry_buffer:
+                shader.uniform_float("normal_matrix", draw.normal)
+                shader.uniform_int("object_id", draw.instance_index)
             if draw.material_ubo is not None:
                 shader.uniform_float("normal_matrix", draw.normal)
                 shader.uniform_block("material_block", draw.material_ubo)

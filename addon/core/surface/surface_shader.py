@@ -34,6 +34,8 @@ def surface_info(variant: SurfaceVariant) -> gpu.types.GPUShaderCreateInfo:
     # Per draw: model and normal matrices (112 bytes, within the portable 128 of Vulkan).
     info.push_constant("MAT4", "model_matrix")
     info.push_constant("MAT3", "normal_matrix")
+    if variant.geometry_buffer:
+        info.push_constant("INT", "object_id")  # the instance: outlines between objects
     if variant.alpha == "HASHED":
         info.push_constant("INT", "alpha_seed")  # the instance: decorrelates objects' hashes
     blocks = variant.uniform_blocks()
