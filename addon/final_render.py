@@ -6,10 +6,10 @@ from dataclasses import replace
 import numpy as np
 
 from .core.motion_blur import MotionStep, frame_and_subframe, motion_steps
-from .core.post.post_options import post_enabled
+from .core.post.post_options import MotionVelocity, post_enabled
 from .core.renderer import Renderer
 from .snapshot import SnapshotBuilder
-from .snapshot.builder import render_settings
+from .snapshot.builder import instance_matrices, render_settings
 from .snapshot.camera import border_rect, camera_from_object, render_size
 from .stats_log import append_stats, stats_path
 
@@ -40,6 +40,10 @@ def render_frame(engine, depsgraph):
     rect = border_rect(scene.render, width, height)
     settings = render_settings(scene, view_layer)
     steps, warnings = frame_motion_steps(scene, settings.aa_samples)
+    if reconstructs_motion(scene):
+        settings = replace(
+            settings, motion_velocity=shutter_motion(engine, depsgraph, width, height, rect)
+        )
     if len(steps) > 1 and settings.outline is not None:
         warnings.append("outlines are not drawn with motion blur (they need one instant)")
     for warning in warnings:
@@ -151,10 +155,52 @@ def _merge_step_stats(merged, stats):
     return merged
 
 
-def frame_motion_steps(scene, samples: int):
-    """(the frame's MotionSteps, warnings): one step at the frame without Motion Blur."""
+def reconstructs_motion(scene) -> bool:
     render = scene.render
-    if not render.use_motion_blur or render.motion_blur_shutter <= 0.0:
+    return (
+        render.use_motion_blur
+        and render.motion_blur_shutter > 0.0
+        and scene.lucent.motion_blur_method == "RECONSTRUCT"
+    )
+
+
+def shutter_motion(engine, depsgraph, width, height, rect) -> MotionVelocity:
+    """Where each object and the camera are at the shutter's opening and closing (the scene
+    evaluated at those times, matrices only), for motion blur by reconstruction; the frame is
+    put back afterwards."""
+    scene = depsgraph.scene
+    render, frame = scene.render, scene.frame_current
+    shutter = render.motion_blur_shutter
+    opening = {"START": 0.0, "CENTER": -0.5, "END": -1.0}[render.motion_blur_position] * shutter
+    seen = []
+    try:
+        for offset in (opening, opening + shutter):
+            engine.frame_set(*frame_and_subframe(frame, offset))
+            camera_object = scene.camera.evaluated_get(depsgraph) if scene.camera else None
+            camera = camera_from_object(depsgraph, camera_object, width, height, rect)
+            view_projection = np.asarray(camera.projection_matrix) @ camera.view_matrix
+            seen.append((instance_matrices(depsgraph), view_projection))
+    finally:
+        engine.frame_set(frame, 0.0)
+    (opened, vp_open), (closed, vp_close) = seen
+    return MotionVelocity(
+        instances={key: (m, closed.get(key, m)) for key, m in opened.items()},
+        view_projection_open=vp_open,
+        view_projection_close=vp_close,
+        samples=int(scene.lucent.motion_samples),
+        max_blur=int(scene.lucent.motion_max_blur),
+    )
+
+
+def frame_motion_steps(scene, samples: int):
+    """(the frame's MotionSteps, warnings): one step at the frame without Motion Blur or
+    with it reconstructed."""
+    render = scene.render
+    if (
+        not render.use_motion_blur
+        or render.motion_blur_shutter <= 0.0
+        or reconstructs_motion(scene)
+    ):
         return [MotionStep(0.0, max(int(samples), 1), 1.0)], []
     curve_mapping = render.motion_blur_shutter_curve
     curve_mapping.initialize()

@@ -231,6 +231,44 @@ def post_settings() -> dict:
             max=512.0,
             subtype="PIXEL",
         ),
+        "motion_blur_method": EnumProperty(
+            name="Method",
+            description="How Motion Blur is drawn in final renders",
+            items=(
+                (
+                    "ACCUMULATE",
+                    "Accumulate",
+                    "The scene drawn at Steps times within the shutter: object, camera and "
+                    "deformation motion, exact as the steps grow",
+                ),
+                (
+                    "RECONSTRUCT",
+                    "Reconstruct",
+                    "One frame, blurred along each pixel's motion over the shutter (McGuire "
+                    "et al. 2012): object and camera motion, fast, approximate where motions "
+                    "cross",
+                ),
+            ),
+            default="ACCUMULATE",
+        ),
+        "motion_samples": IntProperty(
+            name="Samples",
+            description="Points along the motion each pixel gathers",
+            default=15,
+            min=3,
+            soft_max=63,
+            max=255,
+        ),
+        "motion_max_blur": IntProperty(
+            name="Max Blur",
+            description="The longest blur, in pixels either side (longer motions are "
+            "clamped to it)",
+            default=32,
+            min=2,
+            soft_max=128,
+            max=512,
+            subtype="PIXEL",
+        ),
         "motion_trail": BoolProperty(
             name="Viewport Trail",
             description="Thesis 7.3.1's motion blur for animation preview in the viewport: "

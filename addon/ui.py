@@ -70,8 +70,17 @@ class LUCENT_PT_motion_blur(LucentPanel, bpy.types.Panel):
         column = layout.column()
         column.prop(render, "motion_blur_position", text="Position")
         column.prop(render, "motion_blur_shutter")
-        column.prop(context.scene.lucent, "motion_blur_steps")
-        layout.label(text="Final renders only: the viewport draws the frame's instant", icon="INFO")
+        props = context.scene.lucent
+        column.prop(props, "motion_blur_method")
+        if props.motion_blur_method == "ACCUMULATE":
+            column.prop(props, "motion_blur_steps")
+            layout.label(
+                text="Final renders only: the viewport draws the frame's instant", icon="INFO"
+            )
+        else:
+            column.prop(props, "motion_samples")
+            column.prop(props, "motion_max_blur")
+            layout.label(text="Object and camera motion; the viewport in playback", icon="INFO")
 
 
 class LUCENT_PT_motion_blur_curve(LucentPanel, bpy.types.Panel):

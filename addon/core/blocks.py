@@ -367,3 +367,29 @@ def pack_planar_pass(view_projection, plane, light) -> np.ndarray:
             "light": light_h.astype(np.float32),
         }
     )
+
+
+# -- per draw of the motion buffer (core/post/motion_pass.py) ---------------------------------
+
+MOTION = Std140Block(
+    "MotionBlock",
+    (
+        Member("mat4", "current", comment="object to clip space as the frame draws it"),
+        Member("mat4", "open", comment="... at the shutter's opening"),
+        Member("mat4", "close", comment="... at its closing"),
+        Member("vec4", "depth_row", comment="dot with the object-space point: camera depth"),
+        Member("vec4", "size", comment="xy: the frame in pixels"),
+    ),
+)
+
+
+def pack_motion(current, opened, closed, depth_row, width, height) -> np.ndarray:
+    return MOTION.pack(
+        {
+            "current": gl_matrix(current),
+            "open": gl_matrix(opened),
+            "close": gl_matrix(closed),
+            "depth_row": np.asarray(depth_row, np.float32),
+            "size": np.array([width, height, 0.0, 0.0], np.float32),
+        }
+    )

@@ -191,6 +191,7 @@ class InstanceData:
     casts_shadow: bool = True  # Blender's object shadow visibility
     visible_camera: bool = True  # False: only in shadows (camera ray visibility off)
     shadow_receiver: bool = False  # object.lucent.shadow_receiver: gets planar shadows
+    motion_key: tuple = ()  # (object name, persistent id): the same instance at other times
 
 
 @dataclass
@@ -271,6 +272,7 @@ class RenderSettings:
     outline: object = None  # post_options.OutlineOptions
     dof_gather: object = None  # post_options.DofGatherOptions: gathered, not accumulated
     trail_alpha: float = 0.0  # the viewport's motion trail: the history's weight (0: none)
+    motion_velocity: object = None  # post_options.MotionVelocity: blur reconstructed
 
 
 @dataclass

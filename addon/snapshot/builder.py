@@ -59,6 +59,24 @@ def _trail_alpha(scene) -> float:
     return trail_alpha(float(scene.lucent.motion_trail_time), fps)
 
 
+def motion_key(inst) -> tuple:
+    """An object instance's identity across depsgraph evaluations (another time of the
+    shutter): its object's name and, for instances made by another object, their persistent
+    id."""
+    persistent = tuple(inst.persistent_id) if inst.is_instance else ()
+    return (inst.object.original.name, persistent)
+
+
+def instance_matrices(depsgraph) -> dict:
+    """{motion_key: world matrix} of the depsgraph's mesh instances: what motion blur by
+    reconstruction reads at the shutter's opening and closing (no mesh is extracted)."""
+    return {
+        motion_key(inst): np.array(inst.matrix_world, dtype=np.float64)
+        for inst in depsgraph.object_instances
+        if inst.object.type in ("MESH", "CURVE", "SURFACE", "META", "FONT")
+    }
+
+
 def _holdout(obj, view_layer) -> bool:
     if getattr(obj, "is_holdout", False):
         return True
@@ -147,6 +165,7 @@ class SnapshotBuilder:
                     materials=tuple(slot_materials),
                     holdout=_holdout(obj, view_layer),
                     name=obj.name,
+                    motion_key=motion_key(inst),
                     casts_shadow=bool(getattr(obj, "visible_shadow", True)),
                     visible_camera=bool(getattr(obj, "visible_camera", True)),
                     shadow_receiver=_planar_receiver(obj),

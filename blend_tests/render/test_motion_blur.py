@@ -89,8 +89,24 @@ def test_the_motion_blur_panel_draws_what_lucent_reads():
     ui.LUCENT_PT_motion_blur.draw(
         SimpleNamespace(layout=PanelRecorder(body)), SimpleNamespace(scene=scene)
     )
-    assert body[:3] == ["motion_blur_position", "motion_blur_shutter", "motion_blur_steps"]
-    assert body[3:] == ["label:Final renders only: the viewport draws the frame's instant"]
+    assert body[:4] == [
+        "motion_blur_position",
+        "motion_blur_shutter",
+        "motion_blur_method",
+        "motion_blur_steps",
+    ]
+    assert body[4:] == ["label:Final renders only: the viewport draws the frame's instant"]
+    scene.lucent.motion_blur_method = "RECONSTRUCT"  # what the reconstruction reads instead
+    body.clear()
+    ui.LUCENT_PT_motion_blur.draw(
+        SimpleNamespace(layout=PanelRecorder(body)), SimpleNamespace(scene=scene)
+    )
+    assert body[2:] == [
+        "motion_blur_method",
+        "motion_samples",
+        "motion_max_blur",
+        "label:Object and camera motion; the viewport in playback",
+    ]
     assert "LUCENT" in ui.LUCENT_PT_motion_blur.COMPAT_ENGINES
     assert bpy.context.scene.render.use_motion_blur
 

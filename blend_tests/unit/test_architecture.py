@@ -47,6 +47,7 @@ TWINNED = (
     "outline",
     "cel",
     "dof_gather",
+    "motion",  # shaders/post/motion_*.glsl
 )
 # Twins' support modules, which have no shader of their own.
 TWIN_SUPPORT = {"principled_tables"}

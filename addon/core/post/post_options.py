@@ -61,6 +61,18 @@ class DofGatherOptions:
     max_size: float = 32.0  # the largest circle of confusion gathered, in pixels
 
 
+@dataclass(frozen=True, eq=False)
+class MotionVelocity:
+    """Motion blur by reconstruction from one frame (reference/motion.py): where each object
+    and the camera are at the shutter's opening and closing."""
+
+    instances: dict  # InstanceData.motion_key -> (world matrix at opening, at closing)
+    view_projection_open: object  # (4, 4): the camera's at the opening
+    view_projection_close: object
+    samples: int = 15  # along the largest motion near each pixel
+    max_blur: int = 32  # pixels: the longest half-motion, and the tiles' size
+
+
 def post_enabled(settings) -> bool:
     return (
         settings.bloom is not None

@@ -23,6 +23,11 @@ OUTLINE_DEPTH = "outline_depth"
 OUTLINE_MASK = "outline_mask"
 DOF_COLOR = "dof_color"  # the frame after the gathered depth of field
 TRAIL_COLOR = "trail_color"  # the viewport's trail: the trail pass keeps its results
+MOTION_BUFFER = "motion_buffer"  # motion over the shutter (px), camera depth
+MOTION_DEPTH = "motion_depth"
+MOTION_TILES = "motion_tiles"  # the largest motion of each tile
+MOTION_NEIGHBORS = "motion_neighbors"  # ... of its 3 x 3 tiles
+MOTION_COLOR = "motion_color"  # the frame blurred
 
 
 def bloom_down(level: int) -> str:
@@ -99,6 +104,32 @@ class DofGatherNode(PassNode):
     kind = "dof_gather"
     lens: object  # camera_lens.LensData
     options: object  # post_options.DofGatherOptions
+
+
+@dataclass(frozen=True, kw_only=True)
+class MotionBufferNode(PassNode):
+    """The surfaces' motion over the shutter and depth, at the pixel centres."""
+
+    kind = "motion_buffer"
+    velocity: object  # post_options.MotionVelocity
+    offset: tuple = (0.0, 0.0)  # the pixel centres (surface/sample_camera.py)
+
+
+@dataclass(frozen=True, kw_only=True)
+class MotionTilesNode(PassNode):
+    """TileMax of reads[0] (neighbors False) or NeighborMax of the tiles (True)."""
+
+    kind = "motion_tiles"
+    tile: int
+    neighbors: bool
+
+
+@dataclass(frozen=True, kw_only=True)
+class MotionReconstructNode(PassNode):
+    """reads: the colour, the motion buffer, the neighbourhoods' largest motion."""
+
+    kind = "motion_reconstruct"
+    velocity: object
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -214,6 +245,41 @@ def _plan_outline(graph, outline):
     )
 
 
+def _plan_motion(graph, velocity):
+    """Motion blur reconstructed (McGuire et al. 2012): the motion buffer, its tiles and
+    their neighbourhoods, the reconstruction."""
+    tile = int(velocity.max_blur)
+    tiles = (-(-graph.width // tile), -(-graph.height // tile))
+    graph.declare(MOTION_BUFFER, TargetSpec("RGBA32F"))
+    graph.declare(MOTION_DEPTH, TargetSpec("DEPTH_COMPONENT32F"))
+    graph.declare(MOTION_TILES, TargetSpec("RGBA32F", size=tiles))
+    graph.declare(MOTION_NEIGHBORS, TargetSpec("RGBA32F", size=tiles))
+    graph.declare(MOTION_COLOR, TargetSpec("RGBA32F"))
+    graph.add(
+        MotionBufferNode(
+            name="motion_buffer", writes=(MOTION_BUFFER, MOTION_DEPTH), velocity=velocity
+        )
+    )
+    for name, source, target, neighbors in (
+        ("motion_tile_max", MOTION_BUFFER, MOTION_TILES, False),
+        ("motion_neighbor_max", MOTION_TILES, MOTION_NEIGHBORS, True),
+    ):
+        graph.add(
+            MotionTilesNode(
+                name=name, reads=(source,), writes=(target,), tile=tile, neighbors=neighbors
+            )
+        )
+    graph.add(
+        MotionReconstructNode(
+            name="motion_reconstruct",
+            reads=(graph.color_output, MOTION_BUFFER, MOTION_NEIGHBORS),
+            writes=(MOTION_COLOR,),
+            velocity=velocity,
+        )
+    )
+    graph.color_output = MOTION_COLOR
+
+
 def _plan_dof_gather(graph, lens, options):
     """The gathered depth of field: camera depth at the pixel centres (the Z pass's, planned
     here when the view layer did not ask for it), then the gather."""
@@ -237,6 +303,8 @@ def _plan_dof_gather(graph, lens, options):
 def plan_post(graph, frame, settings):
     """POST_RULE: the effects that are on, from graph.color_output into POST_COLOR (the
     gathered depth of field first: it belongs to each motion step, the others to the sum)."""
+    if settings.motion_velocity is not None and frame is not None:
+        _plan_motion(graph, settings.motion_velocity)
     lens = frame.dof_lens if frame is not None else None
     if lens is not None:
         _plan_dof_gather(graph, lens, settings.dof_gather)
