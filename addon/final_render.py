@@ -6,7 +6,7 @@ from dataclasses import replace
 import numpy as np
 
 from .core.motion_blur import MotionStep, frame_and_subframe, motion_steps
-from .core.post.post_options import MotionVelocity, post_enabled
+from .core.post.post_options import MotionVelocity, lut_message, post_enabled
 from .core.renderer import Renderer
 from .snapshot import SnapshotBuilder
 from .snapshot.builder import instance_matrices, render_settings
@@ -44,6 +44,8 @@ def render_frame(engine, depsgraph):
         settings = replace(
             settings, motion_velocity=shutter_motion(engine, depsgraph, width, height, rect)
         )
+    if scene.lucent.color_grade == "LUT" and settings.color_grade != "LUT":
+        warnings.append("Color Grade LUT: " + lut_message(scene.lucent.color_grade_lut))
     if len(steps) > 1 and settings.outline is not None:
         warnings.append("outlines are not drawn with motion blur (they need one instant)")
     for warning in warnings:

@@ -2,12 +2,14 @@
 ui_post.py). Defaults: Blender's Glare node "Bloom" (threshold 1, size 0.5) where it has the
 setting; legacy EEVEE's knee 0.5; Unreal's metering percentiles 10 / 90 (docs/POST.md)."""
 
+import bpy
 from bpy.props import (
     BoolProperty,
     EnumProperty,
     FloatProperty,
     FloatVectorProperty,
     IntProperty,
+    PointerProperty,
 )
 
 
@@ -285,6 +287,22 @@ def post_settings() -> dict:
             subtype="TIME_ABSOLUTE",
             unit="TIME_ABSOLUTE",
         ),
+        "exposure_speed_up": FloatProperty(
+            name="Speed Up",
+            description="Viewport playback: how fast the exposure adapts from a dark to a "
+            "bright scene (per second; final renders expose each frame on its own)",
+            default=3.0,
+            min=0.0,
+            soft_max=20.0,
+        ),
+        "exposure_speed_down": FloatProperty(
+            name="Speed Down",
+            description="Viewport playback: how fast the exposure adapts from a bright to a "
+            "dark scene (per second)",
+            default=1.0,
+            min=0.0,
+            soft_max=20.0,
+        ),
         "color_grade": EnumProperty(
             name="Color Grade",
             description="A tone applied to the exposed frame before the view transform",
@@ -292,7 +310,14 @@ def post_settings() -> dict:
                 ("NONE", "None", ""),
                 ("GREYSCALE", "Greyscale", "Luminance only (Rec. 709 weights)"),
                 ("SEPIA", "Sepia", "The classic sepia tone"),
+                ("LUT", "LUT Image", "A LUT image: a strip of N slices of N x N (N^2 x N)"),
             ),
             default="NONE",
+        ),
+        "color_grade_lut": PointerProperty(
+            name="LUT",
+            type=bpy.types.Image,
+            description="A LUT strip (N^2 x N: 256 x 16, 1024 x 32), applied to the "
+            "sRGB-encoded colour clamped to [0, 1]",
         ),
     }

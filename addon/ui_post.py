@@ -3,7 +3,7 @@ Each shows only the settings its method reads (post_options.bloom_properties).""
 
 import bpy
 
-from .core.post.post_options import bloom_properties
+from .core.post.post_options import bloom_properties, lut_message
 from .ui import LucentPanel
 
 
@@ -46,6 +46,9 @@ class LUCENT_PT_exposure(LucentPanel, bpy.types.Panel):
         column = layout.column(align=True, heading="Exposure Range")
         column.prop(props, "exposure_min_ev")
         column.prop(props, "exposure_max_ev")
+        column = layout.column(align=True, heading="Viewport Adaptation")
+        column.prop(props, "exposure_speed_up")
+        column.prop(props, "exposure_speed_down")
 
 
 class LUCENT_PT_color_grade(LucentPanel, bpy.types.Panel):
@@ -53,8 +56,15 @@ class LUCENT_PT_color_grade(LucentPanel, bpy.types.Panel):
     bl_options = {"DEFAULT_CLOSED"}
 
     def draw(self, context):
-        self.layout.use_property_split = True
-        self.layout.prop(context.scene.lucent, "color_grade")
+        layout = self.layout
+        layout.use_property_split = True
+        props = context.scene.lucent
+        layout.prop(props, "color_grade")
+        if props.color_grade == "LUT":
+            layout.template_ID(props, "color_grade_lut", open="image.open")
+            message = lut_message(props.color_grade_lut)
+            if message:
+                layout.label(text=message, icon="ERROR")
 
 
 class LUCENT_PT_outline(LucentPanel, bpy.types.Panel):

@@ -12,7 +12,7 @@ from .core.renderer import Renderer
 from .snapshot import SnapshotBuilder
 from .snapshot.builder import render_settings
 from .snapshot.camera import camera_from_view, camera_lens
-from .viewport_motion import extrapolated_motion, moment_of
+from .viewport_motion import adapting, extrapolated_motion, moment_of
 
 # Every live session, so unregister (at exit: before Blender shuts the GPU down) can free
 # their GPU objects; a session dropped earlier frees them through garbage collection.
@@ -32,6 +32,7 @@ class ViewportSession:
         self.snapshot = None
         self.settings = None
         self._moment = None  # the last redraw's (viewport_motion.py)
+        self._exposure_ev = None  # the last redraw's auto exposure
 
     def update(self, depsgraph):
         for update in depsgraph.updates:
@@ -50,14 +51,23 @@ class ViewportSession:
         if getattr(region_data, "view_perspective", "") == "CAMERA" and scene_camera is not None:
             # Through the camera: its depth of field too (as EEVEE's viewport).
             camera = replace(camera, lens=camera_lens(scene_camera.evaluated_get(depsgraph)))
-        settings = self.settings
-        moment = moment_of(depsgraph.scene, self.snapshot, camera)
+        scene, settings = depsgraph.scene, self.settings
+        moment = moment_of(scene, self.snapshot, camera)
         if self._moment is not None:
-            velocity = extrapolated_motion(depsgraph.scene, self._moment, moment)
+            velocity = extrapolated_motion(scene, self._moment, moment)
             if velocity is not None:
                 settings = replace(settings, motion_velocity=velocity)
+            if settings.auto_exposure is not None and self._exposure_ev is not None:
+                settings = replace(
+                    settings,
+                    auto_exposure=adapting(
+                        scene, settings, self._moment, moment, self._exposure_ev
+                    ),
+                )
         self._moment = moment
-        return self.renderer.render(self.snapshot, camera, settings)
+        output = self.renderer.render(self.snapshot, camera, settings)
+        self._exposure_ev = output.stats["exposure_ev"]
+        return output
 
     def free(self):
         self.renderer.free()

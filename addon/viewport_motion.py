@@ -1,9 +1,12 @@
-"""The viewport's reconstructed motion blur (core/post/motion_pass.py) during playback: the
+"""What the viewport carries from one redraw to the next during playback (a redraw one frame
+step after the last): the reconstructed motion blur's motion (core/post/motion_pass.py) — the
 viewport cannot evaluate the scene at other times, so each object's and the camera's motion
 over the shutter is extrapolated from the redraw of the frame before (linear in the matrices:
-exact for linear motion, as EEVEE's viewport motion blur takes it from the previous frame)."""
+exact for linear motion, as EEVEE's viewport motion blur takes it from the previous frame) —
+and the auto exposure's adaptation over the frame's time."""
 
-from dataclasses import dataclass
+import math
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -59,3 +62,13 @@ def extrapolated_motion(scene, before: Moment, now: Moment):
         samples=int(props.motion_samples),
         max_blur=int(props.motion_max_blur),
     )
+
+
+def adapting(scene, settings, before: Moment, now: Moment, previous_ev: float):
+    """The auto exposure adapting from the last redraw's, over a frame step's time at the
+    scene's frame rate; any other redraw (an edit, a jump) takes the frame's own exposure."""
+    step = now.frame - before.frame
+    fps = scene.render.fps / max(scene.render.fps_base, 1e-6)
+    playing = abs(step - scene.frame_step) <= 1e-6 and step > 0.0
+    elapsed = step / fps if playing else math.inf
+    return replace(settings.auto_exposure, previous_ev=previous_ev, elapsed=elapsed)

@@ -29,12 +29,7 @@ def build(engine, size=SIZE, shutter=0.5, position="CENTER", use_motion_blur=Tru
         material=diffuse_material("Moving", (0.8, 0.4, 0.2)),
         smooth=True,
     )
-    for frame, x in ((1, -SPEED), (3, SPEED)):
-        sphere.location = (x, 0.0, 0.0)
-        sphere.keyframe_insert("location", frame=frame)
-    for fcurve in fcurves_of(sphere):
-        for key in fcurve.keyframe_points:
-            key.interpolation = "LINEAR"
+    move_linearly(sphere, ((1, -SPEED), (3, SPEED)))
     still = diffuse_material("Still", (0.3, 0.5, 0.8))
     add_cube(size=0.5, location=(0.6, 1.0, -0.7), material=still)  # below the sphere's path
     add_light("SUN", energy=3.0, rotation=(math.radians(35), 0.0, math.radians(25)), angle=0.0)
@@ -46,6 +41,16 @@ def build(engine, size=SIZE, shutter=0.5, position="CENTER", use_motion_blur=Tru
     render.motion_blur_shutter = shutter
     render.motion_blur_position = position
     return scene
+
+
+def move_linearly(obj, keys):
+    """Key `obj`'s x at each (frame, x), linearly between (its other coordinates kept)."""
+    for frame, x in keys:
+        obj.location.x = x
+        obj.keyframe_insert("location", frame=frame)
+    for fcurve in fcurves_of(obj):
+        for key in fcurve.keyframe_points:
+            key.interpolation = "LINEAR"
 
 
 def fcurves_of(obj):

@@ -14,7 +14,7 @@ from .builders import (
     empty_scene,
     set_world_color,
 )
-from .motion_scene import fcurves_of
+from .motion_scene import move_linearly
 
 SIZE = (128, 72)
 
@@ -56,12 +56,7 @@ def build(engine="LUCENT", size=SIZE, moving=False):
     add_light("SUN", energy=0.5, rotation=(math.radians(50), 0.0, math.radians(20)), angle=0.0)
     add_camera(location=(0.0, -4.0, 1.6), rotation=(math.radians(72), 0.0, 0.0), lens=40)
     if moving:
-        for frame, x in ((1, -0.6), (3, 0.6)):
-            bright.location.x = x
-            bright.keyframe_insert("location", frame=frame)
-        for fcurve in fcurves_of(bright):
-            for key in fcurve.keyframe_points:
-                key.interpolation = "LINEAR"
+        move_linearly(bright, ((1, -0.6), (3, 0.6)))
         scene.frame_start, scene.frame_end = 1, 3
         scene.frame_set(2)
     return scene

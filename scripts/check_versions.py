@@ -53,6 +53,13 @@ SMOKE_TESTS = (
     "blend_tests/render/test_twin_area_lights.py",
     "blend_tests/render/test_twin_occlusion.py",
     "blend_tests/render/test_twin_environment_bump.py",
+    "blend_tests/render/test_post_processing.py",
+    "blend_tests/render/test_twin_bloom.py",
+    "blend_tests/render/test_twin_exposure.py",
+    "blend_tests/render/test_twin_outline.py",
+    "blend_tests/render/test_twin_cel.py",
+    "blend_tests/render/test_twin_dof_gather.py",
+    "blend_tests/render/test_twin_motion.py",
 )
 
 

@@ -21,36 +21,45 @@ import numpy as np  # noqa: E402
 
 from devkit.load import load_lucent  # noqa: E402
 
-POST_PREFIXES = ("bloom", "exposure", "post_composite")
-# label: (scene.lucent settings, scene.render settings)
+POST_PREFIXES = ("bloom", "exposure", "post_composite", "outline", "dof_", "motion_")
+REAL_TIME = {"dof_method": "GATHER", "motion_blur_method": "RECONSTRUCT"}
+EFFECTS = {"bloom": True, "auto_exposure": True, "color_grade": "SEPIA", "outline": True}
+# label: (scene.lucent settings, depth of field, motion blur)
 CONFIGS = {
-    "none": ({}, {}),
-    "bloom, dual filter (scatter)": ({"bloom": True}, {}),
-    "bloom, dual filter (add)": ({"bloom": True, "bloom_blend": "ADD"}, {}),
-    "bloom, thesis, separable": ({"bloom": True, "bloom_method": "THESIS"}, {}),
+    "none": ({}, False, False),
+    "bloom, dual filter (scatter)": ({"bloom": True}, False, False),
+    "bloom, dual filter (add)": ({"bloom": True, "bloom_blend": "ADD"}, False, False),
+    "bloom, thesis, separable": ({"bloom": True, "bloom_method": "THESIS"}, False, False),
     "bloom, thesis, 7 x 7": (
         {"bloom": True, "bloom_method": "THESIS", "bloom_kernel": "FULL_2D"},
-        {},
+        False,
+        False,
     ),
-    "auto exposure": ({"auto_exposure": True}, {}),
-    "sepia grade": ({"color_grade": "SEPIA"}, {}),
-    "depth of field": ({}, {"dof": True}),
-    "bloom + exposure + grade + depth of field": (
-        {"bloom": True, "auto_exposure": True, "color_grade": "SEPIA"},
-        {"dof": True},
-    ),
-    "motion blur (8 steps)": ({}, {"motion": True}),
-    "all of them with motion blur": (
-        {"bloom": True, "auto_exposure": True, "color_grade": "SEPIA"},
-        {"dof": True, "motion": True},
-    ),
+    "auto exposure": ({"auto_exposure": True}, False, False),
+    "sepia grade": ({"color_grade": "SEPIA"}, False, False),
+    "outlines": ({"outline": True}, False, False),
+    "depth of field, accumulated": ({}, True, False),
+    "depth of field, gathered": ({"dof_method": "GATHER"}, True, False),
+    "motion blur, accumulated (8 steps)": ({}, False, True),
+    "motion blur, reconstructed": ({"motion_blur_method": "RECONSTRUCT"}, False, True),
+    "all, real-time modes": ({**EFFECTS, **REAL_TIME}, True, True),
+    "all, accumulated modes": (EFFECTS, True, True),
 }
+# The exact modes the real-time ones are measured against: 64 samples accumulated.
+EXACT = {
+    "depth of field, gathered": ({"aa_samples": 64}, True, False),
+    "depth of field, accumulated": ({"aa_samples": 64}, True, False),
+    "motion blur, reconstructed": ({"aa_samples": 64}, False, True),
+    "motion blur, accumulated (8 steps)": ({"aa_samples": 64}, False, True),
+}
+LUMA = np.array([0.2126, 0.7152, 0.0722])
 
 
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--size", default="960x540")
     parser.add_argument("--repeats", type=int, default=6, help="warm frames: the best counts")
+    parser.add_argument("--plot", default=None, help="a PNG of the costs (docs/post_costs.png)")
     args = parser.parse_args(argv)
     width, height = (int(v) for v in args.size.split("x"))
     load_lucent()
@@ -63,25 +72,30 @@ def main(argv):
     from lucent.reference import bloom as twin
     from lucent.reference import exposure as exposure_twin
 
-    def scene_for(lucent, other):
-        scene = build(size=(width, height), moving=other.get("motion", False))
+    def scene_for(lucent, dof, motion):
+        scene = build(size=(width, height), moving=motion)
         scene.lucent.aa_samples = 8
         for key, value in lucent.items():
             setattr(scene.lucent, key, value)
-        if other.get("dof"):
-            dof = scene.camera.data.dof
-            dof.use_dof, dof.focus_distance, dof.aperture_fstop = True, 4.0, 2.8
-        scene.render.use_motion_blur = other.get("motion", False)
+        if dof:
+            d = scene.camera.data.dof
+            d.use_dof, d.focus_distance, d.aperture_fstop = True, 4.0, 0.5
+        scene.render.use_motion_blur = motion
         return scene
 
     rows, images = [], {}
     with tempfile.TemporaryDirectory() as tmp:
-        scene = scene_for({}, {})
+        scene = scene_for({}, False, False)
         scene.render.engine = "BLENDER_WORKBENCH"
         workbench_s = warm_render_seconds(args.repeats)
-        for label, (lucent, other) in CONFIGS.items():
+        exact = {}
+        for label, config in EXACT.items():
             bpy.ops.wm.read_homefile(use_empty=True)
-            scene = scene_for(lucent, other)
+            scene = scene_for(*config)
+            exact[label] = render_passes(scene, tmp, "exact")["Combined"][..., :3] @ LUMA
+        for label, (lucent, dof, motion) in CONFIGS.items():
+            bpy.ops.wm.read_homefile(use_empty=True)
+            scene = scene_for(lucent, dof, motion)
             images[label] = render_passes(scene, tmp, f"r{len(rows)}")["Combined"][::-1]
             seconds = warm_render_seconds(args.repeats)
             # A warm frame again, each pass waited on: the post passes' own time.
@@ -104,6 +118,10 @@ def main(argv):
                 f"{seconds / workbench_s:.2f} | {post_ms:.1f} ms |"
             )
         print("\n| effect | error against its exact mode |\n|---|---|")
+        for label, reference in exact.items():
+            luma = images[label][::-1][..., :3] @ LUMA
+            error = np.abs(luma - reference).mean() / reference.mean()
+            print(f"| {label} | {100 * error:.2f} % mean abs dY / Y (64 samples accumulated) |")
         for label, _s, _ms, (bloom, _exposure) in rows[1:5]:
             if bloom.method == "THESIS":
                 blurred = twin.thesis_blur(plain)
@@ -134,6 +152,31 @@ def main(argv):
                 f"| auto exposure {low:.0f}-{high:.0f} % | {abs(blocks - pixels):.4f} EV "
                 f"(meter {blocks:.4f}, every pixel {pixels:.4f}) |"
             )
+
+        if args.plot:
+            _plot(args.plot, rows, width, height)
+
+
+def _plot(path, rows, width, height):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    labels = [r[0] for r in rows][::-1]
+    ratios = [r[1] / rows[0][1] for r in rows][::-1]
+    post_ms = [r[2] for r in rows][::-1]
+    fig, ax = plt.subplots(figsize=(8, 0.34 * len(rows) + 1.2), dpi=100)
+    ax.barh(labels, ratios, color="#6a8fbf")
+    ax.axvline(1.5, color="#c44", linestyle="--", label="the issue's 1.5x")
+    for k, (ratio, ms) in enumerate(zip(ratios, post_ms, strict=True)):
+        ax.text(ratio + 0.02, k, f"{ratio:.2f}x, passes {ms:.0f} ms", va="center", fontsize=8)
+    ax.set_xlabel(f"warm frame / frame without effects ({width} x {height}, 8 samples, llvmpipe)")
+    ax.set_xlim(0, max(ratios) * 1.35)
+    ax.legend(loc="lower right", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path)
+    print(f"plot: {path}")
 
 
 if __name__ == "__main__":

@@ -35,13 +35,8 @@ GALLERY = (
 
 
 def _gallery(path, cycles_samples, tmp):
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
     from devkit.comparison_scene import setup_cycles
-    from devkit.display import to_display_bytes
+    from devkit.display import save_panels
     from devkit.relief_scene import build
     from devkit.render_io import render_passes
 
@@ -53,18 +48,7 @@ def _gallery(path, cycles_samples, tmp):
         scene.lucent.aa_samples = 16
         scene.objects["Plane"].data.materials[0].lucent.surface_mapping = mode
         panels.append((f"Lucent {label}", render_passes(scene, tmp, f"g_{mode}")["Combined"]))
-    gap, label_h = 6, 26
-    width = len(panels) * (size[0] + gap) - gap
-    image = np.full((size[1] + label_h, width, 3), 255, np.uint8)
-    for k, (_label, rgb) in enumerate(panels):
-        x0 = k * (size[0] + gap)
-        image[label_h:, x0 : x0 + size[0]] = to_display_bytes(rgb[..., :3])
-    dpi = 100
-    fig = plt.figure(figsize=(width / dpi, image.shape[0] / dpi), dpi=dpi)
-    fig.figimage(image, 0, 0)
-    for k, (label, _rgb) in enumerate(panels):
-        fig.text((k * (size[0] + gap) + 6) / width, 1 - 18 / image.shape[0], label, fontsize=11)
-    fig.savefig(path, dpi=dpi)
+    save_panels(path, panels, size)
     print(f"gallery: {path}")
 
 

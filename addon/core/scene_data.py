@@ -268,7 +268,8 @@ class RenderSettings:
     # Post-processing (core/post/): None or "NONE" where off, so a frame plans no pass for it.
     bloom: object = None  # post_options.BloomOptions
     auto_exposure: object = None  # post_options.ExposureOptions
-    color_grade: str = "NONE"  # NONE | GREYSCALE | SEPIA
+    color_grade: str = "NONE"  # NONE | GREYSCALE | SEPIA | LUT
+    color_lut: object = None  # post_options.LutData where the grade is LUT
     outline: object = None  # post_options.OutlineOptions
     dof_gather: object = None  # post_options.DofGatherOptions: gathered, not accumulated
     trail_alpha: float = 0.0  # the viewport's motion trail: the history's weight (0: none)

@@ -108,6 +108,21 @@ def bilinear(image, x, y):
     return (a * (1 - fx) + b * fx) * (1 - fy) + (c * (1 - fx) + d * fx) * fy
 
 
+def bilinear_points(image, x, y):
+    """Bilinear lookups at the points (x[k], y[k]) in texels, clamp to edge: (..., channels)."""
+    qx, qy = np.asarray(x, np.float64) - 0.5, np.asarray(y, np.float64) - 0.5
+    x0, y0 = np.floor(qx).astype(int), np.floor(qy).astype(int)
+    fx, fy = (qx - x0)[..., None], (qy - y0)[..., None]
+    h, w = image.shape[:2]
+
+    def texel(r, c):
+        return image[np.clip(r, 0, h - 1), np.clip(c, 0, w - 1)]
+
+    a, b = texel(y0, x0), texel(y0, x0 + 1)
+    c, d = texel(y0 + 1, x0), texel(y0 + 1, x0 + 1)
+    return (a * (1 - fx) + b * fx) * (1 - fy) + (c * (1 - fx) + d * fx) * fy
+
+
 def upsample_tent(coarse, size, factor=2.0):
     """`coarse` at `size` (height, width), `factor` times finer: the 3 x 3 tent (1 2 1 / 4 each
     way) of bilinear lookups one coarse texel apart around each fine texel's centre."""

@@ -67,11 +67,24 @@ def exposure_ev(log_average, options) -> float:
 
 
 def metered_ev(sums, counts, options) -> float:
-    """The meter's exposure from its blocks (each block's mean, weighted by its pixels)."""
+    """The meter's exposure from its blocks (each block's mean, weighted by its pixels),
+    adapted from the redraw before where the options carry one."""
     means = np.divide(sums, counts, out=np.zeros_like(sums), where=counts > 0)
-    return exposure_ev(
+    target = exposure_ev(
         trimmed_mean(means, counts, options.low_percent, options.high_percent), options
     )
+    return adapted_ev(target, options)
+
+
+def adapted_ev(target, options) -> float:
+    """The eye's exposure `elapsed` seconds after `previous_ev`, moving exponentially towards
+    `target` at speed_up (a brighter scene: the exposure falls) or speed_down per second; the
+    target itself without a previous exposure."""
+    previous = options.previous_ev
+    if previous is None or not np.isfinite(options.elapsed):
+        return float(target)
+    rate = options.speed_up if target < previous else options.speed_down
+    return float(previous + (target - previous) * (1.0 - np.exp(-options.elapsed * rate)))
 
 
 def pixel_ev(color, options) -> float:
@@ -90,3 +103,24 @@ def grade(color, mode):
     elif mode == "SEPIA":
         color[..., :3] = color[..., :3] @ SEPIA.T
     return color
+
+
+def grade_lut(color, lut):
+    """Twin of grade_lut (shaders/post/grade_lut.glsl): the strip LUT `lut` ((N, N^2, 4)
+    values, rows bottom-up) on the sRGB-encoded colour clamped to [0, 1], trilinear, decoded."""
+    from .bloom import bilinear_points
+    from .texture_sampling import linear_to_srgb, srgb_to_linear
+
+    color = np.array(color, np.float64)
+    lut = np.asarray(lut, np.float64)
+    n = lut.shape[0]
+    encoded = linear_to_srgb(np.clip(color, 0.0, 1.0))[..., :3] * (n - 1.0)
+    slice_ = np.minimum(np.floor(encoded[..., 2]), n - 2.0)
+    f = (encoded[..., 2] - slice_)[..., None]
+    x, y = encoded[..., 0] + 0.5, encoded[..., 1] + 0.5
+    low = bilinear_points(lut, x + slice_ * n, y)[..., :3]
+    high = bilinear_points(lut, x + (slice_ + 1.0) * n, y)[..., :3]
+    mixed = np.concatenate([low * (1.0 - f) + high * f, np.ones(f.shape)], axis=-1)
+    out = color.copy()
+    out[..., :3] = srgb_to_linear(mixed)[..., :3]
+    return out

@@ -11,6 +11,7 @@ from ..core.post.post_options import (
     read_outline,
 )
 from ..core.scene_data import InstanceData, RenderSettings, SceneSnapshot
+from .image_cache import read_lut
 from .lights import extract_light
 from .materials import extract_material
 from .meshes import extract_mesh
@@ -42,11 +43,20 @@ def render_settings(scene, view_layer, *, viewport=False) -> RenderSettings:
         world_lobe_samples=int(props.world_lobe_samples),
         bloom=read_bloom(props),
         auto_exposure=read_exposure(props),
-        color_grade=props.color_grade,
+        **_grade(props),
         outline=read_outline(props),
         dof_gather=read_dof_gather(props),
         trail_alpha=_trail_alpha(scene) if viewport else 0.0,
     )
+
+
+def _grade(props) -> dict:
+    """The colour grade's settings; a LUT grade without a usable image grades nothing (the
+    panel and the render say why: final_render.py)."""
+    if props.color_grade != "LUT":
+        return {"color_grade": props.color_grade}
+    lut = read_lut(props.color_grade_lut)
+    return {"color_grade": "LUT", "color_lut": lut} if lut is not None else {}
 
 
 def _trail_alpha(scene) -> float:

@@ -85,3 +85,15 @@ def read_image(image, warnings) -> TextureData:
             del _clean[next(iter(_clean))]
         _clean[identity] = data
     return data
+
+
+def read_lut(image):
+    """A LUT image's values as stored (8-bit codes / 255, or floats: no colour decoding, the
+    LUT holds sRGB-encoded outputs), read once per content; None without a LUT strip."""
+    from ..core.post.post_options import LutData, lut_problem
+
+    if image is None or lut_problem(*image.size) is not None:
+        return None
+    data = read_image(image, [])
+    values = data.pixels if data.pixels is not None else data.texels8 / np.float32(255.0)
+    return LutData(key=data.key, values=values)

@@ -188,7 +188,6 @@ def test_the_viewport_trail_mixes_in_the_previous_redraw():
     times its own frame, alpha = exp(-1 / (fps time)); the first redraw is its own frame; final
     renders have no trail."""
     import math
-    from types import SimpleNamespace
 
     import bpy
 
@@ -207,24 +206,95 @@ def test_the_viewport_trail_mixes_in_the_previous_redraw():
     sessions = [ViewportSession(), ViewportSession()]
 
     def draw(session):
-        depsgraph = bpy.context.evaluated_depsgraph_get()
-        camera = scene.camera.evaluated_get(depsgraph)
-        region = SimpleNamespace(width=64, height=36)
-        region_data = SimpleNamespace(
-            view_matrix=camera.matrix_world.normalized().inverted(),
-            window_matrix=camera.calc_matrix_camera(depsgraph, x=64, y=36),
-        )
-        session.update(depsgraph)
-        return session.render_view(depsgraph, region, region_data).read_color()
+        return run_on_gpu(lambda: _viewport_draw(session, scene)).read_color()
 
     try:
-        first = run_on_gpu(lambda: draw(sessions[0]))
+        first = draw(sessions[0])
         bright = next(o for o in scene.objects if o.active_material.name == "Bright")
         bright.location.x += 0.8
         view_layer.update()
-        second = run_on_gpu(lambda: draw(sessions[0]))
-        alone = run_on_gpu(lambda: draw(sessions[1]))  # the moved scene's first redraw
+        second = draw(sessions[0])
+        alone = draw(sessions[1])  # the moved scene's first redraw
     finally:
         run_on_gpu(lambda: [s.free() for s in sessions])
     assert np.abs(alone - first).max() > 1.0  # it did move
     np.testing.assert_allclose(second, alpha * first + (1 - alpha) * alone, atol=1e-4)
+
+
+def _viewport_draw(session, scene, size=(64, 36)):
+    """One redraw of `session` through the scene's camera (inside the GPU context)."""
+    from types import SimpleNamespace
+
+    import bpy
+
+    depsgraph = bpy.context.evaluated_depsgraph_get()
+    camera = scene.camera.evaluated_get(depsgraph)
+    region = SimpleNamespace(width=size[0], height=size[1])
+    region_data = SimpleNamespace(
+        view_matrix=camera.matrix_world.normalized().inverted(),
+        window_matrix=camera.calc_matrix_camera(depsgraph, x=size[0], y=size[1]),
+    )
+    session.update(depsgraph)
+    return session.render_view(depsgraph, region, region_data)
+
+
+def test_the_viewport_exposure_adapts_in_playback():
+    """Frame 1, then the sun 16 times brighter at frame 2: the viewport's exposure moves
+    from frame 1's towards frame 2's own at Speed Up per second over 1/24 s; a redraw of the
+    same frame (no playback step) takes frame 2's own exposure."""
+    import math
+
+    from devkit.gpu_probe import run_on_gpu
+    from lucent.viewport import ViewportSession
+
+    scene = build(size=(64, 36))
+    scene.lucent.auto_exposure = True
+    scene.lucent.exposure_low_percent, scene.lucent.exposure_high_percent = 0.0, 100.0
+    scene.lucent.viewport_aa_samples = 1
+    scene.render.fps, scene.render.fps_base = 24, 1.0
+    sun = next(o for o in scene.objects if o.type == "LIGHT").data
+    session, fresh = ViewportSession(), ViewportSession()
+
+    def ev(s):
+        return run_on_gpu(lambda: _viewport_draw(s, scene)).stats["exposure_ev"]
+
+    try:
+        scene.frame_set(1)
+        first = ev(session)
+        sun.energy *= 16.0
+        scene.frame_set(2)
+        adapted = ev(session)
+        own = ev(fresh)
+        again = ev(session)  # frame 2 redrawn: no step
+    finally:
+        run_on_gpu(lambda: (session.free(), fresh.free()))
+    assert own < first - 1.0  # brighter: less exposure
+    rate = scene.lucent.exposure_speed_up
+    expected = first + (own - first) * (1 - math.exp(-rate / 24.0))
+    assert adapted == pytest.approx(expected, abs=1e-4)
+    assert again == pytest.approx(own, abs=1e-4)
+
+
+def test_a_lut_grade_without_a_lut_strip_warns_and_grades_nothing(tmp_path, capfd):
+    """Color Grade LUT with no image, then with a 64 x 64 image (not N^2 x N): the render goes
+    on ungraded, saying why; the panel says it too."""
+    import bpy
+
+    from lucent.core.post.post_options import lut_message
+
+    _scene, plain = _render(tmp_path, "plain")
+    capfd.readouterr()
+    scene, no_image = _render(tmp_path, "none", color_grade="LUT")
+    captured = capfd.readouterr()
+    assert "Color Grade LUT: choose a LUT image" in captured.out + captured.err
+    image = bpy.data.images.new("Square", 64, 64)
+    scene.lucent.color_grade_lut = image
+    square = render_passes(scene, tmp_path, "square")["Combined"][::-1].astype(np.float64)
+    captured = capfd.readouterr()
+    assert "64 x 64 is not a LUT strip" in captured.out + captured.err
+    assert (
+        lut_message(image)
+        == "Square: 64 x 64 is not a LUT strip (N^2 x N, e.g. 256 x 16 or 1024 x 32)"
+    )
+    np.testing.assert_array_equal(no_image, plain)
+    np.testing.assert_array_equal(square, plain)

@@ -40,3 +40,35 @@ def test_the_meter_matches_its_twin_and_the_frames_log_average():
     print(
         f"10-90 %: blocks {ev_trimmed:.4f} EV, pixels {exposure_twin.pixel_ev(color, trimmed):.4f}"
     )
+
+
+def _identity_lut(n):
+    """The strip LUT that changes nothing: slice b, texel (r, g) holds (r, g, b) / (n - 1)."""
+    values = np.ones((n, n * n, 4), np.float32)
+    # Rows are g, columns are b * n + r.
+    values[..., 0] = np.tile(np.arange(n), n)[None, :] / (n - 1)
+    values[..., 1] = np.arange(n)[:, None] / (n - 1)
+    values[..., 2] = np.repeat(np.arange(n), n)[None, :] / (n - 1)
+    return values
+
+
+def test_the_lut_grade_matches_its_twin_and_the_identity_lut_changes_nothing():
+    """A 16^3 strip: the identity LUT gives the colour back (clamped to [0, 1]) to 1e-5; a
+    random LUT's grade on the GPU is its twin's."""
+    from lucent.core.post.post_options import LutData
+
+    rng = np.random.default_rng(7)
+    color = hdr_image()
+    color[..., :3] = np.clip(color[..., :3], 0.0, 1.0) * rng.uniform(0.2, 1.0, (37, 53, 1))
+    color = color.astype(np.float32)
+    identity = _identity_lut(16)
+    random = rng.uniform(0.0, 1.0, identity.shape).astype(np.float32)
+    random[..., 3] = 1.0
+    settings = [
+        RenderSettings(color_grade="LUT", color_lut=LutData("identity", identity)),
+        RenderSettings(color_grade="LUT", color_lut=LutData("random", random)),
+    ]
+    (same, _r, _n, _e), (graded, _r2, _n2, _e2) = post(color, settings)
+    np.testing.assert_allclose(same, color, atol=1e-5)
+    np.testing.assert_allclose(exposure_twin.grade_lut(color, identity), color, atol=1e-6)
+    assert_close(graded, exposure_twin.grade_lut(color, random), "LUT grade")

@@ -12,7 +12,7 @@ import pytest
 
 from devkit.builders import add_camera, add_cube, add_light, diffuse_material
 from devkit.frame_probe import render_targets
-from devkit.motion_scene import SIZE, build, fcurves_of
+from devkit.motion_scene import SIZE, build, move_linearly
 from devkit.render_io import render_passes
 from lucent.final_render import shutter_motion
 from lucent.reference import motion as twin
@@ -61,12 +61,7 @@ def test_the_motion_buffer_holds_the_cameras_motion(scene):
     add_cube(size=2.0, material=diffuse_material())
     add_light("SUN", energy=2.0)
     camera = add_camera(location=(0, 0, 10), ortho_scale=4.0)
-    for frame, x in ((1, -1.2), (3, 1.2)):
-        camera.location.x = x
-        camera.keyframe_insert("location", frame=frame)
-    for fcurve in fcurves_of(camera):
-        for key in fcurve.keyframe_points:
-            key.interpolation = "LINEAR"
+    move_linearly(camera, ((1, -1.2), (3, 1.2)))
     scene.frame_set(2)
     scene.render.use_motion_blur, scene.render.motion_blur_shutter = True, 0.5
     velocity = _velocity(scene, (64, 64))

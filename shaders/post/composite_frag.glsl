@@ -27,6 +27,8 @@ void main()
   color.rgb = vec3(dot(color.rgb, LUCENT_LUMINANCE));
 #elif defined(LUCENT_GRADE_SEPIA)
   color.rgb = LUCENT_SEPIA * color.rgb;
+#elif defined(LUCENT_GRADE_LUT)
+  color.rgb = grade_lut(grade_lut_image, color.rgb);
 #endif
 #ifdef LUCENT_OUTLINE
   /* The lines over the finished colour, their own colour unexposed (outline_frag.glsl). */

@@ -1,6 +1,7 @@
 """The frame's last pass (post_plan.py CompositeNode; shaders/post/composite_frag.glsl): the
 bloom added, the metered exposure applied, the colour graded."""
 
+from ..gpu.textures import float_texture
 from ..graph.gpu_passes import GpuPass
 from .post_plan import BLOOM_HIGHLIGHTS, OUTLINE_MASK
 from .post_shaders import draw_post, post_info
@@ -23,6 +24,19 @@ def composite_defines(node) -> list:
 class CompositePass(GpuPass):
     kind = "post_composite"
 
+    def __init__(self, renderer):
+        super().__init__(renderer)
+        self._lut = (None, None)  # (the LUT's key, its texture)
+
+    def free(self):
+        self._lut = (None, None)
+
+    def _lut_texture(self, lut):
+        """The LUT image (post_options.LutData) on the GPU, uploaded once per content."""
+        if self._lut[0] != lut.key:
+            self._lut = (lut.key, float_texture(lut.values))
+        return self._lut[1]
+
     def execute(self, node, ctx):
         bloom = node.bloom
         scatter = bloom is not None and bloom.method == "DUAL" and bloom.scatter
@@ -33,6 +47,9 @@ class CompositePass(GpuPass):
             samplers.append("bloom_highlights")
         if node.outline is not None:
             samplers.append("outline_mask")
+        lut = node.grade == "LUT"
+        if lut:
+            samplers.append("grade_lut_image")
         defines = composite_defines(node)
 
         def bind(shader):
@@ -54,6 +71,8 @@ class CompositePass(GpuPass):
             if node.outline is not None:
                 shader.uniform_float("outline_color", (*node.outline.color, 1.0))
                 shader.uniform_sampler("outline_mask", ctx.texture(OUTLINE_MASK))
+            if lut:
+                shader.uniform_sampler("grade_lut_image", self._lut_texture(node.lut))
 
         return draw_post(
             self,
@@ -70,6 +89,7 @@ class CompositePass(GpuPass):
                     ("IVEC2", "frame_offset"),
                     ("VEC4", "outline_color"),
                 ],
+                libraries=["common/texture_sampling.glsl", "post/grade_lut.glsl"] if lut else [],
             ),
             bind,
         )

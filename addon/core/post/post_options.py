@@ -4,7 +4,32 @@ sees them, only those of the effects that are on (docs/POST.md)."""
 from dataclasses import dataclass
 
 BLOOM_METHODS = ("DUAL", "THESIS")
-GRADES = ("NONE", "GREYSCALE", "SEPIA")
+GRADES = ("NONE", "GREYSCALE", "SEPIA", "LUT")
+
+
+@dataclass(frozen=True, eq=False)
+class LutData:
+    """A LUT image for the grade: its values as stored ((N, N^2, 4), rows bottom-up; a strip of
+    N slices of N x N, blue choosing the slice), keyed by its content."""
+
+    key: str
+    values: object
+
+
+def lut_problem(width: int, height: int) -> str | None:
+    """Why an image of this size is not a LUT strip, or None."""
+    if height < 2 or width != height * height:
+        return f"{width} x {height} is not a LUT strip (N^2 x N, e.g. 256 x 16 or 1024 x 32)"
+    return None
+
+
+def lut_message(image) -> str | None:
+    """Why the LUT grade of `image` (a Blender image or None) draws nothing, or None: the
+    panel's note and the render's warning."""
+    if image is None:
+        return "choose a LUT image"
+    problem = lut_problem(*image.size)
+    return f"{image.name}: {problem}" if problem else None
 
 
 @dataclass(frozen=True)
@@ -35,6 +60,13 @@ class ExposureOptions:
     compensation: float = 0.0  # EV added to the metered exposure
     min_ev: float = -10.0
     max_ev: float = 10.0
+    # Adaptation (the viewport's, in playback: reference/exposure.py adapted_ev): rates (1/s)
+    # from a dark to a bright scene (the exposure falls) and back; the exposure of the redraw
+    # before and the seconds since. None: the frame's own exposure (final renders).
+    speed_up: float = 3.0
+    speed_down: float = 1.0
+    previous_ev: float | None = None
+    elapsed: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -130,7 +162,15 @@ def read_exposure(props):
         return None
     low, high = sorted((float(props.exposure_low_percent), float(props.exposure_high_percent)))
     low_ev, high_ev = sorted((float(props.exposure_min_ev), float(props.exposure_max_ev)))
-    return ExposureOptions(low, high, float(props.exposure_compensation), low_ev, high_ev)
+    return ExposureOptions(
+        low,
+        high,
+        float(props.exposure_compensation),
+        low_ev,
+        high_ev,
+        speed_up=float(props.exposure_speed_up),
+        speed_down=float(props.exposure_speed_down),
+    )
 
 
 def read_outline(props):

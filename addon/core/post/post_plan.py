@@ -152,6 +152,7 @@ class CompositeNode(PassNode):
     metered: bool = False
     grade: str = "NONE"
     outline: object = None  # post_options.OutlineOptions (its colour), with OUTLINE_MASK read
+    lut: object = None  # post_options.LutData where the grade is LUT
 
 
 def _rgba(size) -> TargetSpec:
@@ -359,6 +360,7 @@ def _plan_effects(graph, frame, settings):
             metered=exposure is not None,
             grade=settings.color_grade,
             outline=outline,
+            lut=settings.color_lut if settings.color_grade == "LUT" else None,
         )
     )
     graph.color_output = POST_COLOR

@@ -7,9 +7,9 @@ from ..gpu.fullscreen import fullscreen_vertex_stage
 from ..shader_sources import join_sources
 
 
-def post_info(main, samplers, *, defines=(), push=(), out=("VEC4", "out_color")):
+def post_info(main, samplers, *, defines=(), push=(), out=("VEC4", "out_color"), libraries=()):
     """`main` (a file of shaders/post/), its samplers (FLOAT_2D, in unit order), its defines
-    ((name, value) pairs) and push constants ((type, name) pairs)."""
+    ((name, value) pairs), push constants ((type, name) pairs) and further shaders/ files."""
     info = gpu.types.GPUShaderCreateInfo()
     fullscreen_vertex_stage(info)
     for name, value in defines:
@@ -20,7 +20,7 @@ def post_info(main, samplers, *, defines=(), push=(), out=("VEC4", "out_color"))
         info.sampler(unit, "FLOAT_2D", name)
     info.fragment_out(0, *out)
     info.fragment_source(
-        join_sources(["common/guards.glsl", "post/post_sampling.glsl", f"post/{main}"])
+        join_sources(["common/guards.glsl", "post/post_sampling.glsl", *libraries, f"post/{main}"])
     )
     return info
 
