@@ -22,9 +22,12 @@ import numpy as np  # noqa: E402
 from devkit.load import load_lucent  # noqa: E402
 
 POST_PREFIXES = ("bloom", "exposure", "post_composite", "outline", "dof_", "motion_")
-REAL_TIME = {"dof_method": "GATHER", "motion_blur_method": "RECONSTRUCT"}
+# The bright sphere crosses 152 px in the shutter at 960 x 540: Max Blur 80 px holds its half.
+RECONSTRUCT = {"motion_blur_method": "RECONSTRUCT", "motion_max_blur": 80}
+REAL_TIME = {"dof_method": "GATHER", **RECONSTRUCT}
 EFFECTS = {"bloom": True, "auto_exposure": True, "color_grade": "SEPIA", "outline": True}
-# label: (scene.lucent settings, depth of field, motion blur)
+# label: (scene.lucent settings, depth of field, motion blur: True, "off" (the sphere moves,
+# no blur) or False (a still scene))
 CONFIGS = {
     "none": ({}, False, False),
     "bloom, dual filter (scatter)": ({"bloom": True}, False, False),
@@ -41,8 +44,10 @@ CONFIGS = {
     "depth of field, accumulated": ({}, True, False),
     "depth of field, gathered": ({"dof_method": "GATHER"}, True, False),
     "motion blur, accumulated (8 steps)": ({}, False, True),
-    "motion blur, reconstructed": ({"motion_blur_method": "RECONSTRUCT"}, False, True),
+    "motion blur, reconstructed": (RECONSTRUCT, False, True),
+    "no motion blur (the moving scene)": ({}, False, "off"),
     "all, real-time modes": ({**EFFECTS, **REAL_TIME}, True, True),
+    "all, DoF accumulated, motion reconstructed": ({**EFFECTS, **RECONSTRUCT}, True, True),
     "all, accumulated modes": (EFFECTS, True, True),
 }
 # The exact modes the real-time ones are measured against: 64 samples accumulated.
@@ -51,6 +56,7 @@ EXACT = {
     "depth of field, accumulated": ({"aa_samples": 64}, True, False),
     "motion blur, reconstructed": ({"aa_samples": 64}, False, True),
     "motion blur, accumulated (8 steps)": ({"aa_samples": 64}, False, True),
+    "no motion blur (the moving scene)": ({"aa_samples": 64}, False, True),
 }
 LUMA = np.array([0.2126, 0.7152, 0.0722])
 
@@ -58,7 +64,7 @@ LUMA = np.array([0.2126, 0.7152, 0.0722])
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--size", default="960x540")
-    parser.add_argument("--repeats", type=int, default=6, help="warm frames: the best counts")
+    parser.add_argument("--repeats", type=int, default=8, help="warm frames: the best counts")
     parser.add_argument("--plot", default=None, help="a PNG of the costs (docs/post_costs.png)")
     args = parser.parse_args(argv)
     width, height = (int(v) for v in args.size.split("x"))
@@ -73,14 +79,14 @@ def main(argv):
     from lucent.reference import exposure as exposure_twin
 
     def scene_for(lucent, dof, motion):
-        scene = build(size=(width, height), moving=motion)
+        scene = build(size=(width, height), moving=bool(motion))
         scene.lucent.aa_samples = 8
         for key, value in lucent.items():
             setattr(scene.lucent, key, value)
         if dof:
             d = scene.camera.data.dof
             d.use_dof, d.focus_distance, d.aperture_fstop = True, 4.0, 0.5
-        scene.render.use_motion_blur = motion
+        scene.render.use_motion_blur = motion is True
         return scene
 
     rows, images = [], {}
@@ -158,21 +164,25 @@ def main(argv):
 
 
 def _plot(path, rows, width, height):
+    """The post passes' own time (each waited on) against the budget the issue's 1.5x leaves
+    (half the frame without effects), each bar with the measured warm-frame ratio (which
+    varies by about +-20 % between configurations here, more than most passes cost)."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     labels = [r[0] for r in rows][::-1]
-    ratios = [r[1] / rows[0][1] for r in rows][::-1]
     post_ms = [r[2] for r in rows][::-1]
-    fig, ax = plt.subplots(figsize=(8, 0.34 * len(rows) + 1.2), dpi=100)
-    ax.barh(labels, ratios, color="#6a8fbf")
-    ax.axvline(1.5, color="#c44", linestyle="--", label="the issue's 1.5x")
-    for k, (ratio, ms) in enumerate(zip(ratios, post_ms, strict=True)):
-        ax.text(ratio + 0.02, k, f"{ratio:.2f}x, passes {ms:.0f} ms", va="center", fontsize=8)
-    ax.set_xlabel(f"warm frame / frame without effects ({width} x {height}, 8 samples, llvmpipe)")
-    ax.set_xlim(0, max(ratios) * 1.35)
+    ratios = [r[1] / rows[0][1] for r in rows][::-1]
+    budget = 0.5 * 1000.0 * rows[0][1]
+    fig, ax = plt.subplots(figsize=(8.5, 0.34 * len(rows) + 1.4), dpi=100)
+    ax.barh(labels, post_ms, color="#6a8fbf")
+    ax.axvline(budget, color="#c44", linestyle="--", label="1.5x of the frame without effects")
+    for k, (ms, ratio) in enumerate(zip(post_ms, ratios, strict=True)):
+        ax.text(ms + 4, k, f"{ms:.0f} ms (frame {ratio:.2f}x)", va="center", fontsize=8)
+    ax.set_xlabel(f"post passes, ms (each waited on; {width} x {height}, 8 samples, llvmpipe)")
+    ax.set_xlim(0, max(max(post_ms), budget) * 1.45)
     ax.legend(loc="lower right", fontsize=8)
     fig.tight_layout()
     fig.savefig(path)

@@ -141,7 +141,6 @@ class Renderer:
             "world_bake_ms": round(bake_ms, 3) if self.world_bake.count > bakes_before else 0.0,
             "world_suns": self.world_bake.lights_made,
             "exposure_ev": ctx.exposure_ev,  # None: no auto exposure
-            "dof_gather_px": ctx.dof_radius,  # None: no gathered depth of field
             "total_ms": 1000.0 * (time.perf_counter() - start),
         }
         return FrameOutput(graph=graph, context=ctx, stats=stats, cancelled=cancelled)

@@ -638,7 +638,7 @@ class SurfaceVariant:
 
     def fragment_outputs(self) -> list:
         if self.geometry_buffer:
-            return [("VEC4", "out_geometry"), ("FLOAT", "out_object")]
+            return [("VEC4", "out_geometry")]
         return [("FLOAT", "out_depth")] if self.camera_depth else [("VEC4", "out_color")]
 
     def _alpha_glsl(self) -> str:

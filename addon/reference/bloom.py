@@ -222,7 +222,7 @@ def composite_dual(color, bloom_half, highlight, strength, tint, scatter, offset
     h, w = color.shape[:2]
     canvas = highlight.shape[:2]
     rows, cols = slice(offset[1], offset[1] + h), slice(offset[0], offset[0] + w)
-    bloom = upsample_tent(bloom_half, canvas)[rows, cols]
+    bloom = magnify(bloom_half, canvas, 2.0)[rows, cols]
     tint = np.append(np.asarray(tint, np.float64), 0.0)
     out = np.asarray(color, np.float64) + strength * tint * bloom
     if scatter:

@@ -8,7 +8,7 @@ import numpy as np
 
 from .guards import PI, load_defines
 
-MIN_COC = float(load_defines("post/dof_gather_frag.glsl")["LUCENT_DOF_MIN_COC"])
+MIN_COC = float(load_defines("post/dof_coc.glsl")["LUCENT_DOF_MIN_COC"])
 
 
 def coc(z, coc_scale, focus, orthographic, max_radius):
@@ -32,16 +32,66 @@ def shape_distance(v, blades, rotation, ratio):
     return np.where(r == 0.0, 0.0, r * np.cos(a) / math.cos(0.5 * sector))
 
 
-def gather(color, depth, pattern, params, shape):
-    """The gathered image. pattern: (points, 2) offsets in the unit shape; params = (coc_scale,
-    focus, orthographic, max_radius); shape = (blades, rotation, ratio)."""
-    color, depth = np.asarray(color, np.float64), np.asarray(depth, np.float64)
-    coc_scale, focus, ortho, max_radius = params
+def near_depth(depth):
+    """The nearest of each pixel's 3 x 3 depths (clamped to the frame)."""
+    depth = np.asarray(depth, np.float64)
     h, w = depth.shape
+    rows, cols = np.arange(h), np.arange(w)
+    return np.min(
+        [
+            depth[np.clip(rows + dy, 0, h - 1)[:, None], np.clip(cols + dx, 0, w - 1)[None, :]]
+            for dy in (-1, 0, 1)
+            for dx in (-1, 0, 1)
+        ],
+        axis=0,
+    )
+
+
+def coc_tiles(depth, params, tile):
+    """The largest |circle of confusion| (at least MIN_COC) of each tile, then of each tile's
+    3 x 3 neighbours: the reach of the circles that can cover a pixel of the tile."""
+    coc_scale, focus, ortho, largest = params
+    c = np.abs(coc(depth, coc_scale, focus, ortho > 0.5, largest))
+    h, w = c.shape
+    th, tw = -(-h // tile), -(-w // tile)
+    padded = np.full((th * tile, tw * tile), MIN_COC)
+    padded[:h, :w] = np.maximum(c, MIN_COC)
+    tiles = padded.reshape(th, tile, tw, tile).max(axis=(1, 3))
+    rows, cols = np.arange(th), np.arange(tw)
+    return np.max(
+        [
+            tiles[np.clip(rows + dy, 0, th - 1)[:, None], np.clip(cols + dx, 0, tw - 1)[None, :]]
+            for dy in (-1, 0, 1)
+            for dx in (-1, 0, 1)
+        ],
+        axis=0,
+    )
+
+
+def gather(color, depth, pattern, params, shape):
+    """The gathered image from the colour and the camera depth at the pixel centres. pattern:
+    (points, 2) on the unit shape; params = (coc_scale, focus, orthographic, the largest
+    circle allowed, also the tiles' size); shape = (blades, rotation, ratio)."""
+    color, depth = np.asarray(color, np.float64), near_depth(depth)
+    coc_scale, focus, ortho, largest = params
+    h, w = depth.shape
+    rows, cols = np.arange(h), np.arange(w)
+    tile = int(largest)
 
     def cocs(z):
-        return np.maximum(np.abs(coc(z, coc_scale, focus, ortho > 0.5, max_radius)), MIN_COC)
+        return np.maximum(np.abs(coc(z, coc_scale, focus, ortho > 0.5, largest)), MIN_COC)
 
+    def at(k, radius):
+        """Pattern point k at `radius` (per pixel) around each pixel: the pixel it lands on
+        and the rounded offset's reach in units of the shape."""
+        dx = np.floor(pattern[k, 0] * radius + 0.5)
+        dy = np.floor(pattern[k, 1] * radius + 0.5)
+        qr = np.clip(rows[:, None] + dy.astype(int), 0, h - 1)
+        qc = np.clip(cols[None, :] + dx.astype(int), 0, w - 1)
+        return qr, qc, shape_distance(np.stack([dx, dy], axis=-1), *shape)
+
+    pattern = np.asarray(pattern, np.float64)
+    reach_here = coc_tiles(depth, params, tile)[(rows // tile)[:, None], (cols // tile)[None, :]]
     cp = cocs(depth)
     wp = 1.0 / cp**2
     background = color * wp[..., None]
@@ -49,25 +99,17 @@ def gather(color, depth, pattern, params, shape):
     foreground = np.zeros_like(color)
     foreground_weight = np.zeros((h, w))
     opacity = np.zeros((h, w))
-    area = PI * max_radius**2 / len(pattern)
-    rows, cols = np.arange(h), np.arange(w)
-    for o in np.asarray(pattern, np.float64) * max_radius:
-        # GLSL's round() of an exact half may go either way; the twin rounds half away from 0.
-        dx, dy = (int(np.sign(c) * np.floor(abs(c) + 0.5)) for c in o)
-        qr, qc = np.clip(rows + dy, 0, h - 1), np.clip(cols + dx, 0, w - 1)
-        zq = depth[qr[:, None], qc[None, :]]
+    area = PI * reach_here**2 / len(pattern)
+    for k in range(len(pattern)):
+        qr, qc, reach = at(k, reach_here)
+        zq = depth[qr, qc]
         cq = cocs(zq)
-        step = np.stack(
-            np.broadcast_arrays((qc - cols)[None, :], (qr - rows)[:, None]), axis=-1
-        ).astype(np.float64)
-        reach = shape_distance(step, *shape)
-        cq_color = color[qr[:, None], qc[None, :]]
         behind = zq >= depth
         wb = np.where(behind & (reach <= np.minimum(cq, cp)), 1.0 / cq**2, 0.0)
-        background += cq_color * wb[..., None]
+        background += color[qr, qc] * wb[..., None]
         background_weight += wb
         wf = np.where(~behind & (reach <= cq), 1.0 / cq**2, 0.0)
-        foreground += cq_color * wf[..., None]
+        foreground += color[qr, qc] * wf[..., None]
         foreground_weight += wf
         opacity += area * wf / PI
     back = background / background_weight[..., None]

@@ -1,13 +1,24 @@
 """Float64 twin of the outlines (shaders/post/outline_frag.glsl): each surface pixel's line
-coverage from the geometry buffer (view normal, depth; the object), searched over the pixels
-within the line's reach. Images are (height, width, ...) rows bottom-up, as the GPU's."""
+coverage from the geometry buffer (octahedral view normal, depth, the object), searched over
+the pixels within the line's reach. Images are (height, width, ...) rows bottom-up, as the
+GPU's."""
 
 import numpy as np
 
-from .guards import load_defines
+from .guards import load_defines, safe_normalize
 
 MIN_FACING = float(load_defines("post/outline_frag.glsl")["LUCENT_OUTLINE_MIN_FACING"])
 BACKGROUND_DEPTH = 1.0e10  # the geometry buffer's depth where no surface is
+
+
+def octahedral_normal(e):
+    """The unit normal of octahedral code `e` (..., 2) (surface_frag.glsl's encoding)."""
+    e = np.asarray(e, np.float64)
+    n = np.concatenate([e, (1.0 - np.abs(e[..., 0]) - np.abs(e[..., 1]))[..., None]], axis=-1)
+    t = np.maximum(-n[..., 2], 0.0)
+    for k in (0, 1):
+        n[..., k] += np.where(n[..., k] >= 0.0, -t, t)
+    return safe_normalize(n)
 
 
 def rays(size, inverse_projection, orthographic):
@@ -41,13 +52,14 @@ def plane_depth(N, P, ray, orthographic):
     return np.where(edge_on, -P[..., 2], np.sum(N * P, -1) / np.where(edge_on, 1.0, facing))
 
 
-def outline_mask(geometry, objects, inverse_projection, options, orthographic):
-    """Each pixel's line coverage (0 on the background); options: post_options.OutlineOptions."""
+def outline_mask(geometry, inverse_projection, options, orthographic):
+    """Each pixel's line coverage (0 on the background) from the geometry buffer (h, w, 4);
+    options: post_options.OutlineOptions."""
     geometry = np.asarray(geometry, np.float64)
-    objects = np.asarray(objects, np.float64)
+    objects = geometry[..., 3]
     h, w = objects.shape
     ray = rays((w, h), inverse_projection, orthographic)
-    N, depth = geometry[..., :3], geometry[..., 3]
+    N, depth = octahedral_normal(geometry[..., :2]), geometry[..., 2]
     P = points(ray, depth, orthographic)
     width = options.width
     reach = int(np.ceil(width + 1.0))
@@ -62,18 +74,20 @@ def outline_mask(geometry, objects, inverse_projection, options, orthographic):
             inside = ((rows >= 0) & (rows < h))[:, None] & ((cols >= 0) & (cols < w))[None, :]
             rows, cols = np.clip(rows, 0, h - 1), np.clip(cols, 0, w - 1)
             there = geometry[rows[:, None], cols[None, :]]
-            other = objects[rows[:, None], cols[None, :]]
-            nearer = depth < there[..., 3]
+            other = there[..., 3]
+            there_depth = there[..., 2]
+            nearer = depth < there_depth
             line = np.zeros((h, w), bool)
             if options.objects:
                 line |= (other != objects) & nearer
             if options.depth:
                 expected = plane_depth(N, P, ray[rows[:, None], cols[None, :]], orthographic)
-                off = np.abs(there[..., 3] - expected) > options.depth_threshold * depth
+                off = np.abs(there_depth - expected) > options.depth_threshold * depth
                 line |= ((other == objects) | (other < 0.0)) & nearer & off
             coverage = np.full((h, w), np.clip(width + 1.0 - d, 0.0, 1.0))
             if options.creases:
-                crease = ~line & (other == objects) & (np.sum(N * there[..., :3], -1) < cos_crease)
+                there_n = octahedral_normal(there[..., :2])
+                crease = ~line & (other == objects) & (np.sum(N * there_n, -1) < cos_crease)
                 coverage = np.where(crease, np.clip(0.5 * width + 1.0 - d, 0.0, 1.0), coverage)
                 line |= crease
             mask = np.where(line & inside, np.maximum(mask, coverage), mask)

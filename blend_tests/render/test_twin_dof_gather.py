@@ -24,19 +24,23 @@ def test_dof_gather_gpu_matches_twin(blades):
     scene = build("LUCENT", size=SIZE, blades=blades)
     scene.lucent.aa_samples = 1
     options = DofGatherOptions(points=32, max_size=12.0)
-    read, camera, stats = render_targets(
-        {"sample_color[0]": 4, "z_pass": 1, "dof_color": 4}, SIZE, dof_gather=options
+    read, camera, _stats = render_targets(
+        {"sample_color[0]": 4, "z_pass": 1, "dof_tiles": 4, "dof_color": 4},
+        SIZE,
+        dof_gather=options,
     )
     from lucent.snapshot.camera import camera_lens
 
     lens = camera_lens(scene.camera.evaluated_get(bpy.context.evaluated_depsgraph_get()))
-    radius = stats["dof_gather_px"]
-    assert 1.0 < radius <= options.max_size
-    params = (coc_scale(lens, camera, SIZE[0]), lens.focus_distance, 0.0, radius)
+    params = (coc_scale(lens, camera, SIZE[0]), lens.focus_distance, 0.0, options.max_size)
     shape = (lens.blades, lens.rotation, lens.ratio)
-    expected = twin.gather(
-        read["sample_color[0]"], read["z_pass"][..., 0], dof_pattern(lens, 32), params, shape
-    )
+    depth = read["z_pass"][..., 0]
+    tiles = twin.coc_tiles(twin.near_depth(depth), params, int(options.max_size))
+    assert tiles.max() > 2.0  # the near sphere's blur reaches its tile's neighbours
+    # The tiles before their neighbourhoods: each tile's own largest circle.
+    own = read["dof_tiles"][..., 0]
+    assert np.all(own <= tiles + 1e-4) and np.isclose(own.max(), tiles.max(), rtol=1e-4)
+    expected = twin.gather(read["sample_color[0]"], depth, dof_pattern(lens, 32), params, shape)
     error = np.abs(read["dof_color"] - expected).max(axis=-1) / np.abs(expected).max()
     print(f"blades {blades}: {100 * (error < 1e-5).mean():.2f} % of pixels within 1e-5")
     assert (error < 1e-5).mean() > 0.999
@@ -57,7 +61,7 @@ def test_the_shape_test_holds_the_lens_points(blades):
 
 @pytest.mark.slow
 def test_the_gather_approximates_the_accumulation(tmp_path):
-    """Against the jittered aperture at 256 samples (its exact mode): measured 1.13 % mean
+    """Against the jittered aperture at 256 samples (its exact mode): measured 0.74 % mean
     |dY| / mean Y at 8 samples (the pinhole 3.22 %)."""
     errors = {}
     for label, method, samples in (

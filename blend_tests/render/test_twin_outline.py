@@ -18,17 +18,11 @@ from lucent.reference import outline as twin
 def _render(options):
     """(geometry (h, w, 4), objects (h, w), mask (h, w), colour before and after the
     composite, the camera) of the outline scene with `options`."""
-    channels = {
-        "outline_geometry": 4,
-        "outline_objects": 1,
-        "outline_mask": 1,
-        "sample_color[0]": 4,
-        "post_color": 4,
-    }
+    channels = {"outline_geometry": 4, "outline_mask": 1, "sample_color[0]": 4, "post_color": 4}
     read, camera, _stats = render_targets(channels, outline_scene.SIZE, outline=options)
     return (
         read["outline_geometry"],
-        read["outline_objects"][..., 0],
+        read["outline_geometry"][..., 3],
         read["outline_mask"][..., 0],
         read["sample_color[0]"],
         read["post_color"],
@@ -49,7 +43,19 @@ def test_outline_gpu_matches_twin(options):
     outline_scene.build()
     geometry, objects, mask, before, after, camera = _render(options)
     inverse = np.linalg.inv(np.asarray(camera.projection_matrix, np.float64))
-    expected = twin.outline_mask(geometry, objects, inverse, options, camera.is_orthographic)
+    expected = twin.outline_mask(geometry, inverse, options, camera.is_orthographic)
+    # The octahedral code gives the normals back: the sphere's against its analytic ones.
+    centre, radius = outline_scene.SPHERE
+    c = outline_scene.to_pixels(centre)
+    r = radius * outline_scene.SIZE[0] / outline_scene.ORTHO_SCALE
+    h, w = objects.shape
+    p = np.stack(np.meshgrid(np.arange(w) + 0.5, np.arange(h) + 0.5), -1)
+    d = (p - c) / r
+    inside = np.sum(d * d, -1) < 0.8
+    analytic = np.concatenate([d, np.sqrt(1.0 - np.sum(d * d, -1, keepdims=True).clip(0, 1))], -1)
+    decoded = twin.octahedral_normal(geometry[..., :2])
+    cos = np.sum(decoded[inside] * analytic[inside], -1)
+    assert inside.sum() > 300 and np.degrees(np.arccos(cos.clip(-1, 1))).max() < 2.0
     agree = np.isclose(mask, expected, atol=1e-6)
     print(f"agree on {100 * agree.mean():.3f} % of the pixels; drawn {int((mask > 0).sum())}")
     assert agree.mean() > 0.999 and (mask > 0).sum() > 100

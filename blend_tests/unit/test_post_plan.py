@@ -72,8 +72,14 @@ def test_a_gathered_depth_of_field_draws_the_samples_through_the_lens_centre():
     graph = plan_frame(syn.demo_snapshot(), camera, settings)
     assert graph.frame.dof_lens == lens and graph.color_output == "dof_color"
     names = [n.name for n in graph.nodes]
-    assert names[-2:] == ["dof_depth", "dof_gather"]
-    assert graph.nodes[-1].reads == ("accumulation", "z_pass")
+    assert names[-5:] == [
+        "dof_camera_depth",
+        "dof_near_depth",
+        "dof_tile_max",
+        "dof_neighbor_max",
+        "dof_gather",
+    ]
+    assert graph.nodes[-1].reads == ("accumulation", "dof_depth", "dof_neighbors")
     # Without the gather, the lens is the samples' (accumulation): no post pass.
     plain = plan_frame(syn.demo_snapshot(), camera, syn.settings(aa_samples=2))
     assert plain.frame.dof_lens is None and plain.color_output == "accumulation"

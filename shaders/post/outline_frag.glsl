@@ -1,6 +1,6 @@
 /* Outlines (NPR, thesis 5.2; twin: reference/outline.py): a pixel of a surface is on a line
- * where, within the line's reach, the geometry buffer (view normal and depth, the object,
- * surface_frag.glsl LUCENT_GEOMETRY_BUFFER) changes:
+ * where, within the line's reach, the geometry buffer (octahedral view normal, depth, the
+ * object: surface_frag.glsl LUCENT_GEOMETRY_BUFFER) changes:
  * - LUCENT_OUTLINE_OBJECTS: another object or the background there, this pixel the nearer;
  * - LUCENT_OUTLINE_DEPTH: the same object's depth (or the background's) off this pixel's
  *   tangent plane by more than outline_params.z of the depth, this pixel the nearer (a fold
@@ -41,18 +41,33 @@ float plane_depth(vec3 N, vec3 P, vec3 ray)
   return (abs(facing) < LUCENT_OUTLINE_MIN_FACING) ? -P.z : dot(N, P) / facing;
 }
 
+vec3 octahedral_normal(vec2 e)
+{
+  vec3 n = vec3(e, 1.0 - abs(e.x) - abs(e.y));
+  float t = max(-n.z, 0.0);
+  n.xy += vec2(n.x >= 0.0 ? -t : t, n.y >= 0.0 ? -t : t);
+  return safe_normalize(n);
+}
+
 void main()
 {
   ivec2 p = ivec2(gl_FragCoord.xy);
   ivec2 size = textureSize(geometry, 0);
-  float object = texelFetch(objects, p, 0).r;
+  vec4 here = texelFetch(geometry, p, 0);
+  float object = here.w;
   if (object < 0.0) {
     out_mask = 0.0; /* the background: lines lie on the surfaces */
     return;
   }
-  vec4 here = texelFetch(geometry, p, 0);
-  vec3 N = here.xyz;
-  vec3 P = outline_point(outline_ray(p, size), here.w);
+  vec3 N = octahedral_normal(here.xy);
+#ifdef LUCENT_OUTLINE_DEPTH
+  /* The rays are affine in the pixel (a projection's inverse, then the divide by a depth
+   * affine in the pixel too): stepped from this pixel's, not inverted per neighbour. */
+  vec3 ray = outline_ray(p, size);
+  vec3 ray_dx = outline_ray(p + ivec2(1, 0), size) - ray;
+  vec3 ray_dy = outline_ray(p + ivec2(0, 1), size) - ray;
+  vec3 P = outline_point(ray, here.z);
+#endif
   float width = outline_params.x;
   int reach = int(ceil(width + 1.0));
   float mask = 0.0;
@@ -65,20 +80,20 @@ void main()
         continue;
       }
       vec4 there = texelFetch(geometry, q, 0);
-      float other = texelFetch(objects, q, 0).r;
-      bool nearer = here.w < there.w;
+      float other = there.w;
+      bool nearer = here.z < there.z;
       bool line = false;
 #ifdef LUCENT_OUTLINE_OBJECTS
       line = line || (other != object && nearer);
 #endif
 #ifdef LUCENT_OUTLINE_DEPTH
-      float expected = plane_depth(N, P, outline_ray(q, size));
+      float expected = plane_depth(N, P, ray + float(dx) * ray_dx + float(dy) * ray_dy);
       line = line || ((other == object || other < 0.0) && nearer &&
-                      abs(there.w - expected) > outline_params.z * here.w);
+                      abs(there.z - expected) > outline_params.z * here.z);
 #endif
       float coverage = clamp(width + 1.0 - d, 0.0, 1.0);
 #ifdef LUCENT_OUTLINE_CREASES
-      if (!line && other == object && dot(N, there.xyz) < outline_params.y) {
+      if (!line && other == object && dot(N, octahedral_normal(there.xy)) < outline_params.y) {
         coverage = clamp(0.5 * width + 1.0 - d, 0.0, 1.0);
         line = true;
       }

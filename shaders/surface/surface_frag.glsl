@@ -19,11 +19,13 @@ void main()
 #if defined(LUCENT_CAMERA_DEPTH)
   out_depth = v_depth; /* the Z pass: camera depth at pixel centres, no colour */
 #elif defined(LUCENT_GEOMETRY_BUFFER)
-  /* The outlines' input (shaders/post/outline_frag.glsl): the view-space normal of the side
-   * the camera sees, the camera depth, the object. */
+  /* The outlines' input (shaders/post/outline_frag.glsl), one texel a pixel: the view-space
+   * normal of the side the camera sees (octahedral), the camera depth, the object. */
   vec3 Nw = gl_FrontFacing ? safe_normalize(v_normal) : -safe_normalize(v_normal);
-  out_geometry = vec4(mat3(frame_block.view_matrix) * Nw, v_depth);
-  out_object = float(object_id);
+  vec3 Nv = mat3(frame_block.view_matrix) * Nw;
+  Nv /= max(abs(Nv.x) + abs(Nv.y) + abs(Nv.z), LUCENT_MIN_LEN_SQ);
+  vec2 folded = (1.0 - abs(Nv.yx)) * vec2(Nv.x >= 0.0 ? 1.0 : -1.0, Nv.y >= 0.0 ? 1.0 : -1.0);
+  out_geometry = vec4((Nv.z >= 0.0) ? Nv.xy : folded, v_depth, float(object_id));
 #elif defined(LUCENT_HOLDOUT)
   out_color = vec4(0.0);
 #else

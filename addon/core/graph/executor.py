@@ -28,7 +28,6 @@ class FrameContext:
         self._provided = {}  # persistent targets, given by the passes that keep them
         self._depth_draws = {}  # depth-only variant -> the draws with it, made once a frame
         self.exposure_ev = None  # the exposure meter's (post/exposure_pass.py), when metered
-        self.dof_radius = None  # the gathered depth of field's reach in px (post/dof_pass.py)
 
     def provide(self, name, texture):
         self._provided[name] = texture

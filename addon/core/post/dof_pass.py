@@ -1,7 +1,8 @@
-"""The gathered depth of field (post_plan.py DofGatherNode; shaders/post/dof_gather_frag.glsl,
-twin reference/dof_gather.py): the aperture's points as a small texture (the accumulation's
-own stratified points of the lens's shape, core/camera_lens.py), the circles of confusion from
-the lens and the camera, the largest the frame can hold from its objects' depths."""
+"""The gathered depth of field (post_plan.py DofTilesNode, DofGatherNode;
+shaders/post/dof_coc.glsl, dof_tiles_frag.glsl, dof_gather_frag.glsl; twin
+reference/dof_gather.py): the largest circles of confusion of the tiles and their
+neighbourhoods, then the gather, its aperture's points the accumulation's own stratified
+points of the lens's shape (core/camera_lens.py)."""
 
 from dataclasses import replace
 
@@ -11,8 +12,6 @@ from ..camera_lens import aperture_offsets
 from ..gpu.textures import float_texture
 from ..graph.gpu_passes import GpuPass
 from .post_shaders import draw_post, post_info
-
-CORNERS = [(i, j, k) for i in (0, 1) for j in (0, 1) for k in (0, 1)]  # of a bounding box
 
 
 def dof_pattern(lens, points: int) -> np.ndarray:
@@ -27,24 +26,65 @@ def coc_scale(lens, camera, width: int) -> float:
     return lens.aperture_radius * focal_px
 
 
-def largest_coc(snapshot, camera, lens, scale, limit) -> float:
-    """The largest |circle of confusion| of the frame, from its objects' bounding boxes (and
-    the world behind them, at infinity), at most `limit`; at least one pixel."""
-    depths = [np.inf]
-    view = np.asarray(camera.view_matrix, np.float64)
-    for instance in snapshot.instances:
-        mesh = snapshot.meshes[instance.mesh_key]
-        box = np.stack([mesh.bounds_min, mesh.bounds_max])
-        corners = np.array([[*(box[k, axis] for axis, k in enumerate(c)), 1.0] for c in CORNERS])
-        z = -(corners @ (view @ instance.matrix_world).T)[:, 2]
-        depths += [max(float(z.min()), 1e-4), float(z.max())]
-    depths = np.asarray(depths)
-    if camera.is_orthographic:
-        c = scale * np.abs(np.where(np.isfinite(depths), depths / lens.focus_distance, 0.0) - 1.0)
-        c = np.where(np.isfinite(depths), c, limit)
-    else:
-        c = scale * np.abs(1.0 / lens.focus_distance - 1.0 / depths)
-    return float(np.clip(c.max(), 1.0, limit))
+def bind_lens(shader, ctx, lens, options, with_shape=True):
+    """dof_coc.glsl's uniforms (the shape's only where the shader reads it)."""
+    scale = coc_scale(lens, ctx.camera, ctx.graph.width)
+    ortho = float(ctx.camera.is_orthographic)
+    shader.uniform_float("dof_params", (scale, lens.focus_distance, ortho, options.max_size))
+    if with_shape:
+        shape = (float(lens.blades), lens.rotation, lens.ratio, float(options.points))
+        shader.uniform_float("dof_shape", shape)
+
+
+def _defines(options):
+    return [("LUCENT_DOF_TILE", str(int(options.max_size)))]
+
+
+_PUSH = [("VEC4", "dof_params"), ("VEC4", "dof_shape")]
+_LIBRARY = ["post/dof_coc.glsl"]
+
+
+class DofNearDepthPass(GpuPass):
+    kind = "dof_near_depth"
+
+    def execute(self, node, ctx):
+        return draw_post(
+            self,
+            ctx,
+            node,
+            ("dof_near_depth",),
+            lambda: post_info("dof_near_depth_frag.glsl", ["source"], out=("FLOAT", "out_depth")),
+            lambda shader: shader.uniform_sampler("source", ctx.texture(node.reads[0])),
+        )
+
+
+class DofTilesPass(GpuPass):
+    kind = "dof_tiles"
+
+    def execute(self, node, ctx):
+        defines = _defines(node.options)
+        if not node.neighbors:
+            defines.append(("LUCENT_TILE_MAX", "1"))
+
+        def bind(shader):
+            if not node.neighbors:
+                bind_lens(shader, ctx, node.lens, node.options, with_shape=False)
+            shader.uniform_sampler("source", ctx.texture(node.reads[0]))
+
+        return draw_post(
+            self,
+            ctx,
+            node,
+            ("dof_tiles", tuple(defines)),
+            lambda: post_info(
+                "dof_tiles_frag.glsl",
+                ["source"],
+                defines=defines,
+                push=_PUSH,
+                libraries=_LIBRARY,
+            ),
+            bind,
+        )
 
 
 class DofGatherPass(GpuPass):
@@ -58,6 +98,8 @@ class DofGatherPass(GpuPass):
         self._pattern = (None, None)
 
     def _pattern_texture(self, lens, points):
+        """The points on the unit shape (made again only when the lens's shape or the points
+        change)."""
         key = (lens.blades, lens.rotation, lens.ratio, points)
         if self._pattern[0] != key:
             data = np.zeros((1, points, 4), np.float32)
@@ -66,30 +108,28 @@ class DofGatherPass(GpuPass):
         return self._pattern[1]
 
     def execute(self, node, ctx):
-        lens, options, graph = node.lens, node.options, ctx.graph
-        scale = coc_scale(lens, ctx.camera, graph.width)
-        radius = largest_coc(ctx.snapshot, ctx.camera, lens, scale, options.max_size)
-        pattern = self._pattern_texture(lens, options.points)
+        pattern = self._pattern_texture(node.lens, node.options.points)
+        defines = _defines(node.options)
 
         def bind(shader):
-            ortho = float(ctx.camera.is_orthographic)
-            shader.uniform_float("dof_params", (scale, lens.focus_distance, ortho, radius))
-            shape = (float(lens.blades), lens.rotation, lens.ratio, float(options.points))
-            shader.uniform_float("dof_shape", shape)
-            shader.uniform_sampler("frame_color", ctx.texture(node.reads[0]))
-            shader.uniform_sampler("frame_depth", ctx.texture(node.reads[1]))
+            bind_lens(shader, ctx, node.lens, node.options)
+            for name, target in zip(
+                ("frame_color", "frame_depth", "dof_neighbors"), node.reads, strict=True
+            ):
+                shader.uniform_sampler(name, ctx.texture(target))
             shader.uniform_sampler("dof_pattern", pattern)
 
-        ctx.dof_radius = radius
         return draw_post(
             self,
             ctx,
             node,
-            ("dof_gather",),
+            ("dof_gather", tuple(defines)),
             lambda: post_info(
                 "dof_gather_frag.glsl",
-                ["frame_color", "frame_depth", "dof_pattern"],
-                push=[("VEC4", "dof_params"), ("VEC4", "dof_shape")],
+                ["frame_color", "frame_depth", "dof_neighbors", "dof_pattern"],
+                defines=defines,
+                push=_PUSH,
+                libraries=_LIBRARY,
             ),
             bind,
         )

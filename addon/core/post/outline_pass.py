@@ -1,6 +1,7 @@
 """The outlines' passes (post_plan.py; shaders/post/outline_frag.glsl, twin reference/outline.py):
 the surfaces' geometry buffer at the pixel centres from the lens's centre (their depth-only
-draws with the GEOMETRY_BUFFER variant), then each pixel's line coverage from it."""
+draws with the GEOMETRY_BUFFER variant: octahedral view normal, depth, object in one texel),
+then each pixel's line coverage from it."""
 
 import numpy as np
 
@@ -9,11 +10,12 @@ from ..graph.gpu_passes import GpuPass
 from ..surface.draws import draw_surfaces
 from ..surface.sample_camera import sample_frame
 from ..variant import GEOMETRY_BUFFER
-from .post_plan import OUTLINE_DEPTH, OUTLINE_GEOMETRY, OUTLINE_OBJECTS
+from .post_plan import OUTLINE_DEPTH, OUTLINE_GEOMETRY
 from .post_shaders import draw_post, post_info
 
-# What the geometry buffer holds where no surface is (reference/outline.py BACKGROUND_DEPTH).
-BACKGROUND = (0.0, 0.0, 0.0, 1.0e10)
+# What the geometry buffer holds where no surface is: no normal, far (reference/outline.py
+# BACKGROUND_DEPTH), no object.
+BACKGROUND = (0.0, 0.0, 1.0e10, -1.0)
 
 
 class OutlineGeometryPass(GpuPass):
@@ -22,8 +24,7 @@ class OutlineGeometryPass(GpuPass):
     def execute(self, node, ctx):
         _view_projection, frame_ubo = sample_frame(ctx, node, through_lens=False)
         ctx.texture(OUTLINE_GEOMETRY).clear(format="FLOAT", value=BACKGROUND)
-        ctx.texture(OUTLINE_OBJECTS).clear(format="FLOAT", value=(-1.0,))
-        fb = ctx.framebuffer(depth=OUTLINE_DEPTH, colors=(OUTLINE_GEOMETRY, OUTLINE_OBJECTS))
+        fb = ctx.framebuffer(depth=OUTLINE_DEPTH, colors=(OUTLINE_GEOMETRY,))
         with fb.bind():
             fb.clear(depth=1.0)
             draw_surfaces(ctx, ctx.depth_draws(GEOMETRY_BUFFER), frame_ubo)
@@ -54,7 +55,6 @@ class OutlinePass(GpuPass):
             )
             shader.uniform_float("outline_params", params)
             shader.uniform_sampler("geometry", ctx.texture(node.reads[0]))
-            shader.uniform_sampler("objects", ctx.texture(node.reads[1]))
 
         return draw_post(
             self,
@@ -63,7 +63,7 @@ class OutlinePass(GpuPass):
             ("outline", tuple(defines)),
             lambda: post_info(
                 "outline_frag.glsl",
-                ["geometry", "objects"],
+                ["geometry"],
                 defines=defines,
                 push=[("MAT4", "inverse_projection"), ("VEC4", "outline_params")],
                 out=("FLOAT", "out_mask"),

@@ -17,11 +17,14 @@ BLOOM_BOX = "bloom_box"  # the thesis chain's 1/16 image
 BLOOM_ACROSS = "bloom_across"  # its horizontal blur
 BLOOM_BLURRED = "bloom_blurred"
 EXPOSURE_METER = "exposure_meter"
-OUTLINE_GEOMETRY = "outline_geometry"  # view normal, depth (surface_frag LUCENT_GEOMETRY_BUFFER)
-OUTLINE_OBJECTS = "outline_objects"  # the instance under each pixel centre (-1: none)
+# Octahedral view normal, depth, the instance (-1: none): surface_frag LUCENT_GEOMETRY_BUFFER.
+OUTLINE_GEOMETRY = "outline_geometry"
 OUTLINE_DEPTH = "outline_depth"
 OUTLINE_MASK = "outline_mask"
 DOF_COLOR = "dof_color"  # the frame after the gathered depth of field
+DOF_DEPTH = "dof_depth"  # the nearest of each pixel's 3 x 3 depths
+DOF_TILES = "dof_tiles"  # the largest circle of confusion of each tile
+DOF_NEIGHBORS = "dof_neighbors"  # ... of its 3 x 3 tiles
 TRAIL_COLOR = "trail_color"  # the viewport's trail: the trail pass keeps its results
 MOTION_BUFFER = "motion_buffer"  # motion over the shutter (px), camera depth
 MOTION_DEPTH = "motion_depth"
@@ -95,6 +98,22 @@ class OutlineGeometryNode(PassNode):
 class OutlineNode(PassNode):
     kind = "outline"
     options: object  # post_options.OutlineOptions
+
+
+@dataclass(frozen=True, kw_only=True)
+class DofNearDepthNode(PassNode):
+    kind = "dof_near_depth"
+
+
+@dataclass(frozen=True, kw_only=True)
+class DofTilesNode(PassNode):
+    """TileMax of the circles of confusion of reads[0] (depth; neighbors False) or the tiles'
+    NeighborMax (True)."""
+
+    kind = "dof_tiles"
+    lens: object
+    options: object
+    neighbors: bool
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -228,18 +247,15 @@ def _plan_thesis(graph, source, bloom) -> tuple:
 
 def _plan_outline(graph, outline):
     graph.declare(OUTLINE_GEOMETRY, TargetSpec("RGBA32F"))
-    graph.declare(OUTLINE_OBJECTS, TargetSpec("R32F"))
     graph.declare(OUTLINE_DEPTH, TargetSpec("DEPTH_COMPONENT32F"))
     graph.declare(OUTLINE_MASK, TargetSpec("R32F"))
     graph.add(
-        OutlineGeometryNode(
-            name="outline_geometry", writes=(OUTLINE_GEOMETRY, OUTLINE_OBJECTS, OUTLINE_DEPTH)
-        )
+        OutlineGeometryNode(name="outline_geometry", writes=(OUTLINE_GEOMETRY, OUTLINE_DEPTH))
     )
     graph.add(
         OutlineNode(
             name="outline",
-            reads=(OUTLINE_GEOMETRY, OUTLINE_OBJECTS),
+            reads=(OUTLINE_GEOMETRY,),
             writes=(OUTLINE_MASK,),
             options=outline,
         )
@@ -287,12 +303,32 @@ def _plan_dof_gather(graph, lens, options):
     if Z_PASS not in graph.targets:
         graph.declare(Z_PASS, TargetSpec("R32F"))
         graph.declare(SCENE_DEPTH, TargetSpec("DEPTH_COMPONENT32F"))
-        graph.add(CameraDepthNode(name="dof_depth", writes=(Z_PASS, SCENE_DEPTH)))
+        graph.add(CameraDepthNode(name="dof_camera_depth", writes=(Z_PASS, SCENE_DEPTH)))
+    tile = int(options.max_size)
+    tiles = (-(-graph.width // tile), -(-graph.height // tile))
+    graph.declare(DOF_DEPTH, TargetSpec("R32F"))
+    graph.declare(DOF_TILES, TargetSpec("RGBA32F", size=tiles))
+    graph.declare(DOF_NEIGHBORS, TargetSpec("RGBA32F", size=tiles))
+    graph.add(DofNearDepthNode(name="dof_near_depth", reads=(Z_PASS,), writes=(DOF_DEPTH,)))
+    for name, source, target, neighbors in (
+        ("dof_tile_max", DOF_DEPTH, DOF_TILES, False),
+        ("dof_neighbor_max", DOF_TILES, DOF_NEIGHBORS, True),
+    ):
+        graph.add(
+            DofTilesNode(
+                name=name,
+                reads=(source,),
+                writes=(target,),
+                lens=lens,
+                options=options,
+                neighbors=neighbors,
+            )
+        )
     graph.declare(DOF_COLOR, TargetSpec("RGBA32F"))
     graph.add(
         DofGatherNode(
             name="dof_gather",
-            reads=(graph.color_output, Z_PASS),
+            reads=(graph.color_output, DOF_DEPTH, DOF_NEIGHBORS),
             writes=(DOF_COLOR,),
             lens=lens,
             options=options,
