@@ -1,7 +1,8 @@
 """The camera's effects against Cycles (docs/POST.md): depth of field
 (devkit/dof_scene.py: f/1.4, spheres before and behind the focus) or motion blur
 (devkit/motion_scene.py: a sphere crossing the frame within the shutter), rendered by Cycles
-(direct light, the reference), Lucent at several render-sample counts and EEVEE; mean
+(direct light, the reference), Lucent at several render-sample counts, its real-time mode
+(gathered depth of field, reconstructed motion blur) and EEVEE; mean
 |dY| / mean Y against Cycles and each one's warm frame, all in this process; then Lucent
 without the effect (what it is worth).
 
@@ -23,6 +24,11 @@ from devkit.load import load_lucent  # noqa: E402
 
 LUMA = np.array([0.2126, 0.7152, 0.0722])
 LUCENT_SAMPLES = (16, 64, 256)
+# effect: (the scene.lucent setting of its real-time mode, its value, what it does)
+REAL_TIME = {
+    "dof": ("dof_method", "GATHER", "gathered"),
+    "motion": ("motion_blur_method", "RECONSTRUCT", "reconstructed"),
+}
 # effect: (its devkit scene module, the build switch that turns it off, what Lucent does)
 EFFECTS = {
     "dof": ("dof_scene", "use_dof", "jittered aperture"),
@@ -63,15 +69,16 @@ def main(argv):
             scene.render.filter_size = 0.0
             rows.append((f"Lucent, {what}, {samples} samples", *luma(scene, f"l{samples}", tmp)))
             bpy.ops.wm.read_homefile(use_empty=True)
-        if args.effect == "dof":  # the real-time mode: one pinhole frame, gathered
-            for samples in (1, 8):
-                scene = build("LUCENT", size)
-                scene.lucent.aa_samples = samples
-                scene.lucent.dof_method = "GATHER"
-                scene.render.filter_size = 0.0
-                label = f"Lucent, gathered, {samples} samples"
-                rows.append((label, *luma(scene, f"g{samples}", tmp)))
-                bpy.ops.wm.read_homefile(use_empty=True)
+        # The real-time mode: one frame, gathered (depth of field) or reconstructed (motion).
+        method, value, what_rt = REAL_TIME[args.effect]
+        for samples in (1, 8):
+            scene = build("LUCENT", size)
+            scene.lucent.aa_samples = samples
+            setattr(scene.lucent, method, value)
+            scene.render.filter_size = 0.0
+            label = f"Lucent, {what_rt}, {samples} samples"
+            rows.append((label, *luma(scene, f"g{samples}", tmp)))
+            bpy.ops.wm.read_homefile(use_empty=True)
         scene = build(eevee_engine(), size)
         scene.eevee.taa_render_samples = 64
         rows.append(("EEVEE, 64 samples", *luma(scene, "e", tmp)))

@@ -28,6 +28,18 @@ def _fetch(image, rows, cols):
     return image[np.clip(rows, 0, h - 1)[:, None], np.clip(cols, 0, w - 1)[None, :]]
 
 
+def around_3x3(image) -> list:
+    """The nine copies of `image` shifted by -1, 0, 1 each way, clamped to its edge (the
+    3 x 3 neighbourhood reductions of the post passes' twins)."""
+    h, w = image.shape[:2]
+    rows, cols = np.arange(h), np.arange(w)
+    return [
+        image[np.clip(rows + dy, 0, h - 1)[:, None], np.clip(cols + dx, 0, w - 1)[None, :]]
+        for dy in (-1, 0, 1)
+        for dx in (-1, 0, 1)
+    ]
+
+
 def half_size(n: int) -> int:
     return max(1, (n + 1) // 2)
 

@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 
+from .bloom import around_3x3
 from .guards import PI, load_defines
 
 MIN_COC = float(load_defines("post/dof_coc.glsl")["LUCENT_DOF_MIN_COC"])
@@ -34,17 +35,7 @@ def shape_distance(v, blades, rotation, ratio):
 
 def near_depth(depth):
     """The nearest of each pixel's 3 x 3 depths (clamped to the frame)."""
-    depth = np.asarray(depth, np.float64)
-    h, w = depth.shape
-    rows, cols = np.arange(h), np.arange(w)
-    return np.min(
-        [
-            depth[np.clip(rows + dy, 0, h - 1)[:, None], np.clip(cols + dx, 0, w - 1)[None, :]]
-            for dy in (-1, 0, 1)
-            for dx in (-1, 0, 1)
-        ],
-        axis=0,
-    )
+    return np.min(around_3x3(np.asarray(depth, np.float64)), axis=0)
 
 
 def coc_tiles(depth, params, tile):
@@ -57,15 +48,7 @@ def coc_tiles(depth, params, tile):
     padded = np.full((th * tile, tw * tile), MIN_COC)
     padded[:h, :w] = np.maximum(c, MIN_COC)
     tiles = padded.reshape(th, tile, tw, tile).max(axis=(1, 3))
-    rows, cols = np.arange(th), np.arange(tw)
-    return np.max(
-        [
-            tiles[np.clip(rows + dy, 0, th - 1)[:, None], np.clip(cols + dx, 0, tw - 1)[None, :]]
-            for dy in (-1, 0, 1)
-            for dx in (-1, 0, 1)
-        ],
-        axis=0,
-    )
+    return np.max(around_3x3(tiles), axis=0)
 
 
 def gather(color, depth, pattern, params, shape):

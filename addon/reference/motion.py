@@ -4,6 +4,7 @@ bottom-up; the motion buffer holds (motion x, y over the shutter in pixels, came
 
 import numpy as np
 
+from .bloom import around_3x3
 from .guards import load_defines
 
 _DEFINES = load_defines("post/motion_reconstruct_frag.glsl")
@@ -28,14 +29,7 @@ def tile_max(motion, tile):
 
 
 def neighbor_max(tiles):
-    h, w = tiles.shape[:2]
-    rows, cols = np.arange(h), np.arange(w)
-    around = [
-        tiles[np.clip(rows + dy, 0, h - 1)[:, None], np.clip(cols + dx, 0, w - 1)[None, :]]
-        for dy in (-1, 0, 1)
-        for dx in (-1, 0, 1)
-    ]
-    return _longest(np.stack(around, axis=2), axis=2)
+    return _longest(np.stack(around_3x3(tiles), axis=2), axis=2)
 
 
 def half_motion(m, max_blur):
