@@ -5,8 +5,13 @@ from dataclasses import replace
 
 import numpy as np
 
-from .core.motion_blur import MotionStep, frame_and_subframe, motion_steps
-from .core.post.post_options import MotionVelocity, lut_message, post_enabled
+from .core.motion_blur import MotionStep, frame_and_subframe, motion_steps, shutter_interval
+from .core.post.post_options import (
+    lut_message,
+    motion_velocity,
+    post_enabled,
+    reconstructs_motion,
+)
 from .core.renderer import Renderer
 from .snapshot import SnapshotBuilder
 from .snapshot.builder import instance_matrices, render_settings
@@ -40,7 +45,7 @@ def render_frame(engine, depsgraph):
     rect = border_rect(scene.render, width, height)
     settings = render_settings(scene, view_layer)
     steps, warnings = frame_motion_steps(scene, settings.aa_samples)
-    if reconstructs_motion(scene):
+    if reconstructs_motion(scene.render, scene.lucent):
         settings = replace(
             settings, motion_velocity=shutter_motion(engine, depsgraph, width, height, rect)
         )
@@ -157,26 +162,15 @@ def _merge_step_stats(merged, stats):
     return merged
 
 
-def reconstructs_motion(scene) -> bool:
-    render = scene.render
-    return (
-        render.use_motion_blur
-        and render.motion_blur_shutter > 0.0
-        and scene.lucent.motion_blur_method == "RECONSTRUCT"
-    )
-
-
-def shutter_motion(engine, depsgraph, width, height, rect) -> MotionVelocity:
+def shutter_motion(engine, depsgraph, width, height, rect):
     """Where each object and the camera are at the shutter's opening and closing (the scene
     evaluated at those times, matrices only), for motion blur by reconstruction; the frame is
     put back afterwards."""
     scene = depsgraph.scene
     render, frame = scene.render, scene.frame_current
-    shutter = render.motion_blur_shutter
-    opening = {"START": 0.0, "CENTER": -0.5, "END": -1.0}[render.motion_blur_position] * shutter
     seen = []
     try:
-        for offset in (opening, opening + shutter):
+        for offset in shutter_interval(render.motion_blur_shutter, render.motion_blur_position):
             engine.frame_set(*frame_and_subframe(frame, offset))
             camera_object = scene.camera.evaluated_get(depsgraph) if scene.camera else None
             camera = camera_from_object(depsgraph, camera_object, width, height, rect)
@@ -185,13 +179,8 @@ def shutter_motion(engine, depsgraph, width, height, rect) -> MotionVelocity:
     finally:
         engine.frame_set(frame, 0.0)
     (opened, vp_open), (closed, vp_close) = seen
-    return MotionVelocity(
-        instances={key: (m, closed.get(key, m)) for key, m in opened.items()},
-        view_projection_open=vp_open,
-        view_projection_close=vp_close,
-        samples=int(scene.lucent.motion_samples),
-        max_blur=int(scene.lucent.motion_max_blur),
-    )
+    instances = {key: (m, closed.get(key, m)) for key, m in opened.items()}
+    return motion_velocity(scene.lucent, instances, vp_open, vp_close)
 
 
 def frame_motion_steps(scene, samples: int):
@@ -201,7 +190,7 @@ def frame_motion_steps(scene, samples: int):
     if (
         not render.use_motion_blur
         or render.motion_blur_shutter <= 0.0
-        or reconstructs_motion(scene)
+        or reconstructs_motion(render, scene.lucent)
     ):
         return [MotionStep(0.0, max(int(samples), 1), 1.0)], []
     curve_mapping = render.motion_blur_shutter_curve

@@ -8,6 +8,7 @@ from dataclasses import replace
 import gpu
 from gpu_extras.presets import draw_texture_2d
 
+from .core.post.post_options import reconstructs_motion
 from .core.renderer import Renderer
 from .snapshot import SnapshotBuilder
 from .snapshot.builder import render_settings
@@ -52,8 +53,12 @@ class ViewportSession:
             # Through the camera: its depth of field too (as EEVEE's viewport).
             camera = replace(camera, lens=camera_lens(scene_camera.evaluated_get(depsgraph)))
         scene, settings = depsgraph.scene, self.settings
-        moment = moment_of(scene, self.snapshot, camera)
-        if self._moment is not None:
+        # The redraw before is kept only for what reads it (the matrices of every instance).
+        carried = settings.auto_exposure is not None or reconstructs_motion(
+            scene.render, scene.lucent
+        )
+        moment = moment_of(scene, self.snapshot, camera) if carried else None
+        if moment is not None and self._moment is not None:
             velocity = extrapolated_motion(scene, self._moment, moment)
             if velocity is not None:
                 settings = replace(settings, motion_velocity=velocity)

@@ -10,9 +10,8 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from .core.post.post_options import MotionVelocity
-
-SHUTTER_OPENING = {"START": 0.0, "CENTER": -0.5, "END": -1.0}  # of the shutter, in frames
+from .core.motion_blur import frames_per_second, shutter_interval
+from .core.post.post_options import motion_velocity, reconstructs_motion
 
 
 @dataclass
@@ -32,43 +31,36 @@ def moment_of(scene, snapshot, camera) -> Moment:
     )
 
 
+def playback_step(scene, before: Moment, now: Moment) -> float | None:
+    """The frames between two redraws where the second is the scene's next frame (playback),
+    else None (an edit, a jump, the same frame again)."""
+    step = now.frame - before.frame
+    return step if step > 0.0 and abs(step - scene.frame_step) <= 1e-6 else None
+
+
 def extrapolated_motion(scene, before: Moment, now: Moment):
     """MotionVelocity over the shutter from the motion between two redraws one frame step
     apart; None where motion blur is off, accumulated, or the redraws are not a step apart."""
     render, props = scene.render, scene.lucent
-    if not render.use_motion_blur or props.motion_blur_method != "RECONSTRUCT":
+    step = playback_step(scene, before, now)
+    if step is None or not reconstructs_motion(render, props):
         return None
-    step = now.frame - before.frame
-    if abs(step - scene.frame_step) > 1e-6 or step <= 0.0:
-        return None
-    shutter = render.motion_blur_shutter
-    opening = SHUTTER_OPENING[render.motion_blur_position] * shutter
+    opening, closing = shutter_interval(render.motion_blur_shutter, render.motion_blur_position)
 
     def at(current, previous, t):
         return current + (current - previous) * (t / step)
 
-    instances = {
-        key: (
-            at(m, before.instances.get(key, m), opening),
-            at(m, before.instances.get(key, m), opening + shutter),
-        )
-        for key, m in now.instances.items()
-    }
+    instances = {}
+    for key, m in now.instances.items():
+        previous = before.instances.get(key, m)
+        instances[key] = (at(m, previous, opening), at(m, previous, closing))
     vp, vp_before = now.view_projection, before.view_projection
-    return MotionVelocity(
-        instances=instances,
-        view_projection_open=at(vp, vp_before, opening),
-        view_projection_close=at(vp, vp_before, opening + shutter),
-        samples=int(props.motion_samples),
-        max_blur=int(props.motion_max_blur),
-    )
+    return motion_velocity(props, instances, at(vp, vp_before, opening), at(vp, vp_before, closing))
 
 
 def adapting(scene, settings, before: Moment, now: Moment, previous_ev: float):
     """The auto exposure adapting from the last redraw's, over a frame step's time at the
     scene's frame rate; any other redraw (an edit, a jump) takes the frame's own exposure."""
-    step = now.frame - before.frame
-    fps = scene.render.fps / max(scene.render.fps_base, 1e-6)
-    playing = abs(step - scene.frame_step) <= 1e-6 and step > 0.0
-    elapsed = step / fps if playing else math.inf
+    step = playback_step(scene, before, now)
+    elapsed = math.inf if step is None else step / frames_per_second(scene.render)
     return replace(settings.auto_exposure, previous_ev=previous_ev, elapsed=elapsed)

@@ -14,6 +14,17 @@ from dataclasses import dataclass
 POSITIONS = {"START": 0.0, "CENTER": -0.5, "END": -1.0}  # the interval's start, in shutters
 
 
+def shutter_interval(shutter: float, position: str) -> tuple[float, float]:
+    """(opening, closing) of the shutter, in frames from the frame being rendered."""
+    opening = POSITIONS[position] * shutter
+    return opening, opening + shutter
+
+
+def frames_per_second(render) -> float:
+    """The scene's frame rate (Blender's render.fps / render.fps_base)."""
+    return render.fps / max(render.fps_base, 1e-6)
+
+
 @dataclass(frozen=True)
 class MotionStep:
     offset: float  # frames from the frame being rendered
@@ -28,7 +39,7 @@ def motion_steps(samples: int, shutter: float, position: str, max_steps: int, cu
     the interval's fraction 0..1; None: a box) at its time."""
     samples = max(int(samples), 1)
     count = max(1, min(samples, int(max_steps)))
-    start = POSITIONS[position] * shutter
+    start = shutter_interval(shutter, position)[0]
     base, extra = divmod(samples, count)
     steps = []
     for k in range(count):

@@ -111,13 +111,10 @@ def downsample13(image, karis=False):
 
 
 def bilinear(image, x, y):
-    """Bilinear lookups at texel-unit positions x (columns), y (rows), clamp to edge."""
-    qx, qy = np.asarray(x, np.float64) - 0.5, np.asarray(y, np.float64) - 0.5
-    x0, y0 = np.floor(qx).astype(int), np.floor(qy).astype(int)
-    fx, fy = (qx - x0)[None, :, None], (qy - y0)[:, None, None]
-    a, b = _fetch(image, y0, x0), _fetch(image, y0, x0 + 1)
-    c, d = _fetch(image, y0 + 1, x0), _fetch(image, y0 + 1, x0 + 1)
-    return (a * (1 - fx) + b * fx) * (1 - fy) + (c * (1 - fx) + d * fx) * fy
+    """Bilinear lookups on the grid of texel-unit positions x (columns) by y (rows), clamp to
+    edge: (len(y), len(x), channels)."""
+    xs, ys = np.meshgrid(np.asarray(x, np.float64), np.asarray(y, np.float64))
+    return bilinear_points(image, xs, ys)
 
 
 def bilinear_points(image, x, y):

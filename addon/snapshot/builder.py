@@ -61,12 +61,12 @@ def _grade(props) -> dict:
 
 def _trail_alpha(scene) -> float:
     """The viewport's motion trail per redraw at the scene's frame rate (trail_pass.py)."""
+    from ..core.motion_blur import frames_per_second
     from ..core.post.trail_pass import trail_alpha
 
     if not scene.lucent.motion_trail:
         return 0.0
-    fps = scene.render.fps / max(scene.render.fps_base, 1e-6)
-    return trail_alpha(float(scene.lucent.motion_trail_time), fps)
+    return trail_alpha(float(scene.lucent.motion_trail_time), frames_per_second(scene.render))
 
 
 def motion_key(inst) -> tuple:

@@ -4,7 +4,7 @@ bloom added, the metered exposure applied, the colour graded."""
 from ..gpu.textures import float_texture
 from ..graph.gpu_passes import GpuPass
 from .post_plan import BLOOM_HIGHLIGHTS, OUTLINE_MASK
-from .post_shaders import draw_post, post_info
+from .post_shaders import draw_post
 
 
 def composite_defines(node) -> list:
@@ -40,17 +40,16 @@ class CompositePass(GpuPass):
     def execute(self, node, ctx):
         bloom = node.bloom
         scatter = bloom is not None and bloom.method == "DUAL" and bloom.scatter
-        samplers = ["frame_color"]
+        textures = []  # the samplers after the frame's colour, in unit order
         if bloom is not None:
-            samplers.append("bloom_image")
+            textures.append(("bloom_image", ctx.texture(node.bloom_image)))
         if scatter:
-            samplers.append("bloom_highlights")
+            textures.append(("bloom_highlights", ctx.texture(BLOOM_HIGHLIGHTS)))
         if node.outline is not None:
-            samplers.append("outline_mask")
+            textures.append(("outline_mask", ctx.texture(OUTLINE_MASK)))
         lut = node.grade == "LUT"
         if lut:
-            samplers.append("grade_lut_image")
-        defines = composite_defines(node)
+            textures.append(("grade_lut_image", self._lut_texture(node.lut)))
 
         def bind(shader):
             scale = 2.0**ctx.exposure_ev if node.metered else 1.0
@@ -62,34 +61,25 @@ class CompositePass(GpuPass):
                 levels = 1.0 / max(node.bloom_levels, 1)
                 params = (scale, bloom.strength, bloom.threshold, levels)
                 shader.uniform_float("post_params", params)
-                shader.uniform_sampler("bloom_image", ctx.texture(node.bloom_image))
                 if bloom.method == "DUAL":
                     shader.uniform_int("frame_offset", node.bloom_offset)
-            shader.uniform_sampler("frame_color", ctx.texture(node.reads[0]))
-            if scatter:
-                shader.uniform_sampler("bloom_highlights", ctx.texture(BLOOM_HIGHLIGHTS))
             if node.outline is not None:
                 shader.uniform_float("outline_color", (*node.outline.color, 1.0))
-                shader.uniform_sampler("outline_mask", ctx.texture(OUTLINE_MASK))
-            if lut:
-                shader.uniform_sampler("grade_lut_image", self._lut_texture(node.lut))
 
         return draw_post(
             self,
             ctx,
             node,
-            ("post_composite", tuple(defines)),
-            lambda: post_info(
-                "composite_frag.glsl",
-                samplers,
-                defines=defines,
-                push=[
-                    ("VEC4", "bloom_tint"),
-                    ("VEC4", "post_params"),
-                    ("IVEC2", "frame_offset"),
-                    ("VEC4", "outline_color"),
-                ],
-                libraries=["common/texture_sampling.glsl", "post/grade_lut.glsl"] if lut else [],
+            "composite_frag.glsl",
+            samplers=("frame_color",),
+            textures=textures,
+            defines=composite_defines(node),
+            push=(
+                ("VEC4", "bloom_tint"),
+                ("VEC4", "post_params"),
+                ("IVEC2", "frame_offset"),
+                ("VEC4", "outline_color"),
             ),
-            bind,
+            libraries=("common/texture_sampling.glsl", "post/grade_lut.glsl") if lut else (),
+            bind=bind,
         )

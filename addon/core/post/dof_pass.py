@@ -11,7 +11,7 @@ import numpy as np
 from ..camera_lens import aperture_offsets
 from ..gpu.textures import float_texture
 from ..graph.gpu_passes import GpuPass
-from .post_shaders import draw_post, post_info
+from .post_shaders import draw_post
 
 
 def dof_pattern(lens, points: int) -> np.ndarray:
@@ -40,22 +40,15 @@ def _defines(options):
     return [("LUCENT_DOF_TILE", str(int(options.max_size)))]
 
 
-_PUSH = [("VEC4", "dof_params"), ("VEC4", "dof_shape")]
-_LIBRARY = ["post/dof_coc.glsl"]
+_PUSH = (("VEC4", "dof_params"), ("VEC4", "dof_shape"))
+_LIBRARY = ("post/dof_coc.glsl",)
 
 
 class DofNearDepthPass(GpuPass):
     kind = "dof_near_depth"
 
     def execute(self, node, ctx):
-        return draw_post(
-            self,
-            ctx,
-            node,
-            ("dof_near_depth",),
-            lambda: post_info("dof_near_depth_frag.glsl", ["source"], out=("FLOAT", "out_depth")),
-            lambda shader: shader.uniform_sampler("source", ctx.texture(node.reads[0])),
-        )
+        return draw_post(self, ctx, node, "dof_near_depth_frag.glsl", out=("FLOAT", "out_depth"))
 
 
 class DofTilesPass(GpuPass):
@@ -69,21 +62,16 @@ class DofTilesPass(GpuPass):
         def bind(shader):
             if not node.neighbors:
                 bind_lens(shader, ctx, node.lens, node.options, with_shape=False)
-            shader.uniform_sampler("source", ctx.texture(node.reads[0]))
 
         return draw_post(
             self,
             ctx,
             node,
-            ("dof_tiles", tuple(defines)),
-            lambda: post_info(
-                "dof_tiles_frag.glsl",
-                ["source"],
-                defines=defines,
-                push=_PUSH,
-                libraries=_LIBRARY,
-            ),
-            bind,
+            "dof_tiles_frag.glsl",
+            defines=defines,
+            push=_PUSH,
+            libraries=_LIBRARY,
+            bind=bind,
         )
 
 
@@ -108,28 +96,15 @@ class DofGatherPass(GpuPass):
         return self._pattern[1]
 
     def execute(self, node, ctx):
-        pattern = self._pattern_texture(node.lens, node.options.points)
-        defines = _defines(node.options)
-
-        def bind(shader):
-            bind_lens(shader, ctx, node.lens, node.options)
-            for name, target in zip(
-                ("frame_color", "frame_depth", "dof_neighbors"), node.reads, strict=True
-            ):
-                shader.uniform_sampler(name, ctx.texture(target))
-            shader.uniform_sampler("dof_pattern", pattern)
-
         return draw_post(
             self,
             ctx,
             node,
-            ("dof_gather", tuple(defines)),
-            lambda: post_info(
-                "dof_gather_frag.glsl",
-                ["frame_color", "frame_depth", "dof_neighbors", "dof_pattern"],
-                defines=defines,
-                push=_PUSH,
-                libraries=_LIBRARY,
-            ),
-            bind,
+            "dof_gather_frag.glsl",
+            samplers=("frame_color", "frame_depth", "dof_neighbors"),
+            textures=(("dof_pattern", self._pattern_texture(node.lens, node.options.points)),),
+            defines=_defines(node.options),
+            push=_PUSH,
+            libraries=_LIBRARY,
+            bind=lambda shader: bind_lens(shader, ctx, node.lens, node.options),
         )

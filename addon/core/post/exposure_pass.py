@@ -7,7 +7,7 @@ animation's frames are independent of each other (a farm's split range equals on
 from ...reference.exposure import metered_ev
 from ..gpu.readback import read_texture
 from ..graph.gpu_passes import GpuPass
-from .post_shaders import draw_post, post_info
+from .post_shaders import draw_post
 
 
 class ExposureMeterPass(GpuPass):
@@ -18,11 +18,9 @@ class ExposureMeterPass(GpuPass):
             self,
             ctx,
             node,
-            ("exposure_meter",),
-            lambda: post_info(
-                "exposure_meter_frag.glsl", ["frame_color"], out=("VEC2", "out_meter")
-            ),
-            lambda shader: shader.uniform_sampler("frame_color", ctx.texture(node.reads[0])),
+            "exposure_meter_frag.glsl",
+            samplers=("frame_color",),
+            out=("VEC2", "out_meter"),
         )
         meter = read_texture(ctx.texture(node.writes[0]), 2).astype("float64")
         ctx.exposure_ev = metered_ev(meter[..., 0], meter[..., 1], node.options)

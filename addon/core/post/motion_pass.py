@@ -12,7 +12,7 @@ from ..blocks import MOTION, pack_motion
 from ..graph.gpu_passes import GpuPass
 from ..shader_sources import join_sources
 from .post_plan import MOTION_BUFFER, MOTION_DEPTH
-from .post_shaders import draw_post, post_info
+from .post_shaders import draw_post
 
 # What the motion buffer holds where no surface is: no motion, far away.
 STILL_FAR = (0.0, 0.0, 1.0e10, 0.0)
@@ -95,14 +95,7 @@ class MotionTilesPass(GpuPass):
         defines = [("LUCENT_MOTION_TILE", str(node.tile))]
         if not node.neighbors:
             defines.append(("LUCENT_TILE_MAX", "1"))
-        return draw_post(
-            self,
-            ctx,
-            node,
-            ("motion_tiles", node.tile, node.neighbors),
-            lambda: post_info("motion_tiles_frag.glsl", ["source"], defines=defines),
-            lambda shader: shader.uniform_sampler("source", ctx.texture(node.reads[0])),
-        )
+        return draw_post(self, ctx, node, "motion_tiles_frag.glsl", defines=defines)
 
 
 class MotionReconstructPass(GpuPass):
@@ -110,28 +103,18 @@ class MotionReconstructPass(GpuPass):
 
     def execute(self, node, ctx):
         velocity = node.velocity
-        defines = [
-            ("LUCENT_MOTION_TILE", str(int(velocity.max_blur))),
-            ("LUCENT_MOTION_SAMPLES", str(int(velocity.samples))),
-        ]
-
-        def bind(shader):
-            shader.uniform_float("motion_params", (float(velocity.max_blur), 0.0, 0.0, 0.0))
-            for name, target in zip(
-                ("frame_color", "motion", "neighbor_max"), node.reads, strict=True
-            ):
-                shader.uniform_sampler(name, ctx.texture(target))
-
         return draw_post(
             self,
             ctx,
             node,
-            ("motion_reconstruct", tuple(defines)),
-            lambda: post_info(
-                "motion_reconstruct_frag.glsl",
-                ["frame_color", "motion", "neighbor_max"],
-                defines=defines,
-                push=[("VEC4", "motion_params")],
+            "motion_reconstruct_frag.glsl",
+            samplers=("frame_color", "motion", "neighbor_max"),
+            defines=(
+                ("LUCENT_MOTION_TILE", str(int(velocity.max_blur))),
+                ("LUCENT_MOTION_SAMPLES", str(int(velocity.samples))),
             ),
-            bind,
+            push=(("VEC4", "motion_params"),),
+            bind=lambda shader: shader.uniform_float(
+                "motion_params", (float(velocity.max_blur), 0.0, 0.0, 0.0)
+            ),
         )

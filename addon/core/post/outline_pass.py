@@ -11,7 +11,7 @@ from ..surface.draws import draw_surfaces
 from ..surface.sample_camera import sample_frame
 from ..variant import GEOMETRY_BUFFER
 from .post_plan import OUTLINE_DEPTH, OUTLINE_GEOMETRY
-from .post_shaders import draw_post, post_info
+from .post_shaders import draw_post
 
 # What the geometry buffer holds where no surface is: no normal, far (reference/outline.py
 # BACKGROUND_DEPTH), no object.
@@ -54,19 +54,15 @@ class OutlinePass(GpuPass):
                 float(camera.is_orthographic),
             )
             shader.uniform_float("outline_params", params)
-            shader.uniform_sampler("geometry", ctx.texture(node.reads[0]))
 
         return draw_post(
             self,
             ctx,
             node,
-            ("outline", tuple(defines)),
-            lambda: post_info(
-                "outline_frag.glsl",
-                ["geometry"],
-                defines=defines,
-                push=[("MAT4", "inverse_projection"), ("VEC4", "outline_params")],
-                out=("FLOAT", "out_mask"),
-            ),
-            bind,
+            "outline_frag.glsl",
+            samplers=("geometry",),
+            defines=defines,
+            push=(("MAT4", "inverse_projection"), ("VEC4", "outline_params")),
+            out=("FLOAT", "out_mask"),
+            bind=bind,
         )

@@ -3,9 +3,6 @@ sees them, only those of the effects that are on (docs/POST.md)."""
 
 from dataclasses import dataclass
 
-BLOOM_METHODS = ("DUAL", "THESIS")
-GRADES = ("NONE", "GREYSCALE", "SEPIA", "LUT")
-
 
 @dataclass(frozen=True, eq=False)
 class LutData:
@@ -103,6 +100,26 @@ class MotionVelocity:
     view_projection_close: object
     samples: int = 15  # along the largest motion near each pixel
     max_blur: int = 32  # pixels: the longest half-motion, and the tiles' size
+
+
+def reconstructs_motion(render, props) -> bool:
+    """Whether Motion Blur is on and drawn by reconstruction (Method Reconstruct)."""
+    return (
+        render.use_motion_blur
+        and render.motion_blur_shutter > 0.0
+        and props.motion_blur_method == "RECONSTRUCT"
+    )
+
+
+def motion_velocity(props, instances, view_projection_open, view_projection_close):
+    """MotionVelocity with scene.lucent's Samples and Max Blur."""
+    return MotionVelocity(
+        instances=instances,
+        view_projection_open=view_projection_open,
+        view_projection_close=view_projection_close,
+        samples=int(props.motion_samples),
+        max_blur=int(props.motion_max_blur),
+    )
 
 
 def post_enabled(settings) -> bool:

@@ -178,6 +178,24 @@ def _rgba(size) -> TargetSpec:
     return TargetSpec("RGBA32F", size=size)
 
 
+def _tile_grid(graph, tile: int) -> tuple:
+    """(columns, rows) of `tile`-pixel tiles covering the frame."""
+    return (-(-graph.width // tile), -(-graph.height // tile))
+
+
+def _plan_tiles(graph, prefix, node_type, source, tiles, **fields):
+    """`prefix`_tile_max: TileMax of `source` into tiles[0]; `prefix`_neighbor_max: its 3 x 3
+    NeighborMax into tiles[1] (nodes of `node_type` with `fields`): the reach of the largest
+    motion or blur near each tile."""
+    for name, read, target, neighbors in (
+        (f"{prefix}_tile_max", source, tiles[0], False),
+        (f"{prefix}_neighbor_max", tiles[0], tiles[1], True),
+    ):
+        graph.add(
+            node_type(name=name, reads=(read,), writes=(target,), neighbors=neighbors, **fields)
+        )
+
+
 def _plan_dual(graph, source, bloom) -> tuple:
     """The dual chain: highlights, downsamples, upsamples, on a canvas of exact halves
     (reference/bloom.py dual_canvas). Returns (image, levels, offset, reads)."""
@@ -224,7 +242,7 @@ def _plan_dual(graph, source, bloom) -> tuple:
 
 def _plan_thesis(graph, source, bloom) -> tuple:
     """The thesis chain: the 1/16 box, then the Gaussian in two passes or one."""
-    size = (max(1, (graph.width + 3) // 4), max(1, (graph.height + 3) // 4))
+    size = _tile_grid(graph, 4)
     graph.declare(BLOOM_BOX, _rgba(size))
     graph.declare(BLOOM_BLURRED, _rgba(size))
     graph.add(BloomBoxNode(name="bloom_box", reads=(source,), writes=(BLOOM_BOX,)))
@@ -266,7 +284,7 @@ def _plan_motion(graph, velocity):
     """Motion blur reconstructed (McGuire et al. 2012): the motion buffer, its tiles and
     their neighbourhoods, the reconstruction."""
     tile = int(velocity.max_blur)
-    tiles = (-(-graph.width // tile), -(-graph.height // tile))
+    tiles = _tile_grid(graph, tile)
     graph.declare(MOTION_BUFFER, TargetSpec("RGBA32F"))
     graph.declare(MOTION_DEPTH, TargetSpec("DEPTH_COMPONENT32F"))
     graph.declare(MOTION_TILES, TargetSpec("RGBA32F", size=tiles))
@@ -277,15 +295,9 @@ def _plan_motion(graph, velocity):
             name="motion_buffer", writes=(MOTION_BUFFER, MOTION_DEPTH), velocity=velocity
         )
     )
-    for name, source, target, neighbors in (
-        ("motion_tile_max", MOTION_BUFFER, MOTION_TILES, False),
-        ("motion_neighbor_max", MOTION_TILES, MOTION_NEIGHBORS, True),
-    ):
-        graph.add(
-            MotionTilesNode(
-                name=name, reads=(source,), writes=(target,), tile=tile, neighbors=neighbors
-            )
-        )
+    _plan_tiles(
+        graph, "motion", MotionTilesNode, MOTION_BUFFER, (MOTION_TILES, MOTION_NEIGHBORS), tile=tile
+    )
     graph.add(
         MotionReconstructNode(
             name="motion_reconstruct",
@@ -304,26 +316,20 @@ def _plan_dof_gather(graph, lens, options):
         graph.declare(Z_PASS, TargetSpec("R32F"))
         graph.declare(SCENE_DEPTH, TargetSpec("DEPTH_COMPONENT32F"))
         graph.add(CameraDepthNode(name="dof_camera_depth", writes=(Z_PASS, SCENE_DEPTH)))
-    tile = int(options.max_size)
-    tiles = (-(-graph.width // tile), -(-graph.height // tile))
+    tiles = _tile_grid(graph, int(options.max_size))
     graph.declare(DOF_DEPTH, TargetSpec("R32F"))
     graph.declare(DOF_TILES, TargetSpec("RGBA32F", size=tiles))
     graph.declare(DOF_NEIGHBORS, TargetSpec("RGBA32F", size=tiles))
     graph.add(DofNearDepthNode(name="dof_near_depth", reads=(Z_PASS,), writes=(DOF_DEPTH,)))
-    for name, source, target, neighbors in (
-        ("dof_tile_max", DOF_DEPTH, DOF_TILES, False),
-        ("dof_neighbor_max", DOF_TILES, DOF_NEIGHBORS, True),
-    ):
-        graph.add(
-            DofTilesNode(
-                name=name,
-                reads=(source,),
-                writes=(target,),
-                lens=lens,
-                options=options,
-                neighbors=neighbors,
-            )
-        )
+    _plan_tiles(
+        graph,
+        "dof",
+        DofTilesNode,
+        DOF_DEPTH,
+        (DOF_TILES, DOF_NEIGHBORS),
+        lens=lens,
+        options=options,
+    )
     graph.declare(DOF_COLOR, TargetSpec("RGBA32F"))
     graph.add(
         DofGatherNode(
@@ -338,8 +344,10 @@ def _plan_dof_gather(graph, lens, options):
 
 
 def plan_post(graph, frame, settings):
-    """POST_RULE: the effects that are on, from graph.color_output into POST_COLOR (the
-    gathered depth of field first: it belongs to each motion step, the others to the sum)."""
+    """POST_RULE: the effects that are on, from graph.color_output on. The reconstructed motion
+    blur and the gathered depth of field first (each motion step's own: a post-only graph has
+    none), then bloom, exposure, outlines and the grade into POST_COLOR (over a frame drawn in
+    motion steps, once, over their sum), then the viewport's trail."""
     if settings.motion_velocity is not None and frame is not None:
         _plan_motion(graph, settings.motion_velocity)
     lens = frame.dof_lens if frame is not None else None
@@ -371,8 +379,7 @@ def _plan_effects(graph, frame, settings):
         reads += bloom_reads
     exposure = settings.auto_exposure
     if exposure is not None:
-        meter_size = (max(1, (graph.width + 3) // 4), max(1, (graph.height + 3) // 4))
-        graph.declare(EXPOSURE_METER, TargetSpec("RG32F", size=meter_size))
+        graph.declare(EXPOSURE_METER, TargetSpec("RG32F", size=_tile_grid(graph, 4)))
         graph.add(
             ExposureMeterNode(
                 name="exposure_meter", reads=(source,), writes=(EXPOSURE_METER,), options=exposure

@@ -32,10 +32,6 @@ class TrailPass(GpuPass):
         self._results = []
         self._fresh = True
 
-    def restart(self):
-        """The next redraw shows its own frame (a jump in time, not a step of the preview)."""
-        self._fresh = True
-
     def _targets(self, width, height):
         if (
             not self._results
