@@ -64,6 +64,31 @@ class LucentSceneSettings(bpy.types.PropertyGroup):
         items=[(str(s), str(s), f"{s} x {s} texels per map") for s in (512, 1024, 2048, 4096)],
         default="2048",
     )
+    use_instancing: BoolProperty(
+        name="Instancing",
+        description="Draw the instances of one mesh and material together, their matrices "
+        "in blocks of 128 (fewer draw calls; off: one draw per object, the same picture)",
+        default=True,
+    )
+    light_culling: EnumProperty(
+        name="Light Culling",
+        description="Frames with more than 64 lights: how each pixel finds the lights that "
+        "reach it (each light reaches as far as the Light Threshold, or its Custom Distance)",
+        items=(
+            (
+                "GRID",
+                "Grid",
+                "A grid of cells around the scene, each listing the lights " "that reach into it",
+            ),
+            (
+                "NONE",
+                "None",
+                "Every light at every pixel, each out of its reach skipped: "
+                "the grid's result, slower",
+            ),
+        ),
+        default="GRID",
+    )
     light_size_samples: IntProperty(
         name="Light Size Samples",
         description="Directions per light over which glossy highlights integrate the "

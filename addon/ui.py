@@ -3,6 +3,7 @@
 import bpy
 
 from .core import models
+from .core.limits import UNIFORM_LIGHTS_MAX
 
 ENGINE = "LUCENT"
 
@@ -15,6 +16,7 @@ BLENDER_PANELS = (
     "DATA_PT_context_light",
     "DATA_PT_preview",
     "DATA_PT_EEVEE_light",
+    "DATA_PT_EEVEE_light_distance",  # Custom Distance: the light's reach (core/light_table.py)
     "DATA_PT_spot",
     "DATA_PT_light",
     "MATERIAL_PT_preview",
@@ -50,6 +52,7 @@ class LUCENT_PT_sampling(LucentPanel, bpy.types.Panel):
         layout.prop(props, "light_size_samples")
         layout.prop(props, "world_lobe_samples")
         layout.prop(props, "texture_budget_mb", text="Texture Budget (MiB)")
+        layout.prop(props, "use_instancing")
 
 
 class LUCENT_PT_motion_blur(LucentPanel, bpy.types.Panel):
@@ -124,6 +127,21 @@ class LUCENT_PT_film(LucentPanel, bpy.types.Panel):
         rd = context.scene.render
         layout.prop(rd, "filter_size")
         layout.prop(rd, "film_transparent", text="Transparent")
+
+
+class LUCENT_PT_lights(LucentPanel, bpy.types.Panel):
+    """How a frame with many lights culls them (core/light_table.py)."""
+
+    bl_label = "Lights"
+    bl_options = {"DEFAULT_CLOSED"}
+
+    def draw(self, context):
+        layout = self.layout
+        layout.use_property_split = True
+        column = layout.column()
+        column.prop(context.scene.eevee, "light_threshold")
+        column.prop(context.scene.lucent, "light_culling")
+        layout.label(text=f"Past {UNIFORM_LIGHTS_MAX} lights; fewer light every pixel", icon="INFO")
 
 
 SHADOW_FILTER_PARAMETERS = {
@@ -355,6 +373,7 @@ CLASSES = (
     LUCENT_PT_motion_blur_curve,
     LUCENT_PT_world_look,
     LUCENT_PT_film,
+    LUCENT_PT_lights,
     LUCENT_PT_shadows,
     LUCENT_PT_light_shadow,
     LUCENT_PT_object_shadows,

@@ -201,3 +201,25 @@ def set_world_color(scene, color, strength=1.0):
 def checker_pixels(size, squares):
     ij = np.indices((size, size)) * squares // size
     return ((ij[0] + ij[1]) % 2).astype(np.float32)
+
+
+def add_collection_instances(source, transforms, name="Instanced"):
+    """`source` moved into a collection of its own (left out of the view layer) and one
+    empty instancing that collection per (location, rotation, scale) in `transforms`: what
+    scattering or particles give Blender's depsgraph, instances of one object."""
+    collection = bpy.data.collections.new(name)
+    scene = bpy.context.scene
+    scene.collection.children.link(collection)
+    for users in list(source.users_collection):
+        users.objects.unlink(source)
+    collection.objects.link(source)
+    bpy.context.view_layer.layer_collection.children[collection.name].exclude = True
+    empties = []
+    for k, (location, rotation, scale) in enumerate(transforms):
+        empty = bpy.data.objects.new(f"{name}.{k}", None)
+        empty.instance_type = "COLLECTION"
+        empty.instance_collection = collection
+        empty.location, empty.rotation_euler, empty.scale = location, rotation, scale
+        scene.collection.objects.link(empty)
+        empties.append(empty)
+    return empties

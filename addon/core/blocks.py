@@ -10,7 +10,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import models
-from .limits import MAX_LIGHTS, MAX_SHADOW_LAYERS, PRINCIPLED_LUT_NODES, SKY_DIRECTIONS
+from .limits import (
+    INSTANCES_PER_DRAW,
+    MAX_SHADOW_LAYERS,
+    PRINCIPLED_LUT_NODES,
+    SKY_DIRECTIONS,
+    UNIFORM_LIGHTS_MAX,
+)
 from .scene_data import light_size
 
 _WIDTH = {"vec4": 4, "mat4": 16}
@@ -99,39 +105,90 @@ def pack_frame(camera, view_projection, sample=0, samples=1) -> np.ndarray:
 # -- the frame's lights (shaders/lighting/lights.glsl) ---------------------------------------
 
 KIND_CODES = {"POINT": 0, "SUN": 1, "SPOT": 2, "AREA": 3}
-_LIGHT_ARRAYS = ("position_kind", "axis", "intensity", "shape", "spot_x", "spot_y", "spot_z")
+# A light's record: these vec4s, in the LightBlock's arrays or the light table's texels
+# (core/light_table.py), read through shaders/lighting/lights_data.glsl.
+LIGHT_RECORD = ("position_kind", "axis", "intensity", "shape", "spot_x", "spot_y", "spot_z")
 LIGHTS = Std140Block(
     "LightBlock",
-    tuple(Member("vec4", name, MAX_LIGHTS) for name in _LIGHT_ARRAYS)
-    + (Member("vec4", "ambient_count", comment="rgb: world radiance, w: light count"),),
+    tuple(Member("vec4", name, UNIFORM_LIGHTS_MAX) for name in LIGHT_RECORD)
+    + (
+        Member("vec4", "ambient_count", comment="rgb: world radiance, w: light count"),
+        Member("vec4", "grid_origin", comment="the light grid: xyz its corner, w 1 / cell size"),
+        Member("vec4", "grid_dims", comment="xyz cells per axis, w 1 where the frame has one"),
+        Member("vec4", "grid_lists", comment="x its cells' first texel, y its lists' first"),
+    ),
 )
 
 
-def pack_lights(lights, ambient, disc_samples=0) -> np.ndarray:
-    """The frame's lights; `disc_samples`: directions the glossy lobes take over each sized
-    light's disc (lights.glsl light_disc_direction), a count the shader reads at run time so
-    its loop compiles once (unrolled per light, it multiplied the compile time 12-fold)."""
-    if len(lights) > MAX_LIGHTS:
-        raise ValueError(f"{len(lights)} lights, at most {MAX_LIGHTS} per frame")
-    v = LIGHTS.zeros()
+def light_records(lights, disc_samples=0, reach_sq=None) -> np.ndarray:
+    """(n, len(LIGHT_RECORD), 4) float32: each light's record. `disc_samples`: directions the
+    glossy lobes take over each sized light's disc (lights.glsl light_disc_direction), a count
+    the shader reads at run time so its loop compiles once (unrolled per light, it multiplied
+    the compile time 12-fold); `reach_sq`: each light's reach squared (light_table.py; 0: it
+    reaches everywhere), intensity.w."""
+    records = np.zeros((len(lights), len(LIGHT_RECORD), 4), np.float32)
     for i, light in enumerate(lights):
-        v["position_kind"][i, :3] = light.position
-        v["position_kind"][i, 3] = KIND_CODES[light.kind]
-        v["axis"][i, :3] = light.axis
-        v["axis"][i, 3] = light.soft_radius_sq
-        v["intensity"][i, :3] = light.intensity
+        r = records[i]
+        r[0, :3], r[0, 3] = light.position, KIND_CODES[light.kind]
+        r[1, :3], r[1, 3] = light.axis, light.soft_radius_sq
+        r[2, :3] = light.intensity
         # z: the disc (or a sun's cone) glossy lobes integrate over, w: its directions (a soft
         # disc is the one with axis.w = radius^2 > 0).
         size = light_size(light)
         count = disc_samples if size > 0.0 else 0
-        v["shape"][i] = (light.spot_cos_half, light.spot_smooth, size, float(count))
-        v["spot_x"][i, :3], v["spot_y"][i, :3], v["spot_z"][i, :3] = light.spot_frame
+        r[3] = (light.spot_cos_half, light.spot_smooth, size, float(count))
+        r[4, :3], r[5, :3], r[6, :3] = light.spot_frame
         if light.kind == "AREA":  # its emitter (shading.glsl area_light_sample)
-            v["spot_x"][i, :3], v["spot_y"][i, :3] = light.half_x, light.half_y
-            v["spot_z"][i, :3] = (float(light.ellipse), light.area, 0.0)
+            r[4, :3], r[5, :3] = light.half_x, light.half_y
+            r[6, :3] = (float(light.ellipse), light.area, 0.0)
+    if reach_sq is not None:
+        records[:, 2, 3] = reach_sq
+    return records
+
+
+def pack_lights(lights, ambient, disc_samples=0, reach_sq=None, grid=None) -> np.ndarray:
+    """The frame's light block: its lights' records where they fit (UNIFORM_LIGHTS_MAX), else
+    only their count and the light grid's layout (`grid`: a light_table.TableLayout), the
+    records being in the light table."""
+    v = LIGHTS.zeros()
+    if len(lights) <= UNIFORM_LIGHTS_MAX:
+        records = light_records(lights, disc_samples, reach_sq)
+        for m, name in enumerate(LIGHT_RECORD):
+            v[name][: len(lights)] = records[:, m]
+    elif grid is None:
+        raise ValueError(f"{len(lights)} lights need the light table's layout")
     v["ambient_count"][:3] = ambient
     v["ambient_count"][3] = len(lights)
+    if grid is not None and grid.grid is not None:
+        v["grid_origin"][:] = (*grid.grid.origin, 1.0 / grid.grid.cell)
+        v["grid_dims"][:] = (*grid.grid.dims, 1.0)
+        v["grid_lists"][:2] = (grid.cells_first, grid.lists_first)
     return LIGHTS.pack(v)
+
+
+# -- one instanced draw's instances (shaders/surface/surface_vert.glsl) -------------------------
+
+INSTANCES = Std140Block(
+    "InstanceBlock",
+    (
+        Member("mat4", "model", INSTANCES_PER_DRAW, "object -> world"),
+        Member("vec4", "normal_x", INSTANCES_PER_DRAW, "the normal matrix's columns"),
+        Member("vec4", "normal_y", INSTANCES_PER_DRAW),
+        Member("vec4", "normal_z", INSTANCES_PER_DRAW),
+    ),
+)
+
+
+def pack_instances(models, normals) -> np.ndarray:
+    """Up to INSTANCES_PER_DRAW instances: `models` (k, 4, 4), `normals` (k, 3, 3)."""
+    v = INSTANCES.zeros()
+    k = len(models)
+    if k > INSTANCES_PER_DRAW:
+        raise ValueError(f"{k} instances, at most {INSTANCES_PER_DRAW} per draw")
+    v["model"][:k] = np.transpose(np.asarray(models, np.float32), (0, 2, 1)).reshape(k, 16)
+    for column, name in enumerate(("normal_x", "normal_y", "normal_z")):
+        v[name][:k, :3] = np.asarray(normals, np.float32)[:, :, column]
+    return INSTANCES.pack(v)
 
 
 # -- one material's parameters (shaders/lighting/shading.glsl, generated in variant.py) ------
@@ -242,15 +299,37 @@ SHADOW = Std140Block(
             "w: texel world size (at distance 1 if perspective)",
         ),
         Member(
-            "vec4", "light_layers", MAX_LIGHTS, "x first layer (-1 none), y count, z light radius"
+            "vec4",
+            "light_layers",
+            UNIFORM_LIGHTS_MAX,
+            "x first layer (-1 none), y count, z light radius",
         ),
-        Member("vec4", "cascade_far", MAX_LIGHTS, "sun cascades: each one's far view depth"),
+        Member(
+            "vec4", "cascade_far", UNIFORM_LIGHTS_MAX, "sun cascades: each one's far view depth"
+        ),
         Member("vec4", "bias", comment="x constant, y slope, z normal offset (texels), w size"),
         Member("vec4", "filter_params", comment="x kernel radius (texels)"),
     ),
 )
 # What a cleared shadow-map texel holds: no caster, lit (shadows.glsl LUCENT_SHADOW_CLEAR).
 SHADOW_CLEAR = 1.0e30
+
+
+def shadow_light_rows(layout, lights) -> tuple:
+    """((n, 4) light layers, (n, 4) cascade depths): each light's shadow, as the ShadowBlock's
+    per-light members (up to UNIFORM_LIGHTS_MAX lights) or the light table hold it."""
+    light_layers = np.zeros((len(lights), 4), np.float32)
+    light_layers[:, 0] = -1.0
+    cascade_far = np.full((len(lights), 4), SHADOW_CLEAR, np.float32)
+    if layout is None:
+        return light_layers, cascade_far
+    for light_index, first in layout.first_layer.items():
+        light = lights[light_index]
+        radius = light.angular_radius if light.kind == "SUN" else light.radius
+        light_layers[light_index, :3] = (first, layout.layer_count[light_index], radius)
+    for light_index, (far, _empty) in layout.cascade_far.items():
+        cascade_far[light_index, : len(far)] = far
+    return light_layers, cascade_far
 
 
 def pack_shadow(layout, lights, settings) -> np.ndarray:
@@ -260,13 +339,10 @@ def pack_shadow(layout, lights, settings) -> np.ndarray:
         v["layer_origin"][i] = (*layer.origin, 1.0 if layer.perspective else 0.0)
         v["layer_axis"][i] = (*layer.axis, layer.texel_scale)
     v["light_layers"][:, 0] = -1.0
-    for light_index, first in layout.first_layer.items():
-        light = lights[light_index]
-        radius = light.angular_radius if light.kind == "SUN" else light.radius
-        v["light_layers"][light_index, :3] = (first, layout.layer_count[light_index], radius)
     v["cascade_far"][:] = SHADOW_CLEAR
-    for light_index, (far, _empty) in layout.cascade_far.items():
-        v["cascade_far"][light_index, : len(far)] = far
+    if len(lights) <= UNIFORM_LIGHTS_MAX:  # else the light table holds them
+        rows = shadow_light_rows(layout, lights)
+        v["light_layers"][: len(lights)], v["cascade_far"][: len(lights)] = rows
     v["bias"][:] = (
         settings.shadow_bias_constant,
         settings.shadow_bias_slope,

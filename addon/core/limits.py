@@ -2,8 +2,23 @@
 unrolled per slot (variant.py) and the planning rules all read these names, so raising one
 changes every place that depends on it; test_limits.py checks what the GPU allows."""
 
-# Lights in the LightBlock arrays (one frame).
-MAX_LIGHTS = 64
+# Lights in the LightBlock arrays: frames with up to this many read them from the uniform
+# block, every light at every pixel (exact). More go to the light table (a texture read by
+# texelFetch, core/light_table.py) with a reach each and a grid that culls them.
+UNIFORM_LIGHTS_MAX = 64
+# Lights in one frame's light table; past them a warning and the first ones only.
+MAX_LIGHTS = 16384
+# A light's texels in the table: the LightBlock's seven members, then its shadow's light layers
+# and cascade depths (the ShadowBlock's two per-light members).
+LIGHT_RECORD_TEXELS = 9
+# Texels per row of the light table (its records, then the grid's cells and light lists).
+LIGHT_TABLE_WIDTH = 1024
+# Cells the light grid aims at (core/light_grid.py): its cells' lists and headers stay a few
+# MiB at 4096 lights.
+LIGHT_GRID_CELLS = 8192
+# The light grid's list entries at most (four a texel, so 64 MiB; float32 holds every index up
+# to 2^24 exactly); past them the frame reads every light where it reaches (a warning).
+LIGHT_GRID_ENTRIES_MAX = 2**24
 # Frames with at most this many lights get a surface shader with the light loop unrolled and
 # each light's kind a constant (llvmpipe has no real branching: a loop runs every kind).
 STATIC_LIGHTS_MAX = 16
@@ -25,6 +40,10 @@ MASK_LIGHTS_MAX = 4
 # has 32; its 16-node tables use the first 16).
 PRINCIPLED_LUT_NODES = 32
 
+# Instances of one mesh and material drawn by one instanced draw: their matrices in one
+# InstanceBlock (a mat4 and three vec4 each, 14 KiB: within the portable 16 KiB of a block).
+INSTANCES_PER_DRAW = 128
+
 # AA samples summed by one accumulate pass: one sampler each.
 ACCUMULATE_BATCH = 8
 
@@ -37,6 +56,9 @@ MATERIAL_TEXTURES_MAX = 4
 SURFACE_SAMPLER_NORMAL_MAP = MATERIAL_TEXTURES_MAX
 SURFACE_SAMPLER_SHADOW_ATLAS = MATERIAL_TEXTURES_MAX + 1
 SURFACE_SAMPLER_FIRST_MASK = MATERIAL_TEXTURES_MAX + 2
+# A frame past UNIFORM_LIGHTS_MAX lights reads its light table through the last mask unit, so
+# such a frame has one screen mask fewer (core/light_table.py mask_slots).
+SURFACE_SAMPLER_LIGHT_TABLE = SURFACE_SAMPLER_FIRST_MASK + MASK_LIGHTS_MAX - 1
 # Cycles' GGX tables, for a Principled roughness from a node graph (after the masks).
 SURFACE_SAMPLER_GGX_E = SURFACE_SAMPLER_FIRST_MASK + MASK_LIGHTS_MAX
 SURFACE_SAMPLER_S_IOR = SURFACE_SAMPLER_GGX_E + 1

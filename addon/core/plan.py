@@ -20,7 +20,8 @@ from .blocks import KIND_CODES
 from .culling import visible_mask
 from .graph.frame_graph import FrameGraph
 from .light_discs import needs_light_discs
-from .limits import MAX_SHADOW_LAYERS
+from .light_table import LightPlan, cached_light_plan, mask_slots
+from .limits import MASK_LIGHTS_MAX, MAX_SHADOW_LAYERS
 from .post.post_plan import plan_post
 from .shadows.map_plan import (
     SHADOW_ATLAS,
@@ -31,6 +32,7 @@ from .shadows.map_plan import (
 )
 from .shadows.planar_plan import PlanarPlan, plan_planar, plan_planar_masks
 from .shadows.volume_plan import VolumePlan, plan_volume_masks, plan_volumes
+from .surface.instancing import group_instances, instancing_allowed
 from .surface.surface_plan import plan_camera_depth, plan_draws, plan_sample
 from .texture_budget import plan_texture_levels
 from .variant import SurfaceVariant
@@ -62,6 +64,8 @@ class FramePlan:
     # The camera's lens where its depth of field is gathered (post/post_plan.py): the samples
     # then look through the lens's centre.
     dof_lens: object = None
+    lights: LightPlan = None  # how the surfaces read the lights (light_table.py)
+    mask_slots: int = MASK_LIGHTS_MAX  # screen-mask sampler slots (the light table takes one)
 
     @property
     def mask_lights(self) -> list:
@@ -94,11 +98,11 @@ def _shadow_plans(frame, snapshot, camera, settings, seen):
     if settings.shadow_method == "VOLUME" and snapshot.instances:
         boxes = world_boxes(snapshot, range(len(snapshot.instances))).reshape(-1, 3)
         radius = float(np.linalg.norm(boxes.max(axis=0) - boxes.min(axis=0))) + 1.0
-        frame.volumes = plan_volumes(snapshot, camera.is_orthographic, radius)
+        frame.volumes = plan_volumes(snapshot, camera.is_orthographic, radius, frame.mask_slots)
         frame.warnings.extend(frame.volumes.warnings)
         casters_for = frame.volumes.map_casters
     if settings.shadow_method == "PLANAR":
-        frame.planar = plan_planar(snapshot, np.flatnonzero(seen))
+        frame.planar = plan_planar(snapshot, np.flatnonzero(seen), frame.mask_slots)
         frame.warnings.extend(frame.planar.warnings)
         casters_for = {}  # planar shadows replace the maps
     frame.shadows = plan_shadows(
@@ -128,7 +132,10 @@ def plan_frame_data(snapshot, camera, settings, levels=None) -> FramePlan:
     frame.dof_lens = camera.lens if settings.dof_gather is not None else None
     visible, seen = _visible(snapshot, camera)
     frame.culled_count = int((~visible).sum())
+    frame.mask_slots = mask_slots(snapshot.lights)
     _shadow_plans(frame, snapshot, camera, settings, seen)
+    frame.lights = cached_light_plan(snapshot, settings)
+    frame.warnings.extend(frame.lights.warnings)
     mapped = bool(frame.shadows.layers)
     light_kinds = tuple(KIND_CODES[light.kind] for light in snapshot.lights)
     # Glossy lobes integrate over the lights' discs only where one is big enough to matter.
@@ -144,20 +151,30 @@ def plan_frame_data(snapshot, camera, settings, levels=None) -> FramePlan:
         if frame.sky is None:
             frame.world_occlusion = -1  # nothing casts shadows: nothing occludes the sky
 
+    variants = {}  # (material, receives shadows) -> variant: once, not once per instance
+
     def variant_for(index, material):
-        variant = SurfaceVariant.for_material(material)
         # Planar shadows fall on marked receivers only.
-        if frame.planar is None or index in frame.planar.receivers:
+        receives = frame.planar is None or index in frame.planar.receivers
+        key = (id(material), receives)
+        if key in variants:
+            return variants[key][1]
+        variant = SurfaceVariant.for_material(material)
+        if receives:
             variant = variant.with_shadows(
                 settings.shadow_filter if mapped else None,
                 settings.shadow_kernel_radius,
                 mask_lights,
             )
-        return variant.with_lights(light_kinds, disc_samples).with_world(
+        variant = variant.with_lights(light_kinds, disc_samples, frame.lights.table).with_world(
             frame.world, frame.world_lobe_samples, frame.world_occlusion
         )
+        variants[key] = (material, variant)  # the material kept: its id stays its own
+        return variant
 
     frame.draws = plan_draws(snapshot, seen, camera, variant_for)
+    if instancing_allowed(frame, settings):
+        frame.draws = group_instances(frame.draws)
     frame.triangle_count = sum(d.triangle_count for d in frame.draws)
     # Nothing to draw: every AA sample would be the same flat background, so one.
     samples = max(1, int(settings.aa_samples)) if frame.draws else 1

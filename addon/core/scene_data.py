@@ -215,6 +215,8 @@ class LightData:
     half_y: np.ndarray = field(default_factory=lambda: np.zeros(3))
     ellipse: bool = False
     casts_shadow: bool = True
+    # Its reach where the user set one (EEVEE's Custom Distance); 0: none (core/light_table.py).
+    cutoff_distance: float = 0.0
     name: str = ""
 
     @property
@@ -260,6 +262,11 @@ class RenderSettings:
     shadow_bias_slope: float = 1.0
     shadow_normal_offset: float = 1.5
     texture_budget_mb: int = 2048  # GPU memory for image textures (mip atlases)
+    # Past UNIFORM_LIGHTS_MAX lights: the radiance below which a light is culled (Blender's
+    # scene.eevee.light_threshold) and how (core/light_table.py LIGHT_CULLING).
+    instancing: bool = True  # instances of one mesh and material in one draw
+    light_threshold: float = 0.01
+    light_culling: str = "GRID"
     light_size_samples: int = 4  # glossy lobes over each sized light's disc (lights.glsl)
     world_lobe_samples: int = 16  # glossy lobes over an HDRI world (0: the split sum)
     world_occlusion: bool = False  # occlusion of the world's light
@@ -309,10 +316,13 @@ class SceneSnapshot:
     lights: list = field(default_factory=list)  # [LightData]
     world: "WorldData" = field(default_factory=lambda: WorldData(color=np.zeros(3)))
     warnings: list = field(default_factory=list)
+    # What planning derives from this snapshot alone and keeps while it lives (the viewport
+    # keeps a snapshot over redraws): the light grid, by its settings (core/light_table.py).
+    derived: dict = field(default_factory=dict, compare=False, repr=False)
 
     def replace(self, **changes) -> "SceneSnapshot":
-        """A copy with `changes` (the same meshes, materials and images)."""
-        return dataclasses.replace(self, **changes)
+        """A copy with `changes` (the same meshes, materials and images; nothing derived)."""
+        return dataclasses.replace(self, derived={}, **changes)
 
     @property
     def world_color(self) -> np.ndarray:

@@ -14,11 +14,14 @@ from dataclasses import dataclass, replace
 
 from . import models
 from .limits import (
+    LIGHT_RECORD_TEXELS,
+    LIGHT_TABLE_WIDTH,
     MASK_LIGHTS_MAX,
     STATIC_LIGHTS_MAX,
     SURFACE_SAMPLER_COAT_NORMAL_MAP,
     SURFACE_SAMPLER_FIRST_MASK,
     SURFACE_SAMPLER_GGX_E,
+    SURFACE_SAMPLER_LIGHT_TABLE,
     SURFACE_SAMPLER_METAL_ALBEDO,
     SURFACE_SAMPLER_NORMAL_MAP,
     SURFACE_SAMPLER_S_IOR,
@@ -47,6 +50,7 @@ from .surface.material_codegen import (
 SURFACE_FRAGMENT_LIBRARY = (
     "common/guards.glsl",
     "common/hash.glsl",
+    "lighting/lights_data.glsl",
     "lighting/lights.glsl",
     "lighting/area_lights.glsl",
     "lighting/diffuse.glsl",
@@ -119,6 +123,12 @@ class SurfaceVariant:
     # the world's maps: it needs a world (with_world drops it otherwise).
     environment_mapping: str = "NONE"
     light_kinds: tuple | None = None  # unrolled light list: each light's kind code
+    # The frame's lights in the light table, culled by its grid (core/light_table.py), not in
+    # the light block: a frame past UNIFORM_LIGHTS_MAX lights.
+    light_table: bool = False
+    # Many instances in one draw, each one's matrices from the InstanceBlock (gl_InstanceID)
+    # rather than the draw's push constants (core/surface/instancing.py).
+    instanced: bool = False
     principled: tuple | None = None  # Cycles' Principled BSDF with these lobes, not the models
     # Directions per light its glossy lobes integrate over the light's disc (0: its centre).
     light_disc_samples: int = 0
@@ -139,6 +149,9 @@ class SurfaceVariant:
     def __post_init__(self):
         if len(self.mask_lights) > MASK_LIGHTS_MAX:
             raise ValueError(f"{len(self.mask_lights)} mask lights, at most {MASK_LIGHTS_MAX}")
+        masks = len(self.mask_lights) + int(self.world_occlusion >= 0)
+        if self.light_table and masks >= MASK_LIGHTS_MAX:
+            raise ValueError(f"{masks} screen masks and the light table, at most {MASK_LIGHTS_MAX}")
         if self.light_kinds is not None and len(self.light_kinds) > STATIC_LIGHTS_MAX:
             raise ValueError(
                 f"{len(self.light_kinds)} unrolled lights, at most {STATIC_LIGHTS_MAX}"
@@ -241,20 +254,25 @@ class SurfaceVariant:
             mask_lights=tuple(mask_lights),
         )
 
-    def with_lights(self, light_kinds, disc_samples=0) -> "SurfaceVariant":
+    def with_lights(self, light_kinds, disc_samples=0, table=False) -> "SurfaceVariant":
         """Lights unrolled (kind codes in light-block order), except for a holdout, with no
-        lights (the shader would drop normal_matrix, which every draw sets) or too many; a
-        Principled surface's glossy lobes over `disc_samples` directions of each light's
-        disc where the frame has a light with a size (2 or more)."""
+        lights (the shader would drop normal_matrix, which every draw sets), too many or
+        the light `table`'s (read from it, in a loop); a Principled surface's glossy lobes
+        over `disc_samples` directions of each light's disc where the frame has a light
+        with a size (2 or more)."""
         if self.holdout:
             return self
-        variant = self
+        variant = replace(self, light_table=True) if table else self
         # The per-vertex light-space normal map keeps the thesis's one direction per light.
         if self.principled is not None and disc_samples >= 2 and not self.normal_map_vertex_space:
             variant = replace(variant, light_disc_samples=int(disc_samples))
         # Unrolled, each light would inline the quadrature's lobes: measured 12 times the
         # compile time on llvmpipe (113 s against 9 s on a glTF lamp of 6 lights).
-        if variant.light_disc_samples >= 2 or not 0 < len(light_kinds) <= STATIC_LIGHTS_MAX:
+        if (
+            table
+            or variant.light_disc_samples >= 2
+            or not 0 < len(light_kinds) <= STATIC_LIGHTS_MAX
+        ):
             return variant
         return replace(variant, light_kinds=tuple(light_kinds))
 
@@ -420,6 +438,16 @@ class SurfaceVariant:
         return self.shadow_filter is not None
 
     @property
+    def instanceable(self) -> bool:
+        """Drawn the same for every instance but for its matrices, which only the vertex stage
+        reads: not sorted per object (blended), no per-object hash or id, no bump or
+        anisotropic tangent (their fragment stages read the matrices)."""
+        per_object = self.alpha is not None or self.geometry_buffer
+        fragment_matrices = self.bump_graph is not None or self.anisotropic
+        second = self.second is None or self.second.instanceable
+        return not (per_object or fragment_matrices) and second
+
+    @property
     def vertex_half_vectors(self) -> bool:
         return self.specular == "BLINN_PHONG" and "per_vertex_half_vector" in self.options
 
@@ -433,6 +461,8 @@ class SurfaceVariant:
             alpha["LUCENT_GRAPH_GENERATED"] = "1"
         if self.extra_uv_maps:
             alpha["LUCENT_EXTRA_UV_MAPS"] = str(self.extra_uv_maps)
+        if self.instanced:
+            alpha["LUCENT_INSTANCED"] = "1"
         if self.holdout:
             return {
                 "LUCENT_HOLDOUT": "1",
@@ -510,6 +540,10 @@ class SurfaceVariant:
                 d["LUCENT_WORLD_OCCLUSION"] = "1"
             if self.environment_mapping != "NONE":
                 d[f"LUCENT_ENVIRONMENT_{self.environment_mapping}"] = "1"
+        if self.light_table:
+            d["LUCENT_LIGHT_TABLE"] = "1"
+            d["LUCENT_LIGHT_TABLE_WIDTH"] = str(LIGHT_TABLE_WIDTH)
+            d["LUCENT_LIGHT_RECORD_TEXELS"] = str(LIGHT_RECORD_TEXELS)
         if self.light_kinds is not None:
             d["LUCENT_STATIC_LIGHTS"] = "1"
             d["LUCENT_LIGHT_LIST"] = " ".join(
@@ -566,6 +600,8 @@ class SurfaceVariant:
             blocks.append((3, "ShadowBlock", "shadow_block"))
         if self.second is not None:
             blocks.append((4, "MaterialBlock", "material_b_block"))
+        if self.instanced:
+            blocks.append((5, "InstanceBlock", "instance_block"))
         return blocks
 
     def samplers(self) -> list:
@@ -592,6 +628,8 @@ class SurfaceVariant:
         if self.world_occlusion >= 0:
             slot = SURFACE_SAMPLER_FIRST_MASK + self.world_occlusion
             out.append((slot, "FLOAT_2D", "world_occlusion"))
+        if self.light_table and not self.holdout:
+            out.append((SURFACE_SAMPLER_LIGHT_TABLE, "FLOAT_2D", "light_table"))
         return out
 
     def varyings(self) -> list:

@@ -112,3 +112,12 @@ def light_disc_direction(kind, center, axis, radius, soft, P, k, count, jitter):
     weight = np.where(sun | ~np.asarray(soft, bool), 1.0 / count, soft_weight)
     direction = np.where(sun[..., None], sun_dir, to_point / np.sqrt(point_sq)[..., None])
     return direction, weight
+
+
+def light_reach_window(reach_sq, light_pos, P) -> np.ndarray:
+    """Twin of lights_data.glsl light_reach_window: how much of a light reaches P (1 where reach_sq is
+    0: it reaches everywhere)."""
+    reach_sq = np.asarray(reach_sq, dtype=np.float64)
+    d = np.asarray(light_pos, dtype=np.float64) - np.asarray(P, dtype=np.float64)
+    window = np.clip(reach_sq / np.maximum(_dot(d, d), MIN_DIST_SQ) - 1.0, 0.0, 1.0)
+    return np.where(reach_sq <= 0.0, 1.0, window)

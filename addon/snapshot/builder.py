@@ -4,6 +4,7 @@ import math
 
 import numpy as np
 
+from ..core.limits import MAX_LIGHTS
 from ..core.post.post_options import (
     read_bloom,
     read_dof_gather,
@@ -40,6 +41,9 @@ def render_settings(scene, view_layer, *, viewport=False) -> RenderSettings:
         world_occlusion_method=props.world_occlusion_method,
         world_suns=int(props.world_suns),
         light_size_samples=int(props.light_size_samples),
+        light_threshold=float(getattr(scene.eevee, "light_threshold", 0.01)),
+        light_culling=props.light_culling,
+        instancing=bool(props.use_instancing),
         world_lobe_samples=int(props.world_lobe_samples),
         bloom=read_bloom(props),
         auto_exposure=read_exposure(props),
@@ -183,6 +187,12 @@ class SnapshotBuilder:
             )
         for key in set(self._meshes) - used_keys:
             del self._meshes[key]
+        if len(snap.lights) > MAX_LIGHTS:
+            snap.warnings.append(
+                f"{len(snap.lights)} lights: the first {MAX_LIGHTS} light the frame, the rest "
+                "are left out"
+            )
+            del snap.lights[MAX_LIGHTS:]
         snap.materials = materials
         scene = depsgraph.scene
         snap.world = look_world(scene.lucent, snap.textures, snap.warnings) or extract_world(

@@ -49,6 +49,8 @@ def extract_light(light, matrix_world, name="") -> LightData | None:
     data.intensity = radiometric_intensity(
         light.type, light.color, light.energy, exposure, unnormalized
     )
+    if light.type != "SUN" and getattr(light, "use_custom_distance", False):
+        data.cutoff_distance = max(float(light.cutoff_distance), 0.0)
     if light.type == "SUN":
         data.angular_radius = math.tan(0.5 * float(getattr(light, "angle", 0.0)))
     if light.type == "SPOT":

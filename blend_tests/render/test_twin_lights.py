@@ -284,3 +284,27 @@ def test_light_disc_directions_match_their_twin():
     assert_matches("disc direction", out[far, :3], L[far])
     assert_matches("disc weight", out[far, 3], w[far], groups=np.round(radius[far], 2))
     assert np.isfinite(out).all()
+
+
+def test_light_reach_window_matches_its_twin():
+    """A light's window (lights_data.glsl) from 1e-3 to 3 reaches, reaches from 1 mm to 1 km,
+    no reach (0: whole), the point at the light (the distance guard)."""
+    from lucent.reference.lights import light_reach_window
+
+    rng = np.random.default_rng(21)
+    n = 12000
+    reach = 10.0 ** rng.uniform(-3, 3, n)
+    ratio = np.concatenate([rng.uniform(0.0, 3.0, n - 2000), rng.uniform(0.69, 1.01, 2000)])
+    light = rng.uniform(-5, 5, (n, 3)) * reach[:, None]
+    P = light + unit(rng.normal(size=(n, 3))) * (ratio * reach)[:, None]
+    reach_sq = reach * reach
+    reach_sq[:500] = 0.0  # reaches everywhere
+    P[500:600] = light[500:600]  # at the light
+    inputs = {"reach_sq": f32(reach_sq), "light_pos": f32(light), "P": f32(P)}
+    body = "  result = vec4(light_reach_window(reach_sq.x, light_pos.xyz, P.xyz));"
+    gpu = run_on_gpu(lambda: probe(LIB, body, inputs))[:, 0]
+    twin = light_reach_window(inputs["reach_sq"], inputs["light_pos"], inputs["P"])
+    assert_matches("light_reach_window", gpu, twin)
+    np.testing.assert_array_equal(gpu[:500], 1.0)
+    np.testing.assert_array_equal(gpu[500:600], 1.0)  # clamp(r^2 / guard - 1) at the light
+    assert ((twin > 0.01) & (twin < 0.99)).sum() > 1000 and (twin == 0.0).sum() > 1000

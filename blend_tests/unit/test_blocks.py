@@ -37,10 +37,10 @@ def test_pack_size_and_order_follow_the_typedef(block):
 
 def test_block_arrays_follow_the_limits():
     layout, _ = std140_layout(blocks.LIGHTS.typedef())
-    assert layout["position_kind"][1] == limits.MAX_LIGHTS
+    assert layout["position_kind"][1] == limits.UNIFORM_LIGHTS_MAX
     layout, _ = std140_layout(blocks.SHADOW.typedef())
     assert layout["layer_matrix"][1] == limits.MAX_SHADOW_LAYERS
-    assert layout["cascade_far"][1] == limits.MAX_LIGHTS
+    assert layout["cascade_far"][1] == limits.UNIFORM_LIGHTS_MAX
 
 
 def test_pack_rejects_unknown_or_misshapen_members():
@@ -106,7 +106,7 @@ def test_shadow_block_from_a_layout():
     v = {m.name: None for m in blocks.SHADOW.members}
     layout_info, _ = std140_layout(blocks.SHADOW.typedef())
     offset = layout_info["light_layers"][0] // 4
-    light_layers = packed[offset : offset + 4 * limits.MAX_LIGHTS].reshape(-1, 4)
+    light_layers = packed[offset : offset + 4 * limits.UNIFORM_LIGHTS_MAX].reshape(-1, 4)
     assert light_layers[0, 0] == layout.first_layer[0] and light_layers[0, 1] == 6
     assert (light_layers[2:, 0] == -1.0).all()  # lights without maps
     bias_offset = layout_info["bias"][0] // 4

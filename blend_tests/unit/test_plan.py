@@ -28,7 +28,8 @@ def test_default_frame_is_samples_and_one_accumulate():
         "scene_depth",
         "accumulation",
     }
-    assert graph.frame.culled_count == 0 and len(graph.frame.draws) == 3
+    # The ground, and the two boxes in one instanced draw.
+    assert graph.frame.culled_count == 0 and len(graph.frame.draws) == 2
 
 
 def test_batches_of_eight_samples_accumulate_additively():
@@ -131,7 +132,8 @@ def test_holdouts_draw_without_lights_or_shadows():
 
 
 def test_draws_are_nearest_first():
-    graph = plan_frame(syn.demo_snapshot(), syn.camera(eye=(6.0, 0.0, 1.0)), syn.settings())
+    settings = syn.settings(instancing=False)  # one draw per object
+    graph = plan_frame(syn.demo_snapshot(), syn.camera(eye=(6.0, 0.0, 1.0)), settings)
     order = [d.instance_index for d in graph.frame.draws]
     assert order.index(2) < order.index(1)  # Box B (x = 1.5) is nearer the camera at x = 6
 

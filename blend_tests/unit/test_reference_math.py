@@ -10,7 +10,7 @@ from devkit.std140 import std140_layout
 from lucent.core import aa_pattern, blocks, culling
 from lucent.core.blocks import KIND_CODES, pack_lights
 from lucent.core.light_units import radiometric_intensity, spot_cone
-from lucent.core.limits import MAX_LIGHTS
+from lucent.core.limits import UNIFORM_LIGHTS_MAX
 from lucent.core.scene_data import LightData
 
 # -- light units ----------------------------------------------------------------------------
@@ -293,7 +293,7 @@ def test_pack_lights_matches_the_std140_typedef():
             np.testing.assert_array_equal(member(name, i)[:3], np.asarray(rows[row], f32))
     # Unused slots are zero, so a stale light can never be read.
     for name in [m.name for m in blocks.LIGHTS.members if m.count]:
-        for i in range(len(lights), MAX_LIGHTS):
+        for i in range(len(lights), UNIFORM_LIGHTS_MAX):
             np.testing.assert_array_equal(member(name, i), 0.0)
     np.testing.assert_array_equal(member("ambient_count"), np.array([*ambient, len(lights)], f32))
 
@@ -304,7 +304,7 @@ def test_kind_codes_match_lights_glsl():
     assert KINDS == {f"LIGHT_{kind}": code for kind, code in KIND_CODES.items()}
 
 
-def test_too_many_lights_is_an_error():
-    with pytest.raises(ValueError, match=str(MAX_LIGHTS)):
-        pack_lights([_light("POINT", 1)] * (MAX_LIGHTS + 1), (0.0, 0.0, 0.0))
+def test_lights_past_the_block_need_the_table():
+    with pytest.raises(ValueError, match="light table"):
+        pack_lights([_light("POINT", 1)] * (UNIFORM_LIGHTS_MAX + 1), (0.0, 0.0, 0.0))
     assert pack_lights([], (0.0, 0.0, 0.0)).reshape(-1, 4)[-1, 3] == 0.0

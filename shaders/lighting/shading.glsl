@@ -54,12 +54,12 @@ struct AreaEmitter {
 
 AreaEmitter area_emitter(int i)
 {
-  return AreaEmitter(light_block.position_kind[i].xyz,
-                     light_block.spot_x[i].xyz,
-                     light_block.spot_y[i].xyz,
-                     light_block.axis[i].xyz,
-                     light_block.spot_z[i].x > 0.5,
-                     light_block.spot_z[i].y);
+  return AreaEmitter(light_position_kind(i).xyz,
+                     light_spot_x(i).xyz,
+                     light_spot_y(i).xyz,
+                     light_axis(i).xyz,
+                     light_spot_z(i).x > 0.5,
+                     light_spot_z(i).y);
 }
 
 /* Light i as a LightSample: L along Phi and the irradiance L_e |Phi|, so that the diffuse
@@ -74,8 +74,8 @@ LightSample area_light_sample(int i, vec3 P, vec3 N)
                         e.center,
                         e.axis,
                         0.0,
-                        light_block.intensity[i].rgb,
-                        light_block.shape[i],
+                        light_intensity(i).rgb,
+                        light_shape(i),
                         mat3(1.0),
                         P);
   }
@@ -84,7 +84,7 @@ LightSample area_light_sample(int i, vec3 P, vec3 N)
   s.L = safe_normalize(phi);
   s.solid_angle = length(phi);
   /* The block's intensity is on-axis intensity L_e * area. */
-  s.irradiance = light_block.intensity[i].rgb * (s.solid_angle / e.area);
+  s.irradiance = light_intensity(i).rgb * (s.solid_angle / e.area);
   return s;
 }
 
@@ -192,11 +192,11 @@ vec3 area_light_specular(int i, vec3 P, vec3 N, vec3 V, vec3 T, vec3 B, float so
  * light rather than unrolled. */
 vec3 light_specular(int i, int kind, vec3 P, vec3 N, vec3 L, vec3 V, vec3 T, vec3 B, float solid_angle)
 {
-  float radius = light_block.shape[i].z;
-  int count = int(light_block.shape[i].w);
+  float radius = light_shape(i).z;
+  int count = int(light_shape(i).w);
   /* The disc's angular radius against the narrowest glossy lobe's: far below it, the centre
    * is the integral (lights.glsl LUCENT_LIGHT_DISC_MIN_RATIO). */
-  vec3 d = light_block.position_kind[i].xyz - P;
+  vec3 d = light_position_kind(i).xyz - P;
   float angular = (kind == LIGHT_SUN) ? radius :
                                         radius * inversesqrt(max(dot(d, d), LUCENT_MIN_DIST_SQ));
   if (count < 2 || angular < LUCENT_LIGHT_DISC_MIN_RATIO * principled_narrowest_alpha()) {
@@ -207,13 +207,13 @@ vec3 light_specular(int i, int kind, vec3 P, vec3 N, vec3 L, vec3 V, vec3 T, vec
   }
   /* Each AA sample turns the spiral: the samples together cover the disc more densely. */
   float jitter = (frame_block.sample_info.x + 0.5) / max(frame_block.sample_info.y, 1.0);
-  bool soft = light_block.axis[i].w > 0.0;
+  bool soft = light_axis(i).w > 0.0;
   vec3 sum = vec3(0.0);
   for (int k = 0; k < LUCENT_LIGHT_DISC_SAMPLES; k++) {
     float weight;
     vec3 Lk = light_disc_direction(kind,
-                                   light_block.position_kind[i].xyz,
-                                   light_block.axis[i].xyz,
+                                   light_position_kind(i).xyz,
+                                   light_axis(i).xyz,
                                    radius,
                                    soft,
                                    P,
@@ -240,23 +240,26 @@ vec3 light_specular(int i, int kind, vec3 P, vec3 N, vec3 L, vec3 V, vec3 T, vec
 /* Light i of the block; `kind` is a constant where the list is unrolled. */
 #define LUCENT_LIGHT(i, kind) \
   { \
-    /* mat3 from rows: GLSL constructs by columns, so transpose. */ \
-    mat3 spot_frame = transpose( \
-        mat3(light_block.spot_x[i].xyz, light_block.spot_y[i].xyz, light_block.spot_z[i].xyz)); \
+    /* mat3 from rows (GLSL constructs by columns); read for spots only (texel reads count). */ \
+    mat3 spot_frame = mat3(1.0); \
+    if (kind == LIGHT_SPOT) { \
+      spot_frame = transpose(mat3(light_spot_x(i).xyz, light_spot_y(i).xyz, light_spot_z(i).xyz)); \
+    } \
     LightSample s; \
     if (kind == LIGHT_AREA) { \
       s = area_light_sample(i, P, N); \
     } \
     else { \
       s = light_sample(kind, \
-                       light_block.position_kind[i].xyz, \
-                       light_block.axis[i].xyz, \
-                       light_block.axis[i].w, \
-                       light_block.intensity[i].rgb, \
-                       light_block.shape[i], \
+                       light_position_kind(i).xyz, \
+                       light_axis(i).xyz, \
+                       light_axis(i).w, \
+                       light_intensity(i).rgb, \
+                       light_shape(i), \
                        spot_frame, \
                        P); \
     } \
+    s.irradiance *= light_window(i, P); \
     float lit = shadow_factor(i, P, N, s.L); \
     vec3 brdf_L = brdf_light(i, s.L); /* generated: s.L, or thesis 7.1.3's */ \
     if (want_diffuse) { \
@@ -273,12 +276,12 @@ vec3 light_specular(int i, int kind, vec3 P, vec3 N, vec3 L, vec3 V, vec3 T, vec
 vec3 light_direction(int i, vec3 P)
 {
   mat3 unused = mat3(1.0);
-  return light_sample(int(light_block.position_kind[i].w),
-                      light_block.position_kind[i].xyz,
-                      light_block.axis[i].xyz,
-                      light_block.axis[i].w,
-                      light_block.intensity[i].rgb,
-                      light_block.shape[i],
+  return light_sample(int(light_position_kind(i).w),
+                      light_position_kind(i).xyz,
+                      light_axis(i).xyz,
+                      light_axis(i).w,
+                      light_intensity(i).rgb,
+                      light_shape(i),
                       unused,
                       P)
       .L;
@@ -292,10 +295,20 @@ LightSum sum_lights(vec3 P, vec3 N, vec3 V, vec3 T, vec3 B, bool want_diffuse, b
   sum.specular = vec3(0.0);
 #ifdef LUCENT_STATIC_LIGHTS
   LUCENT_LIGHT_LIST
+#elif defined(LUCENT_LIGHT_TABLE)
+  /* The lights of P's grid cell, or every light: the same lights in the same order wherever
+   * they reach P, so culled and unculled frames are equal bit for bit. */
+  ivec2 range = light_grid_range(P);
+  for (int j = 0; j < range.y; j++) {
+    int i = (range.x < 0) ? j : light_grid_entry(range.x + j);
+    if (light_window(i, P) > 0.0) {
+      LUCENT_LIGHT(i, int(light_position_kind(i).w))
+    }
+  }
 #else
   int count = int(light_block.ambient_count.w);
   for (int i = 0; i < count; i++) {
-    LUCENT_LIGHT(i, int(light_block.position_kind[i].w))
+    LUCENT_LIGHT(i, int(light_position_kind(i).w))
   }
 #endif
   return sum;

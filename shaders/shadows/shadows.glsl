@@ -45,7 +45,7 @@ float shadow_texel(int layer, float distance)
 /* The layer that sees P: a point light's cube face by the major axis of P - light. */
 int shadow_layer(int light, vec3 P)
 {
-  vec4 layers = shadow_block.light_layers[light];
+  vec4 layers = light_shadow_layers(light);
   int first = int(layers.x);
   int count = int(layers.y);
   if (first < 0 || count == 1) {
@@ -56,7 +56,7 @@ int shadow_layer(int light, vec3 P)
   }
   /* A sun's cascades: the first whose far depth is beyond P's view depth. */
   float depth = -(frame_block.view_matrix * vec4(P, 1.0)).z;
-  vec4 far = shadow_block.cascade_far[light];
+  vec4 far = light_cascade_far(light);
   int cascade = int(depth > far.x) + int(depth > far.y) + int(depth > far.z);
   return first + min(cascade, count - 1);
 }
@@ -204,6 +204,6 @@ float light_shadow(int light, vec3 P, vec3 N, vec3 L)
                        layer,
                        receiver,
                        texel,
-                       shadow_block.light_layers[light].z,
+                       light_shadow_layers(light).z,
                        shadow_tan_theta(N, L));
 }

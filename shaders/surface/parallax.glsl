@@ -221,11 +221,11 @@ float disc_fraction_above(float x)
  * distance (0: a point). */
 float parallax_light_spread(int i, vec3 P)
 {
-  float size = light_block.shape[i].z;
-  if (int(light_block.position_kind[i].w) == LIGHT_SUN) {
+  float size = light_shape(i).z;
+  if (int(light_position_kind(i).w) == LIGHT_SUN) {
     return size;
   }
-  vec3 d = light_block.position_kind[i].xyz - P;
+  vec3 d = light_position_kind(i).xyz - P;
   return size / sqrt(max(dot(d, d), LUCENT_MIN_DIST_SQ));
 }
 

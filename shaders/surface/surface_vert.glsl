@@ -4,6 +4,13 @@
  * Corner normals from Blender already encode flat vs smooth faces. */
 void main()
 {
+#ifdef LUCENT_INSTANCED
+  /* One of many instances in this draw: its matrices from the instance block. */
+  mat4 model_matrix = instance_block.model[gl_InstanceID];
+  mat3 normal_matrix = mat3(instance_block.normal_x[gl_InstanceID].xyz,
+                            instance_block.normal_y[gl_InstanceID].xyz,
+                            instance_block.normal_z[gl_InstanceID].xyz);
+#endif
   vec4 world = model_matrix * vec4(position, 1.0);
   v_world_position = world.xyz;
   v_normal = normal_matrix * normal;

@@ -8,6 +8,8 @@ import gpu
 import numpy as np
 
 from ..blocks import pack_lights, pack_shadow
+from ..gpu.textures import float_texture
+from ..light_table import cached_light_table, reach_sq
 from ..surface.draws import depth_only, prepare_draws
 
 
@@ -55,12 +57,37 @@ class FrameContext:
         return self._depth_draws[variant]
 
     @cached_property
+    def _light_table(self) -> tuple:
+        """(the light table's texels, TableLayout) of a frame past UNIFORM_LIGHTS_MAX lights,
+        else (None, None)."""
+        if not self.frame.lights.table:
+            return None, None
+        return cached_light_table(
+            self.snapshot,
+            self.frame.lights,
+            self.settings,
+            self.frame.light_disc_samples,
+            self.frame.shadows,
+        )
+
+    @cached_property
     def light_ubo(self):
+        lights = self.frame.lights
         return gpu.types.GPUUniformBuf(
             pack_lights(
-                self.snapshot.lights, self.snapshot.world_color, self.frame.light_disc_samples
+                self.snapshot.lights,
+                self.snapshot.world_color,
+                self.frame.light_disc_samples,
+                reach_sq(lights.reach),
+                self._light_table[1],
             )
         )
+
+    @cached_property
+    def light_table(self):
+        """The light table's texture (lights_data.glsl), where the frame has one."""
+        texels, _layout = self._light_table
+        return None if texels is None else float_texture(texels)
 
     @cached_property
     def shadows(self):

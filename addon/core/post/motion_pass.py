@@ -68,10 +68,12 @@ class MotionBufferPass(GpuPass):
             gpu.state.blend_set("NONE")
             shader.bind()
             try:
-                for draw in ctx.draws:
+                for draw, index in (
+                    (d, i) for d in ctx.draws for i in (d.instances or (d.instance_index,))
+                ):
                     if draw.variant.alpha == "BLENDED":
                         continue  # writes no depth: what it covers keeps its motion
-                    instance = ctx.snapshot.instances[draw.instance_index]
+                    instance = ctx.snapshot.instances[index]
                     matrices = draw_matrices(
                         instance, node.velocity, view, projection, graph.width, graph.height
                     )

@@ -9,29 +9,44 @@ skipped (a material-only edit, or re-rendering a still, costs nothing).
 import gpu
 import numpy as np
 
-from ..blocks import SHADOW_CLEAR, SHADOW_PASS, gl_matrix, pack_shadow_pass
+from ..blocks import (
+    INSTANCES,
+    SHADOW_CLEAR,
+    SHADOW_PASS,
+    gl_matrix,
+    pack_instances,
+    pack_shadow_pass,
+)
 from ..culling import visible_mask
 from ..errors import LucentError
 from ..gpu.layer_framebuffer import layer_framebuffer
 from ..graph.gpu_passes import GpuPass
+from ..limits import INSTANCES_PER_DRAW
 from ..shader_sources import join_sources
 from .caster_alpha import add_alpha_inputs, bind_caster_alpha, caster_alpha, caster_textures
 from .map_plan import SHADOW_ATLAS
 
 
-def shadow_pass_info(alpha_graph=None) -> gpu.types.GPUShaderCreateInfo:
+def shadow_pass_info(alpha_graph=None, instanced=False) -> gpu.types.GPUShaderCreateInfo:
     """The caster shader; with `alpha_graph` (a caster's Principled Alpha, material_ir), one
-    that writes the fraction alpha of its texels (caster_alpha.py)."""
+    that writes the fraction alpha of its texels (caster_alpha.py); `instanced`: opaque
+    casters of one mesh in one draw, their matrices from an InstanceBlock."""
     iface = gpu.types.GPUStageInterfaceInfo("lucent_shadow_iface")
     iface.smooth("VEC3", "v_shadow_world")
     info = gpu.types.GPUShaderCreateInfo()
     info.vertex_in(0, "VEC3", "position")
-    info.push_constant("MAT4", "model_matrix")
+    typedefs = SHADOW_PASS.typedef()
+    if instanced:
+        info.define("LUCENT_INSTANCED", "1")
+        typedefs += INSTANCES.typedef()
+        info.uniform_buf(1, "InstanceBlock", "instance_block")
+    else:
+        info.push_constant("MAT4", "model_matrix")
     library, generated = [], ""
     if alpha_graph is not None:
         library, generated = add_alpha_inputs(info, iface, alpha_graph, "shadows/shadow_alpha.glsl")
     info.vertex_out(iface)
-    info.typedef_source(SHADOW_PASS.typedef())
+    info.typedef_source(typedefs)
     info.uniform_buf(0, "ShadowPassBlock", "shadow_pass")
     info.fragment_out(0, "FLOAT", "out_distance")
     info.vertex_source(join_sources(["shadows/shadow_depth_vert.glsl"]))
@@ -133,6 +148,7 @@ class ShadowMapPass(GpuPass):
         gpu.state.depth_test_set("LESS_EQUAL")
         gpu.state.depth_mask_set(True)
         current = None
+        opaque = {}  # (mesh key, slot) -> (batch, [model matrices]): drawn instanced after
         try:
             for caster, mesh, visible in zip(casters, meshes, seen, strict=True):
                 if not visible:
@@ -142,6 +158,10 @@ class ShadowMapPass(GpuPass):
                 model = gl_matrix(instance.matrix_world).tolist()
                 for slot, batch, _count in gpu_mesh.batches:
                     alpha, slots = caster_alpha(snapshot, instance, slot)
+                    if alpha is None and ctx.settings.instancing:
+                        entry = opaque.setdefault((mesh.key, slot), (batch, []))
+                        entry[1].append(instance.matrix_world)
+                        continue
                     shader, textures = self._caster_shader(ctx, alpha, slots)
                     if shader is not current:
                         shader.bind()
@@ -152,6 +172,26 @@ class ShadowMapPass(GpuPass):
                         bind_caster_alpha(shader, caster, textures)
                     batch.draw(shader)
                     ctx.draw_calls += 1
+            self._draw_instanced(ctx, ubo, opaque.values())
         finally:
             gpu.state.depth_test_set("NONE")
             gpu.state.depth_mask_set(False)
+
+    def _draw_instanced(self, ctx, ubo, groups):
+        """Opaque casters, INSTANCES_PER_DRAW of one mesh's slot a draw."""
+        if not groups:
+            return
+        shader = self.renderer.shaders.get(
+            ("shadow_pass", None, True), lambda: shadow_pass_info(instanced=True)
+        )
+        shader.bind()
+        shader.uniform_block("shadow_pass", ubo)
+        blocks = []  # kept until the draws are done: a freed block reads as zeros
+        for batch, models in groups:
+            for first in range(0, len(models), INSTANCES_PER_DRAW):
+                part = np.array(models[first : first + INSTANCES_PER_DRAW])
+                block = gpu.types.GPUUniformBuf(pack_instances(part, np.zeros((len(part), 3, 3))))
+                blocks.append(block)
+                shader.uniform_block("instance_block", block)
+                batch.draw_instanced(shader, instance_start=0, instance_count=len(part))
+                ctx.draw_calls += 1

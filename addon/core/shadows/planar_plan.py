@@ -37,7 +37,8 @@ class PlanarPlan:
     warnings: list = field(default_factory=list)
 
 
-def plan_planar(snapshot, visible) -> PlanarPlan:
+def plan_planar(snapshot, visible, slots: int = MASK_LIGHTS_MAX) -> PlanarPlan:
+    """`slots`: screen masks the frame has (light_table.mask_slots)."""
     plan = PlanarPlan()
     for index in visible:
         instance = snapshot.instances[index]
@@ -54,9 +55,9 @@ def plan_planar(snapshot, visible) -> PlanarPlan:
         if inst.casts_shadow and not inst.shadow_receiver
     ]
     casting = [i for i, light in enumerate(snapshot.lights) if light.casts_shadow]
-    plan.lights = casting[:MASK_LIGHTS_MAX]
-    if len(casting) > MASK_LIGHTS_MAX:
-        plan.warnings.append(f"planar shadows for at most {MASK_LIGHTS_MAX} lights")
+    plan.lights = casting[:slots]
+    if len(casting) > slots:
+        plan.warnings.append(f"planar shadows for at most {slots} lights")
     if not plan.casters:
         plan.lights = []
     return plan

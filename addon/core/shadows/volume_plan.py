@@ -55,7 +55,10 @@ def _transparent(snapshot, instance) -> bool:
     )
 
 
-def plan_volumes(snapshot, is_orthographic: bool, scene_radius: float) -> VolumePlan:
+def plan_volumes(
+    snapshot, is_orthographic: bool, scene_radius: float, slots: int = MASK_LIGHTS_MAX
+) -> VolumePlan:
+    """`slots`: screen masks the frame has (light_table.mask_slots)."""
     plan = VolumePlan()
     casters = [i for i, inst in enumerate(snapshot.instances) if inst.casts_shadow]
     if not casters:
@@ -75,7 +78,7 @@ def plan_volumes(snapshot, is_orthographic: bool, scene_radius: float) -> Volume
     for index, light in enumerate(snapshot.lights):
         if not light.casts_shadow:
             continue
-        if len(plan.volumes) >= MASK_LIGHTS_MAX or not closed:
+        if len(plan.volumes) >= slots or not closed:
             plan.map_casters[index] = casters
             continue
         volumes = []
@@ -102,9 +105,7 @@ def plan_volumes(snapshot, is_orthographic: bool, scene_radius: float) -> Volume
                 f"{', '.join(names[:3])}{' …' if len(names) > 3 else ''} cast through shadow maps"
             )
     if len([i for i in plan.map_casters if i not in plan.volumes]) and closed:
-        plan.warnings.append(
-            f"shadow volumes for at most {MASK_LIGHTS_MAX} lights; the rest use shadow maps"
-        )
+        plan.warnings.append(f"shadow volumes for at most {slots} lights; the rest use shadow maps")
     return plan
 
 

@@ -9,7 +9,8 @@ from dataclasses import dataclass, replace
 import gpu
 import numpy as np
 
-from ..blocks import gl_matrix, pack_material
+from ..blocks import gl_matrix, pack_instances, pack_material
+from ..limits import INSTANCES_PER_DRAW
 from ..variant import DEPTH_ONLY, SurfaceVariant, mask_sampler
 from ..world.world_nodes import WORLD_IRRADIANCE, WORLD_SPECULAR
 from .material_codegen import texture_sampler
@@ -36,6 +37,33 @@ class PreparedDraw:
     # A blended surface without Transparency Overlap: its depth first (this DEPTH_ONLY shader,
     # no colour), so only its front layer blends (EEVEE's prepass).
     prepass_shader: object = None
+    # An instanced draw's instances and InstanceBlocks ((ubo, instances in it), ...); model
+    # and normal are then unused.
+    instances: tuple = ()
+    instance_blocks: tuple = ()
+
+
+def _normal_matrices(models) -> np.ndarray:
+    """(k, 3, 3) inverse transposes of the models' 3 x 3 parts; zero for a zero-scale object
+    (safe_normalize then gives 0)."""
+    linear = np.asarray(models, np.float64)[:, :3, :3]
+    singular = np.abs(np.linalg.det(linear)) < 1e-300
+    safe = np.where(singular[:, None, None], np.eye(3), linear)
+    normals = np.transpose(np.linalg.inv(safe), (0, 2, 1))
+    normals[singular] = 0.0
+    return normals
+
+
+def _instance_blocks(snapshot, instances) -> tuple:
+    """The InstanceBlocks of an instanced draw's instances, INSTANCES_PER_DRAW a block."""
+    models = np.array([snapshot.instances[i].matrix_world for i in instances])
+    normals = _normal_matrices(models)
+    blocks = []
+    for first in range(0, len(models), INSTANCES_PER_DRAW):
+        part = slice(first, first + INSTANCES_PER_DRAW)
+        ubo = gpu.types.GPUUniformBuf(pack_instances(models[part], normals[part]))
+        blocks.append((ubo, len(models[part])))
+    return tuple(blocks)
 
 
 def _material_ubo(material_ubos, material):
@@ -78,10 +106,7 @@ def prepare_draws(renderer, snapshot, draw_items) -> list:
             if variant.second is not None:
                 second_ubo = _material_ubo(material_ubos, material.second)
         model = instance.matrix_world
-        try:
-            normal_matrix = np.linalg.inv(model[:3, :3]).T
-        except np.linalg.LinAlgError:
-            normal_matrix = np.zeros((3, 3))  # a zero-scale object: safe_normalize gives 0
+        normal_matrix = _normal_matrices([model])[0]
         prepared.append(
             PreparedDraw(
                 shader=surface_shader(renderer, variant),
@@ -101,6 +126,10 @@ def prepare_draws(renderer, snapshot, draw_items) -> list:
                 prepass_shader=surface_shader(renderer, DEPTH_ONLY)
                 if variant.alpha == "BLENDED" and not material.transparency_overlap
                 else None,
+                instances=item.instances,
+                instance_blocks=_instance_blocks(snapshot, item.instances)
+                if item.instances
+                else (),
             )
         )
     return prepared
@@ -114,6 +143,8 @@ def depth_only(renderer, draws, variant: SurfaceVariant) -> list:
         own = d.variant.for_depth(variant)
         if own is None:
             continue
+        if d.instance_blocks:
+            own = replace(own, instanced=True)
         out.append(
             replace(
                 d,
@@ -169,14 +200,18 @@ def draw_surfaces(ctx, draws, frame_ubo, *, shadows=None, masks=()):
                     shader.uniform_sampler(mask_sampler(slot), masks[slot])
                 if variant.world_occlusion >= 0:  # after the frame's shadow masks
                     shader.uniform_sampler("world_occlusion", masks[variant.world_occlusion])
+                if variant.light_table:
+                    shader.uniform_sampler("light_table", ctx.light_table)
                 _bind_world(ctx, shader, variant)
                 current = shader
-            shader.uniform_float("model_matrix", draw.model)
+            if not variant.instanced:
+                shader.uniform_float("model_matrix", draw.model)
             if variant.geometry_buffer:
                 shader.uniform_float("normal_matrix", draw.normal)
                 shader.uniform_int("object_id", draw.instance_index)
             if draw.material_ubo is not None:
-                shader.uniform_float("normal_matrix", draw.normal)
+                if not variant.instanced:
+                    shader.uniform_float("normal_matrix", draw.normal)
                 shader.uniform_block("material_block", draw.material_ubo)
                 if draw.second_material_ubo is not None:
                     shader.uniform_block("material_b_block", draw.second_material_ubo)
@@ -194,8 +229,14 @@ def draw_surfaces(ctx, draws, frame_ubo, *, shadows=None, masks=()):
             blended = variant.alpha == "BLENDED"
             gpu.state.blend_set("ALPHA" if blended else "NONE")
             gpu.state.depth_mask_set(not blended)
-            draw.batch.draw(shader)
-            ctx.draw_calls += 1
+            if variant.instanced:
+                for block, count in draw.instance_blocks:
+                    shader.uniform_block("instance_block", block)
+                    draw.batch.draw_instanced(shader, instance_start=0, instance_count=count)
+                    ctx.draw_calls += 1
+            else:
+                draw.batch.draw(shader)
+                ctx.draw_calls += 1
     finally:
         gpu.state.front_facing_set(False)
         gpu.state.face_culling_set("NONE")

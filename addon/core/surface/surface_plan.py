@@ -34,8 +34,10 @@ class DrawItem:
     material_key: str | None
     slot: int
     variant: SurfaceVariant
-    triangle_count: int
+    triangle_count: int  # of all its instances
     flip_winding: bool
+    # An instanced draw's instances, nearest first (instancing.py); (): instance_index alone.
+    instances: tuple = ()
 
 
 @dataclass(frozen=True, kw_only=True)

@@ -3,7 +3,7 @@ variant, nothing decided here) and of the accumulate pass."""
 
 import gpu
 
-from ..blocks import FRAME, LIGHTS, MATERIAL, SHADOW
+from ..blocks import FRAME, INSTANCES, LIGHTS, MATERIAL, SHADOW
 from ..gpu.fullscreen import fullscreen_vertex_stage
 from ..limits import MIP_LOD_BIAS_PER_SAMPLES
 from ..shader_sources import join_sources
@@ -14,6 +14,7 @@ _TYPEDEFS = {
     "LightBlock": LIGHTS,
     "MaterialBlock": MATERIAL,
     "ShadowBlock": SHADOW,
+    "InstanceBlock": INSTANCES,
 }
 
 
@@ -31,9 +32,11 @@ def surface_info(variant: SurfaceVariant) -> gpu.types.GPUShaderCreateInfo:
     for location, (glsl_type, name) in enumerate(variant.vertex_inputs()):
         info.vertex_in(location, glsl_type, name)
     info.vertex_out(iface)
-    # Per draw: model and normal matrices (112 bytes, within the portable 128 of Vulkan).
-    info.push_constant("MAT4", "model_matrix")
-    info.push_constant("MAT3", "normal_matrix")
+    # Per draw: model and normal matrices (112 bytes, within the portable 128 of Vulkan);
+    # an instanced draw's come from its InstanceBlock.
+    if not variant.instanced:
+        info.push_constant("MAT4", "model_matrix")
+        info.push_constant("MAT3", "normal_matrix")
     if variant.geometry_buffer:
         info.push_constant("INT", "object_id")  # the instance: outlines between objects
     if variant.alpha == "HASHED":

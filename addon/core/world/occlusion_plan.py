@@ -12,7 +12,6 @@ more slices (docs/WORLD.md "Occlusion")."""
 from dataclasses import dataclass
 
 from ..graph.frame_graph import PassNode, TargetSpec
-from ..limits import MASK_LIGHTS_MAX
 from .sky_plan import SKY_ATLAS, plan_sky_maps
 
 WORLD_OCCLUSION = "world_occlusion"  # R32F visibility, 1 open
@@ -31,9 +30,9 @@ def occlusion_slot(frame, settings, anything_seen: bool) -> int:
     if not settings.world_occlusion or frame.world == "NONE" or not anything_seen:
         return -1
     slot = len(frame.mask_lights)
-    if slot >= MASK_LIGHTS_MAX:
+    if slot >= frame.mask_slots:
         frame.warnings.append(
-            f"world light is not occluded: {MASK_LIGHTS_MAX} shadow-volume or planar lights "
+            f"world light is not occluded: {slot} shadow-volume or planar lights "
             "use every screen-mask slot"
         )
         return -1
