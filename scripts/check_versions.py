@@ -24,7 +24,8 @@ PINNED = ("numpy==1.26.4", "pytest==9.2.0", "OpenEXR==3.5.3")
 # of each method, materials and lighting models, the viewport path, the batch script, and the
 # Principled BSDF, node graphs, normal maps, alpha, mipmaps, the world's light, its occlusion
 # and area lights, the world's suns, parallax-mapped relief and its settings (the depth write
-# Blender 4.2 lacks), depth of field and motion blur against that version's Cycles.
+# Blender 4.2 lacks), depth of field and motion blur against that version's Cycles, many
+# lights (the light table, its grid and far field) and instanced draws.
 SMOKE_TESTS = (
     "blend_tests/unit",
     "blend_tests/render/test_extension_install.py",
@@ -60,6 +61,9 @@ SMOKE_TESTS = (
     "blend_tests/render/test_twin_cel.py",
     "blend_tests/render/test_twin_dof_gather.py",
     "blend_tests/render/test_twin_motion.py",
+    "blend_tests/render/test_twin_lights.py",
+    "blend_tests/render/test_many_lights.py",
+    "blend_tests/render/test_instancing.py",
 )
 
 

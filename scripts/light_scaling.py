@@ -15,19 +15,18 @@ import argparse
 import json
 import sys
 import tempfile
-import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-import bpy  # noqa: E402
 import numpy as np  # noqa: E402
 
 from devkit.builders import EEVEE, empty_scene  # noqa: E402
 from devkit.load import load_lucent  # noqa: E402
 from devkit.many_lights_scene import build  # noqa: E402
 from devkit.render_io import render_passes  # noqa: E402
+from devkit.timing import warm_render_seconds  # noqa: E402
 
 
 def counts(text):
@@ -35,14 +34,9 @@ def counts(text):
 
 
 def warm_seconds(scene, engine, runs):
-    """The best of `runs` renders after a first one (shader compiles, caches)."""
+    """The best of `runs` renders with `engine` after a first one (compiles, caches)."""
     scene.render.engine = engine
-    times = []
-    for _ in range(runs + 1):
-        start = time.perf_counter()
-        bpy.ops.render.render(write_still=False)
-        times.append(time.perf_counter() - start)
-    return min(times[1:])
+    return warm_render_seconds(runs + 1)
 
 
 def prepare(count, shadowed, size, samples):
@@ -157,7 +151,7 @@ def plot(rows, path):
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--lights", type=counts, default=[1, 4, 16, 64, 256, 1024, 4096])
-    parser.add_argument("--shadowed", type=counts, default=[4, 16, 64])
+    parser.add_argument("--shadowed", type=counts, default=[4, 16, 64], help="'' for none")
     parser.add_argument(
         "--size", type=lambda t: tuple(int(v) for v in t.split("x")), default=(960, 540)
     )

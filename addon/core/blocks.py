@@ -114,8 +114,14 @@ LIGHTS = Std140Block(
     + (
         Member("vec4", "ambient_count", comment="rgb: world radiance, w: light count"),
         Member("vec4", "grid_origin", comment="the light grid: xyz its corner, w 1 / cell size"),
-        Member("vec4", "grid_dims", comment="xyz cells per axis, w 1 where the frame has one"),
-        Member("vec4", "grid_lists", comment="x its cells' first texel, y its lists' first"),
+        Member("vec4", "grid_dims", comment="xyz cells per axis, w 1 where its lists cull"),
+        Member(
+            "vec4",
+            "grid_lists",
+            comment="x its cells' first texel, y its lists', z its far field's (0: none)",
+        ),
+        Member("vec4", "far_origin", comment="the far field's grid: xyz corner, w 1 / cell"),
+        Member("vec4", "far_dims", comment="xyz its cells per axis"),
     ),
 )
 
@@ -161,8 +167,11 @@ def pack_lights(lights, ambient, disc_samples=0, reach_sq=None, grid=None) -> np
     v["ambient_count"][3] = len(lights)
     if grid is not None and grid.grid is not None:
         v["grid_origin"][:] = (*grid.grid.origin, 1.0 / grid.grid.cell)
-        v["grid_dims"][:] = (*grid.grid.dims, 1.0)
-        v["grid_lists"][:2] = (grid.cells_first, grid.lists_first)
+        v["grid_dims"][:] = (*grid.grid.dims, 1.0 if grid.lists else 0.0)
+        v["grid_lists"][:3] = (grid.cells_first, grid.lists_first, grid.far_first)
+        if grid.far is not None:
+            v["far_origin"][:] = (*grid.far.origin, 1.0 / grid.far.cell)
+            v["far_dims"][:3] = grid.far.dims
     return LIGHTS.pack(v)
 
 

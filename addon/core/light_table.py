@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .blocks import light_records, shadow_light_rows
+from .light_far_field import FarField, far_field
 from .light_grid import LightGrid, build_light_grid
 from .limits import (
     LIGHT_RECORD_TEXELS,
@@ -68,8 +69,12 @@ class LightPlan:
 
     table: bool = False  # past UNIFORM_LIGHTS_MAX: the light table, not the light block
     reach: np.ndarray = None  # (n,) metres, inf: everywhere
-    grid: LightGrid = None  # the table's grid (None: every light at every pixel)
+    # The table's grid (None: every light at every pixel); its lists cull only where
+    # `lists` (Light Culling Grid): otherwise it holds only the far field.
+    grid: LightGrid = None
+    lists: bool = True
     warnings: list = None
+    far: FarField = None  # what the threshold culls (None: nothing)
 
 
 def plan_lights(lights, boxes, settings) -> LightPlan:
@@ -77,10 +82,17 @@ def plan_lights(lights, boxes, settings) -> LightPlan:
     table = uses_light_table(lights)
     reach = light_reach(lights, settings.light_threshold, table)
     plan = LightPlan(table=table, reach=reach, warnings=[])
-    if table and settings.light_culling == "GRID" and len(boxes):
+    plan.lists = settings.light_culling == "GRID"
+    if table and len(boxes):
         corners = np.asarray(boxes).reshape(-1, 3)
         positions = np.array([light.position for light in lights])
         plan.grid = build_light_grid(positions, reach, corners.min(axis=0), corners.max(axis=0))
+        thresholded = np.array([light.cutoff_distance <= 0.0 for light in lights]) & np.isfinite(
+            reach
+        )
+        if plan.grid is not None and thresholded.any():
+            lo, hi = plan.grid.origin, plan.grid.origin + plan.grid.cell * np.array(plan.grid.dims)
+            plan.far = far_field(lights, reach_sq(reach), thresholded, lo, hi)
         if plan.grid is None and np.isfinite(reach).any():
             plan.warnings.append(
                 f"{len(lights)} lights reach too far to be culled: each pixel reads every one "
@@ -107,31 +119,38 @@ class TableLayout:
     grid: LightGrid
     cells_first: int  # the texel of the first cell's (first entry, count)
     lists_first: int  # the texel of the first four entries
+    far_first: int = 0  # the texel of the first cell's far field (0: none)
+    lists: bool = True  # the lists cull (else each pixel reads every light)
+    far: FarField = None
 
 
 def pack_light_table(lights, plan: LightPlan, disc_samples) -> tuple:
     """((rows, LIGHT_TABLE_WIDTH, 4) float32 texels, TableLayout): each light's record (its
-    shadow's two texels unset: write_shadow_rows), then the grid's cells, then its lists four
-    entries a texel, row by row."""
+    shadow's two texels unset: write_shadow_rows), then the grid's cells, their far field,
+    then the grid's lists four entries a texel, row by row."""
     n = len(lights)
     records = np.zeros((n, LIGHT_RECORD_TEXELS, 4), np.float32)
     light_part = light_records(lights, disc_samples, reach_sq(plan.reach))
     records[:, : light_part.shape[1]] = light_part
     parts = [records.reshape(-1, 4)]
-    cells_first = lists_first = 0
+    cells_first = lists_first = far_first = 0
     if plan.grid is not None:
         cells_first = n * LIGHT_RECORD_TEXELS
         cells = np.zeros((len(plan.grid.counts), 4), np.float32)
         cells[:, 0], cells[:, 1] = plan.grid.first, plan.grid.counts
-        lists_first = cells_first + len(cells)
+        parts.append(cells)
+        if plan.far is not None:
+            far_first = cells_first + len(cells)
+            parts.append(plan.far.texels.reshape(-1, 4))
+        lists_first = sum(len(p) for p in parts)
         entries = np.zeros(4 * -(-len(plan.grid.entries) // 4), np.float32)
         entries[: len(plan.grid.entries)] = plan.grid.entries
-        parts += [cells, entries.reshape(-1, 4)]
+        parts.append(entries.reshape(-1, 4))
     texels = np.concatenate(parts)
     rows = -(-len(texels) // LIGHT_TABLE_WIDTH)
     table = np.zeros((rows * LIGHT_TABLE_WIDTH, 4), np.float32)
     table[: len(texels)] = texels
-    layout = TableLayout(plan.grid, cells_first, lists_first)
+    layout = TableLayout(plan.grid, cells_first, lists_first, far_first, plan.lists, plan.far)
     return table.reshape(rows, LIGHT_TABLE_WIDTH, 4), layout
 
 

@@ -16,6 +16,10 @@ LIGHT_TABLE_WIDTH = 1024
 # Cells the light grid aims at (core/light_grid.py): its cells' lists and headers stay a few
 # MiB at 4096 lights.
 LIGHT_GRID_CELLS = 8192
+# Cells of the far field of what the light threshold culls (core/light_far_field.py): it is
+# smooth, so coarser than the lists' grid (a (cells, lights) sum: 16 M pairs and 0.4 s at 4096
+# lights here; 1024 cells: 2.8 % from every light on the many-lights test floor, 4096: 1.4 %).
+FAR_FIELD_CELLS = 4096
 # The light grid's list entries at most (four a texel, so 64 MiB; float32 holds every index up
 # to 2^24 exactly); past them the frame reads every light where it reaches (a warning).
 LIGHT_GRID_ENTRIES_MAX = 2**24

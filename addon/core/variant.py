@@ -13,6 +13,7 @@ Generated, not written by hand, so no limit has to be matched between Python and
 from dataclasses import dataclass, replace
 
 from . import models
+from .blocks import KIND_CODES
 from .limits import (
     LIGHT_RECORD_TEXELS,
     LIGHT_TABLE_WIDTH,
@@ -45,6 +46,12 @@ from .surface.material_codegen import (
     takes_implicit_derivatives,
     texture_sampler,
 )
+
+# The kinds a light loop compiles only where the frame has them (shading.glsl LIGHT_IS_*).
+LOOPED_KIND_DEFINES = {
+    KIND_CODES["SPOT"]: "LUCENT_LIGHTS_SPOT",
+    KIND_CODES["AREA"]: "LUCENT_LIGHTS_AREA",
+}
 
 # The shaders/ files the per-pixel surface shader builds on (the probe tests compile these).
 SURFACE_FRAGMENT_LIBRARY = (
@@ -123,6 +130,8 @@ class SurfaceVariant:
     # the world's maps: it needs a world (with_world drops it otherwise).
     environment_mapping: str = "NONE"
     light_kinds: tuple | None = None  # unrolled light list: each light's kind code
+    # Not unrolled: the kind codes the frame has (the loop compiles the others out).
+    looped_kinds: tuple = ()
     # The frame's lights in the light table, culled by its grid (core/light_table.py), not in
     # the light block: a frame past UNIFORM_LIGHTS_MAX lights.
     light_table: bool = False
@@ -273,7 +282,7 @@ class SurfaceVariant:
             or variant.light_disc_samples >= 2
             or not 0 < len(light_kinds) <= STATIC_LIGHTS_MAX
         ):
-            return variant
+            return replace(variant, looped_kinds=tuple(sorted(set(light_kinds))))
         return replace(variant, light_kinds=tuple(light_kinds))
 
     def with_world(
@@ -544,6 +553,10 @@ class SurfaceVariant:
             d["LUCENT_LIGHT_TABLE"] = "1"
             d["LUCENT_LIGHT_TABLE_WIDTH"] = str(LIGHT_TABLE_WIDTH)
             d["LUCENT_LIGHT_RECORD_TEXELS"] = str(LIGHT_RECORD_TEXELS)
+        for code in self.looped_kinds:
+            kind = LOOPED_KIND_DEFINES.get(code)
+            if kind is not None:
+                d[kind] = "1"
         if self.light_kinds is not None:
             d["LUCENT_STATIC_LIGHTS"] = "1"
             d["LUCENT_LIGHT_LIST"] = " ".join(

@@ -121,3 +121,33 @@ def light_reach_window(reach_sq, light_pos, P) -> np.ndarray:
     d = np.asarray(light_pos, dtype=np.float64) - np.asarray(P, dtype=np.float64)
     window = np.clip(reach_sq / np.maximum(_dot(d, d), MIN_DIST_SQ) - 1.0, 0.0, 1.0)
     return np.where(reach_sq <= 0.0, 1.0, window)
+
+
+def light_far_field(far, origin, cell, dims, P, N) -> np.ndarray:
+    """Twin of lights_data.glsl light_far_field: the culled irradiance (..., 3) at P for the
+    normal N, the ambient cube trilinear between the grid's nodes (far: (nodes, 3, 4), x
+    fastest)."""
+    dims = np.asarray(dims, dtype=np.float64)
+    P = np.asarray(P, dtype=np.float64)
+    N = np.broadcast_to(np.asarray(N, dtype=np.float64), P.shape)
+    f = np.clip((P - np.asarray(origin)) / cell, 0.0, dims - 1.0)
+    base = np.minimum(np.floor(f), np.maximum(dims - 2.0, 0.0))
+    t = f - base
+    texels = np.zeros((*P.shape[:-1], 3, 4))
+    far = np.asarray(far, dtype=np.float64)
+    for k in range(8):
+        corner = np.array([k & 1, (k >> 1) & 1, k >> 2], dtype=np.float64)
+        c = np.minimum(base + corner, dims - 1.0).astype(np.int64)
+        w = np.prod(np.where(corner > 0, t, 1.0 - t), axis=-1)
+        index = c[..., 0] + int(dims[0]) * (c[..., 1] + int(dims[1]) * c[..., 2])
+        texels += w[..., None, None] * far[index]
+    xy, z_sum, rgb = texels[..., 0, :], texels[..., 1, :], texels[..., 2, :3]
+    n2 = N * N
+    cube = (
+        n2[..., 0] * np.where(N[..., 0] >= 0.0, xy[..., 0], xy[..., 1])
+        + n2[..., 1] * np.where(N[..., 1] >= 0.0, xy[..., 2], xy[..., 3])
+        + n2[..., 2] * np.where(N[..., 2] >= 0.0, z_sum[..., 0], z_sum[..., 1])
+    )
+    lit = z_sum[..., 2] > 0.0
+    scale = np.where(lit, cube / np.where(lit, z_sum[..., 2], 1.0), 0.0)
+    return rgb * scale[..., None]

@@ -8,6 +8,7 @@ the grid's frame, the unculled one (bit for bit the grid's) and the frame with t
 block and the same lights and one more from the table render alike."""
 
 import math
+from dataclasses import replace
 from types import SimpleNamespace
 
 import bpy
@@ -25,9 +26,10 @@ from devkit.builders import (
 from devkit.panels import PanelRecorder
 from devkit.render_io import render_passes
 from lucent.core import limits
-from lucent.core.light_table import light_reach, reach_sq
-from lucent.reference.lights import light_reach_window, light_sample
-from lucent.snapshot.lights import extract_light
+from lucent.core.light_table import cached_light_plan, light_reach, reach_sq
+from lucent.reference.lights import light_far_field, light_reach_window, light_sample
+from lucent.snapshot import SnapshotBuilder
+from lucent.snapshot.builder import render_settings
 
 ALBEDO = 0.8
 EXTENT = 8.0
@@ -52,13 +54,16 @@ def _floor_under_lights(scene, count, size, seed=2):
     scene.lucent.aa_samples = 1
 
 
-def _float64_floor(scene, size, threshold):
+def _float64_floor(scene, size, threshold, far_field=True):
     """Each pixel centre's radiance on the floor: ALBEDO / pi times the lights' irradiance,
-    each times its window at `threshold` (0: every light whole)."""
-    lights = [
-        extract_light(o.data, o.matrix_world, o.name) for o in scene.objects if o.type == "LIGHT"
-    ]
-    reach = reach_sq(light_reach(lights, threshold, threshold > 0.0))
+    each times its window at `threshold` (0: every light whole), plus what the window culls
+    as the light grid's far field (lights_data.glsl light_far_field, its twin) unless not
+    `far_field`."""
+    snapshot = SnapshotBuilder().build(bpy.context.evaluated_depsgraph_get())
+    settings = replace(render_settings(scene, bpy.context.view_layer), light_threshold=threshold)
+    plan = cached_light_plan(snapshot, settings)
+    lights = snapshot.lights
+    reach = reach_sq(plan.reach) if plan.table else reach_sq(light_reach(lights, 0.0, False))
     centres = (np.arange(size) + 0.5) / size * EXTENT - EXTENT / 2
     x, y = np.meshgrid(centres, -centres)  # image rows go down, world y up
     P = np.stack([x, y, np.zeros_like(x)], axis=-1)
@@ -67,6 +72,9 @@ def _float64_floor(scene, size, threshold):
         s = light_sample(0, light.position, light.axis, 0.0, light.intensity, (-1, 0), np.eye(3), P)
         cosine = np.maximum(s.L[..., 2], 0.0)
         total += s.irradiance * (cosine * light_reach_window(r2, light.position, P))[..., None]
+    if far_field and plan.far is not None:
+        far = plan.far
+        total += light_far_field(far.texels, far.origin, far.cell, far.dims, P, (0.0, 0.0, 1.0))
     return ALBEDO / math.pi * total
 
 
@@ -84,11 +92,12 @@ def test_two_hundred_lights_culled_match_float64_and_the_unculled_frame(scene, t
     scene.eevee.light_threshold = 0.0
     exact = render_passes(scene, tmp_path, "exact")["Combined"][..., :3]
     np.testing.assert_allclose(exact, _float64_floor(scene, size, 0.0), rtol=2e-4, atol=1e-6)
-    # What the threshold costs in light on this floor of dim lights (measured 11.5 %; each
-    # light's tail past its reach is most of it; docs/LIGHTS.md has it against time).
-    lost = 1.0 - culled.mean() / exact.mean()
-    print(f"light lost to the 0.01 threshold: {100 * lost:.2f} %")
-    assert 0.05 < lost < 0.15
+    # What the threshold costs against every light whole: without the far field the lights'
+    # cut tails (11.5 % of the light); with it, the far field's own approximation (0.14 %).
+    lost = 1.0 - _float64_floor(scene, size, 0.01, far_field=False).mean() / exact.mean()
+    error = np.abs(culled - exact).mean() / exact.mean()
+    print(f"threshold 0.01: {100 * lost:.2f} % cut, {100 * error:.2f} % error with the far field")
+    assert lost > 0.05 and error < 0.005
 
 
 def test_four_thousand_lights_render(scene, tmp_path):

@@ -181,7 +181,7 @@ def test_a_frame_past_the_block_reads_the_table_and_keeps_a_slot_for_it():
     assert units["light_table"] == limits.SURFACE_SAMPLER_LIGHT_TABLE
     assert "LUCENT_LIGHT_TABLE" in variant.defines()
     brute = plan_frame(many, syn.camera(), syn.settings(light_culling="NONE")).frame
-    assert brute.lights.table and brute.lights.grid is None
+    assert brute.lights.table and not brute.lights.lists  # its grid: the far field only
     np.testing.assert_array_equal(brute.lights.reach, frame.lights.reach)
 
 
@@ -206,3 +206,47 @@ def test_the_light_plan_lives_with_its_snapshot():
     copy = snapshot.replace(lights=[*snapshot.lights, syn.sun_light()])
     assert not copy.derived
     assert len(cached_light_plan(copy, settings).reach) == len(copy.lights)
+
+
+def test_the_far_field_sums_what_the_windows_cull():
+    """Against each light's twin (reference/lights.py light_sample, light_reach_window) at
+    every cell centre: point, spot and area lights, soft and not."""
+    from lucent.core.blocks import KIND_CODES
+    from lucent.core.light_far_field import far_field, grid_nodes
+    from lucent.reference.lights import light_sample
+
+    rng = np.random.default_rng(17)
+    lights = _lights(12, rng, spread=4.0)
+    lights[3].kind, lights[3].spot_cos_half, lights[3].spot_smooth = "SPOT", 0.5, 0.2
+    lights[3].spot_frame = np.eye(3)  # pointing down -z: rows of R^T / scale
+    lights[5].kind = "AREA"
+    lights[7].soft_radius_sq = 0.04
+    reach = light_reach(lights, 0.01, True)
+    r2 = reach_sq(reach)
+    culled = np.ones(len(lights), bool)
+    culled[2] = False  # a Custom Distance: its cut stays cut
+    far = far_field(lights, r2, culled, (-3, -3, 0), (3, 3, 1), cells=64)
+    centres = grid_nodes(far.origin, far.cell, far.dims)
+    cube, S, rgb = np.zeros((len(centres), 6)), np.zeros(len(centres)), np.zeros((len(centres), 3))
+    for i in np.flatnonzero(culled):
+        light = lights[i]
+        s = light_sample(
+            KIND_CODES[light.kind],
+            light.position,
+            light.axis,
+            light.soft_radius_sq,
+            light.intensity,
+            (light.spot_cos_half, light.spot_smooth),
+            light.spot_frame,
+            centres,
+        )
+        e = s.irradiance * (1.0 - light_reach_window(r2[i], light.position, centres))[:, None]
+        sides = np.concatenate([np.maximum(s.L, 0.0), np.maximum(-s.L, 0.0)], axis=1)
+        cube += e.mean(axis=1)[:, None] * sides[:, [0, 3, 1, 4, 2, 5]]  # +x -x +y -y +z -z
+        S += e.mean(axis=1)
+        rgb += e
+    np.testing.assert_allclose(far.texels[:, 0], cube[:, :4], rtol=1e-5, atol=1e-9)
+    np.testing.assert_allclose(far.texels[:, 1, :2], cube[:, 4:], rtol=1e-5, atol=1e-9)
+    np.testing.assert_allclose(far.texels[:, 1, 2], S, rtol=1e-5, atol=1e-9)
+    np.testing.assert_allclose(far.texels[:, 2, :3], rgb, rtol=1e-5, atol=1e-9)
+    assert np.prod(np.array(far.dims) - 1) <= 64 and (S > 0).sum() > len(S) // 2

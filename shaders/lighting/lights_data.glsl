@@ -76,4 +76,35 @@ int light_grid_entry(int j)
 {
   return int(light_table_texel(int(light_block.grid_lists.y) + (j >> 2))[j & 3]);
 }
+
+/* What the light threshold culled, at P with normal N (addon/core/light_far_field.py): the
+ * ambient cube trilinear between the far field's nodes around P (its faces' beyond its box),
+ * the irradiance per channel for N: rgb / S * sum_k N_k^2 E(+-k). */
+vec3 light_far_field(vec3 P, vec3 N)
+{
+  int first = int(light_block.grid_lists.z);
+  if (first <= 0) {
+    return vec3(0.0);
+  }
+  vec3 dims = light_block.far_dims.xyz;
+  vec3 f = clamp((P - light_block.far_origin.xyz) * light_block.far_origin.w, vec3(0.0), dims - 1.0);
+  vec3 base = min(floor(f), max(dims - 2.0, vec3(0.0)));
+  vec3 t = f - base;
+  vec4 xy = vec4(0.0), z_sum = vec4(0.0);
+  vec3 rgb = vec3(0.0);
+  for (int k = 0; k < 8; k++) {
+    vec3 corner = vec3(float(k & 1), float((k >> 1) & 1), float(k >> 2));
+    vec3 c = min(base + corner, dims - 1.0);
+    vec3 w3 = mix(1.0 - t, t, corner);
+    float w = w3.x * w3.y * w3.z;
+    int cell = first + 3 * (int(c.x) + int(dims.x) * (int(c.y) + int(dims.y) * int(c.z)));
+    xy += w * light_table_texel(cell);
+    z_sum += w * light_table_texel(cell + 1);
+    rgb += w * light_table_texel(cell + 2).rgb;
+  }
+  vec3 n2 = N * N;
+  float cube = n2.x * ((N.x >= 0.0) ? xy.x : xy.y) + n2.y * ((N.y >= 0.0) ? xy.z : xy.w) +
+               n2.z * ((N.z >= 0.0) ? z_sum.x : z_sum.y);
+  return (z_sum.z > 0.0) ? rgb * (cube / z_sum.z) : vec3(0.0);
+}
 #endif

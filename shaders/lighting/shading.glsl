@@ -13,6 +13,21 @@ vec3 view_direction(vec3 P)
              -frame_block.camera_forward.xyz;
 }
 
+/* Where the loop reads each light's kind at run time, the kinds the frame lacks are compiled
+ * out (LUCENT_LIGHTS_SPOT, LUCENT_LIGHTS_AREA from variant.py): llvmpipe runs both sides of a
+ * branch, so 64 point lights paid for the area lights' integral (measured 15.5 s against
+ * 0.7 s for 16 unrolled ones, scripts/light_scaling.py). Unrolled, each kind is a constant. */
+#if defined(LUCENT_STATIC_LIGHTS) || defined(LUCENT_LIGHTS_SPOT)
+#  define LIGHT_IS_SPOT(kind) ((kind) == LIGHT_SPOT)
+#else
+#  define LIGHT_IS_SPOT(kind) false
+#endif
+#if defined(LUCENT_STATIC_LIGHTS) || defined(LUCENT_LIGHTS_AREA)
+#  define LIGHT_IS_AREA(kind) ((kind) == LIGHT_AREA)
+#else
+#  define LIGHT_IS_AREA(kind) false
+#endif
+
 #if defined(LUCENT_PARALLAX) && defined(GPU_FRAGMENT_SHADER)
 /* surface/parallax.glsl: a parallax-mapped relief's own shadow, a light's angular size */
 float parallax_shadow(vec3 L, float spread);
@@ -202,7 +217,7 @@ vec3 light_specular(int i, int kind, vec3 P, vec3 N, vec3 L, vec3 V, vec3 T, vec
   if (count < 2 || angular < LUCENT_LIGHT_DISC_MIN_RATIO * principled_narrowest_alpha()) {
     return LIGHT_SPECULAR(N, L, V, T, B, i);
   }
-  if (kind == LIGHT_AREA) {
+  if (LIGHT_IS_AREA(kind)) {
     return area_light_specular(i, P, N, V, T, B, solid_angle, count);
   }
   /* Each AA sample turns the spiral: the samples together cover the disc more densely. */
@@ -242,11 +257,11 @@ vec3 light_specular(int i, int kind, vec3 P, vec3 N, vec3 L, vec3 V, vec3 T, vec
   { \
     /* mat3 from rows (GLSL constructs by columns); read for spots only (texel reads count). */ \
     mat3 spot_frame = mat3(1.0); \
-    if (kind == LIGHT_SPOT) { \
+    if (LIGHT_IS_SPOT(kind)) { \
       spot_frame = transpose(mat3(light_spot_x(i).xyz, light_spot_y(i).xyz, light_spot_z(i).xyz)); \
     } \
     LightSample s; \
-    if (kind == LIGHT_AREA) { \
+    if (LIGHT_IS_AREA(kind)) { \
       s = area_light_sample(i, P, N); \
     } \
     else { \
@@ -304,6 +319,10 @@ LightSum sum_lights(vec3 P, vec3 N, vec3 V, vec3 T, vec3 B, bool want_diffuse, b
     if (light_window(i, P) > 0.0) {
       LUCENT_LIGHT(i, int(light_position_kind(i).w))
     }
+  }
+  /* What the threshold culled: its ambient cube's irradiance for N, as light along N. */
+  if (want_diffuse) {
+    sum.diffuse += LIGHT_DIFFUSE(N, N, V) * light_far_field(P, N);
   }
 #else
   int count = int(light_block.ambient_count.w);
