@@ -50,10 +50,10 @@ import bpy  # noqa: E402
 
 from devkit.builders import EEVEE  # noqa: E402
 from devkit.load import load_lucent, register_until_exit  # noqa: E402
+from devkit.timing import WORKBENCH_SAMPLES, match_samples  # noqa: E402
 
 ENGINES = {"lucent": "LUCENT", "workbench": "BLENDER_WORKBENCH", "eevee": EEVEE}
 LABELS = {"lucent": "Lucent", "workbench": "Workbench", "eevee": "EEVEE"}
-WORKBENCH_SAMPLES = {1, 5, 8, 11, 16, 32}
 TARGET_VS_WORKBENCH = 0.25
 
 
@@ -128,10 +128,7 @@ def build_scene(kind, width, height, samples, shadows=False):
     scene.render.resolution_percentage = 100
     scene.render.use_border = False
     scene.render.film_transparent = False
-    scene.lucent.aa_samples = samples
-    if samples in WORKBENCH_SAMPLES:
-        scene.display.render_aa = "OFF" if samples == 1 else str(samples)
-    scene.eevee.taa_render_samples = samples
+    match_samples(scene, samples)
     return scene
 
 

@@ -30,13 +30,7 @@ from devkit.builders import (  # noqa: E402
     empty_scene,
 )
 from devkit.load import load_lucent  # noqa: E402
-from devkit.timing import warm_render_seconds  # noqa: E402
-
-
-def warm_seconds(scene, engine, runs):
-    """The best of `runs` renders with `engine` after a first one (compiles, caches)."""
-    scene.render.engine = engine
-    return warm_render_seconds(runs + 1)
+from devkit.timing import match_samples, warm_engine_seconds  # noqa: E402
 
 
 def build(count, size, samples, shadows, seed=1):
@@ -56,9 +50,7 @@ def build(count, size, samples, shadows, seed=1):
     add_light("POINT", energy=2000.0, location=(2.0, -2.0, 8.0), use_shadow=shadows)
     distance = max(8.0, 0.9 * side)
     add_camera(location=(0.0, -distance, 0.7 * distance), rotation=(math.radians(55), 0, 0))
-    scene.lucent.aa_samples = samples
-    scene.eevee.taa_render_samples = samples
-    scene.display.render_aa = "8" if samples == 8 else "OFF"
+    match_samples(scene, samples)
     bpy.context.view_layer.update()
     return scene
 
@@ -84,12 +76,12 @@ def main(argv=None):
     for count in args.instances:
         scene = build(count, args.size, args.samples, args.shadows)
         row = {"instances": count, "shadows": args.shadows}
-        row["lucent_s"] = warm_seconds(scene, "LUCENT", args.runs)
+        row["lucent_s"] = warm_engine_seconds(scene, "LUCENT", args.runs)
         scene.lucent.use_instancing = False
-        row["lucent_single_s"] = warm_seconds(scene, "LUCENT", args.runs)
-        row["workbench_s"] = warm_seconds(scene, "BLENDER_WORKBENCH", args.runs)
+        row["lucent_single_s"] = warm_engine_seconds(scene, "LUCENT", args.runs)
+        row["workbench_s"] = warm_engine_seconds(scene, "BLENDER_WORKBENCH", args.runs)
         if count <= args.eevee_max:
-            row["eevee_s"] = warm_seconds(scene, EEVEE, 1)
+            row["eevee_s"] = warm_engine_seconds(scene, EEVEE, 1)
         rows.append(row)
         print(json.dumps(row), flush=True)
     print("\n| instances | Lucent | one draw each | Workbench | EEVEE | Lucent / Workbench |")

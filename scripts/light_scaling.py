@@ -20,31 +20,24 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+import bpy  # noqa: E402, F401  (first: it makes bmesh and gpu importable)
 import numpy as np  # noqa: E402
 
 from devkit.builders import EEVEE, empty_scene  # noqa: E402
 from devkit.load import load_lucent  # noqa: E402
 from devkit.many_lights_scene import build  # noqa: E402
 from devkit.render_io import render_passes  # noqa: E402
-from devkit.timing import warm_render_seconds  # noqa: E402
+from devkit.timing import match_samples, warm_engine_seconds  # noqa: E402
 
 
 def counts(text):
     return [int(v) for v in text.split(",") if v.strip()]
 
 
-def warm_seconds(scene, engine, runs):
-    """The best of `runs` renders with `engine` after a first one (compiles, caches)."""
-    scene.render.engine = engine
-    return warm_render_seconds(runs + 1)
-
-
 def prepare(count, shadowed, size, samples):
     scene = empty_scene(*size)
     build(scene, count, shadowed)
-    scene.lucent.aa_samples = samples
-    scene.eevee.taa_render_samples = samples
-    scene.display.render_aa = "8" if samples == 8 else "OFF"
+    match_samples(scene, samples)
     return scene
 
 
@@ -60,14 +53,14 @@ def threshold_error(count, size, folder):
 def measure(count, shadowed, args, folder):
     scene = prepare(count, shadowed, args.size, args.samples)
     row = {"lights": count, "shadowed": shadowed}
-    row["lucent_grid_s"] = warm_seconds(scene, "LUCENT", args.runs)
+    row["lucent_grid_s"] = warm_engine_seconds(scene, "LUCENT", args.runs)
     if count <= args.brute_max:
         scene.lucent.light_culling = "NONE"
-        row["lucent_unculled_s"] = warm_seconds(scene, "LUCENT", args.runs)
+        row["lucent_unculled_s"] = warm_engine_seconds(scene, "LUCENT", args.runs)
         scene.lucent.light_culling = "GRID"
-    row["workbench_s"] = warm_seconds(scene, "BLENDER_WORKBENCH", args.runs)
+    row["workbench_s"] = warm_engine_seconds(scene, "BLENDER_WORKBENCH", args.runs)
     if count <= args.eevee_max:
-        row["eevee_s"] = warm_seconds(scene, EEVEE, 1)
+        row["eevee_s"] = warm_engine_seconds(scene, EEVEE, 1)
     if not shadowed:
         row["threshold_error"] = threshold_error(count, args.error_size, folder)
     return row
@@ -90,7 +83,7 @@ def threshold_sweep(count, thresholds, args, folder):
             {
                 "lights": count,
                 "threshold": threshold,
-                "lucent_grid_s": warm_seconds(scene, "LUCENT", args.runs),
+                "lucent_grid_s": warm_engine_seconds(scene, "LUCENT", args.runs),
                 "error": float(np.abs(rgb - exact).mean() / exact.mean()),
                 "light_lost": float(1.0 - rgb.mean() / exact.mean()),
             }

@@ -27,13 +27,7 @@ from devkit.builders import (  # noqa: E402
     empty_scene,
 )
 from devkit.load import load_lucent  # noqa: E402
-from devkit.timing import warm_render_seconds  # noqa: E402
-
-
-def warm_seconds(scene, engine, runs):
-    """The best of `runs` renders with `engine` after a first one (compiles, caches)."""
-    scene.render.engine = engine
-    return warm_render_seconds(runs + 1)
+from devkit.timing import match_samples, warm_engine_seconds  # noqa: E402
 
 
 def build(triangles, size, samples):
@@ -50,9 +44,7 @@ def build(triangles, size, samples):
     add_light("SUN", energy=3.0, rotation=(0.6, 0.2, 0.4), use_shadow=False)
     add_light("POINT", energy=1000.0, location=(3.0, -3.0, 6.0), use_shadow=False)
     add_camera(location=(0.0, -12.0, 7.0), rotation=(math.radians(65), 0, 0))
-    scene.lucent.aa_samples = samples
-    scene.eevee.taa_render_samples = samples
-    scene.display.render_aa = "8" if samples == 8 else "OFF"
+    match_samples(scene, samples)
     bpy.context.view_layer.update()
     sphere.data.calc_loop_triangles()
     return scene, len(sphere.data.loop_triangles)
@@ -78,10 +70,10 @@ def main(argv=None):
     for target in args.triangles:
         scene, triangles = build(target, args.size, args.samples)
         row = {"triangles": triangles}
-        row["lucent_s"] = warm_seconds(scene, "LUCENT", args.runs)
-        row["workbench_s"] = warm_seconds(scene, "BLENDER_WORKBENCH", args.runs)
+        row["lucent_s"] = warm_engine_seconds(scene, "LUCENT", args.runs)
+        row["workbench_s"] = warm_engine_seconds(scene, "BLENDER_WORKBENCH", args.runs)
         if target <= args.eevee_max:
-            row["eevee_s"] = warm_seconds(scene, EEVEE, 1)
+            row["eevee_s"] = warm_engine_seconds(scene, EEVEE, 1)
         rows.append(row)
         print(json.dumps(row), flush=True)
     print("\n| triangles | Lucent | Workbench | EEVEE | Lucent / Workbench | Lucent / EEVEE |")

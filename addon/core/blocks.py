@@ -152,26 +152,27 @@ def light_records(lights, disc_samples=0, reach_sq=None) -> np.ndarray:
     return records
 
 
-def pack_lights(lights, ambient, disc_samples=0, reach_sq=None, grid=None) -> np.ndarray:
+def pack_lights(lights, ambient, disc_samples=0, reach_sq=None, table=None) -> np.ndarray:
     """The frame's light block: its lights' records where they fit (UNIFORM_LIGHTS_MAX), else
-    only their count and the light grid's layout (`grid`: a light_table.TableLayout), the
-    records being in the light table."""
+    only their count and where the light table (`table`: a light_table.TableLayout) holds
+    the records, the grid and the far field."""
     v = LIGHTS.zeros()
     if len(lights) <= UNIFORM_LIGHTS_MAX:
         records = light_records(lights, disc_samples, reach_sq)
         for m, name in enumerate(LIGHT_RECORD):
             v[name][: len(lights)] = records[:, m]
-    elif grid is None:
+    elif table is None:
         raise ValueError(f"{len(lights)} lights need the light table's layout")
     v["ambient_count"][:3] = ambient
     v["ambient_count"][3] = len(lights)
-    if grid is not None and grid.grid is not None:
-        v["grid_origin"][:] = (*grid.grid.origin, 1.0 / grid.grid.cell)
-        v["grid_dims"][:] = (*grid.grid.dims, 1.0 if grid.lists else 0.0)
-        v["grid_lists"][:3] = (grid.cells_first, grid.lists_first, grid.far_first)
-        if grid.far is not None:
-            v["far_origin"][:] = (*grid.far.origin, 1.0 / grid.far.cell)
-            v["far_dims"][:3] = grid.far.dims
+    plan = table.plan if table is not None else None
+    if plan is not None and plan.grid is not None:
+        v["grid_origin"][:] = (*plan.grid.origin, 1.0 / plan.grid.cell)
+        v["grid_dims"][:] = (*plan.grid.dims, 1.0 if plan.lists else 0.0)
+        v["grid_lists"][:3] = (table.cells_first, table.lists_first, table.far_first)
+        if plan.far is not None:
+            v["far_origin"][:] = (*plan.far.origin, 1.0 / plan.far.cell)
+            v["far_dims"][:3] = plan.far.dims
     return LIGHTS.pack(v)
 
 

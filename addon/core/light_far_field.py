@@ -19,7 +19,7 @@ import numpy as np
 
 from ..reference.guards import MIN_DIST_SQ
 from ..reference.lights import spot_attenuation
-from .light_grid import cell_size
+from .light_grid import cell_coordinates, cube_cells
 from .limits import FAR_FIELD_CELLS
 
 FAR_FIELD_TEXELS = 3  # (E+x, E-x, E+y, E-y), (E+z, E-z, S, 0), (rgb, 0) per node
@@ -38,12 +38,7 @@ class FarField:
 def grid_nodes(origin, cell, dims) -> np.ndarray:
     """(nodes, 3): `dims` nodes per axis `cell` apart from `origin`, x fastest. Nodes, not
     cell centres, so the box's faces (a floor at its bottom) are sampled where they are."""
-    dims = np.array(dims)
-    index = np.arange(int(dims.prod()))
-    xyz = np.stack(
-        [index % dims[0], (index // dims[0]) % dims[1], index // (dims[0] * dims[1])], axis=1
-    )
-    return np.asarray(origin) + cell * xyz
+    return np.asarray(origin) + cell * cell_coordinates(dims)
 
 
 def far_field(lights, reach_sq, culled, lo, hi, cells=FAR_FIELD_CELLS) -> FarField | None:
@@ -54,8 +49,8 @@ def far_field(lights, reach_sq, culled, lo, hi, cells=FAR_FIELD_CELLS) -> FarFie
     if not len(chosen):
         return None
     lo, hi = np.asarray(lo, np.float64), np.asarray(hi, np.float64)
-    side = cell_size(hi - lo, cells)
-    dims = tuple(int(d) + 1 for d in np.maximum(np.ceil((hi - lo) / side), 1))  # nodes
+    side, cells_per_axis = cube_cells(lo, hi, cells)
+    dims = tuple(int(d) + 1 for d in cells_per_axis)  # nodes
     nodes = grid_nodes(lo, side, dims)
     sel = [lights[i] for i in chosen]
     p = np.array([light.position for light in sel])

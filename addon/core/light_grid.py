@@ -46,6 +46,21 @@ def cell_size(extent, cells=LIGHT_GRID_CELLS) -> float:
     return high
 
 
+def cube_cells(lo, hi, cells) -> tuple:
+    """(side, dims (3,) int): the cubic cells of the box [lo, hi], as many as fit `cells`."""
+    side = cell_size(hi - lo, cells)
+    return side, np.maximum(np.ceil((hi - lo) / side), 1).astype(np.int64)
+
+
+def cell_coordinates(dims) -> np.ndarray:
+    """(prod(dims), 3) int: each index's (x, y, z), x fastest (lights_data.glsl's order)."""
+    dims = np.asarray(dims, np.int64)
+    index = np.arange(int(dims.prod()))
+    return np.stack(
+        [index % dims[0], (index // dims[0]) % dims[1], index // (dims[0] * dims[1])], 1
+    )
+
+
 def _axis_gaps(positions, lo, side, dims) -> list:
     """Per axis, (lights, cells) float32: the squared distance from each light to each slab of
     cells along that axis (0 inside it); a cell's distance squared is the three slabs' sum."""
@@ -74,14 +89,12 @@ def build_light_grid(positions, reach, lo, hi, cells=LIGHT_GRID_CELLS) -> LightG
     lo, hi = np.asarray(lo, np.float64), np.asarray(hi, np.float64)
     pad = 1e-4 * float((hi - lo).max()) + 1e-6
     lo, hi = lo - pad, hi + pad
-    side = cell_size(hi - lo, cells)
-    dims = np.maximum(np.ceil((hi - lo) / side), 1).astype(np.int64)
+    side, dims = cube_cells(lo, hi, cells)
     widened = reach * (1.0 + GRID_REACH_MARGIN) + GRID_CELL_MARGIN * side
     limit = np.where(np.isfinite(reach), widened * widened, np.inf).astype(np.float32)
     gap_x, gap_y, gap_z = _axis_gaps(positions, lo, side, dims)
     count = int(dims.prod())
-    cell = np.arange(count)
-    cx, cy, cz = cell % dims[0], (cell // dims[0]) % dims[1], cell // (dims[0] * dims[1])
+    cx, cy, cz = cell_coordinates(dims).T
     counts, entries, total = np.zeros(count, np.int64), [], 0
     for first in range(0, count, _CELLS_PER_BATCH):
         batch = slice(first, first + _CELLS_PER_BATCH)

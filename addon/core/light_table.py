@@ -10,7 +10,7 @@ around what the frame draws, the lights that reach into it. A light's Custom Dis
 """
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -25,7 +25,6 @@ from .limits import (
 )
 from .shadows.map_plan import world_boxes
 
-LIGHT_CULLING = ("GRID", "NONE")
 # The reach of a light that gives no light: not 0, which the records read as "everywhere".
 NO_REACH = 1e-6
 
@@ -73,7 +72,7 @@ class LightPlan:
     # `lists` (Light Culling Grid): otherwise it holds only the far field.
     grid: LightGrid = None
     lists: bool = True
-    warnings: list = None
+    warnings: list = field(default_factory=list)
     far: FarField = None  # what the threshold culls (None: nothing)
 
 
@@ -81,7 +80,7 @@ def plan_lights(lights, boxes, settings) -> LightPlan:
     """`boxes`: (m, 8, 3) world corners of what the frame draws (the grid's box)."""
     table = uses_light_table(lights)
     reach = light_reach(lights, settings.light_threshold, table)
-    plan = LightPlan(table=table, reach=reach, warnings=[])
+    plan = LightPlan(table=table, reach=reach)
     plan.lists = settings.light_culling == "GRID"
     if table and len(boxes):
         corners = np.asarray(boxes).reshape(-1, 3)
@@ -114,14 +113,12 @@ def cached_light_plan(snapshot, settings) -> LightPlan:
 
 @dataclass(frozen=True)
 class TableLayout:
-    """Where the grid sits in the light table (LightBlock.grid_lists)."""
+    """Where the plan's grid and far field sit in the light table (LightBlock.grid_lists)."""
 
-    grid: LightGrid
+    plan: LightPlan
     cells_first: int  # the texel of the first cell's (first entry, count)
     lists_first: int  # the texel of the first four entries
-    far_first: int = 0  # the texel of the first cell's far field (0: none)
-    lists: bool = True  # the lists cull (else each pixel reads every light)
-    far: FarField = None
+    far_first: int = 0  # the texel of the far field's first node (0: none)
 
 
 def pack_light_table(lights, plan: LightPlan, disc_samples) -> tuple:
@@ -150,7 +147,7 @@ def pack_light_table(lights, plan: LightPlan, disc_samples) -> tuple:
     rows = -(-len(texels) // LIGHT_TABLE_WIDTH)
     table = np.zeros((rows * LIGHT_TABLE_WIDTH, 4), np.float32)
     table[: len(texels)] = texels
-    layout = TableLayout(plan.grid, cells_first, lists_first, far_first, plan.lists, plan.far)
+    layout = TableLayout(plan, cells_first, lists_first, far_first)
     return table.reshape(rows, LIGHT_TABLE_WIDTH, 4), layout
 
 

@@ -263,7 +263,7 @@ class RenderSettings:
     shadow_normal_offset: float = 1.5
     texture_budget_mb: int = 2048  # GPU memory for image textures (mip atlases)
     # Past UNIFORM_LIGHTS_MAX lights: the radiance below which a light is culled (Blender's
-    # scene.eevee.light_threshold) and how (core/light_table.py LIGHT_CULLING).
+    # scene.eevee.light_threshold) and how (scene.lucent.light_culling: GRID | NONE).
     instancing: bool = True  # instances of one mesh and material in one draw
     light_threshold: float = 0.01
     light_culling: str = "GRID"

@@ -9,20 +9,13 @@ skipped (a material-only edit, or re-rendering a still, costs nothing).
 import gpu
 import numpy as np
 
-from ..blocks import (
-    INSTANCES,
-    SHADOW_CLEAR,
-    SHADOW_PASS,
-    gl_matrix,
-    pack_instances,
-    pack_shadow_pass,
-)
+from ..blocks import INSTANCES, SHADOW_CLEAR, SHADOW_PASS, gl_matrix, pack_shadow_pass
 from ..culling import visible_mask
 from ..errors import LucentError
 from ..gpu.layer_framebuffer import layer_framebuffer
 from ..graph.gpu_passes import GpuPass
-from ..limits import INSTANCES_PER_DRAW
 from ..shader_sources import join_sources
+from ..surface.draws import instance_blocks
 from .caster_alpha import add_alpha_inputs, bind_caster_alpha, caster_alpha, caster_textures
 from .map_plan import SHADOW_ATLAS
 
@@ -186,12 +179,11 @@ class ShadowMapPass(GpuPass):
         )
         shader.bind()
         shader.uniform_block("shadow_pass", ubo)
-        blocks = []  # kept until the draws are done: a freed block reads as zeros
+        kept = []  # every block until the draws are done: a freed block reads as zeros
         for batch, models in groups:
-            for first in range(0, len(models), INSTANCES_PER_DRAW):
-                part = np.array(models[first : first + INSTANCES_PER_DRAW])
-                block = gpu.types.GPUUniformBuf(pack_instances(part, np.zeros((len(part), 3, 3))))
-                blocks.append(block)
+            models = np.array(models)
+            kept.append(instance_blocks(models, np.zeros((len(models), 3, 3))))  # no normals
+            for block, count in kept[-1]:
                 shader.uniform_block("instance_block", block)
-                batch.draw_instanced(shader, instance_start=0, instance_count=len(part))
+                batch.draw_instanced(shader, instance_start=0, instance_count=count)
                 ctx.draw_calls += 1

@@ -54,16 +54,22 @@ def _normal_matrices(models) -> np.ndarray:
     return normals
 
 
-def _instance_blocks(snapshot, instances) -> tuple:
-    """The InstanceBlocks of an instanced draw's instances, INSTANCES_PER_DRAW a block."""
-    models = np.array([snapshot.instances[i].matrix_world for i in instances])
-    normals = _normal_matrices(models)
+def instance_blocks(models, normals) -> tuple:
+    """((InstanceBlock ubo, instances in it), ...): `models` (k, 4, 4) and their normal
+    matrices (k, 3, 3), INSTANCES_PER_DRAW a block. Keep them until their draws are done: a
+    freed block reads as zeros."""
     blocks = []
     for first in range(0, len(models), INSTANCES_PER_DRAW):
         part = slice(first, first + INSTANCES_PER_DRAW)
         ubo = gpu.types.GPUUniformBuf(pack_instances(models[part], normals[part]))
         blocks.append((ubo, len(models[part])))
     return tuple(blocks)
+
+
+def _instance_blocks(snapshot, instances) -> tuple:
+    """The InstanceBlocks of an instanced draw's instances."""
+    models = np.array([snapshot.instances[i].matrix_world for i in instances])
+    return instance_blocks(models, _normal_matrices(models))
 
 
 def _material_ubo(material_ubos, material):
