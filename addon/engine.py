@@ -54,8 +54,10 @@ class LucentRenderEngine(bpy.types.RenderEngine):
         try:
             if self.viewport is None:
                 self.viewport = ViewportSession()
-            output = self.viewport.render_view(depsgraph, context.region, context.region_data)
-            blit(self, depsgraph.scene, output.color_texture)
+            frame = self.viewport.render_view(depsgraph, context.region, context.region_data)
+            blit(self, depsgraph.scene, frame.color_texture)
+            if not frame.finished:  # the next sample in the next redraw
+                self.tag_redraw()
         except Exception as exc:
             self._viewport_failed(exc)
 

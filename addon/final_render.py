@@ -3,6 +3,7 @@
 import time
 from dataclasses import replace
 
+import gpu
 import numpy as np
 
 from .core.motion_blur import MotionStep, frame_and_subframe, motion_steps, shutter_interval
@@ -11,8 +12,10 @@ from .core.post.post_options import (
     motion_velocity,
     post_enabled,
     reconstructs_motion,
+    without_post,
 )
 from .core.renderer import Renderer
+from .core.tiles import Tile, frame_tiles, needs_tiles, tile_limit, tile_margin, tiled_settings
 from .snapshot import SnapshotBuilder
 from .snapshot.builder import instance_matrices, render_settings
 from .snapshot.camera import border_rect, camera_from_object, render_size
@@ -44,8 +47,14 @@ def render_frame(engine, depsgraph):
     width, height = render_size(scene.render)
     rect = border_rect(scene.render, width, height)
     settings = render_settings(scene, view_layer)
-    steps, warnings = frame_motion_steps(scene, settings.aa_samples)
-    if reconstructs_motion(scene.render, scene.lucent):
+    tiles, settings, warnings = _frame_tiles(scene, settings, rect)
+    # Reconstructed motion blur gathers over the frame after its samples: tiles use steps.
+    reconstruct = reconstructs_motion(scene.render, scene.lucent) and tiles is None
+    if tiles is not None and reconstructs_motion(scene.render, scene.lucent):
+        warnings.append("a frame drawn in tiles draws its motion blur in time steps")
+    steps, step_warnings = frame_motion_steps(scene, settings.aa_samples, reconstruct=reconstruct)
+    warnings += step_warnings
+    if reconstruct:
         settings = replace(
             settings, motion_velocity=shutter_motion(engine, depsgraph, width, height, rect)
         )
@@ -61,20 +70,17 @@ def render_frame(engine, depsgraph):
     reported = set()
     depth_step = min(range(len(steps)), key=lambda i: abs(steps[i].offset))  # nearest the frame
     total_samples = sum(s.samples for s in steps)
-    # A frame drawn in steps post-processes their sum once (bloom of the blurred frame).
-    post_after_steps = len(steps) > 1 and post_enabled(settings)
-    step_settings = (
-        replace(settings, bloom=None, auto_exposure=None, color_grade="NONE", outline=None)
-        if post_after_steps
-        else settings
-    )
+    # A frame drawn in parts (motion steps, tiles) post-processes their sum once (the bloom of
+    # the blurred frame, of the frame across its tiles).
+    post_after_parts = (len(steps) > 1 or tiles is not None) and post_enabled(settings)
+    step_settings = without_post(settings) if post_after_parts else settings
+    parts = tiles or [Tile(rect=rect, drawn=rect)]
     engine.update_stats("", "Lucent | rendering")
     try:
         for k, step in enumerate(steps):
             if len(steps) > 1:  # the scene at this step's time (Cycles' motion sync does so)
                 engine.frame_set(*frame_and_subframe(frame, step.offset))
             camera_object = scene.camera.evaluated_get(depsgraph) if scene.camera else None
-            camera = camera_from_object(depsgraph, camera_object, width, height, rect)
             t = time.perf_counter()
             snapshot = SnapshotBuilder().build(depsgraph)
             snapshot_ms += 1000.0 * (time.perf_counter() - t)
@@ -87,37 +93,49 @@ def render_frame(engine, depsgraph):
             # only: a later one may reuse an address for other geometry, so each upload is
             # afresh (shaders stay; shadow maps compare geometry by checksum).
             renderer.meshes.clear()
-            output = renderer.render(
-                snapshot,
-                camera,
-                replace(
-                    step_settings,
-                    aa_samples=step.samples,
-                    sample_base=sum(s.samples for s in steps[:k]),
-                    sample_total=total_samples,
-                ),
-                progress=lambda f, k=k: engine.update_progress((k + f) / len(steps)),
-                should_stop=engine.test_break,
-                sync=stats_path() is not None,
+            part_settings = replace(
+                step_settings,
+                aa_samples=step.samples,
+                sample_base=sum(s.samples for s in steps[:k]),
+                sample_total=total_samples,
             )
-            if output.cancelled:
-                return
-            merged = _merge_step_stats(merged, output.stats)
-            t = time.perf_counter()
-            step_color = output.read_color().astype(np.float64)
+            step_color = step_depth = None
+            for n, part in enumerate(parts):
+                camera = camera_from_object(depsgraph, camera_object, width, height, part.drawn)
+                done = (k * len(parts) + n) / (len(steps) * len(parts))
+                output = renderer.render(
+                    snapshot,
+                    camera,
+                    part_settings,
+                    progress=lambda f, done=done: engine.update_progress(
+                        done + f / (len(steps) * len(parts))
+                    ),
+                    should_stop=engine.test_break,
+                    sync=stats_path() is not None,
+                )
+                if output.cancelled:
+                    return
+                merged = _merge_step_stats(merged, output.stats)
+                t = time.perf_counter()
+                rows, columns = part.inner
+                part_color = output.read_color()[rows, columns]
+                step_color = _paste(step_color, part_color, part.rect, rect)
+                if settings.use_depth_pass and k == depth_step:
+                    step_depth = _paste(
+                        step_depth, output.read_depth()[rows, columns], part.rect, rect
+                    )
+                readback_ms += 1000.0 * (time.perf_counter() - t)
+            step_color = step_color.astype(np.float64)
             color = step.weight * step_color if color is None else color + step.weight * step_color
-            if settings.use_depth_pass and k == depth_step:
-                depth = output.read_depth()
-            readback_ms += 1000.0 * (time.perf_counter() - t)
+            if step_depth is not None:
+                depth = step_depth
     finally:
         if len(steps) > 1:
             engine.frame_set(frame, 0.0)  # the user's scene as it was
     for warning in output.plan.warnings:
         engine.report({"WARNING"}, f"Lucent: {warning}")
-    if post_after_steps:
-        color, post_timings, exposure_ev = final_renderer().post_process(
-            color.astype(np.float32), settings, sync=stats_path() is not None
-        )
+    if post_after_parts:
+        color, post_timings, exposure_ev = _post_process(color.astype(np.float32), settings)
         merged["passes"] += post_timings
         merged["exposure_ev"] = exposure_ev
     color = color.astype(np.float32)
@@ -144,11 +162,57 @@ def render_frame(engine, depsgraph):
     ]
     stats["total_ms"] = 1000.0 * (time.perf_counter() - start)
     stats["frame"] = frame
+    stats["width"], stats["height"] = w, h
     stats["motion_steps"] = len(steps)  # 1: no motion blur
+    stats["tiles"] = len(parts)  # 1: drawn in one piece
     stats["depth_of_field"] = camera.lens is not None
     stats["plan"] = output.graph.describe()
     engine.update_stats("", f"Lucent | {stats['plan']} | {stats['total_ms']:.0f} ms")
     append_stats(stats)
+
+
+def _frame_tiles(scene, settings, rect):
+    """(the tiles of a frame past the tile size or None, its settings, warnings)."""
+    texture_limit = gpu.capabilities.max_texture_size_get()
+    screen_occlusion = settings.world_occlusion and settings.world_occlusion_method == "SCREEN"
+    margin = tile_margin(screen_occlusion)
+    limit = tile_limit(scene.lucent.tile_size, texture_limit, margin)
+    if not needs_tiles(rect[2], rect[3], limit):
+        return None, settings, []
+    fits = not needs_tiles(rect[2], rect[3], texture_limit)
+    settings, warnings = tiled_settings(settings, fits, texture_limit)
+    return frame_tiles(rect, limit, margin), settings, warnings
+
+
+def _paste(frame_pixels, part_pixels, part_rect, rect):
+    """`part_pixels` (a tile's, rows bottom-up) into the frame's array at `part_rect` (the
+    frame's pixels; `rect` the frame's or its border's, where the array starts)."""
+    if frame_pixels is None:
+        if part_rect == rect:
+            return part_pixels
+        frame_pixels = np.zeros((rect[3], rect[2], *part_pixels.shape[2:]), part_pixels.dtype)
+    x, y, w, h = part_rect
+    frame_pixels[y - rect[1] : y - rect[1] + h, x - rect[0] : x - rect[0] + w] = part_pixels
+    return frame_pixels
+
+
+def _post_process(color, settings):
+    """The post passes over a frame drawn in parts: at once where it fits one texture, else
+    (bloom and exposure left out: tiles.tiled_settings) tile by tile, pixel by pixel."""
+    renderer, sync = final_renderer(), stats_path() is not None
+    height, width = color.shape[:2]
+    limit = gpu.capabilities.max_texture_size_get()
+    if not needs_tiles(width, height, limit):
+        return renderer.post_process(color, settings, sync=sync)
+    timings = []
+    for tile in frame_tiles((0, 0, width, height), limit):
+        x, y, w, h = tile.rect
+        part, part_timings, _ev = renderer.post_process(
+            color[y : y + h, x : x + w], settings, sync=sync
+        )
+        color[y : y + h, x : x + w] = part
+        timings += part_timings
+    return color, timings, None
 
 
 def _merge_step_stats(merged, stats):
@@ -183,14 +247,14 @@ def shutter_motion(engine, depsgraph, width, height, rect):
     return motion_velocity(scene.lucent, instances, vp_open, vp_close)
 
 
-def frame_motion_steps(scene, samples: int):
+def frame_motion_steps(scene, samples: int, *, reconstruct: bool = True):
     """(the frame's MotionSteps, warnings): one step at the frame without Motion Blur or
-    with it reconstructed."""
+    with it reconstructed (`reconstruct` False: a reconstructing frame in steps too)."""
     render = scene.render
     if (
         not render.use_motion_blur
         or render.motion_blur_shutter <= 0.0
-        or reconstructs_motion(render, scene.lucent)
+        or (reconstruct and reconstructs_motion(render, scene.lucent))
     ):
         return [MotionStep(0.0, max(int(samples), 1), 1.0)], []
     curve_mapping = render.motion_blur_shutter_curve

@@ -11,6 +11,7 @@ from bpy.props import (
 )
 
 from .core import models
+from .core.limits import TILE_SIZE_DEFAULT
 from .post_properties import post_settings
 from .property_updates import configured, look_chosen
 from .snapshot.world_look import STUDIO_HDRIS
@@ -69,6 +70,16 @@ class LucentSceneSettings(bpy.types.PropertyGroup):
         description="Draw the instances of one mesh and material together, their matrices "
         "in blocks of 128 (fewer draw calls; off: one draw per object, the same picture)",
         default=True,
+    )
+    tile_size: IntProperty(
+        name="Tile Size",
+        description="Render frames wider or taller than this (or than the GPU's texture "
+        "limit) in tiles of at most this many pixels a side: the same picture, in less GPU "
+        "memory at a time",
+        default=TILE_SIZE_DEFAULT,
+        min=16,
+        max=65536,
+        subtype="PIXEL",
     )
     light_culling: EnumProperty(
         name="Light Culling",
@@ -231,7 +242,10 @@ class LucentSceneSettings(bpy.types.PropertyGroup):
     )
     viewport_aa_samples: IntProperty(
         name="Viewport Samples",
-        description="Jittered sub-pixel samples per viewport redraw",
+        description=(
+            "Jittered sub-pixel samples of the viewport's frame: the first redraw after a "
+            "change draws one, each later redraw adds one until this many"
+        ),
         default=8,
         min=1,
         soft_max=32,

@@ -1,19 +1,22 @@
 """The viewport's Rendered mode: the same renderer as F12, drawn through Blender's display
-transform. Everything but the final blit is in `render_view`, which tests call with a
-stand-in region (width, height) and region data (view_matrix, window_matrix)."""
+transform, one AA sample a redraw until the viewport's count (viewport_progress.py).
+Everything but the final blit is in `render_view`, which tests call with a stand-in region
+(width, height) and region data (view_matrix, window_matrix)."""
 
 import weakref
-from dataclasses import replace
+from dataclasses import dataclass, field, replace
 
 import gpu
 from gpu_extras.presets import draw_texture_2d
 
+from .core.gpu.readback import read_texture
 from .core.post.post_options import reconstructs_motion
 from .core.renderer import Renderer
 from .snapshot import SnapshotBuilder
 from .snapshot.builder import render_settings
 from .snapshot.camera import camera_from_view, camera_lens
 from .viewport_motion import adapting, extrapolated_motion, moment_of
+from .viewport_progress import ProgressiveSamples, progressive_allowed, view_key
 
 # Every live session, so unregister (at exit: before Blender shuts the GPU down) can free
 # their GPU objects; a session dropped earlier frees them through garbage collection.
@@ -25,13 +28,28 @@ def free_viewport_sessions():
         session.free()
 
 
+@dataclass
+class ViewportFrame:
+    """A redraw's result: its scene-linear colour and stats; `finished` False: the viewport's
+    samples are not all in it yet, so another redraw should follow (engine.tag_redraw)."""
+
+    color_texture: object
+    stats: dict = field(default_factory=dict)
+    finished: bool = True
+
+    def read_color(self):
+        return read_texture(self.color_texture, 4)
+
+
 class ViewportSession:
     def __init__(self):
         _sessions.add(self)
         self.builder = SnapshotBuilder()
         self.renderer = Renderer()
+        self.progress = ProgressiveSamples(self.renderer)
         self.snapshot = None
         self.settings = None
+        self._changes = 0  # depsgraph updates seen: a change restarts the samples
         self._moment = None  # the last redraw's (viewport_motion.py)
         self._exposure_ev = None  # the last redraw's auto exposure
 
@@ -41,6 +59,11 @@ class ViewportSession:
                 self.builder.geometry_changed(getattr(update.id.original, "name_full", ""))
         self.snapshot = self.builder.build(depsgraph)
         self.settings = render_settings(depsgraph.scene, depsgraph.view_layer_eval, viewport=True)
+        self.changed()
+
+    def changed(self):
+        """What the frame is drawn from changed: the next redraw starts its samples again."""
+        self._changes += 1
 
     def render_view(self, depsgraph, region, region_data):
         if self.snapshot is None:
@@ -70,11 +93,33 @@ class ViewportSession:
                     ),
                 )
         self._moment = moment
+        if progressive_allowed(settings, camera, carried):
+            return self._next_sample(camera, settings)
+        self.progress.restart(None, 0)
         output = self.renderer.render(self.snapshot, camera, settings)
         self._exposure_ev = output.stats["exposure_ev"]
-        return output
+        return ViewportFrame(output.color_texture, output.stats)
+
+    def _next_sample(self, camera, settings) -> ViewportFrame:
+        """This redraw's sample added to the view's sum; a finished sum is shown again."""
+        progress = self.progress
+        key = (self._changes, view_key(camera))
+        if key != progress.key:
+            progress.restart(key, settings.aa_samples)
+        elif progress.finished:
+            return progress.shown
+        output = self.renderer.render(self.snapshot, camera, progress.next_settings(settings))
+        progress.add(output.color_texture, output.graph.samples, finished=not output.plan.draws)
+        texture, post_timings, _exposure = progress.mean(settings)
+        stats = dict(output.stats, passes=[*output.stats["passes"], *post_timings])
+        stats["progressive"] = {"samples": progress.done, "of": progress.total}
+        frame = ViewportFrame(texture, stats, finished=progress.finished)
+        if frame.finished:
+            progress.shown = frame
+        return frame
 
     def free(self):
+        self.progress.free()
         self.renderer.free()
 
 

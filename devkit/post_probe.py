@@ -32,10 +32,9 @@ def post(color, settings_list, targets=()):
             out = []
             for settings in settings_list:
                 image, timings, ev = renderer.post_process(color, settings)
-                held = renderer.targets.allocated()
-                read = {
-                    t: read_texture(renderer.targets.texture(t), 4) for t in targets if t in held
-                }
+                pool = renderer.post_targets  # a post graph's own (Renderer.post_process)
+                held = pool.allocated()
+                read = {t: read_texture(pool.texture(t), 4) for t in targets if t in held}
                 out.append((image, read, [t["name"] for t in timings], ev))
             return out
         finally:

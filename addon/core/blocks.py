@@ -81,7 +81,10 @@ FRAME = Std140Block(
         Member("vec4", "camera_position", comment="w: 1 perspective, 0 orthographic"),
         Member("vec4", "camera_forward"),
         Member(
-            "vec4", "sample_info", comment="x this AA sample, y the sample count (hashed alpha)"
+            "vec4",
+            "sample_info",
+            comment="x this AA sample, y the sample count (hashed alpha), zw the image's first "
+            "pixel in the frame (a tile's, a border's: pixel hashes)",
         ),
     ),
 )
@@ -97,7 +100,7 @@ def pack_frame(camera, view_projection, sample=0, samples=1) -> np.ndarray:
             "view_projection_matrix": gl_matrix(view_projection),
             "camera_position": position.astype(np.float32),
             "camera_forward": forward.astype(np.float32),
-            "sample_info": np.array([sample, samples, 0.0, 0.0], np.float32),
+            "sample_info": np.array([sample, samples, *camera.pixel_origin], np.float32),
         }
     )
 

@@ -88,3 +88,12 @@ MIP_LOD_BIAS_PER_SAMPLES = 0.0
 # against 4.2 % at its 1024 x 512, scripts/world_report.py), at most this wide (32 MiB of
 # RGBA32F at 2048 x 1024, 48 with its mip chain).
 SAMPLED_BAKE_MAX_WIDTH = 2048
+
+# The farthest the world occlusion's GTAO search reaches on screen (pixels): a tile of a frame
+# drawn in tiles is drawn with this much of its neighbours around it (and two pixels more, for
+# the depth normal's neighbours), so its occlusion is the whole frame's.
+AO_MAX_PIXELS = 256
+TILE_MARGIN_OCCLUSION = AO_MAX_PIXELS + 2
+# The widest or tallest a frame is drawn in one piece unless scene.lucent.tile_size or the
+# GPU's texture limit is smaller; past it the frame is drawn in tiles (core/tiles.py).
+TILE_SIZE_DEFAULT = 8192

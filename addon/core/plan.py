@@ -77,7 +77,8 @@ class FramePlan:
         return []
 
 
-def _visible(snapshot, camera):
+def _visible(snapshot, view_projection):
+    """(in the view, and in it and seen by camera rays) per instance."""
     instances = snapshot.instances
     if not instances:
         return np.zeros(0, dtype=bool), np.zeros(0, dtype=bool)
@@ -86,7 +87,7 @@ def _visible(snapshot, camera):
         np.array([m.bounds_min for m in meshes]),
         np.array([m.bounds_max for m in meshes]),
         np.array([i.matrix_world for i in instances]),
-        camera.projection_matrix @ camera.view_matrix,
+        view_projection,
     )
     seen = np.array([i.visible_camera for i in instances], dtype=bool) & visible
     return visible, seen
@@ -107,7 +108,7 @@ def _shadow_plans(frame, snapshot, camera, settings, seen):
         casters_for = {}  # planar shadows replace the maps
     frame.shadows = plan_shadows(
         snapshot,
-        camera.projection_matrix @ camera.view_matrix,
+        camera.frame_view_projection,
         np.flatnonzero(seen),
         settings.shadow_map_size,
         casters_for,
@@ -130,22 +131,27 @@ def plan_frame_data(snapshot, camera, settings, levels=None) -> FramePlan:
     """`levels`: texture_levels(snapshot, settings), where the caller has them already."""
     frame = FramePlan()
     frame.dof_lens = camera.lens if settings.dof_gather is not None else None
-    visible, seen = _visible(snapshot, camera)
+    visible, seen = _visible(snapshot, camera.projection_matrix @ camera.view_matrix)
     frame.culled_count = int((~visible).sum())
+    # A part of a frame (a tile, a border) plans what the frame's other parts must share (the
+    # shadow maps, the lights' discs, the occlusion) from what the whole frame sees; only its
+    # draws are culled to the part.
+    whole = camera.frame_projection is not None
+    frame_seen = _visible(snapshot, camera.frame_view_projection)[1] if whole else seen
     frame.mask_slots = mask_slots(snapshot.lights)
-    _shadow_plans(frame, snapshot, camera, settings, seen)
+    _shadow_plans(frame, snapshot, camera, settings, frame_seen)
     frame.lights = cached_light_plan(snapshot, settings)
     frame.warnings.extend(frame.lights.warnings)
     mapped = bool(frame.shadows.layers)
     light_kinds = tuple(KIND_CODES[light.kind] for light in snapshot.lights)
     # Glossy lobes integrate over the lights' discs only where one is big enough to matter.
-    sized = needs_light_discs(snapshot, seen)
+    sized = needs_light_discs(snapshot, frame_seen)
     disc_samples = settings.light_size_samples if sized else 0
     frame.light_disc_samples = disc_samples
     frame.world = world_light_mode(snapshot)
     frame.world_lobe_samples = settings.world_lobe_samples if frame.world == "MAP" else 0
     mask_lights = frame.mask_lights
-    frame.world_occlusion = occlusion_slot(frame, settings, bool(seen.any()))
+    frame.world_occlusion = occlusion_slot(frame, settings, bool(frame_seen.any()))
     if frame.world_occlusion >= 0 and settings.world_occlusion_method == "SKY_MAPS":
         frame.sky = plan_sky(snapshot)
         if frame.sky is None:
@@ -176,13 +182,24 @@ def plan_frame_data(snapshot, camera, settings, levels=None) -> FramePlan:
     if instancing_allowed(frame, settings):
         frame.draws = group_instances(frame.draws)
     frame.triangle_count = sum(d.triangle_count for d in frame.draws)
-    # Nothing to draw: every AA sample would be the same flat background, so one.
-    samples = max(1, int(settings.aa_samples)) if frame.draws else 1
-    frame.sample_offsets = sample_offsets(samples, settings.filter_size)
+    # Nothing to draw in the frame: every AA sample would be the same flat background, so one.
+    samples = max(1, int(settings.aa_samples)) if frame.draws or frame_seen.any() else 1
+    frame.sample_offsets = frame_sample_offsets(samples, settings)
     levels = levels if levels is not None else texture_levels(snapshot, settings)
     frame.texture_drops, frame.texture_bytes, budget_warnings = levels
     frame.warnings.extend(budget_warnings)
     return frame
+
+
+def frame_sample_offsets(samples: int, settings) -> np.ndarray:
+    """This render's sub-pixel offsets. A frame drawn in parts (motion blur's time steps,
+    the viewport's progressive redraws: RenderSettings.sample_base / sample_total) takes its
+    part of the whole frame's pattern, so the parts together sample what one render of
+    every sample would, rather than each repeating the pattern of its own count."""
+    base, total = int(settings.sample_base), int(settings.sample_total)
+    if total < base + samples:
+        return sample_offsets(samples, settings.filter_size)
+    return sample_offsets(total, settings.filter_size)[base : base + samples]
 
 
 # Planning rules, in the order their passes run. Each is `rule(graph, frame, settings)`

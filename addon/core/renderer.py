@@ -55,6 +55,7 @@ class Renderer:
         self.meshes = GpuMeshCache()
         self.textures = GpuTextureCache()
         self.targets = TargetPool()
+        self.post_targets = TargetPool()  # a post graph's over a colour drawn in parts
         self._pass_types = load_passes(importlib.import_module(__package__))
         self._passes = {}  # kind -> GpuPass, made when a frame first needs one
         self._ggx_tables = None
@@ -94,6 +95,7 @@ class Renderer:
         self._ggx_tables = self._metal_albedo_table = self._fullscreen = None
         self.world_bake.free()
         self.targets.free()
+        self.post_targets.free()
         self.shaders.clear()
         self.meshes.clear()
         self.textures.clear()
@@ -148,10 +150,19 @@ class Renderer:
     def post_process(self, color, settings, *, sync=False):
         """The post passes over a colour drawn in parts ((height, width, 4), rows bottom-up:
         the sum of a frame's motion steps); returns (colour, [{"name", "ms"}], exposure_ev)."""
-        height, width = color.shape[:2]
-        graph = plan_post_graph(width, height, settings)
-        self.targets.prepare(graph)
-        ctx = FrameContext(self, graph, None, None, settings)
-        ctx.provide(POST_INPUT, float_texture(color))
+        texture, timings, exposure_ev = self.post_process_texture(
+            float_texture(color), settings, sync=sync
+        )
+        return read_texture(texture, 4), timings, exposure_ev
+
+    def post_process_texture(self, texture, settings, *, sync=False):
+        """The post passes over a colour texture drawn in parts (the viewport's progressive
+        sum: viewport_progress.py); returns (texture, [{"name", "ms"}], exposure_ev). Its
+        targets have their own pool, so the frame's targets stay allocated for the next
+        part."""
+        graph = plan_post_graph(texture.width, texture.height, settings)
+        self.post_targets.prepare(graph)
+        ctx = FrameContext(self, graph, None, None, settings, targets=self.post_targets)
+        ctx.provide(POST_INPUT, texture)
         _cancelled, timings = execute(graph, ctx, self.pass_for, sync=sync)
-        return read_texture(ctx.texture(graph.color_output), 4), timings, ctx.exposure_ev
+        return ctx.texture(graph.color_output), timings, ctx.exposure_ev

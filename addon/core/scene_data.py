@@ -241,6 +241,19 @@ class CameraData:
     height: int
     is_orthographic: bool = False
     lens: object = None  # a camera_lens.LensData: depth of field; None: a pinhole
+    # A camera of a part of the frame (a render border, a tile): the whole frame's projection,
+    # from which what must not change from part to part is planned (shadow maps, the lights'
+    # discs, the variants), and the part's first pixel in the frame (the pixel hashes').
+    frame_projection: np.ndarray = None  # None: projection_matrix
+    pixel_origin: tuple = (0, 0)
+
+    @property
+    def frame_view_projection(self) -> np.ndarray:
+        """The whole frame's view-projection (this camera's where it is the whole frame)."""
+        projection = (
+            self.projection_matrix if self.frame_projection is None else self.frame_projection
+        )
+        return np.asarray(projection) @ np.asarray(self.view_matrix)
 
 
 @dataclass

@@ -54,6 +54,8 @@ def camera_from_object(depsgraph, camera_object, width, height, rect=None) -> Ca
         height=rect[3],
         is_orthographic=camera_object.data.type == "ORTHO",
         lens=camera_lens(camera_object),
+        frame_projection=projection,
+        pixel_origin=(int(rect[0]), int(rect[1])),
     )
 
 

@@ -132,17 +132,6 @@ def test_shader_compile_failure_is_reported_and_recovered(scene, tmp_path, monke
     assert np.isfinite(combined).all() and combined[32, 32, 0] > 0.0
 
 
-def test_oversized_render_is_refused_clearly(scene, tmp_path):
-    add_plane(material=diffuse_material())
-    add_camera(ortho_scale=2.0)
-    scene.render.resolution_x, scene.render.resolution_y = 40000, 2
-    message = _render_error(scene, tmp_path)
-    # Blender raises the height to its minimum of 4 px before the engine sees it.
-    assert "40000x4" in message and "texture limit" in message
-    scene.render.resolution_x, scene.render.resolution_y = 64, 64
-    assert render_passes(scene, tmp_path, "after")["Combined"].shape == (64, 64, 4)
-
-
 def test_degenerate_input_renders_finite(scene, tmp_path):
     """Zero-scale objects, a light inside a surface, zero-power and black lights: no NaN."""
     add_plane(size=4.0, material=diffuse_material())

@@ -146,6 +146,35 @@ def test_shadow_switches_and_skipped_passes(scene, tmp_path, monkeypatch):
     np.testing.assert_allclose(no_cast, off, rtol=1e-6)
 
 
+def test_a_moved_caster_redraws_only_the_faces_that_see_it(scene, tmp_path, monkeypatch):
+    """A point light over a floor, a cube below it (its -Z face) and one beside it (its +X
+    face): moving the one beside redraws that face alone, and the frame is the frame of an
+    atlas drawn afresh, bit for bit."""
+    from devkit.gpu_probe import run_on_gpu
+    from lucent.final_render import free_final_renderer
+
+    monkeypatch.setenv("LUCENT_STATS", str(tmp_path / "stats.jsonl"))
+    add_plane(size=6.0, material=diffuse_material(color=(ALBEDO,) * 3))
+    add_cube(size=1.0, material=diffuse_material("C"), location=(0.0, 0.0, 1.0))
+    beside = add_cube(size=0.5, material=diffuse_material("B"), location=(2.5, 0.0, 2.5))
+    add_light("POINT", energy=500.0, location=(0.0, 0.0, 3.0))
+    _top_view(scene, 64, 6.0)
+
+    def shadow_passes():
+        return [p["name"] for p in _stats(tmp_path)[-1]["passes"] if p["name"].startswith("shadow")]
+
+    render_passes(scene, tmp_path, "first")
+    drawn = shadow_passes()
+    beside.location.y += 0.2
+    moved = render_passes(scene, tmp_path, "moved")["Combined"]
+    redrawn = shadow_passes()
+    run_on_gpu(free_final_renderer)
+    fresh = render_passes(scene, tmp_path, "fresh")["Combined"]
+    assert len(drawn) >= 2 and len(redrawn) == 1 and redrawn[0] in drawn
+    assert shadow_passes() == drawn  # afresh: every face that sees a caster
+    np.testing.assert_array_equal(moved, fresh)
+
+
 def test_light_casting_nothing_into_view_has_no_pass(scene, tmp_path, monkeypatch):
     monkeypatch.setenv("LUCENT_STATS", str(tmp_path / "stats.jsonl"))
     add_plane(size=6.0, material=diffuse_material(color=(ALBEDO,) * 3))
@@ -185,6 +214,7 @@ class _ReuseProbeEngine(bpy.types.RenderEngine):
                     material.base_color = (0.1, 0.9, 0.1, 1.0)
             if step == 2:  # a caster moved
                 session.snapshot.instances[-1].matrix_world[0, 3] += 0.25
+            session.changed()  # the snapshot was edited in place: draw it again
             out = session.render_view(depsgraph, region, region_data)
             shadow = [p for p in out.stats["passes"] if p["name"].startswith("shadow")]
             type(self).frames.append((len(shadow), out.read_color()[16, 16].copy()))

@@ -14,6 +14,17 @@ from devkit.render_io import render_passes
 from lucent.viewport import ViewportSession
 
 
+def draw_every_sample(session, depsgraph, region, region_data, redraws=None):
+    """Redraw as Blender does after engine.tag_redraw until the viewport's samples are all
+    drawn; `redraws`: a list the redraws' frames are appended to."""
+    while True:
+        frame = session.render_view(depsgraph, region, region_data)
+        if redraws is not None:
+            redraws.append(frame)
+        if frame.finished:
+            return frame
+
+
 class ViewportStandInEngine(bpy.types.RenderEngine):
     # Not a subclass of LucentRenderEngine: registering a subclass of a registered engine
     # breaks Blender's lookup of the parent's Python class (and crashed the next render).
@@ -34,7 +45,7 @@ class ViewportStandInEngine(bpy.types.RenderEngine):
         )
         session = ViewportSession()
         session.update(depsgraph)
-        pixels = session.render_view(depsgraph, region, region_data).read_color()
+        pixels = draw_every_sample(session, depsgraph, region, region_data).read_color()
         result = self.begin_result(0, 0, width, height)
         result.layers[0].passes["Combined"].rect.foreach_set(pixels.ravel())
         self.end_result(result)

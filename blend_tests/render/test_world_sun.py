@@ -86,6 +86,39 @@ def test_the_sun_is_baked_once_and_casts_shadow_maps(tmp_path, monkeypatch):
     assert bake.count == made + 1 and bake.suns == []
 
 
+def test_redraws_of_one_snapshot_share_its_copy_with_the_suns():
+    """The suns are added to a copy of the snapshot; a redraw of the same snapshot (the
+    viewport's next sample) gets the same copy, so what planning derives and keeps in it
+    (the light grid, SceneSnapshot.derived) is not derived again; a new snapshot a new copy."""
+    import bpy
+
+    from devkit.gpu_probe import run_on_gpu
+    from lucent.core.plan import texture_levels
+    from lucent.core.renderer import Renderer
+    from lucent.snapshot import SnapshotBuilder
+    from lucent.snapshot.builder import render_settings
+
+    build("LUCENT", "city", size=(16, 16))
+
+    def job():
+        depsgraph = bpy.context.evaluated_depsgraph_get()
+        settings = render_settings(depsgraph.scene, depsgraph.view_layer_eval)
+        renderer = Renderer()
+        try:
+            bake, copies = renderer.world_bake, []
+            for snapshot in [SnapshotBuilder().build(depsgraph)] * 2 + [
+                SnapshotBuilder().build(depsgraph)
+            ]:
+                levels = texture_levels(snapshot, settings)[0]
+                copies.append(bake.with_sun(snapshot, settings, levels)[0])
+            return [len(c.lights) for c in copies], copies[0] is copies[1], copies[1] is copies[2]
+        finally:
+            renderer.free()
+
+    lights, same, other = run_on_gpu(job)
+    assert lights == [1, 1, 1] and same and not other
+
+
 def test_world_sun_panel_draws_what_lucent_reads():
     import lucent.ui as ui
 

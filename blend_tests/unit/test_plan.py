@@ -167,6 +167,28 @@ def test_nodes_are_frozen_and_typed():
     assert np.isclose(np.sum(graph.frame.sample_offsets, axis=0), 0.0).all()  # antithetic
 
 
+def test_a_frame_drawn_in_parts_samples_the_whole_frames_pattern():
+    """Motion blur's steps and the viewport's progressive redraws (RenderSettings.sample_base
+    / sample_total): the parts' offsets together are one render's, not each its own count's."""
+    from dataclasses import replace
+
+    from lucent.core.aa_pattern import sample_offsets
+    from lucent.core.plan import frame_sample_offsets
+    from lucent.core.scene_data import RenderSettings
+
+    settings = RenderSettings(aa_samples=8, filter_size=1.5)
+    whole = frame_sample_offsets(8, settings)
+    np.testing.assert_array_equal(whole, sample_offsets(8, 1.5))
+    parts = [
+        frame_sample_offsets(n, replace(settings, sample_base=b, sample_total=8))
+        for b, n in ((0, 1), (1, 3), (4, 4))
+    ]
+    np.testing.assert_array_equal(np.concatenate(parts), whole)
+    # A part past the total it was given is drawn with its own count's pattern.
+    past = replace(settings, sample_base=6, sample_total=7)
+    np.testing.assert_array_equal(frame_sample_offsets(2, past), sample_offsets(2, 1.5))
+
+
 def test_a_post_rule_adds_a_pass_with_one_function(monkeypatch):
     """How a later pass plugs in: one planning rule (a node of a new kind reading the colour
     and writing a target of its own) and one `*_pass.py` file executing that kind."""

@@ -17,7 +17,8 @@ uint alpha_hash(uvec3 v)
 #ifdef GPU_FRAGMENT_SHADER /* gl_FragCoord, gl_PrimitiveID */
 bool alpha_hashed_keep(float alpha)
 {
-  uvec3 key = uvec3(uvec2(gl_FragCoord.xy), uint(gl_PrimitiveID) * 65599u + uint(alpha_seed));
+  uvec2 pixel = uvec2(gl_FragCoord.xy + frame_block.sample_info.zw); /* in the whole frame */
+  uvec3 key = uvec3(pixel, uint(gl_PrimitiveID) * 65599u + uint(alpha_seed));
   float u = float(alpha_hash(key) >> 8u) * (1.0 / 16777216.0); /* 24 bits: exact in float */
   float k = frame_block.sample_info.x, n = max(frame_block.sample_info.y, 1.0);
   return alpha > fract(u + (k + 0.5) / n);

@@ -173,7 +173,8 @@ vec3 area_light_specular(int i, vec3 P, vec3 N, vec3 V, vec3 T, vec3 B, float so
    * theirs stay one stratified run): neighbours' errors differ, no pattern across a highlight. */
   vec2 shift = vec2(0.0);
 #ifdef GPU_FRAGMENT_SHADER
-  shift = vec2(pcg3d(uvec3(uvec2(gl_FragCoord.xy), uint(i))).xy) * 2.3283064365386963e-10;
+  uvec2 pixel = uvec2(gl_FragCoord.xy + frame_block.sample_info.zw); /* in the whole frame */
+  shift = vec2(pcg3d(uvec3(pixel, uint(i))).xy) * 2.3283064365386963e-10;
 #endif
   vec3 sum = vec3(0.0);
   for (int k = 0; k < count; k++) {

@@ -110,7 +110,9 @@ vec3 world_irradiance(vec3 n)
  * pixel differ, so its AA samples average the lobe further. */
 vec2 world_sample_shift()
 {
-  uvec3 v = pcg3d(uvec3(uvec2(gl_FragCoord.xy), uint(frame_block.sample_info.x)));
+  /* The pixel in the whole frame (a tile's or border's origin in sample_info.zw). */
+  uvec3 v = pcg3d(
+      uvec3(uvec2(gl_FragCoord.xy + frame_block.sample_info.zw), uint(frame_block.sample_info.x)));
   return vec2(v.xy) * 2.3283064365386963e-10;
 }
 

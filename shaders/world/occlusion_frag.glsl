@@ -5,7 +5,9 @@
  * distance, world units); the slices turn per pixel. Needs guards.glsl, occlusion.glsl and
  * depth_geometry.glsl.
  * In: scene_depth, inverse_projection (the camera's), occlusion_params (x distance, y 1
- * orthographic, z the projection's x scale, projection[0][0]). */
+ * orthographic, z pixels per unit of view-space x at unit depth: half the width times
+ * projection[0][0], the same for a tile as for its frame), pixel_origin (the image's first
+ * pixel in the whole frame: a tile's). */
 
 void main()
 {
@@ -19,14 +21,16 @@ void main()
   bool orthographic = occlusion_params.y > 0.5;
   vec3 N = occlusion_view_normal(pixel, size, P, V);
   float radius = occlusion_params.x;
-  float pixels_per_unit = 0.5 * float(size.x) * occlusion_params.z /
+  float pixels_per_unit = occlusion_params.z /
                           (orthographic ? 1.0 : max(-P.z, LUCENT_MIN_LEN_SQ));
   float radius_px = min(radius * pixels_per_unit, LUCENT_AO_MAX_PIXELS);
   if (radius_px < 1.0) {
     out_occlusion = 1.0;
     return;
   }
-  float noise = fract(52.9829189 * fract(dot(gl_FragCoord.xy, vec2(0.06711056, 0.00583715))));
+  /* Interleaved gradient noise of the pixel in the whole frame (a tile's origin added). */
+  vec2 frame_pixel = gl_FragCoord.xy + pixel_origin;
+  float noise = fract(52.9829189 * fract(dot(frame_pixel, vec2(0.06711056, 0.00583715))));
   float turn = noise;
   float jitter = fract(noise * 9.0);
   /* Normalised by the open sky's sum over the same slices: only the integral over every slice

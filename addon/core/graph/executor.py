@@ -18,8 +18,9 @@ class FrameContext:
     draws, the light and shadow blocks) are made on first use, so a frame whose graph has no
     pass that needs them never makes them."""
 
-    def __init__(self, renderer, graph, snapshot, camera, settings):
+    def __init__(self, renderer, graph, snapshot, camera, settings, targets=None):
         self.renderer = renderer
+        self.targets = targets if targets is not None else renderer.targets
         self.graph = graph
         self.frame = graph.frame
         self.snapshot = snapshot
@@ -36,10 +37,10 @@ class FrameContext:
 
     def texture(self, name):
         provided = self._provided.get(name)
-        return provided if provided is not None else self.renderer.targets.texture(name)
+        return provided if provided is not None else self.targets.texture(name)
 
     def framebuffer(self, depth=None, colors=()):
-        return self.renderer.targets.framebuffer(depth, colors)
+        return self.targets.framebuffer(depth, colors)
 
     def skip(self, node, reason):
         self.skipped.append({"name": node.name, "reason": reason})

@@ -1,7 +1,7 @@
 """What the post-processing passes read (pure Python): the settings as the frame's planning
 sees them, only those of the effects that are on (docs/POST.md)."""
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 
 @dataclass(frozen=True, eq=False)
@@ -129,6 +129,12 @@ def post_enabled(settings) -> bool:
         or settings.color_grade != "NONE"
         or settings.outline is not None
     )
+
+
+def without_post(settings):
+    """`settings` for a part of a frame whose post passes run once over the parts' sum
+    (motion blur's time steps, the viewport's progressive redraws)."""
+    return replace(settings, bloom=None, auto_exposure=None, color_grade="NONE", outline=None)
 
 
 def read_dof_gather(props):

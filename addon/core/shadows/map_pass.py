@@ -1,9 +1,10 @@
 """The shadow-map pass: renders the layers a ShadowLayout asks for into one R32F array texture
 (the shadow atlas, which this pass owns) that the surface shaders read (shadows/shadows.glsl).
 
-The atlas is kept between frames, redraws and final renders: when neither the layers'
-matrices nor any caster (geometry checksum or transform) changed, every layer's pass is
-skipped (a material-only edit, or re-rendering a still, costs nothing).
+The atlas is kept between frames, redraws and final renders: a layer whose matrix and
+casters (geometry checksum, transform, alpha) did not change is not drawn again (a
+material-only edit, or re-rendering a still, costs nothing; a moved object redraws the
+layers that see it).
 """
 
 import gpu
@@ -47,29 +48,47 @@ def shadow_pass_info(alpha_graph=None, instanced=False) -> gpu.types.GPUShaderCr
     return info
 
 
-def layout_signature(snapshot, layout) -> tuple:
-    """What the atlas holds: the layers' matrices and empty faces, and every caster's geometry
-    and transform."""
-    casters = sorted({c for layer in layout.layers for c in layer.casters})
-    return (
-        layout.size,
-        tuple(layer.view_projection.tobytes() for layer in layout.layers),
-        tuple(sorted((k, tuple(v)) for k, v in layout.skipped_faces.items())),
-        tuple(layer.casters for layer in layout.layers),
-        tuple(
-            (
-                snapshot.meshes[snapshot.instances[i].mesh_key].checksum,
-                snapshot.instances[i].matrix_world.tobytes(),
+def layer_casters(snapshot, layer) -> tuple:
+    """The layer's casters its frustum sees (each mesh's bounds where its matrix puts them)."""
+    casters = layer.casters
+    if not casters:
+        return ()
+    meshes = [snapshot.meshes[snapshot.instances[i].mesh_key] for i in casters]
+    seen = visible_mask(
+        np.array([m.bounds_min for m in meshes]),
+        np.array([m.bounds_max for m in meshes]),
+        np.array([snapshot.instances[i].matrix_world for i in casters]),
+        layer.view_projection,
+    )
+    return tuple(c for c, visible in zip(casters, seen, strict=True) if visible)
+
+
+def layer_signatures(snapshot, layout, seen) -> list:
+    """What each layer of the atlas holds: the atlas's size and empty faces, the layer's
+    matrix, and each caster it sees (`seen`: layer_casters) with its geometry, transform
+    and alpha. A layer whose signature is unchanged is not drawn again: a moved object
+    redraws only the layers that saw or see it, a material-only edit none."""
+    shared = (layout.size, tuple(sorted((k, tuple(v)) for k, v in layout.skipped_faces.items())))
+    casters = {}
+
+    def caster(i):
+        if i not in casters:
+            instance = snapshot.instances[i]
+            mesh = snapshot.meshes[instance.mesh_key]
+            casters[i] = (
+                mesh.checksum,
+                instance.matrix_world.tobytes(),
                 tuple(
-                    caster_alpha(snapshot, snapshot.instances[i], slot)
-                    for slot, _first, _count in snapshot.meshes[
-                        snapshot.instances[i].mesh_key
-                    ].material_ranges
+                    caster_alpha(snapshot, instance, slot)
+                    for slot, _first, _count in mesh.material_ranges
                 ),
             )
-            for i in casters
-        ),
-    )
+        return casters[i]
+
+    return [
+        (shared, layer.view_projection.tobytes(), layer_seen, tuple(map(caster, layer_seen)))
+        for layer, layer_seen in zip(layout.layers, seen, strict=True)
+    ]
 
 
 class ShadowMapPass(GpuPass):
@@ -85,11 +104,13 @@ class ShadowMapPass(GpuPass):
         self.atlas = None
         self._depth = None
         self._shape = None
-        self._signature = None
-        self._reused = False
+        self._signatures = []  # per layer: what it holds (layer_signatures)
+        self._reused = ()  # per layer of this frame: it already holds its maps
+        self._seen = []  # per layer of this frame: the casters it sees
 
     def free(self):
-        self.atlas = self._depth = self._shape = self._signature = None
+        self.atlas = self._depth = self._shape = None
+        self._signatures = []
 
     def _ensure(self, size, layers):
         if self._shape != (size, layers):
@@ -102,24 +123,26 @@ class ShadowMapPass(GpuPass):
                     f"could not allocate {layers} shadow maps of {size}x{size}: {exc}"
                 ) from exc
             self._shape = (size, layers)
-            self._signature = None
+            self._signatures = []
 
     def execute(self, node, ctx):
         layout = self.layout(ctx)
         if node.layer == 0:
             self._ensure(layout.size, max(len(layout.layers), 1))
-            signature = layout_signature(ctx.snapshot, layout)
-            self._reused = signature == self._signature
-            self._signature = signature
+            self._seen = [layer_casters(ctx.snapshot, layer) for layer in layout.layers]
+            signatures = layer_signatures(ctx.snapshot, layout, self._seen)
+            held = self._signatures + [None] * len(signatures)
+            self._reused = tuple(new == old for new, old in zip(signatures, held, strict=False))
+            self._signatures = signatures
         ctx.provide(self.target, self.atlas)
-        if self._reused:
-            return ctx.skip(node, "the atlas already holds these maps")
+        if self._reused[node.layer]:
+            return ctx.skip(node, "the atlas already holds this layer's map")
         fb = layer_framebuffer(self._depth, self.atlas, node.layer)
         with fb.bind():
             fb.clear(color=(SHADOW_CLEAR, 0, 0, 0), depth=1.0)
             if node.empty_face:
                 return ctx.skip(node, "no caster in this face: cleared")
-            self._draw_layer(ctx, layout.layers[node.layer])
+            self._draw_layer(ctx, layout.layers[node.layer], self._seen[node.layer])
         return fb
 
     def _caster_shader(self, ctx, alpha, slots):
@@ -127,25 +150,17 @@ class ShadowMapPass(GpuPass):
         shader = self.renderer.shaders.get(("shadow_pass", alpha), lambda: shadow_pass_info(alpha))
         return shader, caster_textures(self.renderer, ctx.snapshot, slots)
 
-    def _draw_layer(self, ctx, layer):
+    def _draw_layer(self, ctx, layer, casters):
+        """Draw `casters` (those the layer sees) into its map."""
         snapshot = ctx.snapshot
-        casters = layer.casters
         meshes = [snapshot.meshes[snapshot.instances[i].mesh_key] for i in casters]
-        seen = visible_mask(
-            np.array([m.bounds_min for m in meshes]),
-            np.array([m.bounds_max for m in meshes]),
-            np.array([snapshot.instances[i].matrix_world for i in casters]),
-            layer.view_projection,
-        )
         ubo = gpu.types.GPUUniformBuf(pack_shadow_pass(layer))
         gpu.state.depth_test_set("LESS_EQUAL")
         gpu.state.depth_mask_set(True)
         current = None
         opaque = {}  # (mesh key, slot) -> (batch, [model matrices]): drawn instanced after
         try:
-            for caster, mesh, visible in zip(casters, meshes, seen, strict=True):
-                if not visible:
-                    continue
+            for caster, mesh in zip(casters, meshes, strict=True):
                 instance = snapshot.instances[caster]
                 gpu_mesh = self.renderer.meshes.get(mesh)
                 model = gl_matrix(instance.matrix_world).tolist()

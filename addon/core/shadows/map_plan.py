@@ -315,8 +315,8 @@ def _sun_layer(index, light, frustum, caster_boxes, receiver_boxes, size):
 @dataclass(frozen=True, kw_only=True)
 class ShadowMapNode(PassNode):
     """One layer of the shadow atlas: the layout's casters seen from the layer's light. The
-    first layer's pass decides for the whole frame whether the atlas already holds the layout
-    (nothing that casts changed) and every layer is then skipped."""
+    first layer's pass decides for each layer whether the atlas already holds it (nothing it
+    sees changed: map_pass.py layer_signatures), and that layer is then skipped."""
 
     kind = "shadow_map"
     layer: int

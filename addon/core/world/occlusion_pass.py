@@ -9,7 +9,7 @@ import numpy as np
 from ..blocks import SKY, gl_matrix, pack_sky
 from ..gpu.fullscreen import fullscreen_vertex_stage
 from ..graph.gpu_passes import GpuPass
-from ..limits import SKY_DIRECTIONS
+from ..limits import AO_MAX_PIXELS, SKY_DIRECTIONS
 from ..shader_sources import join_sources
 from ..surface.draws import draw_surfaces
 from ..surface.sample_camera import sample_frame
@@ -24,7 +24,7 @@ from .sky_plan import SKY_ATLAS
 AO_DEFINES = {
     "LUCENT_AO_DIRECTIONS": "6",
     "LUCENT_AO_STEPS": "8",
-    "LUCENT_AO_MAX_PIXELS": "256.0",
+    "LUCENT_AO_MAX_PIXELS": f"{float(AO_MAX_PIXELS)}",
     "LUCENT_AO_TANGENT_BIAS": "0.05",
 }
 
@@ -45,9 +45,12 @@ def occlusion_info(sky: bool) -> gpu.types.GPUShaderCreateInfo:
     fullscreen_vertex_stage(info)
     for name, value in (SKY_DEFINES if sky else AO_DEFINES).items():
         info.define(name, value)
-    # 96 bytes: Blender guarantees 128 of push constants (two matrices and a vector warned).
+    # 96 bytes (GTAO 104): Blender guarantees 128 of push constants (two matrices and a
+    # vector warned).
     info.push_constant("MAT4", "inverse_projection")
     info.push_constant("VEC4", "occlusion_params")
+    if not sky:
+        info.push_constant("VEC2", "pixel_origin")  # its noise's pixel in the whole frame
     info.sampler(0, "DEPTH_2D", "scene_depth")
     if sky:
         info.typedef_source(SKY.typedef())
@@ -103,10 +106,15 @@ class WorldOcclusionPass(GpuPass):
                 "inverse_projection", gl_matrix(np.linalg.inv(projection)).tolist()
             )
             distance = float(ctx.snapshot.world.occlusion_distance)
+            # In float64: a tile's width times its cropped scale is its frame's, to the bit.
+            pixels_per_unit = 0.5 * graph.width * abs(float(projection[0, 0]))
             shader.uniform_float(
                 "occlusion_params",
-                (distance, float(camera.is_orthographic), float(abs(projection[0, 0])), 0.0),
+                (distance, float(camera.is_orthographic), pixels_per_unit, 0.0),
             )
+            if not sky:
+                origin = tuple(float(v) for v in camera.pixel_origin)
+                shader.uniform_float("pixel_origin", origin)
             shader.uniform_sampler("scene_depth", ctx.texture(OCCLUSION_DEPTH))
             if sky:
                 # Kept until the draw: a freed GPUUniformBuf leaves the block zero.

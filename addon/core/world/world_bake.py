@@ -44,9 +44,13 @@ class WorldBake:
         self.count = 0  # bakes made (tests, stats)
         self.lights_made = 0  # suns the last frame got as lights (stats)
         self._coarse = None  # radiance averaged down to COARSE_SIZE, made when first asked
+        # (snapshot, what its suns came from, the snapshot with them): a redraw of the same
+        # snapshot gets the same copy, so what planning keeps in it (SceneSnapshot.derived:
+        # the light grid) is not derived again each redraw.
+        self._lit = None
 
     def free(self):
-        self.key = self.radiance = self._coarse = None
+        self.key = self.radiance = self._coarse = self._lit = None
         self.suns = []
 
     def coarse_radiance(self) -> np.ndarray:
@@ -75,6 +79,9 @@ class WorldBake:
         self.lights_made = len(suns)
         if not suns:
             return snapshot, warnings
+        made_from = (self.count, len(suns), world.sun_angle, world.sun_shadow)
+        if self._lit is not None and self._lit[0] is snapshot and self._lit[1] == made_from:
+            return self._lit[2], warnings
         lights = [
             LightData(
                 kind="SUN",
@@ -89,7 +96,9 @@ class WorldBake:
             )
             for k, sun in enumerate(suns)
         ]
-        return snapshot.replace(lights=[*snapshot.lights, *lights]), warnings
+        lit = snapshot.replace(lights=[*snapshot.lights, *lights])
+        self._lit = (snapshot, made_from, lit)
+        return lit, warnings
 
     def prepare(self, snapshot, settings, drops):
         """Bake the world where its graph, images or their levels (`drops`), or the suns'
