@@ -5,6 +5,7 @@ import traceback
 import bpy
 
 from .core.errors import LucentError
+from .core.passes import RENDER_PASSES
 from .final_render import free_final_renderer, render_frame
 from .viewport import ViewportSession, blit, free_viewport_sessions
 
@@ -39,8 +40,17 @@ class LucentRenderEngine(bpy.types.RenderEngine):
 
     def update_render_passes(self, scene=None, renderlayer=None):
         self.register_pass(scene, renderlayer, "Combined", 4, "RGBA", "COLOR")
-        if renderlayer.use_pass_z:
-            self.register_pass(scene, renderlayer, "Depth", 1, "Z", "VALUE")
+        for render_pass in RENDER_PASSES:  # those the view layer asks for (core/passes.py)
+            if getattr(renderlayer, render_pass.flag, False):
+                name = render_pass.blender_name(bpy.app.version)
+                self.register_pass(
+                    scene,
+                    renderlayer,
+                    name,
+                    render_pass.channels,
+                    render_pass.chan_id,
+                    render_pass.kind,
+                )
 
     def view_update(self, context, depsgraph):
         try:

@@ -3,10 +3,12 @@
 import time
 from dataclasses import replace
 
+import bpy
 import gpu
 import numpy as np
 
 from .core.motion_blur import MotionStep, frame_and_subframe, motion_steps, shutter_interval
+from .core.passes import RENDER_PASSES, data_pass_images
 from .core.post.post_options import (
     lut_message,
     motion_velocity,
@@ -20,6 +22,9 @@ from .snapshot import SnapshotBuilder
 from .snapshot.builder import instance_matrices, render_settings
 from .snapshot.camera import border_rect, camera_from_object, render_size
 from .stats_log import append_stats, stats_path
+
+# The passes' names in this Blender (engine.update_render_passes registers them so).
+PASS_NAMES = {p.key: p.blender_name(bpy.app.version) for p in RENDER_PASSES}
 
 # Shaders and buffers live in Blender's render GPU context, which persists between renders,
 # so one renderer serves every final render of the process (warm renders compile nothing).
@@ -66,6 +71,7 @@ def render_frame(engine, depsgraph):
         engine.report({"WARNING"}, f"Lucent: {warning}")
     frame = scene.frame_current
     color = depth = output = merged = None
+    data_images = {}  # key -> image of the data passes (core/passes.py)
     snapshot_ms = readback_ms = 0.0
     reported = set()
     depth_step = min(range(len(steps)), key=lambda i: abs(steps[i].offset))  # nearest the frame
@@ -100,6 +106,7 @@ def render_frame(engine, depsgraph):
                 sample_total=total_samples,
             )
             step_color = step_depth = None
+            data = [None, None]  # the data pass's two images, from the step nearest the frame
             for n, part in enumerate(parts):
                 camera = camera_from_object(depsgraph, camera_object, width, height, part.drawn)
                 done = (k * len(parts) + n) / (len(steps) * len(parts))
@@ -124,11 +131,23 @@ def render_frame(engine, depsgraph):
                     step_depth = _paste(
                         step_depth, output.read_depth()[rows, columns], part.rect, rect
                     )
+                if settings.data_passes and k == depth_step:
+                    for i, image in enumerate(output.read_data()):
+                        data[i] = _paste(data[i], image[rows, columns], part.rect, rect)
                 readback_ms += 1000.0 * (time.perf_counter() - t)
             step_color = step_color.astype(np.float64)
             color = step.weight * step_color if color is None else color + step.weight * step_color
             if step_depth is not None:
                 depth = step_depth
+            if data[0] is not None:
+                camera_to_world = np.linalg.inv(np.asarray(camera.view_matrix, np.float64))
+                data_images = data_pass_images(
+                    settings.data_passes,
+                    *data,
+                    camera_to_world,
+                    camera.is_orthographic,
+                    settings.mist,
+                )
     finally:
         if len(steps) > 1:
             engine.frame_set(frame, 0.0)  # the user's scene as it was
@@ -149,6 +168,8 @@ def render_frame(engine, depsgraph):
         layer.passes["Combined"].rect.foreach_set(np.ascontiguousarray(color).ravel())
         if depth is not None:
             layer.passes["Depth"].rect.foreach_set(np.ascontiguousarray(depth).ravel())
+        for key, image in data_images.items():
+            layer.passes[PASS_NAMES[key]].rect.foreach_set(image.ravel())
     finally:
         engine.end_result(result)
     write_ms = 1000.0 * (time.perf_counter() - t)

@@ -25,6 +25,8 @@ BLENDER_PANELS = (
     "RENDER_PT_color_management_curves",
     "DATA_PT_camera_dof",  # depth of field (core/camera_lens.py)
     "DATA_PT_camera_dof_aperture",
+    "VIEWLAYER_PT_layer_passes",  # the parent of ui_passes.py's Data panel
+    "EEVEE_WORLD_PT_mist",  # the Mist pass's start, depth and falloff (core/passes.py)
 )
 
 

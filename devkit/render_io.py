@@ -60,6 +60,9 @@ def read_multilayer_exr(path) -> dict:
             out[pass_name] = np.stack([comps[c] for c in "RGBA"], axis=-1)
         elif set(comps) >= {"R", "G", "B"}:
             out[pass_name] = np.stack([comps[c] for c in "RGB"], axis=-1)
+        elif set(comps) >= {"X", "Y", "Z"}:  # vectors: Normal, Position (Vector has W)
+            axes = "XYZW" if "W" in comps else "XYZ"
+            out[pass_name] = np.stack([comps[c] for c in axes], axis=-1)
         elif len(comps) == 1:
             out[pass_name] = next(iter(comps.values()))
         else:

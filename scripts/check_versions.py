@@ -64,6 +64,9 @@ SMOKE_TESTS = (
     "blend_tests/render/test_twin_lights.py",
     "blend_tests/render/test_many_lights.py",
     "blend_tests/render/test_instancing.py",
+    "blend_tests/render/test_viewport_progressive.py",
+    "blend_tests/render/test_tiles.py",
+    "blend_tests/render/test_passes.py",
 )
 
 

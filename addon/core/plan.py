@@ -32,6 +32,7 @@ from .shadows.map_plan import (
 )
 from .shadows.planar_plan import PlanarPlan, plan_planar, plan_planar_masks
 from .shadows.volume_plan import VolumePlan, plan_volume_masks, plan_volumes
+from .surface.data_plan import plan_data_passes
 from .surface.instancing import group_instances, instancing_allowed
 from .surface.surface_plan import plan_camera_depth, plan_draws, plan_sample
 from .texture_budget import plan_texture_levels
@@ -204,7 +205,7 @@ def frame_sample_offsets(samples: int, settings) -> np.ndarray:
 
 # Planning rules, in the order their passes run. Each is `rule(graph, frame, settings)`
 # (SAMPLE_RULES also get the sample index; a mask rule returns the masks it writes).
-FRAME_RULES = (plan_world_light, plan_shadow_maps, plan_camera_depth)
+FRAME_RULES = (plan_world_light, plan_shadow_maps, plan_camera_depth, plan_data_passes)
 MASK_RULES = (plan_volume_masks, plan_planar_masks, plan_world_occlusion)
 POST_RULES = (plan_post,)
 

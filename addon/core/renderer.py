@@ -48,6 +48,10 @@ class FrameOutput:
     def read_depth(self):
         return read_texture(self.context.texture(self.graph.depth_output), 1)[..., 0]
 
+    def read_data(self) -> tuple:
+        """The data pass's (normal and object index, position and material index) images."""
+        return tuple(read_texture(self.context.texture(t), 4) for t in self.graph.data_outputs)
+
 
 class Renderer:
     def __init__(self):

@@ -108,6 +108,7 @@ class MaterialData:
     """One diffuse and one specular model with their colours and weights (thesis 6.5-6.6)."""
 
     key: str
+    pass_index: int = 0  # the material's Pass Index (the Material Index pass)
     base_color: tuple = (0.8, 0.8, 0.8, 1.0)
     base_color_graph: object = None  # material_ir expression; None: base_color
     emission_graph: object = None  # material_ir expression of the Emission Color; None: constant
@@ -192,6 +193,7 @@ class InstanceData:
     visible_camera: bool = True  # False: only in shadows (camera ray visibility off)
     shadow_receiver: bool = False  # object.lucent.shadow_receiver: gets planar shadows
     motion_key: tuple = ()  # (object name, persistent id): the same instance at other times
+    pass_index: int = 0  # the object's Pass Index (the Object Index pass)
 
 
 @dataclass
@@ -263,6 +265,10 @@ class RenderSettings:
     # the frame, and the frame's samples (0: aa_samples); surface/sample_camera.py.
     sample_base: int = 0
     sample_total: int = 0
+    # The data passes the view layer asks for (core/passes.py DATA_PASS_KEYS), and the world's
+    # mist settings where Mist is one (passes.MistOptions).
+    data_passes: tuple = ()
+    mist: object = None
     filter_size: float = 1.5  # Blender's pixel filter width, in pixels
     film_transparent: bool = False
     use_depth_pass: bool = False

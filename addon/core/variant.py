@@ -93,6 +93,8 @@ class SurfaceVariant:
     camera_depth: bool = False  # writes camera depth (the Z pass) instead of colour
     # Writes the outlines' geometry (view normal and depth, the object) instead of colour.
     geometry_buffer: bool = False
+    # Writes the data passes (core/passes.py: world normal and position, the Pass Indices).
+    data_buffer: bool = False
     cel_bands: int = 0  # NPR: each light's diffuse response in this many tones (0: smooth)
     diffuse: str = "LAMBERT"
     specular: str = "NONE"
@@ -451,7 +453,7 @@ class SurfaceVariant:
         """Drawn the same for every instance but for its matrices, which only the vertex stage
         reads: not sorted per object (blended), no per-object hash or id, no bump or
         anisotropic tangent (their fragment stages read the matrices)."""
-        per_object = self.alpha is not None or self.geometry_buffer
+        per_object = self.alpha is not None or self.geometry_buffer or self.data_buffer
         fragment_matrices = self.bump_graph is not None or self.anisotropic
         second = self.second is None or self.second.instanceable
         return not (per_object or fragment_matrices) and second
@@ -477,6 +479,7 @@ class SurfaceVariant:
                 "LUCENT_HOLDOUT": "1",
                 **({"LUCENT_CAMERA_DEPTH": "1"} if self.camera_depth else {}),
                 **({"LUCENT_GEOMETRY_BUFFER": "1"} if self.geometry_buffer else {}),
+                **({"LUCENT_DATA_BUFFER": "1"} if self.data_buffer else {}),
                 **alpha,
             }
         d = {f"LUCENT_SHADING_{self.shading}": "1", **alpha}
@@ -690,6 +693,8 @@ class SurfaceVariant:
     def fragment_outputs(self) -> list:
         if self.geometry_buffer:
             return [("VEC4", "out_geometry")]
+        if self.data_buffer:
+            return [("VEC4", "out_normal"), ("VEC4", "out_position")]
         return [("FLOAT", "out_depth")] if self.camera_depth else [("VEC4", "out_color")]
 
     def _alpha_glsl(self) -> str:
@@ -784,6 +789,7 @@ class SurfaceVariant:
 DEPTH_ONLY = SurfaceVariant(holdout=True)  # depth for shadow volumes and planar receivers
 CAMERA_DEPTH = SurfaceVariant(holdout=True, camera_depth=True)  # the Z pass
 GEOMETRY_BUFFER = SurfaceVariant(holdout=True, geometry_buffer=True)  # the outlines' input
+DATA_BUFFER = SurfaceVariant(holdout=True, data_buffer=True)  # the data passes' input
 
 
 def mask_sampler(slot: int) -> str:

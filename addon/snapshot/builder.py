@@ -5,6 +5,7 @@ import math
 import numpy as np
 
 from ..core.limits import MAX_LIGHTS
+from ..core.passes import DATA_PASS_KEYS, MIST_FALLOFF, MistOptions, requested_passes
 from ..core.post.post_options import (
     read_bloom,
     read_dof_gather,
@@ -51,7 +52,24 @@ def render_settings(scene, view_layer, *, viewport=False) -> RenderSettings:
         outline=read_outline(props),
         dof_gather=read_dof_gather(props),
         trail_alpha=_trail_alpha(scene) if viewport else 0.0,
+        **({} if viewport else _data_passes(scene, view_layer)),
     )
+
+
+def _data_passes(scene, view_layer) -> dict:
+    """The data passes the view layer asks for, and the world's mist settings for Mist."""
+    keys = tuple(k for k in requested_passes(view_layer) if k in DATA_PASS_KEYS)
+    if not keys:
+        return {}
+    mist = None
+    if "mist" in keys:
+        settings = scene.world.mist_settings if scene.world is not None else None
+        mist = MistOptions(
+            start=float(settings.start) if settings else 5.0,
+            depth=float(settings.depth) if settings else 25.0,
+            falloff=MIST_FALLOFF.get(settings.falloff if settings else "QUADRATIC", 2.0),
+        )
+    return {"data_passes": keys, "mist": mist}
 
 
 def _grade(props) -> dict:
@@ -183,6 +201,7 @@ class SnapshotBuilder:
                     casts_shadow=bool(getattr(obj, "visible_shadow", True)),
                     visible_camera=bool(getattr(obj, "visible_camera", True)),
                     shadow_receiver=_planar_receiver(obj),
+                    pass_index=int(getattr(obj, "pass_index", 0)),
                 )
             )
         for key in set(self._meshes) - used_keys:

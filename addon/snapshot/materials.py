@@ -164,6 +164,7 @@ def _lucent_models(data, settings):
 def extract_material(material, textures, warnings) -> MaterialData:
     data = MaterialData(
         key=material.name_full,
+        pass_index=int(material.pass_index),
         base_color=tuple(material.diffuse_color),
         alpha_mode="BLENDED"
         if getattr(material, "surface_render_method", "DITHERED") == "BLENDED"

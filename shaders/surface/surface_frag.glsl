@@ -26,6 +26,13 @@ void main()
   Nv /= max(abs(Nv.x) + abs(Nv.y) + abs(Nv.z), LUCENT_MIN_LEN_SQ);
   vec2 folded = (1.0 - abs(Nv.yx)) * vec2(Nv.x >= 0.0 ? 1.0 : -1.0, Nv.y >= 0.0 ? 1.0 : -1.0);
   out_geometry = vec4((Nv.z >= 0.0) ? Nv.xy : folded, v_depth, float(object_id));
+#elif defined(LUCENT_DATA_BUFFER)
+  /* The data passes (addon/core/passes.py), at pixel centres: the world normal of the side the
+   * camera sees (Cycles flips a back face's) with the object's Pass Index, the world position
+   * with the material's. A zero normal is the background. */
+  vec3 Nw = gl_FrontFacing ? safe_normalize(v_normal) : -safe_normalize(v_normal);
+  out_normal = vec4(Nw, pass_indices.x);
+  out_position = vec4(v_world_position, pass_indices.y);
 #elif defined(LUCENT_HOLDOUT)
   out_color = vec4(0.0);
 #else

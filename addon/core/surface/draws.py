@@ -41,6 +41,7 @@ class PreparedDraw:
     # and normal are then unused.
     instances: tuple = ()
     instance_blocks: tuple = ()
+    pass_indices: tuple = (0.0, 0.0)  # the object's and the material's Pass Index
 
 
 def _normal_matrices(models) -> np.ndarray:
@@ -136,6 +137,7 @@ def prepare_draws(renderer, snapshot, draw_items) -> list:
                 instance_blocks=_instance_blocks(snapshot, item.instances)
                 if item.instances
                 else (),
+                pass_indices=(float(instance.pass_index), float(material.pass_index)),
             )
         )
     return prepared
@@ -215,6 +217,9 @@ def draw_surfaces(ctx, draws, frame_ubo, *, shadows=None, masks=()):
             if variant.geometry_buffer:
                 shader.uniform_float("normal_matrix", draw.normal)
                 shader.uniform_int("object_id", draw.instance_index)
+            if variant.data_buffer:
+                shader.uniform_float("normal_matrix", draw.normal)
+                shader.uniform_float("pass_indices", draw.pass_indices)
             if draw.material_ubo is not None:
                 if not variant.instanced:
                     shader.uniform_float("normal_matrix", draw.normal)

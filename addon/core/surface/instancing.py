@@ -9,8 +9,13 @@ from .surface_plan import DrawItem
 
 def instancing_allowed(frame, settings) -> bool:
     """Whether the frame may draw instances together: not where a pass tells objects apart
-    per draw (the outlines' object ids, planar shadows' receivers)."""
-    return settings.instancing and settings.outline is None and frame.planar is None
+    per draw (the outlines' object ids, planar shadows' receivers, the data passes' indices)."""
+    return (
+        settings.instancing
+        and settings.outline is None
+        and frame.planar is None
+        and not settings.data_passes
+    )
 
 
 def group_instances(draws) -> list:

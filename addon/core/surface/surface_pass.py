@@ -38,12 +38,18 @@ class CameraDepthPass(GpuPass):
         z = ctx.texture(Z_PASS)
         z.clear(format="FLOAT", value=(BACKGROUND_DEPTH,))
         fb = ctx.framebuffer(depth=SCENE_DEPTH, colors=(Z_PASS,))
-        camera = ctx.camera
-        frame_ubo = gpu.types.GPUUniformBuf(
-            pack_frame(camera, np.asarray(camera.projection_matrix) @ camera.view_matrix)
-        )
-        with fb.bind():
-            fb.clear(depth=1.0)
-            if ctx.draws:
-                draw_surfaces(ctx, ctx.depth_draws(CAMERA_DEPTH), frame_ubo)
-        return fb
+        return draw_at_pixel_centres(ctx, fb, CAMERA_DEPTH)
+
+
+def draw_at_pixel_centres(ctx, fb, variant):
+    """Every draw with the holdout `variant` (its own hashed alpha kept) into `fb`, through
+    the camera's own projection (no jitter, the lens's centre); returns `fb`."""
+    camera = ctx.camera
+    frame_ubo = gpu.types.GPUUniformBuf(
+        pack_frame(camera, np.asarray(camera.projection_matrix) @ camera.view_matrix)
+    )
+    with fb.bind():
+        fb.clear(depth=1.0)
+        if ctx.draws:
+            draw_surfaces(ctx, ctx.depth_draws(variant), frame_ubo)
+    return fb

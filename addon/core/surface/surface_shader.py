@@ -39,6 +39,8 @@ def surface_info(variant: SurfaceVariant) -> gpu.types.GPUShaderCreateInfo:
         info.push_constant("MAT3", "normal_matrix")
     if variant.geometry_buffer:
         info.push_constant("INT", "object_id")  # the instance: outlines between objects
+    if variant.data_buffer:
+        info.push_constant("VEC2", "pass_indices")  # the object's and material's Pass Index
     if variant.alpha == "HASHED":
         info.push_constant("INT", "alpha_seed")  # the instance: decorrelates objects' hashes
     blocks = variant.uniform_blocks()

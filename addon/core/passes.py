@@ -1,0 +1,93 @@
+"""The render passes Lucent writes besides Combined (issue 13), as Blender names them: each
+view layer flag, its pass's name (Blender 5.0 names some passes by their UI names, 4.x by
+short ones), channels and type, and how the data passes are derived. Pure Python.
+
+Depth is the Z pass at pixel centres (surface_plan.plan_camera_depth). Normal, Position,
+Object Index and Material Index come from one data pass at pixel centres (data_plan.py): the
+side of the surface the camera sees, its world position and the object's and material's Pass
+Index, as Cycles' first hit writes them. Mist is derived from Position on the CPU as Cycles
+computes it (film/data_passes.h): the distance from the camera (along its axis for an
+orthographic one) mapped by the world's Mist Pass start, depth and falloff; 1 where nothing is
+hit. A pass nobody asked for is not drawn (no data pass without one of its four or Mist)."""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class RenderPass:
+    key: str  # Lucent's name for it
+    flag: str  # the ViewLayer property that asks for it
+    name: str  # Blender 5.0's name
+    legacy_name: str  # Blender 4.x's
+    channels: int
+    chan_id: str
+    kind: str  # register_pass's type: "VALUE", "VECTOR" or "COLOR"
+
+    def blender_name(self, version: tuple) -> str:
+        return self.name if tuple(version) >= (5, 0, 0) else self.legacy_name
+
+
+RENDER_PASSES = (
+    RenderPass("depth", "use_pass_z", "Depth", "Depth", 1, "Z", "VALUE"),
+    RenderPass("mist", "use_pass_mist", "Mist", "Mist", 1, "Z", "VALUE"),
+    RenderPass("normal", "use_pass_normal", "Normal", "Normal", 3, "XYZ", "VECTOR"),
+    RenderPass("position", "use_pass_position", "Position", "Position", 3, "XYZ", "VECTOR"),
+    RenderPass("object_index", "use_pass_object_index", "Object Index", "IndexOB", 1, "X", "VALUE"),
+    RenderPass(
+        "material_index", "use_pass_material_index", "Material Index", "IndexMA", 1, "X", "VALUE"
+    ),
+)
+# The passes drawn by the data pass (data_plan.py); Mist reads its Position.
+DATA_PASS_KEYS = ("normal", "position", "object_index", "material_index", "mist")
+
+# Blender's Mist falloff as Cycles' exponent (blender/sync.cpp).
+MIST_FALLOFF = {"QUADRATIC": 2.0, "LINEAR": 1.0, "INVERSE_QUADRATIC": 0.5}
+
+
+@dataclass(frozen=True)
+class MistOptions:
+    start: float
+    depth: float
+    falloff: float  # the exponent (MIST_FALLOFF)
+
+
+def requested_passes(view_layer) -> tuple:
+    """The keys of the passes `view_layer` asks for, in RENDER_PASSES order."""
+    return tuple(p.key for p in RENDER_PASSES if getattr(view_layer, p.flag, False))
+
+
+def mist_values(position, hit, camera_to_world, orthographic: bool, mist: MistOptions):
+    """Cycles' Mist pass from the world positions at pixel centres ((h, w, 3)) and where they
+    hit a surface ((h, w) bool): 0 at the start, 1 at start + depth and where nothing is hit."""
+    camera_to_world = np.asarray(camera_to_world, np.float64)
+    offset = np.asarray(position, np.float64) - camera_to_world[:3, 3]
+    if orthographic:
+        distance = np.abs(offset @ camera_to_world[:3, 2])
+    else:
+        distance = np.linalg.norm(offset, axis=-1)
+    inverse_depth = 1.0 / mist.depth if mist.depth > 0.0 else 0.0
+    value = np.clip((distance - mist.start) * inverse_depth, 0.0, 1.0)
+    if mist.falloff == 2.0:
+        value = value * value
+    elif mist.falloff == 0.5:
+        value = np.sqrt(value)
+    elif mist.falloff != 1.0:
+        value = value**mist.falloff
+    return np.where(hit, value, 1.0).astype(np.float32)
+
+
+def data_pass_images(keys, normal, position, camera_to_world, orthographic, mist) -> dict:
+    """{key: image} of the data passes `keys` from the data pass's two targets ((h, w, 4):
+    normal and object index, position and material index)."""
+    hit = np.any(normal[..., :3] != 0.0, axis=-1)
+    images = {
+        "normal": normal[..., :3],
+        "position": position[..., :3],
+        "object_index": normal[..., 3],
+        "material_index": position[..., 3],
+    }
+    if "mist" in keys:
+        images["mist"] = mist_values(position[..., :3], hit, camera_to_world, orthographic, mist)
+    return {key: np.ascontiguousarray(images[key], np.float32) for key in keys}
