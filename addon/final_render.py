@@ -10,6 +10,7 @@ import numpy as np
 from .core.motion_blur import MotionStep, frame_and_subframe, motion_steps, shutter_interval
 from .core.passes import RENDER_PASSES, data_pass_images
 from .core.post.post_options import (
+    MotionVelocity,
     lut_message,
     motion_velocity,
     post_enabled,
@@ -63,6 +64,8 @@ def render_frame(engine, depsgraph):
         settings = replace(
             settings, motion_velocity=shutter_motion(engine, depsgraph, width, height, rect)
         )
+    if "vector" in settings.data_passes:
+        settings = replace(settings, vector_motion=vector_motion(engine, depsgraph, width, height))
     if scene.lucent.color_grade == "LUT" and settings.color_grade != "LUT":
         warnings.append("Color Grade LUT: " + lut_message(scene.lucent.color_grade_lut))
     if len(steps) > 1 and settings.outline is not None:
@@ -105,8 +108,8 @@ def render_frame(engine, depsgraph):
                 sample_base=sum(s.samples for s in steps[:k]),
                 sample_total=total_samples,
             )
-            step_color = step_depth = None
-            data = [None, None]  # the data pass's two images, from the step nearest the frame
+            step_color = step_depth = step_vector = None
+            data = {}  # the data passes' targets' images, from the step nearest the frame
             for n, part in enumerate(parts):
                 camera = camera_from_object(depsgraph, camera_object, width, height, part.drawn)
                 done = (k * len(parts) + n) / (len(steps) * len(parts))
@@ -132,22 +135,24 @@ def render_frame(engine, depsgraph):
                         step_depth, output.read_depth()[rows, columns], part.rect, rect
                     )
                 if settings.data_passes and k == depth_step:
-                    for i, image in enumerate(output.read_data()):
-                        data[i] = _paste(data[i], image[rows, columns], part.rect, rect)
+                    for name, image in output.read_data().items():
+                        data[name] = _paste(data.get(name), image[rows, columns], part.rect, rect)
+                    if settings.vector_motion is not None:
+                        vector = output.read_vector()[rows, columns]
+                        step_vector = _paste(step_vector, vector, part.rect, rect)
                 readback_ms += 1000.0 * (time.perf_counter() - t)
             step_color = step_color.astype(np.float64)
             color = step.weight * step_color if color is None else color + step.weight * step_color
             if step_depth is not None:
                 depth = step_depth
-            if data[0] is not None:
+            if data:
                 camera_to_world = np.linalg.inv(np.asarray(camera.view_matrix, np.float64))
+                keys = [key for key in settings.data_passes if key != "vector"]
                 data_images = data_pass_images(
-                    settings.data_passes,
-                    *data,
-                    camera_to_world,
-                    camera.is_orthographic,
-                    settings.mist,
+                    keys, data, camera_to_world, camera.is_orthographic, settings.mist
                 )
+            if step_vector is not None:
+                data_images["vector"] = np.ascontiguousarray(step_vector, np.float32)
     finally:
         if len(steps) > 1:
             engine.frame_set(frame, 0.0)  # the user's scene as it was
@@ -251,11 +256,34 @@ def shutter_motion(engine, depsgraph, width, height, rect):
     """Where each object and the camera are at the shutter's opening and closing (the scene
     evaluated at those times, matrices only), for motion blur by reconstruction; the frame is
     put back afterwards."""
+    render = depsgraph.scene.render
+    offsets = shutter_interval(render.motion_blur_shutter, render.motion_blur_position)
+    (opened, vp_open), (closed, vp_close) = _scene_at(
+        engine, depsgraph, offsets, width, height, rect
+    )
+    instances = {key: (m, closed.get(key, m)) for key, m in opened.items()}
+    return motion_velocity(depsgraph.scene.lucent, instances, vp_open, vp_close)
+
+
+def vector_motion(engine, depsgraph, width, height):
+    """The Vector pass's motion: the scene a frame before (as the opening) and a frame after
+    (as the closing), with the whole frame's view-projections (a tile crops them)."""
+    full = (0, 0, width, height)
+    (before, vp_before), (after, vp_after) = _scene_at(
+        engine, depsgraph, (-1.0, 1.0), width, height, full
+    )
+    instances = {key: (m, after.get(key, m)) for key, m in before.items()}
+    return MotionVelocity(instances, vp_before, vp_after)
+
+
+def _scene_at(engine, depsgraph, offsets, width, height, rect) -> list:
+    """[(instance matrices, the camera's view-projection)] with the scene evaluated at the
+    frame plus each offset (frames); the frame is put back afterwards."""
     scene = depsgraph.scene
-    render, frame = scene.render, scene.frame_current
+    frame = scene.frame_current
     seen = []
     try:
-        for offset in shutter_interval(render.motion_blur_shutter, render.motion_blur_position):
+        for offset in offsets:
             engine.frame_set(*frame_and_subframe(frame, offset))
             camera_object = scene.camera.evaluated_get(depsgraph) if scene.camera else None
             camera = camera_from_object(depsgraph, camera_object, width, height, rect)
@@ -263,9 +291,7 @@ def shutter_motion(engine, depsgraph, width, height, rect):
             seen.append((instance_matrices(depsgraph), view_projection))
     finally:
         engine.frame_set(frame, 0.0)
-    (opened, vp_open), (closed, vp_close) = seen
-    instances = {key: (m, closed.get(key, m)) for key, m in opened.items()}
-    return motion_velocity(scene.lucent, instances, vp_open, vp_close)
+    return seen
 
 
 def frame_motion_steps(scene, samples: int, *, reconstruct: bool = True):

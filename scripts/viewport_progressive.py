@@ -33,11 +33,14 @@ def _resident_mib() -> float:
     return float("nan")
 
 
-def _view(scene, depsgraph, size):
+def _view(scene, depsgraph, size, turn=0.0):
+    """A view through the scene's camera, turned `turn` radians about the vertical."""
+    from mathutils import Matrix
+
     camera = scene.camera.evaluated_get(depsgraph)
     region = SimpleNamespace(width=size[0], height=size[1])
     region_data = SimpleNamespace(
-        view_matrix=camera.matrix_world.normalized().inverted(),
+        view_matrix=Matrix.Rotation(turn, 4, "Y") @ camera.matrix_world.normalized().inverted(),
         window_matrix=camera.calc_matrix_camera(depsgraph, x=size[0], y=size[1]),
         view_perspective="CAMERA",
     )
@@ -49,14 +52,19 @@ def _edit(cube, step):
     bpy.context.view_layer.update()
 
 
-def _timed_redraw(session, scene, size, *, whole=False):
-    """(seconds of a depsgraph update and a redraw, the redraw's samples)."""
+def _timed_redraw(session, scene, size, *, whole=False, turn=None):
+    """(seconds of a depsgraph update, or with `turn` a view turned that much, and a redraw;
+    the redraw's samples)."""
 
     def job():
         depsgraph = bpy.context.evaluated_depsgraph_get()
-        region, region_data = _view(scene, depsgraph, size)
+        region, region_data = _view(scene, depsgraph, size, turn or 0.0)
         start = time.perf_counter()
-        session.update(depsgraph)
+        if turn is None:
+            session.update(depsgraph)
+        elif session.snapshot is None:
+            session.update(depsgraph)
+            start = time.perf_counter()
         if whole:  # every sample in one redraw
             from lucent.snapshot.camera import camera_from_view
 
@@ -113,6 +121,15 @@ def main(argv=None):
         row["whole_redraw_s"] = min(t for t, _n in full[1:])
         row["whole_redraw_samples"] = full[-1][1]
         row["ratio"] = row["first_redraw_s"] / row["whole_redraw_s"]
+        turned, turned_full = [], []
+        for step in range(args.edits + 1):  # the view turned: no depsgraph update
+            turned.append(_timed_redraw(progressive, scene, args.size, turn=0.002 * (step + 1)))
+            turned_full.append(
+                _timed_redraw(whole, scene, args.size, whole=True, turn=0.002 * (step + 1))
+            )
+        row["view_first_redraw_s"] = min(t for t, _n in turned[1:])
+        row["view_whole_redraw_s"] = min(t for t, _n in turned_full[1:])
+        row["view_ratio"] = row["view_first_redraw_s"] / row["view_whole_redraw_s"]
         print(json.dumps(row), flush=True)
 
         memory = []
@@ -134,6 +151,11 @@ def main(argv=None):
         f"{row['whole_redraw_s'] * 1000:.0f} ms ({row['whole_redraw_samples']} samples); "
         f"ratio {row['ratio']:.3f} (target <= 1/8 = 0.125); "
         f"Workbench F12 {row['workbench_s'] * 1000:.0f} ms"
+    )
+    print(
+        f"first redraw after the view turned: {row['view_first_redraw_s'] * 1000:.0f} ms; "
+        f"every sample at once: {row['view_whole_redraw_s'] * 1000:.0f} ms; "
+        f"ratio {row['view_ratio']:.3f}"
     )
     print(f"resident memory (redraws, MiB): {memory}")
     if args.json:

@@ -5,10 +5,16 @@ short ones), channels and type, and how the data passes are derived. Pure Python
 Depth is the Z pass at pixel centres (surface_plan.plan_camera_depth). Normal, Position,
 Object Index and Material Index come from one data pass at pixel centres (data_plan.py): the
 side of the surface the camera sees, its world position and the object's and material's Pass
-Index, as Cycles' first hit writes them. Mist is derived from Position on the CPU as Cycles
+Index, as Cycles' first hit writes them. Vector (vector_pass.py) is Blender's: in pixels, y up,
+where a surface point was a frame before minus where it is (xy) and where it is minus where it
+will be a frame after (zw), from the scene evaluated at those frames. Mist is derived from Position on the CPU as Cycles
 computes it (film/data_passes.h): the distance from the camera (along its axis for an
 orthographic one) mapped by the world's Mist Pass start, depth and falloff; 1 where nothing is
-hit. A pass nobody asked for is not drawn (no data pass without one of its four or Mist)."""
+hit. Environment is the world where camera rays see it and nothing is in front of it (with a
+transparent film too, as Cycles'), drawn under the data pass's surfaces. Ambient Occlusion is the world occlusion's visibility
+within the world's AO Distance (core/world/occlusion_plan.py: the one the world light uses
+where World > Ambient Occlusion is on, else GTAO for the pass alone), 0 where nothing is hit.
+A pass nobody asked for is not drawn (no data pass without one of its four or Mist)."""
 
 from dataclasses import dataclass
 
@@ -38,9 +44,29 @@ RENDER_PASSES = (
     RenderPass(
         "material_index", "use_pass_material_index", "Material Index", "IndexMA", 1, "X", "VALUE"
     ),
+    RenderPass("vector", "use_pass_vector", "Vector", "Vector", 4, "XYZW", "VECTOR"),
+    RenderPass("environment", "use_pass_environment", "Environment", "Env", 3, "RGB", "COLOR"),
+    RenderPass(
+        "ambient_occlusion",
+        "use_pass_ambient_occlusion",
+        "Ambient Occlusion",
+        "AO",
+        3,
+        "RGB",
+        "COLOR",
+    ),
 )
-# The passes drawn by the data pass (data_plan.py); Mist reads its Position.
-DATA_PASS_KEYS = ("normal", "position", "object_index", "material_index", "mist")
+# The passes drawn at pixel centres (data_plan.py); Mist reads Position.
+DATA_PASS_KEYS = (
+    "normal",
+    "position",
+    "object_index",
+    "material_index",
+    "mist",
+    "vector",
+    "environment",
+    "ambient_occlusion",
+)
 
 # Blender's Mist falloff as Cycles' exponent (blender/sync.cpp).
 MIST_FALLOFF = {"QUADRATIC": 2.0, "LINEAR": 1.0, "INVERSE_QUADRATIC": 0.5}
@@ -78,9 +104,14 @@ def mist_values(position, hit, camera_to_world, orthographic: bool, mist: MistOp
     return np.where(hit, value, 1.0).astype(np.float32)
 
 
-def data_pass_images(keys, normal, position, camera_to_world, orthographic, mist) -> dict:
-    """{key: image} of the data passes `keys` from the data pass's two targets ((h, w, 4):
-    normal and object index, position and material index)."""
+def data_pass_images(keys, targets, camera_to_world, orthographic, mist) -> dict:
+    """{key: image} of the data passes `keys` from the data passes' targets ({target name:
+    (h, w, channels)}, surface/data_plan.py: normal and object index, position and material
+    index, the environment and the occlusion's visibility where asked)."""
+    from .surface.data_plan import DATA_ENVIRONMENT, DATA_NORMAL, DATA_POSITION
+    from .world.occlusion_plan import WORLD_OCCLUSION
+
+    normal, position = targets[DATA_NORMAL], targets[DATA_POSITION]
     hit = np.any(normal[..., :3] != 0.0, axis=-1)
     images = {
         "normal": normal[..., :3],
@@ -88,6 +119,13 @@ def data_pass_images(keys, normal, position, camera_to_world, orthographic, mist
         "object_index": normal[..., 3],
         "material_index": position[..., 3],
     }
+    if "environment" in keys:
+        images["environment"] = targets[DATA_ENVIRONMENT][..., :3]
+    if "ambient_occlusion" in keys:  # the world occlusion's visibility, grey as Cycles'
+        visibility = targets.get(WORLD_OCCLUSION)
+        visibility = np.zeros(hit.shape) if visibility is None else visibility[..., 0]
+        grey = np.where(hit, visibility, 0.0)
+        images["ambient_occlusion"] = np.repeat(grey[..., None], 3, axis=-1)
     if "mist" in keys:
         images["mist"] = mist_values(position[..., :3], hit, camera_to_world, orthographic, mist)
     return {key: np.ascontiguousarray(images[key], np.float32) for key in keys}

@@ -48,9 +48,16 @@ class FrameOutput:
     def read_depth(self):
         return read_texture(self.context.texture(self.graph.depth_output), 1)[..., 0]
 
-    def read_data(self) -> tuple:
-        """The data pass's (normal and object index, position and material index) images."""
-        return tuple(read_texture(self.context.texture(t), 4) for t in self.graph.data_outputs)
+    def read_vector(self):
+        return read_texture(self.context.texture(self.graph.vector_output), 4)
+
+    def read_data(self) -> dict:
+        """{target: image} of the data passes' targets (surface/data_plan.py)."""
+        channels = {"R32F": 1}
+        return {
+            t: read_texture(self.context.texture(t), channels.get(self.graph.targets[t].format, 4))
+            for t in self.graph.data_outputs
+        }
 
 
 class Renderer:

@@ -269,6 +269,9 @@ class RenderSettings:
     # mist settings where Mist is one (passes.MistOptions).
     data_passes: tuple = ()
     mist: object = None
+    # The Vector pass's motion (post_options.MotionVelocity: the scene a frame before as its
+    # opening, a frame after as its closing; the whole frame's view-projections), or None.
+    vector_motion: object = None
     filter_size: float = 1.5  # Blender's pixel filter width, in pixels
     film_transparent: bool = False
     use_depth_pass: bool = False

@@ -694,7 +694,7 @@ class SurfaceVariant:
         if self.geometry_buffer:
             return [("VEC4", "out_geometry")]
         if self.data_buffer:
-            return [("VEC4", "out_normal"), ("VEC4", "out_position")]
+            return [("VEC4", "out_normal"), ("VEC4", "out_position"), ("VEC4", "out_environment")]
         return [("FLOAT", "out_depth")] if self.camera_depth else [("VEC4", "out_color")]
 
     def _alpha_glsl(self) -> str:

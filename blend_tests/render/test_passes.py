@@ -1,6 +1,7 @@
 """The data passes (issue 13, point 1; lucent/core/passes.py) against Cycles' own: Depth,
-Mist, Normal, Position, Object Index and Material Index, registered under Blender's names and
-written to the multilayer EXR. Cycles samples pixel centres here (a 0.01 px filter), as
+Mist, Normal, Position, Object Index, Material Index, Vector, Environment and Ambient
+Occlusion, registered under Blender's
+names and written to the multilayer EXR, in tiles as in one piece. Cycles samples pixel centres here (a 0.01 px filter), as
 Lucent's data pass does, so pixels compare one to one."""
 
 import math
@@ -127,7 +128,175 @@ def test_the_passes_panel_draws_what_lucent_writes():
         "use_pass_position",
         "use_pass_object_index",
         "use_pass_material_index",
+        "use_pass_vector",
+        "use_pass_environment",
+        "use_pass_ambient_occlusion",
     ]
     for name in ("VIEWLAYER_PT_layer_passes", "EEVEE_WORLD_PT_mist"):
         assert "LUCENT" in getattr(bpy.types, name).COMPAT_ENGINES
     assert "LUCENT" not in bpy.types.VIEWLAYER_PT_eevee_layer_passes_data.COMPAT_ENGINES
+
+
+def _moving_scene(engine):
+    """A floor, a cube crossing it and turning, a camera dollying: frame 2 of 1 to 3."""
+    scene = empty_scene(96, 64, engine=engine)
+    add_plane(size=30.0, material=diffuse_material("Floor"))
+    cube = add_cube(size=1.2, location=(-1.0, 0.0, 0.6), material=diffuse_material("B"))
+    camera = add_camera(location=(0.0, -7.0, 3.5), rotation=(math.radians(68), 0.0, 0.0))
+    for frame, x, turn, camera_x in ((1, -1.5, 0.0, -0.3), (3, 1.5, 0.8, 0.3)):
+        cube.location.x, cube.rotation_euler.z = x, turn
+        cube.keyframe_insert("location", frame=frame)
+        cube.keyframe_insert("rotation_euler", frame=frame)
+        camera.location.x = camera_x
+        camera.keyframe_insert("location", frame=frame)
+    add_light("SUN", energy=2.0, rotation=(0.5, 0.2, 0.3))
+    scene.frame_set(2)
+    layer = scene.view_layers[0]
+    layer.use_pass_vector = layer.use_pass_object_index = True
+    scene.lucent.aa_samples = 1
+    return scene
+
+
+def test_the_vector_pass_matches_cycles():
+    """Blender's Vector pass (where a point was a frame before minus where it is, where it is
+    minus where it will be a frame after, in pixels): a moving, turning cube seen by a moving
+    camera, on interior pixels within 0.1 px of Cycles'."""
+    import tempfile
+    from pathlib import Path
+
+    folder = Path(tempfile.mkdtemp())
+    lucent = render_passes(_moving_scene("LUCENT"), folder, "lucent")
+    cycles = render_passes(setup_cycles(_moving_scene("CYCLES"), samples=1), folder, "cycles")
+    index = cycles["Object Index"]
+    padded = np.pad(index, 1, mode="edge")
+    interior = np.ones_like(index, dtype=bool)
+    for dy in (-1, 0, 1):
+        for dx in (-1, 0, 1):
+            interior &= (
+                padded[1 + dy : 1 + dy + index.shape[0], 1 + dx : 1 + dx + index.shape[1]] == index
+            )
+    interior &= np.linalg.norm(cycles["Normal"], axis=-1) > 0.5
+    error = np.abs(lucent["Vector"] - cycles["Vector"])[interior]
+    moving = np.abs(cycles["Vector"][interior]).max()
+    print(
+        f"vector: {error.mean():.4f} px mean, {error.max():.4f} px max; motion up to {moving:.1f} px"
+    )
+    assert moving > 5.0  # the cube and the camera do move
+    assert error.mean() < 0.1 and error.max() < 0.5
+
+
+def test_the_passes_of_a_frame_in_tiles_are_the_frame_in_one_piece(tmp_path):
+    """Tiles (core/tiles.py) crop the Vector pass's frame-before and frame-after projections
+    as their own: the passes of the moving scene in six tiles are the frame's in one."""
+    scene = _moving_scene("LUCENT")
+    for flag in ("mist", "normal", "position"):
+        setattr(scene.view_layers[0], f"use_pass_{flag}", True)
+    whole = render_passes(scene, tmp_path, "whole")
+    scene.lucent.tile_size = 40
+    tiled = render_passes(scene, tmp_path, "tiled")
+    for name in ("Vector", "Object Index", "Mist", "Normal", "Position"):
+        np.testing.assert_allclose(tiled[name], whole[name], atol=1e-3, err_msg=name)
+
+
+@pytest.mark.parametrize("world", ["city", "constant"])
+def test_the_environment_pass_matches_cycles(tmp_path, world):
+    """Environment: the world where camera rays see it and nothing is in front (a transparent
+    film keeps it, as Cycles' does); zero on surfaces. An HDRI and a constant world."""
+    from devkit.builders import set_world_color
+    from devkit.world_scene import set_world_hdri
+
+    def build(engine):
+        scene = _scene(engine, "LINEAR")
+        if world == "city":
+            set_world_hdri(scene, "city")
+        else:
+            set_world_color(scene, (0.2, 0.3, 0.4))
+        scene.camera.rotation_euler.x = math.radians(85)  # more sky
+        scene.render.film_transparent = True
+        scene.view_layers[0].use_pass_environment = True
+        return scene
+
+    lucent = render_passes(build("LUCENT"), tmp_path, "lucent")
+    cycles = render_passes(setup_cycles(build("CYCLES"), samples=4), tmp_path, "cycles")
+    sky = np.linalg.norm(cycles["Normal"], axis=-1) == 0.0
+    assert sky.sum() > 0.2 * sky.size and (lucent["Combined"][sky][:, 3] == 0.0).all()
+    env, reference = lucent["Environment"], cycles["Environment"]
+    error = np.abs(env[sky] - reference[sky]).mean() / reference[sky].mean()
+    print(f"environment ({world}): {100 * error:.3f} % mean")
+    assert error < 0.01
+    np.testing.assert_array_equal(env[~sky & (np.abs(reference).sum(axis=-1) == 0)], 0.0)
+
+
+def test_the_ambient_occlusion_pass_against_cycles(tmp_path):
+    """Ambient Occlusion: the world occlusion's visibility within the world's AO Distance
+    (GTAO for the pass alone: the world light, and so Combined, stay unoccluded) against
+    Cycles' ray-traced pass (128 samples, its noise about 0.04 a pixel)."""
+    from devkit.builders import set_world_color
+
+    def build(engine):
+        scene = _scene(engine, "LINEAR")
+        set_world_color(scene, (0.3, 0.3, 0.3))
+        scene.world.light_settings.distance = 1.0
+        scene.view_layers[0].use_pass_ambient_occlusion = True
+        return scene
+
+    scene = build("LUCENT")
+    lucent = render_passes(scene, tmp_path, "lucent")
+    scene.view_layers[0].use_pass_ambient_occlusion = False
+    without = render_passes(scene, tmp_path, "without")
+    cycles = render_passes(setup_cycles(build("CYCLES"), samples=128), tmp_path, "cycles")
+    np.testing.assert_array_equal(lucent["Combined"], without["Combined"])  # only a pass
+    hit = np.linalg.norm(cycles["Normal"], axis=-1) > 0.5
+    ao, reference = lucent["Ambient Occlusion"][..., 0], cycles["Ambient Occlusion"][..., 0]
+    error = np.abs(ao - reference)[hit]
+    occluded = hit & (reference < 0.8)
+    print(
+        f"ambient occlusion: {error.mean():.4f} mean abs, {np.percentile(error, 95):.3f} p95; "
+        f"occluded pixels {ao[occluded].mean():.3f} against {reference[occluded].mean():.3f}"
+    )
+    assert occluded.sum() > 50 and (ao[~hit] == 0.0).all() and ao[hit].max() <= 1.0
+    assert error.mean() < 0.06
+
+
+def test_the_compositor_reads_the_passes(tmp_path):
+    """With Compositing on, what is saved is the compositor's output: Render Layers' Object
+    Index (Lucent's, under this Blender's name) through an ID Mask is the cube's matte."""
+    import bpy
+
+    from lucent.core.passes import RENDER_PASSES
+
+    scene = _scene("LUCENT", "LINEAR")
+    if hasattr(scene, "compositing_node_group"):  # Blender 5.0: a compositor node group
+        tree = bpy.data.node_groups.new("Matte", "CompositorNodeTree")
+        scene.compositing_node_group = tree
+        tree.interface.new_socket("Image", in_out="OUTPUT", socket_type="NodeSocketColor")
+        output = tree.nodes.new("NodeGroupOutput")
+    else:
+        scene.use_nodes = True
+        tree = scene.node_tree
+        tree.nodes.clear()
+        output = tree.nodes.new("CompositorNodeComposite")
+    layers = tree.nodes.new("CompositorNodeRLayers")
+    mask = tree.nodes.new("CompositorNodeIDMask")
+    if "Index" in mask.inputs:
+        mask.inputs["Index"].default_value = 7  # the cube
+    else:
+        mask.index = 7
+    name = next(p for p in RENDER_PASSES if p.key == "object_index").blender_name(bpy.app.version)
+    tree.links.new(layers.outputs[name], mask.inputs[0])
+    tree.links.new(mask.outputs[0], output.inputs[0])
+    scene.render.use_compositing = True
+    passes = render_passes(scene, tmp_path, "passes")  # the multilayer EXR: the passes
+    settings = scene.render.image_settings
+    if hasattr(settings, "media_type"):
+        settings.media_type = "IMAGE"
+    settings.file_format, settings.color_depth = "OPEN_EXR", "32"
+    scene.render.filepath = str(tmp_path / "matte.exr")
+    bpy.ops.render.render(write_still=True)
+    image = bpy.data.images.load(str(tmp_path / "matte.exr"))
+    pixels = np.empty(len(image.pixels), np.float32)
+    image.pixels.foreach_get(pixels)
+    matte = pixels.reshape(image.size[1], image.size[0], 4)[::-1, :, 0]  # top row first
+    index = passes["Object Index"]
+    assert (index == 7).sum() > 100
+    assert (matte[index == 7] > 0.99).mean() > 0.95 and (matte[index == 1] < 0.01).mean() > 0.95

@@ -29,10 +29,11 @@ void main()
 #elif defined(LUCENT_DATA_BUFFER)
   /* The data passes (addon/core/passes.py), at pixel centres: the world normal of the side the
    * camera sees (Cycles flips a back face's) with the object's Pass Index, the world position
-   * with the material's. A zero normal is the background. */
+   * with the material's, and no environment. A zero normal is the background. */
   vec3 Nw = gl_FrontFacing ? safe_normalize(v_normal) : -safe_normalize(v_normal);
   out_normal = vec4(Nw, pass_indices.x);
   out_position = vec4(v_world_position, pass_indices.y);
+  out_environment = vec4(0.0); /* the world behind is hidden here */
 #elif defined(LUCENT_HOLDOUT)
   out_color = vec4(0.0);
 #else

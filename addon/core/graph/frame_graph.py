@@ -50,6 +50,7 @@ class FrameGraph:
     color_output: str = ""  # the target holding the frame's colour
     depth_output: str | None = None  # the target holding the Z pass, when planned
     data_outputs: tuple = ()  # the targets holding the data passes (core/passes.py), if any
+    vector_output: str | None = None  # the target holding the Vector pass, when planned
     frame: object = None  # the planning data passes read (core/plan.py FramePlan)
 
     def declare(self, name: str, spec: TargetSpec):
@@ -76,7 +77,12 @@ class FrameGraph:
                 if target not in written and not self.targets[target].persistent:
                     raise GraphError(f"{node.name} reads {target!r} before any pass writes it")
             written.update(node.writes)
-        for output in (self.color_output, self.depth_output, *self.data_outputs):
+        for output in (
+            self.color_output,
+            self.depth_output,
+            self.vector_output,
+            *self.data_outputs,
+        ):
             if output is not None and output not in written:
                 raise GraphError(f"no pass writes the output {output!r}")
         unused = set(self.targets) - written - {t for n in self.nodes for t in n.reads}

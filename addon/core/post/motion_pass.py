@@ -18,12 +18,15 @@ from .post_shaders import draw_post
 STILL_FAR = (0.0, 0.0, 1.0e10, 0.0)
 
 
-def motion_buffer_info():
+def motion_buffer_info(vector=False):
+    """The motion buffer's shader; `vector`: Blender's Vector pass instead (surface/vector_pass.py)."""
     iface = gpu.types.GPUStageInterfaceInfo("lucent_motion_iface")
     iface.smooth("VEC4", "v_open")
     iface.smooth("VEC4", "v_close")
     iface.smooth("FLOAT", "v_depth")
     info = gpu.types.GPUShaderCreateInfo()
+    if vector:
+        info.define("LUCENT_VECTOR_PASS", "1")
     info.vertex_in(0, "VEC3", "position")
     info.vertex_out(iface)
     info.typedef_source(MOTION.typedef())
@@ -34,18 +37,48 @@ def motion_buffer_info():
     return info
 
 
-def draw_matrices(instance, velocity, view, projection, width, height):
-    """(current, open, close object-to-clip matrices, depth row) of one instance."""
+def draw_matrices(instance, velocity, view, projection, width, height, crop=None):
+    """(current, open, close object-to-clip matrices, depth row) of one instance; `crop`: the
+    part of the frame this image is (a tile's crop, applied to the opening's and closing's
+    view-projections, which are the whole frame's)."""
     model = np.asarray(instance.matrix_world, np.float64)
     opened, closed = velocity.instances.get(instance.motion_key, (model, model))
     current = projection @ view @ model
     depth_row = -(view @ model)[2]
+    crop = np.eye(4) if crop is None else crop
     return (
         current,
-        np.asarray(velocity.view_projection_open) @ opened,
-        np.asarray(velocity.view_projection_close) @ closed,
+        crop @ np.asarray(velocity.view_projection_open) @ opened,
+        crop @ np.asarray(velocity.view_projection_close) @ closed,
         depth_row,
     )
+
+
+def draw_moving_surfaces(ctx, shader, velocity, view, projection, crop=None):
+    """Every depth-writing draw's instances with their motion (draw_matrices) by `shader`
+    into the bound framebuffer, with depth test and writes."""
+    width, height = ctx.graph.width, ctx.graph.height
+    blocks = []  # kept until the draws are done: a freed block reads as zeros
+    gpu.state.depth_test_set("LESS_EQUAL")
+    gpu.state.depth_mask_set(True)
+    gpu.state.blend_set("NONE")
+    shader.bind()
+    try:
+        for draw, index in (
+            (d, i) for d in ctx.draws for i in (d.instances or (d.instance_index,))
+        ):
+            if draw.variant.alpha == "BLENDED":
+                continue  # writes no depth: what it covers keeps its motion
+            instance = ctx.snapshot.instances[index]
+            matrices = draw_matrices(instance, velocity, view, projection, width, height, crop)
+            block = gpu.types.GPUUniformBuf(pack_motion(*matrices, width, height))
+            blocks.append(block)
+            shader.uniform_block("motion_block", block)
+            draw.batch.draw(shader)
+            ctx.draw_calls += 1
+    finally:
+        gpu.state.depth_test_set("NONE")
+        gpu.state.depth_mask_set(False)
 
 
 class MotionBufferPass(GpuPass):
@@ -60,33 +93,9 @@ class MotionBufferPass(GpuPass):
         ctx.texture(MOTION_BUFFER).clear(format="FLOAT", value=STILL_FAR)
         shader = self.renderer.shaders.get(("motion_buffer",), motion_buffer_info)
         fb = ctx.framebuffer(depth=MOTION_DEPTH, colors=(MOTION_BUFFER,))
-        blocks = []  # kept until the draws are done: a freed block reads as zeros
         with fb.bind():
             fb.clear(depth=1.0)
-            gpu.state.depth_test_set("LESS_EQUAL")
-            gpu.state.depth_mask_set(True)
-            gpu.state.blend_set("NONE")
-            shader.bind()
-            try:
-                for draw, index in (
-                    (d, i) for d in ctx.draws for i in (d.instances or (d.instance_index,))
-                ):
-                    if draw.variant.alpha == "BLENDED":
-                        continue  # writes no depth: what it covers keeps its motion
-                    instance = ctx.snapshot.instances[index]
-                    matrices = draw_matrices(
-                        instance, node.velocity, view, projection, graph.width, graph.height
-                    )
-                    block = gpu.types.GPUUniformBuf(
-                        pack_motion(*matrices, graph.width, graph.height)
-                    )
-                    blocks.append(block)
-                    shader.uniform_block("motion_block", block)
-                    draw.batch.draw(shader)
-                    ctx.draw_calls += 1
-            finally:
-                gpu.state.depth_test_set("NONE")
-                gpu.state.depth_mask_set(False)
+            draw_moving_surfaces(ctx, shader, node.velocity, view, projection)
         return fb
 
 

@@ -1,9 +1,13 @@
 """The data passes' GPU pass (data_plan.py): every surface once with the DATA_BUFFER variant
-(its hashed alpha kept, as the depth passes keep it), at pixel centres."""
+(its hashed alpha kept, as the depth passes keep it), at pixel centres; where Environment is
+asked for, the world drawn first into its target, which the surfaces then cover with zero."""
+
+import numpy as np
 
 from ..graph.gpu_passes import GpuPass
 from ..variant import DATA_BUFFER
-from .data_plan import DATA_NORMAL, DATA_POSITION
+from ..world.background import draw_background
+from .data_plan import DATA_ENVIRONMENT
 from .surface_pass import draw_at_pixel_centres
 from .surface_plan import SCENE_DEPTH
 
@@ -12,7 +16,24 @@ class DataPass(GpuPass):
     kind = "data_passes"
 
     def execute(self, node, ctx):
-        for name in (DATA_NORMAL, DATA_POSITION):
+        outputs = ctx.graph.data_outputs
+        for name in outputs:
             ctx.texture(name).clear(format="FLOAT", value=(0.0, 0.0, 0.0, 0.0))
-        fb = ctx.framebuffer(depth=SCENE_DEPTH, colors=(DATA_NORMAL, DATA_POSITION))
+        if DATA_ENVIRONMENT in outputs:
+            self._environment(ctx)
+        fb = ctx.framebuffer(depth=SCENE_DEPTH, colors=outputs)
         return draw_at_pixel_centres(ctx, fb, DATA_BUFFER)
+
+    def _environment(self, ctx):
+        """The world camera rays see at pixel centres (whatever the film's transparency)."""
+        world = ctx.snapshot.world
+        if not world.camera_visible:
+            return  # hidden from camera rays: no environment, as Cycles'
+        if world.graph is None:
+            color = (*np.asarray(ctx.snapshot.world_color, np.float32)[:3], 1.0)
+            ctx.texture(DATA_ENVIRONMENT).clear(format="FLOAT", value=color)
+            return
+        camera = ctx.camera
+        view_projection = np.asarray(camera.projection_matrix) @ camera.view_matrix
+        with ctx.framebuffer(colors=(DATA_ENVIRONMENT,)).bind():
+            draw_background(ctx, view_projection)
