@@ -47,6 +47,17 @@ def _scene(engine, falloff):
     return scene
 
 
+def _interior(index):
+    """Interior pixels: the same object over the 3 x 3 neighbourhood in Cycles' index pass."""
+    padded = np.pad(index, 1, mode="edge")
+    same = np.ones_like(index, dtype=bool)
+    height, width = index.shape
+    for dy in (-1, 0, 1):
+        for dx in (-1, 0, 1):
+            same &= padded[1 + dy : 1 + dy + height, 1 + dx : 1 + dx + width] == index
+    return same
+
+
 @pytest.mark.parametrize("falloff", ["QUADRATIC", "LINEAR", "INVERSE_QUADRATIC"])
 def test_data_passes_match_cycles(tmp_path, falloff):
     lucent = render_passes(_scene("LUCENT", falloff), tmp_path, "lucent")
@@ -55,16 +66,8 @@ def test_data_passes_match_cycles(tmp_path, falloff):
     for name in PASSES:
         assert name in lucent and lucent[name].shape == cycles[name].shape, name
     index = cycles["Object Index"]
-    # Interior pixels: the same object over the 3 x 3 neighbourhood in Cycles' pass.
-    padded = np.pad(index, 1, mode="edge")
-    same = np.ones_like(index, dtype=bool)
-    for dy in (-1, 0, 1):
-        for dx in (-1, 0, 1):
-            same &= (
-                padded[1 + dy : 1 + dy + index.shape[0], 1 + dx : 1 + dx + index.shape[1]] == index
-            )
     hit = np.linalg.norm(cycles["Normal"], axis=-1) > 0.5
-    interior = same & hit
+    interior = _interior(index) & hit
     assert interior.sum() > 0.5 * index.size and set(np.unique(index[interior])) == {1.0, 3.0, 7.0}
 
     cosine = np.sum(lucent["Normal"][interior] * cycles["Normal"][interior], axis=-1)
@@ -167,14 +170,7 @@ def test_the_vector_pass_matches_cycles():
     folder = Path(tempfile.mkdtemp())
     lucent = render_passes(_moving_scene("LUCENT"), folder, "lucent")
     cycles = render_passes(setup_cycles(_moving_scene("CYCLES"), samples=1), folder, "cycles")
-    index = cycles["Object Index"]
-    padded = np.pad(index, 1, mode="edge")
-    interior = np.ones_like(index, dtype=bool)
-    for dy in (-1, 0, 1):
-        for dx in (-1, 0, 1):
-            interior &= (
-                padded[1 + dy : 1 + dy + index.shape[0], 1 + dx : 1 + dx + index.shape[1]] == index
-            )
+    interior = _interior(cycles["Object Index"])
     interior &= np.linalg.norm(cycles["Normal"], axis=-1) > 0.5
     error = np.abs(lucent["Vector"] - cycles["Vector"])[interior]
     moving = np.abs(cycles["Vector"][interior]).max()
