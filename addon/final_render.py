@@ -141,8 +141,11 @@ def render_frame(engine, depsgraph):
                         vector = output.read_vector()[rows, columns]
                         step_vector = _paste(step_vector, vector, part.rect, rect)
                 readback_ms += 1000.0 * (time.perf_counter() - t)
-            step_color = step_color.astype(np.float64)
-            color = step.weight * step_color if color is None else color + step.weight * step_color
+            if len(steps) == 1:
+                color = step_color  # as read back: no copy of a frame that may be gigabytes
+            else:  # the steps' weighted sum, in place (float32: the weights sum to 1)
+                color = np.zeros_like(step_color) if color is None else color
+                color += np.float32(step.weight) * step_color
             if step_depth is not None:
                 depth = step_depth
             if data:
@@ -159,10 +162,10 @@ def render_frame(engine, depsgraph):
     for warning in output.plan.warnings:
         engine.report({"WARNING"}, f"Lucent: {warning}")
     if post_after_parts:
-        color, post_timings, exposure_ev = _post_process(color.astype(np.float32), settings)
+        color, post_timings, exposure_ev = _post_process(color, settings)
         merged["passes"] += post_timings
         merged["exposure_ev"] = exposure_ev
-    color = color.astype(np.float32)
+    color = np.asarray(color, np.float32)
 
     t = time.perf_counter()
     # Blender's result is already the border rectangle: its coordinates start at the border.

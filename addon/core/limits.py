@@ -94,6 +94,9 @@ SAMPLED_BAKE_MAX_WIDTH = 2048
 # the depth normal's neighbours), so its occlusion is the whole frame's.
 AO_MAX_PIXELS = 256
 TILE_MARGIN_OCCLUSION = AO_MAX_PIXELS + 2
-# The widest or tallest a frame is drawn in one piece unless scene.lucent.tile_size or the
-# GPU's texture limit is smaller; past it the frame is drawn in tiles (core/tiles.py).
-TILE_SIZE_DEFAULT = 8192
+# The widest or tallest a frame is drawn in one piece by default (scene.lucent.tile_size; the
+# GPU's texture limit where that is smaller); past it the frame is drawn in tiles
+# (core/tiles.py). A frame's targets take about 150 bytes a pixel at 8 AA samples (8 sample
+# colours and the accumulation in RGBA32F, depth), so a 4096 x 4096 tile holds about 2.4 GiB
+# of GPU memory, an 8192 one four times that.
+TILE_SIZE_DEFAULT = 4096
