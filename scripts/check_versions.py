@@ -67,6 +67,7 @@ SMOKE_TESTS = (
     "blend_tests/render/test_viewport_progressive.py",
     "blend_tests/render/test_tiles.py",
     "blend_tests/render/test_passes.py",
+    "blend_tests/render/test_view_layers.py",
 )
 
 

@@ -110,6 +110,8 @@ def instance_matrices(depsgraph) -> dict:
 
 
 def _holdout(obj, view_layer) -> bool:
+    """The object's own Holdout, or its collection's in `view_layer` (the original view layer:
+    holdout_get reads its layer collections, which the evaluated one does not answer for)."""
     if getattr(obj, "is_holdout", False):
         return True
     try:
@@ -135,7 +137,6 @@ class SnapshotBuilder:
 
     def build(self, depsgraph) -> SceneSnapshot:
         snap = SceneSnapshot()
-        view_layer = depsgraph.view_layer_eval
         materials = {}
         mesh_uv_maps = {}
         used_keys = set()
@@ -195,7 +196,7 @@ class SnapshotBuilder:
                     mesh_key=key,
                     matrix_world=np.array(inst.matrix_world, dtype=np.float64),
                     materials=tuple(slot_materials),
-                    holdout=_holdout(obj, view_layer),
+                    holdout=_holdout(obj, depsgraph.view_layer),
                     name=obj.name,
                     motion_key=motion_key(inst),
                     casts_shadow=bool(getattr(obj, "visible_shadow", True)),
