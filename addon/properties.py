@@ -244,7 +244,7 @@ class LucentSceneSettings(bpy.types.PropertyGroup):
         name="Viewport Samples",
         description=(
             "Jittered sub-pixel samples of the viewport's frame: the first redraw after a "
-            "change draws one, each later redraw adds one until this many"
+            "change draws a quick preview, each later redraw adds one sample until this many"
         ),
         default=8,
         min=1,

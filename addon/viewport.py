@@ -10,13 +10,18 @@ import gpu
 from gpu_extras.presets import draw_texture_2d
 
 from .core.gpu.readback import read_texture
-from .core.post.post_options import reconstructs_motion
+from .core.post.post_options import post_enabled, reconstructs_motion
 from .core.renderer import Renderer
 from .snapshot import SnapshotBuilder
 from .snapshot.builder import render_settings
 from .snapshot.camera import camera_from_view, camera_lens
 from .viewport_motion import adapting, extrapolated_motion, moment_of
-from .viewport_progress import ProgressiveSamples, progressive_allowed, view_key
+from .viewport_progress import (
+    ProgressiveSamples,
+    preview_settings,
+    progressive_allowed,
+    view_key,
+)
 
 # Every live session, so unregister (at exit: before Blender shuts the GPU down) can free
 # their GPU objects; a session dropped earlier frees them through garbage collection.
@@ -108,6 +113,15 @@ class ViewportSession:
             progress.restart(key, settings.aa_samples)
         elif progress.finished:
             return progress.shown
+        if progress.wants_preview:  # shown, not summed: the finished frame stays F12's
+            progress.previewed = True
+            part = progress.next_settings(preview_settings(settings))
+            output = self.renderer.render(self.snapshot, camera, part)
+            texture = output.color_texture
+            if post_enabled(settings):
+                texture = self.renderer.post_process_texture(texture, settings)[0]
+            stats = dict(output.stats, progressive={"samples": 0, "of": progress.total})
+            return ViewportFrame(texture, stats, finished=False)
         output = self.renderer.render(self.snapshot, camera, progress.next_settings(settings))
         progress.add(output.color_texture, output.graph.samples, finished=not output.plan.draws)
         texture, post_timings, _exposure = progress.mean(settings)

@@ -1,6 +1,7 @@
 """The viewport's progressive samples (issue 12, point 6): the first redraw after a change
-draws one AA sample, each later redraw draws the next one and adds it to a running sum, until
-the viewport's sample count is reached; then a redraw draws nothing and shows the sum's mean.
+draws a preview (one AA sample at its cheapest: preview_settings), each later redraw draws
+the frame's next sample and adds it to a running sum, until the viewport's sample count is
+reached; then a redraw draws nothing and shows the sum's mean.
 
 A redraw after a change so costs one sample's passes instead of all of them, and the
 finished mean is the frame F12 draws with the same samples: each redraw draws its sample of
@@ -21,6 +22,16 @@ from .core.post.post_options import post_enabled, without_post
 from .core.surface.surface_shader import accumulate_info
 
 SAMPLES_PER_REDRAW = 1
+
+
+def preview_settings(settings):
+    """The first redraw after a change: one sample with its cheapest shadows (one map
+    lookup a light, no penumbra search) and one direction a sized light's disc, shown but
+    not kept in the sum, so that redraw costs less than a sample of the frame and the
+    finished frame is still F12's. Shadow filtering is most of a sample's cost here (a
+    960 x 540 frame's four PCSS lights took 4.9 s against 0.33 s unshadowed,
+    docs/LIGHTS.md)."""
+    return replace(settings, shadow_filter="NONE", light_size_samples=0)
 
 
 def progressive_allowed(settings, camera, carried: bool) -> bool:
@@ -52,6 +63,7 @@ class ProgressiveSamples:
         self.done = 0  # samples in the sum
         self.total = 0  # the viewport's sample count the sum goes to
         self.shown = None  # (texture, stats) of the last finished redraw
+        self.previewed = False  # the first redraw after the change (preview_settings) drawn
         self._sum = self._mean = None
 
     @property
@@ -60,6 +72,12 @@ class ProgressiveSamples:
 
     def restart(self, key, total: int):
         self.key, self.done, self.total, self.shown = key, 0, max(int(total), 1), None
+        self.previewed = False
+
+    @property
+    def wants_preview(self) -> bool:
+        """Whether this redraw is the preview (a frame of more than one sample, first)."""
+        return self.total > 1 and self.done == 0 and not self.previewed
 
     def next_settings(self, settings):
         """The settings of this redraw's part: its samples of the frame's, no post passes."""

@@ -1,6 +1,6 @@
 """The viewport's progressive samples (issue 12, point 6; lucent/viewport_progress.py): the
-first redraw after a change draws one AA sample, each later one adds one, the finished sum is
-the F12 frame of as many samples, and a finished view is not drawn again."""
+first redraw after a change draws a preview, each later one adds one AA sample, the finished
+sum is the F12 frame of as many samples, and a finished view is not drawn again."""
 
 from types import SimpleNamespace
 
@@ -55,8 +55,8 @@ def _session():
 
 
 def test_the_viewport_adds_a_sample_a_redraw_up_to_the_f12_frame(tmp_path):
-    """Six redraws of one sample each, with bloom and a grade over their mean: the sixth is
-    F12's six-sample frame; the first is one sample's (its edges unresolved)."""
+    """After a preview (one sample, hard shadows: shown, not summed), six redraws of one
+    sample each, with bloom and a grade over their mean: the last is F12's six-sample frame."""
     scene = build(size=SIZE)
     scene.lucent.aa_samples = scene.lucent.viewport_aa_samples = 6
     scene.lucent.bloom = True
@@ -64,27 +64,28 @@ def test_the_viewport_adds_a_sample_a_redraw_up_to_the_f12_frame(tmp_path):
     f12 = render_passes(scene, tmp_path, "f12")["Combined"]
     session = _session()
     try:
-        drawn = _redraws(session, scene, 7)
+        drawn = _redraws(session, scene, 8)
     finally:
         run_on_gpu(session.free)
-    assert [s["samples"] for _c, s, _f, _fr in drawn[:6]] == [1] * 6
-    assert [s["progressive"]["samples"] for _c, s, _f, _fr in drawn[:6]] == [1, 2, 3, 4, 5, 6]
-    assert [finished for _c, _s, finished, _fr in drawn] == [False] * 5 + [True, True]
-    np.testing.assert_allclose(drawn[5][0], f12, rtol=1e-5, atol=1e-6)
-    assert np.abs(drawn[0][0] - f12).max() > 0.05  # one sample: its edges differ
+    assert [s["samples"] for _c, s, _f, _fr in drawn[:7]] == [1] * 7
+    assert [s["progressive"]["samples"] for _c, s, _f, _fr in drawn[:7]] == list(range(7))
+    assert [finished for _c, _s, finished, _fr in drawn] == [False] * 6 + [True, True]
+    np.testing.assert_allclose(drawn[6][0], f12, rtol=1e-5, atol=1e-6)
+    assert np.abs(drawn[0][0] - f12).max() > 0.05  # the preview: one sample's edges
+    assert np.abs(drawn[1][0] - f12).max() > 0.05  # and the first summed sample's
     # A finished view is shown again, not drawn again.
-    assert drawn[6][3] is drawn[5][3]
+    assert drawn[7][3] is drawn[6][3]
 
 
 def test_an_edit_or_a_new_view_starts_the_samples_again(tmp_path):
     """After the samples finish, a moved object (a depsgraph update) and a turned view each
-    restart at one sample, and that first redraw is a fresh session's first redraw."""
+    restart with a preview, and that first redraw is a fresh session's first redraw."""
     scene = build(size=SIZE)
     scene.lucent.viewport_aa_samples = 4
     session, fresh = _session(), _session()
     bright = next(o for o in scene.objects if o.active_material.name == "Bright")
     try:
-        before = _redraws(session, scene, 4)
+        before = _redraws(session, scene, 5)
         bright.location.x += 0.3
         bpy.context.view_layer.update()
         moved = _redraws(session, scene, 1)[0]
@@ -93,8 +94,8 @@ def test_an_edit_or_a_new_view_starts_the_samples_again(tmp_path):
     finally:
         run_on_gpu(lambda: (session.free(), fresh.free()))
     assert before[-1][2] and not moved[2] and not turned[2]
-    assert moved[1]["progressive"] == {"samples": 1, "of": 4}
-    assert turned[1]["progressive"] == {"samples": 1, "of": 4}
+    assert moved[1]["progressive"] == {"samples": 0, "of": 4}  # the preview
+    assert turned[1]["progressive"] == {"samples": 0, "of": 4}
     assert np.abs(moved[0] - before[-1][0]).max() > 0.5  # it did move
     np.testing.assert_array_equal(moved[0], alone[0])
     assert np.abs(turned[0] - moved[0]).max() > 0.05
@@ -116,7 +117,7 @@ def test_what_reads_the_redraw_before_draws_every_sample_each_redraw():
 
 
 def test_redraws_hold_the_same_gpu_memory():
-    """Twenty edits of four redraws each: the session keeps the same sum textures and the
+    """Twenty edits of five redraws each (a preview, four samples): the session keeps the same sum textures and the
     same targets throughout (docs/BENCHMARKS.md measures the process's memory over 1000)."""
     scene = build(size=SIZE)
     scene.lucent.viewport_aa_samples = 4
@@ -134,12 +135,12 @@ def test_redraws_hold_the_same_gpu_memory():
         )
 
     try:
-        _redraws(session, scene, 4)
+        _redraws(session, scene, 5)
         first = run_on_gpu(held)
         for step in range(20):
             bright.location.x = 0.01 * step
             bpy.context.view_layer.update()
-            _redraws(session, scene, 4)
+            _redraws(session, scene, 5)
         last = run_on_gpu(held)
     finally:
         run_on_gpu(session.free)
