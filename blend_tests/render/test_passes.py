@@ -137,7 +137,14 @@ def test_the_passes_panel_draws_what_lucent_writes():
     ]
     for name in ("VIEWLAYER_PT_layer_passes", "EEVEE_WORLD_PT_mist"):
         assert "LUCENT" in getattr(bpy.types, name).COMPAT_ENGINES
-    assert "LUCENT" not in bpy.types.VIEWLAYER_PT_eevee_layer_passes_data.COMPAT_ENGINES
+    # EEVEE's own Data panel (named so in 4.2 and 5.0, eevee_next in 4.5) lists passes
+    # Lucent does not write: it stays EEVEE's.
+    for name in (
+        "VIEWLAYER_PT_eevee_layer_passes_data",
+        "VIEWLAYER_PT_eevee_next_layer_passes_data",
+    ):
+        panel = getattr(bpy.types, name, None)
+        assert panel is None or "LUCENT" not in panel.COMPAT_ENGINES
 
 
 def _moving_scene(engine):
