@@ -10,7 +10,9 @@ where a surface point was a frame before minus where it is (xy) and where it is 
 will be a frame after (zw), from the scene evaluated at those frames. Mist is derived from Position on the CPU as Cycles
 computes it (film/data_passes.h): the distance from the camera (along its axis for an
 orthographic one) mapped by the world's Mist Pass start, depth and falloff; 1 where nothing is
-hit. Environment is the world where camera rays see it and nothing is in front of it (with a
+hit. Diffuse Color (the diffuse closure's weight as the layers above leave it) and Emission
+(the emitted radiance) are written by the first AA sample's surfaces beside their colour
+(surface_plan.MATERIAL_PASS_TARGETS), so they cost one more write a pixel. Environment is the world where camera rays see it and nothing is in front of it (with a
 transparent film too, as Cycles'), drawn under the data pass's surfaces. Ambient Occlusion is the world occlusion's visibility
 within the world's AO Distance (core/world/occlusion_plan.py: the one the world light uses
 where World > Ambient Occlusion is on, else GTAO for the pass alone), 0 where nothing is hit.
@@ -47,6 +49,10 @@ RENDER_PASSES = (
     RenderPass("vector", "use_pass_vector", "Vector", "Vector", 4, "XYZW", "VECTOR"),
     RenderPass("environment", "use_pass_environment", "Environment", "Env", 3, "RGB", "COLOR"),
     RenderPass(
+        "diffuse_color", "use_pass_diffuse_color", "Diffuse Color", "DiffCol", 3, "RGB", "COLOR"
+    ),
+    RenderPass("emission", "use_pass_emit", "Emission", "Emit", 3, "RGB", "COLOR"),
+    RenderPass(
         "ambient_occlusion",
         "use_pass_ambient_occlusion",
         "Ambient Occlusion",
@@ -66,7 +72,11 @@ DATA_PASS_KEYS = (
     "vector",
     "environment",
     "ambient_occlusion",
+    "diffuse_color",
+    "emission",
 )
+# The passes the surfaces write beside their colour (surface_plan.MATERIAL_PASS_TARGETS).
+MATERIAL_PASS_KEYS = {"diffuse_color", "emission"}
 
 # Blender's Mist falloff as Cycles' exponent (blender/sync.cpp).
 MIST_FALLOFF = {"QUADRATIC": 2.0, "LINEAR": 1.0, "INVERSE_QUADRATIC": 0.5}
@@ -109,6 +119,7 @@ def data_pass_images(keys, targets, camera_to_world, orthographic, mist) -> dict
     (h, w, channels)}, surface/data_plan.py: normal and object index, position and material
     index, the environment and the occlusion's visibility where asked)."""
     from .surface.data_plan import DATA_ENVIRONMENT, DATA_NORMAL, DATA_POSITION
+    from .surface.surface_plan import MATERIAL_PASS_TARGETS
     from .world.occlusion_plan import WORLD_OCCLUSION
 
     normal, position = targets[DATA_NORMAL], targets[DATA_POSITION]
@@ -126,6 +137,9 @@ def data_pass_images(keys, targets, camera_to_world, orthographic, mist) -> dict
         visibility = np.zeros(hit.shape) if visibility is None else visibility[..., 0]
         grey = np.where(hit, visibility, 0.0)
         images["ambient_occlusion"] = np.repeat(grey[..., None], 3, axis=-1)
+    for key, target in zip(("diffuse_color", "emission"), MATERIAL_PASS_TARGETS, strict=True):
+        if key in keys:
+            images[key] = targets[target][..., :3]
     if "mist" in keys:
         images["mist"] = mist_values(position[..., :3], hit, camera_to_world, orthographic, mist)
     return {key: np.ascontiguousarray(images[key], np.float32) for key in keys}

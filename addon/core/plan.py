@@ -11,7 +11,7 @@ A rule sees the graph, the FramePlan and the settings; a pass nobody needs is a 
 adds, so it costs nothing and allocates nothing. Planning never imports a pass module.
 """
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -22,6 +22,7 @@ from .graph.frame_graph import FrameGraph
 from .light_discs import needs_light_discs
 from .light_table import LightPlan, cached_light_plan, mask_slots
 from .limits import MASK_LIGHTS_MAX, MAX_SHADOW_LAYERS
+from .passes import MATERIAL_PASS_KEYS
 from .post.post_plan import plan_post
 from .shadows.map_plan import (
     SHADOW_ATLAS,
@@ -61,6 +62,7 @@ class FramePlan:
     world: str = "NONE"  # how surfaces see the world (world_plan.world_light_mode)
     world_lobe_samples: int = 0  # MAP: glossy directions per lobe (0: the split sum)
     world_occlusion: int = -1  # the mask sampler slot of the world's occlusion (-1: none)
+    material_passes: bool = False  # the surfaces also write Diffuse Color and Emission
     sky: SkyLayout = None  # the occlusion's sky maps (method SKY_MAPS), or None: GTAO
     # The camera's lens where its depth of field is gathered (post/post_plan.py): the samples
     # then look through the lens's centre.
@@ -153,6 +155,7 @@ def plan_frame_data(snapshot, camera, settings, levels=None) -> FramePlan:
     frame.world_lobe_samples = settings.world_lobe_samples if frame.world == "MAP" else 0
     mask_lights = frame.mask_lights
     frame.world_occlusion = occlusion_slot(frame, settings, bool(frame_seen.any()))
+    frame.material_passes = bool(MATERIAL_PASS_KEYS & set(settings.data_passes))
     if frame.world_occlusion >= 0 and settings.world_occlusion_method == "SKY_MAPS":
         frame.sky = plan_sky(snapshot)
         if frame.sky is None:
@@ -176,6 +179,8 @@ def plan_frame_data(snapshot, camera, settings, levels=None) -> FramePlan:
         variant = variant.with_lights(light_kinds, disc_samples, frame.lights.table).with_world(
             frame.world, frame.world_lobe_samples, frame.world_occlusion
         )
+        if frame.material_passes:
+            variant = replace(variant, material_passes=True)
         variants[key] = (material, variant)  # the material kept: its id stays its own
         return variant
 

@@ -95,6 +95,8 @@ class SurfaceVariant:
     geometry_buffer: bool = False
     # Writes the data passes (core/passes.py: world normal and position, the Pass Indices).
     data_buffer: bool = False
+    # Also writes the Diffuse Color and Emission passes beside its colour (core/passes.py).
+    material_passes: bool = False
     cel_bands: int = 0  # NPR: each light's diffuse response in this many tones (0: smooth)
     diffuse: str = "LAMBERT"
     specular: str = "NONE"
@@ -483,6 +485,8 @@ class SurfaceVariant:
                 **alpha,
             }
         d = {f"LUCENT_SHADING_{self.shading}": "1", **alpha}
+        if self.material_passes:
+            d["LUCENT_MATERIAL_PASSES"] = "1"
         if self.cel_bands:
             d["LUCENT_CEL_BANDS"] = str(self.cel_bands)
         if self.principled is not None:
@@ -695,6 +699,8 @@ class SurfaceVariant:
             return [("VEC4", "out_geometry")]
         if self.data_buffer:
             return [("VEC4", "out_normal"), ("VEC4", "out_position"), ("VEC4", "out_environment")]
+        if self.material_passes and not self.holdout:
+            return [("VEC4", "out_color"), ("VEC4", "out_diffuse_color"), ("VEC4", "out_emission")]
         return [("FLOAT", "out_depth")] if self.camera_depth else [("VEC4", "out_color")]
 
     def _alpha_glsl(self) -> str:

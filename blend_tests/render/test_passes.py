@@ -1,6 +1,6 @@
 """The data passes (issue 13, point 1; lucent/core/passes.py) against Cycles' own: Depth,
-Mist, Normal, Position, Object Index, Material Index, Vector, Environment and Ambient
-Occlusion, registered under Blender's
+Mist, Normal, Position, Object Index, Material Index, Vector, Environment, Ambient Occlusion,
+Diffuse Color and Emission, registered under Blender's
 names and written to the multilayer EXR, in tiles as in one piece. Cycles samples pixel centres here (a 0.01 px filter), as
 Lucent's data pass does, so pixels compare one to one."""
 
@@ -133,6 +133,8 @@ def test_the_passes_panel_draws_what_lucent_writes():
         "use_pass_material_index",
         "use_pass_vector",
         "use_pass_environment",
+        "use_pass_diffuse_color",
+        "use_pass_emit",
         "use_pass_ambient_occlusion",
     ]
     for name in ("VIEWLAYER_PT_layer_passes", "EEVEE_WORLD_PT_mist"):
@@ -303,3 +305,71 @@ def test_the_compositor_reads_the_passes(tmp_path):
     index = passes["Object Index"]
     assert (index == 7).sum() > 100
     assert (matte[index == 7] > 0.99).mean() > 0.95 and (matte[index == 1] < 0.01).mean() > 0.95
+
+
+def _principled(name, color, metallic=0.0, emission=None):
+    import bpy
+
+    material = bpy.data.materials.new(name)
+    material.use_nodes = True
+    bsdf = material.node_tree.nodes["Principled BSDF"]
+    bsdf.inputs["Base Color"].default_value = (*color, 1.0)
+    bsdf.inputs["Metallic"].default_value = metallic
+    bsdf.inputs["Roughness"].default_value = 0.4
+    if emission is not None:
+        bsdf.inputs["Emission Color"].default_value = (*emission, 1.0)
+        bsdf.inputs["Emission Strength"].default_value = 2.0
+    return material
+
+
+def test_diffuse_color_and_emission_match_cycles(tmp_path):
+    """Diffuse Color (the diffuse closure's weight: a Principled base colour as its layers
+    leave it, half of it at metallic 0.5, none for a metal; a Diffuse BSDF's colour) and
+    Emission (a Principled emission), against Cycles' passes on interior pixels."""
+
+    def build(engine):
+        scene = empty_scene(96, 64, engine=engine)
+        floor = add_plane(size=30.0, material=diffuse_material("Floor", (0.5, 0.6, 0.7)))
+        spheres = [
+            ("Dielectric", (0.8, 0.3, 0.1), 0.0, None),
+            ("Half metal", (0.2, 0.7, 0.3), 0.5, None),
+            ("Metal", (0.9, 0.6, 0.2), 1.0, None),
+            ("Glowing", (0.3, 0.3, 0.8), 0.0, (1.0, 0.5, 0.1)),
+        ]
+        for k, (name, color, metallic, emission) in enumerate(spheres):
+            sphere = add_sphere(
+                location=(-2.4 + 1.6 * k, 0.5, 0.7),
+                radius=0.7,
+                material=_principled(name, color, metallic, emission),
+                smooth=True,
+            )
+            sphere.pass_index = k + 2
+        floor.pass_index = 1
+        add_light("SUN", energy=2.0, rotation=(0.5, 0.2, 0.3))
+        add_camera(location=(0.0, -7.0, 3.5), rotation=(math.radians(68), 0.0, 0.0), lens=35.0)
+        layer = scene.view_layers[0]
+        layer.use_pass_diffuse_color = layer.use_pass_emit = layer.use_pass_object_index = True
+        scene.lucent.aa_samples = 1
+        return scene
+
+    lucent = render_passes(build("LUCENT"), tmp_path, "lucent")
+    cycles = render_passes(setup_cycles(build("CYCLES"), samples=4), tmp_path, "cycles")
+    index = cycles["Object Index"]
+    interior = _interior(index) & (np.linalg.norm(cycles["Normal"], axis=-1) > 0.5)
+    for name in ("Diffuse Color", "Emission"):
+        got, want = lucent[name][interior], cycles[name][interior]
+        error = np.abs(got - want).mean() / max(float(np.abs(want).mean()), 1e-6)
+        per_object = {
+            int(i): float(
+                np.abs(
+                    lucent[name][interior & (index == i)] - cycles[name][interior & (index == i)]
+                ).mean()
+            )
+            for i in np.unique(index[interior])
+        }
+        print(f"{name}: {100 * error:.3f} % mean; per object (mean abs) {per_object}")
+        assert error < 0.01, name
+    glowing, metal = interior & (index == 5), interior & (index == 4)
+    assert lucent["Emission"][glowing].mean() > 0.5  # it glows (2 x its colour)
+    assert lucent["Diffuse Color"][metal].max() == 0.0  # a metal has no diffuse part
+    assert lucent["Diffuse Color"][interior & (index == 2)].mean() > 0.3

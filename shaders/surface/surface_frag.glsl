@@ -220,8 +220,18 @@ void main()
                    mix_weight_b * albedo_b * principled_b_w.diffuse;
   vec3 emitted = mix_weight_a * principled_w.emission + mix_weight_b * principled_b_w.emission;
   out_color = vec4(irradiance * reflected + specular_light + emitted, alpha);
+#      ifdef LUCENT_MATERIAL_PASSES
+  out_diffuse_color = vec4(material_block.weights.x * reflected, alpha);
+  out_emission = vec4(emitted, alpha);
+#      endif
 #    else
   out_color = vec4(diffuse * principled_w.diffuse + specular_light + principled_w.emission, alpha);
+#      ifdef LUCENT_MATERIAL_PASSES
+  /* Diffuse Color: the diffuse closure's weight, as the layers above leave it (Cycles' weight
+   * of its diffuse BSDF); Emission: the emitted radiance (core/passes.py). */
+  out_diffuse_color = vec4(albedo * material_block.weights.x * principled_w.diffuse, alpha);
+  out_emission = vec4(principled_w.emission, alpha);
+#      endif
 #    endif
 #  else
   vec3 specular = material_block.weights.y * material_block.specular_color.rgb * specular_light;
@@ -241,6 +251,10 @@ void main()
   specular += material_block.surface_detail.z * world_radiance_at(environment_uv);
 #    endif
   out_color = vec4(diffuse + specular, alpha);
+#    ifdef LUCENT_MATERIAL_PASSES
+  out_diffuse_color = vec4(albedo * material_block.weights.x, alpha);
+  out_emission = vec4(0.0, 0.0, 0.0, alpha);
+#    endif
 #  endif
 #endif
 #ifdef LUCENT_ALPHA_HASHED

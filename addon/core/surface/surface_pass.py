@@ -10,7 +10,7 @@ from ..variant import CAMERA_DEPTH
 from ..world.background import draw_background, shows_world_graph
 from .draws import draw_surfaces
 from .sample_camera import sample_frame
-from .surface_plan import SCENE_DEPTH, Z_PASS, sample_color
+from .surface_plan import MATERIAL_PASS_TARGETS, SCENE_DEPTH, Z_PASS, sample_color
 
 BACKGROUND_DEPTH = 1.0e10  # what Cycles writes to the Z pass where no surface is hit
 
@@ -20,10 +20,14 @@ class SurfacePass(GpuPass):
 
     def execute(self, node, ctx):
         view_projection, frame_ubo = sample_frame(ctx, node)
-        fb = ctx.framebuffer(depth=SCENE_DEPTH, colors=(sample_color(node.slot),))
+        material_passes = MATERIAL_PASS_TARGETS[0] in node.writes  # written beside the colour
+        colors = (sample_color(node.slot), *(MATERIAL_PASS_TARGETS if material_passes else ()))
+        fb = ctx.framebuffer(depth=SCENE_DEPTH, colors=colors)
         masks = [ctx.texture(name) for name in node.masks]
         with fb.bind():
-            fb.clear(color=ctx.background, depth=1.0)
+            fb.clear(color=ctx.background, depth=1.0)  # every attachment: the passes' next
+            for name in colors[1:]:
+                ctx.texture(name).clear(format="FLOAT", value=(0.0, 0.0, 0.0, 0.0))
             if shows_world_graph(ctx):
                 draw_background(ctx, view_projection)
             if ctx.draws:

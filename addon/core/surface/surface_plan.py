@@ -21,6 +21,9 @@ DEFAULT_MATERIAL = MaterialData(key="")
 SCENE_DEPTH = "scene_depth"  # the depth buffer of the surface passes
 ACCUMULATION = "accumulation"
 Z_PASS = "z_pass"  # camera depth at pixel centres (the Depth pass)
+# The Diffuse Color and Emission passes, written beside the colour by the first sample's
+# surfaces (core/passes.py).
+MATERIAL_PASS_TARGETS = ("data_diffuse_color", "data_emission")
 
 
 def sample_color(slot: int) -> str:
@@ -134,12 +137,18 @@ def plan_sample(graph, frame, settings, sample, reads=(), masks=()):
     graph.declare(sample_color(slot), TargetSpec("RGBA32F"))
     graph.declare(SCENE_DEPTH, TargetSpec("DEPTH_COMPONENT32F"))
     name = f"{'surface' if frame.draws else 'background'}[{sample}]"
+    material_passes = ()
+    if sample == 0 and frame.material_passes:
+        for target in MATERIAL_PASS_TARGETS:
+            graph.declare(target, TargetSpec("RGBA32F"))
+        material_passes = MATERIAL_PASS_TARGETS
+        graph.data_outputs += MATERIAL_PASS_TARGETS
     graph.add(
         SurfaceNode(
             name=name,
             reads=(*reads, *masks),
             masks=tuple(masks),
-            writes=(sample_color(slot), SCENE_DEPTH),
+            writes=(sample_color(slot), *material_passes, SCENE_DEPTH),
             sample=sample,
             slot=slot,
             offset=tuple(float(v) for v in frame.sample_offsets[sample]),
