@@ -1,9 +1,11 @@
 """What the render passes add to a frame (docs/PASSES.md "Cost"): the demo scene at 960 x 540
-and 8 AA samples, warm F12 renders writing a 32-bit multilayer EXR, with Combined alone,
-with Depth, and with every data pass Lucent writes (Depth, Mist, Normal, Position, Object
-and Material Index); the best of --runs after a first.
+and 8 AA samples, warm F12 renders writing a 32-bit multilayer EXR, with Combined alone, with
+Depth, with the data pass's (Depth, Mist, Normal, Position, Object and Material Index), with
+Diffuse Color and Emission, Vector, Environment, Ambient Occlusion; round robin, the best of
+--runs after a first.
 
     .venv/bin/python scripts/pass_costs.py [--size 960x540] [--samples 8] [--runs 3]
+        [--no-write]
 """
 
 import argparse
@@ -25,16 +27,25 @@ CASES = {
     "combined": (),
     "depth": ("z",),
     "data": ("z", "mist", "normal", "position", "object_index", "material_index"),
+    "material": ("diffuse_color", "emit"),
+    "vector": ("vector",),
+    "environment": ("environment",),
+    "ambient_occlusion": ("ambient_occlusion",),
 }
+FLAGS = sorted({flag for flags in CASES.values() for flag in flags})
 
 
-def _seconds(scene, runs: int) -> float:
-    times = []
-    for _ in range(runs + 1):
-        start = time.perf_counter()
-        bpy.ops.render.render(write_still=True)
-        times.append(time.perf_counter() - start)
-    return min(times[1:])
+def _render_seconds(write: bool) -> float:
+    start = time.perf_counter()
+    bpy.ops.render.render(write_still=write)
+    return time.perf_counter() - start
+
+
+def _set_case(scene, folder, case):
+    layer = scene.view_layers[0]
+    for flag in FLAGS:
+        setattr(layer, f"use_pass_{flag}", flag in CASES[case])
+    prepare_output(scene, folder, case)
 
 
 def main(argv=None):
@@ -44,6 +55,9 @@ def main(argv=None):
     )
     parser.add_argument("--samples", type=int, default=8)
     parser.add_argument("--runs", type=int, default=3)
+    parser.add_argument(
+        "--no-write", action="store_true", help="render without writing the EXR file"
+    )
     args = parser.parse_args(argv)
     load_lucent()
     from lucent.demo_scene import build_demo_scene
@@ -51,15 +65,16 @@ def main(argv=None):
     scene = build_demo_scene()
     scene.render.resolution_x, scene.render.resolution_y = args.size
     scene.lucent.aa_samples = args.samples
-    layer = scene.view_layers[0]
     folder = Path(tempfile.mkdtemp(prefix="lucent_passes_"))
-    rows = {}
-    for case, flags in CASES.items():
-        for flag in CASES["data"]:
-            setattr(layer, f"use_pass_{flag}", flag in flags)
-        prepare_output(scene, folder, case)
-        rows[case] = _seconds(scene, args.runs)
-        print(json.dumps({"case": case, "seconds": rows[case]}), flush=True)
+    times = {case: [] for case in CASES}
+    for run in range(args.runs + 1):  # round robin: each case's best after a first
+        for case in CASES:
+            _set_case(scene, folder, case)
+            seconds = _render_seconds(not args.no_write)
+            if run:
+                times[case].append(seconds)
+    rows = {case: min(values) for case, values in times.items()}
+    print(json.dumps(rows), flush=True)
     base = rows["combined"]
     print("\n| passes | warm frame | added |")
     print("|---|---|---|")
