@@ -41,7 +41,14 @@ def render_passes(scene, folder, name="render") -> dict:
 
 
 # Blender 4.x names some passes by their short EXR names; 5.0 by their UI names.
-LEGACY_PASS_NAMES = {"IndexOB": "Object Index", "IndexMA": "Material Index"}
+LEGACY_PASS_NAMES = {
+    "IndexOB": "Object Index",
+    "IndexMA": "Material Index",
+    "Env": "Environment",
+    "AO": "Ambient Occlusion",
+    "DiffCol": "Diffuse Color",
+    "Emit": "Emission",
+}
 
 
 def read_multilayer_exr(path) -> dict:
