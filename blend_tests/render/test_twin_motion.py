@@ -14,7 +14,7 @@ from devkit.builders import add_camera, add_cube, add_light, diffuse_material
 from devkit.frame_probe import render_targets
 from devkit.motion_scene import SIZE, build, move_linearly
 from devkit.render_io import render_passes
-from lucent.final_render import shutter_motion
+from lucent.frame_motion import shutter_motion
 from lucent.reference import motion as twin
 
 LUMA = np.array([0.2126, 0.7152, 0.0722])

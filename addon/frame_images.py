@@ -1,0 +1,85 @@
+"""A rendered frame's images on the CPU, for F12 renders: each time step's put together from
+its parts (tiles), and the result written into Blender's render result under this Blender's
+pass names (core/passes.py)."""
+
+import time
+
+import bpy
+import numpy as np
+
+from .core.passes import RENDER_PASSES, data_pass_images
+
+# The passes' names in this Blender (engine.update_render_passes registers them so).
+PASS_NAMES = {p.key: p.blender_name(bpy.app.version) for p in RENDER_PASSES}
+
+
+class StepImages:
+    """One time step's images put together from its parts (tiles): its colour and, for the
+    step nearest the frame (`with_passes`), the Depth pass and the data passes' targets."""
+
+    def __init__(self, rect, settings, *, with_passes: bool):
+        self.rect, self.settings, self.with_passes = rect, settings, with_passes
+        self.color = self.depth = self.vector = None
+        self.data = {}  # data-pass target -> image
+
+    def add(self, output, part):
+        """A part's images (its drawn margin cut off) into the step's."""
+        rows, columns = part.inner
+
+        def paste(images, image):
+            return _paste(images, image[rows, columns], part.rect, self.rect)
+
+        self.color = paste(self.color, output.read_color())
+        if not self.with_passes:
+            return
+        settings = self.settings
+        if settings.use_depth_pass:
+            self.depth = paste(self.depth, output.read_depth())
+        if settings.data_passes:
+            for name, image in output.read_data().items():
+                self.data[name] = paste(self.data.get(name), image)
+        if settings.vector_motion is not None:
+            self.vector = paste(self.vector, output.read_vector())
+
+    def pass_images(self, camera) -> dict:
+        """{pass key: image} of the data passes (core/passes.py)."""
+        settings, images = self.settings, {}
+        if self.data:
+            camera_to_world = np.linalg.inv(np.asarray(camera.view_matrix, np.float64))
+            keys = [key for key in settings.data_passes if key != "vector"]
+            images = data_pass_images(
+                keys, self.data, camera_to_world, camera.is_orthographic, settings.mist
+            )
+        if self.vector is not None:
+            images["vector"] = np.ascontiguousarray(self.vector, np.float32)
+        return images
+
+
+def write_result(engine, view_layer, rect, color, depth, data_images) -> float:
+    """Combined, Depth and the data passes into Blender's result; returns the milliseconds."""
+    start = time.perf_counter()
+    # Blender's result is already the border rectangle: its coordinates start at the border.
+    result = engine.begin_result(0, 0, rect[2], rect[3], layer=view_layer.name)
+    try:
+        layer = result.layers[0]
+        combined = np.ascontiguousarray(color, np.float32)
+        layer.passes["Combined"].rect.foreach_set(combined.ravel())
+        if depth is not None:
+            layer.passes["Depth"].rect.foreach_set(np.ascontiguousarray(depth).ravel())
+        for key, image in data_images.items():
+            layer.passes[PASS_NAMES[key]].rect.foreach_set(image.ravel())
+    finally:
+        engine.end_result(result)
+    return 1000.0 * (time.perf_counter() - start)
+
+
+def _paste(frame_pixels, part_pixels, part_rect, rect):
+    """`part_pixels` (a tile's, rows bottom-up) into the frame's array at `part_rect` (the
+    frame's pixels; `rect` the frame's or its border's, where the array starts)."""
+    if frame_pixels is None:
+        if part_rect == rect:
+            return part_pixels
+        frame_pixels = np.zeros((rect[3], rect[2], *part_pixels.shape[2:]), part_pixels.dtype)
+    x, y, w, h = part_rect
+    frame_pixels[y - rect[1] : y - rect[1] + h, x - rect[0] : x - rect[0] + w] = part_pixels
+    return frame_pixels
