@@ -26,3 +26,16 @@ def visible_mask(boxes_min, boxes_max, matrices, view_projection) -> np.ndarray:
     for plane in outside:
         culled |= plane.all(axis=1)
     return ~culled
+
+
+def instances_in_view(snapshot, indices, view_projection) -> np.ndarray:
+    """visible_mask of the snapshot's instances `indices` (their meshes' bounds where their
+    matrices put them)."""
+    instances = [snapshot.instances[i] for i in indices]
+    meshes = [snapshot.meshes[i.mesh_key] for i in instances]
+    return visible_mask(
+        np.array([m.bounds_min for m in meshes]).reshape(-1, 3),
+        np.array([m.bounds_max for m in meshes]).reshape(-1, 3),
+        np.array([i.matrix_world for i in instances]).reshape(-1, 4, 4),
+        view_projection,
+    )

@@ -17,7 +17,7 @@ import numpy as np
 
 from .aa_pattern import sample_offsets
 from .blocks import KIND_CODES
-from .culling import visible_mask
+from .culling import instances_in_view
 from .graph.frame_graph import FrameGraph
 from .light_discs import needs_light_discs
 from .light_table import LightPlan, cached_light_plan, mask_slots
@@ -83,15 +83,7 @@ class FramePlan:
 def _visible(snapshot, view_projection):
     """(in the view, and in it and seen by camera rays) per instance."""
     instances = snapshot.instances
-    if not instances:
-        return np.zeros(0, dtype=bool), np.zeros(0, dtype=bool)
-    meshes = [snapshot.meshes[i.mesh_key] for i in instances]
-    visible = visible_mask(
-        np.array([m.bounds_min for m in meshes]),
-        np.array([m.bounds_max for m in meshes]),
-        np.array([i.matrix_world for i in instances]),
-        view_projection,
-    )
+    visible = instances_in_view(snapshot, range(len(instances)), view_projection)
     seen = np.array([i.visible_camera for i in instances], dtype=bool) & visible
     return visible, seen
 
@@ -139,8 +131,8 @@ def plan_frame_data(snapshot, camera, settings, levels=None) -> FramePlan:
     # A part of a frame (a tile, a border) plans what the frame's other parts must share (the
     # shadow maps, the lights' discs, the occlusion) from what the whole frame sees; only its
     # draws are culled to the part.
-    whole = camera.frame_projection is not None
-    frame_seen = _visible(snapshot, camera.frame_view_projection)[1] if whole else seen
+    part = camera.frame_projection is not None
+    frame_seen = _visible(snapshot, camera.frame_view_projection)[1] if part else seen
     frame.mask_slots = mask_slots(snapshot.lights)
     _shadow_plans(frame, snapshot, camera, settings, frame_seen)
     frame.lights = cached_light_plan(snapshot, settings)

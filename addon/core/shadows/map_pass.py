@@ -11,7 +11,7 @@ import gpu
 import numpy as np
 
 from ..blocks import INSTANCES, SHADOW_CLEAR, SHADOW_PASS, gl_matrix, pack_shadow_pass
-from ..culling import visible_mask
+from ..culling import instances_in_view
 from ..errors import LucentError
 from ..gpu.layer_framebuffer import layer_framebuffer
 from ..graph.gpu_passes import GpuPass
@@ -50,17 +50,8 @@ def shadow_pass_info(alpha_graph=None, instanced=False) -> gpu.types.GPUShaderCr
 
 def layer_casters(snapshot, layer) -> tuple:
     """The layer's casters its frustum sees (each mesh's bounds where its matrix puts them)."""
-    casters = layer.casters
-    if not casters:
-        return ()
-    meshes = [snapshot.meshes[snapshot.instances[i].mesh_key] for i in casters]
-    seen = visible_mask(
-        np.array([m.bounds_min for m in meshes]),
-        np.array([m.bounds_max for m in meshes]),
-        np.array([snapshot.instances[i].matrix_world for i in casters]),
-        layer.view_projection,
-    )
-    return tuple(c for c, visible in zip(casters, seen, strict=True) if visible)
+    seen = instances_in_view(snapshot, layer.casters, layer.view_projection)
+    return tuple(c for c, visible in zip(layer.casters, seen, strict=True) if visible)
 
 
 def layer_signatures(snapshot, layout, seen) -> list:
@@ -131,8 +122,8 @@ class ShadowMapPass(GpuPass):
             self._ensure(layout.size, max(len(layout.layers), 1))
             self._seen = [layer_casters(ctx.snapshot, layer) for layer in layout.layers]
             signatures = layer_signatures(ctx.snapshot, layout, self._seen)
-            held = self._signatures + [None] * len(signatures)
-            self._reused = tuple(new == old for new, old in zip(signatures, held, strict=False))
+            held = self._signatures
+            self._reused = tuple(k < len(held) and s == held[k] for k, s in enumerate(signatures))
             self._signatures = signatures
         ctx.provide(self.target, self.atlas)
         if self._reused[node.layer]:
