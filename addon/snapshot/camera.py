@@ -43,10 +43,12 @@ def camera_from_object(depsgraph, camera_object, width, height, rect=None) -> Ca
             y=height,
             scale_x=render.pixel_aspect_x,
             scale_y=render.pixel_aspect_y,
-        )
+        ),
+        dtype=np.float64,  # as the cropped one: a tile's plan and its frame's alike, to the bit
     )
     view = np.array(camera_object.matrix_world.normalized().inverted())
     rect = rect or (0, 0, width, height)
+    whole = tuple(rect) == (0, 0, width, height)  # not a part (a border, a tile) of the frame
     return CameraData(
         view_matrix=view,
         projection_matrix=crop_projection(projection, rect, width, height),
@@ -54,7 +56,7 @@ def camera_from_object(depsgraph, camera_object, width, height, rect=None) -> Ca
         height=rect[3],
         is_orthographic=camera_object.data.type == "ORTHO",
         lens=camera_lens(camera_object),
-        frame_projection=projection,
+        frame_projection=None if whole else projection,
         pixel_origin=(int(rect[0]), int(rect[1])),
     )
 
