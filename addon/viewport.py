@@ -10,7 +10,7 @@ import gpu
 from gpu_extras.presets import draw_texture_2d
 
 from .core.gpu.readback import read_texture
-from .core.post.post_options import post_enabled, reconstructs_motion
+from .core.post.post_options import reconstructs_motion
 from .core.renderer import Renderer
 from .snapshot import SnapshotBuilder
 from .snapshot.builder import render_settings
@@ -117,10 +117,9 @@ class ViewportSession:
             progress.previewed = True
             part = progress.next_settings(preview_settings(settings))
             output = self.renderer.render(self.snapshot, camera, part)
-            texture = output.color_texture
-            if post_enabled(settings):
-                texture = self.renderer.post_process_texture(texture, settings)[0]
-            stats = dict(output.stats, progressive={"samples": 0, "of": progress.total})
+            texture, post_timings, _exposure = progress.with_post(output.color_texture, settings)
+            stats = dict(output.stats, passes=[*output.stats["passes"], *post_timings])
+            stats["progressive"] = {"samples": 0, "of": progress.total}
             return ViewportFrame(texture, stats, finished=False)
         output = self.renderer.render(self.snapshot, camera, progress.next_settings(settings))
         progress.add(output.color_texture, output.graph.samples, finished=not output.plan.draws)

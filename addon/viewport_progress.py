@@ -19,7 +19,7 @@ import gpu
 import numpy as np
 
 from .core.post.post_options import post_enabled, without_post
-from .core.surface.surface_shader import accumulate_info
+from .core.surface.accumulate_pass import draw_weighted_sum
 
 SAMPLES_PER_REDRAW = 1
 
@@ -99,27 +99,22 @@ class ProgressiveSamples:
             self._sum_fb = gpu.types.GPUFrameBuffer(color_slots=(self._sum,))
             self._mean_fb = gpu.types.GPUFrameBuffer(color_slots=(self._mean,))
         summed = self.done + samples
-        self._draw(self._sum_fb, color_texture, float(samples), add=self.done > 0)
-        self._draw(self._mean_fb, self._sum, 1.0 / summed)
+        draw_weighted_sum(
+            self.renderer, self._sum_fb, [color_texture], float(samples), add=self.done > 0
+        )
+        draw_weighted_sum(self.renderer, self._mean_fb, [self._sum], 1.0 / summed, add=False)
         self.done = self.total if finished else summed
-
-    def _draw(self, framebuffer, source, weight: float, *, add: bool = False):
-        shader = self.renderer.shaders.get(("accumulate", 1), lambda: accumulate_info(1))
-        with framebuffer.bind():
-            gpu.state.blend_set("ADDITIVE_PREMULT" if add else "NONE")
-            try:
-                shader.bind()
-                shader.uniform_float("sample_weight", weight)
-                shader.uniform_sampler("sample_0", source)
-                self.renderer.fullscreen_triangle(shader).draw(shader)
-            finally:
-                gpu.state.blend_set("NONE")
 
     def mean(self, settings, *, sync=False):
         """(the mean's texture after the post passes, their timings, exposure_ev)."""
+        return self.with_post(self._mean, settings, sync=sync)
+
+    def with_post(self, texture, settings, *, sync=False):
+        """(`texture` after the frame's post passes, their timings, exposure_ev): the mean's,
+        or the preview's."""
         if not post_enabled(settings):
-            return self._mean, [], None
-        return self.renderer.post_process_texture(self._mean, settings, sync=sync)
+            return texture, [], None
+        return self.renderer.post_process_texture(texture, settings, sync=sync)
 
     def free(self):
         self._sum = self._mean = self._sum_fb = self._mean_fb = None

@@ -12,19 +12,26 @@ class AccumulatePass(GpuPass):
     kind = "accumulate"
 
     def execute(self, node, ctx):
-        shader = self.renderer.shaders.get(
-            ("accumulate", node.count), lambda: accumulate_info(node.count)
-        )
         fb = ctx.framebuffer(colors=(ACCUMULATION,))
-        with fb.bind():
-            gpu.state.blend_set("NONE" if node.first else "ADDITIVE_PREMULT")
-            try:
-                shader.bind()
-                shader.uniform_float("sample_weight", node.weight)
-                for i in range(node.count):
-                    shader.uniform_sampler(f"sample_{i}", ctx.texture(sample_color(i)))
-                self.renderer.fullscreen_triangle(shader).draw(shader)
-                ctx.draw_calls += 1
-            finally:
-                gpu.state.blend_set("NONE")
+        sources = [ctx.texture(sample_color(i)) for i in range(node.count)]
+        draw_weighted_sum(self.renderer, fb, sources, node.weight, add=not node.first)
+        ctx.draw_calls += 1
         return fb
+
+
+def draw_weighted_sum(renderer, framebuffer, sources, weight: float, *, add: bool):
+    """`weight` times the sum of the `sources` textures into `framebuffer`, over what it holds
+    (`add`, additive blending) or in its place; one full-screen draw (the viewport's running
+    sum uses it too: viewport_progress.py)."""
+    count = len(sources)
+    shader = renderer.shaders.get(("accumulate", count), lambda: accumulate_info(count))
+    with framebuffer.bind():
+        gpu.state.blend_set("ADDITIVE_PREMULT" if add else "NONE")
+        try:
+            shader.bind()
+            shader.uniform_float("sample_weight", weight)
+            for i, source in enumerate(sources):
+                shader.uniform_sampler(f"sample_{i}", source)
+            renderer.fullscreen_triangle(shader).draw(shader)
+        finally:
+            gpu.state.blend_set("NONE")
