@@ -172,8 +172,7 @@ def _frame_setup(engine, depsgraph, width, height, rect) -> tuple:
 def _frame_tiles(scene, settings, rect):
     """(the tiles of a frame past the tile size or None, its settings, warnings)."""
     texture_limit = gpu.capabilities.max_texture_size_get()
-    screen_occlusion = settings.world_occlusion and settings.world_occlusion_method == "SCREEN"
-    margin = tile_margin(screen_occlusion)
+    margin = tile_margin(settings)
     limit = tile_limit(scene.lucent.tile_size, texture_limit, margin)
     if not needs_tiles(rect[2], rect[3], limit):
         return None, settings, []

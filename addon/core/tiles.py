@@ -90,7 +90,11 @@ def frame_tiles(rect, limit: int, margin: int = 0) -> list:
     return tiles
 
 
-def tile_margin(world_occlusion_screen: bool) -> int:
+def tile_margin(settings) -> int:
     """The neighbouring pixels a tile is drawn with: the GTAO search's reach where the frame
-    has it, else none (every other pass before the post passes reads its own pixel)."""
-    return TILE_MARGIN_OCCLUSION if world_occlusion_screen else 0
+    runs it (World > Ambient Occlusion by screen space, or the Ambient Occlusion pass without
+    it: data_plan.py), else none (every other pass before the post passes reads its own
+    pixel)."""
+    screen = settings.world_occlusion and settings.world_occlusion_method == "SCREEN"
+    pass_alone = "ambient_occlusion" in settings.data_passes and not settings.world_occlusion
+    return TILE_MARGIN_OCCLUSION if screen or pass_alone else 0

@@ -155,3 +155,23 @@ def test_a_border_in_tiles_is_the_border_in_one_piece(tmp_path, monkeypatch, bor
     )
     assert tiles > 1 and tiled["Combined"].shape == whole["Combined"].shape
     _assert_same_frame(tiled, whole)
+
+
+def test_the_ambient_occlusion_pass_across_tiles(tmp_path, monkeypatch):
+    """The Ambient Occlusion pass runs GTAO for itself where World > Ambient Occlusion is
+    off, so its tiles take the same margin: three tiles of 1200 x 40 give the frame's pass."""
+    scene = _scene(1200, 40, 64)
+    bpy.data.objects.remove(bpy.data.objects["Plane.001"])  # no dithered veil
+    scene.camera.data.lens = 12.0
+    scene.world.light_settings.distance = 1.0
+    scene.view_layers[0].use_pass_ambient_occlusion = True
+    scene.lucent.aa_samples = 1
+    tiled, whole, tiles = _tiled_and_whole(
+        scene, tmp_path, 64, tmp_path / "stats.jsonl", monkeypatch
+    )
+    assert tiles == 3
+    assert whole["Ambient Occlusion"].min() < 0.8  # something is occluded
+    # The pass is GTAO's visibility itself, so a depth sample read from the neighbouring texel
+    # (above) shows on more of its pixels than on a frame it only dims: measured 2.3 % of
+    # them past 1e-5 of the mean, none past 2 %.
+    _assert_same_frame(tiled, whole, flipped=0.03)
