@@ -2,25 +2,34 @@
 view layer flag, its pass's name (Blender 5.0 names some passes by their UI names, 4.x by
 short ones), channels and type, and how the data passes are derived. Pure Python.
 
-Depth is the Z pass at pixel centres (surface_plan.plan_camera_depth). Normal, Position,
-Object Index and Material Index come from one data pass at pixel centres (data_plan.py): the
-side of the surface the camera sees, its world position and the object's and material's Pass
-Index, as Cycles' first hit writes them. Vector (vector_pass.py) is Blender's: in pixels, y up,
-where a surface point was a frame before minus where it is (xy) and where it is minus where it
-will be a frame after (zw), from the scene evaluated at those frames. Mist is derived from Position on the CPU as Cycles
-computes it (film/data_passes.h): the distance from the camera (along its axis for an
-orthographic one) mapped by the world's Mist Pass start, depth and falloff; 1 where nothing is
-hit. Diffuse Color (the diffuse closure's weight as the layers above leave it) and Emission
-(the emitted radiance) are written by the first AA sample's surfaces beside their colour
-(surface_plan.MATERIAL_PASS_TARGETS), so they cost one more write a pixel. Environment is the world where camera rays see it and nothing is in front of it (with a
-transparent film too, as Cycles'), drawn under the data pass's surfaces. Ambient Occlusion is the world occlusion's visibility
-within the world's AO Distance (core/world/occlusion_plan.py: the one the world light uses
-where World > Ambient Occlusion is on, else GTAO for the pass alone), 0 where nothing is hit.
-A pass nobody asked for is not drawn (no data pass without one of its four or Mist)."""
+- Depth: the Z pass at pixel centres (surface_plan.plan_camera_depth).
+- Normal, Position, Object Index, Material Index: one data pass at pixel centres
+  (data_plan.py): the side of the surface the camera sees, its world position and the
+  object's and material's Pass Index, as Cycles' first hit writes them.
+- Vector (vector_pass.py), Blender's: in pixels, y up, where a surface point was a frame
+  before minus where it is (xy) and where it is minus where it will be a frame after (zw),
+  from the scene evaluated at those frames.
+- Mist: from Position on the CPU as Cycles computes it (film/data_passes.h): the distance
+  from the camera (along its axis for an orthographic one) mapped by the world's Mist Pass
+  start, depth and falloff; 1 where nothing is hit.
+- Diffuse Color (the diffuse closure's weight as the layers above leave it) and Emission
+  (the emitted radiance): written by the first AA sample's surfaces beside their colour
+  (surface_plan.MATERIAL_PASS_TARGETS), one more write a pixel.
+- Environment: the world where camera rays see it and nothing is in front of it (with a
+  transparent film too, as Cycles'), drawn under the data pass's surfaces.
+- Ambient Occlusion: the world occlusion's visibility within the world's AO Distance
+  (core/world/occlusion_plan.py: the one the world light uses where World > Ambient
+  Occlusion is on, else GTAO for the pass alone), 0 where nothing is hit.
+
+A pass nobody asked for is not drawn (no data pass without one of them)."""
 
 from dataclasses import dataclass
 
 import numpy as np
+
+from .surface.data_plan import DATA_ENVIRONMENT, DATA_NORMAL, DATA_POSITION
+from .surface.surface_plan import MATERIAL_PASS_TARGETS
+from .world.occlusion_plan import WORLD_OCCLUSION
 
 
 @dataclass(frozen=True)
@@ -118,10 +127,6 @@ def data_pass_images(keys, targets, camera_to_world, orthographic, mist) -> dict
     """{key: image} of the data passes `keys` from the data passes' targets ({target name:
     (h, w, channels)}, surface/data_plan.py: normal and object index, position and material
     index, the environment and the occlusion's visibility where asked)."""
-    from .surface.data_plan import DATA_ENVIRONMENT, DATA_NORMAL, DATA_POSITION
-    from .surface.surface_plan import MATERIAL_PASS_TARGETS
-    from .world.occlusion_plan import WORLD_OCCLUSION
-
     normal, position = targets[DATA_NORMAL], targets[DATA_POSITION]
     hit = np.any(normal[..., :3] != 0.0, axis=-1)
     images = {
