@@ -4,8 +4,10 @@ import traceback
 
 import bpy
 
+from .core.aovs import requested_aovs, written_aovs
+from .core.cryptomatte import pass_names, requested_cryptomatte
 from .core.errors import LucentError
-from .core.passes import RENDER_PASSES
+from .core.passes import MATERIAL_PASS_KEYS, RENDER_PASSES
 from .final_render import free_final_renderer, render_frame
 from .viewport import ViewportSession, blit, free_viewport_sessions
 
@@ -51,6 +53,21 @@ class LucentRenderEngine(bpy.types.RenderEngine):
                     render_pass.chan_id,
                     render_pass.kind,
                 )
+        crypto = requested_cryptomatte(renderlayer)  # as Cycles registers them: rgba
+        for kind in crypto.kinds if crypto is not None else ():
+            for name in pass_names(kind, crypto):
+                self.register_pass(scene, renderlayer, name, 4, "rgba", "COLOR")
+        material_passes = any(
+            getattr(renderlayer, p.flag, False)
+            for p in RENDER_PASSES
+            if p.key in MATERIAL_PASS_KEYS
+        )
+        # The AOVs Lucent writes (core/aovs.py), as Cycles registers them.
+        for aov in written_aovs(requested_aovs(renderlayer), material_passes):
+            if aov.is_color:
+                self.register_pass(scene, renderlayer, aov.name, 4, "RGBA", "COLOR")
+            else:
+                self.register_pass(scene, renderlayer, aov.name, 1, "X", "VALUE")
 
     def view_update(self, context, depsgraph):
         try:

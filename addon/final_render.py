@@ -8,6 +8,7 @@ from dataclasses import replace
 import gpu
 import numpy as np
 
+from .core.cryptomatte import cryptomatte_metadata
 from .core.motion_blur import frame_and_subframe
 from .core.post.post_options import (
     lut_message,
@@ -53,6 +54,7 @@ def render_frame(engine, depsgraph):
     frame = scene.frame_current
     color = depth = output = merged = None
     data_images = {}  # key -> image of the data passes (core/passes.py)
+    metadata = {}  # field -> text of the render result's stamp data (Cryptomatte's)
     snapshot_ms = readback_ms = 0.0
     reported = set()
     depth_step = min(range(len(steps)), key=lambda i: abs(steps[i].offset))  # nearest the frame
@@ -112,6 +114,8 @@ def render_frame(engine, depsgraph):
                 color += np.float32(step.weight) * images.color
             if images.with_passes:
                 depth, data_images = images.depth, images.pass_images(camera)
+                if settings.cryptomatte is not None:
+                    metadata = cryptomatte_metadata(view_layer.name, snapshot, settings.cryptomatte)
     finally:
         if len(steps) > 1:
             engine.frame_set(frame, 0.0)  # the user's scene as it was
@@ -121,7 +125,7 @@ def render_frame(engine, depsgraph):
         color, post_timings, exposure_ev = _post_process(color, settings)
         merged["passes"] += post_timings
         merged["exposure_ev"] = exposure_ev
-    write_ms = write_result(engine, view_layer, rect, color, depth, data_images)
+    write_ms = write_result(engine, view_layer, rect, color, depth, data_images, metadata)
 
     stats = merged
     stats["passes"] = [

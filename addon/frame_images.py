@@ -7,7 +7,9 @@ import time
 import bpy
 import numpy as np
 
-from .core.passes import RENDER_PASSES, data_pass_images
+from .core.aovs import aov_images, written_aovs
+from .core.cryptomatte import cryptomatte_images
+from .core.passes import MATERIAL_PASS_KEYS, RENDER_PASSES, data_pass_images
 
 # The passes' names in this Blender (engine.update_render_passes registers them so).
 PASS_NAMES = {p.key: p.blender_name(bpy.app.version) for p in RENDER_PASSES}
@@ -35,7 +37,7 @@ class StepImages:
         settings = self.settings
         if settings.use_depth_pass:
             self.depth = paste(self.depth, output.read_depth())
-        if settings.data_passes:
+        if settings.data_passes or settings.cryptomatte is not None or settings.aovs:
             for name, image in output.read_data().items():
                 self.data[name] = paste(self.data.get(name), image)
         if settings.vector_motion is not None:
@@ -44,19 +46,27 @@ class StepImages:
     def pass_images(self, camera) -> dict:
         """{pass key: image} of the data passes (core/passes.py)."""
         settings, images = self.settings, {}
-        if self.data:
+        keys = [key for key in settings.data_passes if key != "vector"]
+        if keys and self.data:
             camera_to_world = np.linalg.inv(np.asarray(camera.view_matrix, np.float64))
-            keys = [key for key in settings.data_passes if key != "vector"]
             images = data_pass_images(
                 keys, self.data, camera_to_world, camera.is_orthographic, settings.mist
             )
+        if settings.cryptomatte is not None:
+            images.update(cryptomatte_images(self.data, settings.cryptomatte, self.rect))
+        if settings.aovs:
+            material_passes = bool(MATERIAL_PASS_KEYS & set(settings.data_passes))
+            aovs = written_aovs(settings.aovs, material_passes)
+            images.update(aov_images(self.data, aovs, self.rect))
         if self.vector is not None:
             images["vector"] = np.ascontiguousarray(self.vector, np.float32)
         return images
 
 
-def write_result(engine, view_layer, rect, color, depth, data_images) -> float:
-    """Combined, Depth and the data passes into Blender's result; returns the milliseconds."""
+def write_result(engine, view_layer, rect, color, depth, data_images, metadata) -> float:
+    """Combined, Depth and the data passes into Blender's result, and `metadata` ({field:
+    text}: Cryptomatte's) into its stamp data, which the saved EXR carries; returns the
+    milliseconds."""
     start = time.perf_counter()
     # Blender's result is already the border rectangle: its coordinates start at the border.
     result = engine.begin_result(0, 0, rect[2], rect[3], layer=view_layer.name)
@@ -66,10 +76,14 @@ def write_result(engine, view_layer, rect, color, depth, data_images) -> float:
         layer.passes["Combined"].rect.foreach_set(combined.ravel())
         if depth is not None:
             layer.passes["Depth"].rect.foreach_set(np.ascontiguousarray(depth).ravel())
-        for key, image in data_images.items():
-            layer.passes[PASS_NAMES[key]].rect.foreach_set(image.ravel())
+        for key, image in data_images.items():  # Cryptomatte's and AOVs' keys are their names
+            layer.passes[PASS_NAMES.get(key, key)].rect.foreach_set(image.ravel())
     finally:
         engine.end_result(result)
+    if metadata:  # on the render's own result, as Cycles stamps it: a part's is not kept
+        frame_result = engine.get_result()
+        for field, text in metadata.items():
+            frame_result.stamp_data_add_field(field, text)
     return 1000.0 * (time.perf_counter() - start)
 
 

@@ -27,6 +27,8 @@ BLENDER_PANELS = (
     "DATA_PT_camera_dof_aperture",
     "VIEWLAYER_PT_layer_passes",  # the parent of ui_passes.py's Data panel
     "EEVEE_WORLD_PT_mist",  # the Mist pass's start, depth and falloff (core/passes.py)
+    "VIEWLAYER_PT_layer_passes_cryptomatte",  # kinds and levels (core/cryptomatte.py)
+    "VIEWLAYER_PT_layer_passes_aov",  # the view layer's shader AOVs (core/aovs.py)
 )
 
 

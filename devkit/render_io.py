@@ -65,6 +65,8 @@ def read_multilayer_exr(path) -> dict:
     for pass_name, comps in passes.items():
         if set(comps) >= {"R", "G", "B", "A"}:
             out[pass_name] = np.stack([comps[c] for c in "RGBA"], axis=-1)
+        elif set(comps) >= {"r", "g", "b", "a"}:  # Cryptomatte's, lowercase as Cycles names them
+            out[pass_name] = np.stack([comps[c] for c in "rgba"], axis=-1)
         elif set(comps) >= {"R", "G", "B"}:
             out[pass_name] = np.stack([comps[c] for c in "RGB"], axis=-1)
         elif set(comps) >= {"X", "Y", "Z"}:  # vectors: Normal, Position (Vector has W)

@@ -1,7 +1,8 @@
 """What the render passes add to a frame (docs/PASSES.md "Cost"): the demo scene at 960 x 540
 and 8 AA samples, warm F12 renders writing a 32-bit multilayer EXR, with Combined alone, with
 Depth, with the data pass's (Depth, Mist, Normal, Position, Object and Material Index), with
-Diffuse Color and Emission, Vector, Environment, Ambient Occlusion; round robin, the best of
+Diffuse Color and Emission, Vector, Environment, Ambient Occlusion, Cryptomatte (object,
+material and asset, 6 levels); round robin, the best of
 --runs after a first.
 
     .venv/bin/python scripts/pass_costs.py [--size 960x540] [--samples 8] [--runs 3]
@@ -31,6 +32,7 @@ CASES = {
     "vector": ("vector",),
     "environment": ("environment",),
     "ambient_occlusion": ("ambient_occlusion",),
+    "cryptomatte": ("cryptomatte_object", "cryptomatte_material", "cryptomatte_asset"),
 }
 FLAGS = sorted({flag for flags in CASES.values() for flag in flags})
 

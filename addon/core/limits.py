@@ -50,6 +50,9 @@ INSTANCES_PER_DRAW = 128
 
 # AA samples summed by one accumulate pass: one sampler each.
 ACCUMULATE_BATCH = 8
+# Colour attachments of a framebuffer in Blender's Python gpu module (GPUFrameBuffer raises
+# "too many attachments, max is 6" past it): bounds what one draw writes beside its colour.
+FRAMEBUFFER_COLORS_MAX = 6
 
 # The sampler units of the surface shader: material images, normal map, shadow atlas, masks.
 # UV maps a material's graphs may name besides the mesh's render (or first named) one: each is

@@ -16,6 +16,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from .aa_pattern import sample_offsets
+from .aovs import material_aov_graphs, written_aovs
 from .blocks import KIND_CODES
 from .culling import instances_in_view
 from .graph.frame_graph import FrameGraph
@@ -33,6 +34,7 @@ from .shadows.map_plan import (
 )
 from .shadows.planar_plan import PlanarPlan, plan_planar, plan_planar_masks
 from .shadows.volume_plan import VolumePlan, plan_volume_masks, plan_volumes
+from .surface.cryptomatte_plan import plan_cryptomatte_sample
 from .surface.data_plan import plan_data_passes
 from .surface.instancing import group_instances, instancing_allowed
 from .surface.surface_plan import plan_camera_depth, plan_draws, plan_sample
@@ -63,6 +65,7 @@ class FramePlan:
     world_lobe_samples: int = 0  # MAP: glossy directions per lobe (0: the split sum)
     world_occlusion: int = -1  # the mask sampler slot of the world's occlusion (-1: none)
     material_passes: bool = False  # the surfaces also write Diffuse Color and Emission
+    aovs: tuple = ()  # the shader AOVs the surfaces also write (aovs.ShaderAov)
     sky: SkyLayout = None  # the occlusion's sky maps (method SKY_MAPS), or None: GTAO
     # The camera's lens where its depth of field is gathered (post/post_plan.py): the samples
     # then look through the lens's centre.
@@ -148,6 +151,18 @@ def plan_frame_data(snapshot, camera, settings, levels=None) -> FramePlan:
     mask_lights = frame.mask_lights
     frame.world_occlusion = occlusion_slot(frame, settings, bool(frame_seen.any()))
     frame.material_passes = bool(MATERIAL_PASS_KEYS & set(settings.data_passes))
+    crypto = settings.cryptomatte
+    if crypto is not None and crypto.asked_depth:
+        frame.warnings.append(
+            f"Cryptomatte: {crypto.depth} levels are written ({crypto.asked_depth} asked for)"
+        )
+    frame.aovs = written_aovs(settings.aovs, frame.material_passes)
+    if len(settings.aovs) > len(frame.aovs):
+        left_out = ", ".join(aov.name for aov in settings.aovs[len(frame.aovs) :])
+        frame.warnings.append(
+            f"at most {len(frame.aovs)} shader AOVs are written beside the colour"
+            f"{' and the material passes' if frame.material_passes else ''}; left out: {left_out}"
+        )
     if frame.world_occlusion >= 0 and settings.world_occlusion_method == "SKY_MAPS":
         frame.sky = plan_sky(snapshot)
         if frame.sky is None:
@@ -173,6 +188,8 @@ def plan_frame_data(snapshot, camera, settings, levels=None) -> FramePlan:
         )
         if frame.material_passes:
             variant = replace(variant, material_passes=True)
+        if frame.aovs and not variant.holdout:
+            variant = replace(variant, aovs=_aov_variant(material, frame.aovs))
         variants[key] = (material, variant)  # the material kept: its id stays its own
         return variant
 
@@ -187,6 +204,12 @@ def plan_frame_data(snapshot, camera, settings, levels=None) -> FramePlan:
     frame.texture_drops, frame.texture_bytes, budget_warnings = levels
     frame.warnings.extend(budget_warnings)
     return frame
+
+
+def _aov_variant(material, aovs) -> tuple:
+    """(is colour, graph or None) per frame AOV for a material (None: the default one)."""
+    graphs = material_aov_graphs(material, aovs) if material is not None else (None,) * len(aovs)
+    return tuple((aov.is_color, graph) for aov, graph in zip(aovs, graphs, strict=True))
 
 
 def frame_sample_offsets(samples: int, settings) -> np.ndarray:
@@ -220,6 +243,7 @@ def plan_frame(snapshot, camera, settings, levels=None) -> FrameGraph:
         for rule in MASK_RULES:
             masks += rule(graph, frame, settings, sample)
         plan_sample(graph, frame, settings, sample, reads=(*atlas, *world), masks=masks)
+        plan_cryptomatte_sample(graph, frame, settings, sample)
     for rule in POST_RULES:
         rule(graph, frame, settings)
     graph.validate()

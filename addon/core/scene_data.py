@@ -108,6 +108,7 @@ class MaterialData:
     """One diffuse and one specular model with their colours and weights (thesis 6.5-6.6)."""
 
     key: str
+    name: str = ""  # the material's own name (Cryptomatte's; `key` names its library too)
     pass_index: int = 0  # the material's Pass Index (the Material Index pass)
     base_color: tuple = (0.8, 0.8, 0.8, 1.0)
     base_color_graph: object = None  # material_ir expression; None: base_color
@@ -116,6 +117,9 @@ class MaterialData:
     metallic_graph: object = None
     # Other linked Principled inputs: ((name in material_ir.PRINCIPLED_GRAPH_INPUTS, graph), ...)
     input_graphs: tuple = ()
+    # The material's AOV Output nodes: ((AOV name, Color graph, Value graph), ...), what it
+    # writes to the view layer's shader AOVs of that name (core/aovs.py).
+    aov_graphs: tuple = ()
     texture_slots: tuple = ()  # TextureData keys the graphs' ImageSample slots name
     normal_texture: str | None = None  # TextureData key of a Normal Map node's image
     normal_strength: float = 1.0
@@ -194,6 +198,7 @@ class InstanceData:
     shadow_receiver: bool = False  # object.lucent.shadow_receiver: gets planar shadows
     motion_key: tuple = ()  # (object name, persistent id): the same instance at other times
     pass_index: int = 0  # the object's Pass Index (the Object Index pass)
+    asset_name: str = ""  # Cryptomatte's asset: the name of the object's topmost parent
 
 
 @dataclass
@@ -269,6 +274,8 @@ class RenderSettings:
     # mist settings where Mist is one (passes.MistOptions).
     data_passes: tuple = ()
     mist: object = None
+    cryptomatte: object = None  # cryptomatte.CryptoOptions where the view layer asks for it
+    aovs: tuple = ()  # the view layer's shader AOVs (aovs.ShaderAov)
     # The Vector pass's motion (post_options.MotionVelocity: the scene a frame before as its
     # opening, a frame after as its closing; the whole frame's view-projections), or None.
     vector_motion: object = None

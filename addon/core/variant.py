@@ -95,8 +95,13 @@ class SurfaceVariant:
     geometry_buffer: bool = False
     # Writes the data passes (core/passes.py: world normal and position, the Pass Indices).
     data_buffer: bool = False
+    # Writes the Cryptomatte ids (core/cryptomatte.py: the object's, material's and asset's).
+    crypto_buffer: bool = False
     # Also writes the Diffuse Color and Emission passes beside its colour (core/passes.py).
     material_passes: bool = False
+    # Also writes the frame's shader AOVs (core/aovs.py): per AOV (is colour, the graph
+    # the material writes to it or None: 0), after its colour and material passes.
+    aovs: tuple = ()
     cel_bands: int = 0  # NPR: each light's diffuse response in this many tones (0: smooth)
     diffuse: str = "LAMBERT"
     specular: str = "NONE"
@@ -332,6 +337,7 @@ class SurfaceVariant:
             self.bump_graph,
             *self.mix_weights,
             *(self.second.closure_graphs if self.second is not None else ()),
+            *(graph for _is_color, graph in self.aovs),
         )
 
     @property
@@ -455,7 +461,9 @@ class SurfaceVariant:
         """Drawn the same for every instance but for its matrices, which only the vertex stage
         reads: not sorted per object (blended), no per-object hash or id, no bump or
         anisotropic tangent (their fragment stages read the matrices)."""
-        per_object = self.alpha is not None or self.geometry_buffer or self.data_buffer
+        per_object = (
+            self.alpha is not None or self.geometry_buffer or self.data_buffer or self.crypto_buffer
+        )
         fragment_matrices = self.bump_graph is not None or self.anisotropic
         second = self.second is None or self.second.instanceable
         return not (per_object or fragment_matrices) and second
@@ -482,11 +490,14 @@ class SurfaceVariant:
                 **({"LUCENT_CAMERA_DEPTH": "1"} if self.camera_depth else {}),
                 **({"LUCENT_GEOMETRY_BUFFER": "1"} if self.geometry_buffer else {}),
                 **({"LUCENT_DATA_BUFFER": "1"} if self.data_buffer else {}),
+                **({"LUCENT_CRYPTO_BUFFER": "1"} if self.crypto_buffer else {}),
                 **alpha,
             }
         d = {f"LUCENT_SHADING_{self.shading}": "1", **alpha}
         if self.material_passes:
             d["LUCENT_MATERIAL_PASSES"] = "1"
+        if self.aovs:
+            d["LUCENT_AOVS"] = "1"
         if self.cel_bands:
             d["LUCENT_CEL_BANDS"] = str(self.cel_bands)
         if self.principled is not None:
@@ -699,9 +710,16 @@ class SurfaceVariant:
             return [("VEC4", "out_geometry")]
         if self.data_buffer:
             return [("VEC4", "out_normal"), ("VEC4", "out_position"), ("VEC4", "out_environment")]
-        if self.material_passes and not self.holdout:
-            return [("VEC4", "out_color"), ("VEC4", "out_diffuse_color"), ("VEC4", "out_emission")]
-        return [("FLOAT", "out_depth")] if self.camera_depth else [("VEC4", "out_color")]
+        if self.crypto_buffer:
+            return [("VEC4", "out_crypto_ids")]
+        if self.camera_depth:
+            return [("FLOAT", "out_depth")]
+        outputs = [("VEC4", "out_color")]
+        if self.holdout:
+            return outputs
+        if self.material_passes:
+            outputs += [("VEC4", "out_diffuse_color"), ("VEC4", "out_emission")]
+        return outputs + [("VEC4", f"out_aov_{k}") for k in range(len(self.aovs))]
 
     def _alpha_glsl(self) -> str:
         if self.alpha_graph is None:
@@ -751,6 +769,8 @@ class SurfaceVariant:
             # What Fresnel and Layer Weight read, set by the fragment stage before the graphs.
             parts.append("vec3 graph_N;\nvec3 graph_V;\nbool graph_backfacing;\n")
         parts += self._closure_functions("material_")
+        if self.aovs:
+            parts.append(_aovs_glsl(self.aovs))
         if self.per_pixel_tables:
             parts.append(_eavg_function())
         if self.second is not None:
@@ -792,10 +812,26 @@ class SurfaceVariant:
         return "".join(parts)
 
 
+def _aovs_glsl(aovs) -> str:
+    """`write_aovs()`: each AOV's graph (a colour, alpha 1; a value in x) or 0 where the
+    material writes none (surface_frag.glsl, core/aovs.py)."""
+    parts, writes = [], []
+    for k, (is_color, graph) in enumerate(aovs):
+        if graph is None:
+            writes.append(f"  out_aov_{k} = vec4(0.0);\n")
+            continue
+        parts.append(fragment_function("vec3" if is_color else "float", f"material_aov_{k}", graph))
+        value = f"vec4(material_aov_{k}(), 1.0)" if is_color else f"vec4(material_aov_{k}())"
+        writes.append(f"  out_aov_{k} = {value};\n")
+    body = "".join(writes)
+    return "".join(parts) + f"#ifdef GPU_FRAGMENT_SHADER\nvoid write_aovs()\n{{\n{body}}}\n#endif\n"
+
+
 DEPTH_ONLY = SurfaceVariant(holdout=True)  # depth for shadow volumes and planar receivers
 CAMERA_DEPTH = SurfaceVariant(holdout=True, camera_depth=True)  # the Z pass
 GEOMETRY_BUFFER = SurfaceVariant(holdout=True, geometry_buffer=True)  # the outlines' input
 DATA_BUFFER = SurfaceVariant(holdout=True, data_buffer=True)  # the data passes' input
+CRYPTO_BUFFER = SurfaceVariant(holdout=True, crypto_buffer=True)  # the Cryptomatte ids
 
 
 def mask_sampler(slot: int) -> str:

@@ -4,6 +4,8 @@ import math
 
 import numpy as np
 
+from ..core.aovs import requested_aovs
+from ..core.cryptomatte import requested_cryptomatte
 from ..core.limits import MAX_LIGHTS
 from ..core.passes import DATA_PASS_KEYS, MIST_FALLOFF, MistOptions, requested_passes
 from ..core.post.post_options import (
@@ -57,10 +59,12 @@ def render_settings(scene, view_layer, *, viewport=False) -> RenderSettings:
 
 
 def _data_passes(scene, view_layer) -> dict:
-    """The data passes the view layer asks for, and the world's mist settings for Mist."""
+    """The data passes the view layer asks for, the world's mist settings for Mist,
+    Cryptomatte's kinds and depth, and the shader AOVs."""
     keys = tuple(k for k in requested_passes(view_layer) if k in DATA_PASS_KEYS)
+    passes = {"cryptomatte": requested_cryptomatte(view_layer), "aovs": requested_aovs(view_layer)}
     if not keys:
-        return {}
+        return passes
     mist = None
     if "mist" in keys:
         settings = scene.world.mist_settings if scene.world is not None else None
@@ -69,7 +73,7 @@ def _data_passes(scene, view_layer) -> dict:
             depth=float(settings.depth) if settings else 25.0,
             falloff=MIST_FALLOFF.get(settings.falloff if settings else "QUADRATIC", 2.0),
         )
-    return {"data_passes": keys, "mist": mist}
+    return {"data_passes": keys, "mist": mist, **passes}
 
 
 def _grade(props) -> dict:
@@ -118,6 +122,14 @@ def _holdout(obj, view_layer) -> bool:
         return bool(obj.original.holdout_get(view_layer=view_layer))
     except (AttributeError, TypeError, RuntimeError):
         return False
+
+
+def _asset_name(obj) -> str:
+    """Cryptomatte's asset of `obj`: its topmost parent's name, or its own (Blender's
+    BKE_cryptomatte_asset_hash)."""
+    while obj.parent is not None:
+        obj = obj.parent
+    return obj.name
 
 
 def _planar_receiver(obj) -> bool:
@@ -203,6 +215,7 @@ class SnapshotBuilder:
                     visible_camera=bool(getattr(obj, "visible_camera", True)),
                     shadow_receiver=_planar_receiver(obj),
                     pass_index=int(getattr(obj, "pass_index", 0)),
+                    asset_name=_asset_name(obj),
                 )
             )
         for key in set(self._meshes) - used_keys:

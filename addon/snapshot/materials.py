@@ -164,6 +164,7 @@ def _lucent_models(data, settings):
 def extract_material(material, textures, warnings) -> MaterialData:
     data = MaterialData(
         key=material.name_full,
+        name=material.name,
         pass_index=int(material.pass_index),
         base_color=tuple(material.diffuse_color),
         alpha_mode="BLENDED"
@@ -210,6 +211,7 @@ def extract_material(material, textures, warnings) -> MaterialData:
         read_displacement(data, material, tree, reader, warnings)
         if mixed:
             _second_shader(data, material, surface, reader, warnings)
+    data.aov_graphs = _aov_graphs(tree, reader)
     alpha = node.inputs.get("Alpha") if data.principled is not None else None
     data.alpha_graph = _alpha_graph(surface, alpha, reader)
     reader.finish()
@@ -220,7 +222,7 @@ def extract_material(material, textures, warnings) -> MaterialData:
         )
         data.base_color_graph = data.emission_graph = None
         data.roughness_graph = data.metallic_graph = data.bump_graph = None
-        data.input_graphs = ()
+        data.input_graphs = data.aov_graphs = ()
         data.alpha_graph = _alpha_graph(surface, alpha, None)
         data.second, data.mix_weights = None, ()
         return data
@@ -339,6 +341,18 @@ def _emission_shader(data, node, reader):
     )
     if not constant:
         data.emission_graph = color
+
+
+def _aov_graphs(tree, reader) -> tuple:
+    """The tree's AOV Output nodes (not muted) as (name, Color graph, Value graph); Cycles
+    writes both inputs, the view layer's AOV of that name reads the one of its type."""
+    out = []
+    for node in tree.nodes:
+        if node.type == "OUTPUT_AOV" and not node.mute and node.aov_name:
+            color = reader.color(node.inputs["Color"])
+            value = reader.scalar(node.inputs["Value"])
+            out.append((node.aov_name, color, value))
+    return tuple(out)
 
 
 def _bsdf_graphs(data, node, reader):

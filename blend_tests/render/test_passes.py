@@ -112,7 +112,7 @@ def test_a_pass_nobody_asked_for_is_not_drawn(tmp_path, monkeypatch):
 
 def test_the_passes_panel_draws_what_lucent_writes():
     """Under Blender's Passes: the flags of the passes Lucent writes, nothing else; Blender's
-    Mist Pass panel (start, depth, falloff) shown for Lucent as for EEVEE."""
+    Mist Pass, Cryptomatte and Shader AOV panels shown for Lucent as for EEVEE."""
     from types import SimpleNamespace
 
     import bpy
@@ -137,7 +137,13 @@ def test_the_passes_panel_draws_what_lucent_writes():
         "use_pass_emit",
         "use_pass_ambient_occlusion",
     ]
-    for name in ("VIEWLAYER_PT_layer_passes", "EEVEE_WORLD_PT_mist"):
+    # Blender's Cryptomatte (Object, Material, Asset, Levels) and Shader AOV panels too.
+    for name in (
+        "VIEWLAYER_PT_layer_passes",
+        "EEVEE_WORLD_PT_mist",
+        "VIEWLAYER_PT_layer_passes_cryptomatte",
+        "VIEWLAYER_PT_layer_passes_aov",
+    ):
         assert "LUCENT" in getattr(bpy.types, name).COMPAT_ENGINES
     # EEVEE's own Data panel (named so in 4.2 and 5.0, eevee_next in 4.5) lists passes
     # Lucent does not write: it stays EEVEE's.

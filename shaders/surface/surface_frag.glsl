@@ -34,6 +34,10 @@ void main()
   out_normal = vec4(Nw, pass_indices.x);
   out_position = vec4(v_world_position, pass_indices.y);
   out_environment = vec4(0.0); /* the world behind is hidden here */
+#elif defined(LUCENT_CRYPTO_BUFFER)
+  /* One AA sample's Cryptomatte ids (addon/core/cryptomatte.py): the object's, the material's
+   * and the asset's name hashes as floats, and a hit (the background stays zero). */
+  out_crypto_ids = vec4(crypto_ids, 1.0);
 #elif defined(LUCENT_HOLDOUT)
   out_color = vec4(0.0);
 #else
@@ -256,6 +260,9 @@ void main()
   out_emission = vec4(0.0, 0.0, 0.0, alpha);
 #    endif
 #  endif
+#endif
+#ifdef LUCENT_AOVS
+  write_aovs(); /* the frame's shader AOVs, generated (variant.py _aovs_glsl, core/aovs.py) */
 #endif
 #ifdef LUCENT_ALPHA_HASHED
   if (!alpha_kept) {

@@ -11,6 +11,11 @@ void main()
                             instance_block.normal_y[gl_InstanceID].xyz,
                             instance_block.normal_z[gl_InstanceID].xyz);
 #endif
+#ifdef LUCENT_CRYPTO_BUFFER
+  /* The ids read no normal: no normal matrix, which keeps the push constants within 128 bytes
+   * (core/surface/surface_shader.py). */
+  mat3 normal_matrix = mat3(1.0);
+#endif
   vec4 world = model_matrix * vec4(position, 1.0);
   v_world_position = world.xyz;
   v_normal = normal_matrix * normal;

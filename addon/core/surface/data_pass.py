@@ -16,7 +16,8 @@ class DataPass(GpuPass):
     kind = "data_passes"
 
     def execute(self, node, ctx):
-        outputs = ctx.graph.data_outputs
+        # Its own targets (the frame's other read-back targets are other passes').
+        outputs = tuple(name for name in node.writes if name != SCENE_DEPTH)
         for name in outputs:
             ctx.texture(name).clear(format="FLOAT", value=(0.0, 0.0, 0.0, 0.0))
         if DATA_ENVIRONMENT in outputs:

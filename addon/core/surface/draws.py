@@ -10,6 +10,7 @@ import gpu
 import numpy as np
 
 from ..blocks import gl_matrix, pack_instances, pack_material
+from ..cryptomatte import draw_ids
 from ..limits import INSTANCES_PER_DRAW
 from ..variant import DEPTH_ONLY, SurfaceVariant, mask_sampler
 from ..world.world_nodes import WORLD_IRRADIANCE, WORLD_SPECULAR
@@ -42,6 +43,7 @@ class PreparedDraw:
     instances: tuple = ()
     instance_blocks: tuple = ()
     pass_indices: tuple = (0.0, 0.0)  # the object's and the material's Pass Index
+    crypto_ids: tuple = (0.0, 0.0, 0.0)  # Cryptomatte's object, material and asset ids
 
 
 def _normal_matrices(models) -> np.ndarray:
@@ -138,6 +140,7 @@ def prepare_draws(renderer, snapshot, draw_items) -> list:
                 if item.instances
                 else (),
                 pass_indices=(float(instance.pass_index), float(material.pass_index)),
+                crypto_ids=draw_ids(instance, material),
             )
         )
     return prepared
@@ -220,6 +223,8 @@ def draw_surfaces(ctx, draws, frame_ubo, *, shadows=None, masks=()):
             if variant.data_buffer:
                 shader.uniform_float("normal_matrix", draw.normal)
                 shader.uniform_float("pass_indices", draw.pass_indices)
+            if variant.crypto_buffer:
+                shader.uniform_float("crypto_ids", draw.crypto_ids)
             if draw.material_ubo is not None:
                 if not variant.instanced:
                     shader.uniform_float("normal_matrix", draw.normal)

@@ -9,12 +9,14 @@ from .surface_plan import DrawItem
 
 def instancing_allowed(frame, settings) -> bool:
     """Whether the frame may draw instances together: not where a pass tells objects apart
-    per draw (the outlines' object ids, planar shadows' receivers, the data passes' indices)."""
+    per draw (the outlines' object ids, planar shadows' receivers, the data passes' indices,
+    Cryptomatte's ids)."""
     return (
         settings.instancing
         and settings.outline is None
         and frame.planar is None
         and not settings.data_passes
+        and settings.cryptomatte is None
     )
 
 

@@ -10,7 +10,7 @@ from ..variant import CAMERA_DEPTH
 from ..world.background import draw_background, shows_world_graph
 from .draws import draw_surfaces
 from .sample_camera import sample_frame
-from .surface_plan import MATERIAL_PASS_TARGETS, SCENE_DEPTH, Z_PASS, sample_color
+from .surface_plan import SCENE_DEPTH, Z_PASS
 
 BACKGROUND_DEPTH = 1.0e10  # what Cycles writes to the Z pass where no surface is hit
 
@@ -20,8 +20,8 @@ class SurfacePass(GpuPass):
 
     def execute(self, node, ctx):
         view_projection, frame_ubo = sample_frame(ctx, node)
-        material_passes = MATERIAL_PASS_TARGETS[0] in node.writes  # written beside the colour
-        colors = (sample_color(node.slot), *(MATERIAL_PASS_TARGETS if material_passes else ()))
+        # The colour, then what the first sample writes beside it (surface_plan.plan_sample).
+        colors = tuple(name for name in node.writes if name != SCENE_DEPTH)
         fb = ctx.framebuffer(depth=SCENE_DEPTH, colors=colors)
         masks = [ctx.texture(name) for name in node.masks]
         with fb.bind():

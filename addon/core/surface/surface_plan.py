@@ -10,6 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..aovs import aov_target
 from ..graph.frame_graph import PassNode, TargetSpec
 from ..limits import ACCUMULATE_BATCH
 from ..scene_data import MaterialData
@@ -137,12 +138,16 @@ def plan_sample(graph, frame, settings, sample, reads=(), masks=()):
     graph.declare(sample_color(slot), TargetSpec("RGBA32F"))
     graph.declare(SCENE_DEPTH, TargetSpec("DEPTH_COMPONENT32F"))
     name = f"{'surface' if frame.draws else 'background'}[{sample}]"
+    # The first sample's surfaces also write the material passes and the shader AOVs, in
+    # the order of the variants' fragment outputs (variant.py fragment_outputs).
     material_passes = ()
-    if sample == 0 and frame.material_passes:
-        for target in MATERIAL_PASS_TARGETS:
+    if sample == 0:
+        if frame.material_passes:
+            material_passes = MATERIAL_PASS_TARGETS
+        material_passes += tuple(aov_target(k) for k in range(len(frame.aovs)))
+        for target in material_passes:
             graph.declare(target, TargetSpec("RGBA32F"))
-        material_passes = MATERIAL_PASS_TARGETS
-        graph.data_outputs += MATERIAL_PASS_TARGETS
+        graph.data_outputs += material_passes
     graph.add(
         SurfaceNode(
             name=name,

@@ -36,11 +36,14 @@ def surface_info(variant: SurfaceVariant) -> gpu.types.GPUShaderCreateInfo:
     # an instanced draw's come from its InstanceBlock.
     if not variant.instanced:
         info.push_constant("MAT4", "model_matrix")
-        info.push_constant("MAT3", "normal_matrix")
+        if not variant.crypto_buffer:  # the ids read no normal (surface_vert.glsl)
+            info.push_constant("MAT3", "normal_matrix")
     if variant.geometry_buffer:
         info.push_constant("INT", "object_id")  # the instance: outlines between objects
     if variant.data_buffer:
         info.push_constant("VEC2", "pass_indices")  # the object's and material's Pass Index
+    if variant.crypto_buffer:
+        info.push_constant("VEC3", "crypto_ids")  # the object's, material's and asset's
     if variant.alpha == "HASHED":
         info.push_constant("INT", "alpha_seed")  # the instance: decorrelates objects' hashes
     blocks = variant.uniform_blocks()

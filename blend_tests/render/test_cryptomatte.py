@@ -1,0 +1,175 @@
+"""Cryptomatte (issue 13; lucent/core/cryptomatte.py) against Cycles' own: the object,
+material and asset passes, their ids and coverage per pixel, the manifest in the EXR, the
+compositor's Cryptomatte node keying them, and a frame in tiles."""
+
+import math
+
+import numpy as np
+import OpenEXR
+import pytest
+
+from devkit.builders import (
+    add_camera,
+    add_cube,
+    add_light,
+    add_plane,
+    add_sphere,
+    diffuse_material,
+    empty_scene,
+)
+from devkit.comparison_scene import setup_cycles
+from devkit.render_io import render_passes
+
+SAMPLES = 16
+OBJECTS = ("Ball", "Box", "Floor", "Bare")
+MATERIALS = ("Red", "Blue", "Ground")
+ASSETS = ("Ball", "Floor", "Bare")  # Box is parented to Ball: Ball is its asset
+
+
+def _scene(engine, samples=SAMPLES):
+    scene = empty_scene(96, 64, engine=engine)
+    add_plane(size=30.0, material=diffuse_material("Ground"), name="Floor")
+    ball = add_sphere(
+        location=(-0.9, 0.5, 1.0), material=diffuse_material("Red"), smooth=True, name="Ball"
+    )
+    box = add_cube(
+        size=1.2,
+        location=(1.2, -0.2, 0.6),
+        rotation=(0.0, 0.0, 0.5),
+        material=diffuse_material("Blue"),
+        name="Box",
+    )
+    box.parent = ball
+    box.matrix_parent_inverse = ball.matrix_world.inverted()
+    add_cube(size=0.6, location=(0.2, -1.5, 0.3), name="Bare")  # no material
+    add_light("SUN", energy=2.0, rotation=(0.5, 0.2, 0.3))
+    add_camera(location=(0.0, -7.0, 3.5), rotation=(math.radians(68), 0.0, 0.0), lens=35.0)
+    layer = scene.view_layers[0]
+    for kind in ("object", "material", "asset"):
+        setattr(layer, f"use_pass_cryptomatte_{kind}", True)
+    scene.lucent.aa_samples = samples
+    return scene
+
+
+def _kind_passes(passes, prefix):
+    return [passes[name] for name in sorted(passes) if name.startswith(prefix)]
+
+
+def _manifest(path, layer):
+    header = OpenEXR.File(str(path)).parts[0].header
+    keys = [k for k, v in header.items() if k.endswith("/name") and str(v) == layer]
+    assert len(keys) == 1, (layer, sorted(header))
+    prefix = keys[0][: -len("name")]
+    import json
+
+    assert str(header[prefix + "hash"]) == "MurmurHash3_32"
+    assert str(header[prefix + "conversion"]) == "uint32_to_float32"
+    return prefix, json.loads(str(header[prefix + "manifest"]))
+
+
+@pytest.mark.slow
+def test_cryptomatte_matches_cycles(tmp_path):
+    from lucent.core.cryptomatte import matte
+
+    lucent = render_passes(_scene("LUCENT"), tmp_path, "lucent")
+    cycles_scene = setup_cycles(_scene("CYCLES"), SAMPLES, pixel_filter="BLACKMAN_HARRIS")
+    cycles = render_passes(cycles_scene, tmp_path, "cycles")
+    cycles_scene.cycles.seed = 1  # Cycles against itself: how far 16 samples' edges move
+    rerun = render_passes(cycles_scene, tmp_path, "cycles_seed_1")
+    for prefix, names in (
+        ("CryptoObject", OBJECTS),
+        ("CryptoMaterial", MATERIALS),
+        ("CryptoAsset", ASSETS),
+    ):
+        ours, theirs = _kind_passes(lucent, prefix), _kind_passes(cycles, prefix)
+        assert len(ours) == len(theirs) == 3  # Levels 6: three passes of two ranks
+        # Every id Cycles ranks first somewhere, Lucent ranks first somewhere too.
+        assert set(np.unique(ours[0][..., 0])) == set(np.unique(theirs[0][..., 0])), prefix
+        for name in names:
+            ours_matte, theirs_matte = matte(ours, name), matte(theirs, name)
+            rerun_matte = matte(_kind_passes(rerun, prefix), name)
+            whole = theirs_matte == 1.0  # every sample of Cycles' saw it
+            selected = (ours_matte > 0.5) != (theirs_matte > 0.5)
+            error = np.abs(ours_matte - theirs_matte)
+            noise = np.abs(rerun_matte - theirs_matte)
+            print(
+                f"{prefix} {name}: {int(whole.sum())} whole pixels, selection differs at "
+                f"{int(selected.sum())} (Cycles' rerun "
+                f"{int(((rerun_matte > 0.5) != (theirs_matte > 0.5)).sum())}), mean abs "
+                f"{error.mean():.5f} (rerun {noise.mean():.5f})"
+            )
+            assert whole.sum() > 20, name
+            # Where Cycles' matte is whole and so are its neighbours, Lucent's is whole too.
+            inner = whole & np.roll(whole, 1, 0) & np.roll(whole, -1, 0)
+            inner &= np.roll(whole, 1, 1) & np.roll(whole, -1, 1)
+            assert (ours_matte[inner] == 1.0).all(), name
+            # At edges both estimate coverage from 16 samples: Lucent is as far from Cycles
+            # as Cycles with another seed is (measured 0.0005-0.0030 mean against
+            # 0.0005-0.0030, 3-10 pixels of 6144 on the other side of 0.5 against 2-8).
+            rerun_selected = (rerun_matte > 0.5) != (theirs_matte > 0.5)
+            assert error.mean() < 1.5 * noise.mean() + 1e-4, name
+            assert selected.sum() <= 2 * rerun_selected.sum() + 3, name
+        # The coverage of a pixel's ranks sums to the share of it that shows a surface.
+        total = sum(p[..., 1] + p[..., 3] for p in ours)
+        cycles_total = sum(p[..., 1] + p[..., 3] for p in theirs)
+        assert total.max() <= 1.0 + 1e-5 and np.abs(total - cycles_total).mean() < 0.006
+        # Ranks fall in coverage, across passes too (sorted on the GPU as samples add).
+        coverages = np.concatenate([p[..., 1::2] for p in ours], axis=-1)
+        assert (np.diff(coverages, axis=-1) <= 0.0).all()
+    _prefix, manifest = _manifest(tmp_path / "lucent.exr", "ViewLayer.CryptoObject")
+    _prefix, cycles_manifest = _manifest(tmp_path / "cycles.exr", "ViewLayer.CryptoObject")
+    assert set(manifest) == set(OBJECTS)
+    assert all(cycles_manifest[name] == manifest[name] for name in OBJECTS)
+
+
+def test_the_compositor_keys_the_cryptomatte(tmp_path):
+    """The compositor's Cryptomatte node, given names, keys Lucent's passes: its matte is the
+    coverage the passes hold for those names."""
+    import bpy
+
+    from lucent.core.cryptomatte import matte
+
+    scene = _scene("LUCENT", samples=4)
+    if hasattr(scene, "compositing_node_group"):  # Blender 5.0: a compositor node group
+        tree = bpy.data.node_groups.new("Matte", "CompositorNodeTree")
+        scene.compositing_node_group = tree
+        tree.interface.new_socket("Image", in_out="OUTPUT", socket_type="NodeSocketColor")
+        output = tree.nodes.new("NodeGroupOutput")
+    else:
+        scene.use_nodes = True
+        tree = scene.node_tree
+        tree.nodes.clear()
+        output = tree.nodes.new("CompositorNodeComposite")
+    node = tree.nodes.new("CompositorNodeCryptomatteV2")
+    node.source = "RENDER"
+    node.scene = scene
+    node.layer_name = "ViewLayer.CryptoObject"
+    node.matte_id = "Box,Bare"
+    tree.links.new(node.outputs["Matte"], output.inputs[0])
+    scene.render.use_compositing = True
+    passes = render_passes(scene, tmp_path, "passes")
+    settings = scene.render.image_settings
+    if hasattr(settings, "media_type"):
+        settings.media_type = "IMAGE"
+    settings.file_format, settings.color_depth = "OPEN_EXR", "32"
+    scene.render.filepath = str(tmp_path / "matte.exr")
+    bpy.ops.render.render(write_still=True)
+    image = bpy.data.images.load(str(tmp_path / "matte.exr"))
+    pixels = np.empty(len(image.pixels), np.float32)
+    image.pixels.foreach_get(pixels)
+    keyed = pixels.reshape(image.size[1], image.size[0], 4)[::-1, :, 0]  # top row first
+    objects = _kind_passes(passes, "CryptoObject")
+    expected = matte(objects, "Box") + matte(objects, "Bare")
+    assert (expected == 1.0).sum() > 100 and (expected == 0.0).sum() > 1000
+    np.testing.assert_allclose(keyed, expected, atol=1e-6)
+
+
+def test_cryptomatte_in_tiles_is_the_frame_in_one_piece(tmp_path):
+    whole = render_passes(_scene("LUCENT", samples=4), tmp_path, "whole")
+    scene = _scene("LUCENT", samples=4)
+    scene.lucent.tile_size = 40
+    tiled = render_passes(scene, tmp_path, "tiled")
+    names = [name for name in whole if name.startswith("Crypto")]
+    assert len(names) == 9
+    for name in names:
+        np.testing.assert_array_equal(tiled[name], whole[name], err_msg=name)
