@@ -40,7 +40,8 @@ class CryptoOptions:
 
     @property
     def textures(self) -> int:
-        """RGBA textures per kind: two ranks each."""
+        """RGBA textures (passes) per kind, two ranks each: Levels 5 writes six ranks, as
+        Cycles (blender/sync.cpp divide_up(depth, 2))."""
         return (self.depth + 1) // 2
 
 

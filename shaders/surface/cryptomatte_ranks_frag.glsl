@@ -1,7 +1,7 @@
 /* One AA sample's id into a Cryptomatte kind's ranks (addon/core/cryptomatte.py), as Cycles'
  * film_write_cryptomatte_slots: the sample's weight goes to the rank that holds its id, else
- * to the first empty one; an id met when every rank is taken is dropped (Cycles drops it too).
- * The rank is then moved up past those of less coverage, so the ranks stay sorted by falling
+ * to the first empty one; an id met when every rank is taken adds its weight to the last rank
+ * (kernel/film/cryptomatte_passes.h does so: the coverages still sum to the pixel's). The rank is then moved up past those of less coverage, so the ranks stay sorted by falling
  * coverage (what Cycles sorts once at the end; sorting 960 x 540 x 6 ranks on the CPU took
  * 0.38 s a kind). Ranks are (id, coverage) pairs, two a texture; read_ranks / write_ranks are
  * generated for the kind's LUCENT_CRYPTO_TEXTURES (surface/cryptomatte_pass.py). */
@@ -22,6 +22,10 @@ void main()
         rank_coverage[k] += sample_weight;
         placed = k;
       }
+    }
+    if (placed < 0) {
+      placed = LUCENT_CRYPTO_RANKS - 1;
+      rank_coverage[placed] += sample_weight;
     }
     for (int k = placed; k > 0 && rank_coverage[k] > rank_coverage[k - 1]; k--) {
       float moved_id = rank_id[k], moved_coverage = rank_coverage[k];

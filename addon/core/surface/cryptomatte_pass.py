@@ -27,8 +27,8 @@ class CryptomattePass(GpuPass):
             draw_surfaces(ctx, ctx.depth_draws(CRYPTO_BUFFER), frame_ubo)
         options, first = node.options, node.ranks_in < 0
         shader = self.renderer.shaders.get(
-            ("cryptomatte_ranks", options.textures, options.depth, first),
-            lambda: ranks_info(options.textures, options.depth, first),
+            ("cryptomatte_ranks", options.textures, first),
+            lambda: ranks_info(options.textures, first),
         )
         ids = ctx.texture(CRYPTO_IDS)
         for kind in options.kinds:
@@ -48,9 +48,11 @@ class CryptomattePass(GpuPass):
         return fb
 
 
-def ranks_info(textures: int, ranks: int, first: bool) -> gpu.types.GPUShaderCreateInfo:
-    """The ranks pass's shader for a kind of `ranks` ranks in `textures` textures; `first`:
-    the frame's first sample, which starts from empty ranks instead of reading them."""
+def ranks_info(textures: int, first: bool) -> gpu.types.GPUShaderCreateInfo:
+    """The ranks pass's shader for a kind of two ranks in each of `textures` textures (as
+    Cycles: Levels 5 ranks six); `first`: the frame's first sample, which starts from empty
+    ranks instead of reading them."""
+    ranks = 2 * textures
     info = gpu.types.GPUShaderCreateInfo()
     fullscreen_vertex_stage(info)
     info.define("LUCENT_CRYPTO_TEXTURES", str(textures))
