@@ -71,6 +71,12 @@ class LucentSceneSettings(bpy.types.PropertyGroup):
         "in blocks of 128 (fewer draw calls; off: one draw per object, the same picture)",
         default=True,
     )
+    use_occlusion_culling: BoolProperty(
+        name="Occlusion Culling",
+        description="Leave out of shading the objects hidden behind the frame's biggest opaque "
+        "surfaces, found from their depth at every AA sample (the same picture)",
+        default=True,
+    )
     tile_size: IntProperty(
         name="Tile Size",
         description="Render frames wider or taller than this (or than the GPU's texture "

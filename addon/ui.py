@@ -57,6 +57,7 @@ class LUCENT_PT_sampling(LucentPanel, bpy.types.Panel):
         layout.prop(props, "world_lobe_samples")
         layout.prop(props, "texture_budget_mb", text="Texture Budget (MiB)")
         layout.prop(props, "use_instancing")
+        layout.prop(props, "use_occlusion_culling")
         layout.prop(props, "tile_size")
 
 

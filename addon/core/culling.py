@@ -14,18 +14,24 @@ def visible_mask(boxes_min, boxes_max, matrices, view_projection) -> np.ndarray:
     n = len(matrices)
     if n == 0:
         return np.zeros(0, dtype=bool)
-    lo = np.asarray(boxes_min)[:, None, :]
-    hi = np.asarray(boxes_max)[:, None, :]
-    corners = lo + (hi - lo) * _CORNER_BITS[None]  # (n, 8, 3)
-    corners_h = np.concatenate([corners, np.ones((n, 8, 1))], axis=2)
-    mvp = view_projection[None] @ np.asarray(matrices)  # (n, 4, 4)
-    clip = np.einsum("nij,nkj->nki", mvp, corners_h)  # (n, 8, 4)
+    clip = clip_corners(boxes_min, boxes_max, matrices, view_projection)
     x, y, z, w = clip[..., 0], clip[..., 1], clip[..., 2], clip[..., 3]
     outside = [x < -w, x > w, y < -w, y > w, z < -w, z > w]
     culled = np.zeros(n, dtype=bool)
     for plane in outside:
         culled |= plane.all(axis=1)
     return ~culled
+
+
+def clip_corners(boxes_min, boxes_max, matrices, view_projection) -> np.ndarray:
+    """(n, 8, 4): the clip-space corners of n object-space boxes placed by their matrices."""
+    n = len(matrices)
+    lo = np.asarray(boxes_min)[:, None, :]
+    hi = np.asarray(boxes_max)[:, None, :]
+    corners = lo + (hi - lo) * _CORNER_BITS[None]  # (n, 8, 3)
+    corners_h = np.concatenate([corners, np.ones((n, 8, 1))], axis=2)
+    mvp = np.asarray(view_projection)[None] @ np.asarray(matrices)  # (n, 4, 4)
+    return np.einsum("nij,nkj->nki", mvp, corners_h)
 
 
 def instances_in_view(snapshot, indices, view_projection) -> np.ndarray:

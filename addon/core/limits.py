@@ -50,6 +50,9 @@ INSTANCES_PER_DRAW = 128
 
 # AA samples summed by one accumulate pass: one sampler each.
 ACCUMULATE_BATCH = 8
+# Occlusion culling's occluders a frame (occlusion_culling.py): the nearest big opaque draws,
+# drawn once per AA sample into the Hi-Z level.
+OCCLUDERS_MAX = 32
 # Colour attachments of a framebuffer in Blender's Python gpu module (GPUFrameBuffer raises
 # "too many attachments, max is 6" past it): bounds what one draw writes beside its colour.
 FRAMEBUFFER_COLORS_MAX = 6

@@ -23,6 +23,7 @@ from .graph.frame_graph import FrameGraph
 from .light_discs import needs_light_discs
 from .light_table import LightPlan, cached_light_plan, mask_slots
 from .limits import MASK_LIGHTS_MAX, MAX_SHADOW_LAYERS
+from .occlusion_culling import plan_occlusion
 from .passes import MATERIAL_PASS_KEYS
 from .post.post_plan import plan_post
 from .shadows.map_plan import (
@@ -36,6 +37,7 @@ from .shadows.planar_plan import PlanarPlan, plan_planar, plan_planar_masks
 from .shadows.volume_plan import VolumePlan, plan_volume_masks, plan_volumes
 from .surface.cryptomatte_plan import plan_cryptomatte_sample
 from .surface.data_plan import plan_data_passes
+from .surface.hiz_plan import plan_occlusion_culling
 from .surface.instancing import group_instances, instancing_allowed
 from .surface.surface_plan import plan_camera_depth, plan_draws, plan_sample
 from .texture_budget import plan_texture_levels
@@ -66,6 +68,7 @@ class FramePlan:
     world_occlusion: int = -1  # the mask sampler slot of the world's occlusion (-1: none)
     material_passes: bool = False  # the surfaces also write Diffuse Color and Emission
     aovs: tuple = ()  # the shader AOVs the surfaces also write (aovs.ShaderAov)
+    occlusion: object = None  # occlusion_culling.OcclusionPlan where occluders hide draws
     sky: SkyLayout = None  # the occlusion's sky maps (method SKY_MAPS), or None: GTAO
     # The camera's lens where its depth of field is gathered (post/post_plan.py): the samples
     # then look through the lens's centre.
@@ -200,10 +203,29 @@ def plan_frame_data(snapshot, camera, settings, levels=None) -> FramePlan:
     # Nothing to draw in the frame: every AA sample would be the same flat background, so one.
     samples = max(1, int(settings.aa_samples)) if frame.draws or frame_seen.any() else 1
     frame.sample_offsets = frame_sample_offsets(samples, settings)
+    frame.occlusion = _occlusion_plan(snapshot, camera, settings, frame)
     levels = levels if levels is not None else texture_levels(snapshot, settings)
     frame.texture_drops, frame.texture_bytes, budget_warnings = levels
     frame.warnings.extend(budget_warnings)
     return frame
+
+
+def _occlusion_plan(snapshot, camera, settings, frame):
+    """Occlusion culling's plan (occlusion_culling.py), where it is on and exact: not through
+    a lens (each sample's view would move the occluders differently from the rectangles)."""
+    if not settings.occlusion_culling or camera.lens is not None:
+        return None
+    # The samples' jitter, and a pixel for rasterisation's rounding.
+    margin = float(np.abs(frame.sample_offsets).max(initial=0.0)) + 1.0
+    return plan_occlusion(
+        snapshot,
+        frame.draws,
+        camera.projection_matrix @ camera.view_matrix,
+        camera.width,
+        camera.height,
+        margin,
+        lambda draw: draw.variant.alpha is None and not draw.variant.parallax_mapped,
+    )
 
 
 def _aov_variant(material, aovs) -> tuple:
@@ -225,7 +247,13 @@ def frame_sample_offsets(samples: int, settings) -> np.ndarray:
 
 # Planning rules, in the order their passes run. Each is `rule(graph, frame, settings)`
 # (SAMPLE_RULES also get the sample index; a mask rule returns the masks it writes).
-FRAME_RULES = (plan_world_light, plan_shadow_maps, plan_camera_depth, plan_data_passes)
+FRAME_RULES = (
+    plan_world_light,
+    plan_shadow_maps,
+    plan_camera_depth,
+    plan_data_passes,
+    plan_occlusion_culling,
+)
 MASK_RULES = (plan_volume_masks, plan_planar_masks, plan_world_occlusion)
 POST_RULES = (plan_post,)
 

@@ -147,6 +147,8 @@ class Renderer:
             "draw_calls": ctx.draw_calls,
             "triangles": frame.triangle_count * graph.samples,
             "objects_culled": frame.culled_count,
+            # Occlusion culling (core/occlusion_culling.py): occluders, draws tested, culled.
+            "occlusion": ctx.occlusion_stats,
             "shader_variants_compiled": self.shaders.compiled_count - compiled_before,
             "targets": {k: list(v) for k, v in self.targets.allocated().items()},
             "texture_mib": round(frame.texture_bytes / 2**20, 3),

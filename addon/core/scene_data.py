@@ -294,6 +294,7 @@ class RenderSettings:
     # Past UNIFORM_LIGHTS_MAX lights: the radiance below which a light is culled (Blender's
     # scene.eevee.light_threshold) and how (scene.lucent.light_culling: GRID | NONE).
     instancing: bool = True  # instances of one mesh and material in one draw
+    occlusion_culling: bool = True  # draws hidden behind big opaque ones not shaded
     light_threshold: float = 0.01
     light_culling: str = "GRID"
     light_size_samples: int = 4  # glossy lobes over each sized light's disc (lights.glsl)

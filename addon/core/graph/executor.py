@@ -31,6 +31,10 @@ class FrameContext:
         self._provided = {}  # persistent targets, given by the passes that keep them
         self._depth_draws = {}  # depth-only variant -> the draws with it, made once a frame
         self.exposure_ev = None  # the exposure meter's (post/exposure_pass.py), when metered
+        # Occlusion culling (surface/hiz_pass.py): per draw, hidden behind the occluders.
+        self.occluded = None
+        self.occlusion_stats = None
+        self._occluder_draws = None
 
     def provide(self, name, texture):
         self._provided[name] = texture
@@ -49,6 +53,13 @@ class FrameContext:
     @cached_property
     def draws(self) -> list:
         return prepare_draws(self.renderer, self.snapshot, self.frame.draws)
+
+    @property
+    def shaded_draws(self) -> list:
+        """The draws the surface passes shade: those occlusion culling left (all without)."""
+        if self.occluded is None:
+            return self.draws
+        return [d for d, hidden in zip(self.draws, self.occluded, strict=True) if not hidden]
 
     def depth_draws(self, variant) -> list:
         """The draws that write depth, with the depth-only `variant` (DEPTH_ONLY, CAMERA_DEPTH):

@@ -31,7 +31,8 @@ class SurfacePass(GpuPass):
             if shows_world_graph(ctx):
                 draw_background(ctx, view_projection)
             if ctx.draws:
-                draw_surfaces(ctx, ctx.draws, frame_ubo, shadows=ctx.shadows, masks=masks)
+                draws = ctx.shaded_draws  # what occlusion culling left
+                draw_surfaces(ctx, draws, frame_ubo, shadows=ctx.shadows, masks=masks)
         return fb
 
 
