@@ -144,9 +144,10 @@ def range_max_table(level0) -> np.ndarray:
     return table
 
 
-def occluded_draws(plan: OcclusionPlan, level0) -> np.ndarray:
-    """(draws,) bool: True where every box of the draw is hidden behind the occluders, from
-    the read-back level ((h, w), rows bottom-up as the frame's)."""
+def occluded_draws(plan: OcclusionPlan, level0) -> tuple:
+    """((draws,) bool: every box of the draw hidden, (boxes,) bool: the box hidden) behind
+    the occluders, from the read-back level ((h, w), rows bottom-up as the frame's); an
+    instanced draw's boxes are its instances'."""
     table = range_max_table(level0)
     x0, y0, x1, y1 = (plan.rects // HIZ_BLOCK).T  # in the level's texels, inclusive
     ky = np.floor(np.log2(y1 - y0 + 1)).astype(np.int64)
@@ -163,4 +164,4 @@ def occluded_draws(plan: OcclusionPlan, level0) -> np.ndarray:
     hidden_box = plan.testable & (plan.nearest > farthest + DEPTH_EPSILON)
     visible = np.zeros(plan.draw_count, bool)
     np.logical_or.at(visible, plan.box_draws, ~hidden_box)
-    return ~visible
+    return ~visible, hidden_box

@@ -81,3 +81,33 @@ def test_occlusion_culling_leaves_the_frame_when_too_few_draws(tmp_path, monkeyp
     assert stats["occlusion"] is None and not any(
         p["name"].startswith("hiz") for p in stats["passes"]
     )
+
+
+def test_an_instanced_draw_keeps_only_its_instances_in_sight(tmp_path, monkeypatch):
+    """Collection instances of one cube drawn together: those behind the wall are left out of
+    the instanced draw, those in front kept; the same picture."""
+    from devkit.builders import add_collection_instances
+
+    scene = empty_scene(96, 64)
+    add_cube(
+        size=1.0, location=(0.0, 0.0, 1.5), scale=(8.0, 0.2, 3.0), material=diffuse_material("W")
+    )
+    cube = add_cube(size=0.4, material=diffuse_material("Box", (0.2, 0.5, 0.8)))
+    behind = [
+        ((-3.0 + (i % 10) * 0.66, 2.0 + (i // 10) * 0.8, 0.6), (0, 0, 0), (1, 1, 1))
+        for i in range(40)
+    ]
+    front = [((-2.0 + i * 0.6, -1.5, 0.3), (0, 0, 0), (1, 1, 1)) for i in range(8)]
+    add_collection_instances(cube, behind + front)
+    for i in range(16):  # enough draws for culling to be planned
+        add_cube(size=0.2, location=(-3.0 + i * 0.4, 3.0, 0.2), material=diffuse_material("S"))
+    add_plane(size=30.0, material=diffuse_material("Floor"))
+    add_light("SUN", energy=2.0, rotation=(0.6, 0.2, 0.3))
+    add_camera(location=(0.0, -8.0, 1.2), rotation=(np.radians(88), 0.0, 0.0), lens=35.0)
+    scene.lucent.aa_samples = 2
+    culled, stats = _render(scene, tmp_path, "culled", True, monkeypatch)
+    whole, _stats = _render(scene, tmp_path, "whole", False, monkeypatch)
+    occlusion = stats["occlusion"]
+    print(occlusion)
+    assert occlusion["instances_culled"] >= 40 + 16 - 4
+    np.testing.assert_array_equal(culled, whole)

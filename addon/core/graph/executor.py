@@ -2,6 +2,7 @@
 skipping, cancellation between AA samples, progress after each, and the stats."""
 
 import time
+from dataclasses import replace
 from functools import cached_property
 
 import gpu
@@ -10,7 +11,7 @@ import numpy as np
 from ..blocks import pack_lights, pack_shadow
 from ..gpu.textures import float_texture
 from ..light_table import cached_light_table, reach_sq
-from ..surface.draws import depth_only, prepare_draws
+from ..surface.draws import depth_only, instance_blocks_of, prepare_draws
 
 
 class FrameContext:
@@ -33,7 +34,9 @@ class FrameContext:
         self.exposure_ev = None  # the exposure meter's (post/exposure_pass.py), when metered
         # Occlusion culling (surface/hiz_pass.py): per draw, hidden behind the occluders.
         self.occluded = None
+        self.occluded_instances = {}  # instanced draw -> the instances it keeps
         self.occlusion_stats = None
+        self._shaded_draws = None
         self._occluder_draws = None
 
     def provide(self, name, texture):
@@ -56,10 +59,19 @@ class FrameContext:
 
     @property
     def shaded_draws(self) -> list:
-        """The draws the surface passes shade: those occlusion culling left (all without)."""
+        """The draws the surface passes shade: those occlusion culling left (all without),
+        an instanced one with the instances it left; made once a frame."""
         if self.occluded is None:
             return self.draws
-        return [d for d, hidden in zip(self.draws, self.occluded, strict=True) if not hidden]
+        if self._shaded_draws is None:
+            self._shaded_draws = [
+                replace(d, instance_blocks=instance_blocks_of(self.snapshot, kept))
+                if (kept := self.occluded_instances.get(i)) is not None
+                else d
+                for i, (d, hidden) in enumerate(zip(self.draws, self.occluded, strict=True))
+                if not hidden
+            ]
+        return self._shaded_draws
 
     def depth_draws(self, variant) -> list:
         """The draws that write depth, with the depth-only `variant` (DEPTH_ONLY, CAMERA_DEPTH):

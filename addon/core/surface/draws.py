@@ -69,7 +69,7 @@ def instance_blocks(models, normals) -> tuple:
     return tuple(blocks)
 
 
-def _instance_blocks(snapshot, instances) -> tuple:
+def instance_blocks_of(snapshot, instances) -> tuple:
     """The InstanceBlocks of an instanced draw's instances."""
     models = np.array([snapshot.instances[i].matrix_world for i in instances])
     return instance_blocks(models, _normal_matrices(models))
@@ -136,7 +136,7 @@ def prepare_draws(renderer, snapshot, draw_items) -> list:
                 if variant.alpha == "BLENDED" and not material.transparency_overlap
                 else None,
                 instances=item.instances,
-                instance_blocks=_instance_blocks(snapshot, item.instances)
+                instance_blocks=instance_blocks_of(snapshot, item.instances)
                 if item.instances
                 else (),
                 pass_indices=(float(instance.pass_index), float(material.pass_index)),

@@ -3,6 +3,7 @@ depth at each sample's jitter reduced into the Hi-Z level (shaders/surface/hiz_r
 then the level read back and tested against every draw's boxes on the CPU."""
 
 import gpu
+import numpy as np
 
 from ..gpu.fullscreen import fullscreen_vertex_stage
 from ..gpu.readback import read_texture
@@ -43,11 +44,21 @@ class HiZCullPass(GpuPass):
     def execute(self, node, ctx):
         level = read_texture(ctx.texture(hiz_level(node.level)), 1)[..., 0]
         plan = ctx.frame.occlusion
-        ctx.occluded = occluded_draws(plan, level)
+        ctx.occluded, hidden_boxes = occluded_draws(plan, level)
+        # An instanced draw partly hidden keeps the instances left (FrameContext.shaded_draws).
+        ctx.occluded_instances = {}
+        for index in np.flatnonzero(~ctx.occluded):
+            instances = ctx.frame.draws[index].instances
+            boxes = hidden_boxes[plan.box_draws == index]
+            if instances and boxes.any():
+                ctx.occluded_instances[int(index)] = tuple(
+                    i for i, hidden in zip(instances, boxes, strict=True) if not hidden
+                )
         ctx.occlusion_stats = {
             "occluders": len(plan.occluders),
             "tested": plan.draw_count,
             "culled": int(ctx.occluded.sum()),
+            "instances_culled": int(hidden_boxes.sum()),
         }
         return None
 
