@@ -24,7 +24,8 @@ from .culling import clip_corners
 from .limits import OCCLUDERS_MAX
 
 HIZ_BLOCK = 8  # pixels a side of the pyramid's finest texel
-OCCLUSION_MIN_DRAWS = 16  # fewer draws: the pre-pass and its read-back cost more than they save
+# Fewer instances drawn: the pre-pass and its read-back cost more than they save.
+OCCLUSION_MIN_DRAWS = 16
 OCCLUDER_MIN_AREA = 0.02  # of the frame's pixels, covered by an occluder's box
 # Window depths are compared in float32 from the GPU against float64 here: a box is hidden
 # only where it is farther than the occluders by more than this.
@@ -80,8 +81,8 @@ def screen_boxes(boxes_min, boxes_max, matrices, view_projection, width, height,
 def plan_occlusion(snapshot, draws, view_projection, width, height, margin, alpha_free):
     """The frame's OcclusionPlan, or None where it would not pay (too few draws, no surface
     big enough to hide others). `alpha_free(draw)`: whether a draw may occlude."""
-    if len(draws) < OCCLUSION_MIN_DRAWS:
-        return None
+    if sum(len(draw.instances) or 1 for draw in draws) < OCCLUSION_MIN_DRAWS:
+        return None  # counted in instances: an instanced draw can be left in part
     box_draws, matrices, lows, highs = [], [], [], []
     for index, draw in enumerate(draws):
         mesh = snapshot.meshes[draw.mesh_key]
