@@ -68,6 +68,9 @@ SMOKE_TESTS = (
     "blend_tests/render/test_tiles.py",
     "blend_tests/render/test_passes.py",
     "blend_tests/render/test_view_layers.py",
+    "blend_tests/render/test_cryptomatte.py",
+    "blend_tests/render/test_shader_aovs.py",
+    "blend_tests/render/test_occlusion_culling.py",
 )
 
 
