@@ -496,6 +496,8 @@ class SurfaceVariant:
         d = {f"LUCENT_SHADING_{self.shading}": "1", **alpha}
         if self.material_passes:
             d["LUCENT_MATERIAL_PASSES"] = "1"
+        if self.data_buffer:  # the data passes with the shading normal (surface_frag.glsl)
+            d["LUCENT_DATA_SHADING_NORMAL"] = "1"
         if self.aovs:
             d["LUCENT_AOVS"] = "1"
         if self.cel_bands:
@@ -709,7 +711,14 @@ class SurfaceVariant:
         if self.geometry_buffer:
             return [("VEC4", "out_geometry")]
         if self.data_buffer:
-            return [("VEC4", "out_normal"), ("VEC4", "out_position"), ("VEC4", "out_environment")]
+            outputs = [
+                ("VEC4", "out_normal"),
+                ("VEC4", "out_position"),
+                ("VEC4", "out_environment"),
+            ]
+            # A surface's own data variant (surface/draws.py data_draws) stops before its
+            # colour, which it still declares: the shading code after it must compile.
+            return outputs if self.holdout else [*outputs, ("VEC4", "out_color")]
         if self.crypto_buffer:
             return [("VEC4", "out_crypto_ids")]
         if self.camera_depth:

@@ -50,10 +50,12 @@ def test_a_draw_is_hidden_only_where_all_its_boxes_are_behind_the_occluders():
         box_draws=[0, 1, 2, 3, 3, 4],
         testable=[True, True, True, True, True, False],
     )
-    hidden = occluded_draws(plan, level)
+    hidden, hidden_boxes = occluded_draws(plan, level)
     # 0: behind, inside; 1: in front; 2: reaches past the occluder; 3: one box of two sticks
     # out; 4: not testable (a corner behind the camera).
     np.testing.assert_array_equal(hidden, [True, False, False, False, False])
+    # Per box (an instanced draw keeps the boxes that are not hidden): draw 3's first is.
+    np.testing.assert_array_equal(hidden_boxes, [True, False, False, True, False, False])
 
 
 def test_screen_boxes_widen_by_the_margin_and_clip_to_the_frame():

@@ -108,6 +108,12 @@ void main()
 #      endif
   N = bumped;
 #    endif
+#    ifdef LUCENT_DATA_SHADING_NORMAL
+  /* The data passes of a normal-mapped or bumped surface (addon/core/passes.py): the normal
+   * after its normal map and bump, as Cycles' Normal pass, written at the end. The colour is
+   * still shaded (into no target): it keeps every uniform the draw binds in use. */
+  vec3 data_N = N;
+#    endif
 #    ifdef LUCENT_PRINCIPLED
   /* The coat's normal: Cycles connects an unlinked Coat Normal to the smooth shading normal. */
   vec3 coat_N = geometry_N;
@@ -260,6 +266,11 @@ void main()
   out_emission = vec4(0.0, 0.0, 0.0, alpha);
 #    endif
 #  endif
+#endif
+#ifdef LUCENT_DATA_SHADING_NORMAL
+  out_normal = vec4(data_N, pass_indices.x);
+  out_position = vec4(v_world_position, pass_indices.y);
+  out_environment = vec4(0.0);
 #endif
 #ifdef LUCENT_AOVS
   write_aovs(); /* the frame's shader AOVs, generated (variant.py _aovs_glsl, core/aovs.py) */

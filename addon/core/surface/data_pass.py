@@ -1,5 +1,6 @@
 """The data passes' GPU pass (data_plan.py): every surface once with the DATA_BUFFER variant
-(its hashed alpha kept, as the depth passes keep it), at pixel centres; where Environment is
+(its hashed alpha kept, as the depth passes keep it), a normal-mapped or bumped one with its
+own material and the shading normal (draws.data_draws), at pixel centres; where Environment is
 asked for, the world drawn first into its target, which the surfaces then cover with zero."""
 
 import numpy as np
@@ -8,6 +9,7 @@ from ..graph.gpu_passes import GpuPass
 from ..variant import DATA_BUFFER
 from ..world.background import draw_background
 from .data_plan import DATA_ENVIRONMENT
+from .draws import data_draws
 from .surface_pass import draw_at_pixel_centres
 from .surface_plan import SCENE_DEPTH
 
@@ -23,7 +25,8 @@ class DataPass(GpuPass):
         if DATA_ENVIRONMENT in outputs:
             self._environment(ctx)
         fb = ctx.framebuffer(depth=SCENE_DEPTH, colors=outputs)
-        return draw_at_pixel_centres(ctx, fb, DATA_BUFFER)
+        # Normal-mapped and bumped surfaces with their shading normal (draws.data_draws).
+        return draw_at_pixel_centres(ctx, fb, DATA_BUFFER, data_draws(self.renderer, ctx.draws))
 
     def _environment(self, ctx):
         """The world camera rays see at pixel centres (whatever the film's transparency)."""

@@ -12,7 +12,7 @@ import numpy as np
 from ..blocks import gl_matrix, pack_instances, pack_material
 from ..cryptomatte import draw_ids
 from ..limits import INSTANCES_PER_DRAW
-from ..variant import DEPTH_ONLY, SurfaceVariant, mask_sampler
+from ..variant import DATA_BUFFER, DEPTH_ONLY, SurfaceVariant, mask_sampler
 from ..world.world_nodes import WORLD_IRRADIANCE, WORLD_SPECULAR
 from .material_codegen import texture_sampler
 from .surface_plan import DEFAULT_MATERIAL
@@ -144,6 +144,33 @@ def prepare_draws(renderer, snapshot, draw_items) -> list:
             )
         )
     return prepared
+
+
+def data_draws(renderer, draws) -> list:
+    """The data passes' draws (data_pass.py): a per-pixel surface with a normal map or a bump
+    with its own material and a data variant that writes the shading normal (Cycles' Normal
+    pass follows them), every other one with DATA_BUFFER, as depth_only gives it."""
+    out = []
+    for d in draws:
+        v = d.variant
+        bent = v.normal_map or v.bump_graph is not None
+        if bent and not v.holdout and v.method.per_pixel_normal and v.alpha != "BLENDED":
+            # Unshadowed, no screen-space masks: drawn before any sample's (the colour it also
+            # shades goes to no target).
+            own = replace(
+                v,
+                data_buffer=True,
+                material_passes=False,
+                aovs=(),
+                shadow_filter=None,
+                pcf_radius=0,
+                mask_lights=(),
+                world_occlusion=-1,
+            )
+            out.append(replace(d, shader=surface_shader(renderer, own), variant=own))
+        else:
+            out.extend(depth_only(renderer, [d], DATA_BUFFER))
+    return out
 
 
 def depth_only(renderer, draws, variant: SurfaceVariant) -> list:

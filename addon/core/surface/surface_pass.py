@@ -46,9 +46,10 @@ class CameraDepthPass(GpuPass):
         return draw_at_pixel_centres(ctx, fb, CAMERA_DEPTH)
 
 
-def draw_at_pixel_centres(ctx, fb, variant):
-    """Every draw with the holdout `variant` (its own hashed alpha kept) into `fb`, through
-    the camera's own projection (no jitter, the lens's centre); returns `fb`."""
+def draw_at_pixel_centres(ctx, fb, variant, draws=None):
+    """Every draw with the holdout `variant` (its own hashed alpha kept), or `draws` as they
+    are, into `fb`, through the camera's own projection (no jitter, the lens's centre);
+    returns `fb`."""
     camera = ctx.camera
     frame_ubo = gpu.types.GPUUniformBuf(
         pack_frame(camera, np.asarray(camera.projection_matrix) @ camera.view_matrix)
@@ -56,5 +57,5 @@ def draw_at_pixel_centres(ctx, fb, variant):
     with fb.bind():
         fb.clear(depth=1.0)
         if ctx.draws:
-            draw_surfaces(ctx, ctx.depth_draws(variant), frame_ubo)
+            draw_surfaces(ctx, ctx.depth_draws(variant) if draws is None else draws, frame_ubo)
     return fb
