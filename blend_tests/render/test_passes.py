@@ -379,3 +379,32 @@ def test_diffuse_color_and_emission_match_cycles(tmp_path):
     assert lucent["Emission"][glowing].mean() > 0.5  # it glows (2 x its colour)
     assert lucent["Diffuse Color"][metal].max() == 0.0  # a metal has no diffuse part
     assert lucent["Diffuse Color"][interior & (index == 2)].mean() > 0.3
+
+
+def test_the_normal_pass_follows_a_bump(tmp_path):
+    """A bumped relief (the Displacement socket, method Bump): the Normal pass is the bumped
+    shading normal, as Cycles' (the normal-mapped case: test_normal_maps.py)."""
+    from devkit.relief_scene import build
+
+    def scene(engine):
+        built = build(engine, method="BUMP", size=(96, 64))
+        built.view_layers[0].use_pass_normal = True
+        built.lucent.aa_samples = 1
+        return built
+
+    lucent = render_passes(scene("LUCENT"), tmp_path, "lucent")["Normal"]
+    cycles = render_passes(setup_cycles(scene("CYCLES"), samples=1), tmp_path, "cycles")["Normal"]
+    hit = np.linalg.norm(cycles, axis=-1) > 0.5
+    cosine = np.clip(np.sum(lucent * cycles, axis=-1), -1.0, 1.0)
+    angle = np.degrees(np.arccos(cosine))[hit]
+    tilt = np.degrees(np.arccos(np.clip(cycles[..., 2], -1.0, 1.0)))[hit]
+    print(f"normal pass under a bump: {angle.mean():.3f} deg mean, tilt {tilt.mean():.1f} deg")
+    # Measured 0.30 deg mean, 1.13 deg p95 (the bump's differences are the pixel's, as
+    # Cycles', but from screen derivatives); the relief tilts the normal 17.6 deg.
+    # Blender 4.2's Bump has no Filter Width (its Cycles steps a ray differential of its own;
+    # docs/MATERIALS.md): 1.88 deg mean there.
+    import bpy
+
+    allowed = 1.0 if bpy.app.version >= (4, 5, 0) else 2.5
+    assert tilt.mean() > 10.0 and hit.mean() > 0.5
+    assert angle.mean() < allowed and np.percentile(angle, 95) < 3.0 * allowed
