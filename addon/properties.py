@@ -71,6 +71,21 @@ class LucentSceneSettings(bpy.types.PropertyGroup):
         "in blocks of 128 (fewer draw calls; off: one draw per object, the same picture)",
         default=True,
     )
+    aa_shading: EnumProperty(
+        name="Shade",
+        description="How often the surfaces are shaded for anti-aliasing",
+        items=(
+            ("SAMPLE", "Every Sample", "Shade every AA sample (the reference)"),
+            (
+                "PIXEL",
+                "Once a Pixel",
+                "Shade once at each pixel's centre; each AA sample only finds which surface it "
+                "sees and takes the shading of the nearby centre that saw it (faster; loses "
+                "the shading's detail inside a pixel)",
+            ),
+        ),
+        default="SAMPLE",
+    )
     use_occlusion_culling: BoolProperty(
         name="Occlusion Culling",
         description="Leave out of shading the objects hidden behind the frame's biggest opaque "

@@ -53,6 +53,7 @@ class LUCENT_PT_sampling(LucentPanel, bpy.types.Panel):
         col = layout.column(align=True)
         col.prop(props, "aa_samples", text="Render")
         col.prop(props, "viewport_aa_samples", text="Viewport")
+        layout.prop(props, "aa_shading")
         layout.prop(props, "light_size_samples")
         layout.prop(props, "world_lobe_samples")
         layout.prop(props, "texture_budget_mb", text="Texture Budget (MiB)")

@@ -2,7 +2,9 @@
 rendered with 1 ... 64 AA samples against its 256-sample frame, each count's warm F12 time
 beside its error: the mean absolute error over the mean of the reference (RGB, scene-linear)
 and the worst pixels (the 99.9th percentile and the largest per-pixel error, in the same
-unit: those are the edges). The table a later error-budget mode would choose from.
+unit: those are the edges), every sample shaded and, as a second row per count, shaded once
+a pixel (Shade: Once a Pixel, surface/decoupled_plan.py). The table a later error-budget
+mode would choose from.
 
     .venv/bin/python scripts/aa_curve.py [--size 960x540] [--counts 1,2,4,8,16,32,64]
         [--reference 256] [--runs 2] [--json out.json]
@@ -53,21 +55,27 @@ def main(argv=None):
     scene = build_demo_scene()
     scene.render.resolution_x, scene.render.resolution_y = args.size
     folder = Path(tempfile.mkdtemp(prefix="lucent_aa_"))
-    scene.lucent.aa_samples = args.reference
+    scene.lucent.aa_samples, scene.lucent.aa_shading = args.reference, "SAMPLE"
     reference = render_passes(scene, folder, "reference")["Combined"]
     rows = []
     for count in args.counts:
-        scene.lucent.aa_samples = count
-        image = render_passes(scene, folder, f"aa{count}")["Combined"]
-        row = {"samples": count, "seconds": warm_engine_seconds(scene, "LUCENT", args.runs)}
-        row.update(_errors(image, reference))
-        rows.append(row)
-        print(json.dumps(row), flush=True)
-    print("\n| AA samples | warm frame | mean error | worst 0.1 % of pixels | worst pixel |")
-    print("|---|---|---|---|---|")
+        for shading in ("SAMPLE", "PIXEL") if count > 1 else ("SAMPLE",):
+            scene.lucent.aa_samples, scene.lucent.aa_shading = count, shading
+            image = render_passes(scene, folder, f"aa{count}{shading}")["Combined"]
+            seconds = warm_engine_seconds(scene, "LUCENT", args.runs)
+            row = {"samples": count, "shading": shading, "seconds": seconds}
+            row.update(_errors(image, reference))
+            rows.append(row)
+            print(json.dumps(row), flush=True)
+    scene.lucent.aa_shading = "SAMPLE"
+    print(
+        "\n| AA samples | shaded | warm frame | mean error | worst 0.1 % of pixels | worst pixel |"
+    )
+    print("|---|---|---|---|---|---|")
     for r in rows:
+        shaded = "every sample" if r["shading"] == "SAMPLE" else "once a pixel"
         print(
-            f"| {r['samples']} | {r['seconds']:.3f} s | {100 * r['mean']:.3f} % "
+            f"| {r['samples']} | {shaded} | {r['seconds']:.3f} s | {100 * r['mean']:.3f} % "
             f"| {100 * r['p999']:.2f} % | {100 * r['max']:.1f} % |"
         )
     if args.json:

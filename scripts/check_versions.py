@@ -71,6 +71,7 @@ SMOKE_TESTS = (
     "blend_tests/render/test_cryptomatte.py",
     "blend_tests/render/test_shader_aovs.py",
     "blend_tests/render/test_occlusion_culling.py",
+    "blend_tests/render/test_decoupled_shading.py",
 )
 
 

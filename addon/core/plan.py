@@ -37,6 +37,7 @@ from .shadows.planar_plan import PlanarPlan, plan_planar, plan_planar_masks
 from .shadows.volume_plan import VolumePlan, plan_volume_masks, plan_volumes
 from .surface.cryptomatte_plan import plan_cryptomatte_sample
 from .surface.data_plan import plan_data_passes
+from .surface.decoupled_plan import decouples, plan_decoupled_sample
 from .surface.hiz_plan import plan_occlusion_culling
 from .surface.instancing import group_instances, instancing_allowed
 from .surface.surface_plan import plan_camera_depth, plan_draws, plan_sample
@@ -69,6 +70,7 @@ class FramePlan:
     material_passes: bool = False  # the surfaces also write Diffuse Color and Emission
     aovs: tuple = ()  # the shader AOVs the surfaces also write (aovs.ShaderAov)
     occlusion: object = None  # occlusion_culling.OcclusionPlan where occluders hide draws
+    decoupled: bool = False  # shaded once a pixel (surface/decoupled_plan.py)
     sky: SkyLayout = None  # the occlusion's sky maps (method SKY_MAPS), or None: GTAO
     # The camera's lens where its depth of field is gathered (post/post_plan.py): the samples
     # then look through the lens's centre.
@@ -204,6 +206,7 @@ def plan_frame_data(snapshot, camera, settings, levels=None) -> FramePlan:
     samples = max(1, int(settings.aa_samples)) if frame.draws or frame_seen.any() else 1
     frame.sample_offsets = frame_sample_offsets(samples, settings)
     frame.occlusion = _occlusion_plan(snapshot, camera, settings, frame)
+    frame.decoupled = decouples(frame, settings, camera)
     levels = levels if levels is not None else texture_levels(snapshot, settings)
     frame.texture_drops, frame.texture_bytes, budget_warnings = levels
     frame.warnings.extend(budget_warnings)
@@ -270,7 +273,10 @@ def plan_frame(snapshot, camera, settings, levels=None) -> FrameGraph:
         masks = ()
         for rule in MASK_RULES:
             masks += rule(graph, frame, settings, sample)
-        plan_sample(graph, frame, settings, sample, reads=(*atlas, *world), masks=masks)
+        if frame.decoupled:  # shaded once a pixel, each sample's coverage resolved
+            plan_decoupled_sample(graph, frame, settings, sample, (*atlas, *world), masks)
+        else:
+            plan_sample(graph, frame, settings, sample, reads=(*atlas, *world), masks=masks)
         plan_cryptomatte_sample(graph, frame, settings, sample)
     for rule in POST_RULES:
         rule(graph, frame, settings)

@@ -266,6 +266,7 @@ class CameraData:
 @dataclass
 class RenderSettings:
     aa_samples: int = 8
+    aa_shading: str = "SAMPLE"  # SAMPLE: shade every AA sample; PIXEL: once a pixel (decoupled)
     # A frame drawn in parts (motion blur's time steps): this part's first sample's index in
     # the frame, and the frame's samples (0: aa_samples); surface/sample_camera.py.
     sample_base: int = 0

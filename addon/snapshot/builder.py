@@ -48,6 +48,7 @@ def render_settings(scene, view_layer, *, viewport=False) -> RenderSettings:
         light_culling=props.light_culling,
         instancing=bool(props.use_instancing),
         occlusion_culling=bool(props.use_occlusion_culling),
+        aa_shading=str(props.aa_shading),
         world_lobe_samples=int(props.world_lobe_samples),
         bloom=read_bloom(props),
         auto_exposure=read_exposure(props),

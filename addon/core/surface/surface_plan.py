@@ -129,10 +129,12 @@ def plan_camera_depth(graph, frame, settings):
     graph.depth_output = Z_PASS
 
 
-def plan_sample(graph, frame, settings, sample, reads=(), masks=()):
+def plan_sample(graph, frame, settings, sample, reads=(), masks=(), *, shaded_once=False):
     """Sample `sample`'s surface pass, and the accumulate pass that closes its batch.
     `reads`: what this sample's surfaces read besides their masks (the shadow atlas);
-    `masks`: this sample's screen-space shadow masks, in the variants' sampler order."""
+    `masks`: this sample's screen-space shadow masks, in the variants' sampler order;
+    `shaded_once`: the frame's one shading at pixel centres (decoupled_plan.py), which no
+    accumulate pass closes."""
     batch = min(graph.samples, ACCUMULATE_BATCH)
     slot = sample % batch
     graph.declare(sample_color(slot), TargetSpec("RGBA32F"))
@@ -156,9 +158,13 @@ def plan_sample(graph, frame, settings, sample, reads=(), masks=()):
             writes=(sample_color(slot), *material_passes, SCENE_DEPTH),
             sample=sample,
             slot=slot,
-            offset=tuple(float(v) for v in frame.sample_offsets[sample]),
+            offset=(0.0, 0.0)
+            if shaded_once
+            else tuple(float(v) for v in frame.sample_offsets[sample]),
         )
     )
+    if shaded_once:
+        return
     if graph.samples == 1:
         graph.color_output = sample_color(0)
         return
