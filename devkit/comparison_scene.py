@@ -283,3 +283,22 @@ def render_against_cycles(build_scene, folder, cycles_samples=4):
     lucent = render_passes(scene, folder, "lucent")
     inside = cycles["Combined"][..., 3] > 0.999
     return cycles["Combined"], lucent["Combined"], inside & ~dilate(~inside, 1)
+
+
+def normal_pass_against_cycles(build, folder):
+    """Lucent's and Cycles' Normal passes of `build(engine)` (1 sample at pixel centres):
+    (angle between them in degrees, Cycles' tilt from +z in degrees, where Cycles hit),
+    each (h, w)."""
+
+    def scene(engine):
+        built = build(engine)
+        built.view_layers[0].use_pass_normal = True
+        built.lucent.aa_samples = 1
+        return built
+
+    lucent = render_passes(scene("LUCENT"), folder, "lucent")["Normal"]
+    cycles = render_passes(setup_cycles(scene("CYCLES"), samples=1), folder, "cycles")["Normal"]
+    hit = np.linalg.norm(cycles, axis=-1) > 0.5
+    angle = np.degrees(np.arccos(np.clip(np.sum(lucent * cycles, axis=-1), -1.0, 1.0)))
+    tilt = np.degrees(np.arccos(np.clip(cycles[..., 2], -1.0, 1.0)))
+    return angle, tilt, hit

@@ -18,6 +18,7 @@ from devkit.builders import (
     empty_scene,
 )
 from devkit.comparison_scene import setup_cycles
+from devkit.compositing import compositor_output, render_composited
 from devkit.render_io import render_passes
 
 SAMPLES = 16
@@ -125,21 +126,11 @@ def test_cryptomatte_matches_cycles(tmp_path):
 def test_the_compositor_keys_the_cryptomatte(tmp_path):
     """The compositor's Cryptomatte node, given names, keys Lucent's passes: its matte is the
     coverage the passes hold for those names."""
-    import bpy
 
     from lucent.core.cryptomatte import matte
 
     scene = _scene("LUCENT", samples=4)
-    if hasattr(scene, "compositing_node_group"):  # Blender 5.0: a compositor node group
-        tree = bpy.data.node_groups.new("Matte", "CompositorNodeTree")
-        scene.compositing_node_group = tree
-        tree.interface.new_socket("Image", in_out="OUTPUT", socket_type="NodeSocketColor")
-        output = tree.nodes.new("NodeGroupOutput")
-    else:
-        scene.use_nodes = True
-        tree = scene.node_tree
-        tree.nodes.clear()
-        output = tree.nodes.new("CompositorNodeComposite")
+    tree, output = compositor_output(scene, "Matte")
     node = tree.nodes.new("CompositorNodeCryptomatteV2")
     node.source = "RENDER"
     node.scene = scene
@@ -148,16 +139,7 @@ def test_the_compositor_keys_the_cryptomatte(tmp_path):
     tree.links.new(node.outputs["Matte"], output.inputs[0])
     scene.render.use_compositing = True
     passes = render_passes(scene, tmp_path, "passes")
-    settings = scene.render.image_settings
-    if hasattr(settings, "media_type"):
-        settings.media_type = "IMAGE"
-    settings.file_format, settings.color_depth = "OPEN_EXR", "32"
-    scene.render.filepath = str(tmp_path / "matte.exr")
-    bpy.ops.render.render(write_still=True)
-    image = bpy.data.images.load(str(tmp_path / "matte.exr"))
-    pixels = np.empty(len(image.pixels), np.float32)
-    image.pixels.foreach_get(pixels)
-    keyed = pixels.reshape(image.size[1], image.size[0], 4)[::-1, :, 0]  # top row first
+    keyed = render_composited(scene, tmp_path / "matte.exr")[..., 0]
     objects = _kind_passes(passes, "CryptoObject")
     expected = matte(objects, "Box") + matte(objects, "Bare")
     assert (expected == 1.0).sum() > 100 and (expected == 0.0).sum() > 1000

@@ -228,23 +228,12 @@ def test_environment_mapping_of_a_bumped_mirror(tmp_path):
 def test_the_normal_pass_follows_the_normal_map(tmp_path):
     """Cycles' Normal pass is the shading normal: after the normal map (the data pass draws a
     normal-mapped surface with its own material, draws.data_draws)."""
-    from devkit.comparison_scene import setup_cycles
-    from devkit.render_io import render_passes
+    from devkit.comparison_scene import normal_pass_against_cycles
 
-    def scene(engine):
-        built = _scene(engine)
-        built.view_layers[0].use_pass_normal = True
-        built.lucent.aa_samples = 1
-        return built
-
-    lucent = render_passes(scene("LUCENT"), tmp_path, "lucent")["Normal"]
-    cycles = render_passes(setup_cycles(scene("CYCLES"), samples=1), tmp_path, "cycles")["Normal"]
-    hit = np.linalg.norm(cycles, axis=-1) > 0.5
+    angles, tilts, hit = normal_pass_against_cycles(_scene, tmp_path)
     full_strength = hit.copy()
     full_strength[:, 2 * SIZE[0] // 3 :] = False  # the third plane's Strength 0.6 (4.2 differs)
-    cosine = np.clip(np.sum(lucent * cycles, axis=-1), -1.0, 1.0)
-    angle = np.degrees(np.arccos(cosine))[full_strength]
-    tilt = np.degrees(np.arccos(np.clip(cycles[..., 2], -1.0, 1.0)))[full_strength]
+    angle, tilt = angles[full_strength], tilts[full_strength]
     print(f"normal pass under a normal map: {angle.mean():.3f} deg mean, tilt {tilt.mean():.1f}")
     assert tilt.mean() > 5.0  # the map tilts the normals that much from the planes' (0, 0, 1)
     assert angle.mean() < 1.0 and np.percentile(angle, 95) < 3.0

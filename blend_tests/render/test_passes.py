@@ -19,6 +19,7 @@ from devkit.builders import (
     empty_scene,
 )
 from devkit.comparison_scene import setup_cycles
+from devkit.compositing import compositor_output, render_composited
 from devkit.render_io import render_passes
 
 PASSES = ("Depth", "Mist", "Normal", "Position", "Object Index", "Material Index")
@@ -277,16 +278,7 @@ def test_the_compositor_reads_the_passes(tmp_path):
     from lucent.core.passes import RENDER_PASSES
 
     scene = _scene("LUCENT", "LINEAR")
-    if hasattr(scene, "compositing_node_group"):  # Blender 5.0: a compositor node group
-        tree = bpy.data.node_groups.new("Matte", "CompositorNodeTree")
-        scene.compositing_node_group = tree
-        tree.interface.new_socket("Image", in_out="OUTPUT", socket_type="NodeSocketColor")
-        output = tree.nodes.new("NodeGroupOutput")
-    else:
-        scene.use_nodes = True
-        tree = scene.node_tree
-        tree.nodes.clear()
-        output = tree.nodes.new("CompositorNodeComposite")
+    tree, output = compositor_output(scene, "Matte")
     layers = tree.nodes.new("CompositorNodeRLayers")
     mask = tree.nodes.new("CompositorNodeIDMask")
     if "Index" in mask.inputs:
@@ -298,16 +290,7 @@ def test_the_compositor_reads_the_passes(tmp_path):
     tree.links.new(mask.outputs[0], output.inputs[0])
     scene.render.use_compositing = True
     passes = render_passes(scene, tmp_path, "passes")  # the multilayer EXR: the passes
-    settings = scene.render.image_settings
-    if hasattr(settings, "media_type"):
-        settings.media_type = "IMAGE"
-    settings.file_format, settings.color_depth = "OPEN_EXR", "32"
-    scene.render.filepath = str(tmp_path / "matte.exr")
-    bpy.ops.render.render(write_still=True)
-    image = bpy.data.images.load(str(tmp_path / "matte.exr"))
-    pixels = np.empty(len(image.pixels), np.float32)
-    image.pixels.foreach_get(pixels)
-    matte = pixels.reshape(image.size[1], image.size[0], 4)[::-1, :, 0]  # top row first
+    matte = render_composited(scene, tmp_path / "matte.exr")[..., 0]
     index = passes["Object Index"]
     assert (index == 7).sum() > 100
     assert (matte[index == 7] > 0.99).mean() > 0.95 and (matte[index == 1] < 0.01).mean() > 0.95
@@ -384,27 +367,20 @@ def test_diffuse_color_and_emission_match_cycles(tmp_path):
 def test_the_normal_pass_follows_a_bump(tmp_path):
     """A bumped relief (the Displacement socket, method Bump): the Normal pass is the bumped
     shading normal, as Cycles' (the normal-mapped case: test_normal_maps.py)."""
-    from devkit.relief_scene import build
-
-    def scene(engine):
-        built = build(engine, method="BUMP", size=(96, 64))
-        built.view_layers[0].use_pass_normal = True
-        built.lucent.aa_samples = 1
-        return built
-
-    lucent = render_passes(scene("LUCENT"), tmp_path, "lucent")["Normal"]
-    cycles = render_passes(setup_cycles(scene("CYCLES"), samples=1), tmp_path, "cycles")["Normal"]
-    hit = np.linalg.norm(cycles, axis=-1) > 0.5
-    cosine = np.clip(np.sum(lucent * cycles, axis=-1), -1.0, 1.0)
-    angle = np.degrees(np.arccos(cosine))[hit]
-    tilt = np.degrees(np.arccos(np.clip(cycles[..., 2], -1.0, 1.0)))[hit]
-    print(f"normal pass under a bump: {angle.mean():.3f} deg mean, tilt {tilt.mean():.1f} deg")
-    # Measured 0.30 deg mean, 1.13 deg p95 (the bump's differences are the pixel's, as
-    # Cycles', but from screen derivatives); the relief tilts the normal 17.6 deg.
-    # Blender 4.2's Bump has no Filter Width (its Cycles steps a ray differential of its own;
-    # docs/MATERIALS.md): 1.88 deg mean there.
     import bpy
 
+    from devkit.comparison_scene import normal_pass_against_cycles
+    from devkit.relief_scene import build
+
+    angles, tilts, hit = normal_pass_against_cycles(
+        lambda engine: build(engine, method="BUMP", size=(96, 64)), tmp_path
+    )
+    angle, tilt = angles[hit], tilts[hit]
+    print(f"normal pass under a bump: {angle.mean():.3f} deg mean, tilt {tilt.mean():.1f} deg")
+    # Measured 0.30 deg mean, 1.13 deg p95 (the bump's differences are the pixel's, as
+    # Cycles', but from screen derivatives); the relief tilts the normal 17.6 deg. Blender
+    # 4.2's Bump has no Filter Width (its Cycles steps a ray differential of its own;
+    # docs/MATERIALS.md): 1.88 deg mean there.
     allowed = 1.0 if bpy.app.version >= (4, 5, 0) else 2.5
     assert tilt.mean() > 10.0 and hit.mean() > 0.5
     assert angle.mean() < allowed and np.percentile(angle, 95) < 3.0 * allowed
