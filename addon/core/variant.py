@@ -250,14 +250,20 @@ class SurfaceVariant:
             **alpha,
         )
 
-    def for_depth(self, base: "SurfaceVariant") -> "SurfaceVariant | None":
+    def for_depth(
+        self, base: "SurfaceVariant", *, blended_hashed: bool = False
+    ) -> "SurfaceVariant | None":
         """The depth-only variant `base` (DEPTH_ONLY, CAMERA_DEPTH) for this surface: with its
         alpha where it is hashed, so the depth passes drop what its colour pass drops; None
-        where it writes no depth (blended, as EEVEE's blended surfaces). A hashed alpha that
-        reads the normal or view (Fresnel, Layer Weight) is written whole: the depth shader
-        has no view."""
+        where it writes no depth (blended, as EEVEE's blended surfaces), or with
+        `blended_hashed` its alpha dithered as a hashed one's (Cryptomatte's coverage: its
+        alpha's share of the samples, as Cycles gives a transparent surface). A hashed alpha
+        that reads the normal or view (Fresnel, Layer Weight) is written whole: the depth
+        shader has no view."""
         if self.alpha == "BLENDED":
-            return None
+            if not blended_hashed or self.alpha_graph is None or uses_geometry(self.alpha_graph):
+                return None
+            return replace(base, alpha="HASHED", alpha_graph=self.alpha_graph)
         if self.alpha == "HASHED" and not uses_geometry(self.alpha_graph):
             return replace(base, alpha=self.alpha, alpha_graph=self.alpha_graph)
         return base

@@ -155,3 +155,44 @@ def test_cryptomatte_in_tiles_is_the_frame_in_one_piece(tmp_path):
     assert len(names) == 9
     for name in names:
         np.testing.assert_array_equal(tiled[name], whole[name], err_msg=name)
+
+
+def _glass_scene(engine):
+    """A blended plane of alpha 0.4 in front of a cube: each covers its share."""
+    scene = empty_scene(64, 48, engine=engine)
+    add_cube(size=1.5, location=(0.0, 1.0, 0.0), material=diffuse_material("Back"), name="Back")
+    glass = diffuse_material("Glass", principled=True)
+    glass.node_tree.nodes["Principled BSDF"].inputs["Alpha"].default_value = 0.4
+    glass.surface_render_method = "BLENDED"
+    add_plane(
+        size=3.0,
+        location=(0.0, -1.0, 0.0),
+        rotation=(math.radians(90), 0, 0),
+        material=glass,
+        name="Glass",
+    )
+    add_light("SUN", energy=2.0, rotation=(0.5, 0.2, 0.3))
+    add_camera(location=(0.0, -6.0, 0.0), rotation=(math.radians(90), 0.0, 0.0), lens=50.0)
+    scene.view_layers[0].use_pass_cryptomatte_object = True
+    scene.lucent.aa_samples = SAMPLES
+    return scene
+
+
+@pytest.mark.slow
+def test_a_blended_surface_covers_its_alpha_share(tmp_path):
+    """Cycles gives a transparent surface (1 - transparency) of the samples and what is
+    behind it the rest; Lucent dithers a blended alpha in the id draw to the same shares."""
+    from lucent.core.cryptomatte import matte
+
+    lucent = _kind_passes(render_passes(_glass_scene("LUCENT"), tmp_path, "l"), "CryptoObject")
+    cycles_scene = setup_cycles(_glass_scene("CYCLES"), SAMPLES, pixel_filter="BLACKMAN_HARRIS")
+    cycles = _kind_passes(render_passes(cycles_scene, tmp_path, "c"), "CryptoObject")
+    behind = matte(cycles, "Back") > 0.3  # the cube behind the glass
+    assert behind.sum() > 100
+    for name in ("Glass", "Back"):
+        ours, theirs = matte(lucent, name)[behind], matte(cycles, name)[behind]
+        print(f"{name}: Lucent {ours.mean():.3f}, Cycles {theirs.mean():.3f} ({behind.sum()} px)")
+        # 16 samples a pixel: each pixel's share is noisy, their mean is not (measured 0.399
+        # against 0.400 for the glass, 0.566 against 0.571 behind it, edges included).
+        assert abs(ours.mean() - theirs.mean()) < 0.02
+    assert abs(matte(lucent, "Glass")[behind].mean() - 0.4) < 0.02

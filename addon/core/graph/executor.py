@@ -73,12 +73,16 @@ class FrameContext:
             ]
         return self._shaded_draws
 
-    def depth_draws(self, variant) -> list:
+    def depth_draws(self, variant, *, blended_hashed=False) -> list:
         """The draws that write depth, with the depth-only `variant` (DEPTH_ONLY, CAMERA_DEPTH):
-        made once a frame, not once per AA sample of each mask pass."""
-        if variant not in self._depth_draws:
-            self._depth_draws[variant] = depth_only(self.renderer, self.draws, variant)
-        return self._depth_draws[variant]
+        made once a frame, not once per AA sample of each mask pass (`blended_hashed`:
+        draws.depth_only)."""
+        key = (variant, blended_hashed)
+        if key not in self._depth_draws:
+            self._depth_draws[key] = depth_only(
+                self.renderer, self.draws, variant, blended_hashed=blended_hashed
+            )
+        return self._depth_draws[key]
 
     @cached_property
     def _light_table(self) -> tuple:

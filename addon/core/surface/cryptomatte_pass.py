@@ -1,6 +1,7 @@
 """Cryptomatte's GPU pass (cryptomatte_plan.py): one AA sample's ids drawn with the
-CRYPTO_BUFFER variant (hashed alpha kept, as the depth passes keep it; blended surfaces write
-no id, as they write no depth), then per kind a full-screen pass adding them to the ranks
+CRYPTO_BUFFER variant (hashed alpha kept, as the depth passes keep it, and a blended alpha
+dithered the same way: a transparent surface covers its alpha's share of the samples and the
+one behind it the rest, as in Cycles), then per kind a full-screen pass adding them to the ranks
 (shaders/surface/cryptomatte_ranks_frag.glsl)."""
 
 import gpu
@@ -24,7 +25,7 @@ class CryptomattePass(GpuPass):
         fb = ctx.framebuffer(depth=SCENE_DEPTH, colors=(CRYPTO_IDS,))
         with fb.bind():
             fb.clear(color=(0.0, 0.0, 0.0, 0.0), depth=1.0)
-            draw_surfaces(ctx, ctx.depth_draws(CRYPTO_BUFFER), frame_ubo)
+            draw_surfaces(ctx, ctx.depth_draws(CRYPTO_BUFFER, blended_hashed=True), frame_ubo)
         options, first = node.options, node.ranks_in < 0
         shader = self.renderer.shaders.get(
             ("cryptomatte_ranks", options.textures, first),

@@ -173,12 +173,13 @@ def data_draws(renderer, draws) -> list:
     return out
 
 
-def depth_only(renderer, draws, variant: SurfaceVariant) -> list:
+def depth_only(renderer, draws, variant: SurfaceVariant, *, blended_hashed=False) -> list:
     """The draws that write depth, with a depth-writing holdout variant (DEPTH_ONLY or
-    CAMERA_DEPTH; a hashed alpha keeps its graph and images, SurfaceVariant.for_depth)."""
+    CAMERA_DEPTH; a hashed alpha keeps its graph and images, SurfaceVariant.for_depth;
+    `blended_hashed`: a blended one is dithered too)."""
     out = []
     for d in draws:
-        own = d.variant.for_depth(variant)
+        own = d.variant.for_depth(variant, blended_hashed=blended_hashed)
         if own is None:
             continue
         if d.instance_blocks:
