@@ -1,39 +1,33 @@
 /* One AA sample's id into a Cryptomatte kind's ranks (addon/core/cryptomatte.py), as Cycles'
  * film_write_cryptomatte_slots: the sample's weight goes to the rank that holds its id, else
  * to the first empty one; an id met when every rank is taken adds its weight to the last rank
- * (kernel/film/cryptomatte_passes.h does so: the coverages still sum to the pixel's). The rank is then moved up past those of less coverage, so the ranks stay sorted by falling
- * coverage (what Cycles sorts once at the end; sorting 960 x 540 x 6 ranks on the CPU took
- * 0.38 s a kind). Ranks are (id, coverage) pairs, two a texture; read_ranks / write_ranks are
- * generated for the kind's LUCENT_CRYPTO_TEXTURES (surface/cryptomatte_pass.py). */
-void main()
+ * (kernel/film/cryptomatte_passes.h does so: the coverages still sum to the pixel's). The rank
+ * is then moved up past those of less coverage, so the ranks stay sorted by falling coverage
+ * (what Cycles sorts once at the end; sorting 960 x 540 x 6 ranks on the CPU took 0.38 s a
+ * kind). Ranks are (id, coverage) pairs, two a texture. main() is generated for the kinds one
+ * draw serves (surface/cryptomatte_pass.py): each reads its ranks, calls this, writes them. */
+void add_to_ranks(float id,
+                  inout float rank_id[LUCENT_CRYPTO_RANKS],
+                  inout float rank_coverage[LUCENT_CRYPTO_RANKS])
 {
-  ivec2 pixel = ivec2(gl_FragCoord.xy);
-  float rank_id[LUCENT_CRYPTO_RANKS];
-  float rank_coverage[LUCENT_CRYPTO_RANKS];
-  read_ranks(pixel, rank_id, rank_coverage);
-  vec4 sample_ids = texelFetch(crypto_ids, pixel, 0);
-  if (sample_ids.w > 0.0) { /* a surface: the background adds to no rank */
-    float id = sample_ids[crypto_channel];
-    uint id_bits = floatBitsToUint(id);
-    int placed = -1;
-    for (int k = 0; k < LUCENT_CRYPTO_RANKS && placed < 0; k++) {
-      if (rank_coverage[k] == 0.0 || floatBitsToUint(rank_id[k]) == id_bits) {
-        rank_id[k] = id;
-        rank_coverage[k] += sample_weight;
-        placed = k;
-      }
-    }
-    if (placed < 0) {
-      placed = LUCENT_CRYPTO_RANKS - 1;
-      rank_coverage[placed] += sample_weight;
-    }
-    for (int k = placed; k > 0 && rank_coverage[k] > rank_coverage[k - 1]; k--) {
-      float moved_id = rank_id[k], moved_coverage = rank_coverage[k];
-      rank_id[k] = rank_id[k - 1];
-      rank_coverage[k] = rank_coverage[k - 1];
-      rank_id[k - 1] = moved_id;
-      rank_coverage[k - 1] = moved_coverage;
+  uint id_bits = floatBitsToUint(id);
+  int placed = -1;
+  for (int k = 0; k < LUCENT_CRYPTO_RANKS && placed < 0; k++) {
+    if (rank_coverage[k] == 0.0 || floatBitsToUint(rank_id[k]) == id_bits) {
+      rank_id[k] = id;
+      rank_coverage[k] += sample_weight;
+      placed = k;
     }
   }
-  write_ranks(rank_id, rank_coverage);
+  if (placed < 0) {
+    placed = LUCENT_CRYPTO_RANKS - 1;
+    rank_coverage[placed] += sample_weight;
+  }
+  for (int k = placed; k > 0 && rank_coverage[k] > rank_coverage[k - 1]; k--) {
+    float moved_id = rank_id[k], moved_coverage = rank_coverage[k];
+    rank_id[k] = rank_id[k - 1];
+    rank_coverage[k] = rank_coverage[k - 1];
+    rank_id[k - 1] = moved_id;
+    rank_coverage[k - 1] = moved_coverage;
+  }
 }

@@ -9,6 +9,7 @@ import gpu
 from ..cryptomatte import CRYPTO_CHANNEL
 from ..gpu.fullscreen import fullscreen_vertex_stage
 from ..graph.gpu_passes import GpuPass
+from ..limits import FRAMEBUFFER_COLORS_MAX
 from ..shader_sources import join_sources
 from ..variant import CRYPTO_BUFFER
 from .cryptomatte_plan import CRYPTO_IDS, crypto_ranks
@@ -27,78 +28,88 @@ class CryptomattePass(GpuPass):
             fb.clear(color=(0.0, 0.0, 0.0, 0.0), depth=1.0)
             draw_surfaces(ctx, ctx.depth_draws(CRYPTO_BUFFER, blended_hashed=True), frame_ubo)
         options, first = node.options, node.ranks_in < 0
-        shader = self.renderer.shaders.get(
-            ("cryptomatte_ranks", options.textures, first),
-            lambda: ranks_info(options.textures, first),
-        )
         ids = ctx.texture(CRYPTO_IDS)
-        for kind in options.kinds:
-            outputs = [crypto_ranks(kind, node.ranks_out, i) for i in range(options.textures)]
+        # As many kinds a draw as the framebuffer takes (three of Levels 6: two draws).
+        for kinds in kind_groups(options):
+            shader = self.renderer.shaders.get(
+                ("cryptomatte_ranks", kinds, options.textures, first),
+                lambda kinds=kinds: ranks_info(kinds, options.textures, first),
+            )
+            outputs = [
+                crypto_ranks(k, node.ranks_out, i) for k in kinds for i in range(options.textures)
+            ]
             ranks_fb = ctx.framebuffer(colors=tuple(outputs))
             with ranks_fb.bind():
                 shader.bind()
-                shader.uniform_int("crypto_channel", CRYPTO_CHANNEL[kind])
                 shader.uniform_float("sample_weight", node.weight)
                 shader.uniform_sampler("crypto_ids", ids)
                 if not first:
-                    for i in range(options.textures):
-                        ranks = ctx.texture(crypto_ranks(kind, node.ranks_in, i))
-                        shader.uniform_sampler(f"ranks_in_{i}", ranks)
+                    for g, kind in enumerate(kinds):
+                        for i in range(options.textures):
+                            ranks = ctx.texture(crypto_ranks(kind, node.ranks_in, i))
+                            shader.uniform_sampler(f"ranks_in_{g}_{i}", ranks)
                 self.renderer.fullscreen_triangle(shader).draw(shader)
             ctx.draw_calls += 1
         return fb
 
 
-def ranks_info(textures: int, first: bool) -> gpu.types.GPUShaderCreateInfo:
-    """The ranks pass's shader for a kind of two ranks in each of `textures` textures (as
-    Cycles: Levels 5 ranks six); `first`: the frame's first sample, which starts from empty
-    ranks instead of reading them."""
-    ranks = 2 * textures
+def kind_groups(options) -> list:
+    """The kinds in groups of as many as one framebuffer's targets hold."""
+    per_draw = max(1, FRAMEBUFFER_COLORS_MAX // options.textures)
+    return [options.kinds[i : i + per_draw] for i in range(0, len(options.kinds), per_draw)]
+
+
+def ranks_info(kinds: tuple, textures: int, first: bool) -> gpu.types.GPUShaderCreateInfo:
+    """The ranks pass's shader for `kinds`, two ranks in each of `textures` textures a kind
+    (as Cycles: Levels 5 ranks six); `first`: the frame's first sample, which starts from
+    empty ranks instead of reading them."""
     info = gpu.types.GPUShaderCreateInfo()
     fullscreen_vertex_stage(info)
-    info.define("LUCENT_CRYPTO_TEXTURES", str(textures))
-    info.define("LUCENT_CRYPTO_RANKS", str(ranks))
-    info.push_constant("INT", "crypto_channel")
+    info.define("LUCENT_CRYPTO_RANKS", str(2 * textures))
     info.push_constant("FLOAT", "sample_weight")
     info.sampler(0, "FLOAT_2D", "crypto_ids")
     if not first:
+        for g in range(len(kinds)):
+            for i in range(textures):
+                info.sampler(1 + g * textures + i, "FLOAT_2D", f"ranks_in_{g}_{i}")
+    for g in range(len(kinds)):
         for i in range(textures):
-            info.sampler(1 + i, "FLOAT_2D", f"ranks_in_{i}")
-    for i in range(textures):
-        info.fragment_out(i, "VEC4", f"out_ranks_{i}")
+            info.fragment_out(g * textures + i, "VEC4", f"out_ranks_{g}_{i}")
     info.fragment_source(
         join_sources(
-            [], _ranks_io_glsl(textures, ranks, first), ["surface/cryptomatte_ranks_frag.glsl"]
+            [], "", ["surface/cryptomatte_ranks_frag.glsl"], _main_glsl(kinds, textures, first)
         )
     )
     return info
 
 
-def _ranks_io_glsl(textures: int, ranks: int, first: bool) -> str:
-    """read_ranks / write_ranks: the ranks' (id, coverage) pairs, two a texture, as arrays."""
-    reads, writes = [], []
-    for i in range(textures):
-        pair = (2 * i, 2 * i + 1)
-        if not first:
-            reads.append(f"  vec4 texels_{i} = texelFetch(ranks_in_{i}, pixel, 0);\n")
-        for rank, (id_channel, coverage_channel) in zip(pair, ("xy", "zw"), strict=True):
-            if rank >= ranks:
-                continue
-            source = (
-                ("0.0", "0.0")
-                if first
-                else (f"texels_{i}.{id_channel}", f"texels_{i}.{coverage_channel}")
+def _main_glsl(kinds, textures: int, first: bool) -> str:
+    """main(): per kind, its ranks read (or empty), the sample's id added, the ranks written."""
+    ranks = 2 * textures
+    blocks = []
+    for g, kind in enumerate(kinds):
+        lines = [f"  {{ /* {kind} */\n", f"    float rank_id[{ranks}], rank_coverage[{ranks}];\n"]
+        for i in range(textures):
+            if first:
+                lines.append(f"    vec4 texels_{i} = vec4(0.0);\n")
+            else:
+                lines.append(f"    vec4 texels_{i} = texelFetch(ranks_in_{g}_{i}, pixel, 0);\n")
+            lines.append(
+                f"    rank_id[{2 * i}] = texels_{i}.x; rank_coverage[{2 * i}] = texels_{i}.y;\n"
+                f"    rank_id[{2 * i + 1}] = texels_{i}.z; rank_coverage[{2 * i + 1}] = texels_{i}.w;\n"
             )
-            reads.append(
-                f"  rank_id[{rank}] = {source[0]};\n  rank_coverage[{rank}] = {source[1]};\n"
-            )
-        second = f"rank_id[{pair[1]}], rank_coverage[{pair[1]}]" if pair[1] < ranks else "0.0, 0.0"
-        writes.append(
-            f"  out_ranks_{i} = vec4(rank_id[{pair[0]}], rank_coverage[{pair[0]}], {second});\n"
+        lines.append(
+            f"    if (sample_ids.w > 0.0) {{ /* a surface: the background adds to no rank */\n"
+            f"      add_to_ranks(sample_ids[{CRYPTO_CHANNEL[kind]}], rank_id, rank_coverage);\n    }}\n"
         )
-    arrays = f"float rank_id[{ranks}], float rank_coverage[{ranks}]"
-    out_arrays = f"out float rank_id[{ranks}], out float rank_coverage[{ranks}]"
+        for i in range(textures):
+            lines.append(
+                f"    out_ranks_{g}_{i} = vec4(rank_id[{2 * i}], rank_coverage[{2 * i}], "
+                f"rank_id[{2 * i + 1}], rank_coverage[{2 * i + 1}]);\n"
+            )
+        lines.append("  }\n")
+        blocks.append("".join(lines))
     return (
-        f"void read_ranks(ivec2 pixel, {out_arrays})\n{{\n{''.join(reads)}}}\n"
-        f"void write_ranks({arrays})\n{{\n{''.join(writes)}}}\n"
+        "void main()\n{\n  ivec2 pixel = ivec2(gl_FragCoord.xy);\n"
+        "  vec4 sample_ids = texelFetch(crypto_ids, pixel, 0);\n" + "".join(blocks) + "}\n"
     )
