@@ -48,6 +48,7 @@ LEGACY_PASS_NAMES = {
     "AO": "Ambient Occlusion",
     "DiffCol": "Diffuse Color",
     "Emit": "Emission",
+    "DiffDir": "Diffuse Direct",
 }
 
 

@@ -9,6 +9,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .limits import FRAMEBUFFER_COLORS_MAX
+from .surface.surface_plan import MATERIAL_PASS_TARGETS, aov_target
 
 
 @dataclass(frozen=True)
@@ -28,16 +29,12 @@ def requested_aovs(view_layer) -> tuple:
 
 def written_aovs(aovs, material_passes: bool) -> tuple:
     """The AOVs the first sample's draw writes: as many as the framebuffer takes beside its
-    colour and, where asked for, Diffuse Color and Emission (5, or 3)."""
+    colour and, where any is asked for, Diffuse Color, Emission and Diffuse Direct (5, or 2)."""
     return tuple(aovs[: aovs_max(material_passes)])
 
 
 def aovs_max(material_passes: bool) -> int:
-    return FRAMEBUFFER_COLORS_MAX - 1 - (2 if material_passes else 0)
-
-
-def aov_target(index: int) -> str:
-    return f"data_aov[{index}]"
+    return FRAMEBUFFER_COLORS_MAX - 1 - (len(MATERIAL_PASS_TARGETS) if material_passes else 0)
 
 
 def material_aov_graphs(material, aovs) -> tuple:

@@ -12,9 +12,10 @@ short ones), channels and type, and how the data passes are derived. Pure Python
 - Mist: from Position on the CPU as Cycles computes it (film/data_passes.h): the distance
   from the camera (along its axis for an orthographic one) mapped by the world's Mist Pass
   start, depth and falloff; 1 where nothing is hit.
-- Diffuse Color (the diffuse closure's weight as the layers above leave it) and Emission
-  (the emitted radiance): written by the first AA sample's surfaces beside their colour
-  (surface_plan.MATERIAL_PASS_TARGETS), one more write a pixel.
+- Diffuse Color (the diffuse closure's weight as the layers above leave it), Emission (the
+  emitted radiance) and Diffuse Direct (the light the diffuse part reflects per unit of its
+  colour: Diffuse Direct x Diffuse Color is its share of Combined): written by the first AA
+  sample's surfaces beside their colour (surface_plan.MATERIAL_PASS_TARGETS).
 - Environment: the world where camera rays see it and nothing is in front of it (with a
   transparent film too, as Cycles'), drawn under the data pass's surfaces.
 - Ambient Occlusion: the world occlusion's visibility within the world's AO Distance
@@ -62,6 +63,15 @@ RENDER_PASSES = (
     ),
     RenderPass("emission", "use_pass_emit", "Emission", "Emit", 3, "RGB", "COLOR"),
     RenderPass(
+        "diffuse_direct",
+        "use_pass_diffuse_direct",
+        "Diffuse Direct",
+        "DiffDir",
+        3,
+        "RGB",
+        "COLOR",
+    ),
+    RenderPass(
         "ambient_occlusion",
         "use_pass_ambient_occlusion",
         "Ambient Occlusion",
@@ -83,9 +93,10 @@ DATA_PASS_KEYS = (
     "ambient_occlusion",
     "diffuse_color",
     "emission",
+    "diffuse_direct",
 )
 # The passes the surfaces write beside their colour (surface_plan.MATERIAL_PASS_TARGETS).
-MATERIAL_PASS_KEYS = {"diffuse_color", "emission"}
+MATERIAL_PASS_KEYS = {"diffuse_color", "emission", "diffuse_direct"}
 
 # Blender's Mist falloff as Cycles' exponent (blender/sync.cpp).
 MIST_FALLOFF = {"QUADRATIC": 2.0, "LINEAR": 1.0, "INVERSE_QUADRATIC": 0.5}
@@ -142,7 +153,8 @@ def data_pass_images(keys, targets, camera_to_world, orthographic, mist) -> dict
         visibility = np.zeros(hit.shape) if visibility is None else visibility[..., 0]
         grey = np.where(hit, visibility, 0.0)
         images["ambient_occlusion"] = np.repeat(grey[..., None], 3, axis=-1)
-    for key, target in zip(("diffuse_color", "emission"), MATERIAL_PASS_TARGETS, strict=True):
+    material_keys = ("diffuse_color", "emission", "diffuse_direct")
+    for key, target in zip(material_keys, MATERIAL_PASS_TARGETS, strict=True):
         if key in keys:
             images[key] = targets[target][..., :3]
     if "mist" in keys:

@@ -733,7 +733,11 @@ class SurfaceVariant:
         if self.holdout:
             return outputs
         if self.material_passes:
-            outputs += [("VEC4", "out_diffuse_color"), ("VEC4", "out_emission")]
+            outputs += [
+                ("VEC4", "out_diffuse_color"),
+                ("VEC4", "out_emission"),
+                ("VEC4", "out_diffuse_direct"),
+            ]
         return outputs + [("VEC4", f"out_aov_{k}") for k in range(len(self.aovs))]
 
     def _alpha_glsl(self) -> str:

@@ -136,6 +136,7 @@ def test_the_passes_panel_draws_what_lucent_writes():
         "use_pass_environment",
         "use_pass_diffuse_color",
         "use_pass_emit",
+        "use_pass_diffuse_direct",
         "use_pass_ambient_occlusion",
     ]
     # Blender's Cryptomatte (Object, Material, Asset, Levels) and Shader AOV panels too.
@@ -313,8 +314,9 @@ def _principled(name, color, metallic=0.0, emission=None):
 
 def test_diffuse_color_and_emission_match_cycles(tmp_path):
     """Diffuse Color (the diffuse closure's weight: a Principled base colour as its layers
-    leave it, half of it at metallic 0.5, none for a metal; a Diffuse BSDF's colour) and
-    Emission (a Principled emission), against Cycles' passes on interior pixels."""
+    leave it, half of it at metallic 0.5, none for a metal; a Diffuse BSDF's colour),
+    Emission (a Principled emission) and Diffuse Direct (the light the diffuse part reflects
+    per unit of its colour; 0 for the metal), against Cycles' passes on interior pixels."""
 
     def build(engine):
         scene = empty_scene(96, 64, engine=engine)
@@ -334,10 +336,13 @@ def test_diffuse_color_and_emission_match_cycles(tmp_path):
             )
             sphere.pass_index = k + 2
         floor.pass_index = 1
+        # Lucent's emitters light nothing; Cycles' light what is near unless told not to.
+        sphere.active_material.cycles.emission_sampling = "NONE"
         add_light("SUN", energy=2.0, rotation=(0.5, 0.2, 0.3))
         add_camera(location=(0.0, -7.0, 3.5), rotation=(math.radians(68), 0.0, 0.0), lens=35.0)
         layer = scene.view_layers[0]
         layer.use_pass_diffuse_color = layer.use_pass_emit = layer.use_pass_object_index = True
+        layer.use_pass_diffuse_direct = True
         scene.lucent.aa_samples = 1
         return scene
 
@@ -345,16 +350,29 @@ def test_diffuse_color_and_emission_match_cycles(tmp_path):
     cycles = render_passes(setup_cycles(build("CYCLES"), samples=4), tmp_path, "cycles")
     index = cycles["Object Index"]
     interior = _interior(index) & (np.linalg.norm(cycles["Normal"], axis=-1) > 0.5)
-    for name in ("Diffuse Color", "Emission"):
-        got, want = lucent[name][interior], cycles[name][interior]
+    # Diffuse Direct off the shadows' edges (where the penumbrae differ: docs/SHADOWS.md).
+    direct = cycles["Diffuse Direct"].mean(axis=-1)
+    padded = np.pad(direct, 1, mode="edge")
+    windows = [
+        padded[1 + dy : 1 + dy + direct.shape[0], 1 + dx : 1 + dx + direct.shape[1]]
+        for dy in (-1, 0, 1)
+        for dx in (-1, 0, 1)
+    ]
+    smooth = np.ptp(windows, axis=0) <= 0.05 * np.maximum(direct, 1e-3)
+    masks = {"Diffuse Color": interior, "Emission": interior, "Diffuse Direct": interior & smooth}
+    floor = interior & (index == 1)
+    assert (smooth & floor).sum() > 0.7 * floor.sum()  # most of the floor is off the edges
+    for name in ("Diffuse Color", "Emission", "Diffuse Direct"):
+        region = masks[name]
+        got, want = lucent[name][region], cycles[name][region]
         error = np.abs(got - want).mean() / max(float(np.abs(want).mean()), 1e-6)
         per_object = {
             int(i): float(
                 np.abs(
-                    lucent[name][interior & (index == i)] - cycles[name][interior & (index == i)]
+                    lucent[name][region & (index == i)] - cycles[name][region & (index == i)]
                 ).mean()
             )
-            for i in np.unique(index[interior])
+            for i in np.unique(index[region])
         }
         print(f"{name}: {100 * error:.3f} % mean; per object (mean abs) {per_object}")
         assert error < 0.01, name

@@ -1,5 +1,13 @@
 /* Surface fragment stage: the material's lighting by every light in the block (per pixel, or
  * interpolated from the vertex stage), plus the world as constant ambient. */
+#ifdef LUCENT_MATERIAL_PASSES
+/* Diffuse Direct where the diffuse part has a colour, channel by channel: Cycles divides its
+ * stored diffuse light by Diffuse Color, and a channel of no colour reads 0 (a metal). */
+vec3 diffuse_direct(vec3 light, vec3 diffuse_color)
+{
+  return light * vec3(greaterThan(diffuse_color, vec3(0.0)));
+}
+#endif
 void main()
 {
 #ifdef LUCENT_PARALLAX
@@ -233,6 +241,8 @@ void main()
 #      ifdef LUCENT_MATERIAL_PASSES
   out_diffuse_color = vec4(material_block.weights.x * reflected, alpha);
   out_emission = vec4(emitted, alpha);
+  out_diffuse_direct = vec4(diffuse_direct(diffuse_light + world_diffuse, out_diffuse_color.rgb),
+                            alpha);
 #      endif
 #    else
   out_color = vec4(diffuse * principled_w.diffuse + specular_light + principled_w.emission, alpha);
@@ -241,6 +251,10 @@ void main()
    * of its diffuse BSDF); Emission: the emitted radiance (core/passes.py). */
   out_diffuse_color = vec4(albedo * material_block.weights.x * principled_w.diffuse, alpha);
   out_emission = vec4(principled_w.emission, alpha);
+  /* Diffuse Direct: the light the diffuse part reflects per unit of its colour, so that
+   * Diffuse Direct x Diffuse Color is its share of Combined (Cycles' convention). */
+  out_diffuse_direct = vec4(diffuse_direct(diffuse_light + world_diffuse, out_diffuse_color.rgb),
+                            alpha);
 #      endif
 #    endif
 #  else
@@ -264,6 +278,8 @@ void main()
 #    ifdef LUCENT_MATERIAL_PASSES
   out_diffuse_color = vec4(albedo * material_block.weights.x, alpha);
   out_emission = vec4(0.0, 0.0, 0.0, alpha);
+  out_diffuse_direct = vec4(diffuse_direct(diffuse_light + world_diffuse, out_diffuse_color.rgb),
+                            alpha);
 #    endif
 #  endif
 #endif

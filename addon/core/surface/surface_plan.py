@@ -10,7 +10,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..aovs import aov_target
 from ..graph.frame_graph import PassNode, TargetSpec
 from ..limits import ACCUMULATE_BATCH
 from ..scene_data import MaterialData
@@ -24,7 +23,12 @@ ACCUMULATION = "accumulation"
 Z_PASS = "z_pass"  # camera depth at pixel centres (the Depth pass)
 # The Diffuse Color and Emission passes, written beside the colour by the first sample's
 # surfaces (core/passes.py).
-MATERIAL_PASS_TARGETS = ("data_diffuse_color", "data_emission")
+MATERIAL_PASS_TARGETS = ("data_diffuse_color", "data_emission", "data_diffuse_direct")
+
+
+def aov_target(index: int) -> str:
+    """The target of the frame's shader AOV `index` (core/aovs.py)."""
+    return f"data_aov[{index}]"
 
 
 def sample_color(slot: int) -> str:
