@@ -1,8 +1,8 @@
 """Cryptomatte's GPU pass (cryptomatte_plan.py): one AA sample's ids drawn with the
 CRYPTO_BUFFER variant (hashed alpha kept, as the depth passes keep it, and a blended alpha
 dithered the same way: a transparent surface covers its alpha's share of the samples and the
-one behind it the rest, as in Cycles), then per kind a full-screen pass adding them to the ranks
-(shaders/surface/cryptomatte_ranks_frag.glsl)."""
+one behind it the rest, as in Cycles), then full-screen passes adding them to each kind's
+ranks, as many kinds a pass as a framebuffer holds (shaders/surface/cryptomatte_ranks_frag.glsl)."""
 
 import gpu
 

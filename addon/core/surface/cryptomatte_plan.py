@@ -1,6 +1,6 @@
 """Cryptomatte's planning rule (core/cryptomatte.py): after each AA sample's surfaces, one
-draw of every surface's ids at that sample's jitter and lens point, and per kind asked for a
-full-screen pass adding the sample's id to the pixel's ranks. The ranks ping-pong between two
+draw of every surface's ids at that sample's jitter and lens point, and full-screen passes
+adding the sample's id to the pixel's ranks of each kind asked for. The ranks ping-pong between two
 sets of targets; the last sample writes the set named 0, which the frame reads back."""
 
 from dataclasses import dataclass
