@@ -57,8 +57,8 @@ class LucentRenderEngine(bpy.types.RenderEngine):
         for kind in crypto.kinds if crypto is not None else ():
             for name in pass_names(kind, crypto):
                 self.register_pass(scene, renderlayer, name, 4, "rgba", "COLOR")
-        material_passes = any(
-            getattr(renderlayer, p.flag, False)
+        material_passes = sum(
+            bool(getattr(renderlayer, p.flag, False))
             for p in RENDER_PASSES
             if p.key in MATERIAL_PASS_KEYS
         )

@@ -55,7 +55,7 @@ class StepImages:
         if settings.cryptomatte is not None:
             images.update(cryptomatte_images(self.data, settings.cryptomatte, self.rect))
         if settings.aovs:
-            material_passes = bool(MATERIAL_PASS_KEYS & set(settings.data_passes))
+            material_passes = len(MATERIAL_PASS_KEYS & set(settings.data_passes))
             aovs = written_aovs(settings.aovs, material_passes)
             images.update(aov_images(self.data, aovs, self.rect))
         if self.vector is not None:

@@ -49,6 +49,8 @@ LEGACY_PASS_NAMES = {
     "DiffCol": "Diffuse Color",
     "Emit": "Emission",
     "DiffDir": "Diffuse Direct",
+    "GlossCol": "Glossy Color",
+    "GlossDir": "Glossy Direct",
 }
 
 

@@ -9,7 +9,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .limits import FRAMEBUFFER_COLORS_MAX
-from .surface.surface_plan import MATERIAL_PASS_TARGETS, aov_target
+from .surface.surface_plan import aov_target
 
 
 @dataclass(frozen=True)
@@ -27,14 +27,10 @@ def requested_aovs(view_layer) -> tuple:
     )
 
 
-def written_aovs(aovs, material_passes: bool) -> tuple:
+def written_aovs(aovs, material_passes: int) -> tuple:
     """The AOVs the first sample's draw writes: as many as the framebuffer takes beside its
-    colour and, where any is asked for, Diffuse Color, Emission and Diffuse Direct (5, or 2)."""
-    return tuple(aovs[: aovs_max(material_passes)])
-
-
-def aovs_max(material_passes: bool) -> int:
-    return FRAMEBUFFER_COLORS_MAX - 1 - (len(MATERIAL_PASS_TARGETS) if material_passes else 0)
+    colour and the `material_passes` material passes asked for (Diffuse Color, ...)."""
+    return tuple(aovs[: max(FRAMEBUFFER_COLORS_MAX - 1 - material_passes, 0)])
 
 
 def material_aov_graphs(material, aovs) -> tuple:

@@ -13,9 +13,11 @@ short ones), channels and type, and how the data passes are derived. Pure Python
   from the camera (along its axis for an orthographic one) mapped by the world's Mist Pass
   start, depth and falloff; 1 where nothing is hit.
 - Diffuse Color (the diffuse closure's weight as the layers above leave it), Emission (the
-  emitted radiance) and Diffuse Direct (the light the diffuse part reflects per unit of its
-  colour: Diffuse Direct x Diffuse Color is its share of Combined): written by the first AA
-  sample's surfaces beside their colour (surface_plan.MATERIAL_PASS_TARGETS).
+  emitted radiance), Diffuse Direct (the light the diffuse part reflects per unit of its
+  colour: Diffuse Direct x Diffuse Color is its share of Combined), Glossy Color (Cycles'
+  albedo estimate of the glossy closures) and Glossy Direct (the glossy light over it):
+  those asked for, written by the first AA sample's surfaces beside their colour
+  (surface_plan.material_pass_target).
 - Environment: the world where camera rays see it and nothing is in front of it (with a
   transparent film too, as Cycles'), drawn under the data pass's surfaces.
 - Ambient Occlusion: the world occlusion's visibility within the world's AO Distance
@@ -29,7 +31,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .surface.data_plan import DATA_ENVIRONMENT, DATA_NORMAL, DATA_POSITION
-from .surface.surface_plan import MATERIAL_PASS_TARGETS
+from .surface.surface_plan import material_pass_target
 from .world.occlusion_plan import WORLD_OCCLUSION
 
 
@@ -72,6 +74,12 @@ RENDER_PASSES = (
         "COLOR",
     ),
     RenderPass(
+        "glossy_color", "use_pass_glossy_color", "Glossy Color", "GlossCol", 3, "RGB", "COLOR"
+    ),
+    RenderPass(
+        "glossy_direct", "use_pass_glossy_direct", "Glossy Direct", "GlossDir", 3, "RGB", "COLOR"
+    ),
+    RenderPass(
         "ambient_occlusion",
         "use_pass_ambient_occlusion",
         "Ambient Occlusion",
@@ -94,9 +102,19 @@ DATA_PASS_KEYS = (
     "diffuse_color",
     "emission",
     "diffuse_direct",
+    "glossy_color",
+    "glossy_direct",
 )
-# The passes the surfaces write beside their colour (surface_plan.MATERIAL_PASS_TARGETS).
-MATERIAL_PASS_KEYS = {"diffuse_color", "emission", "diffuse_direct"}
+# The passes the surfaces write beside their colour, in the order of their fragment outputs
+# (variant.py fragment_outputs; surface_plan.material_pass_target): those asked for.
+MATERIAL_PASS_ORDER = (
+    "diffuse_color",
+    "emission",
+    "diffuse_direct",
+    "glossy_color",
+    "glossy_direct",
+)
+MATERIAL_PASS_KEYS = set(MATERIAL_PASS_ORDER)
 
 # Blender's Mist falloff as Cycles' exponent (blender/sync.cpp).
 MIST_FALLOFF = {"QUADRATIC": 2.0, "LINEAR": 1.0, "INVERSE_QUADRATIC": 0.5}
@@ -153,10 +171,9 @@ def data_pass_images(keys, targets, camera_to_world, orthographic, mist) -> dict
         visibility = np.zeros(hit.shape) if visibility is None else visibility[..., 0]
         grey = np.where(hit, visibility, 0.0)
         images["ambient_occlusion"] = np.repeat(grey[..., None], 3, axis=-1)
-    material_keys = ("diffuse_color", "emission", "diffuse_direct")
-    for key, target in zip(material_keys, MATERIAL_PASS_TARGETS, strict=True):
+    for key in MATERIAL_PASS_ORDER:
         if key in keys:
-            images[key] = targets[target][..., :3]
+            images[key] = targets[material_pass_target(key)][..., :3]
     if "mist" in keys:
         images["mist"] = mist_values(position[..., :3], hit, camera_to_world, orthographic, mist)
     return {key: np.ascontiguousarray(images[key], np.float32) for key in keys}

@@ -24,7 +24,7 @@ from .light_discs import needs_light_discs
 from .light_table import LightPlan, cached_light_plan, mask_slots
 from .limits import MASK_LIGHTS_MAX, MAX_SHADOW_LAYERS
 from .occlusion_culling import plan_occlusion
-from .passes import MATERIAL_PASS_KEYS
+from .passes import MATERIAL_PASS_ORDER
 from .post.post_plan import plan_post
 from .shadows.map_plan import (
     SHADOW_ATLAS,
@@ -67,7 +67,7 @@ class FramePlan:
     world: str = "NONE"  # how surfaces see the world (world_plan.world_light_mode)
     world_lobe_samples: int = 0  # MAP: glossy directions per lobe (0: the split sum)
     world_occlusion: int = -1  # the mask sampler slot of the world's occlusion (-1: none)
-    material_passes: bool = False  # the surfaces also write Diffuse Color and Emission
+    material_passes: tuple = ()  # the material passes the surfaces also write (passes.py)
     aovs: tuple = ()  # the shader AOVs the surfaces also write (aovs.ShaderAov)
     occlusion: object = None  # occlusion_culling.OcclusionPlan where occluders hide draws
     decoupled: bool = False  # shaded once a pixel (surface/decoupled_plan.py)
@@ -155,13 +155,13 @@ def plan_frame_data(snapshot, camera, settings, levels=None) -> FramePlan:
     frame.world_lobe_samples = settings.world_lobe_samples if frame.world == "MAP" else 0
     mask_lights = frame.mask_lights
     frame.world_occlusion = occlusion_slot(frame, settings, bool(frame_seen.any()))
-    frame.material_passes = bool(MATERIAL_PASS_KEYS & set(settings.data_passes))
+    frame.material_passes = tuple(k for k in MATERIAL_PASS_ORDER if k in settings.data_passes)
     crypto = settings.cryptomatte
     if crypto is not None and crypto.asked_depth:
         frame.warnings.append(
             f"Cryptomatte: {crypto.depth} levels are written ({crypto.asked_depth} asked for)"
         )
-    frame.aovs = written_aovs(settings.aovs, frame.material_passes)
+    frame.aovs = written_aovs(settings.aovs, len(frame.material_passes))
     if len(settings.aovs) > len(frame.aovs):
         left_out = ", ".join(aov.name for aov in settings.aovs[len(frame.aovs) :])
         frame.warnings.append(
@@ -192,7 +192,7 @@ def plan_frame_data(snapshot, camera, settings, levels=None) -> FramePlan:
             frame.world, frame.world_lobe_samples, frame.world_occlusion
         )
         if frame.material_passes:
-            variant = replace(variant, material_passes=True)
+            variant = replace(variant, material_passes=frame.material_passes)
         if frame.aovs and not variant.holdout:
             variant = replace(variant, aovs=_aov_variant(material, frame.aovs))
         variants[key] = (material, variant)  # the material kept: its id stays its own

@@ -97,8 +97,8 @@ class SurfaceVariant:
     data_buffer: bool = False
     # Writes the Cryptomatte ids (core/cryptomatte.py: the object's, material's and asset's).
     crypto_buffer: bool = False
-    # Also writes the Diffuse Color and Emission passes beside its colour (core/passes.py).
-    material_passes: bool = False
+    # Also writes these material passes beside its colour (core/passes.py MATERIAL_PASS_ORDER).
+    material_passes: tuple = ()
     # Also writes the frame's shader AOVs (core/aovs.py): per AOV (is colour, the graph
     # the material writes to it or None: 0), after its colour and material passes.
     aovs: tuple = ()
@@ -459,6 +459,15 @@ class SurfaceVariant:
         return max([0, *(extra_uv_maps(g) for g in self.graphs if g is not None)])
 
     @property
+    def metal_albedo_table(self) -> bool:
+        """Reads the F82 metal's albedo table: for the world's glossy light or the Glossy
+        Color pass (principled_material.glsl)."""
+        if self.principled is None or self.holdout:
+            return False
+        glossy_pass = {"glossy_color", "glossy_direct"} & set(self.material_passes)
+        return self.world != "NONE" or bool(glossy_pass)
+
+    @property
     def shadowed(self) -> bool:
         return self.shadow_filter is not None
 
@@ -502,6 +511,9 @@ class SurfaceVariant:
         d = {f"LUCENT_SHADING_{self.shading}": "1", **alpha}
         if self.material_passes:
             d["LUCENT_MATERIAL_PASSES"] = "1"
+            d.update({f"LUCENT_PASS_{key.upper()}": "1" for key in self.material_passes})
+            if {"glossy_color", "glossy_direct"} & set(self.material_passes):
+                d["LUCENT_GLOSSY_COLOR"] = "1"  # principled_layers estimates it
         if self.data_buffer:  # the data passes with the shading normal (surface_frag.glsl)
             d["LUCENT_DATA_SHADING_NORMAL"] = "1"
         if self.aovs:
@@ -658,7 +670,7 @@ class SurfaceVariant:
         if self.world == "MAP" and not self.holdout:
             out.append((SURFACE_SAMPLER_WORLD_IRRADIANCE, "FLOAT_2D", "world_irradiance_map"))
             out.append((SURFACE_SAMPLER_WORLD_SPECULAR, "FLOAT_2D", "world_specular"))
-        if self.world != "NONE" and self.principled is not None and not self.holdout:
+        if self.metal_albedo_table:
             out.append((SURFACE_SAMPLER_METAL_ALBEDO, "FLOAT_2D", "principled_metal_st"))
         if self.shadowed:
             out.append((SURFACE_SAMPLER_SHADOW_ATLAS, "FLOAT_2D_ARRAY", "shadow_atlas"))
@@ -732,12 +744,7 @@ class SurfaceVariant:
         outputs = [("VEC4", "out_color")]
         if self.holdout:
             return outputs
-        if self.material_passes:
-            outputs += [
-                ("VEC4", "out_diffuse_color"),
-                ("VEC4", "out_emission"),
-                ("VEC4", "out_diffuse_direct"),
-            ]
+        outputs += [("VEC4", f"out_{key}") for key in self.material_passes]
         return outputs + [("VEC4", f"out_aov_{k}") for k in range(len(self.aovs))]
 
     def _alpha_glsl(self) -> str:

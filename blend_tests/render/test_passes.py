@@ -137,6 +137,8 @@ def test_the_passes_panel_draws_what_lucent_writes():
         "use_pass_diffuse_color",
         "use_pass_emit",
         "use_pass_diffuse_direct",
+        "use_pass_glossy_color",
+        "use_pass_glossy_direct",
         "use_pass_ambient_occlusion",
     ]
     # Blender's Cryptomatte (Object, Material, Asset, Levels) and Shader AOV panels too.
@@ -402,3 +404,73 @@ def test_the_normal_pass_follows_a_bump(tmp_path):
     allowed = 1.0 if bpy.app.version >= (4, 5, 0) else 2.5
     assert tilt.mean() > 10.0 and hit.mean() > 0.5
     assert angle.mean() < allowed and np.percentile(angle, 95) < 3.0 * allowed
+
+
+def _glossy_scene(engine):
+    """Glossy lobes of each kind on spheres under a sun: a rough dielectric, a gold metal, a
+    Glossy BSDF and a coated dielectric; a Diffuse BSDF floor (Glossy Color 0)."""
+    import bpy
+
+    scene = empty_scene(96, 48, engine=engine)
+    floor = add_plane(size=30.0, material=diffuse_material("Floor", (0.5, 0.6, 0.7)))
+    floor.pass_index = 1
+    dielectric = _principled("Dielectric", (0.8, 0.3, 0.1))
+    gold = _principled("Gold", (0.9, 0.6, 0.2), metallic=1.0)
+    glossy = bpy.data.materials.new("Glossy")
+    glossy.use_nodes = True
+    tree = glossy.node_tree
+    node = tree.nodes.new("ShaderNodeBsdfGlossy")
+    node.inputs["Color"].default_value = (0.8, 0.5, 0.3, 1.0)
+    node.inputs["Roughness"].default_value = 0.3
+    tree.links.new(node.outputs[0], tree.nodes["Material Output"].inputs["Surface"])
+    coated = _principled("Coated", (0.2, 0.4, 0.8))
+    coated.node_tree.nodes["Principled BSDF"].inputs["Coat Weight"].default_value = 1.0
+    for k, material in enumerate((dielectric, gold, glossy, coated)):
+        sphere = add_sphere(
+            location=(-2.4 + 1.6 * k, 0.5, 0.7), radius=0.7, material=material, smooth=True
+        )
+        sphere.pass_index = k + 2
+    add_light("SUN", energy=2.0, rotation=(0.5, 0.2, 0.3), angle=0.0)
+    add_camera(location=(0.0, -7.0, 2.0), rotation=(math.radians(80), 0.0, 0.0), lens=35.0)
+    layer = scene.view_layers[0]
+    layer.use_pass_glossy_color = layer.use_pass_glossy_direct = True
+    layer.use_pass_object_index = True
+    scene.lucent.aa_samples = 1
+    return scene
+
+
+def test_glossy_color_and_direct_match_cycles(tmp_path):
+    """Glossy Color (each glossy lobe's closure weight times Cycles' albedo estimate of its
+    Fresnel) and Glossy Direct (the glossy light over it) against Cycles' passes, per object
+    on interior pixels off the highlights' steep parts; the coat is Cycles 4.5's (4.2 takes
+    the smooth Fresnel of its view)."""
+    import bpy
+
+    lucent = render_passes(_glossy_scene("LUCENT"), tmp_path, "lucent")
+    cycles = render_passes(setup_cycles(_glossy_scene("CYCLES"), samples=4), tmp_path, "cycles")
+    index = cycles["Object Index"]
+    interior = _interior(index) & (np.linalg.norm(cycles["Normal"], axis=-1) > 0.5)
+    assert not lucent["Glossy Color"][interior & (index == 1)].any()  # the diffuse floor
+    objects = {2: "dielectric", 3: "gold", 4: "Glossy BSDF", 5: "coated"}
+    if bpy.app.version < (4, 5, 0):
+        del objects[5]
+    for i, name in objects.items():
+        region = interior & (index == i)
+        color_error = np.abs(lucent["Glossy Color"][region] - cycles["Glossy Color"][region])
+        scale = cycles["Glossy Color"][region].mean()
+        got = lucent["Glossy Direct"][region] * lucent["Glossy Color"][region]
+        want = cycles["Glossy Direct"][region] * cycles["Glossy Color"][region]
+        direct_error = np.abs(got - want).mean() / max(float(want.mean()), 1e-6)
+        print(
+            f"{name}: Glossy Color {100 * color_error.mean() / scale:.3f} % mean, "
+            f"{100 * color_error.max() / scale:.2f} % max; glossy light "
+            f"{100 * direct_error:.2f} % mean"
+        )
+        # Measured: Glossy Color 0.008-0.065 % mean (1.0 % at worst, the coat's rim), the
+        # glossy light (Glossy Direct x Glossy Color) 0.06-0.12 % mean (the gold 0.48 %
+        # against 4.2's and 4.5's Cycles).
+        assert region.sum() > 30
+        assert color_error.mean() < 0.002 * scale, name
+        assert direct_error < 0.01, name
+        direct = lucent["Glossy Direct"][region]
+        assert np.isfinite(direct).all() and direct.max() > 0.0

@@ -76,17 +76,17 @@ def test_shader_aovs_match_cycles(tmp_path):
 
 
 def test_aovs_past_the_framebuffer_are_left_out_with_a_warning(tmp_path, capsys):
-    """Six colour targets a framebuffer (Blender's gpu module): the colour, Diffuse Color,
-    Emission, Diffuse Direct and two AOVs; the others are not registered, and the render
-    says so."""
+    """Six colour targets a framebuffer (Blender's gpu module): the colour, the two material
+    passes asked for (Diffuse Color, Emission) and three AOVs; the others are not registered,
+    and the render says so."""
     aovs = [("tint", "COLOR")] + [(f"v{k}", "VALUE") for k in range(2)] + [("height", "VALUE")]
     scene = _scene("LUCENT", aovs)
     scene.view_layers[0].use_pass_diffuse_color = scene.view_layers[0].use_pass_emit = True
     passes = render_passes(scene, tmp_path, "many")
-    assert "tint" in passes and "v0" in passes and "v1" not in passes and "height" not in passes
+    assert "tint" in passes and "v1" in passes and "height" not in passes
     assert "Diffuse Color" in passes and passes["Diffuse Color"].any()
     assert (
-        "at most 2 shader AOVs are written beside the colour and the material passes; "
-        "left out: v1, height"
+        "at most 3 shader AOVs are written beside the colour and the material passes; "
+        "left out: height"
     ) in capsys.readouterr().out  # engine.report prints it
     assert passes["tint"][..., 3].sum() > 500 and not passes["v0"].any()

@@ -13,6 +13,10 @@
 
 #define LUCENT_PI 3.14159265358979323846
 
+/* A light pass is divided by its colour pass (Glossy Direct by Glossy Color, as Cycles divides
+ * them at read-out); a channel whose colour is below this reads 0 instead of an overflow. */
+#define LUCENT_PASS_MIN_COLOR 1e-8
+
 vec3 safe_normalize(vec3 v)
 {
   float len_sq = dot(v, v);

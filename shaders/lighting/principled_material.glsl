@@ -38,6 +38,10 @@ struct PrincipledLayers {
   vec3 env_metal;
   vec3 env_spec;
   vec3 env_glossy;
+  /* The Glossy Color pass: each glossy lobe's closure weight (with Multiscatter GGX's
+   * E + Fms (1 - E)) times Cycles' albedo estimate of its Fresnel
+   * (bsdf_microfacet_estimate_albedo: mix(F0, 1, s); docs/PASSES.md): its env_ term. */
+  vec3 glossy_color;
 };
 
 /* Set by the fragment stage before sum_lights (the layers depend on the view only). */
@@ -179,6 +183,7 @@ PrincipledLayers principled_layers(vec3 N, vec3 V, vec3 base)
   w.metal = vec3(0.0);
   w.specular = vec3(0.0);
   w.env_coat = w.env_metal = w.env_spec = w.env_glossy = vec3(0.0);
+  w.glossy_color = vec3(0.0);
 #ifdef LUCENT_PRINCIPLED_SHEEN
   {
     /* The first layer; its normal N mixed towards the coat's by the coat weight. */
@@ -218,6 +223,7 @@ PrincipledLayers principled_layers(vec3 N, vec3 V, vec3 base)
     w.coat = coat_weight * weight * lobe;
     float albedo = coat_weight * lobe * e * (f0 + (1.0 - f0) * coat_s);
     w.env_coat = weight * albedo;
+    w.glossy_color += w.env_coat; /* Cycles 4.5+ (4.2: the smooth Fresnel at this view) */
     weight *= clamp(1.0 - albedo, 0.0, 1.0);
     float cos_nt = sqrt(max(1.0 - (1.0 - mu * mu) / (coat_ior * coat_ior), 1e-12));
     vec3 tinted = pow(PRINCIPLED_COAT_TINT, vec3(1.0 / cos_nt));
@@ -266,6 +272,9 @@ PrincipledLayers principled_layers(vec3 N, vec3 V, vec3 base)
                          multiscatter_lobe(base, e, e_avg) :
                          vec3(1.0));
   w.env_glossy = w.glossy * e;
+  /* A constant Fresnel: its estimate is 1; Multiscatter GGX's weight holds E + Fms (1 - E)
+   * (microfacet_ggx_preserve_energy), plain GGX's none. */
+  w.glossy_color += (material_block.principled_inputs.w > 0.5) ? w.env_glossy : w.glossy;
   weight = vec3(0.0);
 #endif
 #if defined(LUCENT_METALLIC_GRAPH) && defined(GPU_FRAGMENT_SHADER)
@@ -285,12 +294,18 @@ PrincipledLayers principled_layers(vec3 N, vec3 V, vec3 base)
     w.metal = metallic * weight * multiscatter_lobe(fss, e, e_avg);
     w.metal_f0 = f0;
     w.metal_b = b;
-#  if (defined(LUCENT_WORLD_MAP) || defined(LUCENT_WORLD_CONSTANT)) && defined(GPU_FRAGMENT_SHADER)
+#  if (defined(LUCENT_WORLD_MAP) || defined(LUCENT_WORLD_CONSTANT) || \
+       defined(LUCENT_GLOSSY_COLOR)) && \
+      defined(GPU_FRAGMENT_SHADER)
+    float s5 = table_bilinear(principled_metal_st, 0, 32, 32, sqrt(w.alpha), mu);
+#    if defined(LUCENT_WORLD_MAP) || defined(LUCENT_WORLD_CONSTANT)
     /* F82-tint's albedo: E (F0 + (1 - F0) s - b t), s and t the lobe's means of Schlick's
      * and the edge tint's weights (reference/world_light.py metal_albedo_tables). */
-    float s5 = table_bilinear(principled_metal_st, 0, 32, 32, sqrt(w.alpha), mu);
     float t6 = table_bilinear(principled_metal_st, 32, 32, 32, sqrt(w.alpha), mu);
     w.env_metal = w.metal * e * max(f0 + (1.0 - f0) * s5 - b * t6, vec3(0.0));
+#    endif
+    /* Cycles' estimate of F82-tint leaves out its edge tint b (a TODO there). */
+    w.glossy_color += w.metal * e * (f0 + (1.0 - f0) * s5);
 #  endif
     weight *= 1.0 - metallic;
   }
@@ -305,6 +320,7 @@ PrincipledLayers principled_layers(vec3 N, vec3 V, vec3 base)
     w.specular = covered * lobe;
     vec3 albedo = lobe * e * (w.f0t + (1.0 - w.f0t) * s_spec);
     w.env_spec = covered * albedo;
+    w.glossy_color += w.env_spec;
     weight *= clamp(1.0 - max(albedo.r, max(albedo.g, albedo.b)), 0.0, 1.0);
   }
 #endif

@@ -1,11 +1,34 @@
 /* Surface fragment stage: the material's lighting by every light in the block (per pixel, or
  * interpolated from the vertex stage), plus the world as constant ambient. */
 #ifdef LUCENT_MATERIAL_PASSES
-/* Diffuse Direct where the diffuse part has a colour, channel by channel: Cycles divides its
- * stored diffuse light by Diffuse Color, and a channel of no colour reads 0 (a metal). */
-vec3 diffuse_direct(vec3 light, vec3 diffuse_color)
+/* The material passes the view layer asks for (addon/core/passes.py), beside the colour:
+ * Diffuse Direct is the diffuse light per unit of Diffuse Color (0 in a channel of none, as
+ * Cycles divides), Glossy Direct the glossy light over Glossy Color, so each light pass times
+ * its colour pass is that part of Combined. */
+void write_material_passes(vec3 diffuse_color,
+                           vec3 emission,
+                           vec3 diffuse_light,
+                           vec3 glossy_color,
+                           vec3 glossy_contribution,
+                           float alpha)
 {
-  return light * vec3(greaterThan(diffuse_color, vec3(0.0)));
+#  ifdef LUCENT_PASS_DIFFUSE_COLOR
+  out_diffuse_color = vec4(diffuse_color, alpha);
+#  endif
+#  ifdef LUCENT_PASS_EMISSION
+  out_emission = vec4(emission, alpha);
+#  endif
+#  ifdef LUCENT_PASS_DIFFUSE_DIRECT
+  out_diffuse_direct = vec4(diffuse_light * vec3(greaterThan(diffuse_color, vec3(0.0))), alpha);
+#  endif
+#  ifdef LUCENT_PASS_GLOSSY_COLOR
+  out_glossy_color = vec4(glossy_color, alpha);
+#  endif
+#  ifdef LUCENT_PASS_GLOSSY_DIRECT
+  bvec3 coloured = greaterThan(glossy_color, vec3(LUCENT_PASS_MIN_COLOR));
+  vec3 glossy_light = glossy_contribution / max(glossy_color, vec3(LUCENT_PASS_MIN_COLOR));
+  out_glossy_direct = vec4(glossy_light * vec3(coloured), alpha);
+#  endif
 }
 #endif
 void main()
@@ -239,22 +262,25 @@ void main()
   vec3 emitted = mix_weight_a * principled_w.emission + mix_weight_b * principled_b_w.emission;
   out_color = vec4(irradiance * reflected + specular_light + emitted, alpha);
 #      ifdef LUCENT_MATERIAL_PASSES
-  out_diffuse_color = vec4(material_block.weights.x * reflected, alpha);
-  out_emission = vec4(emitted, alpha);
-  out_diffuse_direct = vec4(diffuse_direct(diffuse_light + world_diffuse, out_diffuse_color.rgb),
-                            alpha);
+  write_material_passes(material_block.weights.x * reflected,
+                        emitted,
+                        diffuse_light + world_diffuse,
+                        mix_weight_a * principled_w.glossy_color +
+                            mix_weight_b * principled_b_w.glossy_color,
+                        specular_light,
+                        alpha);
 #      endif
 #    else
   out_color = vec4(diffuse * principled_w.diffuse + specular_light + principled_w.emission, alpha);
 #      ifdef LUCENT_MATERIAL_PASSES
   /* Diffuse Color: the diffuse closure's weight, as the layers above leave it (Cycles' weight
    * of its diffuse BSDF); Emission: the emitted radiance (core/passes.py). */
-  out_diffuse_color = vec4(albedo * material_block.weights.x * principled_w.diffuse, alpha);
-  out_emission = vec4(principled_w.emission, alpha);
-  /* Diffuse Direct: the light the diffuse part reflects per unit of its colour, so that
-   * Diffuse Direct x Diffuse Color is its share of Combined (Cycles' convention). */
-  out_diffuse_direct = vec4(diffuse_direct(diffuse_light + world_diffuse, out_diffuse_color.rgb),
-                            alpha);
+  write_material_passes(albedo * material_block.weights.x * principled_w.diffuse,
+                        principled_w.emission,
+                        diffuse_light + world_diffuse,
+                        principled_w.glossy_color,
+                        specular_light,
+                        alpha);
 #      endif
 #    endif
 #  else
@@ -276,10 +302,13 @@ void main()
 #    endif
   out_color = vec4(diffuse + specular, alpha);
 #    ifdef LUCENT_MATERIAL_PASSES
-  out_diffuse_color = vec4(albedo * material_block.weights.x, alpha);
-  out_emission = vec4(0.0, 0.0, 0.0, alpha);
-  out_diffuse_direct = vec4(diffuse_direct(diffuse_light + world_diffuse, out_diffuse_color.rgb),
-                            alpha);
+  /* The thesis's models: their specular colour and weight are the glossy colour. */
+  write_material_passes(albedo * material_block.weights.x,
+                        vec3(0.0),
+                        diffuse_light + world_diffuse,
+                        material_block.weights.y * material_block.specular_color.rgb,
+                        specular,
+                        alpha);
 #    endif
 #  endif
 #endif

@@ -160,7 +160,7 @@ def data_draws(renderer, draws) -> list:
             own = replace(
                 v,
                 data_buffer=True,
-                material_passes=False,
+                material_passes=(),
                 aovs=(),
                 shadow_filter=None,
                 pcf_radius=0,
@@ -201,14 +201,14 @@ def depth_only(renderer, draws, variant: SurfaceVariant, *, blended_hashed=False
 
 
 def _bind_world(ctx, shader, variant):
-    """The world-light maps and the metal albedo table of a world-lit variant."""
-    if variant.holdout or variant.world == "NONE":
-        return
-    if variant.world == "MAP":
-        shader.uniform_sampler("world_irradiance_map", ctx.texture(WORLD_IRRADIANCE))
-        shader.uniform_sampler("world_specular", ctx.texture(WORLD_SPECULAR))
-    if variant.principled is not None:
+    """The world-light maps of a world-lit variant, and the metal albedo table where it reads
+    it (the world's glossy light, the Glossy Color pass)."""
+    if variant.metal_albedo_table:
         shader.uniform_sampler("principled_metal_st", ctx.renderer.metal_albedo_table())
+    if variant.holdout or variant.world != "MAP":
+        return
+    shader.uniform_sampler("world_irradiance_map", ctx.texture(WORLD_IRRADIANCE))
+    shader.uniform_sampler("world_specular", ctx.texture(WORLD_SPECULAR))
 
 
 def draw_surfaces(ctx, draws, frame_ubo, *, shadows=None, masks=()):

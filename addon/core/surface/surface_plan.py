@@ -23,7 +23,11 @@ ACCUMULATION = "accumulation"
 Z_PASS = "z_pass"  # camera depth at pixel centres (the Depth pass)
 # The Diffuse Color and Emission passes, written beside the colour by the first sample's
 # surfaces (core/passes.py).
-MATERIAL_PASS_TARGETS = ("data_diffuse_color", "data_emission", "data_diffuse_direct")
+
+
+def material_pass_target(key: str) -> str:
+    """The target of material pass `key` (core/passes.py MATERIAL_PASS_ORDER)."""
+    return f"data_{key}"
 
 
 def aov_target(index: int) -> str:
@@ -148,8 +152,7 @@ def plan_sample(graph, frame, settings, sample, reads=(), masks=(), *, shaded_on
     # the order of the variants' fragment outputs (variant.py fragment_outputs).
     material_passes = ()
     if sample == 0:
-        if frame.material_passes:
-            material_passes = MATERIAL_PASS_TARGETS
+        material_passes = tuple(material_pass_target(key) for key in frame.material_passes)
         material_passes += tuple(aov_target(k) for k in range(len(frame.aovs)))
         for target in material_passes:
             graph.declare(target, TargetSpec("RGBA32F"))
