@@ -125,6 +125,21 @@ def plan_occlusion(snapshot, draws, view_projection, width, height, margin, alph
     )
 
 
+def kept_instances(plan: OcclusionPlan, draws, hidden, hidden_boxes) -> dict:
+    """{draw index: the instances it keeps} of the instanced draws left partly hidden
+    (`hidden`, `hidden_boxes`: occluded_draws'); a draw's boxes are consecutive, in the order
+    of its instances (plan_occlusion)."""
+    bounds = np.searchsorted(plan.box_draws, np.arange(len(draws) + 1))
+    kept = {}
+    for index, draw in enumerate(draws):
+        if not draw.instances or hidden[index]:
+            continue
+        boxes = hidden_boxes[bounds[index] : bounds[index + 1]]
+        if boxes.any():
+            kept[index] = tuple(i for i, box in zip(draw.instances, boxes, strict=True) if not box)
+    return kept
+
+
 def range_max_table(level0) -> np.ndarray:
     """(ky, kx, h, w): the farthest depth over the 2**ky x 2**kx texels from each texel of the
     read-back level ((h, w)), windows past the edge clamped to it: a sparse table, so the

@@ -77,3 +77,20 @@ def test_screen_boxes_widen_by_the_margin_and_clip_to_the_frame():
     assert np.isclose(nearest[0], ndc * 0.5 + 0.5)
     matrices[0, 2, 3] = 0.2  # straddling the camera
     assert not screen_boxes(boxes_min, boxes_max, matrices, view_projection, 64, 64, 2.0)[2][0]
+
+
+def test_a_partly_hidden_instanced_draw_keeps_the_instances_in_sight():
+    from types import SimpleNamespace
+
+    from lucent.core.occlusion_culling import kept_instances
+
+    draws = [
+        SimpleNamespace(instances=()),  # one box
+        SimpleNamespace(instances=(4, 5, 6)),  # three boxes, the middle one hidden
+        SimpleNamespace(instances=(7, 8)),  # every box hidden: the draw is left out whole
+        SimpleNamespace(instances=(9, 10)),  # none hidden: kept as it is
+    ]
+    plan = _plan(rects=[(0, 0, 1, 1)] * 8, nearest=[0.5] * 8, box_draws=[0, 1, 1, 1, 2, 2, 3, 3])
+    hidden_boxes = np.array([False, False, True, False, True, True, False, False])
+    hidden = np.array([False, False, True, False])
+    assert kept_instances(plan, draws, hidden, hidden_boxes) == {1: (4, 6)}

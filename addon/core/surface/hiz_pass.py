@@ -3,12 +3,11 @@ depth at each sample's jitter reduced into the Hi-Z level (shaders/surface/hiz_r
 then the level read back and tested against every draw's boxes on the CPU."""
 
 import gpu
-import numpy as np
 
 from ..gpu.fullscreen import fullscreen_vertex_stage
 from ..gpu.readback import read_texture
 from ..graph.gpu_passes import GpuPass
-from ..occlusion_culling import HIZ_BLOCK, occluded_draws
+from ..occlusion_culling import HIZ_BLOCK, kept_instances, occluded_draws
 from ..shader_sources import join_sources
 from ..variant import DEPTH_ONLY
 from .draws import depth_only, draw_surfaces
@@ -46,14 +45,7 @@ class HiZCullPass(GpuPass):
         plan = ctx.frame.occlusion
         ctx.occluded, hidden_boxes = occluded_draws(plan, level)
         # An instanced draw partly hidden keeps the instances left (FrameContext.shaded_draws).
-        ctx.occluded_instances = {}
-        for index in np.flatnonzero(~ctx.occluded):
-            instances = ctx.frame.draws[index].instances
-            boxes = hidden_boxes[plan.box_draws == index]
-            if instances and boxes.any():
-                ctx.occluded_instances[int(index)] = tuple(
-                    i for i, hidden in zip(instances, boxes, strict=True) if not hidden
-                )
+        ctx.occluded_instances = kept_instances(plan, ctx.frame.draws, ctx.occluded, hidden_boxes)
         ctx.occlusion_stats = {
             "occluders": len(plan.occluders),
             "tested": plan.draw_count,
