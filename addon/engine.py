@@ -7,7 +7,7 @@ import bpy
 from .core.aovs import requested_aovs, written_aovs
 from .core.cryptomatte import pass_names, requested_cryptomatte
 from .core.errors import LucentError
-from .core.passes import MATERIAL_PASS_KEYS, RENDER_PASSES
+from .core.passes import RENDER_PASSES, requested_passes
 from .final_render import free_final_renderer, render_frame
 from .viewport import ViewportSession, blit, free_viewport_sessions
 
@@ -57,13 +57,9 @@ class LucentRenderEngine(bpy.types.RenderEngine):
         for kind in crypto.kinds if crypto is not None else ():
             for name in pass_names(kind, crypto):
                 self.register_pass(scene, renderlayer, name, 4, "rgba", "COLOR")
-        material_passes = sum(
-            bool(getattr(renderlayer, p.flag, False))
-            for p in RENDER_PASSES
-            if p.key in MATERIAL_PASS_KEYS
-        )
         # The AOVs Lucent writes (core/aovs.py), as Cycles registers them.
-        for aov in written_aovs(requested_aovs(renderlayer), material_passes):
+        passes = requested_passes(renderlayer)
+        for aov in written_aovs(requested_aovs(renderlayer), passes):
             if aov.is_color:
                 self.register_pass(scene, renderlayer, aov.name, 4, "RGBA", "COLOR")
             else:

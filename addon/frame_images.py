@@ -9,7 +9,7 @@ import numpy as np
 
 from .core.aovs import aov_images, written_aovs
 from .core.cryptomatte import cryptomatte_images
-from .core.passes import MATERIAL_PASS_KEYS, RENDER_PASSES, data_pass_images
+from .core.passes import RENDER_PASSES, data_pass_images
 
 # The passes' names in this Blender (engine.update_render_passes registers them so).
 PASS_NAMES = {p.key: p.blender_name(bpy.app.version) for p in RENDER_PASSES}
@@ -55,8 +55,7 @@ class StepImages:
         if settings.cryptomatte is not None:
             images.update(cryptomatte_images(self.data, settings.cryptomatte, self.rect))
         if settings.aovs:
-            material_passes = len(MATERIAL_PASS_KEYS & set(settings.data_passes))
-            aovs = written_aovs(settings.aovs, material_passes)
+            aovs = written_aovs(settings.aovs, settings.data_passes)
             images.update(aov_images(self.data, aovs, self.rect))
         if self.vector is not None:
             images["vector"] = np.ascontiguousarray(self.vector, np.float32)

@@ -9,6 +9,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .limits import FRAMEBUFFER_COLORS_MAX
+from .passes import MATERIAL_PASS_KEYS
 from .surface.surface_plan import aov_target
 
 
@@ -27,9 +28,11 @@ def requested_aovs(view_layer) -> tuple:
     )
 
 
-def written_aovs(aovs, material_passes: int) -> tuple:
+def written_aovs(aovs, pass_keys) -> tuple:
     """The AOVs the first sample's draw writes: as many as the framebuffer takes beside its
-    colour and the `material_passes` material passes asked for (Diffuse Color, ...)."""
+    colour and the material passes among `pass_keys` (the passes asked for: Diffuse Color,
+    ...)."""
+    material_passes = len(MATERIAL_PASS_KEYS & set(pass_keys))
     return tuple(aovs[: max(FRAMEBUFFER_COLORS_MAX - 1 - material_passes, 0)])
 
 

@@ -68,26 +68,24 @@ def _fmix32(h: int) -> int:
     return h ^ (h >> 16)
 
 
+def _mix_k(k: int) -> int:
+    """A block's (or the tail's) 32 bits, scrambled before they enter the hash."""
+    k = (k * 0xCC9E2D51) & 0xFFFFFFFF
+    k = ((k << 15) | (k >> 17)) & 0xFFFFFFFF
+    return (k * 0x1B873593) & 0xFFFFFFFF
+
+
 def murmur3_32(data: bytes, seed: int = 0) -> int:
     """MurmurHash3_x86_32 (Austin Appleby's reference, public domain)."""
-    c1, c2 = 0xCC9E2D51, 0x1B873593
     h = seed & 0xFFFFFFFF
     blocks = len(data) // 4
     for i in range(blocks):
-        k = int.from_bytes(data[4 * i : 4 * i + 4], "little")
-        k = (k * c1) & 0xFFFFFFFF
-        k = ((k << 15) | (k >> 17)) & 0xFFFFFFFF
-        k = (k * c2) & 0xFFFFFFFF
-        h ^= k
+        h ^= _mix_k(int.from_bytes(data[4 * i : 4 * i + 4], "little"))
         h = ((h << 13) | (h >> 19)) & 0xFFFFFFFF
         h = (h * 5 + 0xE6546B64) & 0xFFFFFFFF
     tail = data[4 * blocks :]
     if tail:
-        k = int.from_bytes(tail, "little")
-        k = (k * c1) & 0xFFFFFFFF
-        k = ((k << 15) | (k >> 17)) & 0xFFFFFFFF
-        k = (k * c2) & 0xFFFFFFFF
-        h ^= k
+        h ^= _mix_k(int.from_bytes(tail, "little"))
     return _fmix32(h ^ len(data))
 
 
@@ -153,21 +151,17 @@ def layer_key(layer_name: str) -> str:
     return f"{murmur3_32(layer_name.encode('utf-8')):08x}"[:7]
 
 
-def kind_passes(rank_images, options: CryptoOptions) -> list:
-    """A kind's passes from its ranks' images (each (h, w, 4): id, coverage, id, coverage,
-    sorted by falling coverage on the GPU: surface/cryptomatte_pass.py), as float32."""
-    return [np.ascontiguousarray(image, np.float32) for image in rank_images[: options.textures]]
-
-
 def cryptomatte_images(targets, options: CryptoOptions, rect) -> dict:
     """{Blender's pass name: (h, w, 4) image} of every kind asked for, from the frame's final
-    ranks' targets ({target: image}; surface/cryptomatte_plan.py); zeros where the frame drew
-    no surface (and so planned no ranks)."""
+    ranks' targets ({target: image}: id, coverage, id, coverage, sorted by falling coverage
+    on the GPU; surface/cryptomatte_plan.py); zeros where the frame drew no surface (and so
+    planned no ranks)."""
     empty = np.zeros((rect[3], rect[2], 4), np.float32)
     images = {}
     for kind in options.kinds:
-        slots = [targets.get(crypto_ranks(kind, 0, i), empty) for i in range(options.textures)]
-        images.update(zip(pass_names(kind, options), kind_passes(slots, options), strict=True))
+        for index, name in enumerate(pass_names(kind, options)):
+            image = targets.get(crypto_ranks(kind, 0, index), empty)
+            images[name] = np.ascontiguousarray(image, np.float32)
     return images
 
 

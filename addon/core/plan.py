@@ -161,7 +161,7 @@ def plan_frame_data(snapshot, camera, settings, levels=None) -> FramePlan:
         frame.warnings.append(
             f"Cryptomatte: {crypto.depth} levels are written ({crypto.asked_depth} asked for)"
         )
-    frame.aovs = written_aovs(settings.aovs, len(frame.material_passes))
+    frame.aovs = written_aovs(settings.aovs, frame.material_passes)
     if len(settings.aovs) > len(frame.aovs):
         left_out = ", ".join(aov.name for aov in settings.aovs[len(frame.aovs) :])
         frame.warnings.append(

@@ -464,8 +464,12 @@ class SurfaceVariant:
         Color pass (principled_material.glsl)."""
         if self.principled is None or self.holdout:
             return False
-        glossy_pass = {"glossy_color", "glossy_direct"} & set(self.material_passes)
-        return self.world != "NONE" or bool(glossy_pass)
+        return self.world != "NONE" or self.glossy_color_pass
+
+    @property
+    def glossy_color_pass(self) -> bool:
+        """Writes Glossy Color or Glossy Direct, which both need the glossy colour."""
+        return bool({"glossy_color", "glossy_direct"} & set(self.material_passes))
 
     @property
     def shadowed(self) -> bool:
@@ -512,7 +516,7 @@ class SurfaceVariant:
         if self.material_passes:
             d["LUCENT_MATERIAL_PASSES"] = "1"
             d.update({f"LUCENT_PASS_{key.upper()}": "1" for key in self.material_passes})
-            if {"glossy_color", "glossy_direct"} & set(self.material_passes):
+            if self.glossy_color_pass:
                 d["LUCENT_GLOSSY_COLOR"] = "1"  # principled_layers estimates it
         if self.data_buffer:  # the data passes with the shading normal (surface_frag.glsl)
             d["LUCENT_DATA_SHADING_NORMAL"] = "1"
@@ -734,8 +738,8 @@ class SurfaceVariant:
                 ("VEC4", "out_position"),
                 ("VEC4", "out_environment"),
             ]
-            # A surface's own data variant (surface/draws.py data_draws) stops before its
-            # colour, which it still declares: the shading code after it must compile.
+            # A surface's own data variant (surface/draws.py data_draws) still shades its
+            # colour, into no target: it declares it.
             return outputs if self.holdout else [*outputs, ("VEC4", "out_color")]
         if self.crypto_buffer:
             return [("VEC4", "out_crypto_ids")]

@@ -7,28 +7,16 @@ import numpy as np
 
 from ..blocks import gl_matrix
 from ..graph.gpu_passes import GpuPass
-from ..surface.draws import draw_surfaces
-from ..surface.sample_camera import sample_frame
-from ..variant import GEOMETRY_BUFFER
+from ..surface.surface_pass import draw_geometry_buffer
 from .post_plan import OUTLINE_DEPTH, OUTLINE_GEOMETRY
 from .post_shaders import draw_post
-
-# What the geometry buffer holds where no surface is: no normal, far (reference/outline.py
-# BACKGROUND_DEPTH), no object.
-BACKGROUND = (0.0, 0.0, 1.0e10, -1.0)
 
 
 class OutlineGeometryPass(GpuPass):
     kind = "outline_geometry"
 
     def execute(self, node, ctx):
-        _view_projection, frame_ubo = sample_frame(ctx, node, through_lens=False)
-        ctx.texture(OUTLINE_GEOMETRY).clear(format="FLOAT", value=BACKGROUND)
-        fb = ctx.framebuffer(depth=OUTLINE_DEPTH, colors=(OUTLINE_GEOMETRY,))
-        with fb.bind():
-            fb.clear(depth=1.0)
-            draw_surfaces(ctx, ctx.depth_draws(GEOMETRY_BUFFER), frame_ubo)
-        return fb
+        return draw_geometry_buffer(ctx, node, OUTLINE_GEOMETRY, OUTLINE_DEPTH, through_lens=False)
 
 
 def outline_defines(options) -> list:

@@ -6,12 +6,9 @@ import gpu
 
 from ..gpu.fullscreen import fullscreen_vertex_stage
 from ..graph.gpu_passes import GpuPass
-from ..post.outline_pass import BACKGROUND
 from ..shader_sources import join_sources
-from ..variant import GEOMETRY_BUFFER
 from .decoupled_plan import DECOUPLED_CENTRE, DECOUPLED_SAMPLE
-from .draws import draw_surfaces
-from .sample_camera import sample_frame
+from .surface_pass import draw_geometry_buffer
 from .surface_plan import ACCUMULATION, SCENE_DEPTH, sample_color
 
 # The resolve's score (decoupled_resolve_frag.glsl): squared pixels from where the sample
@@ -21,30 +18,18 @@ DECOUPLED_DEPTH_WEIGHT = 10.0
 DECOUPLED_FACING_WEIGHT = 2.0
 
 
-def draw_geometry(ctx, node, target):
-    """Every surface's geometry buffer at `node`'s jitter into `target`."""
-    _view_projection, frame_ubo = sample_frame(ctx, node)
-    ctx.texture(target).clear(format="FLOAT", value=BACKGROUND)
-    fb = ctx.framebuffer(depth=SCENE_DEPTH, colors=(target,))
-    with fb.bind():
-        fb.clear(depth=1.0)
-        if ctx.draws:
-            draw_surfaces(ctx, ctx.depth_draws(GEOMETRY_BUFFER), frame_ubo)
-    return fb
-
-
 class DecoupledGeometryPass(GpuPass):
     kind = "decoupled_geometry"
 
     def execute(self, node, ctx):
-        return draw_geometry(ctx, node, DECOUPLED_CENTRE)
+        return draw_geometry_buffer(ctx, node, DECOUPLED_CENTRE, SCENE_DEPTH)
 
 
 class DecoupledSamplePass(GpuPass):
     kind = "decoupled_sample"
 
     def execute(self, node, ctx):
-        draw_geometry(ctx, node, DECOUPLED_SAMPLE)
+        draw_geometry_buffer(ctx, node, DECOUPLED_SAMPLE, SCENE_DEPTH)
         shader = self.renderer.shaders.get(("decoupled_resolve",), resolve_info)
         fb = ctx.framebuffer(colors=(ACCUMULATION,))
         with fb.bind():

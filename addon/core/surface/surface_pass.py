@@ -6,13 +6,16 @@ import numpy as np
 
 from ..blocks import pack_frame
 from ..graph.gpu_passes import GpuPass
-from ..variant import CAMERA_DEPTH
+from ..variant import CAMERA_DEPTH, GEOMETRY_BUFFER
 from ..world.background import draw_background, shows_world_graph
 from .draws import draw_surfaces
 from .sample_camera import sample_frame
 from .surface_plan import SCENE_DEPTH, Z_PASS
 
 BACKGROUND_DEPTH = 1.0e10  # what Cycles writes to the Z pass where no surface is hit
+# What the geometry buffer (GEOMETRY_BUFFER) holds where no surface is: no normal, far
+# (reference/outline.py BACKGROUND_DEPTH), no object.
+GEOMETRY_BACKGROUND = (0.0, 0.0, 1.0e10, -1.0)
 
 
 class SurfacePass(GpuPass):
@@ -58,4 +61,18 @@ def draw_at_pixel_centres(ctx, fb, variant, draws=None):
         fb.clear(depth=1.0)
         if ctx.draws:
             draw_surfaces(ctx, ctx.depth_draws(variant) if draws is None else draws, frame_ubo)
+    return fb
+
+
+def draw_geometry_buffer(ctx, node, target, depth, *, through_lens=True):
+    """Every surface's geometry buffer (GEOMETRY_BUFFER: octahedral view normal, depth,
+    object) at `node`'s jitter into `target`, with the depth target `depth`; `through_lens`
+    False: the lens's centre. The outlines' input and decoupled shading's."""
+    _view_projection, frame_ubo = sample_frame(ctx, node, through_lens=through_lens)
+    ctx.texture(target).clear(format="FLOAT", value=GEOMETRY_BACKGROUND)
+    fb = ctx.framebuffer(depth=depth, colors=(target,))
+    with fb.bind():
+        fb.clear(depth=1.0)
+        if ctx.draws:
+            draw_surfaces(ctx, ctx.depth_draws(GEOMETRY_BUFFER), frame_ubo)
     return fb

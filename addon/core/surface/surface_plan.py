@@ -21,8 +21,6 @@ DEFAULT_MATERIAL = MaterialData(key="")
 SCENE_DEPTH = "scene_depth"  # the depth buffer of the surface passes
 ACCUMULATION = "accumulation"
 Z_PASS = "z_pass"  # camera depth at pixel centres (the Depth pass)
-# The Diffuse Color and Emission passes, written beside the colour by the first sample's
-# surfaces (core/passes.py).
 
 
 def material_pass_target(key: str) -> str:
