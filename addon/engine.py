@@ -7,6 +7,7 @@ import bpy
 from .core.aovs import requested_aovs, written_aovs
 from .core.cryptomatte import pass_names, requested_cryptomatte
 from .core.errors import LucentError
+from .core.light_groups import group_pass_name, requested_light_groups
 from .core.passes import RENDER_PASSES, requested_passes
 from .final_render import free_final_renderer, render_frame
 from .viewport import ViewportSession, blit, free_viewport_sessions
@@ -57,6 +58,8 @@ class LucentRenderEngine(bpy.types.RenderEngine):
         for kind in crypto.kinds if crypto is not None else ():
             for name in pass_names(kind, crypto):
                 self.register_pass(scene, renderlayer, name, 4, "rgba", "COLOR")
+        for group in requested_light_groups(renderlayer):  # as Cycles registers them
+            self.register_pass(scene, renderlayer, group_pass_name(group), 3, "RGB", "COLOR")
         # The AOVs Lucent writes (core/aovs.py), as Cycles registers them.
         passes = requested_passes(renderlayer)
         for aov in written_aovs(requested_aovs(renderlayer), passes):

@@ -9,6 +9,7 @@ import gpu
 import numpy as np
 
 from .core.cryptomatte import cryptomatte_metadata
+from .core.light_groups import group_pass_name, group_settings, group_snapshot
 from .core.motion_blur import frame_and_subframe
 from .core.post.post_options import (
     lut_message,
@@ -53,6 +54,7 @@ def render_frame(engine, depsgraph):
     settings, tiles, steps = _frame_setup(engine, depsgraph, width, height, rect)
     frame = scene.frame_current
     color = depth = output = merged = None
+    light_groups = {}  # light group -> its colour, summed over the steps
     data_images = {}  # key -> image of the data passes (core/passes.py)
     metadata = {}  # field -> text of the render result's stamp data (Cryptomatte's)
     snapshot_ms = readback_ms = 0.0
@@ -64,7 +66,8 @@ def render_frame(engine, depsgraph):
     post_after_parts = (len(steps) > 1 or tiles is not None) and post_enabled(settings)
     step_settings = without_post(settings) if post_after_parts else settings
     parts = tiles or [Tile(rect=rect, drawn=rect)]
-    share = len(steps) * len(parts)  # each part's share of the progress bar
+    groups = settings.light_groups
+    share = len(steps) * len(parts) * (1 + len(groups))  # each render's share of the progress
     engine.update_stats("", "Lucent | rendering")
     try:
         for k, step in enumerate(steps):
@@ -90,23 +93,38 @@ def render_frame(engine, depsgraph):
                 sample_total=total_samples,
             )
             images = StepImages(rect, settings, with_passes=k == depth_step)
+            group_parts = [(g, group_snapshot(snapshot, g)) for g in groups]
             for n, part in enumerate(parts):
                 camera = camera_from_object(depsgraph, camera_object, width, height, part.drawn)
-                done = (k * len(parts) + n) / share
-                output = renderer.render(
-                    snapshot,
-                    camera,
-                    part_settings,
-                    progress=lambda f, done=done: engine.update_progress(done + f / share),
-                    should_stop=engine.test_break,
-                    sync=stats_path() is not None,
-                )
-                if output.cancelled:
-                    return
-                merged = _merge_step_stats(merged, output.stats)
-                t = time.perf_counter()
-                images.add(output, part)
-                readback_ms += 1000.0 * (time.perf_counter() - t)
+                renders = [(None, snapshot, part_settings)] + [
+                    (g, group, group_settings(part_settings)) for g, group in group_parts
+                ]
+                for r, (group, part_snapshot, render_with) in enumerate(renders):
+                    done = ((k * len(parts) + n) * len(renders) + r) / share
+                    output = renderer.render(
+                        part_snapshot,
+                        camera,
+                        render_with,
+                        progress=lambda f, done=done: engine.update_progress(done + f / share),
+                        should_stop=engine.test_break,
+                        sync=stats_path() is not None,
+                    )
+                    if output.cancelled:
+                        return
+                    t = time.perf_counter()
+                    if group is None:
+                        merged = _merge_step_stats(merged, output.stats)
+                        images.add(output, part)
+                    else:
+                        merged["passes"].append(
+                            {"name": f"light_group[{group}]", "ms": output.stats["total_ms"]}
+                        )
+                        images.add_light_group(group, output, part)
+                    readback_ms += 1000.0 * (time.perf_counter() - t)
+            for group, image in images.light_groups.items():
+                summed = light_groups.get(group)
+                weighted = image if len(steps) == 1 else np.float32(step.weight) * image
+                light_groups[group] = weighted if summed is None else summed + weighted
             if len(steps) == 1:
                 color = images.color  # as read back: no copy of a frame that may be gigabytes
             else:  # the steps' weighted sum, in place (float32: the weights sum to 1)
@@ -125,6 +143,8 @@ def render_frame(engine, depsgraph):
         color, post_timings, exposure_ev = _post_process(color, settings)
         merged["passes"] += post_timings
         merged["exposure_ev"] = exposure_ev
+    for group, image in light_groups.items():  # Cycles' passes are RGB
+        data_images[group_pass_name(group)] = np.ascontiguousarray(image[..., :3], np.float32)
     write_ms = write_result(engine, view_layer, rect, color, depth, data_images, metadata)
 
     stats = merged

@@ -23,6 +23,7 @@ class StepImages:
         self.rect, self.settings, self.with_passes = rect, settings, with_passes
         self.color = self.depth = self.vector = None
         self.data = {}  # data-pass target -> image
+        self.light_groups = {}  # light group -> its colour (core/light_groups.py)
 
     def add(self, output, part):
         """A part's images (its drawn margin cut off) into the step's."""
@@ -42,6 +43,12 @@ class StepImages:
                 self.data[name] = paste(self.data.get(name), image)
         if settings.vector_motion is not None:
             self.vector = paste(self.vector, output.read_vector())
+
+    def add_light_group(self, group, output, part):
+        """A part's colour of a light group's render into the step's."""
+        rows, columns = part.inner
+        image = output.read_color()[rows, columns]
+        self.light_groups[group] = _paste(self.light_groups.get(group), image, part.rect, self.rect)
 
     def pass_images(self, camera) -> dict:
         """{pass key: image} of the data passes (core/passes.py)."""

@@ -29,6 +29,7 @@ BLENDER_PANELS = (
     "EEVEE_WORLD_PT_mist",  # the Mist pass's start, depth and falloff (core/passes.py)
     "VIEWLAYER_PT_layer_passes_cryptomatte",  # kinds and levels (core/cryptomatte.py)
     "VIEWLAYER_PT_layer_passes_aov",  # the view layer's shader AOVs (core/aovs.py)
+    "VIEWLAYER_PT_layer_passes_lightgroups",  # the light groups (core/light_groups.py)
 )
 
 

@@ -17,3 +17,18 @@ class PanelRecorder:
 
     def label(self, text="", **_kw):
         self.drawn.append(f"label:{text}")
+
+    def row(self, **_kw):
+        return self
+
+    def prop_search(self, owner, name, search_owner, search_name, **_kw):
+        assert hasattr(owner, name) and hasattr(search_owner, search_name), (name, search_name)
+        self.drawn.append(f"{name} in {search_name}")
+
+    def operator(self, idname, **_kw):
+        self.drawn.append(f"operator:{idname}")
+        return _OperatorProperties()
+
+
+class _OperatorProperties:
+    """What `layout.operator` returns: its properties, set by the panel."""

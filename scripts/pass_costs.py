@@ -2,8 +2,8 @@
 and 8 AA samples, warm F12 renders writing a 32-bit multilayer EXR, with Combined alone, with
 Depth, with the data pass's (Depth, Mist, Normal, Position, Object and Material Index), with
 Diffuse Color and Emission, Vector, Environment, Ambient Occlusion, Cryptomatte (object,
-material and asset, 6 levels); round robin, the best of
---runs after a first.
+material and asset, 6 levels) and one light group (the scene's first light in it); round robin,
+the best of --runs after a first.
 
     .venv/bin/python scripts/pass_costs.py [--size 960x540] [--samples 8] [--runs 3]
         [--no-write]
@@ -33,8 +33,9 @@ CASES = {
     "environment": ("environment",),
     "ambient_occlusion": ("ambient_occlusion",),
     "cryptomatte": ("cryptomatte_object", "cryptomatte_material", "cryptomatte_asset"),
+    "light_group": (LIGHT_GROUP := "@light_group",),  # not a view-layer flag: a group
 }
-FLAGS = sorted({flag for flags in CASES.values() for flag in flags})
+FLAGS = sorted({flag for flags in CASES.values() for flag in flags} - {LIGHT_GROUP})
 
 
 def _render_seconds(write: bool) -> float:
@@ -47,6 +48,11 @@ def _set_case(scene, folder, case):
     layer = scene.view_layers[0]
     for flag in FLAGS:
         setattr(layer, f"use_pass_{flag}", flag in CASES[case])
+    for group in list(layer.lightgroups):
+        layer.lightgroups.remove(group)
+    if LIGHT_GROUP in CASES[case]:
+        layer.lightgroups.add(name="key")
+        next(o for o in scene.objects if o.type == "LIGHT").lightgroup = "key"
     prepare_output(scene, folder, case)
 
 

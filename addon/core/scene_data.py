@@ -199,6 +199,7 @@ class InstanceData:
     motion_key: tuple = ()  # (object name, persistent id): the same instance at other times
     pass_index: int = 0  # the object's Pass Index (the Object Index pass)
     asset_name: str = ""  # Cryptomatte's asset: the name of the object's topmost parent
+    light_group: str = ""  # the object's Light Group: its emission's (core/light_groups.py)
 
 
 @dataclass
@@ -225,6 +226,7 @@ class LightData:
     # Its reach where the user set one (EEVEE's Custom Distance); 0: none (core/light_table.py).
     cutoff_distance: float = 0.0
     name: str = ""
+    light_group: str = ""  # the light object's Light Group (core/light_groups.py)
 
     @property
     def area(self) -> float:
@@ -277,6 +279,7 @@ class RenderSettings:
     mist: object = None
     cryptomatte: object = None  # cryptomatte.CryptoOptions where the view layer asks for it
     aovs: tuple = ()  # the view layer's shader AOVs (aovs.ShaderAov)
+    light_groups: tuple = ()  # the view layer's light groups' names (core/light_groups.py)
     # The Vector pass's motion (post_options.MotionVelocity: the scene a frame before as its
     # opening, a frame after as its closing; the whole frame's view-projections), or None.
     vector_motion: object = None
@@ -332,6 +335,7 @@ class WorldData:
     sun_threshold: float = 0.0
     sun_angle: float = 0.0
     sun_shadow: bool = True
+    light_group: str = ""  # the world's Light Group (core/light_groups.py)
 
     @property
     def is_black(self) -> bool:

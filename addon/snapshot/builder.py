@@ -6,6 +6,7 @@ import numpy as np
 
 from ..core.aovs import requested_aovs
 from ..core.cryptomatte import requested_cryptomatte
+from ..core.light_groups import requested_light_groups
 from ..core.limits import MAX_LIGHTS
 from ..core.passes import DATA_PASS_KEYS, MIST_FALLOFF, MistOptions, requested_passes
 from ..core.post.post_options import (
@@ -62,9 +63,13 @@ def render_settings(scene, view_layer, *, viewport=False) -> RenderSettings:
 
 def _data_passes(scene, view_layer) -> dict:
     """The data passes the view layer asks for, the world's mist settings for Mist,
-    Cryptomatte's kinds and depth, and the shader AOVs."""
+    Cryptomatte's kinds and depth, the shader AOVs and the light groups."""
     keys = tuple(k for k in requested_passes(view_layer) if k in DATA_PASS_KEYS)
-    passes = {"cryptomatte": requested_cryptomatte(view_layer), "aovs": requested_aovs(view_layer)}
+    passes = {
+        "cryptomatte": requested_cryptomatte(view_layer),
+        "aovs": requested_aovs(view_layer),
+        "light_groups": requested_light_groups(view_layer),
+    }
     if not keys:
         return passes
     mist = None
@@ -126,6 +131,15 @@ def _holdout(obj, view_layer) -> bool:
         return False
 
 
+def _indirect_only(obj, view_layer) -> bool:
+    """In an Indirect Only collection of `view_layer`: Cycles keeps such objects out of camera
+    rays and in every other ray, so here they cast shadows without being drawn."""
+    try:
+        return bool(obj.original.indirect_only_get(view_layer=view_layer))
+    except (AttributeError, TypeError, RuntimeError):
+        return False
+
+
 def _asset_name(obj) -> str:
     """Cryptomatte's asset of `obj`: its topmost parent's name, or its own (Blender's
     BKE_cryptomatte_asset_hash)."""
@@ -154,11 +168,13 @@ class SnapshotBuilder:
         materials = {}
         mesh_uv_maps = {}
         used_keys = set()
+        aovs = requested_aovs(depsgraph.view_layer)
         for inst in depsgraph.object_instances:
             obj = inst.object
             if obj.type == "LIGHT":
                 light = extract_light(obj.data, inst.matrix_world, obj.name)
                 if light is not None:
+                    light.light_group = str(getattr(obj, "lightgroup", ""))
                     snap.lights.append(light)
                 if (
                     obj.data.type == "AREA"
@@ -176,7 +192,7 @@ class SnapshotBuilder:
                     continue
                 if material.name_full not in materials:
                     materials[material.name_full] = extract_material(
-                        material, snap.textures, snap.warnings
+                        material, snap.textures, snap.warnings, aovs
                     )
                 slot_materials.append(material.name_full)
             used = [materials[m] for m in slot_materials if m]
@@ -214,10 +230,12 @@ class SnapshotBuilder:
                     name=obj.name,
                     motion_key=motion_key(inst),
                     casts_shadow=bool(getattr(obj, "visible_shadow", True)),
-                    visible_camera=bool(getattr(obj, "visible_camera", True)),
+                    visible_camera=bool(getattr(obj, "visible_camera", True))
+                    and not _indirect_only(obj, depsgraph.view_layer),
                     shadow_receiver=_planar_receiver(obj),
                     pass_index=int(getattr(obj, "pass_index", 0)),
                     asset_name=_asset_name(obj),
+                    light_group=str(getattr(obj, "lightgroup", "")),
                 )
             )
         for key in set(self._meshes) - used_keys:
@@ -233,6 +251,8 @@ class SnapshotBuilder:
         snap.world = look_world(scene.lucent, snap.textures, snap.warnings) or extract_world(
             scene.world, snap.textures, snap.warnings
         )
+        # The look's HDRI stands in for the scene's world, in its light group.
+        snap.world.light_group = str(getattr(scene.world, "lightgroup", ""))
         settings = getattr(scene.world, "light_settings", None)
         if settings is not None:
             snap.world.occlusion_distance = float(settings.distance)

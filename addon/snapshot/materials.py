@@ -161,7 +161,9 @@ def _lucent_models(data, settings):
         )
 
 
-def extract_material(material, textures, warnings) -> MaterialData:
+def extract_material(material, textures, warnings, aovs=None) -> MaterialData:
+    """`material` as Lucent shades it; `aovs`: the view layer's shader AOVs (aovs.ShaderAov),
+    whose AOV Output inputs alone are read (None: every node's both inputs)."""
     data = MaterialData(
         key=material.name_full,
         name=material.name,
@@ -211,7 +213,7 @@ def extract_material(material, textures, warnings) -> MaterialData:
         read_displacement(data, material, tree, reader, warnings)
         if mixed:
             _second_shader(data, material, surface, reader, warnings)
-    data.aov_graphs = _aov_graphs(tree, reader)
+    data.aov_graphs = _aov_graphs(tree, reader, aovs)
     alpha = node.inputs.get("Alpha") if data.principled is not None else None
     data.alpha_graph = _alpha_graph(surface, alpha, reader)
     reader.finish()
@@ -343,15 +345,22 @@ def _emission_shader(data, node, reader):
         data.emission_graph = color
 
 
-def _aov_graphs(tree, reader) -> tuple:
+def _aov_graphs(tree, reader, aovs) -> tuple:
     """The tree's AOV Output nodes (not muted) as (name, Color graph, Value graph); Cycles
-    writes both inputs, the view layer's AOV of that name reads the one of its type."""
+    writes both inputs, the view layer's AOV of that name reads the one of its type, so only
+    that one is read where `aovs` are given (None for the other: an image only the unread
+    input samples takes no texture slot), and a node no AOV reads is skipped."""
+    kinds = None if aovs is None else {aov.name: aov.is_color for aov in aovs}
     out = []
     for node in tree.nodes:
-        if node.type == "OUTPUT_AOV" and not node.mute and node.aov_name:
-            color = reader.color(node.inputs["Color"])
-            value = reader.scalar(node.inputs["Value"])
-            out.append((node.aov_name, color, value))
+        if node.type != "OUTPUT_AOV" or node.mute or not node.aov_name:
+            continue
+        is_color = None if kinds is None else kinds.get(node.aov_name)
+        if kinds is not None and is_color is None:
+            continue
+        color = reader.color(node.inputs["Color"]) if is_color in (None, True) else None
+        value = reader.scalar(node.inputs["Value"]) if is_color in (None, False) else None
+        out.append((node.aov_name, color, value))
     return tuple(out)
 
 

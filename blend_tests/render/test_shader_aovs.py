@@ -90,3 +90,25 @@ def test_aovs_past_the_framebuffer_are_left_out_with_a_warning(tmp_path, capsys)
         "left out: height"
     ) in capsys.readouterr().out  # engine.report prints it
     assert passes["tint"][..., 3].sum() > 500 and not passes["v0"].any()
+
+
+def test_only_the_input_an_aov_reads_is_compiled():
+    """A colour AOV reads its node's Color: an image only the node's Value samples takes no
+    texture slot, and an AOV node no view-layer AOV names is not read at all."""
+    import bpy
+
+    from lucent.core.aovs import ShaderAov
+    from lucent.snapshot.materials import extract_material
+
+    empty_scene(8, 8)
+    material = _aov_material("Imaged", 1.0)
+    tree = material.node_tree
+    image = tree.nodes.new("ShaderNodeTexImage")
+    image.image = bpy.data.images.new("unread", 4, 4)
+    tint = next(n for n in tree.nodes if n.type == "OUTPUT_AOV" and n.aov_name == "tint")
+    tree.links.new(image.outputs["Alpha"], tint.inputs["Value"])
+    every = extract_material(material, {}, [])
+    assert len(every.texture_slots) == 1 and {g[0] for g in every.aov_graphs} == {"tint", "height"}
+    read = extract_material(material, {}, [], (ShaderAov("tint", True),))
+    assert read.texture_slots == () and [g[0] for g in read.aov_graphs] == ["tint"]
+    assert read.aov_graphs[0][1] is not None and read.aov_graphs[0][2] is None

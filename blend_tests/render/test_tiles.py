@@ -175,3 +175,16 @@ def test_the_ambient_occlusion_pass_across_tiles(tmp_path, monkeypatch):
     # (above) shows on more of its pixels than on a frame it only dims: measured 2.3 % of
     # them past 1e-5 of the mean, none past 2 %.
     _assert_same_frame(tiled, whole, flipped=0.03)
+
+
+def test_light_groups_across_tiles(tmp_path, monkeypatch):
+    """A light group's pass (core/light_groups.py) in six tiles: the pass in one piece."""
+    scene = _scene(96, 64, 40)
+    scene.view_layers[0].lightgroups.add(name="sun")
+    bpy.data.objects["Sun"].lightgroup = "sun"
+    tiled, whole, tiles = _tiled_and_whole(
+        scene, tmp_path, 40, tmp_path / "stats.jsonl", monkeypatch
+    )
+    assert tiles == 6 and "Combined_sun" in whole
+    assert 0.05 < whole["Combined_sun"].mean() < whole["Combined"][..., :3].mean()
+    _assert_same_frame(tiled, whole)

@@ -15,7 +15,8 @@ from devkit.builders import (
     diffuse_material,
     empty_scene,
 )
-from devkit.render_io import prepare_output
+from devkit.comparison_scene import setup_cycles
+from devkit.render_io import prepare_output, render_passes
 
 
 def _layers_scene():
@@ -78,3 +79,44 @@ def test_each_view_layer_has_its_collections_and_passes(tmp_path):
     assert (two[2:4, 2:4, 3] == 1.0).all()  # the world elsewhere
     normal = layers[("Two", "Normal")]
     assert np.allclose(normal[16, 22], (0.0, 0.0, 1.0), atol=0.1)  # the sphere's top
+
+
+def _indirect_only_scene(engine):
+    """A blue sphere in an Indirect Only collection over a grey ground, a sun from the side:
+    Cycles leaves the sphere out of camera rays and keeps its shadow."""
+    scene = empty_scene(64, 48, engine=engine)
+    collection = bpy.data.collections.new("Indirect")
+    scene.collection.children.link(collection)
+    add_cube(size=12.0, material=diffuse_material("G", (0.8, 0.8, 0.8)), location=(0, 0, -6))
+    sphere = add_sphere(
+        radius=1.0, material=diffuse_material("S", (0.1, 0.1, 0.8)), location=(0, 0, 1.5)
+    )
+    scene.collection.objects.unlink(sphere)
+    collection.objects.link(sphere)
+    add_light("SUN", energy=3.0, rotation=(0.5, 0.0, 0.0))
+    add_camera(location=(0, 0, 8), ortho_scale=8.0)
+    scene.view_layers[0].layer_collection.children["Indirect"].indirect_only = True
+    return scene
+
+
+def test_an_indirect_only_collection_casts_shadows_unseen_as_in_cycles(tmp_path):
+    lucent = _indirect_only_scene("LUCENT")
+    lucent.lucent.aa_samples = 4
+    ours = render_passes(lucent, tmp_path, "lucent")["Combined"]
+    cycles = setup_cycles(_indirect_only_scene("CYCLES"), 16, pixel_filter="BLACKMAN_HARRIS")
+    theirs = render_passes(cycles, tmp_path, "cycles")["Combined"]
+    grey = np.abs(ours[..., 0] - ours[..., 2])
+    assert grey.max() < 1e-3  # no blue sphere: the camera does not see it
+    shadow = theirs[..., 0] < 0.05
+    # Beyond the pixel filter's reach of the shadow's outline (Blackman-Harris 1.5 px; 4 AA
+    # samples against 16 there), the frames agree.
+    outline = np.abs(np.diff(shadow.astype(int), axis=0, prepend=0)) + np.abs(
+        np.diff(shadow.astype(int), axis=1, prepend=0)
+    )
+    near = np.zeros_like(shadow)
+    for dy in range(-2, 3):
+        for dx in range(-2, 3):
+            near |= np.roll(outline > 0, (dy, dx), axis=(0, 1))
+    inside = shadow & ~near
+    assert inside.sum() > 50 and (ours[..., 0][inside] < 0.01).all()  # the sphere's shadow
+    assert np.abs(ours[..., :3] - theirs[..., :3])[~near].max() < 2e-3

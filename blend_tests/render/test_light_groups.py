@@ -1,0 +1,95 @@
+"""Light groups (issue 13; core/light_groups.py): each of the view layer's groups written as
+Cycles writes it, "Combined_<group>": the light of the group's lights, the emission of its
+objects and the world where the world is in it."""
+
+import bpy
+import numpy as np
+import pytest
+
+from devkit.builders import add_light, degrees
+from devkit.comparison_scene import (
+    LIGHT_CASES,
+    WORLD,
+    build_scene,
+    comparison_mask,
+    relative_error_stats,
+    setup_cycles,
+)
+from devkit.image_masks import dilate
+from devkit.render_io import render_passes
+
+GROUPS = ("key", "fill")
+
+
+def _grouped_scene(engine):
+    """The comparison scene under a coloured point light ("key", with the emitting cube) and a
+    sun ("fill", with the world); no shadows."""
+    scene = build_scene(engine, light=LIGHT_CASES["point"][0], world=WORLD)
+    sun = add_light("SUN", energy=1.5, rotation=degrees(35, 15, 0), angle=0.0)
+    sun.data.use_shadow = False
+    cube = bpy.data.objects["Cube"]
+    principled = cube.active_material.node_tree.nodes["Principled BSDF"]
+    principled.inputs["Emission Color"].default_value = (0.2, 0.9, 0.4, 1.0)
+    principled.inputs["Emission Strength"].default_value = 0.5
+    # Cycles' emitters light the others, even at max bounces 0 with their emission sampling
+    # off (measured: +0.0155 green on the ground); Lucent's do not. The cube is kept out of
+    # the others' diffuse and glossy rays.
+    cube.visible_diffuse = cube.visible_glossy = False
+    layer = scene.view_layers[0]
+    for group in GROUPS:
+        layer.lightgroups.add(name=group)
+    bpy.data.objects["Point"].lightgroup = cube.lightgroup = "key"
+    sun.lightgroup = scene.world.lightgroup = "fill"
+    return scene
+
+
+@pytest.mark.slow
+def test_light_groups_match_cycles_and_add_up_to_combined(tmp_path):
+    # Cycles picks one of the lights (and the world) a sample: 256 samples leave ~1 % noise.
+    cycles = render_passes(setup_cycles(_grouped_scene("CYCLES"), 256), tmp_path, "cycles")
+    scene = _grouped_scene("LUCENT")
+    scene.lucent.aa_samples = 1  # pixel centres, as Cycles' point filter
+    lucent = render_passes(scene, tmp_path, "lucent")
+    key, fill = (f"Combined_{g}" for g in GROUPS)
+    assert {key, fill} <= set(lucent)
+    # The key group: the point light and the cube's emission, against Cycles' pass.
+    mask = comparison_mask(cycles[key], cycles["Depth"], cycles["Normal"])
+    stats = relative_error_stats(lucent[key], cycles[key], mask)
+    print(f"\nCombined_key against Cycles: {stats}")
+    assert stats["pixels"] > 2000 and stats["mean"] < 0.01 and stats["p95"] < 0.03
+    cube = np.rint(cycles["Object Index"]) == 1
+    emitted = np.array([0.1, 0.45, 0.2])  # the cube's emission, which only "key" holds
+    assert (lucent[key][..., :3][mask & cube] >= emitted - 1e-4).all()
+    assert (lucent[fill][..., :3][mask & cube] < lucent[key][..., :3][mask & cube]).any()
+    # The fill group: the world seen behind the scene is in it, and in it alone.
+    sky = cycles["Depth"] > 1e9
+    sky &= ~dilate(~sky, 1)  # not beside a silhouette
+    world = np.array(WORLD[0]) * WORLD[1]
+    assert sky.sum() > 20
+    assert np.abs(lucent[fill][..., :3][sky] - world).max() < 1e-5
+    assert np.abs(cycles[fill][..., :3][sky] - world).max() < 1e-3
+    assert np.abs(lucent[key][..., :3][sky]).max() == 0.0
+    # Every light, emitter and the world in one group each: the groups add up to Combined.
+    total = lucent[key][..., :3] + lucent[fill][..., :3]
+    assert np.abs(total - lucent["Combined"][..., :3]).max() < 1e-5 * lucent["Combined"].max()
+
+
+def test_the_light_group_fields_are_shown_for_lucent():
+    """Blender's Light Groups panel is shown for Lucent; the object's and the world's Light
+    Group (Cycles draws them in its own panels) in Lucent's."""
+    from types import SimpleNamespace
+
+    import lucent.ui_light_groups as ui_light_groups
+    from devkit.panels import PanelRecorder
+
+    scene = _grouped_scene("LUCENT")
+    assert "LUCENT" in bpy.types.VIEWLAYER_PT_layer_passes_lightgroups.COMPAT_ENGINES
+    for panel, owner in (
+        (ui_light_groups.LUCENT_PT_object_light_group, {"object": bpy.data.objects["Cube"]}),
+        (ui_light_groups.LUCENT_PT_world_light_group, {"world": scene.world}),
+    ):
+        body = []
+        context = SimpleNamespace(view_layer=scene.view_layers[0], engine="LUCENT", **owner)
+        assert panel.poll(context)
+        panel.draw(SimpleNamespace(layout=PanelRecorder(body), owner=panel.owner), context)
+        assert body == ["lightgroup in lightgroups", "operator:scene.view_layer_add_lightgroup"]
