@@ -8,7 +8,12 @@ from .core.aovs import requested_aovs, written_aovs
 from .core.cryptomatte import pass_names, requested_cryptomatte
 from .core.errors import LucentError
 from .core.light_groups import group_pass_name, requested_light_groups
-from .core.passes import RENDER_PASSES, requested_passes
+from .core.passes import (
+    MATERIAL_PASS_KEYS,
+    RENDER_PASSES,
+    requested_passes,
+    written_material_passes,
+)
 from .final_render import free_final_renderer, render_frame
 from .viewport import ViewportSession, blit, free_viewport_sessions
 
@@ -43,8 +48,10 @@ class LucentRenderEngine(bpy.types.RenderEngine):
 
     def update_render_passes(self, scene=None, renderlayer=None):
         self.register_pass(scene, renderlayer, "Combined", 4, "RGBA", "COLOR")
+        passes = requested_passes(renderlayer)
+        left_out = MATERIAL_PASS_KEYS.difference(written_material_passes(passes))
         for render_pass in RENDER_PASSES:  # those the view layer asks for (core/passes.py)
-            if getattr(renderlayer, render_pass.flag, False):
+            if render_pass.key in passes and render_pass.key not in left_out:
                 name = render_pass.blender_name(bpy.app.version)
                 self.register_pass(
                     scene,
@@ -61,7 +68,6 @@ class LucentRenderEngine(bpy.types.RenderEngine):
         for group in requested_light_groups(renderlayer):  # as Cycles registers them
             self.register_pass(scene, renderlayer, group_pass_name(group), 3, "RGB", "COLOR")
         # The AOVs Lucent writes (core/aovs.py), as Cycles registers them.
-        passes = requested_passes(renderlayer)
         for aov in written_aovs(requested_aovs(renderlayer), passes):
             if aov.is_color:
                 self.register_pass(scene, renderlayer, aov.name, 4, "RGBA", "COLOR")

@@ -1,7 +1,7 @@
 """What the render passes add to a frame (docs/PASSES.md "Cost"): the demo scene at 960 x 540
 and 8 AA samples, warm F12 renders writing a 32-bit multilayer EXR, with Combined alone, with
 Depth, with the data pass's (Depth, Mist, Normal, Position, Object and Material Index), with
-Diffuse Color and Emission, Vector, Environment, Ambient Occlusion, Cryptomatte (object,
+Diffuse Color and Emission, Vector, Environment, Ambient Occlusion, Shadow, Cryptomatte (object,
 material and asset, 6 levels) and one light group (the scene's first light in it); round robin,
 the best of --runs after a first.
 
@@ -32,6 +32,7 @@ CASES = {
     "vector": ("vector",),
     "environment": ("environment",),
     "ambient_occlusion": ("ambient_occlusion",),
+    "shadow": ("shadow",),
     "cryptomatte": ("cryptomatte_object", "cryptomatte_material", "cryptomatte_asset"),
     "light_group": (LIGHT_GROUP := "@light_group",),  # not a view-layer flag: a group
 }

@@ -9,7 +9,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .limits import FRAMEBUFFER_COLORS_MAX
-from .passes import MATERIAL_PASS_KEYS
+from .passes import written_material_passes
 from .surface.surface_plan import aov_target
 
 
@@ -32,7 +32,7 @@ def written_aovs(aovs, pass_keys) -> tuple:
     """The AOVs the first sample's draw writes: as many as the framebuffer takes beside its
     colour and the material passes among `pass_keys` (the passes asked for: Diffuse Color,
     ...)."""
-    material_passes = len(MATERIAL_PASS_KEYS & set(pass_keys))
+    material_passes = len(written_material_passes(pass_keys))
     return tuple(aovs[: max(FRAMEBUFFER_COLORS_MAX - 1 - material_passes, 0)])
 
 

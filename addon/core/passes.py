@@ -18,6 +18,10 @@ short ones), channels and type, and how the data passes are derived. Pure Python
   albedo estimate of the glossy closures) and Glossy Direct (the glossy light over it):
   those asked for, written by the first AA sample's surfaces beside their colour
   (surface_plan.material_pass_target).
+- Shadow (EEVEE's; Cycles has none): the share of the direct light the lights' shadows let
+  through, the diffuse light with shadows over the same without, per channel, averaged over
+  the three (EEVEE's eevee_deferred_light_frag.glsl); 1 where nothing is hit. Written beside
+  the colour as the material passes are.
 - Environment: the world where camera rays see it and nothing is in front of it (with a
   transparent film too, as Cycles'), drawn under the data pass's surfaces.
 - Ambient Occlusion: the world occlusion's visibility within the world's AO Distance
@@ -30,6 +34,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .limits import FRAMEBUFFER_COLORS_MAX
 from .surface.data_plan import DATA_ENVIRONMENT, DATA_NORMAL, DATA_POSITION
 from .surface.surface_plan import material_pass_target
 from .world.occlusion_plan import WORLD_OCCLUSION
@@ -79,6 +84,7 @@ RENDER_PASSES = (
     RenderPass(
         "glossy_direct", "use_pass_glossy_direct", "Glossy Direct", "GlossDir", 3, "RGB", "COLOR"
     ),
+    RenderPass("shadow", "use_pass_shadow", "Shadow", "Shadow", 3, "RGB", "COLOR"),
     RenderPass(
         "ambient_occlusion",
         "use_pass_ambient_occlusion",
@@ -104,6 +110,7 @@ DATA_PASS_KEYS = (
     "diffuse_direct",
     "glossy_color",
     "glossy_direct",
+    "shadow",
 )
 # The passes the surfaces write beside their colour, in the order of their fragment outputs
 # (variant.py fragment_outputs; surface_plan.material_pass_target): those asked for.
@@ -113,8 +120,16 @@ MATERIAL_PASS_ORDER = (
     "diffuse_direct",
     "glossy_color",
     "glossy_direct",
+    "shadow",
 )
 MATERIAL_PASS_KEYS = set(MATERIAL_PASS_ORDER)
+
+
+def written_material_passes(keys) -> tuple:
+    """The material passes among `keys` that the surfaces write: as many as a framebuffer
+    takes beside the colour (limits.FRAMEBUFFER_COLORS_MAX), in MATERIAL_PASS_ORDER."""
+    return tuple(k for k in MATERIAL_PASS_ORDER if k in keys)[: FRAMEBUFFER_COLORS_MAX - 1]
+
 
 # Blender's Mist falloff as Cycles' exponent (blender/sync.cpp).
 MIST_FALLOFF = {"QUADRATIC": 2.0, "LINEAR": 1.0, "INVERSE_QUADRATIC": 0.5}
@@ -171,9 +186,11 @@ def data_pass_images(keys, targets, camera_to_world, orthographic, mist) -> dict
         visibility = np.zeros(hit.shape) if visibility is None else visibility[..., 0]
         grey = np.where(hit, visibility, 0.0)
         images["ambient_occlusion"] = np.repeat(grey[..., None], 3, axis=-1)
-    for key in MATERIAL_PASS_ORDER:
-        if key in keys:
-            images[key] = targets[material_pass_target(key)][..., :3]
+    for key in written_material_passes(keys):
+        images[key] = targets[material_pass_target(key)][..., :3]
+    if "shadow" in images:  # 1 where no surface wrote it (its alpha is 1 where one did)
+        written = targets[material_pass_target("shadow")][..., 3] > 0.0
+        images["shadow"] = np.where(written[..., None], images["shadow"], 1.0)
     if "mist" in keys:
         images["mist"] = mist_values(position[..., :3], hit, camera_to_world, orthographic, mist)
-    return {key: np.ascontiguousarray(images[key], np.float32) for key in keys}
+    return {key: np.ascontiguousarray(images[key], np.float32) for key in keys if key in images}

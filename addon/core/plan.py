@@ -24,7 +24,7 @@ from .light_discs import needs_light_discs
 from .light_table import LightPlan, cached_light_plan, mask_slots
 from .limits import MASK_LIGHTS_MAX, MAX_SHADOW_LAYERS
 from .occlusion_culling import plan_occlusion
-from .passes import MATERIAL_PASS_ORDER
+from .passes import MATERIAL_PASS_ORDER, written_material_passes
 from .post.post_plan import plan_post
 from .shadows.map_plan import (
     SHADOW_ATLAS,
@@ -155,7 +155,13 @@ def plan_frame_data(snapshot, camera, settings, levels=None) -> FramePlan:
     frame.world_lobe_samples = settings.world_lobe_samples if frame.world == "MAP" else 0
     mask_lights = frame.mask_lights
     frame.world_occlusion = occlusion_slot(frame, settings, bool(frame_seen.any()))
-    frame.material_passes = tuple(k for k in MATERIAL_PASS_ORDER if k in settings.data_passes)
+    frame.material_passes = written_material_passes(settings.data_passes)
+    asked = [k for k in MATERIAL_PASS_ORDER if k in settings.data_passes]
+    if len(asked) > len(frame.material_passes):
+        frame.warnings.append(
+            f"at most {len(frame.material_passes)} of the colour, light and shadow passes are "
+            f"written beside the colour; left out: {', '.join(asked[len(frame.material_passes) :])}"
+        )
     crypto = settings.cryptomatte
     if crypto is not None and crypto.asked_depth:
         frame.warnings.append(

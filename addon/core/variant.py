@@ -634,6 +634,8 @@ class SurfaceVariant:
             files.append("lighting/environment_bump.glsl")
         if self.shadowed:
             files += ["shadows/shadow_math.glsl", "shadows/shadows.glsl"]
+        elif "shadow" in self.material_passes:  # the Shadow pass's value (no lookup)
+            files.append("shadows/shadow_math.glsl")
         if self.cel_bands:
             files.append("lighting/cel.glsl")
         return files

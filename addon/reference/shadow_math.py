@@ -1,11 +1,11 @@
 """Float64 twins of shaders/shadow_math.glsl: cube_face, shadow_offset_point,
-shadow_tan_theta, shadow_depth_bias and pcss_penumbra, with the same guards (vectorised over leading axes).
+shadow_tan_theta, shadow_depth_bias, pcss_penumbra and shadow_pass_value, with the same guards (vectorised over leading axes).
 LUCENT_SHADOW_MAX_TAN is parsed from the GLSL so the twin cannot drift from the shader.
 """
 
 import numpy as np
 
-from .guards import MIN_DIST_SQ, MIN_LEN_SQ, load_defines
+from .guards import DEFINES, MIN_DIST_SQ, MIN_LEN_SQ, load_defines
 
 MAX_TAN = load_defines("shadow_math.glsl", prefix="LUCENT_SHADOW_")["LUCENT_SHADOW_MAX_TAN"]
 
@@ -55,3 +55,16 @@ def pcss_penumbra(receiver, blocker, light_radius, perspective) -> np.ndarray:
         gap * light_radius / np.maximum(blocker, MIN_DIST_SQ),
         gap * light_radius,
     )
+
+
+PASS_MIN_LIGHT = float(DEFINES["LUCENT_PASS_MIN_LIGHT"])
+
+
+def shadow_pass_value(lit, unshadowed) -> np.ndarray:
+    """The Shadow pass (EEVEE's): `lit` / `unshadowed` per channel (..., 3), 0 in a channel no
+    light reaches (below LUCENT_PASS_MIN_LIGHT), averaged over the three."""
+    lit = np.asarray(lit, np.float64)
+    unshadowed = np.asarray(unshadowed, np.float64)
+    reached = unshadowed > PASS_MIN_LIGHT
+    through = lit / np.maximum(unshadowed, PASS_MIN_LIGHT)
+    return np.where(reached, through, 0.0).mean(axis=-1)

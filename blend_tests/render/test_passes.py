@@ -139,6 +139,7 @@ def test_the_passes_panel_draws_what_lucent_writes():
         "use_pass_diffuse_direct",
         "use_pass_glossy_color",
         "use_pass_glossy_direct",
+        "use_pass_shadow",
         "use_pass_ambient_occlusion",
     ]
     # Blender's Cryptomatte (Object, Material, Asset, Levels) and Shader AOV panels too.

@@ -85,3 +85,24 @@ def test_shadow_math_matches_its_twin():
     )
     for name, values in out.items():
         assert np.isfinite(values).all(), name
+
+
+def test_the_shadow_pass_value_matches_its_twin():
+    """With shadows over without per channel, averaged: channels no light reaches (0, and
+    below the guard) read 0; partly and fully shadowed, coloured light."""
+    rng = np.random.default_rng(11)
+    n = 4000
+    unshadowed = np.abs(rng.normal(size=(n, 3))) * 10.0 ** rng.uniform(-3, 3, (n, 1))
+    unshadowed[:300, 0] = 0.0  # a blue or green light alone
+    unshadowed[300:400] = 1e-14  # below the guard: none reaches
+    lit = unshadowed * rng.uniform(0.0, 1.0, (n, 3))
+    lit[400:600] = 0.0  # in full shadow
+    lit[600:800] = unshadowed[600:800]  # in full light
+    x = {"lit": f32(lit), "unshadowed": f32(unshadowed)}
+    body = "result = vec4(shadow_pass_value(lit.xyz, unshadowed.xyz));"
+    out = run_on_gpu(lambda: probe(LIB, body, x))[:, 0]
+    expected = twin.shadow_pass_value(x["lit"], x["unshadowed"])
+    np.testing.assert_allclose(out, expected, atol=TOLERANCE)
+    assert np.all(expected[300:400] == 0.0) and np.all(expected[400:600] == 0.0)
+    np.testing.assert_allclose(expected[600:800], 1.0)
+    assert np.isfinite(out).all()

@@ -17,6 +17,11 @@
  * them at read-out); a channel whose colour is below this reads 0 instead of an overflow. */
 #define LUCENT_PASS_MIN_COLOR 1e-8
 
+/* The Shadow pass divides the lights' diffuse light with shadows by the same without; a
+ * channel whose unshadowed light is below this (no light reaches it) reads 0, as EEVEE's
+ * safe_rcp gives for none. 1e-12 W/m^2 is far below any light a frame shows. */
+#define LUCENT_PASS_MIN_LIGHT 1e-12
+
 vec3 safe_normalize(vec3 v)
 {
   float len_sq = dot(v, v);

@@ -103,6 +103,21 @@ LightSample area_light_sample(int i, vec3 P, vec3 N)
   return s;
 }
 
+#ifdef LUCENT_PASS_SHADOW
+/* The Shadow pass's sums over the lights (surface_frag.glsl write_material_passes): the
+ * diffuse light with the lights' shadows, and without. */
+vec3 shadow_pass_lit = vec3(0.0);
+vec3 shadow_pass_unshadowed = vec3(0.0);
+#  define SHADOW_PASS_ADD(unshadowed, lit) \
+    { \
+      vec3 unshadowed_light = (unshadowed); \
+      shadow_pass_unshadowed += unshadowed_light; \
+      shadow_pass_lit += unshadowed_light * (lit); \
+    }
+#else
+#  define SHADOW_PASS_ADD(unshadowed, lit)
+#endif
+
 struct LightSum {
   vec3 diffuse;  /* sum of material_diffuse * irradiance */
   vec3 specular; /* sum of material_specular * irradiance */
@@ -282,6 +297,7 @@ vec3 light_specular(int i, int kind, vec3 P, vec3 N, vec3 L, vec3 V, vec3 T, vec
       sum.diffuse += LIGHT_CEL(LIGHT_DIFFUSE(N, brdf_L, V), N, V, lit) * \
                      (s.irradiance * LIGHT_EMBOSS(s.L)); \
     } \
+    SHADOW_PASS_ADD(LIGHT_DIFFUSE(N, brdf_L, V) * (s.irradiance * LIGHT_EMBOSS(s.L)), lit) \
     s.irradiance *= lit; \
     if (want_specular) { \
       sum.specular += light_specular(i, kind, P, N, brdf_L, V, T, B, s.solid_angle) * s.irradiance; \

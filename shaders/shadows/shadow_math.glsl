@@ -52,3 +52,13 @@ float pcss_penumbra(float receiver, float blocker, float light_radius, bool pers
 }
 
 
+
+/* The Shadow pass (EEVEE's, eevee_deferred_light_frag.glsl): the lights' diffuse light with
+ * their shadows over the same without, per channel (0 in a channel no light reaches, as
+ * EEVEE's safe_rcp), averaged over the three. */
+float shadow_pass_value(vec3 lit, vec3 unshadowed)
+{
+  bvec3 reached = greaterThan(unshadowed, vec3(LUCENT_PASS_MIN_LIGHT));
+  vec3 through = lit / max(unshadowed, vec3(LUCENT_PASS_MIN_LIGHT));
+  return dot(through * vec3(reached), vec3(1.0 / 3.0));
+}

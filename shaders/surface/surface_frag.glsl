@@ -29,6 +29,11 @@ void write_material_passes(vec3 diffuse_color,
   vec3 glossy_light = glossy_contribution / max(glossy_color, vec3(LUCENT_PASS_MIN_COLOR));
   out_glossy_direct = vec4(glossy_light * vec3(coloured), alpha);
 #  endif
+#  ifdef LUCENT_PASS_SHADOW
+  /* EEVEE's Shadow (shadow_math.glsl); alpha 1 marks the pixel written: the background
+   * reads 1 (core/passes.py). */
+  out_shadow = vec4(vec3(shadow_pass_value(shadow_pass_lit, shadow_pass_unshadowed)), 1.0);
+#  endif
 }
 #endif
 void main()
