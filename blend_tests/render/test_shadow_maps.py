@@ -374,13 +374,18 @@ def test_sun_cascades_for_a_deep_view(scene, tmp_path, monkeypatch):
     assert wrong.sum() <= 0.0005 * away.sum(), wrong.sum()
 
 
+# The soft shadows' bounds: the error measured against Cycles' 256 spp here, with a margin.
+BOUNDS = {"point_r0.6": 0.12, "area_1.5m": 0.095}
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("case", ["point_r0.6", "area_1.5m"])
 def test_soft_shadows_follow_the_lights_size(case, tmp_path):
     """By default (PCSS) a light's size makes its penumbra: inside the shadowed region against
-    Cycles (docs/SHADOWS.md "Soft shadows": 11 % / 12 % at 1024 spp, EEVEE 27 % / 23 %, hard
-    PCF 42 % / 35 %); the issue's 8 % is not reached, so the bound is what was measured with a
-    margin, and the default must beat hard shadows by half."""
+    Cycles (docs/SHADOWS.md "Soft shadows": 10.9 % / 7.9 % at 1024 spp, EEVEE 27 % / 23 %,
+    hard PCF 42 % / 35 %); the issue's 8 % is not reached for the point light, so each bound
+    is what was measured here (256 spp) with a margin, and the default must beat hard shadows
+    by half."""
     from devkit import soft_shadow_scene as soft
 
     reference, region = soft.cycles_reference(tmp_path, case, samples=256)
@@ -390,5 +395,6 @@ def test_soft_shadows_follow_the_lights_size(case, tmp_path):
     hard = soft.region_error(
         soft.render_engine(tmp_path, case, shadow_filter="PCF"), reference, region
     )
-    assert default <= 0.14, f"{case}: {100 * default:.1f} %"
+    print(f"{case}: {100 * default:.1f} % (hard {100 * hard:.1f} %)")
+    assert default <= BOUNDS[case], f"{case}: {100 * default:.1f} %"
     assert default <= 0.5 * hard, (default, hard)

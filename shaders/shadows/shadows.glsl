@@ -121,6 +121,29 @@ float shadow_disc_filter(vec2 texel, int layer, float receiver, float radius, fl
   return lit / float(LUCENT_SHADOW_DISC_TAPS);
 }
 
+/* What the blocker search returns where no tap lies before the receiver. Not 0: a sun's
+ * orthographic depths are measured from its map's plane and may be negative. */
+#define LUCENT_SHADOW_NO_BLOCKER -1e30
+
+/* PCSS's blocker search: the farthest depth among 16 taps over a disc of `radius` texels
+ * (Vogel's, turned by `rotation`) that lie before the receiver, each biased by its distance
+ * times `slope`; LUCENT_SHADOW_NO_BLOCKER where none does. */
+float shadow_farthest_blocker(
+    vec2 texel, int layer, float receiver, float radius, float slope, mat2 rotation)
+{
+  ivec2 last = ivec2(int(shadow_block.bias.w) - 1);
+  float farthest = LUCENT_SHADOW_NO_BLOCKER;
+  for (int k = 0; k < LUCENT_SHADOW_DISC_TAPS; k++) {
+    vec2 offset = rotation * vogel_disc[k] * radius;
+    ivec2 t = clamp(ivec2(floor(texel + offset)), ivec2(0), last);
+    float d = texelFetch(shadow_atlas, ivec3(t, layer), 0).r;
+    if (d < receiver - length(offset) * slope) {
+      farthest = max(farthest, d);
+    }
+  }
+  return farthest;
+}
+
 float shadow_filter(
     vec2 texel, int layer, float receiver, float texel_world, float light_radius, float tan_theta)
 {
@@ -143,28 +166,26 @@ float shadow_filter(
     return shadow_disc_filter(texel, layer, receiver, 1.0, slope, true);
   }
   /* Blocker search over the light's footprint, in texels at the receiver. */
-  float search = min(light_radius / texel_world, LUCENT_SHADOW_MAX_KERNEL);
-  float blockers = 0.0, blocker_sum = 0.0, blocker_max = 0.0;
-  ivec2 last = ivec2(int(shadow_block.bias.w) - 1);
   mat2 rotation = shadow_disc_rotation(texel);
-  for (int k = 0; k < LUCENT_SHADOW_DISC_TAPS; k++) {
-    vec2 offset = rotation * vogel_disc[k] * search;
-    ivec2 t = clamp(ivec2(floor(texel + offset)), ivec2(0), last);
-    float d = texelFetch(shadow_atlas, ivec3(t, layer), 0).r;
-    if (d < receiver - length(offset) * slope) {
-      blockers += 1.0;
-      blocker_sum += d;
-      blocker_max = max(blocker_max, d);
-    }
-  }
-  if (blockers == 0.0) {
-    return 1.0;
-  }
+  float search = min(light_radius / texel_world, LUCENT_SHADOW_MAX_KERNEL);
   /* The farthest blocker, not their mean (Fernando's): a curved blocker's silhouette, which
    * casts the edge, is its farthest point the search sees; the mean of a sphere's front
    * widened its penumbra 1.8-fold (measured: 14.6 % against 11.1 %, docs/SHADOWS.md). */
-  float blocker = blocker_max;
+  float blocker = shadow_farthest_blocker(texel, layer, receiver, search, slope, rotation);
+  if (blocker == LUCENT_SHADOW_NO_BLOCKER) {
+    return 1.0;
+  }
   bool perspective = shadow_block.layer_origin[layer].w > 0.5;
+  /* That search spans the light's footprint at half the receiver's distance, wider than the
+   * light's cone from the receiver at a nearer blocker, so it finds blockers that cast
+   * nothing here. Searched again over the cone's footprint at that blocker (the penumbra's
+   * disc): the area light's error in the shadowed region 11.7 -> 7.9 %, the sized point
+   * light's 11.1 -> 10.9 % (docs/SHADOWS.md "Soft shadows"). */
+  float cone = clamp(pcss_penumbra(receiver, blocker, light_radius, perspective) / texel_world,
+                     0.5,
+                     LUCENT_SHADOW_MAX_KERNEL);
+  float refined = shadow_farthest_blocker(texel, layer, receiver, cone, slope, rotation);
+  blocker = (refined == LUCENT_SHADOW_NO_BLOCKER) ? blocker : refined;
   float penumbra = pcss_penumbra(receiver, blocker, light_radius, perspective);
   return shadow_disc_filter(texel,
                             layer,
