@@ -4,7 +4,8 @@ warm F12 frames at 960 x 540 and 8 AA samples, Lucent instanced and with one dra
 instance, Workbench and EEVEE in this process; --shadows lets the lights cast shadows.
 
     .venv/bin/python scripts/instance_scaling.py [--instances 1,100,1000,5000,20000]
-        [--size 960x540] [--samples 8] [--runs 2] [--eevee-max 5000] [--shadows]
+        [--size 960x540] [--samples 8] [--runs 2] [--eevee-max 5000] [--single-max N]
+        [--shadows]
         [--json out.json]
 """
 
@@ -68,6 +69,9 @@ def main(argv=None):
     parser.add_argument("--samples", type=int, default=8)
     parser.add_argument("--runs", type=int, default=2)
     parser.add_argument("--eevee-max", type=int, default=5000)
+    parser.add_argument(
+        "--single-max", type=int, default=1 << 30, help="one draw each up to this count only"
+    )
     parser.add_argument("--shadows", action="store_true")
     parser.add_argument("--json", type=Path)
     args = parser.parse_args(argv)
@@ -77,8 +81,9 @@ def main(argv=None):
         scene = build(count, args.size, args.samples, args.shadows)
         row = {"instances": count, "shadows": args.shadows}
         row["lucent_s"] = warm_engine_seconds(scene, "LUCENT", args.runs)
-        scene.lucent.use_instancing = False
-        row["lucent_single_s"] = warm_engine_seconds(scene, "LUCENT", args.runs)
+        if count <= args.single_max:
+            scene.lucent.use_instancing = False
+            row["lucent_single_s"] = warm_engine_seconds(scene, "LUCENT", args.runs)
         row["workbench_s"] = warm_engine_seconds(scene, "BLENDER_WORKBENCH", args.runs)
         if count <= args.eevee_max:
             row["eevee_s"] = warm_engine_seconds(scene, EEVEE, 1)
@@ -88,8 +93,9 @@ def main(argv=None):
     print("|---|---|---|---|---|---|")
     for r in rows:
         eevee = f"{r['eevee_s']:.3f} s" if "eevee_s" in r else "–"
+        single = f"{r['lucent_single_s']:.3f} s" if "lucent_single_s" in r else "–"
         print(
-            f"| {r['instances']} | {r['lucent_s']:.3f} s | {r['lucent_single_s']:.3f} s "
+            f"| {r['instances']} | {r['lucent_s']:.3f} s | {single} "
             f"| {r['workbench_s']:.3f} s | {eevee} | {r['lucent_s'] / r['workbench_s']:.2f}× |"
         )
     if args.json:
