@@ -72,6 +72,9 @@ SMOKE_TESTS = (
     "blend_tests/render/test_shader_aovs.py",
     "blend_tests/render/test_occlusion_culling.py",
     "blend_tests/render/test_decoupled_shading.py",
+    "blend_tests/render/test_light_groups.py",
+    "blend_tests/render/test_shadow_pass.py",
+    "blend_tests/render/test_twin_shadow_math.py",
 )
 
 
