@@ -101,7 +101,7 @@ def render_frame(engine, depsgraph):
                 ]
                 for r, (group, part_snapshot, render_with) in enumerate(renders):
                     done = ((k * len(parts) + n) * len(renders) + r) / share
-                    output = renderer.render(
+                    drawn = renderer.render(
                         part_snapshot,
                         camera,
                         render_with,
@@ -109,17 +109,18 @@ def render_frame(engine, depsgraph):
                         should_stop=engine.test_break,
                         sync=stats_path() is not None,
                     )
-                    if output.cancelled:
+                    if drawn.cancelled:
                         return
                     t = time.perf_counter()
-                    if group is None:
-                        merged = _merge_step_stats(merged, output.stats)
-                        images.add(output, part)
+                    if group is None:  # the frame's own render: its plan, warnings and stats
+                        output = drawn
+                        merged = _merge_step_stats(merged, drawn.stats)
+                        images.add(drawn, part)
                     else:
                         merged["passes"].append(
-                            {"name": f"light_group[{group}]", "ms": output.stats["total_ms"]}
+                            {"name": f"light_group[{group}]", "ms": drawn.stats["total_ms"]}
                         )
-                        images.add_light_group(group, output, part)
+                        images.add_light_group(group, drawn, part)
                     readback_ms += 1000.0 * (time.perf_counter() - t)
             for group, image in images.light_groups.items():
                 summed = light_groups.get(group)

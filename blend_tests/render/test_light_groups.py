@@ -93,3 +93,24 @@ def test_the_light_group_fields_are_shown_for_lucent():
         assert panel.poll(context)
         panel.draw(SimpleNamespace(layout=PanelRecorder(body), owner=panel.owner), context)
         assert body == ["lightgroup in lightgroups", "operator:scene.view_layer_add_lightgroup"]
+
+
+def test_the_frames_own_plan_and_warnings_survive_its_light_groups(tmp_path, monkeypatch, capsys):
+    """The stats and warnings are the frame's own, not its last light group's render's."""
+    import json
+
+    stats_file = tmp_path / "stats.jsonl"
+    monkeypatch.setenv("LUCENT_STATS", str(stats_file))
+    scene = _grouped_scene("LUCENT")
+    scene.lucent.aa_samples = 1
+    layer = scene.view_layers[0]
+    layer.use_pass_normal = True
+    for k in range(6):  # more AOVs than the framebuffer takes: the frame warns
+        aov = layer.aovs.add()
+        aov.name, aov.type = f"v{k}", "VALUE"
+    passes = render_passes(scene, tmp_path, "stats")
+    assert "Normal" in passes and "Combined_fill" in passes
+    stats = json.loads(stats_file.read_text().splitlines()[-1])
+    assert "data" in stats["plan"]  # the frame's data pass, which a group's render lacks
+    assert [p["name"] for p in stats["passes"]].count("light_group[key]") == 1
+    assert "shader AOVs are written" in capsys.readouterr().out
