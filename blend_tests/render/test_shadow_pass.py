@@ -104,3 +104,13 @@ def test_a_shadow_pass_nobody_asked_for_costs_no_output():
     # Six are one more than a framebuffer takes beside the colour: Shadow is left out.
     assert written_material_passes((*every, "shadow")) == every
     assert bpy.types.ViewLayer.bl_rna.properties.get("use_pass_shadow") is not None
+
+
+def test_six_material_passes_leave_shadow_out_with_a_warning(tmp_path, capsys):
+    scene = _two_suns_scene("LUCENT")
+    layer = scene.view_layers[0]
+    for flag in ("diffuse_color", "emit", "diffuse_direct", "glossy_color", "glossy_direct"):
+        setattr(layer, f"use_pass_{flag}", True)
+    passes = render_passes(scene, tmp_path, "six")
+    assert "Shadow" not in passes and any(name.startswith("Gloss") for name in passes)
+    assert "left out: shadow" in capsys.readouterr().out
