@@ -8,7 +8,7 @@ from dataclasses import replace
 import gpu
 import numpy as np
 
-from .core.cryptomatte import cryptomatte_metadata
+from .core.cryptomatte import cryptomatte_metadata, merge_steps
 from .core.light_groups import group_pass_name, group_settings, group_snapshot
 from .core.motion_blur import frame_and_subframe
 from .core.post.post_options import (
@@ -55,6 +55,7 @@ def render_frame(engine, depsgraph):
     frame = scene.frame_current
     color = depth = output = merged = None
     light_groups = {}  # light group -> its colour, summed over the steps
+    crypto_steps = []  # each time step's (weight, Cryptomatte passes) where several
     data_images = {}  # key -> image of the data passes (core/passes.py)
     metadata = {}  # field -> text of the render result's stamp data (Cryptomatte's)
     snapshot_ms = readback_ms = 0.0
@@ -92,7 +93,9 @@ def render_frame(engine, depsgraph):
                 sample_base=sum(s.samples for s in steps[:k]),
                 sample_total=total_samples,
             )
-            images = StepImages(rect, settings, with_passes=k == depth_step)
+            images = StepImages(
+                rect, settings, with_passes=k == depth_step, with_cryptomatte=len(steps) > 1
+            )
             group_parts = [(g, group_snapshot(snapshot, g)) for g in groups]
             for n, part in enumerate(parts):
                 camera = camera_from_object(depsgraph, camera_object, width, height, part.drawn)
@@ -131,6 +134,8 @@ def render_frame(engine, depsgraph):
             else:  # the steps' weighted sum, in place (float32: the weights sum to 1)
                 color = np.zeros_like(images.color) if color is None else color
                 color += np.float32(step.weight) * images.color
+            if images.with_cryptomatte:
+                crypto_steps.append((step.weight, images.cryptomatte_images()))
             if images.with_passes:
                 depth, data_images = images.depth, images.pass_images(camera)
                 if settings.cryptomatte is not None:
@@ -144,6 +149,8 @@ def render_frame(engine, depsgraph):
         color, post_timings, exposure_ev = _post_process(color, settings)
         merged["passes"] += post_timings
         merged["exposure_ev"] = exposure_ev
+    if crypto_steps:  # the coverage of every step's samples, as Cycles' over the shutter
+        data_images.update(merge_steps(crypto_steps, settings.cryptomatte))
     for group, image in light_groups.items():  # Cycles' passes are RGB
         data_images[group_pass_name(group)] = np.ascontiguousarray(image[..., :3], np.float32)
     write_ms = write_result(engine, view_layer, rect, color, depth, data_images, metadata)

@@ -19,8 +19,10 @@ class StepImages:
     """One time step's images put together from its parts (tiles): its colour and, for the
     step nearest the frame (`with_passes`), the Depth pass and the data passes' targets."""
 
-    def __init__(self, rect, settings, *, with_passes: bool):
+    def __init__(self, rect, settings, *, with_passes: bool, with_cryptomatte: bool = False):
         self.rect, self.settings, self.with_passes = rect, settings, with_passes
+        # Another time step's Cryptomatte ranks too (a motion-blurred frame merges them).
+        self.with_cryptomatte = with_cryptomatte and settings.cryptomatte is not None
         self.color = self.depth = self.vector = None
         self.data = {}  # data-pass target -> image
         self.light_groups = {}  # light group -> its colour (core/light_groups.py)
@@ -33,6 +35,9 @@ class StepImages:
             return _paste(images, image[rows, columns], part.rect, self.rect)
 
         self.color = paste(self.color, output.read_color())
+        if self.with_cryptomatte and not self.with_passes:
+            for name, image in output.read_data().items():
+                self.data[name] = paste(self.data.get(name), image)
         if not self.with_passes:
             return
         settings = self.settings
@@ -49,6 +54,9 @@ class StepImages:
         rows, columns = part.inner
         image = output.read_color()[rows, columns]
         self.light_groups[group] = _paste(self.light_groups.get(group), image, part.rect, self.rect)
+
+    def cryptomatte_images(self) -> dict:
+        return cryptomatte_images(self.data, self.settings.cryptomatte, self.rect)
 
     def pass_images(self, camera) -> dict:
         """{pass key: image} of the data passes (core/passes.py)."""

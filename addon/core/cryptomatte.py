@@ -165,6 +165,54 @@ def cryptomatte_images(targets, options: CryptoOptions, rect) -> dict:
     return images
 
 
+def merge_steps(steps, options: CryptoOptions) -> dict:
+    """The passes of a frame drawn in time steps (motion blur) from each step's
+    ([(weight, {pass name: image})], the weights the steps' shares of the samples): each id's
+    coverage summed over the steps, weighted, in ranks of falling coverage, as Cycles sums it
+    over samples at every time of the shutter. A step keeps only its first ranks, as a
+    sample of Cycles' keeps its slots."""
+    merged = {}
+    for kind in options.kinds:
+        names = pass_names(kind, options)
+        ids, coverage = [], []
+        for weight, images in steps:
+            ranks = np.concatenate([images[name] for name in names], axis=-1)
+            ids.append(ranks[..., 0::2])
+            coverage.append(np.float32(weight) * ranks[..., 1::2])
+        ranks = _summed_ranks(np.concatenate(ids, -1), np.concatenate(coverage, -1), 2 * len(names))
+        for index, name in enumerate(names):
+            merged[name] = np.ascontiguousarray(ranks[..., 4 * index : 4 * index + 4])
+    return merged
+
+
+def _summed_ranks(ids, coverage, count) -> np.ndarray:
+    """Per pixel, each id's summed coverage, the `count` largest in falling order as (..., 2
+    count) id, coverage pairs; unused ranks 0, 0."""
+    shape = ids.shape[:-1]
+    ids = ids.reshape(-1, ids.shape[-1])
+    coverage = coverage.reshape(ids.shape).astype(np.float64)
+    order = np.argsort(ids, axis=1, kind="stable")
+    ids = np.take_along_axis(ids, order, axis=1)
+    coverage = np.take_along_axis(coverage, order, axis=1)
+    # Each run of one id: its total at its last entry, 0 at the others.
+    last = np.ones(ids.shape, bool)
+    last[:, :-1] = ids[:, 1:] != ids[:, :-1]
+    first = np.ones(ids.shape, bool)
+    first[:, 1:] = ids[:, 1:] != ids[:, :-1]
+    summed = np.cumsum(coverage, axis=1)
+    columns = np.arange(ids.shape[1])
+    start = np.maximum.accumulate(np.where(first, columns, 0), axis=1)
+    before = np.where(start > 0, np.take_along_axis(summed, np.maximum(start - 1, 0), 1), 0.0)
+    totals = np.where(last, summed - before, 0.0)
+    totals[ids == 0.0] = 0.0  # an unused rank (id 0) covers nothing
+    top = np.argsort(-totals, axis=1, kind="stable")[:, :count]
+    out = np.zeros((ids.shape[0], 2 * count), np.float32)
+    best = np.take_along_axis(totals, top, axis=1)
+    out[:, 0::2] = np.where(best > 0.0, np.take_along_axis(ids, top, axis=1), 0.0)
+    out[:, 1::2] = best
+    return out.reshape(*shape, 2 * count)
+
+
 def matte(passes, name: str) -> np.ndarray:
     """The coverage of `name`'s id in a kind's passes ((h, w) float32): what the compositor's
     Cryptomatte node keys out for it."""

@@ -4,6 +4,7 @@ compositor's Cryptomatte node keying them, and a frame in tiles."""
 
 import math
 
+import bpy
 import numpy as np
 import OpenEXR
 import pytest
@@ -196,3 +197,45 @@ def test_a_blended_surface_covers_its_alpha_share(tmp_path):
         # against 0.400 for the glass, 0.566 against 0.571 behind it, edges included).
         assert abs(ours.mean() - theirs.mean()) < 0.02
     assert abs(matte(lucent, "Glass")[behind].mean() - 0.4) < 0.02
+
+
+def _moving(engine):
+    """The scene with the ball (and the box parented to it) moving 1.2 m across the frame in
+    a frame's time (both engines evaluate the same keys), motion blur over half a frame."""
+    scene = _scene(engine)
+    ball = bpy.data.objects["Ball"]
+    for frame, x in ((1, -1.5), (2, -0.3)):
+        ball.location.x = x
+        ball.keyframe_insert("location", frame=frame)
+    scene.frame_set(1)
+    scene.render.use_motion_blur = True
+    scene.render.motion_blur_shutter = 0.5
+    scene.lucent.motion_blur_method = "ACCUMULATE"
+    return scene
+
+
+@pytest.mark.slow
+def test_motion_blurred_cryptomatte_covers_the_shutter_as_cycles(tmp_path):
+    """A moving ball's matte is its coverage over the shutter (every time step's samples),
+    as Cycles' is over its samples at every time; before, the nearest step's alone."""
+    from lucent.core.cryptomatte import matte
+
+    lucent = render_passes(_moving("LUCENT"), tmp_path, "lucent")
+    cycles_scene = setup_cycles(_moving("CYCLES"), SAMPLES, pixel_filter="BLACKMAN_HARRIS")
+    cycles = render_passes(cycles_scene, tmp_path, "cycles")
+    cycles_scene.cycles.seed = 1
+    rerun = render_passes(cycles_scene, tmp_path, "cycles_seed_1")
+    for name in ("Ball", "Box"):
+        ours = matte(_kind_passes(lucent, "CryptoObject"), name)
+        theirs = matte(_kind_passes(cycles, "CryptoObject"), name)
+        again = matte(_kind_passes(rerun, "CryptoObject"), name)
+        streak = (theirs > 0.02) & (theirs < 0.98)  # where the motion blurs it
+        error, noise = np.abs(ours - theirs).mean(), np.abs(again - theirs).mean()
+        print(
+            f"{name}: {int(streak.sum())} blurred pixels, mean abs {error:.4f} "
+            f"(Cycles' rerun {noise:.4f})"
+        )
+        assert streak.sum() > 100, name
+        assert error < 1.5 * noise + 0.002, name
+    total = sum(p[..., 1] + p[..., 3] for p in _kind_passes(lucent, "CryptoObject"))
+    assert total.max() <= 1.0 + 1e-5

@@ -11,6 +11,7 @@ from lucent.core.cryptomatte import (
     hash_to_float,
     layer_key,
     matte,
+    merge_steps,
     murmur3_32,
     name_id,
     pass_names,
@@ -93,3 +94,24 @@ def test_metadata_names_each_kind_as_cycles_does():
     asset_key = f"cryptomatte/{layer_key('ViewLayer.CryptoAsset')}/manifest"
     assert '"Ball"' in metadata[asset_key] and '"Box"' not in metadata[asset_key]
     assert not any("CryptoMaterial" in value for value in metadata.values())
+
+
+def test_time_steps_merge_each_ids_coverage():
+    """Two steps of half the samples each: an id seen in both sums its shares, ranks fall by
+    coverage, unused ranks stay 0, 0; a pixel's total coverage is kept."""
+    options = CryptoOptions(kinds=("object",), depth=4)
+    a, b, c = (np.float32(v) for v in (0.25, -1.5, 3.0))
+    first = np.array([[[a, 0.75, b, 0.25], [0.0, 0.0, 0.0, 0.0]]], np.float32)
+    second = np.array([[[b, 1.0, 0.0, 0.0], [c, 0.5, a, 0.5]]], np.float32)
+    empty = np.zeros_like(first)
+    steps = [
+        (0.5, {"CryptoObject00": first, "CryptoObject01": empty}),
+        (0.5, {"CryptoObject00": second, "CryptoObject01": empty}),
+    ]
+    merged = merge_steps(steps, options)
+    ranks = np.concatenate([merged["CryptoObject00"], merged["CryptoObject01"]], -1)[0, 0]
+    # b: 0.125 + 0.5, a: 0.375; the rest unused.
+    np.testing.assert_allclose(ranks, [b, 0.625, a, 0.375, 0, 0, 0, 0], atol=1e-7)
+    pixel = merged["CryptoObject00"][0, 0 + 1]
+    assert pixel[1] == pixel[3] == 0.25 and {pixel[0], pixel[2]} == {a, c}
+    assert merged["CryptoObject00"].dtype == np.float32
