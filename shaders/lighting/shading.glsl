@@ -268,9 +268,11 @@ vec3 light_specular(int i, int kind, vec3 P, vec3 N, vec3 L, vec3 V, vec3 T, vec
 #  define LIGHT_CEL(response, N, V, lit) ((response) * (lit))
 #endif
 
-/* Light i of the block; `kind` is a constant where the list is unrolled. */
+/* Light i of the block; `kind` is a constant where the list is unrolled. A light of zero
+ * intensity adds nothing and is skipped, its shadow lookups too (a uniform branch: the other
+ * lights' frames of a light group's render, core/light_groups.py, cost their test alone). */
 #define LUCENT_LIGHT(i, kind) \
-  { \
+  if (any(notEqual(light_intensity(i).rgb, vec3(0.0)))) { \
     /* mat3 from rows (GLSL constructs by columns); read for spots only (texel reads count). */ \
     mat3 spot_frame = mat3(1.0); \
     if (LIGHT_IS_SPOT(kind)) { \
