@@ -125,21 +125,19 @@ def render_frame(engine, depsgraph):
                         )
                         images.add_light_group(group, drawn, part)
                     readback_ms += 1000.0 * (time.perf_counter() - t)
+            several = len(steps) > 1
+            color = _step_sum(color, images.color, step.weight, several)
             for group, image in images.light_groups.items():
-                summed = light_groups.get(group)
-                weighted = image if len(steps) == 1 else np.float32(step.weight) * image
-                light_groups[group] = weighted if summed is None else summed + weighted
-            if len(steps) == 1:
-                color = images.color  # as read back: no copy of a frame that may be gigabytes
-            else:  # the steps' weighted sum, in place (float32: the weights sum to 1)
-                color = np.zeros_like(images.color) if color is None else color
-                color += np.float32(step.weight) * images.color
-            if images.with_cryptomatte:
-                crypto_steps.append((step.weight, images.cryptomatte_images()))
+                light_groups[group] = _step_sum(
+                    light_groups.get(group), image, step.weight, several
+                )
             if images.with_passes:
                 depth, data_images = images.depth, images.pass_images(camera)
                 if settings.cryptomatte is not None:
                     metadata = cryptomatte_metadata(view_layer.name, snapshot, settings.cryptomatte)
+            if images.with_cryptomatte:  # this step's passes (the nearest step's: made above)
+                crypto = data_images if images.with_passes else images.cryptomatte_images()
+                crypto_steps.append((step.weight, crypto))
     finally:
         if len(steps) > 1:
             engine.frame_set(frame, 0.0)  # the user's scene as it was
@@ -230,6 +228,17 @@ def _post_process(color, settings):
         color[y : y + h, x : x + w] = part
         timings += part_timings
     return color, timings, None
+
+
+def _step_sum(total, image, weight, several):
+    """A frame's image summed over its time steps: the one step's as read back (no copy of a
+    frame that may be gigabytes), else the steps' weighted sum, in place (float32: the weights
+    sum to 1)."""
+    if not several:
+        return image
+    total = np.zeros_like(image) if total is None else total
+    total += np.float32(weight) * image
+    return total
 
 
 def _merge_step_stats(merged, stats):

@@ -8,7 +8,7 @@ import bpy
 import numpy as np
 
 from .core.aovs import aov_images, written_aovs
-from .core.cryptomatte import cryptomatte_images
+from .core.cryptomatte import cryptomatte_images, rank_targets
 from .core.passes import RENDER_PASSES, data_pass_images
 
 # The passes' names in this Blender (engine.update_render_passes registers them so).
@@ -29,14 +29,15 @@ class StepImages:
 
     def add(self, output, part):
         """A part's images (its drawn margin cut off) into the step's."""
-        rows, columns = part.inner
 
         def paste(images, image):
-            return _paste(images, image[rows, columns], part.rect, self.rect)
+            return self._paste_part(images, image, part)
 
         self.color = paste(self.color, output.read_color())
         if self.with_cryptomatte and not self.with_passes:
-            for name, image in output.read_data().items():
+            options = self.settings.cryptomatte
+            ranks = {t for kind in options.kinds for t in rank_targets(kind, options)}
+            for name, image in output.read_data(only=ranks).items():
                 self.data[name] = paste(self.data.get(name), image)
         if not self.with_passes:
             return
@@ -51,9 +52,14 @@ class StepImages:
 
     def add_light_group(self, group, output, part):
         """A part's colour of a light group's render into the step's."""
+        self.light_groups[group] = self._paste_part(
+            self.light_groups.get(group), output.read_color(), part
+        )
+
+    def _paste_part(self, images, image, part):
+        """`image` of a part, its drawn margin cut off, into the step's `images`."""
         rows, columns = part.inner
-        image = output.read_color()[rows, columns]
-        self.light_groups[group] = _paste(self.light_groups.get(group), image, part.rect, self.rect)
+        return _paste(images, image[rows, columns], part.rect, self.rect)
 
     def cryptomatte_images(self) -> dict:
         return cryptomatte_images(self.data, self.settings.cryptomatte, self.rect)

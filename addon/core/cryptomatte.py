@@ -151,6 +151,11 @@ def layer_key(layer_name: str) -> str:
     return f"{murmur3_32(layer_name.encode('utf-8')):08x}"[:7]
 
 
+def rank_targets(kind: str, options: CryptoOptions) -> list:
+    """The frame's final ranks' targets of `kind`, one a pass (surface/cryptomatte_plan.py)."""
+    return [crypto_ranks(kind, 0, index) for index in range(options.textures)]
+
+
 def cryptomatte_images(targets, options: CryptoOptions, rect) -> dict:
     """{Blender's pass name: (h, w, 4) image} of every kind asked for, from the frame's final
     ranks' targets ({target: image}: id, coverage, id, coverage, sorted by falling coverage
@@ -159,9 +164,10 @@ def cryptomatte_images(targets, options: CryptoOptions, rect) -> dict:
     empty = np.zeros((rect[3], rect[2], 4), np.float32)
     images = {}
     for kind in options.kinds:
-        for index, name in enumerate(pass_names(kind, options)):
-            image = targets.get(crypto_ranks(kind, 0, index), empty)
-            images[name] = np.ascontiguousarray(image, np.float32)
+        for name, target in zip(
+            pass_names(kind, options), rank_targets(kind, options), strict=True
+        ):
+            images[name] = np.ascontiguousarray(targets.get(target, empty), np.float32)
     return images
 
 
@@ -195,10 +201,11 @@ def _summed_ranks(ids, coverage, count) -> np.ndarray:
     ids = np.take_along_axis(ids, order, axis=1)
     coverage = np.take_along_axis(coverage, order, axis=1)
     # Each run of one id: its total at its last entry, 0 at the others.
+    changes = ids[:, 1:] != ids[:, :-1]
     last = np.ones(ids.shape, bool)
-    last[:, :-1] = ids[:, 1:] != ids[:, :-1]
+    last[:, :-1] = changes
     first = np.ones(ids.shape, bool)
-    first[:, 1:] = ids[:, 1:] != ids[:, :-1]
+    first[:, 1:] = changes
     summed = np.cumsum(coverage, axis=1)
     columns = np.arange(ids.shape[1])
     start = np.maximum.accumulate(np.where(first, columns, 0), axis=1)

@@ -14,6 +14,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from .post.post_options import without_post
 from .scene_data import WorldData
 
 PASS_PREFIX = "Combined_"  # Cycles' name of a light group's pass: Combined_<group>
@@ -50,17 +51,13 @@ def group_snapshot(snapshot, group: str):
 def group_settings(settings):
     """A group's render: its colour only (no data passes, no post-processing)."""
     return replace(
-        settings,
+        without_post(settings),
         data_passes=(),
         mist=None,
         cryptomatte=None,
         aovs=(),
         vector_motion=None,
         use_depth_pass=False,
-        bloom=None,
-        auto_exposure=None,
-        color_grade="NONE",
-        outline=None,
     )
 
 

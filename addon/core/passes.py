@@ -95,6 +95,16 @@ RENDER_PASSES = (
         "COLOR",
     ),
 )
+# The passes the surfaces write beside their colour, in the order of their fragment outputs
+# (variant.py fragment_outputs; surface_plan.material_pass_target): those asked for.
+MATERIAL_PASS_ORDER = (
+    "diffuse_color",
+    "emission",
+    "diffuse_direct",
+    "glossy_color",
+    "glossy_direct",
+    "shadow",
+)
 # The passes drawn at pixel centres (data_plan.py); Mist reads Position.
 DATA_PASS_KEYS = (
     "normal",
@@ -105,22 +115,7 @@ DATA_PASS_KEYS = (
     "vector",
     "environment",
     "ambient_occlusion",
-    "diffuse_color",
-    "emission",
-    "diffuse_direct",
-    "glossy_color",
-    "glossy_direct",
-    "shadow",
-)
-# The passes the surfaces write beside their colour, in the order of their fragment outputs
-# (variant.py fragment_outputs; surface_plan.material_pass_target): those asked for.
-MATERIAL_PASS_ORDER = (
-    "diffuse_color",
-    "emission",
-    "diffuse_direct",
-    "glossy_color",
-    "glossy_direct",
-    "shadow",
+    *MATERIAL_PASS_ORDER,
 )
 MATERIAL_PASS_KEYS = set(MATERIAL_PASS_ORDER)
 

@@ -51,12 +51,14 @@ class FrameOutput:
     def read_vector(self):
         return read_texture(self.context.texture(self.graph.vector_output), 4)
 
-    def read_data(self) -> dict:
-        """{target: image} of the data passes' targets (surface/data_plan.py)."""
+    def read_data(self, only=None) -> dict:
+        """{target: image} of the data passes' targets (surface/data_plan.py); `only`: of
+        those among these names alone."""
         channels = {"R32F": 1}
         return {
             t: read_texture(self.context.texture(t), channels.get(self.graph.targets[t].format, 4))
             for t in self.graph.data_outputs
+            if only is None or t in only
         }
 
 

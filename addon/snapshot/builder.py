@@ -121,21 +121,24 @@ def instance_matrices(depsgraph) -> dict:
 
 
 def _holdout(obj, view_layer) -> bool:
-    """The object's own Holdout, or its collection's in `view_layer` (the original view layer:
-    holdout_get reads its layer collections, which the evaluated one does not answer for)."""
-    if getattr(obj, "is_holdout", False):
-        return True
-    try:
-        return bool(obj.original.holdout_get(view_layer=view_layer))
-    except (AttributeError, TypeError, RuntimeError):
-        return False
+    """The object's own Holdout, or its collection's in `view_layer`."""
+    return bool(getattr(obj, "is_holdout", False)) or _collection_flag(
+        obj, "holdout_get", view_layer
+    )
 
 
 def _indirect_only(obj, view_layer) -> bool:
     """In an Indirect Only collection of `view_layer`: Cycles keeps such objects out of camera
     rays and in every other ray, so here they cast shadows without being drawn."""
+    return _collection_flag(obj, "indirect_only_get", view_layer)
+
+
+def _collection_flag(obj, getter: str, view_layer) -> bool:
+    """A flag of the object's collections in `view_layer` (Object.holdout_get,
+    indirect_only_get), asked of the original object and view layer: they read its layer
+    collections, which the evaluated ones do not answer for."""
     try:
-        return bool(obj.original.indirect_only_get(view_layer=view_layer))
+        return bool(getattr(obj.original, getter)(view_layer=view_layer))
     except (AttributeError, TypeError, RuntimeError):
         return False
 

@@ -51,8 +51,6 @@ float pcss_penumbra(float receiver, float blocker, float light_radius, bool pers
   return perspective ? gap * light_radius / max(blocker, LUCENT_MIN_DIST_SQ) : gap * light_radius;
 }
 
-
-
 /* The Shadow pass (EEVEE's, eevee_deferred_light_frag.glsl): the lights' diffuse light with
  * their shadows over the same without, per channel (0 in a channel no light reaches, as
  * EEVEE's safe_rcp), averaged over the three. */

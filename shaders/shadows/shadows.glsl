@@ -61,11 +61,17 @@ int shadow_layer(int light, vec3 P)
   return first + min(cascade, count - 1);
 }
 
-float shadow_compare(vec2 texel, int layer, float receiver)
+/* The map's depth at `texel` of `layer`, clamped to the map. */
+float shadow_depth_at(vec2 texel, int layer)
 {
   int last = int(shadow_block.bias.w) - 1; /* the map size, from the block (no query) */
   ivec2 t = clamp(ivec2(floor(texel)), ivec2(0), ivec2(last));
-  return (texelFetch(shadow_atlas, ivec3(t, layer), 0).r < receiver) ? 0.0 : 1.0;
+  return texelFetch(shadow_atlas, ivec3(t, layer), 0).r;
+}
+
+float shadow_compare(vec2 texel, int layer, float receiver)
+{
+  return (shadow_depth_at(texel, layer) < receiver) ? 0.0 : 1.0;
 }
 
 /* A rotation of the disc per map texel (a hash of its position), so neighbouring texels use
@@ -131,12 +137,10 @@ float shadow_disc_filter(vec2 texel, int layer, float receiver, float radius, fl
 float shadow_farthest_blocker(
     vec2 texel, int layer, float receiver, float radius, float slope, mat2 rotation)
 {
-  ivec2 last = ivec2(int(shadow_block.bias.w) - 1);
   float farthest = LUCENT_SHADOW_NO_BLOCKER;
   for (int k = 0; k < LUCENT_SHADOW_DISC_TAPS; k++) {
     vec2 offset = rotation * vogel_disc[k] * radius;
-    ivec2 t = clamp(ivec2(floor(texel + offset)), ivec2(0), last);
-    float d = texelFetch(shadow_atlas, ivec3(t, layer), 0).r;
+    float d = shadow_depth_at(texel + offset, layer);
     if (d < receiver - length(offset) * slope) {
       farthest = max(farthest, d);
     }
