@@ -68,7 +68,10 @@ def render_frame(engine, depsgraph):
     step_settings = without_post(settings) if post_after_parts else settings
     parts = tiles or [Tile(rect=rect, drawn=rect)]
     groups = settings.light_groups
-    share = len(steps) * len(parts) * (1 + len(groups))  # each render's share of the progress
+    # The groups the frame's own render cannot draw beside its colour are rendered apart
+    # (core/light_groups.py); their count is known after the first render.
+    apart = groups
+    share = len(steps) * len(parts) * (1 + len(apart))  # each render's share of the progress
     engine.update_stats("", "Lucent | rendering")
     try:
         for k, step in enumerate(steps):
@@ -96,34 +99,40 @@ def render_frame(engine, depsgraph):
             images = StepImages(
                 rect, settings, with_passes=k == depth_step, with_cryptomatte=len(steps) > 1
             )
-            group_parts = [(g, group_snapshot(snapshot, g)) for g in groups]
+            group_snapshots = {}
             for n, part in enumerate(parts):
                 camera = camera_from_object(depsgraph, camera_object, width, height, part.drawn)
-                renders = [(None, snapshot, part_settings)] + [
-                    (g, group, group_settings(part_settings)) for g, group in group_parts
-                ]
-                for r, (group, part_snapshot, render_with) in enumerate(renders):
-                    done = ((k * len(parts) + n) * len(renders) + r) / share
-                    drawn = renderer.render(
-                        part_snapshot,
+                first = (k * len(parts) + n) * (1 + len(apart))  # this part's first render
+                drawn = _render(engine, snapshot, camera, part_settings, first / share, share)
+                if drawn.cancelled:
+                    return
+                t = time.perf_counter()
+                output = drawn  # the frame's own render: its plan, warnings and stats
+                merged = _merge_step_stats(merged, drawn.stats)
+                images.add(drawn, part)
+                for group, image in drawn.read_light_groups().items():
+                    images.add_light_group(group, image, part)
+                readback_ms += 1000.0 * (time.perf_counter() - t)
+                apart = tuple(g for g in groups if g not in drawn.plan.light_groups)
+                share = len(steps) * len(parts) * (1 + len(apart))
+                for r, group in enumerate(apart, 1):
+                    if group not in group_snapshots:
+                        group_snapshots[group] = group_snapshot(snapshot, group)
+                    drawn = _render(
+                        engine,
+                        group_snapshots[group],
                         camera,
-                        render_with,
-                        progress=lambda f, done=done: engine.update_progress(done + f / share),
-                        should_stop=engine.test_break,
-                        sync=stats_path() is not None,
+                        group_settings(part_settings),
+                        (first + r) / share,
+                        share,
                     )
                     if drawn.cancelled:
                         return
                     t = time.perf_counter()
-                    if group is None:  # the frame's own render: its plan, warnings and stats
-                        output = drawn
-                        merged = _merge_step_stats(merged, drawn.stats)
-                        images.add(drawn, part)
-                    else:
-                        merged["passes"].append(
-                            {"name": f"light_group[{group}]", "ms": drawn.stats["total_ms"]}
-                        )
-                        images.add_light_group(group, drawn, part)
+                    merged["passes"].append(
+                        {"name": f"light_group[{group}]", "ms": drawn.stats["total_ms"]}
+                    )
+                    images.add_light_group(group, drawn.read_color(), part)
                     readback_ms += 1000.0 * (time.perf_counter() - t)
             several = len(steps) > 1
             color = _step_sum(color, images.color, step.weight, several)
@@ -169,6 +178,18 @@ def render_frame(engine, depsgraph):
     stats["plan"] = output.graph.describe()
     engine.update_stats("", f"Lucent | {stats['plan']} | {stats['total_ms']:.0f} ms")
     append_stats(stats)
+
+
+def _render(engine, snapshot, camera, settings, done, share):
+    """One render of the frame's (`done` of its progress before it, `share` its part)."""
+    return final_renderer().render(
+        snapshot,
+        camera,
+        settings,
+        progress=lambda f: engine.update_progress(done + f / share),
+        should_stop=engine.test_break,
+        sync=stats_path() is not None,
+    )
 
 
 def _frame_setup(engine, depsgraph, width, height, rect) -> tuple:

@@ -50,11 +50,10 @@ class StepImages:
         if settings.vector_motion is not None:
             self.vector = paste(self.vector, output.read_vector())
 
-    def add_light_group(self, group, output, part):
-        """A part's colour of a light group's render into the step's."""
-        self.light_groups[group] = self._paste_part(
-            self.light_groups.get(group), output.read_color(), part
-        )
+    def add_light_group(self, group, image, part):
+        """A part's colour of a light group (its render's, or drawn beside the frame's) into
+        the step's."""
+        self.light_groups[group] = self._paste_part(self.light_groups.get(group), image, part)
 
     def _paste_part(self, images, image, part):
         """`image` of a part, its drawn margin cut off, into the step's `images`."""

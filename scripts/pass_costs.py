@@ -6,7 +6,7 @@ material and asset, 6 levels) and one light group (the scene's first light in it
 the best of --runs after a first.
 
     .venv/bin/python scripts/pass_costs.py [--size 960x540] [--samples 8] [--runs 3]
-        [--no-write]
+        [--no-write] [--cases combined,light_group]
 """
 
 import argparse
@@ -67,7 +67,11 @@ def main(argv=None):
     parser.add_argument(
         "--no-write", action="store_true", help="render without writing the EXR file"
     )
+    parser.add_argument(
+        "--cases", default=",".join(CASES), help=f"which of {', '.join(CASES)} (combined first)"
+    )
     args = parser.parse_args(argv)
+    cases = ["combined"] + [c for c in args.cases.split(",") if c in CASES and c != "combined"]
     load_lucent()
     from lucent.demo_scene import build_demo_scene
 
@@ -75,9 +79,9 @@ def main(argv=None):
     scene.render.resolution_x, scene.render.resolution_y = args.size
     scene.lucent.aa_samples = args.samples
     folder = Path(tempfile.mkdtemp(prefix="lucent_passes_"))
-    times = {case: [] for case in CASES}
+    times = {case: [] for case in cases}
     for run in range(args.runs + 1):  # round robin: each case's best after a first
-        for case in CASES:
+        for case in cases:
             _set_case(scene, folder, case)
             seconds = _render_seconds(not args.no_write)
             if run:

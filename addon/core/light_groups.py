@@ -3,21 +3,101 @@ pass is the frame lit by the group's lights only, with the world's light and bac
 the world is in the group and the emission of the group's objects, as Cycles' film writes each
 contribution to the pass of its light's, world's or emitter's group (kernel/film/light_passes.h).
 
-Lucent draws a group's pass as another render of the frame from a copy of the snapshot: the
-other lights kept at zero intensity (so the shadow atlas keeps its layers and is reused), the
-world black where it is in another group, the other objects' materials without emission. The
-pass has no post-processing (as Cycles', which the compositor's Glare has not touched), so the
-groups add up to Combined without bloom or grading.
+Lucent draws a group's pass beside the colour where it can (`in_pass_groups`): the surface
+shaders sum each group's lights apart as they sum every light, and shade each group's pass from
+its sums as they shade the colour from theirs (shaders/surface/surface_frag.glsl); the passes
+are accumulated over the AA samples as the colour is. Where it cannot (no framebuffer room left,
+shading per vertex or once a pixel, the light table's culled far field mixing every group's
+lights), a group's pass is another render of the frame from a copy of the snapshot
+(`group_snapshot`): the other lights kept at zero intensity (so the shadow atlas keeps its
+layers and is reused), the world black where it is in another group, the other objects'
+materials without emission. Either way the pass has no post-processing (as Cycles', which the
+compositor's Glare has not touched), so the groups add up to Combined without bloom or grading.
 """
 
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 
+from .limits import FRAMEBUFFER_COLORS_MAX
 from .post.post_options import without_post
 from .scene_data import WorldData
 
 PASS_PREFIX = "Combined_"  # Cycles' name of a light group's pass: Combined_<group>
+NO_GROUP = -1  # a light, world or emission in none of the groups drawn beside the colour
+
+
+@dataclass(frozen=True)
+class LightGroupOutputs:
+    """What a surface shader needs to write `count` light groups' passes beside its colour:
+    each of the frame's lights' pass (NO_GROUP: none), the world's and, for a surface that
+    emits, its object's (a variant per group it emits in; NO_GROUP otherwise)."""
+
+    count: int
+    of_lights: tuple = ()
+    world: int = NO_GROUP
+    emission: int = NO_GROUP
+
+    def defines(self) -> dict:
+        return {
+            "LUCENT_LIGHT_GROUPS": str(self.count),
+            "LUCENT_GROUP_WORLD": str(self.world),
+            "LUCENT_GROUP_EMISSION": str(self.emission),
+        }
+
+    def glsl(self) -> str:
+        """`light_group_of(i)`: light i's pass (shading.glsl LIGHT_GROUP_ADD); a constant
+        where the light list is unrolled, a few comparisons in the loop."""
+        cases = "".join(
+            f"  if (i == {i}) {{\n    return {g};\n  }}\n"
+            for i, g in enumerate(self.of_lights)
+            if g != NO_GROUP
+        )
+        return f"int light_group_of(int i)\n{{\n{cases}  return {NO_GROUP};\n}}\n"
+
+
+def in_pass_groups(snapshot, settings, frame) -> tuple:
+    """The light groups the frame's own surface passes draw beside the colour, in the view
+    layer's order: as many as its framebuffer has room for after the colour, the material
+    passes and the AOVs, where every surface is shaded per pixel at every AA sample and the
+    lights are the light block's (the light table's far field sums every group's culled
+    lights in one). The others are rendered apart (final_render.py)."""
+    groups = settings.light_groups
+    if not groups or settings.aa_shading == "PIXEL" or frame.lights.table:
+        return ()
+    if any(_shaded_per_vertex(m) for m in snapshot.materials.values()):
+        return ()
+    room = FRAMEBUFFER_COLORS_MAX - 1 - len(frame.material_passes) - len(frame.aovs)
+    return tuple(groups[: max(room, 0)])
+
+
+def _shaded_per_vertex(material) -> bool:
+    """Flat, Gouraud or hybrid: the vertex stage sums the lights (one sum, not a group's)."""
+    per_vertex = material.principled is None and material.shading_method != "PER_PIXEL"
+    return per_vertex or (material.second is not None and _shaded_per_vertex(material.second))
+
+
+def group_outputs(snapshot, groups) -> LightGroupOutputs | None:
+    """The frame's LightGroupOutputs for `groups` (in_pass_groups), without an emission."""
+    if not groups:
+        return None
+    return LightGroupOutputs(
+        count=len(groups),
+        of_lights=tuple(_index(groups, light.light_group) for light in snapshot.lights),
+        world=_index(groups, snapshot.world.light_group),
+    )
+
+
+def with_emission_group(outputs, groups, instance, material):
+    """`outputs` for a draw of `instance` with `material`: its emission's group where it
+    emits."""
+    if outputs is None or material is None or not _emits(material):
+        return outputs
+    return replace(outputs, emission=_index(groups, instance.light_group))
+
+
+def _index(groups, group) -> int:
+    return groups.index(group) if group and group in groups else NO_GROUP
 
 
 def group_pass_name(group: str) -> str:
@@ -52,6 +132,7 @@ def group_settings(settings):
     """A group's render: its colour only (no data passes, no post-processing)."""
     return replace(
         without_post(settings),
+        light_groups=(),
         data_passes=(),
         mist=None,
         cryptomatte=None,

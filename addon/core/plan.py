@@ -21,6 +21,7 @@ from .blocks import KIND_CODES
 from .culling import instances_in_view
 from .graph.frame_graph import FrameGraph
 from .light_discs import needs_light_discs
+from .light_groups import group_outputs, in_pass_groups, with_emission_group
 from .light_table import LightPlan, cached_light_plan, mask_slots
 from .limits import MASK_LIGHTS_MAX, MAX_SHADOW_LAYERS
 from .occlusion_culling import plan_occlusion
@@ -69,6 +70,9 @@ class FramePlan:
     world_occlusion: int = -1  # the mask sampler slot of the world's occlusion (-1: none)
     material_passes: tuple = ()  # the material passes the surfaces also write (passes.py)
     aovs: tuple = ()  # the shader AOVs the surfaces also write (aovs.ShaderAov)
+    # The light groups the surfaces also write (light_groups.in_pass_groups), and theirs.
+    light_groups: tuple = ()
+    group_outputs: object = None  # light_groups.LightGroupOutputs, without an emission
     occlusion: object = None  # occlusion_culling.OcclusionPlan where occluders hide draws
     decoupled: bool = False  # shaded once a pixel (surface/decoupled_plan.py)
     sky: SkyLayout = None  # the occlusion's sky maps (method SKY_MAPS), or None: GTAO
@@ -174,17 +178,23 @@ def plan_frame_data(snapshot, camera, settings, levels=None) -> FramePlan:
             f"at most {len(frame.aovs)} shader AOVs are written beside the colour"
             f"{' and the material passes' if frame.material_passes else ''}; left out: {left_out}"
         )
+    frame.light_groups = in_pass_groups(snapshot, settings, frame)
+    frame.group_outputs = group_outputs(snapshot, frame.light_groups)
     if frame.world_occlusion >= 0 and settings.world_occlusion_method == "SKY_MAPS":
         frame.sky = plan_sky(snapshot)
         if frame.sky is None:
             frame.world_occlusion = -1  # nothing casts shadows: nothing occludes the sky
 
-    variants = {}  # (material, receives shadows) -> variant: once, not once per instance
+    # (material, receives shadows, light groups) -> variant: once, not once per instance
+    variants = {}
 
     def variant_for(index, material):
         # Planar shadows fall on marked receivers only.
         receives = frame.planar is None or index in frame.planar.receivers
-        key = (id(material), receives)
+        groups = with_emission_group(
+            frame.group_outputs, frame.light_groups, snapshot.instances[index], material
+        )
+        key = (id(material), receives, groups)
         if key in variants:
             return variants[key][1]
         variant = SurfaceVariant.for_material(material)
@@ -201,10 +211,13 @@ def plan_frame_data(snapshot, camera, settings, levels=None) -> FramePlan:
             variant = replace(variant, material_passes=frame.material_passes)
         if frame.aovs and not variant.holdout:
             variant = replace(variant, aovs=_aov_variant(material, frame.aovs))
+        if groups is not None:
+            variant = replace(variant, light_groups=groups)
         variants[key] = (material, variant)  # the material kept: its id stays its own
         return variant
 
-    frame.draws = plan_draws(snapshot, seen, camera, variant_for)
+    holdout = SurfaceVariant(holdout=True, light_groups=frame.group_outputs)
+    frame.draws = plan_draws(snapshot, seen, camera, variant_for, holdout)
     if instancing_allowed(frame, settings):
         frame.draws = group_instances(frame.draws)
     frame.triangle_count = sum(d.triangle_count for d in frame.draws)

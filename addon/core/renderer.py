@@ -51,6 +51,13 @@ class FrameOutput:
     def read_vector(self):
         return read_texture(self.context.texture(self.graph.vector_output), 4)
 
+    def read_light_groups(self) -> dict:
+        """{light group: colour} of the groups drawn beside the colour (FramePlan.light_groups)."""
+        return {
+            group: read_texture(self.context.texture(target), 4)
+            for group, target in zip(self.plan.light_groups, self.graph.group_outputs, strict=True)
+        }
+
     def read_data(self, only=None) -> dict:
         """{target: image} of the data passes' targets (surface/data_plan.py); `only`: of
         those among these names alone."""

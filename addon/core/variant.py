@@ -102,6 +102,9 @@ class SurfaceVariant:
     # Also writes the frame's shader AOVs (core/aovs.py): per AOV (is colour, the graph
     # the material writes to it or None: 0), after its colour and material passes.
     aovs: tuple = ()
+    # Also writes light groups' passes right after its colour (core/light_groups.py
+    # LightGroupOutputs; None: none), at every AA sample.
+    light_groups: object = None
     cel_bands: int = 0  # NPR: each light's diffuse response in this many tones (0: smooth)
     diffuse: str = "LAMBERT"
     specular: str = "NONE"
@@ -503,16 +506,18 @@ class SurfaceVariant:
             alpha["LUCENT_EXTRA_UV_MAPS"] = str(self.extra_uv_maps)
         if self.instanced:
             alpha["LUCENT_INSTANCED"] = "1"
+        groups = self.light_groups.defines() if self.light_groups is not None else {}
         if self.holdout:
             return {
                 "LUCENT_HOLDOUT": "1",
+                **groups,
                 **({"LUCENT_CAMERA_DEPTH": "1"} if self.camera_depth else {}),
                 **({"LUCENT_GEOMETRY_BUFFER": "1"} if self.geometry_buffer else {}),
                 **({"LUCENT_DATA_BUFFER": "1"} if self.data_buffer else {}),
                 **({"LUCENT_CRYPTO_BUFFER": "1"} if self.crypto_buffer else {}),
                 **alpha,
             }
-        d = {f"LUCENT_SHADING_{self.shading}": "1", **alpha}
+        d = {f"LUCENT_SHADING_{self.shading}": "1", **alpha, **groups}
         if self.material_passes:
             d["LUCENT_MATERIAL_PASSES"] = "1"
             d.update({f"LUCENT_PASS_{key.upper()}": "1" for key in self.material_passes})
@@ -747,7 +752,10 @@ class SurfaceVariant:
             return [("VEC4", "out_crypto_ids")]
         if self.camera_depth:
             return [("FLOAT", "out_depth")]
-        outputs = [("VEC4", "out_color")]
+        # The light groups right after the colour: the samples after the first attach them
+        # alone (the first sample's material passes and AOVs follow them).
+        groups = self.light_groups.count if self.light_groups is not None else 0
+        outputs = [("VEC4", "out_color")] + [("VEC4", f"out_group_{k}") for k in range(groups)]
         if self.holdout:
             return outputs
         outputs += [("VEC4", f"out_{key}") for key in self.material_passes]
@@ -771,6 +779,7 @@ class SurfaceVariant:
         specular = models.SPECULAR_MODELS[self.specular]
         parts = [
             self._extra_uvs_glsl(),
+            self.light_groups.glsl() if self.light_groups is not None else "",
             "/* Per unit albedo: BRDF * cos, see diffuse.glsl. */\n"
             "float material_diffuse(vec3 N, vec3 L, vec3 V)\n{\n"
             f"  return {diffuse.glsl(self.options)};\n}}\n",

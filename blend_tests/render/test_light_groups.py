@@ -114,3 +114,56 @@ def test_the_frames_own_plan_and_warnings_survive_its_light_groups(tmp_path, mon
     assert "data" in stats["plan"]  # the frame's data pass, which a group's render lacks
     assert [p["name"] for p in stats["passes"]].count("light_group[key]") == 1
     assert "shader AOVs are written" in capsys.readouterr().out
+
+
+def _hdri_blended_holdout(scene):
+    """The forest HDRI as the world (its sun taken out into the world's group), the sphere
+    half transparent (blended) and a holdout box in front of the cube."""
+    from devkit.builders import add_cube, diffuse_material
+    from devkit.world_scene import set_world_hdri
+
+    set_world_hdri(scene, "forest", strength=0.5)
+    veil = diffuse_material("Veil", (0.5, 0.6, 0.7), principled=True)
+    veil.node_tree.nodes["Principled BSDF"].inputs["Alpha"].default_value = 0.5
+    veil.surface_render_method = "BLENDED"
+    bpy.data.objects["Sphere"].active_material = veil
+    add_cube(size=0.3, location=(-0.6, -0.4, 0.3)).is_holdout = True
+
+
+@pytest.mark.parametrize("dressed", [False, True], ids=["lambert", "hdri_blended_holdout"])
+def test_groups_drawn_beside_the_colour_are_the_groups_rendered_apart(
+    tmp_path, monkeypatch, dressed
+):
+    """The groups drawn in the frame's own surface passes (core/light_groups.in_pass_groups,
+    accumulated over the AA samples as the colour) are the passes of the groups rendered
+    apart, which a framebuffer full of AOVs forces; both add up to Combined."""
+    import json
+
+    stats_file = tmp_path / "stats.jsonl"
+    monkeypatch.setenv("LUCENT_STATS", str(stats_file))
+    images = {}
+    for way, aovs in (("beside", 0), ("apart", 5)):
+        scene = _grouped_scene("LUCENT")
+        if dressed:
+            _hdri_blended_holdout(scene)
+        scene.lucent.aa_samples = 4
+        for k in range(aovs):  # every colour target beside the colour taken
+            aov = scene.view_layers[0].aovs.add()
+            aov.name, aov.type = f"v{k}", "VALUE"
+        images[way] = render_passes(scene, tmp_path, way)
+        passes = [p["name"] for p in json.loads(stats_file.read_text().splitlines()[-1])["passes"]]
+        renders_apart = [p for p in passes if p.startswith("light_group[")]
+        assert renders_apart == (
+            [] if way == "beside" else ["light_group[key]", "light_group[fill]"]
+        )
+    beside, apart = images["beside"], images["apart"]
+    scale = apart["Combined"][..., :3].max()
+    for group in GROUPS:
+        name = f"Combined_{group}"
+        difference = np.abs(beside[name][..., :3] - apart[name][..., :3]).max() / scale
+        print(f"\n{name} beside the colour against apart: {difference:.2e} of the peak")
+        assert difference < 1e-5
+        assert apart[name][..., :3].max() > 0.05 * scale  # each group holds light
+    assert np.abs(beside["Combined"] - apart["Combined"]).max() == 0.0
+    total = beside["Combined_key"][..., :3] + beside["Combined_fill"][..., :3]
+    assert np.abs(total - beside["Combined"][..., :3]).max() < 1e-5 * scale

@@ -475,3 +475,27 @@ def test_glossy_color_and_direct_match_cycles(tmp_path):
         assert direct_error < 0.01, name
         direct = lucent["Glossy Direct"][region]
         assert np.isfinite(direct).all() and direct.max() > 0.0
+
+
+def test_material_passes_under_an_hdri_world_are_zero_behind_the_scene(tmp_path):
+    """The world's background is drawn into the colour alone: the background shader writes
+    one output, and llvmpipe left NaNs and stray values in the other targets of the
+    framebuffer it drew into (7 NaN pixels, Diffuse Color up to 5.99, before)."""
+    from devkit.comparison_scene import LIGHT_CASES, WORLD, build_scene
+    from devkit.world_scene import set_world_hdri
+
+    scene = build_scene("LUCENT", light=LIGHT_CASES["point"][0], world=WORLD)
+    set_world_hdri(scene, "forest", strength=0.5)
+    layer = scene.view_layers[0]
+    layer.use_pass_diffuse_color = layer.use_pass_emit = True
+    scene.lucent.aa_samples = 4
+    passes = render_passes(scene, tmp_path, "hdri")
+    from devkit.image_masks import dilate
+
+    sky = passes["Depth"] > 1e9
+    sky &= ~dilate(~sky, 1)  # not beside the horizon (the first sample is not at the centre)
+    assert sky.sum() > 20
+    for name in ("Diffuse Color", "Emission"):
+        assert np.isfinite(passes[name]).all()
+        assert np.abs(passes[name][sky]).max() == 0.0
+    assert passes["Diffuse Color"].max() <= 0.8 + 1e-6  # the scene's brightest albedo

@@ -118,6 +118,30 @@ vec3 shadow_pass_unshadowed = vec3(0.0);
 #  define SHADOW_PASS_ADD(unshadowed, lit)
 #endif
 
+#ifdef LUCENT_LIGHT_GROUPS
+/* The light groups drawn beside the colour (addon/core/light_groups.py): each group's lights'
+ * diffuse and glossy light, summed apart as `sum_lights` sums every light's, for
+ * surface_frag.glsl to shade each group's pass as it shades the colour. light_group_of(i) is
+ * generated (LightGroupOutputs.glsl): a constant where the light list is unrolled. */
+vec3 group_diffuse[LUCENT_LIGHT_GROUPS];
+vec3 group_specular[LUCENT_LIGHT_GROUPS];
+#  define LIGHT_GROUP_ADD(i, diffuse, specular) \
+    { \
+      int light_group = light_group_of(i); \
+      for (int k = 0; k < LUCENT_LIGHT_GROUPS; k++) { \
+        if (k == light_group) { \
+          group_diffuse[k] += (diffuse); \
+          group_specular[k] += (specular); \
+        } \
+      } \
+    }
+#  ifdef LUCENT_LIGHT_TABLE
+#    error "the light table's far field sums every group's lights (light_groups.in_pass_groups)"
+#  endif
+#else
+#  define LIGHT_GROUP_ADD(i, diffuse, specular)
+#endif
+
 struct LightSum {
   vec3 diffuse;  /* sum of material_diffuse * irradiance */
   vec3 specular; /* sum of material_specular * irradiance */
@@ -295,15 +319,19 @@ vec3 light_specular(int i, int kind, vec3 P, vec3 N, vec3 L, vec3 V, vec3 T, vec
     s.irradiance *= light_window(i, P); \
     float lit = shadow_factor(i, P, N, s.L); \
     vec3 brdf_L = brdf_light(i, s.L); /* generated: s.L, or thesis 7.1.3's */ \
+    vec3 light_diffuse = vec3(0.0), light_glossy = vec3(0.0); \
     if (want_diffuse) { \
-      sum.diffuse += LIGHT_CEL(LIGHT_DIFFUSE(N, brdf_L, V), N, V, lit) * \
-                     (s.irradiance * LIGHT_EMBOSS(s.L)); \
+      light_diffuse = LIGHT_CEL(LIGHT_DIFFUSE(N, brdf_L, V), N, V, lit) * \
+                      (s.irradiance * LIGHT_EMBOSS(s.L)); \
     } \
     SHADOW_PASS_ADD(LIGHT_DIFFUSE(N, brdf_L, V) * (s.irradiance * LIGHT_EMBOSS(s.L)), lit) \
     s.irradiance *= lit; \
     if (want_specular) { \
-      sum.specular += light_specular(i, kind, P, N, brdf_L, V, T, B, s.solid_angle) * s.irradiance; \
+      light_glossy = light_specular(i, kind, P, N, brdf_L, V, T, B, s.solid_angle) * s.irradiance; \
     } \
+    sum.diffuse += light_diffuse; \
+    sum.specular += light_glossy; \
+    LIGHT_GROUP_ADD(i, light_diffuse, light_glossy) \
   }
 
 /* Light i's direction at P (the vertex stage's per-vertex half vectors). */
@@ -327,6 +355,12 @@ LightSum sum_lights(vec3 P, vec3 N, vec3 V, vec3 T, vec3 B, bool want_diffuse, b
   LightSum sum;
   sum.diffuse = vec3(0.0);
   sum.specular = vec3(0.0);
+#ifdef LUCENT_LIGHT_GROUPS
+  for (int k = 0; k < LUCENT_LIGHT_GROUPS; k++) {
+    group_diffuse[k] = vec3(0.0);
+    group_specular[k] = vec3(0.0);
+  }
+#endif
 #ifdef LUCENT_STATIC_LIGHTS
   LUCENT_LIGHT_LIST
 #elif defined(LUCENT_LIGHT_TABLE)

@@ -36,6 +36,47 @@ void write_material_passes(vec3 diffuse_color,
 #  endif
 }
 #endif
+#ifdef LUCENT_LIGHT_GROUPS
+#  if defined(LUCENT_SHADING_GOURAUD) || defined(LUCENT_SHADING_FLAT) || \
+      defined(LUCENT_SHADING_HYBRID)
+#    error "per-vertex light has no group sums (light_groups.in_pass_groups)"
+#  endif
+/* The light groups' passes (addon/core/light_groups.py), right after the colour: each group's
+ * radiance as the colour's, alpha alike (a blended surface blends onto each the same way). */
+void write_light_groups(vec3 radiance[LUCENT_LIGHT_GROUPS], float alpha)
+{
+  out_group_0 = vec4(radiance[0], alpha);
+#  if LUCENT_LIGHT_GROUPS > 1
+  out_group_1 = vec4(radiance[1], alpha);
+#  endif
+#  if LUCENT_LIGHT_GROUPS > 2
+  out_group_2 = vec4(radiance[2], alpha);
+#  endif
+#  if LUCENT_LIGHT_GROUPS > 3
+  out_group_3 = vec4(radiance[3], alpha);
+#  endif
+#  if LUCENT_LIGHT_GROUPS > 4
+  out_group_4 = vec4(radiance[4], alpha);
+#  endif
+}
+/* Each group's `radiance`, the colour's expression of the group's share: `group_d` its
+ * lights' diffuse light (and the world's where the world is in it), `group_s` their glossy
+ * light (and the world's), `group_w` 1 in the world's group (the thesis models' environment
+ * reflection), `group_e` 1 in the group of the object's emission. Linear in them as the
+ * colour is, so the groups of every light, the world and the emitters sum to it. */
+#  define LIGHT_GROUP_OUTPUTS(radiance) \
+    { \
+      vec3 group_radiance[LUCENT_LIGHT_GROUPS]; \
+      for (int g = 0; g < LUCENT_LIGHT_GROUPS; g++) { \
+        float group_w = (g == LUCENT_GROUP_WORLD) ? 1.0 : 0.0; \
+        float group_e = (g == LUCENT_GROUP_EMISSION) ? 1.0 : 0.0; \
+        vec3 group_d = group_diffuse[g] + group_w * world_diffuse; \
+        vec3 group_s = group_specular[g] + group_w * world_specular; \
+        group_radiance[g] = (radiance); \
+      } \
+      write_light_groups(group_radiance, alpha); \
+    }
+#endif
 void main()
 {
 #ifdef LUCENT_PARALLAX
@@ -76,6 +117,13 @@ void main()
   out_crypto_ids = vec4(crypto_ids, 1.0);
 #elif defined(LUCENT_HOLDOUT)
   out_color = vec4(0.0);
+#  ifdef LUCENT_LIGHT_GROUPS
+  vec3 nothing[LUCENT_LIGHT_GROUPS];
+  for (int g = 0; g < LUCENT_LIGHT_GROUPS; g++) {
+    nothing[g] = vec3(0.0);
+  }
+  write_light_groups(nothing, 0.0);
+#  endif
 #else
 #  ifdef LUCENT_BASE_COLOR_GRAPH
   vec3 albedo = material_base_color(); /* the node graph, generated (material_codegen.py) */
@@ -220,6 +268,7 @@ void main()
 #  endif
   /* The world's light on the diffuse part: its irradiance E(N) / pi per unit albedo (a uniform
    * world of radiance A gives A; world_light.glsl), the glossy lobes' by the split sum. */
+  vec3 world_specular = vec3(0.0); /* the world's glossy light (Principled) */
 #  if defined(LUCENT_WORLD_MAP) || defined(LUCENT_WORLD_CONSTANT)
 #    if defined(LUCENT_SHADING_GOURAUD) || defined(LUCENT_SHADING_FLAT)
   vec3 world_N = gl_FrontFacing ? safe_normalize(v_normal) : -safe_normalize(v_normal);
@@ -240,11 +289,12 @@ void main()
   world_diffuse *= world_visible;
 #    ifdef LUCENT_PRINCIPLED
 #      ifdef LUCENT_MIX_SHADER
-  specular_light += world_glossy_visible *
-                    (mix_weight_a * principled_world(V) + mix_weight_b * principled_b_world(V));
+  world_specular = world_glossy_visible *
+                   (mix_weight_a * principled_world(V) + mix_weight_b * principled_b_world(V));
 #      else
-  specular_light += world_glossy_visible * principled_world(V);
+  world_specular = world_glossy_visible * principled_world(V);
 #      endif
+  specular_light += world_specular;
 #    endif
 #  else
   vec3 world_diffuse = vec3(0.0);
@@ -266,6 +316,9 @@ void main()
                    mix_weight_b * albedo_b * principled_b_w.diffuse;
   vec3 emitted = mix_weight_a * principled_w.emission + mix_weight_b * principled_b_w.emission;
   out_color = vec4(irradiance * reflected + specular_light + emitted, alpha);
+#      ifdef LUCENT_LIGHT_GROUPS
+  LIGHT_GROUP_OUTPUTS(material_block.weights.x * group_d * reflected + group_s + group_e * emitted)
+#      endif
 #      ifdef LUCENT_MATERIAL_PASSES
   write_material_passes(material_block.weights.x * reflected,
                         emitted,
@@ -277,6 +330,10 @@ void main()
 #      endif
 #    else
   out_color = vec4(diffuse * principled_w.diffuse + specular_light + principled_w.emission, alpha);
+#      ifdef LUCENT_LIGHT_GROUPS
+  LIGHT_GROUP_OUTPUTS(albedo * material_block.weights.x * group_d * principled_w.diffuse + group_s +
+                      group_e * principled_w.emission)
+#      endif
 #      ifdef LUCENT_MATERIAL_PASSES
   /* Diffuse Color: the diffuse closure's weight, as the layers above leave it (Cycles' weight
    * of its diffuse BSDF); Emission: the emitted radiance (core/passes.py). */
@@ -289,7 +346,9 @@ void main()
 #      endif
 #    endif
 #  else
-  vec3 specular = material_block.weights.y * material_block.specular_color.rgb * specular_light;
+  vec3 specular_weight = material_block.weights.y * material_block.specular_color.rgb;
+  vec3 specular = specular_weight * specular_light;
+  vec3 environment = vec3(0.0); /* the thesis's environment mapping (the world's group) */
 #    if defined(LUCENT_ENVIRONMENT_REFLECT) || defined(LUCENT_ENVIRONMENT_EMBM)
   /* Thesis 7.1.2 (environment_bump.glsl): the world along the mirror direction, by the
    * normal-mapped normal per pixel or EMBM's dU/dV offset of the smooth one's coordinates. */
@@ -303,9 +362,14 @@ void main()
 #      else
   vec2 environment_uv = equirect_uv(reflect(-V, N));
 #      endif
-  specular += material_block.surface_detail.z * world_radiance_at(environment_uv);
+  environment = material_block.surface_detail.z * world_radiance_at(environment_uv);
+  specular += environment;
 #    endif
   out_color = vec4(diffuse + specular, alpha);
+#    ifdef LUCENT_LIGHT_GROUPS
+  LIGHT_GROUP_OUTPUTS(albedo * material_block.weights.x * group_d + specular_weight * group_s +
+                      group_w * environment)
+#    endif
 #    ifdef LUCENT_MATERIAL_PASSES
   /* The thesis's models: their specular colour and weight are the glossy colour. */
   write_material_passes(albedo * material_block.weights.x,

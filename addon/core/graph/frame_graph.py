@@ -50,6 +50,8 @@ class FrameGraph:
     color_output: str = ""  # the target holding the frame's colour
     depth_output: str | None = None  # the target holding the Z pass, when planned
     data_outputs: tuple = ()  # the targets holding the data passes (core/passes.py), if any
+    # The targets holding the light groups drawn beside the colour (FramePlan.light_groups).
+    group_outputs: tuple = ()
     vector_output: str | None = None  # the target holding the Vector pass, when planned
     frame: object = None  # the planning data passes read (core/plan.py FramePlan)
 
@@ -82,6 +84,7 @@ class FrameGraph:
             self.depth_output,
             self.vector_output,
             *self.data_outputs,
+            *self.group_outputs,
         ):
             if output is not None and output not in written:
                 raise GraphError(f"no pass writes the output {output!r}")

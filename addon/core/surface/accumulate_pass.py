@@ -4,7 +4,7 @@ the first batch overwrites it, which saves clearing it and blending onto zeros."
 import gpu
 
 from ..graph.gpu_passes import GpuPass
-from .surface_plan import ACCUMULATION, sample_color
+from .surface_plan import ACCUMULATION, group_accumulation, group_sample, sample_color
 from .surface_shader import accumulate_info
 
 
@@ -12,8 +12,12 @@ class AccumulatePass(GpuPass):
     kind = "accumulate"
 
     def execute(self, node, ctx):
-        fb = ctx.framebuffer(colors=(ACCUMULATION,))
-        sources = [ctx.texture(sample_color(i)) for i in range(node.count)]
+        if node.group < 0:
+            output, source = ACCUMULATION, sample_color
+        else:  # a light group's (core/light_groups.py)
+            output, source = group_accumulation(node.group), lambda i: group_sample(node.group, i)
+        fb = ctx.framebuffer(colors=(output,))
+        sources = [ctx.texture(source(i)) for i in range(node.count)]
         draw_weighted_sum(self.renderer, fb, sources, node.weight, add=not node.first)
         ctx.draw_calls += 1
         return fb

@@ -162,6 +162,7 @@ def data_draws(renderer, draws) -> list:
                 data_buffer=True,
                 material_passes=(),
                 aovs=(),
+                light_groups=None,
                 shadow_filter=None,
                 pcf_radius=0,
                 mask_lights=(),

@@ -10,7 +10,7 @@ from ..variant import CAMERA_DEPTH, GEOMETRY_BUFFER
 from ..world.background import draw_background, shows_world_graph
 from .draws import draw_surfaces
 from .sample_camera import sample_frame
-from .surface_plan import SCENE_DEPTH, Z_PASS
+from .surface_plan import SCENE_DEPTH, Z_PASS, group_sample
 
 BACKGROUND_DEPTH = 1.0e10  # what Cycles writes to the Z pass where no surface is hit
 # What the geometry buffer (GEOMETRY_BUFFER) holds where no surface is: no normal, far
@@ -23,16 +23,29 @@ class SurfacePass(GpuPass):
 
     def execute(self, node, ctx):
         view_projection, frame_ubo = sample_frame(ctx, node)
-        # The colour, then what the first sample writes beside it (surface_plan.plan_sample).
+        # The colour, then what the sample writes beside it (surface_plan.plan_sample).
         colors = tuple(name for name in node.writes if name != SCENE_DEPTH)
         fb = ctx.framebuffer(depth=SCENE_DEPTH, colors=colors)
         masks = [ctx.texture(name) for name in node.masks]
+        # The world's light group (core/light_groups.py) has its background too.
+        outputs = ctx.graph.frame.group_outputs
+        world_group = None
+        if outputs is not None and outputs.world >= 0:
+            world_group = group_sample(outputs.world, node.slot)
         with fb.bind():
             fb.clear(color=ctx.background, depth=1.0)  # every attachment: the passes' next
             for name in colors[1:]:
-                ctx.texture(name).clear(format="FLOAT", value=(0.0, 0.0, 0.0, 0.0))
-            if shows_world_graph(ctx):
-                draw_background(ctx, view_projection)
+                if name != world_group:
+                    ctx.texture(name).clear(format="FLOAT", value=(0.0, 0.0, 0.0, 0.0))
+        if shows_world_graph(ctx):
+            # Into the colour (and the world's group) alone: the background shader writes one
+            # output, and the others of a framebuffer it draws into are left undefined
+            # (llvmpipe wrote NaNs there).
+            for target in (colors[0], world_group):
+                if target is not None:
+                    with ctx.framebuffer(colors=(target,)).bind():
+                        draw_background(ctx, view_projection)
+        with fb.bind():
             if ctx.draws:
                 draws = ctx.shaded_draws  # what occlusion culling left
                 draw_surfaces(ctx, draws, frame_ubo, shadows=ctx.shadows, masks=masks)

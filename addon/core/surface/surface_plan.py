@@ -18,6 +18,7 @@ from ..variant import SurfaceVariant
 # What an object without a material renders with (Blender's default grey, Lambert).
 DEFAULT_MATERIAL = MaterialData(key="")
 
+HOLDOUT = SurfaceVariant(holdout=True)  # a holdout's variant in a frame without light groups
 SCENE_DEPTH = "scene_depth"  # the depth buffer of the surface passes
 ACCUMULATION = "accumulation"
 Z_PASS = "z_pass"  # camera depth at pixel centres (the Depth pass)
@@ -35,6 +36,15 @@ def aov_target(index: int) -> str:
 
 def sample_color(slot: int) -> str:
     return f"sample_color[{slot}]"
+
+
+def group_sample(group: int, slot: int) -> str:
+    """Light group `group`'s colour of one AA sample (core/light_groups.py), as sample_color."""
+    return f"group_sample[{group}][{slot}]"
+
+
+def group_accumulation(group: int) -> str:
+    return f"group_accumulation[{group}]"
 
 
 @dataclass(frozen=True)
@@ -75,6 +85,7 @@ class AccumulateNode(PassNode):
     count: int
     weight: float
     first: bool  # the first batch overwrites the target instead of adding
+    group: int = -1  # a light group's colour (group_sample, group_accumulation); -1: the frame's
 
 
 def material_of(snapshot, instance, slot):
@@ -99,9 +110,10 @@ def front_to_back(indices, instances, meshes, view_matrix):
     return indices[np.argsort(depth, kind="stable")]
 
 
-def plan_draws(snapshot, seen, camera, variant_for):
+def plan_draws(snapshot, seen, camera, variant_for, holdout=HOLDOUT):
     """[DrawItem] of the seen instances, nearest first, then the blended ones farthest first.
-    `variant_for(index, material)`: the draw's SurfaceVariant (shadows and lights included)."""
+    `variant_for(index, material)`: the draw's SurfaceVariant (shadows and lights included);
+    `holdout`: a holdout's (its light groups' outputs too)."""
     instances = snapshot.instances
     meshes = [snapshot.meshes[i.mesh_key] for i in instances]
     draws = []
@@ -111,7 +123,7 @@ def plan_draws(snapshot, seen, camera, variant_for):
         for slot, _first, count in mesh.material_ranges:
             material_key, material = material_of(snapshot, instance, slot)
             variant = (
-                SurfaceVariant(holdout=True)
+                holdout
                 if instance.holdout
                 else variant_for(int(index), material or DEFAULT_MATERIAL)
             )
@@ -146,8 +158,13 @@ def plan_sample(graph, frame, settings, sample, reads=(), masks=(), *, shaded_on
     graph.declare(sample_color(slot), TargetSpec("RGBA32F"))
     graph.declare(SCENE_DEPTH, TargetSpec("DEPTH_COMPONENT32F"))
     name = f"{'surface' if frame.draws else 'background'}[{sample}]"
-    # The first sample's surfaces also write the material passes and the shader AOVs, in
-    # the order of the variants' fragment outputs (variant.py fragment_outputs).
+    # Every sample's surfaces write the light groups beside the colour, and the first one's
+    # the material passes and the shader AOVs after them, in the order of the variants'
+    # fragment outputs (variant.py fragment_outputs).
+    groups = () if shaded_once else tuple(range(len(frame.light_groups)))
+    group_samples = tuple(group_sample(g, slot) for g in groups)
+    for target in group_samples:
+        graph.declare(target, TargetSpec("RGBA32F"))
     material_passes = ()
     if sample == 0:
         material_passes = tuple(material_pass_target(key) for key in frame.material_passes)
@@ -160,7 +177,7 @@ def plan_sample(graph, frame, settings, sample, reads=(), masks=(), *, shaded_on
             name=name,
             reads=(*reads, *masks),
             masks=tuple(masks),
-            writes=(sample_color(slot), *material_passes, SCENE_DEPTH),
+            writes=(sample_color(slot), *group_samples, *material_passes, SCENE_DEPTH),
             sample=sample,
             slot=slot,
             offset=(0.0, 0.0)
@@ -172,20 +189,35 @@ def plan_sample(graph, frame, settings, sample, reads=(), masks=(), *, shaded_on
         return
     if graph.samples == 1:
         graph.color_output = sample_color(0)
+        graph.group_outputs = group_samples
         return
     if slot == batch - 1 or sample == graph.samples - 1:
-        graph.declare(ACCUMULATION, TargetSpec("RGBA32F"))
-        graph.add(
-            AccumulateNode(
-                name=f"accumulate[{sample // batch}]",
-                # Later batches add to what the earlier ones accumulated.
-                reads=tuple(sample_color(k) for k in range(slot + 1))
-                + (() if sample < batch else (ACCUMULATION,)),
-                writes=(ACCUMULATION,),
-                sample=sample,
-                count=slot + 1,
-                weight=1.0 / graph.samples,
-                first=sample < batch,
-            )
-        )
+        for group in (-1, *groups):
+            _plan_accumulate(graph, sample, batch, slot, group)
         graph.color_output = ACCUMULATION
+        graph.group_outputs = tuple(group_accumulation(g) for g in groups)
+
+
+def _plan_accumulate(graph, sample, batch, slot, group):
+    """The accumulate pass closing the batch of `sample` (at `slot` of it), of the frame's
+    colour (`group` -1) or a light group's."""
+    if group < 0:
+        name, output = f"accumulate[{sample // batch}]", ACCUMULATION
+        sources = tuple(sample_color(k) for k in range(slot + 1))
+    else:
+        name, output = f"accumulate_group[{group}][{sample // batch}]", group_accumulation(group)
+        sources = tuple(group_sample(group, k) for k in range(slot + 1))
+    graph.declare(output, TargetSpec("RGBA32F"))
+    graph.add(
+        AccumulateNode(
+            name=name,
+            # Later batches add to what the earlier ones accumulated.
+            reads=sources + (() if sample < batch else (output,)),
+            writes=(output,),
+            sample=sample,
+            count=slot + 1,
+            weight=1.0 / graph.samples,
+            first=sample < batch,
+            group=group,
+        )
+    )

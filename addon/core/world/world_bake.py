@@ -93,6 +93,7 @@ class WorldBake:
                 angular_radius=math.tan(0.5 * world.sun_angle),
                 casts_shadow=world.sun_shadow,
                 name=SUN_NAME if k == 0 else f"{SUN_NAME} {k + 1}",
+                light_group=world.light_group,  # the world's light (core/light_groups.py)
             )
             for k, sun in enumerate(suns)
         ]
