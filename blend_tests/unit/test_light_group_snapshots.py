@@ -5,7 +5,14 @@ from dataclasses import replace
 
 import numpy as np
 
-from lucent.core.light_groups import group_settings, group_snapshot
+from lucent.core.light_groups import (
+    NO_GROUP,
+    group_outputs,
+    group_settings,
+    group_snapshot,
+    in_pass_groups,
+    with_emission_group,
+)
 from lucent.core.scene_data import (
     InstanceData,
     LightData,
@@ -95,3 +102,60 @@ def test_a_groups_render_is_its_colour_alone():
     assert alone.data_passes == () and alone.aovs == () and not alone.use_depth_pass
     assert alone.color_grade == "NONE" and alone.bloom is None
     assert alone.aa_samples == settings.aa_samples
+
+
+def _frame(material_passes=(), aovs=(), table=False):
+    from types import SimpleNamespace
+
+    return SimpleNamespace(
+        material_passes=material_passes, aovs=aovs, lights=SimpleNamespace(table=table)
+    )
+
+
+def test_groups_are_drawn_beside_the_colour_where_the_framebuffer_has_room():
+    snapshot = _snapshot()
+    settings = replace(RenderSettings(), light_groups=("key", "fill", "rim", "top", "back", "x"))
+    assert in_pass_groups(snapshot, settings, _frame()) == settings.light_groups[:5]
+    # The colour, two material passes and an AOV leave two targets.
+    frame = _frame(material_passes=("diffuse_color", "emission"), aovs=("aov",))
+    assert in_pass_groups(snapshot, settings, frame) == ("key", "fill")
+    full = _frame(aovs=("a", "b", "c", "d", "e"))
+    assert in_pass_groups(snapshot, settings, full) == ()
+    assert in_pass_groups(snapshot, settings, _frame(table=True)) == ()  # one far field
+    assert in_pass_groups(snapshot, replace(settings, aa_shading="PIXEL"), _frame()) == ()
+    assert in_pass_groups(snapshot, replace(settings, light_groups=()), _frame()) == ()
+
+
+def test_groups_are_rendered_apart_where_a_surface_is_shaded_per_vertex():
+    snapshot = _snapshot()
+    settings = replace(RenderSettings(), light_groups=("key",))
+    for method in ("GOURAUD", "FLAT", "HYBRID"):
+        thesis = MaterialData(key="Thesis", shading_method=method)
+        shaded = snapshot.replace(materials={**snapshot.materials, "Thesis": thesis})
+        assert in_pass_groups(shaded, settings, _frame()) == ()
+    per_pixel = MaterialData(key="Thesis", shading_method="PER_PIXEL")
+    shaded = snapshot.replace(materials={**snapshot.materials, "Thesis": per_pixel})
+    assert in_pass_groups(shaded, settings, _frame()) == ("key",)
+
+
+def test_a_draws_outputs_name_its_lights_world_and_emission_groups():
+    snapshot = _snapshot()
+    groups = ("fill", "key")
+    outputs = group_outputs(snapshot, groups)
+    assert outputs.count == 2 and outputs.of_lights == (1, 0) and outputs.world == 0
+    assert outputs.emission == NO_GROUP
+    glowing, other, mixed = snapshot.instances
+    glow, matte = snapshot.materials["Glow"], snapshot.materials["Matte"]
+    assert with_emission_group(outputs, groups, glowing, glow).emission == 1
+    assert with_emission_group(outputs, groups, other, glow).emission == NO_GROUP  # in none
+    assert with_emission_group(outputs, groups, glowing, matte) is outputs  # emits nothing
+    assert with_emission_group(outputs, groups, glowing, None) is outputs
+    mixed_material = snapshot.materials["Mixed"]
+    keyed = replace(mixed, light_group="key")
+    assert with_emission_group(outputs, groups, keyed, mixed_material).emission == 1
+    assert group_outputs(snapshot, ()) is None
+    # Light i's group as GLSL: only the lights in a group are named.
+    assert "if (i == 0) {\n    return 1;" in outputs.glsl()
+    assert "if (i == 1) {\n    return 0;" in outputs.glsl()
+    alone = group_outputs(snapshot, ("rim",))
+    assert alone.of_lights == (NO_GROUP, NO_GROUP) and "if (i ==" not in alone.glsl()
