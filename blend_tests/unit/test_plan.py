@@ -252,3 +252,51 @@ def test_sky_maps_are_planned_before_the_occlusion_and_fit_the_scene():
         snapshot, syn.camera(), syn.settings(world_occlusion_method="SKY_MAPS", **kw)
     )
     assert not [n for n in black.nodes if n.kind in ("sky_map", "world_occlusion")]
+
+
+def test_cryptomatte_ranks_a_batch_of_samples_at_once():
+    """Each sample draws its ids into its slot of the batch; one ranks pass a batch adds them
+    (surface/cryptomatte_plan.py), ping-ponging so that the last writes set 0."""
+    from lucent.core.cryptomatte import CryptoOptions
+
+    options = CryptoOptions(kinds=("object", "material"), depth=6)
+    graph = plan_frame(
+        syn.demo_snapshot(), syn.camera(), syn.settings(aa_samples=20, cryptomatte=options)
+    )
+    ids = [n for n in graph.nodes if n.kind == "cryptomatte_ids"]
+    ranks = [n for n in graph.nodes if n.kind == "cryptomatte"]
+    assert [n.slot for n in ids] == [s % 8 for s in range(20)]
+    assert [(n.count, n.ranks_in, n.ranks_out) for n in ranks] == [(8, -1, 0), (8, 0, 1), (4, 1, 0)]
+    assert ranks[0].reads == tuple(f"crypto_ids[{k}]" for k in range(8))
+    assert "crypto_object[0][2]" in ranks[1].reads and "crypto_object[1][2]" in ranks[1].writes
+    assert graph.data_outputs[-6:] == tuple(
+        f"crypto_{kind}[0][{i}]" for kind in ("object", "material") for i in range(3)
+    )
+    assert all(r.weight == pytest.approx(1 / 20) for r in ranks)
+
+
+def test_light_groups_are_sample_targets_beside_the_colour_accumulated_as_it():
+    snapshot = syn.demo_snapshot([syn.point_light((2, -2, 4), shadow=False)])
+    snapshot.lights[0].light_group = "key"
+    settings = syn.settings(aa_samples=12, light_groups=("key", "rim"))
+    graph = plan_frame(snapshot, syn.camera(), settings)
+    assert graph.frame.light_groups == ("key", "rim")
+    first = graph.nodes[0]
+    assert first.writes[:3] == ("sample_color[0]", "group_sample[0][0]", "group_sample[1][0]")
+    accumulate = [n for n in graph.nodes if n.kind == "accumulate"]
+    assert [(a.group, a.count) for a in accumulate] == [
+        (-1, 8),
+        (0, 8),
+        (1, 8),
+        (-1, 4),
+        (0, 4),
+        (1, 4),
+    ]
+    assert graph.group_outputs == ("group_accumulation[0]", "group_accumulation[1]")
+    draw = graph.frame.draws[0].variant
+    assert draw.light_groups.of_lights == (0,) and draw.light_groups.world == -1
+    assert [name for _t, name in draw.fragment_outputs()][:3] == [
+        "out_color",
+        "out_group_0",
+        "out_group_1",
+    ]

@@ -1,14 +1,22 @@
 """Cryptomatte's planning rule (core/cryptomatte.py): after each AA sample's surfaces, one
-draw of every surface's ids at that sample's jitter and lens point, and full-screen passes
-adding the sample's id to the pixel's ranks of each kind asked for. The ranks ping-pong between two
-sets of targets; the last sample writes the set named 0, which the frame reads back."""
+draw of every surface's ids at that sample's jitter and lens point into the sample's own ids
+target; after each batch of up to ACCUMULATE_BATCH samples, one full-screen pass adding the
+batch's ids, sample by sample in order, to the pixel's ranks of each kind asked for. The ranks
+ping-pong between two sets of targets from batch to batch; the last batch writes the set named
+0, which the frame reads back. Adding a batch in one pass is what adding each sample in a pass
+of its own was, bit for bit (the same additions in the same order), without reading and
+writing every rank target at every sample."""
 
 from dataclasses import dataclass
 
 from ..graph.frame_graph import PassNode, TargetSpec
+from ..limits import ACCUMULATE_BATCH
 from .surface_plan import SCENE_DEPTH
 
-CRYPTO_IDS = "crypto_ids"  # one sample's ids: object, material, asset, and 1 where hit
+
+def crypto_ids(slot: int) -> str:
+    """One sample's ids (object, material, asset, and 1 where hit), at `slot` of its batch."""
+    return f"crypto_ids[{slot}]"
 
 
 def crypto_ranks(kind: str, ranks_set: int, index: int) -> str:
@@ -17,15 +25,24 @@ def crypto_ranks(kind: str, ranks_set: int, index: int) -> str:
 
 
 @dataclass(frozen=True, kw_only=True)
+class CryptomatteIdsNode(PassNode):
+    """One AA sample's ids, drawn at its jitter into its slot of the batch."""
+
+    kind = "cryptomatte_ids"
+    offset: tuple  # the sample's sub-pixel offset, in pixels
+    slot: int
+
+
+@dataclass(frozen=True, kw_only=True)
 class CryptomatteNode(PassNode):
-    """One AA sample's ids into the ranks of each kind asked for."""
+    """A batch of AA samples' ids into the ranks of each kind asked for."""
 
     kind = "cryptomatte"
-    offset: tuple  # the sample's sub-pixel offset, in pixels
     options: object  # cryptomatte.CryptoOptions
-    ranks_in: int  # the set it adds to (-1: none, the first sample)
+    count: int  # the batch's samples (crypto_ids 0 .. count - 1)
+    ranks_in: int  # the set it adds to (-1: none, the first batch)
     ranks_out: int
-    weight: float  # the sample's share of the pixel
+    weight: float  # a sample's share of the pixel
 
 
 def final_ranks(options) -> tuple:
@@ -39,12 +56,27 @@ def plan_cryptomatte_sample(graph, frame, settings, sample):
     options = settings.cryptomatte
     if options is None or not frame.draws:
         return
-    graph.declare(CRYPTO_IDS, TargetSpec("RGBA32F"))
+    batch = min(graph.samples, ACCUMULATE_BATCH)
+    slot = sample % batch
+    graph.declare(crypto_ids(slot), TargetSpec("RGBA32F"))
     graph.declare(SCENE_DEPTH, TargetSpec("DEPTH_COMPONENT32F"))
-    # The set the last sample writes is set 0.
-    ranks_out = (graph.samples - 1 - sample) % 2
-    ranks_in = -1 if sample == 0 else 1 - ranks_out
-    writes, reads = [CRYPTO_IDS, SCENE_DEPTH], []
+    graph.add(
+        CryptomatteIdsNode(
+            name=f"cryptomatte_ids[{sample}]",
+            writes=(crypto_ids(slot), SCENE_DEPTH),
+            sample=sample,
+            offset=tuple(float(v) for v in frame.sample_offsets[sample]),
+            slot=slot,
+        )
+    )
+    if slot != batch - 1 and sample != graph.samples - 1:
+        return
+    # The set the last batch writes is set 0.
+    batches = -(-graph.samples // batch)
+    number = sample // batch
+    ranks_out = (batches - 1 - number) % 2
+    ranks_in = -1 if number == 0 else 1 - ranks_out
+    writes, reads = [], [crypto_ids(k) for k in range(slot + 1)]
     for kind in options.kinds:
         for index in range(options.textures):
             graph.declare(crypto_ranks(kind, ranks_out, index), TargetSpec("RGBA32F"))
@@ -53,12 +85,12 @@ def plan_cryptomatte_sample(graph, frame, settings, sample):
                 reads.append(crypto_ranks(kind, ranks_in, index))
     graph.add(
         CryptomatteNode(
-            name=f"cryptomatte[{sample}]",
+            name=f"cryptomatte[{number}]",
             reads=tuple(reads),
             writes=tuple(writes),
             sample=sample,
-            offset=tuple(float(v) for v in frame.sample_offsets[sample]),
             options=options,
+            count=slot + 1,
             ranks_in=ranks_in,
             ranks_out=ranks_out,
             weight=1.0 / graph.samples,
