@@ -20,7 +20,8 @@ def shutter_motion(engine, depsgraph, width, height, rect):
         engine, depsgraph, offsets, width, height, rect
     )
     instances = {key: (m, closed.get(key, m)) for key, m in opened.items()}
-    return motion_velocity(depsgraph.scene.lucent, instances, vp_open, vp_close)
+    frame_time = -offsets[0] / (offsets[1] - offsets[0])  # the shutter is open: its length > 0
+    return motion_velocity(depsgraph.scene.lucent, instances, vp_open, vp_close, frame_time)
 
 
 def vector_motion(engine, depsgraph, width, height):

@@ -199,10 +199,15 @@ def test_a_blended_surface_covers_its_alpha_share(tmp_path):
     assert abs(matte(lucent, "Glass")[behind].mean() - 0.4) < 0.02
 
 
-def _moving(engine):
+def _moving(engine, method="ACCUMULATE"):
     """The scene with the ball (and the box parented to it) moving 1.2 m across the frame in
-    a frame's time (both engines evaluate the same keys), motion blur over half a frame."""
+    a frame's time (both engines evaluate the same keys), motion blur over half a frame; the
+    box also turns a quarter of a turn (Lucent's `method` of motion blur)."""
     scene = _scene(engine)
+    box = bpy.data.objects["Box"]
+    for frame, angle in ((1, 0.0), (2, 1.5707963)):
+        box.rotation_euler.z = angle
+        box.keyframe_insert("rotation_euler", frame=frame)
     ball = bpy.data.objects["Ball"]
     for frame, x in ((1, -1.5), (2, -0.3)):
         ball.location.x = x
@@ -210,17 +215,20 @@ def _moving(engine):
     scene.frame_set(1)
     scene.render.use_motion_blur = True
     scene.render.motion_blur_shutter = 0.5
-    scene.lucent.motion_blur_method = "ACCUMULATE"
+    scene.lucent.motion_blur_method = method
     return scene
 
 
 @pytest.mark.slow
-def test_motion_blurred_cryptomatte_covers_the_shutter_as_cycles(tmp_path):
-    """A moving ball's matte is its coverage over the shutter (every time step's samples),
-    as Cycles' is over its samples at every time; before, the nearest step's alone."""
+@pytest.mark.parametrize("method", ["ACCUMULATE", "RECONSTRUCT"])
+def test_motion_blurred_cryptomatte_covers_the_shutter_as_cycles(tmp_path, method):
+    """A moving ball's matte is its coverage over the shutter, as Cycles' is over its samples
+    at every time: in time steps, every step's samples (before, the nearest step's alone);
+    reconstructed, each sample's ids drawn at its own time of the shutter (before, the
+    frame's instant)."""
     from lucent.core.cryptomatte import matte
 
-    lucent = render_passes(_moving("LUCENT"), tmp_path, "lucent")
+    lucent = render_passes(_moving("LUCENT", method), tmp_path, "lucent")
     cycles_scene = setup_cycles(_moving("CYCLES"), SAMPLES, pixel_filter="BLACKMAN_HARRIS")
     cycles = render_passes(cycles_scene, tmp_path, "cycles")
     cycles_scene.cycles.seed = 1

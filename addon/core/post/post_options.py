@@ -100,6 +100,9 @@ class MotionVelocity:
     view_projection_close: object
     samples: int = 15  # along the largest motion near each pixel
     max_blur: int = 32  # pixels: the longest half-motion, and the tiles' size
+    # Where the frame itself is in the shutter (0 its opening, 1 its closing): Position
+    # Center's 0.5; what is between goes through the frame's own matrices (shutter_time.py).
+    frame_time: float = 0.5
 
 
 def reconstructs_motion(render, props) -> bool:
@@ -111,7 +114,7 @@ def reconstructs_motion(render, props) -> bool:
     )
 
 
-def motion_velocity(props, instances, view_projection_open, view_projection_close):
+def motion_velocity(props, instances, view_projection_open, view_projection_close, frame_time=0.5):
     """MotionVelocity with scene.lucent's Samples and Max Blur."""
     return MotionVelocity(
         instances=instances,
@@ -119,6 +122,7 @@ def motion_velocity(props, instances, view_projection_open, view_projection_clos
         view_projection_close=view_projection_close,
         samples=int(props.motion_samples),
         max_blur=int(props.motion_max_blur),
+        frame_time=float(frame_time),
     )
 
 

@@ -5,17 +5,23 @@ one behind it the rest, as in Cycles) into its slot of the batch (CryptomatteIds
 once a batch, full-screen passes adding the batch's ids to each kind's ranks, as many kinds a
 pass as a framebuffer holds (CryptomattePass, shaders/surface/cryptomatte_ranks_frag.glsl)."""
 
-import gpu
+from dataclasses import replace
 
+import gpu
+import numpy as np
+
+from ..aa_pattern import jitter_projection
+from ..blocks import gl_matrix, pack_frame
 from ..cryptomatte import CRYPTO_CHANNEL
 from ..gpu.fullscreen import fullscreen_vertex_stage
 from ..graph.gpu_passes import GpuPass
 from ..limits import FRAMEBUFFER_COLORS_MAX
 from ..shader_sources import join_sources
+from ..shutter_time import matrix_at, matrix_path
 from ..variant import CRYPTO_BUFFER
 from .cryptomatte_plan import crypto_ids, crypto_ranks
-from .draws import draw_surfaces
-from .sample_camera import sample_frame
+from .draws import draw_surfaces, instance_blocks_for
+from .sample_camera import frame_sample, sample_frame
 from .surface_plan import SCENE_DEPTH
 
 
@@ -23,11 +29,18 @@ class CryptomatteIdsPass(GpuPass):
     kind = "cryptomatte_ids"
 
     def execute(self, node, ctx):
-        _view_projection, frame_ubo = sample_frame(ctx, node)
+        draws = ctx.depth_draws(CRYPTO_BUFFER, blended_hashed=True)
+        velocity = ctx.settings.motion_velocity
+        # Over the shutter where the blur is reconstructed (not through a lens: a sample's
+        # time and lens point together are not drawn).
+        if node.time is not None and velocity is not None and ctx.camera.lens is None:
+            frame_ubo, draws = _ids_at_time(ctx, node, draws, velocity)
+        else:
+            _view_projection, frame_ubo = sample_frame(ctx, node)
         fb = ctx.framebuffer(depth=SCENE_DEPTH, colors=(crypto_ids(node.slot),))
         with fb.bind():
             fb.clear(color=(0.0, 0.0, 0.0, 0.0), depth=1.0)
-            draw_surfaces(ctx, ctx.depth_draws(CRYPTO_BUFFER, blended_hashed=True), frame_ubo)
+            draw_surfaces(ctx, draws, frame_ubo)
         return fb
 
 
@@ -61,6 +74,42 @@ class CryptomattePass(GpuPass):
                 self.renderer.fullscreen_triangle(shader).draw(shader)
             ctx.draw_calls += 1
         return fb
+
+
+def _ids_at_time(ctx, node, draws, velocity):
+    """(the frame block, `draws`) of `node`'s AA sample at its time of the shutter, where
+    motion blur is reconstructed: the frame's colour is drawn at one instant and blurred
+    afterwards, but a matte covers what an object covers over the shutter, as Cycles' samples
+    at every time of it do. The camera's view-projection linearly between the opening's and
+    the closing's, every draw's matrices as core/shutter_time.py moves them (ids read no
+    normal)."""
+    t, middle = node.time, velocity.frame_time
+    camera = ctx.camera
+    view_projection = matrix_path(
+        velocity.view_projection_open,
+        np.asarray(camera.projection_matrix) @ camera.view_matrix,
+        velocity.view_projection_close,
+        t,
+        middle,
+    )
+    jittered = jitter_projection(view_projection, node.offset, ctx.graph.width, ctx.graph.height)
+    sample, samples = frame_sample(ctx, node)
+    frame_ubo = gpu.types.GPUUniformBuf(pack_frame(ctx.camera, jittered, sample, samples))
+    instances = ctx.snapshot.instances
+
+    def at_time(index):
+        model = instances[index].matrix_world
+        opened, closed = velocity.instances.get(instances[index].motion_key, (model, model))
+        return matrix_at(opened, model, closed, t, middle)
+
+    moved = []
+    for draw in draws:
+        if draw.instance_blocks:
+            models = np.array([at_time(i) for i in draw.instances])
+            moved.append(replace(draw, instance_blocks=instance_blocks_for(models)))
+        else:
+            moved.append(replace(draw, model=gl_matrix(at_time(draw.instance_index)).tolist()))
+    return frame_ubo, moved
 
 
 def kind_groups(options) -> list:

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 from ..graph.frame_graph import PassNode, TargetSpec
 from ..limits import ACCUMULATE_BATCH
+from ..shutter_time import sample_time
 from .surface_plan import SCENE_DEPTH
 
 
@@ -31,6 +32,9 @@ class CryptomatteIdsNode(PassNode):
     kind = "cryptomatte_ids"
     offset: tuple  # the sample's sub-pixel offset, in pixels
     slot: int
+    # Its time of the shutter (0 opening, 1 closing) where motion blur is reconstructed
+    # (cryptomatte_motion.py); None: the frame's instant.
+    time: float | None = None
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -67,6 +71,7 @@ def plan_cryptomatte_sample(graph, frame, settings, sample):
             sample=sample,
             offset=tuple(float(v) for v in frame.sample_offsets[sample]),
             slot=slot,
+            time=sample_time(sample) if settings.motion_velocity is not None else None,
         )
     )
     if slot != batch - 1 and sample != graph.samples - 1:

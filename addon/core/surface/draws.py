@@ -71,7 +71,11 @@ def instance_blocks(models, normals) -> tuple:
 
 def instance_blocks_of(snapshot, instances) -> tuple:
     """The InstanceBlocks of an instanced draw's instances."""
-    models = np.array([snapshot.instances[i].matrix_world for i in instances])
+    return instance_blocks_for(np.array([snapshot.instances[i].matrix_world for i in instances]))
+
+
+def instance_blocks_for(models) -> tuple:
+    """The InstanceBlocks of instances with these world matrices (k, 4, 4)."""
     return instance_blocks(models, _normal_matrices(models))
 
 
