@@ -60,6 +60,24 @@ class LucentSceneSettings(bpy.types.PropertyGroup):
         ),
         default="PCSS",
     )
+    shadow_evaluation: EnumProperty(
+        name="Evaluate",
+        items=(
+            (
+                "SAMPLE",
+                "Every Sample",
+                "Each light's shadow looked up at every AA sample of a pixel",
+            ),
+            (
+                "PIXEL",
+                "Once a Pixel",
+                "Each light's shadow looked up once at each pixel's centre and read by its AA "
+                "samples (faster with many shadowed lights; a sample beside a silhouette takes "
+                "the centre's shadow)",
+            ),
+        ),
+        default="SAMPLE",
+    )
     shadow_map_size: EnumProperty(
         name="Map Size",
         items=[(str(s), str(s), f"{s} x {s} texels per map") for s in (512, 1024, 2048, 4096)],

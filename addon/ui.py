@@ -172,6 +172,7 @@ class LUCENT_PT_shadows(LucentPanel, bpy.types.Panel):
         layout.prop(props, "shadow_filter")
         for name in SHADOW_FILTER_PARAMETERS[props.shadow_filter]:
             layout.prop(props, name)
+        layout.prop(props, "shadow_evaluation")
         column = layout.column(align=True, heading="Bias")
         column.prop(props, "shadow_bias_constant", text="Constant")
         column.prop(props, "shadow_bias_slope", text="Slope")

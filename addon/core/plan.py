@@ -35,6 +35,7 @@ from .shadows.map_plan import (
     world_boxes,
 )
 from .shadows.planar_plan import PlanarPlan, plan_planar, plan_planar_masks
+from .shadows.visibility_plan import SHADOW_VISIBILITY, evaluates_once, plan_shadow_visibility
 from .shadows.volume_plan import VolumePlan, plan_volume_masks, plan_volumes
 from .surface.cryptomatte_plan import plan_cryptomatte_sample
 from .surface.data_plan import plan_data_passes
@@ -81,6 +82,9 @@ class FramePlan:
     dof_lens: object = None
     lights: LightPlan = None  # how the surfaces read the lights (light_table.py)
     mask_slots: int = MASK_LIGHTS_MAX  # screen-mask sampler slots (the light table takes one)
+    # The shadows looked up once a pixel (shadows/visibility_plan.py), for this many lights.
+    shadow_once: bool = False
+    light_count: int = 0
 
     @property
     def mask_lights(self) -> list:
@@ -178,6 +182,8 @@ def plan_frame_data(snapshot, camera, settings, levels=None) -> FramePlan:
             f"at most {len(frame.aovs)} shader AOVs are written beside the colour"
             f"{' and the material passes' if frame.material_passes else ''}; left out: {left_out}"
         )
+    frame.light_count = len(snapshot.lights)
+    frame.shadow_once = evaluates_once(frame, settings, camera)
     frame.light_groups = in_pass_groups(snapshot, settings, frame)
     frame.group_outputs = group_outputs(snapshot, frame.light_groups)
     if frame.world_occlusion >= 0 and settings.world_occlusion_method == "SKY_MAPS":
@@ -203,6 +209,7 @@ def plan_frame_data(snapshot, camera, settings, levels=None) -> FramePlan:
                 settings.shadow_filter if mapped else None,
                 settings.shadow_kernel_radius,
                 mask_lights,
+                once=frame.shadow_once,
             )
         variant = variant.with_lights(light_kinds, disc_samples, frame.lights.table).with_world(
             frame.world, frame.world_lobe_samples, frame.world_occlusion
@@ -274,6 +281,7 @@ FRAME_RULES = (
     plan_shadow_maps,
     plan_camera_depth,
     plan_data_passes,
+    plan_shadow_visibility,
     plan_occlusion_culling,
 )
 MASK_RULES = (plan_volume_masks, plan_planar_masks, plan_world_occlusion)
@@ -287,6 +295,8 @@ def plan_frame(snapshot, camera, settings, levels=None) -> FrameGraph:
     for rule in FRAME_RULES:
         rule(graph, frame, settings)
     atlas = (SHADOW_ATLAS,) if SHADOW_ATLAS in graph.targets else ()
+    if SHADOW_VISIBILITY in graph.targets:  # the samples read it, some also the atlas
+        atlas += (SHADOW_VISIBILITY,)
     world = (WORLD_IRRADIANCE, WORLD_SPECULAR) if WORLD_SPECULAR in graph.targets else ()
     for sample in range(samples):
         masks = ()

@@ -288,6 +288,9 @@ class RenderSettings:
     use_depth_pass: bool = False
     shadow_method: str = "MAP"
     shadow_filter: str = "PCSS"  # NONE | PCF | POISSON | PCSS
+    # SAMPLE: the shadow maps looked up at every AA sample; PIXEL: once at each pixel's
+    # centre (core/shadows/visibility_plan.py)
+    shadow_evaluation: str = "SAMPLE"
     shadow_map_size: int = 2048
     shadow_kernel_radius: float = 1.0  # PCF: (2r+1)^2 texels; Poisson: disc radius in texels
     # Bias in texels at the receiver (shadows.glsl); defaults measured in docs/SHADOWS.md.

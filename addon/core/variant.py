@@ -137,6 +137,9 @@ class SurfaceVariant:
     shadow_filter: str | None = None  # None: no shadow maps
     pcf_radius: int = 0
     mask_lights: tuple = ()  # light index of each screen-space shadow mask, in sampler order
+    # The lights' shadows read from the frame's pixel-centre visibility (shadow_filter None
+    # then: no maps read here; core/shadows/visibility_plan.py).
+    shadow_once: bool = False
     world_occlusion: int = -1  # mask sampler slot of the world light's visibility (-1: none)
     # A thesis-model surface's environment mapping (models.ENVIRONMENT_MAPPINGS), read from
     # the world's maps: it needs a world (with_world drops it otherwise).
@@ -271,9 +274,21 @@ class SurfaceVariant:
             return replace(base, alpha=self.alpha, alpha_graph=self.alpha_graph)
         return base
 
-    def with_shadows(self, shadow_filter, pcf_radius, mask_lights) -> "SurfaceVariant":
+    def with_shadows(self, shadow_filter, pcf_radius, mask_lights, once=False) -> "SurfaceVariant":
+        """Shadowed by the maps with `shadow_filter` (None: none) and the screen masks of
+        `mask_lights`; `once`: the maps read once at each pixel's centre where this surface
+        is the one a centre sees alike at every sample (opaque, per pixel, not displaced by
+        parallax mapping: core/shadows/visibility_plan.py), else at every sample."""
         if self.holdout:
             return self
+        if (
+            once
+            and shadow_filter is not None
+            and self.alpha != "BLENDED"
+            and self.shading == "PER_PIXEL"
+            and not self.parallax_mapped
+        ):
+            return replace(self, shadow_once=True, mask_lights=tuple(mask_lights))
         return replace(
             self,
             shadow_filter=shadow_filter,
@@ -570,6 +585,8 @@ class SurfaceVariant:
             d["LUCENT_PARALLAX_HIGH"] = repr(float(high))
         if self.vertex_half_vectors:
             d["LUCENT_VERTEX_HALF_VECTOR"] = "1"
+        if self.shadow_once and not self.holdout:
+            d["LUCENT_SHADOW_ONCE"] = "1"
         if self.shadowed:
             d["LUCENT_SHADOWS"] = "1"
             d[f"LUCENT_SHADOW_FILTER_{self.shadow_filter}"] = "1"
@@ -685,6 +702,8 @@ class SurfaceVariant:
             out.append((SURFACE_SAMPLER_METAL_ALBEDO, "FLOAT_2D", "principled_metal_st"))
         if self.shadowed:
             out.append((SURFACE_SAMPLER_SHADOW_ATLAS, "FLOAT_2D_ARRAY", "shadow_atlas"))
+        elif self.shadow_once and not self.holdout:  # the atlas's unit: no map is read here
+            out.append((SURFACE_SAMPLER_SHADOW_ATLAS, "FLOAT_2D_ARRAY", "shadow_visibility"))
         for slot in range(len(self.mask_lights)):
             out.append((SURFACE_SAMPLER_FIRST_MASK + slot, "FLOAT_2D", mask_sampler(slot)))
         if self.world_occlusion >= 0:

@@ -35,6 +35,7 @@ def render_settings(scene, view_layer, *, viewport=False) -> RenderSettings:
         use_depth_pass=bool(view_layer.use_pass_z) and not viewport,
         shadow_method=props.shadow_method,
         shadow_filter=props.shadow_filter,
+        shadow_evaluation=props.shadow_evaluation,
         shadow_map_size=int(props.shadow_map_size),
         shadow_kernel_radius=float(props.shadow_kernel_radius),
         shadow_bias_constant=props.shadow_bias_constant,

@@ -300,3 +300,48 @@ def test_light_groups_are_sample_targets_beside_the_colour_accumulated_as_it():
         "out_group_0",
         "out_group_1",
     ]
+
+
+def test_shadows_once_a_pixel_are_one_visibility_pass_the_samples_read():
+    lights = [syn.point_light((2, -2, 4)), syn.sun_light(), syn.point_light((-3, 2, 3))]
+    snapshot = syn.demo_snapshot(lights)
+    graph = plan_frame(snapshot, syn.camera(), syn.settings(shadow_evaluation="PIXEL"))
+    assert graph.frame.shadow_once
+    visibility = [n for n in graph.nodes if n.kind == "shadow_visibility"]
+    assert len(visibility) == 1 and visibility[0].layers == 1 and visibility[0].turns == 4
+    data = names(graph).index("data_passes")  # the pixels' centres, for it alone
+    assert data < names(graph).index("shadow_visibility") < names(graph).index("surface[0]")
+    surfaces = [n for n in graph.nodes if n.kind == "surface"]
+    assert all("shadow_visibility" in n.reads for n in surfaces)
+    variant = graph.frame.draws[0].variant
+    assert variant.shadow_once and variant.shadow_filter is None and not variant.shadowed
+    assert ("FLOAT_2D_ARRAY", "shadow_visibility") in [(t, n) for _u, t, n in variant.samplers()]
+    # Asked for Normal too: one data pass serves both.
+    both = plan_frame(
+        snapshot, syn.camera(), syn.settings(shadow_evaluation="PIXEL", data_passes=("normal",))
+    )
+    assert names(both).count("data_passes") == 1
+    # Not where a sample sees another way: one sample, shaded once a pixel, shadow volumes.
+    for settings in (
+        syn.settings(shadow_evaluation="PIXEL", aa_samples=1),
+        syn.settings(shadow_evaluation="PIXEL", aa_shading="PIXEL"),
+        syn.settings(shadow_evaluation="PIXEL", shadow_method="VOLUME"),
+        syn.settings(),
+    ):
+        graph = plan_frame(snapshot, syn.camera(), settings)
+        assert not graph.frame.shadow_once
+        assert "shadow_visibility" not in names(graph)
+
+
+def test_a_blended_or_per_vertex_surface_keeps_its_shadows_at_every_sample():
+    from lucent.core.variant import SurfaceVariant
+
+    opaque = SurfaceVariant(principled=())
+    assert opaque.with_shadows("PCSS", 1, (), once=True).shadow_once
+    for variant in (
+        SurfaceVariant(principled=(), alpha="BLENDED", alpha_graph=0.5),
+        SurfaceVariant(shading="GOURAUD"),
+    ):
+        kept = variant.with_shadows("PCSS", 1, (), once=True)
+        assert not kept.shadow_once and kept.shadow_filter == "PCSS"
+    assert not opaque.with_shadows(None, 1, (), once=True).shadow_once  # no maps: nothing

@@ -79,10 +79,15 @@ float shadow_compare(vec2 texel, int layer, float receiver)
  * docs/SHADOWS.md); rotated, the banding becomes fine noise. Each AA sample turns it further
  * by the golden ratio of a turn, so a pixel's samples average different taps, not one set
  * eight times (its static noise was most of PCSS's error in a penumbra). */
+#ifndef LUCENT_SHADOW_TURN
+/* The AA sample whose turn it is; the pixel-centre visibility pass (shadow_visibility_frag.glsl)
+ * turns it through several in one lookup instead. */
+#  define LUCENT_SHADOW_TURN frame_block.sample_info.x
+#endif
 mat2 shadow_disc_rotation(vec2 texel)
 {
   float turn = fract(52.9829189 * fract(dot(floor(texel), vec2(0.06711056, 0.00583715))) +
-                     0.61803398875 * frame_block.sample_info.x);
+                     0.61803398875 * LUCENT_SHADOW_TURN);
   float angle = 6.28318530718 * turn;
   float c = cos(angle), s = sin(angle);
   return mat2(c, s, -s, c);

@@ -12,6 +12,7 @@ import numpy as np
 from ..blocks import gl_matrix, pack_instances, pack_material
 from ..cryptomatte import draw_ids
 from ..limits import INSTANCES_PER_DRAW
+from ..shadows.visibility_plan import SHADOW_VISIBILITY
 from ..variant import DATA_BUFFER, DEPTH_ONLY, SurfaceVariant, mask_sampler
 from ..world.world_nodes import WORLD_IRRADIANCE, WORLD_SPECULAR
 from .material_codegen import texture_sampler
@@ -240,6 +241,8 @@ def draw_surfaces(ctx, draws, frame_ubo, *, shadows=None, masks=()):
                 if variant.shadowed:
                     shader.uniform_block("shadow_block", shadows[0])
                     shader.uniform_sampler("shadow_atlas", shadows[1])
+                elif variant.shadow_once and not variant.holdout:
+                    shader.uniform_sampler("shadow_visibility", ctx.texture(SHADOW_VISIBILITY))
                 for slot in range(len(variant.mask_lights)):
                     shader.uniform_sampler(mask_sampler(slot), masks[slot])
                 if variant.world_occlusion >= 0:  # after the frame's shadow masks

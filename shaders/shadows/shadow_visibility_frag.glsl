@@ -1,0 +1,54 @@
+/* Each light's shadow at the pixels' centres (addon/core/shadows/visibility_plan.py): for
+ * lights first_light .. first_light + 3, one a channel, the share reaching the surface the
+ * centre sees (the data pass's world position and normal), looked up as the surfaces do
+ * (shadows.glsl light_shadow, towards the light as shading.glsl's LUCENT_LIGHT takes it) with
+ * the filter's taps turned as LUCENT_VISIBILITY_TURNS AA samples turn them, averaged. 1 where
+ * a light casts no shadow, there is no light or no surface. Needs guards, lights_data, lights,
+ * area_lights, shadow_math and shadows (LUCENT_SHADOW_TURN defined as shadow_turn). */
+
+float light_visibility(int i, vec3 P, vec3 N)
+{
+  int kind = int(light_position_kind(i).w);
+  vec3 L;
+  vec3 center = light_position_kind(i).xyz;
+  float area = light_spot_z(i).y;
+  if (kind == LIGHT_AREA && area > 0.0) {
+    L = safe_normalize(area_vector_irradiance(
+        P, N, center, light_spot_x(i).xyz, light_spot_y(i).xyz, light_spot_z(i).x > 0.5));
+  }
+  else {
+    L = light_sample(kind,
+                     center,
+                     light_axis(i).xyz,
+                     light_axis(i).w,
+                     light_intensity(i).rgb,
+                     light_shape(i),
+                     mat3(1.0),
+                     P)
+            .L;
+  }
+  float lit = 0.0;
+  for (int k = 0; k < LUCENT_VISIBILITY_TURNS; k++) {
+    shadow_turn = float(k);
+    lit += light_shadow(i, P, N, L);
+  }
+  return lit / float(LUCENT_VISIBILITY_TURNS);
+}
+
+void main()
+{
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  vec3 N = texelFetch(data_normal, pixel, 0).xyz;
+  vec3 P = texelFetch(data_position, pixel, 0).xyz;
+  int count = int(light_block.ambient_count.w);
+  vec4 visibility = vec4(1.0);
+  if (dot(N, N) > 0.0) { /* a zero normal is the background */
+    for (int c = 0; c < 4; c++) {
+      int i = first_light + c;
+      if (i < count) {
+        visibility[c] = light_visibility(i, P, N);
+      }
+    }
+  }
+  out_visibility = visibility;
+}
