@@ -82,8 +82,9 @@ class FramePlan:
     dof_lens: object = None
     lights: LightPlan = None  # how the surfaces read the lights (light_table.py)
     mask_slots: int = MASK_LIGHTS_MAX  # screen-mask sampler slots (the light table takes one)
-    # The shadows looked up once a pixel (shadows/visibility_plan.py), for this many lights.
-    shadow_once: bool = False
+    # Where the shadows are looked up once a pixel (shadows/visibility_plan.py), each light's
+    # slot of the visibility; () where at every sample.
+    shadow_once: tuple = ()
     light_count: int = 0
 
     @property

@@ -137,9 +137,10 @@ class SurfaceVariant:
     shadow_filter: str | None = None  # None: no shadow maps
     pcf_radius: int = 0
     mask_lights: tuple = ()  # light index of each screen-space shadow mask, in sampler order
-    # The lights' shadows read from the frame's pixel-centre visibility (shadow_filter None
-    # then: no maps read here; core/shadows/visibility_plan.py).
-    shadow_once: bool = False
+    # The lights' shadows read from the frame's pixel-centre visibility: each light's slot in
+    # it (-1: casts none), () where the maps are read here (shadow_filter is None with it:
+    # core/shadows/visibility_plan.py).
+    shadow_once: tuple = ()
     world_occlusion: int = -1  # mask sampler slot of the world light's visibility (-1: none)
     # A thesis-model surface's environment mapping (models.ENVIRONMENT_MAPPINGS), read from
     # the world's maps: it needs a world (with_world drops it otherwise).
@@ -274,11 +275,12 @@ class SurfaceVariant:
             return replace(base, alpha=self.alpha, alpha_graph=self.alpha_graph)
         return base
 
-    def with_shadows(self, shadow_filter, pcf_radius, mask_lights, once=False) -> "SurfaceVariant":
+    def with_shadows(self, shadow_filter, pcf_radius, mask_lights, once=()) -> "SurfaceVariant":
         """Shadowed by the maps with `shadow_filter` (None: none) and the screen masks of
-        `mask_lights`; `once`: the maps read once at each pixel's centre where this surface
-        is the one a centre sees alike at every sample (opaque, per pixel, not displaced by
-        parallax mapping: core/shadows/visibility_plan.py), else at every sample."""
+        `mask_lights`; `once` (each light's slot of the frame's pixel-centre visibility, or
+        ()): the maps read once at each pixel's centre where this surface is the one a centre
+        sees alike at every sample (opaque, per pixel, not displaced by parallax mapping:
+        core/shadows/visibility_plan.py), else at every sample."""
         if self.holdout:
             return self
         if (
@@ -288,7 +290,7 @@ class SurfaceVariant:
             and self.shading == "PER_PIXEL"
             and not self.parallax_mapped
         ):
-            return replace(self, shadow_once=True, mask_lights=tuple(mask_lights))
+            return replace(self, shadow_once=tuple(once), mask_lights=tuple(mask_lights))
         return replace(
             self,
             shadow_filter=shadow_filter,
@@ -799,6 +801,7 @@ class SurfaceVariant:
         parts = [
             self._extra_uvs_glsl(),
             self.light_groups.glsl() if self.light_groups is not None else "",
+            _shadow_slots_glsl(self.shadow_once) if self.shadow_once else "",
             "/* Per unit albedo: BRDF * cos, see diffuse.glsl. */\n"
             "float material_diffuse(vec3 N, vec3 L, vec3 V)\n{\n"
             f"  return {diffuse.glsl(self.options)};\n}}\n",
@@ -870,6 +873,17 @@ class SurfaceVariant:
         if self.normal_map_vertex_space and not self.holdout:
             parts.append(_write_tangent_space_lights())
         return "".join(parts)
+
+
+def _shadow_slots_glsl(slots) -> str:
+    """`shadow_slot_of(i)`: light i's slot of the pixel-centre visibility (shading.glsl
+    shadow_factor; -1: it casts no shadow), a constant where the light list is unrolled."""
+    cases = "".join(
+        f"  if (i == {i}) {{\n    return {slot};\n  }}\n"
+        for i, slot in enumerate(slots)
+        if slot >= 0
+    )
+    return f"int shadow_slot_of(int i)\n{{\n{cases}  return -1;\n}}\n"
 
 
 def _aovs_glsl(aovs) -> str:

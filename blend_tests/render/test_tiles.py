@@ -188,3 +188,15 @@ def test_light_groups_across_tiles(tmp_path, monkeypatch):
     assert tiles == 6 and "Combined_sun" in whole
     assert 0.05 < whole["Combined_sun"].mean() < whole["Combined"][..., :3].mean()
     _assert_same_frame(tiled, whole)
+
+
+def test_shadows_once_a_pixel_across_tiles(tmp_path, monkeypatch):
+    """Shadows looked up once a pixel (core/shadows/visibility_plan.py): each tile's own
+    pixel centres, the same frame (no depth of field: through a lens it is not used)."""
+    scene = _scene(96, 64, 40)
+    scene.lucent.shadow_evaluation = "PIXEL"
+    stats_file = tmp_path / "stats.jsonl"
+    tiled, whole, tiles = _tiled_and_whole(scene, tmp_path, 40, stats_file, monkeypatch)
+    assert tiles == 6
+    assert "shadow_visibility" in stats_file.read_text().splitlines()[-1]
+    _assert_same_frame(tiled, whole)

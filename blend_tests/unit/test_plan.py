@@ -303,12 +303,19 @@ def test_light_groups_are_sample_targets_beside_the_colour_accumulated_as_it():
 
 
 def test_shadows_once_a_pixel_are_one_visibility_pass_the_samples_read():
-    lights = [syn.point_light((2, -2, 4)), syn.sun_light(), syn.point_light((-3, 2, 3))]
+    lights = [
+        syn.point_light((2, -2, 4)),
+        syn.sun_light(),
+        syn.point_light((-3, 2, 3), shadow=False),
+    ]
     snapshot = syn.demo_snapshot(lights)
     graph = plan_frame(snapshot, syn.camera(), syn.settings(shadow_evaluation="PIXEL"))
     assert graph.frame.shadow_once
     visibility = [n for n in graph.nodes if n.kind == "shadow_visibility"]
-    assert len(visibility) == 1 and visibility[0].layers == 1 and visibility[0].turns == 4
+    assert len(visibility) == 1 and visibility[0].turns == 4
+    # The two lights with maps, in one layer; the third casts no shadow.
+    assert graph.frame.shadow_once == (0, 1, -1)
+    assert visibility[0].layer_lights == ((0, 1, -1, -1),)
     data = names(graph).index("data_passes")  # the pixels' centres, for it alone
     assert data < names(graph).index("shadow_visibility") < names(graph).index("surface[0]")
     surfaces = [n for n in graph.nodes if n.kind == "surface"]
@@ -337,11 +344,15 @@ def test_a_blended_or_per_vertex_surface_keeps_its_shadows_at_every_sample():
     from lucent.core.variant import SurfaceVariant
 
     opaque = SurfaceVariant(principled=())
-    assert opaque.with_shadows("PCSS", 1, (), once=True).shadow_once
+    assert opaque.with_shadows("PCSS", 1, (), once=(0, -1)).shadow_once == (0, -1)
+    assert (
+        "if (i == 0) {\n    return 0;"
+        in opaque.with_shadows("PCSS", 1, (), once=(0, -1)).generated_glsl()
+    )
     for variant in (
         SurfaceVariant(principled=(), alpha="BLENDED", alpha_graph=0.5),
         SurfaceVariant(shading="GOURAUD"),
     ):
-        kept = variant.with_shadows("PCSS", 1, (), once=True)
+        kept = variant.with_shadows("PCSS", 1, (), once=(0,))
         assert not kept.shadow_once and kept.shadow_filter == "PCSS"
-    assert not opaque.with_shadows(None, 1, (), once=True).shadow_once  # no maps: nothing
+    assert not opaque.with_shadows(None, 1, (), once=(0,)).shadow_once  # no maps: nothing

@@ -50,9 +50,12 @@ float shadow_factor(int i, vec3 P, vec3 N, vec3 L)
 #ifdef LUCENT_SHADOWS
   lit = light_shadow(i, P, N, L);
 #elif defined(LUCENT_SHADOW_ONCE) && defined(GPU_FRAGMENT_SHADER)
-  /* Looked up once at the pixel's centre (core/shadows/visibility_plan.py): four lights a
-   * layer, one a channel. */
-  lit = texelFetch(shadow_visibility, ivec3(ivec2(gl_FragCoord.xy), i / 4), 0)[i % 4];
+  /* Looked up once at the pixel's centre (core/shadows/visibility_plan.py): a slot a
+   * shadowed light, four a layer, one a channel; shadow_slot_of(i) is generated. */
+  int slot = shadow_slot_of(i);
+  if (slot >= 0) {
+    lit = texelFetch(shadow_visibility, ivec3(ivec2(gl_FragCoord.xy), slot / 4), 0)[slot % 4];
+  }
 #endif
   lit *= screen_mask_factor(i);
 #if defined(LUCENT_PARALLAX) && defined(GPU_FRAGMENT_SHADER)

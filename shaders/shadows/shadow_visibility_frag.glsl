@@ -1,5 +1,5 @@
 /* Each light's shadow at the pixels' centres (addon/core/shadows/visibility_plan.py): for
- * lights first_light .. first_light + 3, one a channel, the share reaching the surface the
+ * the four lights layer_lights names (-1: none), one a channel, the share reaching the surface the
  * centre sees (the data pass's world position and normal), looked up as the surfaces do
  * (shadows.glsl light_shadow, towards the light as shading.glsl's LUCENT_LIGHT takes it) with
  * the filter's taps turned as LUCENT_VISIBILITY_TURNS AA samples turn them, averaged. 1 where
@@ -40,13 +40,11 @@ void main()
   ivec2 pixel = ivec2(gl_FragCoord.xy);
   vec3 N = texelFetch(data_normal, pixel, 0).xyz;
   vec3 P = texelFetch(data_position, pixel, 0).xyz;
-  int count = int(light_block.ambient_count.w);
   vec4 visibility = vec4(1.0);
   if (dot(N, N) > 0.0) { /* a zero normal is the background */
     for (int c = 0; c < 4; c++) {
-      int i = first_light + c;
-      if (i < count) {
-        visibility[c] = light_visibility(i, P, N);
+      if (layer_lights[c] >= 0) {
+        visibility[c] = light_visibility(layer_lights[c], P, N);
       }
     }
   }

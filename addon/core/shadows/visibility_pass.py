@@ -1,5 +1,5 @@
-"""The GPU side of the shadows looked up once a pixel (visibility_plan.py): an RGBA32F array
-kept between frames, a layer per four lights, each drawn by one full-screen pass
+"""The GPU side of the shadows looked up once a pixel (visibility_plan.py): an RGBA16F array
+kept between frames, a layer per four shadowed lights, each drawn by one full-screen pass
 (shaders/shadows/shadow_visibility_frag.glsl) reading the data pass's positions and normals
 and the shadow atlas."""
 
@@ -12,7 +12,7 @@ from ..gpu.layer_framebuffer import layer_framebuffer
 from ..graph.gpu_passes import GpuPass
 from ..shader_sources import join_sources
 from ..surface.data_plan import DATA_NORMAL, DATA_POSITION
-from .visibility_plan import SHADOW_VISIBILITY
+from .visibility_plan import SHADOW_VISIBILITY, VISIBILITY_FORMAT
 
 VISIBILITY_LIBRARY = (
     "common/guards.glsl",
@@ -39,7 +39,7 @@ def visibility_info(shadow_filter: str, pcf_radius: int, turns: int):
     info.uniform_buf(0, "FrameBlock", "frame_block")  # the sun's cascades: the view depth
     info.uniform_buf(1, "LightBlock", "light_block")
     info.uniform_buf(3, "ShadowBlock", "shadow_block")
-    info.push_constant("INT", "first_light")
+    info.push_constant("IVEC4", "layer_lights")  # the light of each channel (-1: none)
     info.sampler(0, "FLOAT_2D_ARRAY", "shadow_atlas")
     info.sampler(1, "FLOAT_2D", "data_normal")
     info.sampler(2, "FLOAT_2D", "data_position")
@@ -68,14 +68,14 @@ class ShadowVisibilityPass(GpuPass):
             height,
             layers,
         ):
-            texture = gpu.types.GPUTexture((width, height), layers=layers, format="RGBA32F")
+            texture = gpu.types.GPUTexture((width, height), layers=layers, format=VISIBILITY_FORMAT)
             self.texture = texture
             self._framebuffers = [layer_framebuffer(None, texture, k) for k in range(layers)]
         return texture
 
     def execute(self, node, ctx):
         settings = ctx.settings
-        texture = self._target(ctx.graph.width, ctx.graph.height, node.layers)
+        texture = self._target(ctx.graph.width, ctx.graph.height, len(node.layer_lights))
         ctx.provide(SHADOW_VISIBILITY, texture)
         shadow_ubo, atlas = ctx.shadows
         shader = self.renderer.shaders.get(
@@ -95,7 +95,7 @@ class ShadowVisibilityPass(GpuPass):
         )
         gpu.state.blend_set("NONE")
         gpu.state.depth_test_set("NONE")
-        for layer, fb in enumerate(self._framebuffers):
+        for lights, fb in zip(node.layer_lights, self._framebuffers, strict=True):
             with fb.bind():
                 shader.bind()
                 shader.uniform_block("frame_block", frame_ubo)
@@ -104,7 +104,7 @@ class ShadowVisibilityPass(GpuPass):
                 shader.uniform_sampler("shadow_atlas", atlas)
                 shader.uniform_sampler("data_normal", ctx.texture(DATA_NORMAL))
                 shader.uniform_sampler("data_position", ctx.texture(DATA_POSITION))
-                shader.uniform_int("first_light", 4 * layer)
+                shader.uniform_int("layer_lights", lights)
                 self.renderer.fullscreen_triangle(shader).draw(shader)
             ctx.draw_calls += 1
         return self._framebuffers[-1]

@@ -16,7 +16,10 @@ from ..surface.surface_plan import SCENE_DEPTH
 from .map_plan import SHADOW_ATLAS
 
 SHADOW_VISIBILITY = "shadow_visibility"  # kept by its pass: a layer of four lights each
-LIGHTS_PER_LAYER = 4  # one a channel of an RGBA32F layer
+LIGHTS_PER_LAYER = 4  # one a channel of a layer
+# A share in [0, 1] needs no more: half floats hold it to 2^-11, below the filter's own steps
+# (1/16 of its taps), in half the memory of 32-bit ones (12 layers for 48 maps' lights).
+VISIBILITY_FORMAT = "RGBA16F"
 # The filter's turns a pixel's lookup averages (of its AA samples' turns). Against Cycles in
 # the shadowed region of the soft-shadow scenes (point light r 0.6 / 1.5 m area light, 8 AA;
 # every sample: 10.92 / 7.94 %): 1 turn 12.16 / 10.22 %, 2 11.60 / 9.23 %, 4 11.21 / 8.56 %,
@@ -26,20 +29,41 @@ VISIBILITY_TURNS = 4
 
 @dataclass(frozen=True, kw_only=True)
 class ShadowVisibilityNode(PassNode):
-    """Each light's shadow at the pixels' centres, layer by layer."""
+    """Each shadowed light's shadow at the pixels' centres, four lights a layer."""
 
     kind = "shadow_visibility"
-    layers: int
+    layer_lights: tuple  # per layer, the light index of each channel (-1: none)
     turns: int
 
 
-def evaluates_once(frame, settings, camera) -> bool:
-    """Whether the frame reads its shadow maps once a pixel: asked for, with maps, more than one
-    sample seeing through one point (not through a lens, not shaded once a pixel already), no
-    screen-space masks (volumes, planar: each sample's own) and the lights in the light
-    block (the visibility's layers index them)."""
+def shadow_slots(layout, light_count: int) -> tuple:
+    """Each light's slot of the visibility (-1: no map), the lights with maps in order."""
+    slots, slot = [], 0
+    for index in range(light_count):
+        if index in layout.first_layer:
+            slots.append(slot)
+            slot += 1
+        else:
+            slots.append(-1)
+    return tuple(slots)
+
+
+def layer_lights(slots) -> tuple:
+    """Per layer of the visibility, the light of each of its four channels (-1: none)."""
+    lights = [index for index, slot in enumerate(slots) if slot >= 0]  # in slot order
+    lights += [-1] * (-len(lights) % LIGHTS_PER_LAYER)
+    return tuple(
+        tuple(lights[k : k + LIGHTS_PER_LAYER]) for k in range(0, len(lights), LIGHTS_PER_LAYER)
+    )
+
+
+def evaluates_once(frame, settings, camera) -> tuple:
+    """Each light's slot of the visibility (shadow_slots) where the frame reads its shadow
+    maps once a pixel, else (): asked for, with maps, more than one sample seeing through one
+    point (not through a lens, not shaded once a pixel already), no screen-space masks
+    (volumes, planar: each sample's own) and the lights in the light block."""
     through_lens = camera.lens is not None and settings.dof_gather is None
-    return (
+    once = (
         settings.shadow_evaluation == "PIXEL"
         and bool(frame.shadows.layers)
         and int(settings.aa_samples) > 1
@@ -49,6 +73,7 @@ def evaluates_once(frame, settings, camera) -> bool:
         and frame.planar is None
         and not frame.lights.table
     )
+    return shadow_slots(frame.shadows, frame.light_count) if once else ()
 
 
 def plan_shadow_visibility(graph, frame, settings):
@@ -61,14 +86,13 @@ def plan_shadow_visibility(graph, frame, settings):
         graph.add(
             DataPassNode(name="data_passes", writes=(DATA_NORMAL, DATA_POSITION, SCENE_DEPTH))
         )
-    graph.declare(SHADOW_VISIBILITY, TargetSpec("RGBA32F", persistent=True))
-    lights = int(frame.light_count)
+    graph.declare(SHADOW_VISIBILITY, TargetSpec(VISIBILITY_FORMAT, persistent=True))
     graph.add(
         ShadowVisibilityNode(
             name="shadow_visibility",
             reads=(DATA_NORMAL, DATA_POSITION, SHADOW_ATLAS),
             writes=(SHADOW_VISIBILITY,),
-            layers=max(1, -(-lights // LIGHTS_PER_LAYER)),
+            layer_lights=layer_lights(frame.shadow_once),
             turns=min(VISIBILITY_TURNS, graph.samples),
         )
     )
