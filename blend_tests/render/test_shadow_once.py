@@ -52,3 +52,19 @@ def test_once_a_pixel_keeps_the_soft_shadows_near_cycles(case, tmp_path):
     )
     print(f"{case}: once a pixel {100 * once:.2f} %, every sample {100 * every:.2f} %")
     assert every < once <= every + 0.01
+
+
+def test_the_shadows_panel_draws_the_evaluation():
+    from types import SimpleNamespace
+
+    import lucent.ui as ui
+    from devkit.builders import empty_scene
+    from devkit.panels import PanelRecorder
+
+    scene = empty_scene(8, 8)
+    body = []
+    ui.LUCENT_PT_shadows.draw(
+        SimpleNamespace(layout=PanelRecorder(body)), SimpleNamespace(scene=scene)
+    )
+    assert "shadow_evaluation" in body
+    assert scene.lucent.shadow_evaluation == "SAMPLE"  # the default: every sample, as before
