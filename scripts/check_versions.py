@@ -75,6 +75,7 @@ SMOKE_TESTS = (
     "blend_tests/render/test_light_groups.py",
     "blend_tests/render/test_shadow_pass.py",
     "blend_tests/render/test_twin_shadow_math.py",
+    "blend_tests/render/test_shadow_once.py",
 )
 
 

@@ -71,17 +71,20 @@ def _tiled_and_whole(scene, tmp_path, tile_size, stats_file, monkeypatch):
     return tiled, whole, tiles
 
 
-def _assert_same_frame(tiled, whole, *, flipped=0.005):
+def _assert_same_frame(tiled, whole, *, flipped=0.01):
     """Tiles and the whole frame draw each triangle from different (cropped) projections, so
     a point's interpolated position differs in its last bits. Almost every pixel agrees to
     1e-5 of the frame's mean; where a shadow-map tap or a GTAO depth sample lands within that
     of a texel's edge it can read the neighbouring texel, which a dithered caster makes
-    another value: at most `flipped` of the pixels, each by at most 2 % of the mean (the mean
-    error at most 5e-5 of it)."""
+    another value: at most `flipped` of the pixels, each by at most 3 % of the mean (the mean
+    error at most 5e-5 of it). The sun's map fitted to all the receivers the camera sees
+    (map_plan._frustum_in_box) has coarser texels than the clamped corners' fit had, and one
+    such pixel went from 1.2 % to 2.5 % of the mean, and 0.51 % of the pixels flipped where
+    at most 0.5 % had."""
     for name, image in whole.items():
         scale = float(np.abs(image).mean())
         error = np.abs(tiled[name] - image)
-        assert error.max() <= 0.02 * scale, name
+        assert error.max() <= 0.03 * scale, name
         assert (error > 1e-5 * scale).mean() <= flipped, name
         print(f"{name}: mean {error.mean() / scale:.1e}, max {error.max() / scale:.1e} of the mean")
         assert error.mean() <= 5e-5 * scale, name

@@ -275,10 +275,64 @@ def _sun_layers(
     return layers
 
 
+# The frustum's 6 faces over its 8 corners (near 4 then far 4, each indexed 2 * x + y).
+_FRUSTUM_FACES = (
+    (0, 1, 3, 2),
+    (4, 6, 7, 5),
+    (0, 4, 5, 1),
+    (2, 3, 7, 6),
+    (0, 2, 6, 4),
+    (1, 5, 7, 3),
+)
+
+
+def _clip_polygon(polygon, axis, bound, sign):
+    """The part of a convex polygon (a list of points) where sign * (p[axis] - bound) >= 0."""
+    clipped = []
+    for a, b in zip(polygon, polygon[1:] + polygon[:1], strict=True):
+        a_in, b_in = sign * (a[axis] - bound) >= 0.0, sign * (b[axis] - bound) >= 0.0
+        if a_in:
+            clipped.append(a)
+        if a_in != b_in:
+            clipped.append(a + (b - a) * ((bound - a[axis]) / (b[axis] - a[axis])))
+    return clipped
+
+
+def _frustum_in_box(frustum, lo, hi):
+    """Points whose bounds are those of the frustum (its 8 corners) cut by the box [lo, hi]:
+    each face clipped to the box (Sutherland-Hodgman) and the box's corners inside the
+    frustum. Clamping the corners into the box instead (np.clip) loses the box's corners that
+    lie inside the frustum: a far corner clamps onto the box's back, the near ones onto a point
+    of its front, and the slab between them is cut away."""
+    frustum = np.asarray(frustum, dtype=np.float64)
+    centre = frustum.mean(axis=0)
+    points, planes = [], []
+    for face in _FRUSTUM_FACES:
+        polygon = [frustum[i] for i in face]
+        for axis in range(3):
+            polygon = _clip_polygon(polygon, axis, lo[axis], 1.0)
+            polygon = _clip_polygon(polygon, axis, hi[axis], -1.0)
+        points.extend(polygon)
+        # The face's plane, its normal towards the frustum's inside (a degenerate face: none).
+        a, b, c, d = (frustum[i] for i in face)
+        normal = np.cross(c - a, d - b)
+        if np.linalg.norm(normal) > 1e-12:
+            normal = normal if np.dot(normal, centre - a) >= 0.0 else -normal
+            planes.append((normal / np.linalg.norm(normal), a))
+    box = _corners(np.asarray(lo, float)[None], np.asarray(hi, float)[None])[0]
+    tolerance = 1e-9 * (1.0 + float(np.abs(frustum).max()))
+    for corner in box:
+        if all(np.dot(n, corner - a) >= -tolerance for n, a in planes):
+            points.append(corner)
+    return np.array(points) if points else np.zeros((0, 3))
+
+
 def _sun_layer(index, light, frustum, caster_boxes, receiver_boxes, size):
     view = look_at(np.zeros(3), light.axis, (0, 0, 1))
     rec = receiver_boxes.reshape(-1, 3)
-    frustum = np.clip(frustum, rec.min(axis=0), rec.max(axis=0))  # no farther than receivers
+    frustum = _frustum_in_box(frustum, rec.min(axis=0), rec.max(axis=0))  # the seen receivers
+    if not len(frustum):
+        return []
 
     def to_light(points):
         return points @ view[:3, :3].T + view[:3, 3]
