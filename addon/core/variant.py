@@ -279,14 +279,15 @@ class SurfaceVariant:
         """Shadowed by the maps with `shadow_filter` (None: none) and the screen masks of
         `mask_lights`; `once` (each light's slot of the frame's pixel-centre visibility, or
         ()): the maps read once at each pixel's centre where this surface is the one a centre
-        sees alike at every sample (opaque, per pixel, not displaced by parallax mapping:
+        sees alike at every sample (opaque: not blended, nor dithered, whose samples see
+        other surfaces than their centre does; per pixel; not displaced by parallax mapping:
         core/shadows/visibility_plan.py), else at every sample."""
         if self.holdout:
             return self
         if (
             once
             and shadow_filter is not None
-            and self.alpha != "BLENDED"
+            and self.alpha is None
             and self.shading == "PER_PIXEL"
             and not self.parallax_mapped
         ):

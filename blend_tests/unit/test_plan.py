@@ -340,7 +340,7 @@ def test_shadows_once_a_pixel_are_one_visibility_pass_the_samples_read():
         assert "shadow_visibility" not in names(graph)
 
 
-def test_a_blended_or_per_vertex_surface_keeps_its_shadows_at_every_sample():
+def test_a_blended_dithered_or_per_vertex_surface_keeps_its_shadows_at_every_sample():
     from lucent.core.variant import SurfaceVariant
 
     opaque = SurfaceVariant(principled=())
@@ -351,6 +351,7 @@ def test_a_blended_or_per_vertex_surface_keeps_its_shadows_at_every_sample():
     )
     for variant in (
         SurfaceVariant(principled=(), alpha="BLENDED", alpha_graph=0.5),
+        SurfaceVariant(principled=(), alpha="HASHED", alpha_graph=0.5),
         SurfaceVariant(shading="GOURAUD"),
     ):
         kept = variant.with_shadows("PCSS", 1, (), once=(0,))
