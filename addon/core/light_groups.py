@@ -46,14 +46,24 @@ class LightGroupOutputs:
         }
 
     def glsl(self) -> str:
-        """`light_group_of(i)`: light i's pass (shading.glsl LIGHT_GROUP_ADD); a constant
-        where the light list is unrolled, a few comparisons in the loop."""
+        """`light_group_of(i)`: light i's pass (shading.glsl LIGHT_GROUP_ADD), a constant
+        where the light list is unrolled, a few comparisons in the loop; and
+        `write_light_groups`: each group's radiance into its output, right after the colour,
+        alpha alike (a blended surface blends onto each as onto the colour)."""
         cases = "".join(
             f"  if (i == {i}) {{\n    return {g};\n  }}\n"
             for i, g in enumerate(self.of_lights)
             if g != NO_GROUP
         )
-        return f"int light_group_of(int i)\n{{\n{cases}  return {NO_GROUP};\n}}\n"
+        writes = "".join(
+            f"  out_group_{k} = vec4(radiance[{k}], alpha);\n" for k in range(self.count)
+        )
+        return (
+            f"int light_group_of(int i)\n{{\n{cases}  return {NO_GROUP};\n}}\n"
+            "#ifdef GPU_FRAGMENT_SHADER\n"
+            "void write_light_groups(vec3 radiance[LUCENT_LIGHT_GROUPS], float alpha)\n"
+            f"{{\n{writes}}}\n#endif\n"
+        )
 
 
 def in_pass_groups(snapshot, settings, frame) -> tuple:

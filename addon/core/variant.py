@@ -795,13 +795,14 @@ class SurfaceVariant:
         return f"#ifdef GPU_VERTEX_SHADER\nvoid write_extra_uvs()\n{{\n{lines}}}\n#endif\n"
 
     def generated_glsl(self) -> str:
-        if self.holdout:
-            return self._extra_uvs_glsl() + self._alpha_glsl()
+        groups = self.light_groups.glsl() if self.light_groups is not None else ""
+        if self.holdout:  # its zeros into the light groups too
+            return self._extra_uvs_glsl() + groups + self._alpha_glsl()
         diffuse = models.DIFFUSE_MODELS[self.diffuse]
         specular = models.SPECULAR_MODELS[self.specular]
         parts = [
             self._extra_uvs_glsl(),
-            self.light_groups.glsl() if self.light_groups is not None else "",
+            groups,
             _shadow_slots_glsl(self.shadow_once) if self.shadow_once else "",
             "/* Per unit albedo: BRDF * cos, see diffuse.glsl. */\n"
             "float material_diffuse(vec3 N, vec3 L, vec3 V)\n{\n"

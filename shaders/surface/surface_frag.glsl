@@ -41,24 +41,6 @@ void write_material_passes(vec3 diffuse_color,
       defined(LUCENT_SHADING_HYBRID)
 #    error "per-vertex light has no group sums (light_groups.in_pass_groups)"
 #  endif
-/* The light groups' passes (addon/core/light_groups.py), right after the colour: each group's
- * radiance as the colour's, alpha alike (a blended surface blends onto each the same way). */
-void write_light_groups(vec3 radiance[LUCENT_LIGHT_GROUPS], float alpha)
-{
-  out_group_0 = vec4(radiance[0], alpha);
-#  if LUCENT_LIGHT_GROUPS > 1
-  out_group_1 = vec4(radiance[1], alpha);
-#  endif
-#  if LUCENT_LIGHT_GROUPS > 2
-  out_group_2 = vec4(radiance[2], alpha);
-#  endif
-#  if LUCENT_LIGHT_GROUPS > 3
-  out_group_3 = vec4(radiance[3], alpha);
-#  endif
-#  if LUCENT_LIGHT_GROUPS > 4
-  out_group_4 = vec4(radiance[4], alpha);
-#  endif
-}
 /* Each group's `radiance`, the colour's expression of the group's share: `group_d` its
  * lights' diffuse light (and the world's where the world is in it), `group_s` their glossy
  * light (and the world's), `group_w` 1 in the world's group (the thesis models' environment
