@@ -37,15 +37,19 @@ class SurfacePass(GpuPass):
             for name in colors[1:]:
                 if name != world_group:
                     ctx.texture(name).clear(format="FLOAT", value=(0.0, 0.0, 0.0, 0.0))
-        if shows_world_graph(ctx):
-            # Into the colour (and the world's group) alone: the background shader writes one
-            # output, and the others of a framebuffer it draws into are left undefined
-            # (llvmpipe wrote NaNs there).
-            for target in (colors[0], world_group):
-                if target is not None:
+            if shows_world_graph(ctx):
+                # Into the colour (and the world's group) alone: the background shader writes
+                # one output, and the others of a framebuffer it draws into are left undefined
+                # (llvmpipe wrote NaNs there). The frame's own framebuffer is bound again after.
+                single = len(colors) == 1
+                for target in (colors[0], world_group):
+                    if target is None:
+                        continue
+                    if single:
+                        draw_background(ctx, view_projection)
+                        continue
                     with ctx.framebuffer(colors=(target,)).bind():
                         draw_background(ctx, view_projection)
-        with fb.bind():
             if ctx.draws:
                 draws = ctx.shaded_draws  # what occlusion culling left
                 draw_surfaces(ctx, draws, frame_ubo, shadows=ctx.shadows, masks=masks)
