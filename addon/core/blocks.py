@@ -147,7 +147,7 @@ def light_records(lights, disc_samples=0, reach_sq=None) -> np.ndarray:
         count = disc_samples if size > 0.0 else 0
         r[3] = (light.spot_cos_half, light.spot_smooth, size, float(count))
         r[4, :3], r[5, :3], r[6, :3] = light.spot_frame
-        if light.kind == "AREA":  # its emitter (shading.glsl area_light_sample)
+        if light.kind == "AREA":  # its emitter (area_light_sample.glsl)
             r[4, :3], r[5, :3] = light.half_x, light.half_y
             r[6, :3] = (float(light.ellipse), light.area, 0.0)
     if reach_sq is not None:

@@ -22,6 +22,7 @@ import numpy as np
 from .limits import FRAMEBUFFER_COLORS_MAX
 from .post.post_options import without_post
 from .scene_data import WorldData
+from .shader_sources import light_index_function
 
 PASS_PREFIX = "Combined_"  # Cycles' name of a light group's pass: Combined_<group>
 NO_GROUP = -1  # a light, world or emission in none of the groups drawn beside the colour
@@ -50,17 +51,12 @@ class LightGroupOutputs:
         where the light list is unrolled, a few comparisons in the loop; and
         `write_light_groups`: each group's radiance into its output, right after the colour,
         alpha alike (a blended surface blends onto each as onto the colour)."""
-        cases = "".join(
-            f"  if (i == {i}) {{\n    return {g};\n  }}\n"
-            for i, g in enumerate(self.of_lights)
-            if g != NO_GROUP
-        )
         writes = "".join(
             f"  out_group_{k} = vec4(radiance[{k}], alpha);\n" for k in range(self.count)
         )
         return (
-            f"int light_group_of(int i)\n{{\n{cases}  return {NO_GROUP};\n}}\n"
-            "#ifdef GPU_FRAGMENT_SHADER\n"
+            light_index_function("light_group_of", self.of_lights, NO_GROUP)
+            + "#ifdef GPU_FRAGMENT_SHADER\n"
             "void write_light_groups(vec3 radiance[LUCENT_LIGHT_GROUPS], float alpha)\n"
             f"{{\n{writes}}}\n#endif\n"
         )

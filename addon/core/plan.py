@@ -85,7 +85,6 @@ class FramePlan:
     # Where the shadows are looked up once a pixel (shadows/visibility_plan.py), each light's
     # slot of the visibility; () where at every sample.
     shadow_once: tuple = ()
-    light_count: int = 0
 
     @property
     def mask_lights(self) -> list:
@@ -183,8 +182,7 @@ def plan_frame_data(snapshot, camera, settings, levels=None) -> FramePlan:
             f"at most {len(frame.aovs)} shader AOVs are written beside the colour"
             f"{' and the material passes' if frame.material_passes else ''}; left out: {left_out}"
         )
-    frame.light_count = len(snapshot.lights)
-    frame.shadow_once = evaluates_once(frame, settings, camera)
+    frame.shadow_once = evaluates_once(frame, settings, camera, len(snapshot.lights))
     frame.light_groups = in_pass_groups(snapshot, settings, frame)
     frame.group_outputs = group_outputs(snapshot, frame.light_groups)
     if frame.world_occlusion >= 0 and settings.world_occlusion_method == "SKY_MAPS":

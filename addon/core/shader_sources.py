@@ -57,3 +57,15 @@ def join_sources(names, generated: str = "", after=(), generated_after: str = ""
     if generated_after:
         text += f"/* ---- generated (addon/core/variant.py) ---- */\n{generated_after}\n"
     return text
+
+
+def light_index_function(name: str, values, missing: int) -> str:
+    """GLSL `int name(int i)`: `values[i]` for each light i whose value is not `missing`, else
+    `missing` (a light's light group, its slot of the shadow visibility); where the light list
+    is unrolled, i is a constant and so is the answer."""
+    cases = "".join(
+        f"  if (i == {i}) {{\n    return {value};\n  }}\n"
+        for i, value in enumerate(values)
+        if value != missing
+    )
+    return f"int {name}(int i)\n{{\n{cases}  return {missing};\n}}\n"

@@ -68,14 +68,18 @@ def _slerp(q0, q1, t):
     return (np.sin((1 - t) * angle) * q0 + np.sin(t * angle) * q1) / np.sin(angle)
 
 
+def _piece(opened, current, closed, t: float, frame_time: float) -> tuple:
+    """(from, to, share of the way) of shutter time `t` (0 the opening, 1 the closing) on the
+    path through `current` at the frame's `frame_time`."""
+    if t <= frame_time:
+        return opened, current, (t / frame_time if frame_time > 0.0 else 1.0)
+    return current, closed, ((t - frame_time) / (1.0 - frame_time) if frame_time < 1.0 else 0.0)
+
+
 def matrix_at(opened, current, closed, t: float, frame_time: float = 0.5) -> np.ndarray:
     """The world matrix at shutter time `t` (0 the opening, 1 the closing), through `current`
     at the frame's `frame_time`."""
-    if t <= frame_time:
-        share = t / frame_time if frame_time > 0.0 else 1.0
-        return _between(opened, current, share)
-    share = (t - frame_time) / (1.0 - frame_time) if frame_time < 1.0 else 0.0
-    return _between(current, closed, share)
+    return _between(*_piece(opened, current, closed, t, frame_time))
 
 
 # A mirrored matrix is a positive one times this reflection (its own z flipped), so that
@@ -106,9 +110,5 @@ def _between(a, b, t: float) -> np.ndarray:
 def matrix_path(opened, current, closed, t: float, frame_time: float = 0.5) -> np.ndarray:
     """A matrix that is no rigid motion (the camera's view-projection) at shutter time `t`,
     element by element along the same three points."""
-    opened, current, closed = (np.asarray(m, np.float64) for m in (opened, current, closed))
-    if t <= frame_time:
-        share = t / frame_time if frame_time > 0.0 else 1.0
-        return (1 - share) * opened + share * current
-    share = (t - frame_time) / (1.0 - frame_time) if frame_time < 1.0 else 0.0
-    return (1 - share) * current + share * closed
+    a, b, share = _piece(opened, current, closed, t, frame_time)
+    return (1 - share) * np.asarray(a, np.float64) + share * np.asarray(b, np.float64)

@@ -40,6 +40,7 @@ from .material_ir import (
     uses_object_position,
     uses_vertex_color,
 )
+from .shader_sources import light_index_function
 from .surface.material_codegen import (
     fragment_function,
     height_function,
@@ -671,7 +672,7 @@ class SurfaceVariant:
             return []
         material = ["lighting/principled_material.glsl"] if self.principled is not None else []
         parallax = ["surface/parallax.glsl"] if self.parallax_mapped else []
-        return [*material, "lighting/shading.glsl", *parallax]
+        return [*material, "lighting/area_light_sample.glsl", "lighting/shading.glsl", *parallax]
 
     def uniform_blocks(self) -> list:
         """(binding, struct, name)."""
@@ -803,7 +804,11 @@ class SurfaceVariant:
         parts = [
             self._extra_uvs_glsl(),
             groups,
-            _shadow_slots_glsl(self.shadow_once) if self.shadow_once else "",
+            # shadow_slot_of(i): light i's slot of the pixel-centre visibility (shading.glsl
+            # shadow_factor; -1: it casts no shadow).
+            light_index_function("shadow_slot_of", self.shadow_once, -1)
+            if self.shadow_once
+            else "",
             "/* Per unit albedo: BRDF * cos, see diffuse.glsl. */\n"
             "float material_diffuse(vec3 N, vec3 L, vec3 V)\n{\n"
             f"  return {diffuse.glsl(self.options)};\n}}\n",
@@ -875,17 +880,6 @@ class SurfaceVariant:
         if self.normal_map_vertex_space and not self.holdout:
             parts.append(_write_tangent_space_lights())
         return "".join(parts)
-
-
-def _shadow_slots_glsl(slots) -> str:
-    """`shadow_slot_of(i)`: light i's slot of the pixel-centre visibility (shading.glsl
-    shadow_factor; -1: it casts no shadow), a constant where the light list is unrolled."""
-    cases = "".join(
-        f"  if (i == {i}) {{\n    return {slot};\n  }}\n"
-        for i, slot in enumerate(slots)
-        if slot >= 0
-    )
-    return f"int shadow_slot_of(int i)\n{{\n{cases}  return -1;\n}}\n"
 
 
 def _aovs_glsl(aovs) -> str:

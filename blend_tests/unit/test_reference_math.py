@@ -282,7 +282,7 @@ def test_pack_lights_matches_the_std140_typedef():
             member("shape", i)[:2], np.array([light.spot_cos_half, light.spot_smooth], f32)
         )
         rows = light.spot_frame
-        if light.kind == "AREA":  # its emitter instead (shading.glsl area_light_sample)
+        if light.kind == "AREA":  # its emitter instead (area_light_sample.glsl)
             rows = [light.half_x, light.half_y, (float(light.ellipse), light.area, 0.0)]
             assert light.area == pytest.approx(
                 (np.pi if light.ellipse else 4.0)

@@ -1,6 +1,6 @@
 /* Area lights as Cycles integrates them: the irradiance of the emitter's polygon clipped to the
  * receiver's horizon, exact for Lambert (Lambert's edge sum; Arvo 1995, "Applications of
- * Irradiance Tensors"). Needs guards.glsl; no blocks (shading.glsl area_light_sample reads the
+ * Irradiance Tensors"). Needs guards.glsl; no blocks (area_light_sample.glsl reads the
  * light block: an area light's half extents, its local x and y times half its size, and
  * whether it is an ellipse, addon/core/blocks.py pack_lights).
  * Float64 twin and the dense integral it is held to: addon/reference/area_lights.py. */

@@ -32,7 +32,7 @@ float spot_attenuation(vec3 local, float cos_half, float spot_smooth)
 struct LightSample {
   vec3 L;
   vec3 irradiance;
-  float solid_angle; /* an area light's |Phi| (shading.glsl area_light_sample), else 0 */
+  float solid_angle; /* an area light's |Phi| (area_light_sample.glsl), else 0 */
 };
 
 /* `soft_radius_sq` is radius^2 for point/spot lights with Blender's soft falloff (Cycles then
@@ -62,7 +62,7 @@ LightSample light_sample(int kind,
     falloff *= spot_attenuation(spot_frame * (-d), shape.x, shape.y);
   }
   else if (kind == LIGHT_AREA) {
-    /* An emitter of no size (shading.glsl area_light_sample integrates the others): a
+    /* An emitter of no size (area_light_sample.glsl integrates the others): a
      * one-sided Lambertian point, I(theta) = I_axis * cos(theta). */
     falloff *= max(dot(axis, -s.L), 0.0);
   }

@@ -4,21 +4,19 @@
  * (shadows.glsl light_shadow, towards the light as shading.glsl's LUCENT_LIGHT takes it) with
  * the filter's taps turned as LUCENT_VISIBILITY_TURNS AA samples turn them, averaged. 1 where
  * a light casts no shadow, there is no light or no surface. Needs guards, lights_data, lights,
- * area_lights, shadow_math and shadows (LUCENT_SHADOW_TURN defined as shadow_turn). */
+ * area_lights, area_light_sample, shadow_math and shadows (LUCENT_SHADOW_TURN defined as
+ * shadow_turn). */
 
 float light_visibility(int i, vec3 P, vec3 N)
 {
   int kind = int(light_position_kind(i).w);
   vec3 L;
-  vec3 center = light_position_kind(i).xyz;
-  float area = light_spot_z(i).y;
-  if (kind == LIGHT_AREA && area > 0.0) {
-    L = safe_normalize(area_vector_irradiance(
-        P, N, center, light_spot_x(i).xyz, light_spot_y(i).xyz, light_spot_z(i).x > 0.5));
+  if (kind == LIGHT_AREA) {
+    L = area_light_sample(i, P, N).L;
   }
   else {
     L = light_sample(kind,
-                     center,
+                     light_position_kind(i).xyz,
                      light_axis(i).xyz,
                      light_axis(i).w,
                      light_intensity(i).rgb,

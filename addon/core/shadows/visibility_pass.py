@@ -20,6 +20,7 @@ VISIBILITY_LIBRARY = (
     "lighting/lights_data.glsl",
     "lighting/lights.glsl",
     "lighting/area_lights.glsl",
+    "lighting/area_light_sample.glsl",
     "shadows/shadow_math.glsl",
     "shadows/shadows.glsl",
     "shadows/shadow_visibility_frag.glsl",

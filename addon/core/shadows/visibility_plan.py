@@ -57,11 +57,12 @@ def layer_lights(slots) -> tuple:
     )
 
 
-def evaluates_once(frame, settings, camera) -> tuple:
-    """Each light's slot of the visibility (shadow_slots) where the frame reads its shadow
-    maps once a pixel, else (): asked for, with maps, more than one sample seeing through one
-    point (not through a lens, not shaded once a pixel already), no screen-space masks
-    (volumes, planar: each sample's own) and the lights in the light block."""
+def evaluates_once(frame, settings, camera, light_count: int) -> tuple:
+    """Each of the frame's `light_count` lights' slot of the visibility (shadow_slots) where
+    the frame reads its shadow maps once a pixel, else (): asked for, with maps, more than one
+    sample seeing through one point (not through a lens, not shaded once a pixel already), no
+    screen-space masks (volumes, planar: each sample's own) and the lights in the light
+    block."""
     through_lens = camera.lens is not None and settings.dof_gather is None
     once = (
         settings.shadow_evaluation == "PIXEL"
@@ -73,7 +74,7 @@ def evaluates_once(frame, settings, camera) -> tuple:
         and frame.planar is None
         and not frame.lights.table
     )
-    return shadow_slots(frame.shadows, frame.light_count) if once else ()
+    return shadow_slots(frame.shadows, light_count) if once else ()
 
 
 def plan_shadow_visibility(graph, frame, settings):

@@ -30,11 +30,10 @@ class CryptomatteIdsPass(GpuPass):
 
     def execute(self, node, ctx):
         draws = ctx.depth_draws(CRYPTO_BUFFER, blended_hashed=True)
-        velocity = ctx.settings.motion_velocity
-        # Over the shutter where the blur is reconstructed (not through a lens: a sample's
-        # time and lens point together are not drawn).
-        if node.time is not None and velocity is not None and ctx.camera.lens is None:
-            frame_ubo, draws = _ids_at_time(ctx, node, draws, velocity)
+        # Over the shutter where the blur is reconstructed (planned with a time only then; not
+        # through a lens: a sample's time and lens point together are not drawn).
+        if node.time is not None and ctx.camera.lens is None:
+            frame_ubo, draws = _ids_at_time(ctx, node, draws, ctx.settings.motion_velocity)
         else:
             _view_projection, frame_ubo = sample_frame(ctx, node)
         fb = ctx.framebuffer(depth=SCENE_DEPTH, colors=(crypto_ids(node.slot),))
@@ -80,9 +79,9 @@ def _ids_at_time(ctx, node, draws, velocity):
     """(the frame block, `draws`) of `node`'s AA sample at its time of the shutter, where
     motion blur is reconstructed: the frame's colour is drawn at one instant and blurred
     afterwards, but a matte covers what an object covers over the shutter, as Cycles' samples
-    at every time of it do. The camera's view-projection linearly between the opening's and
-    the closing's, every draw's matrices as core/shutter_time.py moves them (ids read no
-    normal)."""
+    at every time of it do. The camera's view-projection and every draw's matrices as
+    core/shutter_time.py moves them through the opening, the frame and the closing (ids read
+    no normal); a draw of instances that do not move is kept as it is."""
     t, middle = node.time, velocity.frame_time
     camera = ctx.camera
     view_projection = matrix_path(
@@ -94,21 +93,25 @@ def _ids_at_time(ctx, node, draws, velocity):
     )
     jittered = jitter_projection(view_projection, node.offset, ctx.graph.width, ctx.graph.height)
     sample, samples = frame_sample(ctx, node)
-    frame_ubo = gpu.types.GPUUniformBuf(pack_frame(ctx.camera, jittered, sample, samples))
+    frame_ubo = gpu.types.GPUUniformBuf(pack_frame(camera, jittered, sample, samples))
     instances = ctx.snapshot.instances
 
-    def at_time(index):
+    def path(index):
         model = instances[index].matrix_world
         opened, closed = velocity.instances.get(instances[index].motion_key, (model, model))
-        return matrix_at(opened, model, closed, t, middle)
+        return opened, model, closed
 
     moved = []
     for draw in draws:
-        if draw.instance_blocks:
-            models = np.array([at_time(i) for i in draw.instances])
+        paths = [path(i) for i in (draw.instances or (draw.instance_index,))]
+        if all(np.array_equal(a, b) and np.array_equal(b, c) for a, b, c in paths):
+            moved.append(draw)  # where it is at every time: matrix_at would give it back
+        elif draw.instance_blocks:
+            models = np.array([matrix_at(*p, t, middle) for p in paths])
             moved.append(replace(draw, instance_blocks=instance_blocks_for(models)))
         else:
-            moved.append(replace(draw, model=gl_matrix(at_time(draw.instance_index)).tolist()))
+            model = matrix_at(*paths[0], t, middle)
+            moved.append(replace(draw, model=gl_matrix(model).tolist()))
     return frame_ubo, moved
 
 

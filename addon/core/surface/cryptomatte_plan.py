@@ -33,7 +33,7 @@ class CryptomatteIdsNode(PassNode):
     offset: tuple  # the sample's sub-pixel offset, in pixels
     slot: int
     # Its time of the shutter (0 opening, 1 closing) where motion blur is reconstructed
-    # (cryptomatte_motion.py); None: the frame's instant.
+    # (core/shutter_time.py, cryptomatte_pass._ids_at_time); None: the frame's instant.
     time: float | None = None
 
 

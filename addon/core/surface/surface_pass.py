@@ -41,15 +41,12 @@ class SurfacePass(GpuPass):
                 # Into the colour (and the world's group) alone: the background shader writes
                 # one output, and the others of a framebuffer it draws into are left undefined
                 # (llvmpipe wrote NaNs there). The frame's own framebuffer is bound again after.
-                single = len(colors) == 1
-                for target in (colors[0], world_group):
-                    if target is None:
-                        continue
-                    if single:
-                        draw_background(ctx, view_projection)
-                        continue
-                    with ctx.framebuffer(colors=(target,)).bind():
-                        draw_background(ctx, view_projection)
+                if len(colors) == 1:
+                    draw_background(ctx, view_projection)
+                else:
+                    for target in filter(None, (colors[0], world_group)):
+                        with ctx.framebuffer(colors=(target,)).bind():
+                            draw_background(ctx, view_projection)
             if ctx.draws:
                 draws = ctx.shaded_draws  # what occlusion culling left
                 draw_surfaces(ctx, draws, frame_ubo, shadows=ctx.shadows, masks=masks)
