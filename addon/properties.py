@@ -83,6 +83,21 @@ class LucentSceneSettings(bpy.types.PropertyGroup):
         items=[(str(s), str(s), f"{s} x {s} texels per map") for s in (512, 1024, 2048, 4096)],
         default="2048",
     )
+    shadow_resolution: EnumProperty(
+        name="Resolution",
+        description="How many texels each spot, area-light map and point light's cube face gets",
+        items=(
+            ("FIXED", "Map Size", "Every map at Map Size"),
+            (
+                "SCREEN",
+                "By Screen Size",
+                "Each map gets the texels its receivers need, a texel no wider than the pixel "
+                "that shows it, up to Map Size (distant lights cost less; suns' cascades "
+                "stay at Map Size)",
+            ),
+        ),
+        default="FIXED",
+    )
     use_instancing: BoolProperty(
         name="Instancing",
         description="Draw the instances of one mesh and material together, their matrices "

@@ -169,6 +169,7 @@ class LUCENT_PT_shadows(LucentPanel, bpy.types.Panel):
         props = context.scene.lucent
         layout.prop(props, "shadow_method")
         layout.prop(props, "shadow_map_size")
+        layout.prop(props, "shadow_resolution")
         layout.prop(props, "shadow_filter")
         for name in SHADOW_FILTER_PARAMETERS[props.shadow_filter]:
             layout.prop(props, name)

@@ -12,12 +12,14 @@ import numpy as np
 from . import models
 from .limits import (
     INSTANCES_PER_DRAW,
-    MAX_SHADOW_LAYERS,
+    MAX_SHADOW_MAPS,
+    MAX_SHADOW_TILES,
     PRINCIPLED_LUT_NODES,
     SKY_DIRECTIONS,
     UNIFORM_LIGHTS_MAX,
 )
 from .scene_data import light_size
+from .shadows.cube_faces import CUBE_AXES
 
 _WIDTH = {"vec4": 4, "mat4": 16}
 
@@ -303,24 +305,33 @@ def _pack_principled(v, principled):
 SHADOW = Std140Block(
     "ShadowBlock",
     (
-        Member("mat4", "layer_matrix", MAX_SHADOW_LAYERS),
-        Member("vec4", "layer_origin", MAX_SHADOW_LAYERS, "w: 1 perspective, 0 orthographic"),
+        Member("mat4", "map_matrix", MAX_SHADOW_MAPS, "world -> the map's clip space"),
+        Member("vec4", "map_origin", MAX_SHADOW_MAPS, "w: 0 orthographic, 1 perspective, 2 a cube"),
         Member(
             "vec4",
-            "layer_axis",
-            MAX_SHADOW_LAYERS,
-            "w: texel world size (at distance 1 if perspective)",
+            "map_axis",
+            MAX_SHADOW_MAPS,
+            "w: texel world size (at distance 1 if perspective; a cube's from its tiles)",
         ),
+        Member(
+            "vec4",
+            "layer_tile",
+            MAX_SHADOW_TILES,
+            "its tile in the atlas: x, y first texel, z size (0: no map, lit), w page",
+        ),
+        Member("vec4", "cube_right", 6, "each cube face's view axes (map_plan.CUBE_FACES)"),
+        Member("vec4", "cube_up", 6),
+        Member("vec4", "cube_forward", 6),
         Member(
             "vec4",
             "light_layers",
             UNIFORM_LIGHTS_MAX,
-            "x first layer (-1 none), y count, z light radius",
+            "x first tile (-1 none), y count, z light radius, w first map",
         ),
         Member(
             "vec4", "cascade_far", UNIFORM_LIGHTS_MAX, "sun cascades: each one's far view depth"
         ),
-        Member("vec4", "bias", comment="x constant, y slope, z normal offset (texels), w size"),
+        Member("vec4", "bias", comment="x constant, y slope, z normal offset (texels)"),
         Member("vec4", "filter_params", comment="x kernel radius (texels)"),
     ),
 )
@@ -339,7 +350,12 @@ def shadow_light_rows(layout, lights) -> tuple:
     for light_index, first in layout.first_layer.items():
         light = lights[light_index]
         radius = light.angular_radius if light.kind == "SUN" else light.radius
-        light_layers[light_index, :3] = (first, layout.layer_count[light_index], radius)
+        light_layers[light_index] = (
+            first,
+            layout.layer_count[light_index],
+            radius,
+            layout.first_map[light_index],
+        )
     for light_index, (far, _empty) in layout.cascade_far.items():
         cascade_far[light_index, : len(far)] = far
     return light_layers, cascade_far
@@ -347,10 +363,17 @@ def shadow_light_rows(layout, lights) -> tuple:
 
 def pack_shadow(layout, lights, settings) -> np.ndarray:
     v = SHADOW.zeros()
+    for i, layer in enumerate(layout.maps):
+        v["map_matrix"][i] = gl_matrix(layer.view_projection)
+        kind = 2.0 if layer.cube_face >= 0 else 1.0 if layer.perspective else 0.0
+        v["map_origin"][i] = (*layer.origin, kind)
+        v["map_axis"][i] = (*layer.axis, layer.texel_scale)
     for i, layer in enumerate(layout.layers):
-        v["layer_matrix"][i] = gl_matrix(layer.view_projection)
-        v["layer_origin"][i] = (*layer.origin, 1.0 if layer.perspective else 0.0)
-        v["layer_axis"][i] = (*layer.axis, layer.texel_scale)
+        page, x, y, tile = layer.tile
+        v["layer_tile"][i] = (x, y, tile, page)
+    for face, (right, up, forward) in enumerate(CUBE_AXES):
+        v["cube_right"][face, :3], v["cube_up"][face, :3] = right, up
+        v["cube_forward"][face, :3] = forward
     v["light_layers"][:, 0] = -1.0
     v["cascade_far"][:] = SHADOW_CLEAR
     if len(lights) <= UNIFORM_LIGHTS_MAX:  # else the light table holds them
@@ -360,7 +383,7 @@ def pack_shadow(layout, lights, settings) -> np.ndarray:
         settings.shadow_bias_constant,
         settings.shadow_bias_slope,
         settings.shadow_normal_offset,
-        layout.size,
+        0.0,
     )
     v["filter_params"][0] = settings.shadow_kernel_radius
     return SHADOW.pack(v)

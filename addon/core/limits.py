@@ -30,9 +30,16 @@ STATIC_LIGHTS_MAX = 16
 # thesis 6.6.2); further lights use the exact per-pixel H.
 VERTEX_HALF_MAX = 4
 
-# Layers of the shadow atlas (one R32F array texture): a spot or a sun cascade takes one,
-# a point light six.
-MAX_SHADOW_LAYERS = 48
+# Shadow projections a frame (the ShadowBlock's per-map matrix, origin and axis): a spot, an
+# area light or a sun cascade takes one, a point light's cube one for its six faces.
+MAX_SHADOW_MAPS = 64
+# Shadow tiles a frame (the ShadowBlock's per-tile vec4: 480 keep the block within the
+# portable 16 KiB): a spot, an area light or a cascade takes one, a point light six (a face
+# that sees no caster takes its entry but no texels): 64 shadowed point lights fit.
+MAX_SHADOW_TILES = 480
+# Pages (layers) of the shadow atlas, one R32F array texture of Shadow Map Size squared each;
+# the maps are tiles packed into them (shadows/atlas_tiles.py), halved to fit past this.
+MAX_SHADOW_PAGES = 48
 # Sun cascades per light (ShadowBlock.cascade_far holds one vec4 of far depths per light).
 MAX_CASCADES = 4
 # Directions of the world occlusion's sky maps (SkyBlock arrays; core/world/sky_plan.py).

@@ -23,7 +23,7 @@ from .graph.frame_graph import FrameGraph
 from .light_discs import needs_light_discs
 from .light_groups import group_outputs, in_pass_groups, with_emission_group
 from .light_table import LightPlan, cached_light_plan, mask_slots
-from .limits import MASK_LIGHTS_MAX, MAX_SHADOW_LAYERS
+from .limits import MASK_LIGHTS_MAX, MAX_SHADOW_MAPS, MAX_SHADOW_PAGES, MAX_SHADOW_TILES
 from .occlusion_culling import plan_occlusion
 from .passes import MATERIAL_PASS_ORDER, written_material_passes
 from .post.post_plan import plan_post
@@ -124,11 +124,18 @@ def _shadow_plans(frame, snapshot, camera, settings, seen):
         settings.shadow_map_size,
         casters_for,
         camera.view_matrix,
+        camera if settings.shadow_resolution == "SCREEN" else None,
     )
     if frame.shadows.dropped:
         frame.warnings.append(
-            f"the shadow atlas holds {MAX_SHADOW_LAYERS} maps; these lights cast no shadows: "
+            f"the shadow atlas holds {MAX_SHADOW_MAPS} maps and {MAX_SHADOW_TILES} tiles (a "
+            "point light takes six); these lights cast no shadows: "
             + ", ".join(frame.shadows.dropped)
+        )
+    if frame.shadows.reduced:
+        frame.warnings.append(
+            f"the shadow maps need more than {MAX_SHADOW_PAGES} atlas layers of "
+            f"{settings.shadow_map_size}²: the largest were halved to fit"
         )
 
 

@@ -161,6 +161,14 @@ class Renderer:
             "shader_variants_compiled": self.shaders.compiled_count - compiled_before,
             "targets": {k: list(v) for k, v in self.targets.allocated().items()},
             "texture_mib": round(frame.texture_bytes / 2**20, 3),
+            # Each shadow map's tile, [page, x, y, size] (size 0: a face that sees no caster),
+            # and the atlas's pages and their size.
+            "shadow_tiles": [list(layer.tile) for layer in frame.shadows.layers]
+            if frame.shadows
+            else [],
+            "shadow_pages": frame.shadows.pages if frame.shadows else 0,
+            "shadow_page_size": frame.shadows.page_size if frame.shadows else 0,
+            "shadowed_lights": len(frame.shadows.first_layer) if frame.shadows else 0,
             # The world's bake before planning (0 when it was kept) and the suns it gave.
             "world_bake_ms": round(bake_ms, 3) if self.world_bake.count > bakes_before else 0.0,
             "world_suns": self.world_bake.lights_made,

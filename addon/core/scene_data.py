@@ -255,6 +255,7 @@ class CameraData:
     # discs, the variants), and the part's first pixel in the frame (the pixel hashes').
     frame_projection: np.ndarray = None  # None: projection_matrix
     pixel_origin: tuple = (0, 0)
+    frame_size: tuple = None  # the whole frame's (width, height); None: (width, height)
 
     @property
     def frame_view_projection(self) -> np.ndarray:
@@ -292,6 +293,9 @@ class RenderSettings:
     # centre (core/shadows/visibility_plan.py)
     shadow_evaluation: str = "SAMPLE"
     shadow_map_size: int = 2048
+    # FIXED: every map shadow_map_size; SCREEN: fitted to its receivers' pixels, up to it
+    # (core/shadows/atlas_tiles.py)
+    shadow_resolution: str = "FIXED"
     shadow_kernel_radius: float = 1.0  # PCF: (2r+1)^2 texels; Poisson: disc radius in texels
     # Bias in texels at the receiver (shadows.glsl); defaults measured in docs/SHADOWS.md.
     shadow_bias_constant: float = 1.0

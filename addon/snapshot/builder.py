@@ -37,6 +37,7 @@ def render_settings(scene, view_layer, *, viewport=False) -> RenderSettings:
         shadow_filter=props.shadow_filter,
         shadow_evaluation=props.shadow_evaluation,
         shadow_map_size=int(props.shadow_map_size),
+        shadow_resolution=props.shadow_resolution,
         shadow_kernel_radius=float(props.shadow_kernel_radius),
         shadow_bias_constant=props.shadow_bias_constant,
         shadow_bias_slope=props.shadow_bias_slope,

@@ -58,6 +58,7 @@ def camera_from_object(depsgraph, camera_object, width, height, rect=None) -> Ca
         lens=camera_lens(camera_object),
         frame_projection=None if whole else projection,
         pixel_origin=(int(rect[0]), int(rect[1])),
+        frame_size=(int(width), int(height)),
     )
 
 

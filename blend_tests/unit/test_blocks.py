@@ -39,8 +39,17 @@ def test_block_arrays_follow_the_limits():
     layout, _ = std140_layout(blocks.LIGHTS.typedef())
     assert layout["position_kind"][1] == limits.UNIFORM_LIGHTS_MAX
     layout, _ = std140_layout(blocks.SHADOW.typedef())
-    assert layout["layer_matrix"][1] == limits.MAX_SHADOW_LAYERS
+    assert layout["map_matrix"][1] == limits.MAX_SHADOW_MAPS
+    assert layout["layer_tile"][1] == limits.MAX_SHADOW_TILES
     assert layout["cascade_far"][1] == limits.UNIFORM_LIGHTS_MAX
+
+
+def test_every_block_fits_the_portable_16_kib():
+    """GL's and Vulkan's least maximum of a uniform block (the shadow block's tiles are sized
+    to it)."""
+    for block in (blocks.SHADOW, blocks.LIGHTS, blocks.FRAME, blocks.SHADOW_PASS):
+        _layout, size = std140_layout(block.typedef())
+        assert size <= 16384, (block, size)
 
 
 def test_pack_rejects_unknown_or_misshapen_members():
@@ -110,5 +119,12 @@ def test_shadow_block_from_a_layout():
     assert light_layers[0, 0] == layout.first_layer[0] and light_layers[0, 1] == 6
     assert (light_layers[2:, 0] == -1.0).all()  # lights without maps
     bias_offset = layout_info["bias"][0] // 4
-    np.testing.assert_array_equal(packed[bias_offset : bias_offset + 4], [1.0, 1.0, 1.5, 1024.0])
+    np.testing.assert_array_equal(packed[bias_offset : bias_offset + 4], [1.0, 1.0, 1.5, 0.0])
+    tile_offset = layout_info["layer_tile"][0] // 4
+    tiles = packed[tile_offset : tile_offset + 4 * len(layout.layers)].reshape(-1, 4)
+    empty = set(layout.skipped_faces[0])
+    for k, (x, y, size, page) in enumerate(tiles):
+        assert size == (0 if k in empty else 1024), k  # an empty face takes no texels
+        assert (x, y, page) == ((0, 0, -1) if k in empty else layout.layers[k].tile[1:3] + (page,))
+    assert sorted(tiles[tiles[:, 2] > 0, 3]) == list(range(layout.pages))  # a page each
     assert v  # every member was named

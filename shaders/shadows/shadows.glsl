@@ -28,21 +28,39 @@ const vec2 poisson_disc[16] = vec2[16](vec2(-0.94201624, -0.39906216),
                                        vec2(0.19984126, 0.78641367),
                                        vec2(0.14383161, -0.14100790));
 
-float shadow_distance(int layer, vec3 P)
+/* A light's shadow is its tiles (light_shadow_layers: x the first, y the count; one a cube
+ * face or a sun's cascade) and its projections (w the first map): a spot, an area light and
+ * each cascade one map with its matrix, a cube one map for its six faces, which are projected
+ * by the faces' axes (cube_right, cube_up, cube_forward) instead of a matrix each. A map's
+ * origin.w: 0 orthographic, 1 perspective, 2 a cube. */
+#define LUCENT_SHADOW_CUBE 1.5
+
+int shadow_map_index(int light, int layer)
 {
-  vec4 origin = shadow_block.layer_origin[layer];
+  vec4 layers = light_shadow_layers(light);
+  int first_map = int(layers.w);
+  bool cube = shadow_block.map_origin[first_map].w > LUCENT_SHADOW_CUBE;
+  return cube ? first_map : first_map + layer - int(layers.x);
+}
+
+float shadow_distance(int map, vec3 P)
+{
+  vec4 origin = shadow_block.map_origin[map];
   vec3 d = P - origin.xyz;
-  return (origin.w > 0.5) ? length(d) : dot(d, shadow_block.layer_axis[layer].xyz);
+  return (origin.w > 0.5) ? length(d) : dot(d, shadow_block.map_axis[map].xyz);
 }
 
-/* World size of one texel at the receiver (perspective layers grow with distance). */
-float shadow_texel(int layer, float distance)
+/* World size of one texel of `layer` at the receiver (perspective maps grow with distance):
+ * a cube face's 90 degrees over its tile's texels, else the map's own scale. */
+float shadow_texel(int map, vec4 tile, float distance)
 {
-  float scale = shadow_block.layer_axis[layer].w;
-  return (shadow_block.layer_origin[layer].w > 0.5) ? scale * distance : scale;
+  float w = shadow_block.map_origin[map].w;
+  float scale = (w > LUCENT_SHADOW_CUBE) ? 2.0 / tile.z :
+                                           shadow_block.map_axis[map].w;
+  return (w > 0.5) ? scale * distance : scale;
 }
 
-/* The layer that sees P: a point light's cube face by the major axis of P - light. */
+/* The tile that sees P: a point light's cube face by the major axis of P - light. */
 int shadow_layer(int light, vec3 P)
 {
   vec4 layers = light_shadow_layers(light);
@@ -51,8 +69,9 @@ int shadow_layer(int light, vec3 P)
   if (first < 0 || count == 1) {
     return first;
   }
-  if (shadow_block.layer_origin[first].w > 0.5) { /* perspective: a point light's cube */
-    return first + cube_face(P - shadow_block.layer_origin[first].xyz);
+  vec4 origin = shadow_block.map_origin[int(layers.w)];
+  if (origin.w > LUCENT_SHADOW_CUBE) {
+    return first + cube_face(P - origin.xyz);
   }
   /* A sun's cascades: the first whose far depth is beyond P's view depth. */
   float depth = -(frame_block.view_matrix * vec4(P, 1.0)).z;
@@ -61,17 +80,19 @@ int shadow_layer(int light, vec3 P)
   return first + min(cascade, count - 1);
 }
 
-/* The map's depth at `texel` of `layer`, clamped to the map. */
-float shadow_depth_at(vec2 texel, int layer)
+/* The map's depth at `texel` of a tile of the atlas (`tile`: layer_tile's first texel, size
+ * and page, core/shadows/atlas_tiles.py), clamped to the tile as to a map of its own. The
+ * tile is read from the block once a lookup and passed down: read per tap, at a layer that
+ * differs from pixel to pixel (a cube's faces), it doubled llvmpipe's shadow lookups. */
+float shadow_depth_at(vec2 texel, vec4 tile)
 {
-  int last = int(shadow_block.bias.w) - 1; /* the map size, from the block (no query) */
-  ivec2 t = clamp(ivec2(floor(texel)), ivec2(0), ivec2(last));
-  return texelFetch(shadow_atlas, ivec3(t, layer), 0).r;
+  ivec2 t = clamp(ivec2(floor(texel)), ivec2(0), ivec2(int(tile.z) - 1));
+  return texelFetch(shadow_atlas, ivec3(t + ivec2(tile.xy), int(tile.w)), 0).r;
 }
 
-float shadow_compare(vec2 texel, int layer, float receiver)
+float shadow_compare(vec2 texel, vec4 tile, float receiver)
 {
-  return (shadow_depth_at(texel, layer) < receiver) ? 0.0 : 1.0;
+  return (shadow_depth_at(texel, tile) < receiver) ? 0.0 : 1.0;
 }
 
 /* A rotation of the disc per map texel (a hash of its position), so neighbouring texels use
@@ -121,13 +142,13 @@ const vec2 vogel_disc[16] = vec2[16](vec2(0.17677670, 0.00000000),
  * that see past the receiver: PCSS's (`vogel`: the uniform disc), each biased by its distance
  * times `slope` (the receiver's depth change per texel, texel * tan(theta), shadow_math.glsl
  * shadow_tan_theta), or the POISSON filter's classic set with `slope` 0. */
-float shadow_disc_filter(vec2 texel, int layer, float receiver, float radius, float slope, bool vogel)
+float shadow_disc_filter(vec2 texel, vec4 tile, float receiver, float radius, float slope, bool vogel)
 {
   mat2 rotation = shadow_disc_rotation(texel);
   float lit = 0.0;
   for (int k = 0; k < LUCENT_SHADOW_DISC_TAPS; k++) {
     vec2 offset = rotation * (vogel ? vogel_disc[k] : poisson_disc[k]) * radius;
-    lit += shadow_compare(texel + offset, layer, receiver - length(offset) * slope);
+    lit += shadow_compare(texel + offset, tile, receiver - length(offset) * slope);
   }
   return lit / float(LUCENT_SHADOW_DISC_TAPS);
 }
@@ -140,12 +161,12 @@ float shadow_disc_filter(vec2 texel, int layer, float receiver, float radius, fl
  * (Vogel's, turned by `rotation`) that lie before the receiver, each biased by its distance
  * times `slope`; LUCENT_SHADOW_NO_BLOCKER where none does. */
 float shadow_farthest_blocker(
-    vec2 texel, int layer, float receiver, float radius, float slope, mat2 rotation)
+    vec2 texel, vec4 tile, float receiver, float radius, float slope, mat2 rotation)
 {
   float farthest = LUCENT_SHADOW_NO_BLOCKER;
   for (int k = 0; k < LUCENT_SHADOW_DISC_TAPS; k++) {
     vec2 offset = rotation * vogel_disc[k] * radius;
-    float d = shadow_depth_at(texel + offset, layer);
+    float d = shadow_depth_at(texel + offset, tile);
     if (d < receiver - length(offset) * slope) {
       farthest = max(farthest, d);
     }
@@ -153,8 +174,13 @@ float shadow_farthest_blocker(
   return farthest;
 }
 
-float shadow_filter(
-    vec2 texel, int layer, float receiver, float texel_world, float light_radius, float tan_theta)
+float shadow_filter(vec2 texel,
+                    vec4 tile,
+                    float receiver,
+                    float texel_world,
+                    float light_radius,
+                    float tan_theta,
+                    bool perspective)
 {
 #if defined(LUCENT_SHADOW_FILTER_PCF)
   /* The kernel radius is a compile-time constant, so the loops unroll. */
@@ -162,17 +188,17 @@ float shadow_filter(
   float lit = 0.0;
   for (int j = -r; j <= r; j++) {
     for (int i = -r; i <= r; i++) {
-      lit += shadow_compare(texel + vec2(i, j), layer, receiver);
+      lit += shadow_compare(texel + vec2(i, j), tile, receiver);
     }
   }
   return lit / float((2 * r + 1) * (2 * r + 1));
 #elif defined(LUCENT_SHADOW_FILTER_POISSON)
-  return shadow_disc_filter(texel, layer, receiver, shadow_block.filter_params.x, 0.0, false);
+  return shadow_disc_filter(texel, tile, receiver, shadow_block.filter_params.x, 0.0, false);
 #elif defined(LUCENT_SHADOW_FILTER_PCSS)
   float slope = texel_world * tan_theta;
   if (light_radius <= 0.0) {
     /* A light of no size: hard shadows, their edges filtered over a texel's disc. */
-    return shadow_disc_filter(texel, layer, receiver, 1.0, slope, true);
+    return shadow_disc_filter(texel, tile, receiver, 1.0, slope, true);
   }
   /* Blocker search over the light's footprint, in texels at the receiver. */
   mat2 rotation = shadow_disc_rotation(texel);
@@ -180,11 +206,10 @@ float shadow_filter(
   /* The farthest blocker, not their mean (Fernando's): a curved blocker's silhouette, which
    * casts the edge, is its farthest point the search sees; the mean of a sphere's front
    * widened its penumbra 1.8-fold (measured: 14.6 % against 11.1 %, docs/SHADOWS.md). */
-  float blocker = shadow_farthest_blocker(texel, layer, receiver, search, slope, rotation);
+  float blocker = shadow_farthest_blocker(texel, tile, receiver, search, slope, rotation);
   if (blocker == LUCENT_SHADOW_NO_BLOCKER) {
     return 1.0;
   }
-  bool perspective = shadow_block.layer_origin[layer].w > 0.5;
   /* That search spans the light's footprint at half the receiver's distance, wider than the
    * light's cone from the receiver at a nearer blocker, so it finds blockers that cast
    * nothing here. Searched again over the cone's footprint at that blocker (the penumbra's
@@ -193,17 +218,17 @@ float shadow_filter(
   float cone = clamp(pcss_penumbra(receiver, blocker, light_radius, perspective) / texel_world,
                      0.5,
                      LUCENT_SHADOW_MAX_KERNEL);
-  float refined = shadow_farthest_blocker(texel, layer, receiver, cone, slope, rotation);
+  float refined = shadow_farthest_blocker(texel, tile, receiver, cone, slope, rotation);
   blocker = (refined == LUCENT_SHADOW_NO_BLOCKER) ? blocker : refined;
   float penumbra = pcss_penumbra(receiver, blocker, light_radius, perspective);
   return shadow_disc_filter(texel,
-                            layer,
+                            tile,
                             receiver,
                             clamp(penumbra / texel_world, 0.5, LUCENT_SHADOW_MAX_KERNEL),
                             slope,
                             true);
 #else
-  return shadow_compare(texel, layer, receiver);
+  return shadow_compare(texel, tile, receiver);
 #endif
 }
 
@@ -217,9 +242,27 @@ float light_shadow(int light, vec3 P, vec3 N, vec3 L)
   if (layer < 0) {
     return 1.0;
   }
-  float texel = shadow_texel(layer, shadow_distance(layer, P));
+  vec4 tile = shadow_block.layer_tile[layer];
+  if (tile.z < 0.5) {
+    return 1.0; /* a face or cascade that sees no caster */
+  }
+  int map = shadow_map_index(light, layer);
+  vec4 origin = shadow_block.map_origin[map];
+  float texel = shadow_texel(map, tile, shadow_distance(map, P));
   vec3 Po = shadow_offset_point(P, N, L, texel, shadow_block.bias.z);
-  vec4 clip = shadow_block.layer_matrix[layer] * vec4(Po, 1.0);
+  vec4 clip;
+  if (origin.w > LUCENT_SHADOW_CUBE) {
+    /* The face's view and 90-degree projection: x, y along its right and up, w along it. */
+    int face = layer - int(light_shadow_layers(light).x);
+    vec3 d = Po - origin.xyz;
+    clip = vec4(dot(shadow_block.cube_right[face].xyz, d),
+                dot(shadow_block.cube_up[face].xyz, d),
+                0.0,
+                dot(shadow_block.cube_forward[face].xyz, d));
+  }
+  else {
+    clip = shadow_block.map_matrix[map] * vec4(Po, 1.0);
+  }
   if (clip.w <= 0.0) {
     return 1.0;
   }
@@ -227,13 +270,14 @@ float light_shadow(int light, vec3 P, vec3 N, vec3 L)
   if (any(greaterThan(abs(ndc), vec2(1.0)))) {
     return 1.0; /* outside the map: nothing was rendered there, so no caster */
   }
-  float receiver = shadow_distance(layer, Po) -
+  float receiver = shadow_distance(map, Po) -
                    shadow_depth_bias(N, L, texel, shadow_block.bias.x, shadow_block.bias.y);
-  vec2 texel_pos = (ndc * 0.5 + 0.5) * shadow_block.bias.w;
+  vec2 texel_pos = (ndc * 0.5 + 0.5) * tile.z;
   return shadow_filter(texel_pos,
-                       layer,
+                       tile,
                        receiver,
                        texel,
                        light_shadow_layers(light).z,
-                       shadow_tan_theta(N, L));
+                       shadow_tan_theta(N, L),
+                       origin.w > 0.5);
 }

@@ -13,6 +13,7 @@ import numpy as np
 from ..blocks import INSTANCES, SHADOW_CLEAR, SHADOW_PASS, gl_matrix, pack_shadow_pass
 from ..culling import instances_in_view
 from ..errors import LucentError
+from ..gpu.fullscreen import fullscreen_batch
 from ..gpu.layer_framebuffer import layer_framebuffer
 from ..graph.gpu_passes import GpuPass
 from ..shader_sources import join_sources
@@ -48,6 +49,17 @@ def shadow_pass_info(alpha_graph=None, instanced=False) -> gpu.types.GPUShaderCr
     return info
 
 
+def shadow_tile_clear_info() -> gpu.types.GPUShaderCreateInfo:
+    """A triangle over the viewport at the far plane writing what a cleared map holds."""
+    info = gpu.types.GPUShaderCreateInfo()
+    info.vertex_in(0, "VEC2", "corner")
+    info.define("LUCENT_SHADOW_CLEAR_VALUE", f"{SHADOW_CLEAR:.1e}")
+    info.fragment_out(0, "FLOAT", "out_distance")
+    info.vertex_source(join_sources(["shadows/shadow_tile_clear_vert.glsl"]))
+    info.fragment_source(join_sources(["shadows/shadow_tile_clear_frag.glsl"]))
+    return info
+
+
 def layer_casters(snapshot, layer) -> tuple:
     """The layer's casters its frustum sees (each mesh's bounds where its matrix puts them)."""
     seen = instances_in_view(snapshot, layer.casters, layer.view_projection)
@@ -59,7 +71,7 @@ def layer_signatures(snapshot, layout, seen) -> list:
     matrix, and each caster it sees (`seen`: layer_casters) with its geometry, transform
     and alpha. A layer whose signature is unchanged is not drawn again: a moved object
     redraws only the layers that saw or see it, a material-only edit none."""
-    shared = (layout.size, tuple(sorted((k, tuple(v)) for k, v in layout.skipped_faces.items())))
+    shared = layout.page_size
     casters = {}
 
     def caster(i):
@@ -77,7 +89,13 @@ def layer_signatures(snapshot, layout, seen) -> list:
         return casters[i]
 
     return [
-        (shared, layer.view_projection.tobytes(), layer_seen, tuple(map(caster, layer_seen)))
+        (
+            shared,
+            layer.tile,
+            layer.view_projection.tobytes(),
+            layer_seen,
+            tuple(map(caster, layer_seen)),
+        )
         for layer, layer_seen in zip(layout.layers, seen, strict=True)
     ]
 
@@ -87,7 +105,7 @@ class ShadowMapPass(GpuPass):
     target = SHADOW_ATLAS  # the atlas this pass provides
 
     def layout(self, ctx):
-        """The ShadowLayout-like plan of the layers (size, layers, skipped_faces)."""
+        """The ShadowLayout-like plan of the layers (page_size, layers, pages)."""
         return ctx.frame.shadows
 
     def __init__(self, renderer):
@@ -98,6 +116,7 @@ class ShadowMapPass(GpuPass):
         self._signatures = []  # per layer: what it holds (layer_signatures)
         self._reused = ()  # per layer of this frame: it already holds its maps
         self._seen = []  # per layer of this frame: the casters it sees
+        self._clear_batch = None
 
     def free(self):
         self.atlas = self._depth = self._shape = None
@@ -119,7 +138,8 @@ class ShadowMapPass(GpuPass):
     def execute(self, node, ctx):
         layout = self.layout(ctx)
         if node.layer == 0:
-            self._ensure(layout.size, max(len(layout.layers), 1))
+            pages = getattr(layout, "pages", len(layout.layers))  # a sky map: a page each
+            self._ensure(layout.page_size, max(pages, 1))
             self._seen = [layer_casters(ctx.snapshot, layer) for layer in layout.layers]
             signatures = layer_signatures(ctx.snapshot, layout, self._seen)
             held = self._signatures
@@ -128,13 +148,32 @@ class ShadowMapPass(GpuPass):
         ctx.provide(self.target, self.atlas)
         if self._reused[node.layer]:
             return ctx.skip(node, "the atlas already holds this layer's map")
-        fb = layer_framebuffer(self._depth, self.atlas, node.layer)
+        layer = layout.layers[node.layer]
+        if node.empty_face:
+            return ctx.skip(node, "no caster in this face: no tile, reads lit")
+        page, x, y, size = layer.tile or (node.layer, 0, 0, layout.page_size)
+        fb = layer_framebuffer(self._depth, self.atlas, page)
         with fb.bind():
-            fb.clear(color=(SHADOW_CLEAR, 0, 0, 0), depth=1.0)
-            if node.empty_face:
-                return ctx.skip(node, "no caster in this face: cleared")
-            self._draw_layer(ctx, layout.layers[node.layer], self._seen[node.layer])
+            if size == layout.page_size:
+                fb.clear(color=(SHADOW_CLEAR, 0, 0, 0), depth=1.0)
+            else:  # a tile of the page: the rest of it holds other maps
+                gpu.state.viewport_set(x, y, size, size)
+                self._clear_tile()
+            self._draw_layer(ctx, layer, self._seen[node.layer])
+            gpu.state.viewport_set(0, 0, layout.page_size, layout.page_size)
         return fb
+
+    def _clear_tile(self):
+        """The viewport's tile to no caster and the far depth (a clear would take the page)."""
+        shader = self.renderer.shaders.get(("shadow_tile_clear",), shadow_tile_clear_info)
+        if self._clear_batch is None:
+            self._clear_batch = fullscreen_batch(shader)
+        gpu.state.depth_test_set("ALWAYS")
+        gpu.state.depth_mask_set(True)
+        shader.bind()
+        self._clear_batch.draw(shader)
+        gpu.state.depth_test_set("NONE")
+        gpu.state.depth_mask_set(False)
 
     def _caster_shader(self, ctx, alpha, slots):
         """(shader, textures) of a caster's alpha (None: the opaque caster shader)."""

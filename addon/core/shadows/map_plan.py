@@ -16,18 +16,11 @@ import numpy as np
 
 from ..culling import visible_mask
 from ..graph.frame_graph import PassNode, TargetSpec
-from ..limits import MAX_CASCADES, MAX_SHADOW_LAYERS
+from ..limits import MAX_CASCADES, MAX_SHADOW_MAPS, MAX_SHADOW_PAGES, MAX_SHADOW_TILES
+from .atlas_tiles import SHADOW_TILE_MIN, pack_tiles, texels_needed
+from .cube_faces import CUBE_FACES
 
 SHADOW_ATLAS = "shadow_atlas"  # kept by the shadow-map pass between frames
-# Cube faces as (forward, up) in world space, in the order the shader picks them.
-CUBE_FACES = (
-    ((1, 0, 0), (0, -1, 0)),
-    ((-1, 0, 0), (0, -1, 0)),
-    ((0, 1, 0), (0, 0, 1)),
-    ((0, -1, 0), (0, 0, -1)),
-    ((0, 0, 1), (0, -1, 0)),
-    ((0, 0, -1), (0, -1, 0)),
-)
 
 
 @dataclass
@@ -39,6 +32,10 @@ class ShadowLayer:
     perspective: bool
     texel_scale: float  # world size of one texel at distance 1 (perspective) or everywhere
     casters: tuple = ()  # instance indices drawn into this layer
+    # (page, x, y, size) of its tile in the atlas (size 0: no map, reads lit); None: all of
+    # page `layer index` (the sky maps').
+    tile: tuple = None
+    cube_face: int = -1  # a point light's face (its map is the cube's, shadows.glsl)
 
 
 @dataclass
@@ -47,9 +44,16 @@ class ShadowLayout:
     layers: list = field(default_factory=list)  # [ShadowLayer] in atlas order
     first_layer: dict = field(default_factory=dict)  # light index -> first layer
     layer_count: dict = field(default_factory=dict)  # light index -> layers (6 for a point)
+    # The projections the shaders read (ShadowBlock map_*): a layer for each spot, area light
+    # and cascade, a cube's first face for its six; light index -> its first.
+    maps: list = field(default_factory=list)
+    first_map: dict = field(default_factory=dict)
     skipped_faces: dict = field(default_factory=dict)  # light index -> [cube faces skipped]
-    dropped: list = field(default_factory=list)  # lights past MAX_SHADOW_LAYERS: no shadows
+    dropped: list = field(default_factory=list)  # lights past the block's maps: no shadows
     cascade_far: dict = field(default_factory=dict)  # sun light index -> far depth per cascade
+    pages: int = 0  # atlas layers the tiles fill
+    page_size: int = 0  # their texels a side: the largest tile's (at most `size`)
+    reduced: bool = False  # tiles halved to fit MAX_SHADOW_PAGES (a warning)
 
 
 def look_at(eye, forward, up) -> np.ndarray:
@@ -117,11 +121,18 @@ def _distance_range(origin, boxes):
 
 
 def plan_shadows(
-    snapshot, camera_view_projection, visible, size, casters_for=None, camera_view=None
+    snapshot,
+    camera_view_projection,
+    visible,
+    size,
+    casters_for=None,
+    camera_view=None,
+    screen_camera=None,
 ) -> ShadowLayout:
     """`visible`: indices of instances the camera sees (the receivers). `casters_for`: light
     index -> the instance indices it maps (only those lights get maps); default every light
-    with every caster."""
+    with every caster. `screen_camera` (a CameraData): fit each perspective map's texels to
+    the pixels of its receivers (Resolution: By Screen Size); None: every map `size`."""
     layout = ShadowLayout(size=size)
     all_casters = [i for i, inst in enumerate(snapshot.instances) if inst.casts_shadow]
     receiver_boxes = world_boxes(snapshot, list(visible))
@@ -151,17 +162,59 @@ def plan_shadows(
             layers = _spot_layers(index, light, caster_boxes, receiver_boxes, size)
         if not layers:
             continue
-        if len(layout.layers) + len(layers) > MAX_SHADOW_LAYERS:
+        maps = layers[:1] if layers[0].cube_face >= 0 else layers
+        if (
+            len(layout.layers) + len(layers) > MAX_SHADOW_TILES
+            or len(layout.maps) + len(maps) > MAX_SHADOW_MAPS
+        ):
             layout.dropped.append(light.name or f"light {index}")
             continue
         if index in layout.cascade_far:
             layout.skipped_faces[index] = layout.cascade_far[index][1]
         for layer in layers:
             layer.casters = tuple(casters)
+        layout.first_map[index] = len(layout.maps)
+        layout.maps.extend(maps)
         layout.first_layer[index] = len(layout.layers)
         layout.layer_count[index] = len(layers)
         layout.layers.extend(layers)
+    _place_tiles(layout, receiver_boxes, camera_view_projection, screen_camera)
     return layout
+
+
+def _place_tiles(layout, receiver_boxes, camera_view_projection, screen_camera):
+    """Each layer's tile: no texels for an empty face or cascade, else `size` or (screen
+    fit) what its receivers' pixels need, packed into the atlas's pages."""
+    size = layout.size
+    frustum = np.concatenate(_frustum_edges(camera_view_projection))
+    sizes = []
+    for k, layer in enumerate(layout.layers):
+        face = k - layout.first_layer[layer.light_index]
+        if face in layout.skipped_faces.get(layer.light_index, ()):
+            sizes.append(0)
+        elif screen_camera is None or not layer.perspective:
+            sizes.append(size)  # a sun's cascades already fit the view
+        else:
+            seen = receiver_boxes[_sees_any(layer.view_projection, receiver_boxes)]
+            points = np.zeros((0, 3))
+            if len(seen):
+                corners = seen.reshape(-1, 3)
+                points = _frustum_in_box(frustum, corners.min(axis=0), corners.max(axis=0))
+            sizes.append(
+                texels_needed(layer.origin, layer.texel_scale, size, points, screen_camera)
+            )
+    # Pages as wide as the largest tile (a frame of small tiles allocates no Map Size pages),
+    # widened before any tile is halved to fit.
+    page = max(max(sizes, default=0), SHADOW_TILE_MIN)
+    area = sum(s * s for s in sizes)
+    while page < size and area > MAX_SHADOW_PAGES * page * page:
+        page *= 2
+    layout.page_size = page
+    tiles, layout.pages, layout.reduced = pack_tiles(sizes, page, MAX_SHADOW_PAGES)
+    for layer, tile in zip(layout.layers, tiles, strict=True):
+        layer.tile = tile
+        if tile[3] > 0:
+            layer.texel_scale *= size / tile[3]
 
 
 def _spot_layers(index, light, caster_boxes, receiver_boxes, size):
@@ -197,7 +250,13 @@ def _cube_layers(index, light, caster_boxes, receiver_boxes, size, layout):
             skipped.append(face)
         layers.append(
             ShadowLayer(
-                index, vp, light.position.copy(), np.array(forward, float), True, 2.0 / size
+                index,
+                vp,
+                light.position.copy(),
+                np.array(forward, float),
+                True,
+                2.0 / size,
+                cube_face=face,
             )
         )
     if not any_face:

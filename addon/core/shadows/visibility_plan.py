@@ -18,7 +18,7 @@ from .map_plan import SHADOW_ATLAS
 SHADOW_VISIBILITY = "shadow_visibility"  # kept by its pass: a layer of four lights each
 LIGHTS_PER_LAYER = 4  # one a channel of a layer
 # A share in [0, 1] needs no more: half floats hold it to 2^-11, below the filter's own steps
-# (1/16 of its taps), in half the memory of 32-bit ones (12 layers for 48 maps' lights).
+# (1/16 of its taps), in half the memory of 32-bit ones (16 layers for 64 shadowed lights).
 VISIBILITY_FORMAT = "RGBA16F"
 # The filter's turns a pixel's lookup averages (of its AA samples' turns). Against Cycles in
 # the shadowed region of the soft-shadow scenes (point light r 0.6 / 1.5 m area light, 8 AA;

@@ -40,6 +40,7 @@ class SkyLayout:
     directions: np.ndarray  # (layers, 3) towards the sky, one per layer
     layers: list = field(default_factory=list)  # [ShadowLayer], one per direction
     skipped_faces: dict = field(default_factory=dict)  # none (ShadowMapPass reads it)
+    page_size: int = SKY_MAP_SIZE  # a map a page (ShadowMapPass reads it)
 
 
 def plan_sky(snapshot) -> SkyLayout | None:
