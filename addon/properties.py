@@ -479,6 +479,21 @@ class LucentObjectSettings(bpy.types.PropertyGroup):
         description="With planar shadows, casters are projected onto this object's plane",
         default=False,
     )
+    lod_mesh: PointerProperty(
+        name="Lower Detail",
+        type=bpy.types.Mesh,
+        description="A mesh drawn instead of the object's own where the object is small on "
+        "screen (its faces take the object's material slots)",
+    )
+    lod_screen_size: FloatProperty(
+        name="Below Screen Size",
+        description="The lower-detail mesh is drawn where the object's bounding sphere spans "
+        "less than this share of the frame's height",
+        default=0.1,
+        min=0.0,
+        max=1.0,
+        subtype="FACTOR",
+    )
 
 
 LucentSceneSettings.__annotations__.update(post_settings())

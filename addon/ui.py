@@ -223,6 +223,26 @@ class LUCENT_PT_object_shadows(LucentPanel, bpy.types.Panel):
         self.layout.prop(context.object.lucent, "shadow_receiver")
 
 
+class LUCENT_PT_object_lod(LucentPanel, bpy.types.Panel):
+    bl_label = "Lucent Level of Detail"
+    bl_context = "object"
+
+    @classmethod
+    def poll(cls, context):
+        return (
+            super().poll(context) and context.object is not None and context.object.type == "MESH"
+        )
+
+    def draw(self, context):
+        layout = self.layout
+        layout.use_property_split = True
+        settings = context.object.lucent
+        layout.prop(settings, "lod_mesh")
+        row = layout.row()
+        row.active = settings.lod_mesh is not None
+        row.prop(settings, "lod_screen_size")
+
+
 def visible_material_parameters(settings) -> list:
     """The settings the Lucent material panel draws, in order (tested without a UI): the
     chosen models' parameters only (core/models.py)."""
@@ -387,6 +407,7 @@ CLASSES = (
     LUCENT_PT_shadows,
     LUCENT_PT_light_shadow,
     LUCENT_PT_object_shadows,
+    LUCENT_PT_object_lod,
     LUCENT_PT_material_models,
     LUCENT_PT_material_settings,
     LUCENT_PT_world_visibility,

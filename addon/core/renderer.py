@@ -22,6 +22,7 @@ from .gpu.textures import (
 from .graph.executor import FrameContext, execute
 from .graph.gpu_passes import load_passes
 from .graph.targets import TargetPool
+from .level_of_detail import LevelsOfDetail
 from .plan import plan_frame, texture_levels
 from .post.post_plan import POST_INPUT, plan_post_graph
 from .world.world_bake import WorldBake
@@ -82,6 +83,7 @@ class Renderer:
         self._metal_albedo_table = None
         self._fullscreen = None
         self.world_bake = WorldBake(self)
+        self.levels_of_detail = LevelsOfDetail()
 
     def ggx_tables(self):
         """Cycles' GGX tables as textures, made the first time a material needs them."""
@@ -127,6 +129,8 @@ class Renderer:
         # The world's bake comes first: a sun taken out of it is one of the frame's lights.
         levels = texture_levels(snapshot, settings)
         bakes_before = self.world_bake.count
+        source = snapshot
+        snapshot = self.levels_of_detail.apply(snapshot, camera)
         snapshot, sun_warnings = self.world_bake.with_sun(snapshot, settings, levels[0])
         bake_ms = 1000.0 * (time.perf_counter() - start)
         graph = plan_frame(snapshot, camera, settings, levels)
@@ -139,10 +143,12 @@ class Renderer:
         # The images at this frame's texture budget (those of the scene's materials).
         self.textures.drops = frame.texture_drops
         self.textures.keep_only(snapshot.textures)
-        # Keep the meshes this frame draws or casts shadows with.
+        # Keep the meshes this frame draws or casts shadows with, and both levels of detail
+        # of an object that has two (it may cross its screen size at the next redraw).
         self.meshes.keep_only(
             {d.mesh_key for d in frame.draws}
             | {i.mesh_key for i in snapshot.instances if i.casts_shadow}
+            | {key for i in source.instances if i.lod for key in (i.mesh_key, i.lod[0])}
         )
         cancelled, timings = execute(
             graph, ctx, self.pass_for, progress=progress, should_stop=should_stop, sync=sync
@@ -156,6 +162,7 @@ class Renderer:
             "draw_calls": ctx.draw_calls,
             "triangles": frame.triangle_count * graph.samples,
             "objects_culled": frame.culled_count,
+            "lower_detail": self.levels_of_detail.swapped,  # instances at their lower detail
             # Occlusion culling (core/occlusion_culling.py): occluders, draws tested, culled.
             "occlusion": ctx.occlusion_stats,
             "shader_variants_compiled": self.shaders.compiled_count - compiled_before,

@@ -200,6 +200,9 @@ class InstanceData:
     pass_index: int = 0  # the object's Pass Index (the Object Index pass)
     asset_name: str = ""  # Cryptomatte's asset: the name of the object's topmost parent
     light_group: str = ""  # the object's Light Group: its emission's (core/light_groups.py)
+    # Level of detail (core/level_of_detail.py): (the lower-detail mesh's key, the share of
+    # the frame's height below which it is drawn), or () for none.
+    lod: tuple = ()
 
 
 @dataclass

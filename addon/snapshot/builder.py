@@ -220,6 +220,15 @@ class SnapshotBuilder:
                 snap.meshes[key] = mesh
                 mesh_uv_maps[key] = uv_maps
             used_keys.add(key)
+            lod = self._level_of_detail(obj, needs)
+            if lod and lod[0] not in snap.meshes:
+                lod_mesh = self._extract_data(lod[0], obj.original.lucent.lod_mesh, needs)
+                if lod_mesh is None:
+                    lod = ()
+                else:
+                    snap.meshes[lod[0]] = lod_mesh
+            if lod:
+                used_keys.add(lod[0])
             if len(mesh_uv_maps[key]) > 1:
                 snap.warnings.append(f"{obj.name}: materials use several UV maps; using one")
             if len({m.extra_uv_maps for m in used if m.extra_uv_maps}) > 1:
@@ -241,6 +250,7 @@ class SnapshotBuilder:
                     pass_index=int(getattr(obj, "pass_index", 0)),
                     asset_name=_asset_name(obj),
                     light_group=str(getattr(obj, "lightgroup", "")),
+                    lod=lod,
                 )
             )
         for key in set(self._meshes) - used_keys:
@@ -274,6 +284,27 @@ class SnapshotBuilder:
         owner = inst.parent.original.name_full if inst.is_instance and inst.parent else ""
         return ("object", name, owner, inst.random_id, version)
 
+    def _level_of_detail(self, obj, needs) -> tuple:
+        """(the lower-detail mesh's key, its screen size) where the object names one that
+        is not its own mesh (Object > Lucent Level of Detail), else ()."""
+        settings = getattr(obj.original, "lucent", None)
+        lod_mesh = getattr(settings, "lod_mesh", None)
+        if lod_mesh is None or obj.type != "MESH" or lod_mesh == obj.original.data:
+            return ()
+        version = self._geometry_version.get(obj.original.name_full, 0)
+        lod_key = ("lod", lod_mesh.as_pointer(), lod_mesh.name_full, version, needs)
+        return (lod_key, float(settings.lod_screen_size))
+
+    def _extract_data(self, key, mesh_data, needs):
+        """A mesh datablock itself (a level of detail: no object, no modifiers)."""
+        cached = self._meshes.get(key)
+        if cached is None:
+            cached = extract_mesh(mesh_data, key, **_mesh_options(*needs))
+            if cached.triangle_count == 0:
+                return None
+            self._meshes[key] = cached
+        return cached
+
     def _extract(
         self,
         obj,
@@ -288,14 +319,9 @@ class SnapshotBuilder:
         cached = self._meshes.get(key)
         if cached is not None:
             return cached
-        options = {
-            "uv_map": uv_map,
-            "need_tangents": needs_tangents,
-            "need_face_normals": needs_face_normals,
-            "color_attribute": color_attribute,
-            "need_generated": generated,
-            "extra_uv_maps": extra_uv_maps,
-        }
+        options = _mesh_options(
+            uv_map, needs_tangents, needs_face_normals, color_attribute, generated, extra_uv_maps
+        )
         if obj.type == "MESH":
             mesh = extract_mesh(obj.data, key, **options)
         else:
@@ -310,3 +336,17 @@ class SnapshotBuilder:
             return None
         self._meshes[key] = mesh
         return mesh
+
+
+def _mesh_options(
+    uv_map, needs_tangents, needs_face_normals, color_attribute, generated, extra_uv_maps
+) -> dict:
+    """extract_mesh's options from what the materials need of a mesh (its key's last part)."""
+    return {
+        "uv_map": uv_map,
+        "need_tangents": needs_tangents,
+        "need_face_normals": needs_face_normals,
+        "color_attribute": color_attribute,
+        "need_generated": generated,
+        "extra_uv_maps": extra_uv_maps,
+    }
