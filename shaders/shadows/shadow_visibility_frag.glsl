@@ -25,8 +25,15 @@ float light_visibility(int i, vec3 P, vec3 N)
                      P)
             .L;
   }
-  float lit = 0.0;
-  for (int k = 0; k < LUCENT_VISIBILITY_TURNS; k++) {
+  shadow_turn = 0.0;
+  float lit = light_shadow(i, P, N, L);
+  /* A pixel whose first turn is wholly lit or wholly shadowed (every tap, or no blocker in
+   * the search) keeps it: most pixels of most lights are, and their further turns would find
+   * the same but at a penumbra's rim (exact for NONE and PCF, whose taps do not turn). */
+  if (lit == 0.0 || lit == 1.0) {
+    return lit;
+  }
+  for (int k = 1; k < LUCENT_VISIBILITY_TURNS; k++) {
     shadow_turn = float(k);
     lit += light_shadow(i, P, N, L);
   }
