@@ -223,3 +223,21 @@ def add_collection_instances(source, transforms, name="Instanced"):
         scene.collection.objects.link(empty)
         empties.append(empty)
     return empties
+
+
+def instance_on_points_group(instance_object):
+    """A geometry-nodes group: an instance of `instance_object` on each of a mesh's points."""
+    group = bpy.data.node_groups.new("InstanceOnPoints", "GeometryNodeTree")
+    group.interface.new_socket("Geometry", in_out="INPUT", socket_type="NodeSocketGeometry")
+    group.interface.new_socket("Geometry", in_out="OUTPUT", socket_type="NodeSocketGeometry")
+    nodes, links = group.nodes, group.links
+    inp, out = nodes.new("NodeGroupInput"), nodes.new("NodeGroupOutput")
+    to_points = nodes.new("GeometryNodeMeshToPoints")
+    info = nodes.new("GeometryNodeObjectInfo")
+    info.inputs["Object"].default_value = instance_object
+    instance = nodes.new("GeometryNodeInstanceOnPoints")
+    links.new(inp.outputs[0], to_points.inputs["Mesh"])
+    links.new(to_points.outputs["Points"], instance.inputs["Points"])
+    links.new(info.outputs["Geometry"], instance.inputs["Instance"])
+    links.new(instance.outputs["Instances"], out.inputs[0])
+    return group

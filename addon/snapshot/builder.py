@@ -220,7 +220,7 @@ class SnapshotBuilder:
                 snap.meshes[key] = mesh
                 mesh_uv_maps[key] = uv_maps
             used_keys.add(key)
-            lod = self._level_of_detail(obj, needs)
+            lod = () if _emitted(inst, obj) else self._level_of_detail(obj, needs)
             if lod and lod[0] not in snap.meshes:
                 lod_mesh = self._extract_data(lod[0], obj.original.lucent.lod_mesh, needs)
                 if lod_mesh is None:
@@ -291,19 +291,25 @@ class SnapshotBuilder:
         lod_mesh = getattr(settings, "lod_mesh", None)
         if lod_mesh is None or obj.type != "MESH" or lod_mesh == obj.original.data:
             return ()
-        version = self._geometry_version.get(obj.original.name_full, 0)
+        # The viewport reports an edit of the mesh by its name (geometry_changed).
+        version = self._geometry_version.get(lod_mesh.name_full, 0)
         lod_key = ("lod", lod_mesh.as_pointer(), lod_mesh.name_full, version, needs)
         return (lod_key, float(settings.lod_screen_size))
 
     def _extract_data(self, key, mesh_data, needs):
-        """A mesh datablock itself (a level of detail: no object, no modifiers)."""
+        """A mesh datablock itself (a level of detail: no object, no modifiers). It is the
+        user's own mesh, not an evaluated copy: the tangents a normal map asks for are freed
+        after, as they were."""
         cached = self._meshes.get(key)
         if cached is None:
-            cached = extract_mesh(mesh_data, key, **_mesh_options(*needs))
-            if cached.triangle_count == 0:
-                return None
+            had_tangents = _has_tangents(mesh_data)
+            try:
+                cached = extract_mesh(mesh_data, key, **_mesh_options(*needs))
+            finally:
+                if needs[1] and not had_tangents:
+                    mesh_data.free_tangents()
             self._meshes[key] = cached
-        return cached
+        return cached if cached.triangle_count else None
 
     def _extract(
         self,
@@ -350,3 +356,16 @@ def _mesh_options(
         "need_generated": generated,
         "extra_uv_maps": extra_uv_maps,
     }
+
+
+def _emitted(inst, obj) -> bool:
+    """Geometry an object's own geometry nodes make (instances of a mesh, not of an object):
+    the object's level of detail is its own mesh's, not theirs."""
+    return bool(inst.is_instance and inst.parent and inst.parent.original == obj.original)
+
+
+def _has_tangents(mesh) -> bool:
+    """Whether `mesh` holds computed tangents already (a zero tangent: none)."""
+    if not len(mesh.loops):
+        return False
+    return any(abs(v) > 0.0 for v in mesh.loops[0].tangent)

@@ -14,7 +14,8 @@ from devkit.render_io import render_passes
 def _sphere_data(name, segments, rings):
     mesh = bpy.data.meshes.new(name)
     bm = bmesh.new()
-    bmesh.ops.create_uvsphere(bm, u_segments=segments, v_segments=rings, radius=1.0)
+    bm.loops.layers.uv.new("UVMap")
+    bmesh.ops.create_uvsphere(bm, u_segments=segments, v_segments=rings, radius=1.0, calc_uvs=True)
     b.canonical_order(bm)
     bm.to_mesh(mesh)
     bm.free()
@@ -68,6 +69,26 @@ def test_a_near_object_keeps_its_own_mesh(tmp_path, monkeypatch):
     assert near_stats["lower_detail"] == 0
     sphere.lucent.lod_mesh = None
     assert (near == _render(scene, tmp_path, "own", stats)[0]).all()
+
+
+def test_geometry_an_object_makes_keeps_its_own_mesh(tmp_path):
+    """A lower detail is the object's: the meshes its geometry nodes instance on points are
+    not drawn with it. The lower detail is the user's own mesh, read with the tangents a
+    normal map asks for, which are freed after (it is left as it was)."""
+    from devkit.normal_map_scene import normal_image, normal_mapped_material
+    from lucent.snapshot import SnapshotBuilder
+
+    scene, sphere, low = _scene(30.0)
+    sphere.data.materials[0] = low.materials[0] = normal_mapped_material(normal_image(), 1.0)
+    points = b.add_plane(size=1.0, name="Points", location=(3.0, 0.0, 0.0))
+    points.modifiers.new("Instances", "NODES").node_group = b.instance_on_points_group(sphere)
+    points.lucent.lod_mesh = low
+    snap = SnapshotBuilder().build(bpy.context.evaluated_depsgraph_get())
+    emitted = [i for i in snap.instances if i.name == "Points"]
+    assert len(emitted) == 4 and all(i.lod == () for i in emitted)
+    (lod,) = [i.lod for i in snap.instances if i.name == sphere.name]
+    assert lod[0][0] == "lod" and snap.meshes[lod[0]].tangents is not None
+    assert not any(abs(v) > 0.0 for v in low.loops[0].tangent)
 
 
 def test_the_object_panel_draws_the_level_of_detail():

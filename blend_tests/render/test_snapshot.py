@@ -13,6 +13,7 @@ from devkit.builders import (
     add_plane,
     add_sphere,
     diffuse_material,
+    instance_on_points_group,
 )
 from devkit.render_io import render_passes
 from lucent.snapshot import SnapshotBuilder
@@ -99,7 +100,7 @@ def test_collection_and_geometry_node_instances(scene, tmp_path):
         scene.collection.objects.link(empty)
     points = add_plane(size=1.0, name="Points")
     points.location = (0, 1.5, 0)
-    points.modifiers.new("Instances", "NODES").node_group = _instance_on_points_group(cube)
+    points.modifiers.new("Instances", "NODES").node_group = instance_on_points_group(cube)
     snap = snapshot()
     names = sorted(i.name for i in snap.instances)
     # Two collection instances of the cube; Blender names geometry-node instances after
@@ -116,23 +117,6 @@ def test_collection_and_geometry_node_instances(scene, tmp_path):
     alpha = render_passes(scene, tmp_path)["Combined"][..., 3]
     # 6 cubes of 0.5 m seen from above at 64 px / 6 m: each ~5.3 px square.
     assert 6 * 4.5**2 < alpha.sum() < 6 * 6.0**2
-
-
-def _instance_on_points_group(instance_object):
-    group = bpy.data.node_groups.new("InstanceOnPoints", "GeometryNodeTree")
-    group.interface.new_socket("Geometry", in_out="INPUT", socket_type="NodeSocketGeometry")
-    group.interface.new_socket("Geometry", in_out="OUTPUT", socket_type="NodeSocketGeometry")
-    nodes, links = group.nodes, group.links
-    inp, out = nodes.new("NodeGroupInput"), nodes.new("NodeGroupOutput")
-    to_points = nodes.new("GeometryNodeMeshToPoints")
-    info = nodes.new("GeometryNodeObjectInfo")
-    info.inputs["Object"].default_value = instance_object
-    instance = nodes.new("GeometryNodeInstanceOnPoints")
-    links.new(inp.outputs[0], to_points.inputs["Mesh"])
-    links.new(to_points.outputs["Points"], instance.inputs["Points"])
-    links.new(info.outputs["Geometry"], instance.inputs["Instance"])
-    links.new(instance.outputs["Instances"], out.inputs[0])
-    return group
 
 
 def test_visibility_hide_render_camera_ray_and_holdout(scene, tmp_path):

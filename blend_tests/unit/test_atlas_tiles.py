@@ -142,3 +142,9 @@ def test_64_shadowed_point_lights_all_get_maps():
     assert layout.pages <= limits.MAX_SHADOW_PAGES and layout.reduced  # halved to fit
     tiles = [layer.tile for layer in layout.layers]
     assert _occupancy(tiles, layout.page_size, layout.pages).max() == 1
+
+
+def test_a_light_past_the_limits_leaves_nothing_behind():
+    layout = _plan(_ring(65), syn.camera(width=960, height=540))
+    assert layout.dropped == ["P64"] and 64 not in layout.first_layer
+    assert set(layout.skipped_faces) == set(layout.first_layer)  # none for the dropped light

@@ -145,6 +145,8 @@ def plan_shadows(
         caster_boxes = world_boxes(snapshot, casters)
         if not len(caster_boxes):
             continue
+        # The light's empty faces and cascades, kept only if the light gets its maps.
+        skipped, cascades = {}, {}
         if light.kind == "SUN":
             layers = _sun_layers(
                 index,
@@ -154,10 +156,10 @@ def plan_shadows(
                 receiver_boxes,
                 size,
                 camera_view,
-                layout.cascade_far,
+                cascades,
             )
         elif light.kind == "POINT" or (light.kind == "SPOT" and light.spot_cos_half < 0.2):
-            layers = _cube_layers(index, light, caster_boxes, receiver_boxes, size, layout)
+            layers = _cube_layers(index, light, caster_boxes, receiver_boxes, size, skipped)
         else:  # spot, and area lights approximated as a spot of 160 degrees along their axis
             layers = _spot_layers(index, light, caster_boxes, receiver_boxes, size)
         if not layers:
@@ -169,8 +171,10 @@ def plan_shadows(
         ):
             layout.dropped.append(light.name or f"light {index}")
             continue
-        if index in layout.cascade_far:
-            layout.skipped_faces[index] = layout.cascade_far[index][1]
+        layout.skipped_faces.update(skipped)
+        layout.cascade_far.update(cascades)
+        if index in cascades:
+            layout.skipped_faces[index] = cascades[index][1]
         for layer in layers:
             layer.casters = tuple(casters)
         layout.first_map[index] = len(layout.maps)
@@ -238,7 +242,7 @@ def _spot_layers(index, light, caster_boxes, receiver_boxes, size):
     ]
 
 
-def _cube_layers(index, light, caster_boxes, receiver_boxes, size, layout):
+def _cube_layers(index, light, caster_boxes, receiver_boxes, size, skipped_out):
     near, far = _distance_range(light.position, np.concatenate([caster_boxes, receiver_boxes]))
     projection = perspective(math.pi / 2, near, far)
     layers, skipped, any_face = [], [], False
@@ -261,7 +265,7 @@ def _cube_layers(index, light, caster_boxes, receiver_boxes, size, layout):
         )
     if not any_face:
         return []
-    layout.skipped_faces[index] = skipped
+    skipped_out[index] = skipped
     return layers
 
 
