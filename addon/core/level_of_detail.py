@@ -21,10 +21,7 @@ def screen_shares(snapshot, indices, camera) -> np.ndarray:
     centres = np.einsum("nij,nj->ni", matrices[:, :3, :3], 0.5 * (lo + hi)) + matrices[:, :3, 3]
     scale = np.linalg.norm(matrices[:, :3, :3], axis=1).max(axis=1)  # the longest axis
     radii = 0.5 * np.linalg.norm(hi - lo, axis=1) * scale
-    projection = (
-        camera.projection_matrix if camera.frame_projection is None else camera.frame_projection
-    )
-    p11 = abs(float(np.asarray(projection)[1, 1]))
+    p11 = abs(float(camera.whole_frame_projection[1, 1]))
     if camera.is_orthographic:
         return radii * p11
     view = np.asarray(camera.view_matrix, np.float64)

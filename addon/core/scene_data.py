@@ -261,12 +261,22 @@ class CameraData:
     frame_size: tuple = None  # the whole frame's (width, height); None: (width, height)
 
     @property
-    def frame_view_projection(self) -> np.ndarray:
-        """The whole frame's view-projection (this camera's where it is the whole frame)."""
+    def whole_frame_projection(self) -> np.ndarray:
+        """The whole frame's projection (this camera's where it is the whole frame)."""
         projection = (
             self.projection_matrix if self.frame_projection is None else self.frame_projection
         )
-        return np.asarray(projection) @ np.asarray(self.view_matrix)
+        return np.asarray(projection, dtype=np.float64)
+
+    @property
+    def frame_height(self) -> int:
+        """The whole frame's height in pixels."""
+        return self.frame_size[1] if self.frame_size else self.height
+
+    @property
+    def frame_view_projection(self) -> np.ndarray:
+        """The whole frame's view-projection (this camera's where it is the whole frame)."""
+        return self.whole_frame_projection @ np.asarray(self.view_matrix)
 
 
 @dataclass

@@ -214,7 +214,7 @@ class SnapshotBuilder:
             # to flat shading gets a mesh (and GPU buffers) with face normals.
             key = (*self._mesh_key(inst, obj), needs)
             if key not in snap.meshes:
-                mesh = self._extract(obj, key, *needs)
+                mesh = self._extract(obj, key, needs)
                 if mesh is None:
                     continue
                 snap.meshes[key] = mesh
@@ -311,23 +311,11 @@ class SnapshotBuilder:
             self._meshes[key] = cached
         return cached if cached.triangle_count else None
 
-    def _extract(
-        self,
-        obj,
-        key,
-        uv_map,
-        needs_tangents,
-        needs_face_normals,
-        color_attribute,
-        generated,
-        extra_uv_maps,
-    ):
+    def _extract(self, obj, key, needs):
         cached = self._meshes.get(key)
         if cached is not None:
             return cached
-        options = _mesh_options(
-            uv_map, needs_tangents, needs_face_normals, color_attribute, generated, extra_uv_maps
-        )
+        options = _mesh_options(*needs)
         if obj.type == "MESH":
             mesh = extract_mesh(obj.data, key, **options)
         else:

@@ -30,12 +30,8 @@ def texels_needed(light_position, texel_scale_full, size, points, camera) -> int
     if not len(points):
         return SHADOW_TILE_MIN
     view = np.asarray(camera.view_matrix, dtype=np.float64)
-    projection = np.asarray(
-        camera.projection_matrix if camera.frame_projection is None else camera.frame_projection,
-        dtype=np.float64,
-    )
-    height = camera.frame_size[1] if camera.frame_size else camera.height
-    pixels_per_unit = 0.5 * height * abs(projection[1, 1])  # 1 / a pixel's size at depth 1
+    # 1 / a pixel's size at depth 1
+    pixels_per_unit = 0.5 * camera.frame_height * abs(camera.whole_frame_projection[1, 1])
     r = np.linalg.norm(points - np.asarray(light_position, dtype=np.float64), axis=1)
     if camera.is_orthographic:
         ratio = float(r.max())

@@ -138,8 +138,7 @@ class ShadowMapPass(GpuPass):
     def execute(self, node, ctx):
         layout = self.layout(ctx)
         if node.layer == 0:
-            pages = getattr(layout, "pages", len(layout.layers))  # a sky map: a page each
-            self._ensure(layout.page_size, max(pages, 1))
+            self._ensure(layout.page_size, max(layout.pages, 1))
             self._seen = [layer_casters(ctx.snapshot, layer) for layer in layout.layers]
             signatures = layer_signatures(ctx.snapshot, layout, self._seen)
             held = self._signatures
@@ -151,7 +150,7 @@ class ShadowMapPass(GpuPass):
         layer = layout.layers[node.layer]
         if node.empty_face:
             return ctx.skip(node, "no caster in this face: no tile, reads lit")
-        page, x, y, size = layer.tile or (node.layer, 0, 0, layout.page_size)
+        page, x, y, size = layer.tile
         fb = layer_framebuffer(self._depth, self.atlas, page)
         with fb.bind():
             if size == layout.page_size:

@@ -32,8 +32,8 @@ class ShadowLayer:
     perspective: bool
     texel_scale: float  # world size of one texel at distance 1 (perspective) or everywhere
     casters: tuple = ()  # instance indices drawn into this layer
-    # (page, x, y, size) of its tile in the atlas (size 0: no map, reads lit); None: all of
-    # page `layer index` (the sky maps').
+    # (page, x, y, size) of its tile in the atlas (size 0: no map, reads lit), set once
+    # every layer is planned (_place_tiles; the sky maps: a page each).
     tile: tuple = None
     cube_face: int = -1  # a point light's face (its map is the cube's, shadows.glsl)
 

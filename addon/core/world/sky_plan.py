@@ -42,6 +42,10 @@ class SkyLayout:
     skipped_faces: dict = field(default_factory=dict)  # none (ShadowMapPass reads it)
     page_size: int = SKY_MAP_SIZE  # a map a page (ShadowMapPass reads it)
 
+    @property
+    def pages(self) -> int:
+        return len(self.layers)
+
 
 def plan_sky(snapshot) -> SkyLayout | None:
     """The maps' layout over every instance's bounds (not only those in view: the maps do not
@@ -65,7 +69,14 @@ def plan_sky(snapshot) -> SkyLayout | None:
         extent = float(np.max(hi[:2] - lo[:2])) + 2.0 * pad
         layout.layers.append(
             ShadowLayer(
-                k, projection @ view, np.zeros(3), axis, False, extent / SKY_MAP_SIZE, casters
+                k,
+                projection @ view,
+                np.zeros(3),
+                axis,
+                False,
+                extent / SKY_MAP_SIZE,
+                casters,
+                tile=(k, 0, 0, SKY_MAP_SIZE),  # a page of its own
             )
         )
     return layout
